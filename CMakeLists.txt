@@ -1,0 +1,52 @@
+cmake_minimum_required(VERSION 3.16)
+project(pscreep VERSION 0.1.0 LANGUAGES CXX)
+
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+find_package(deal.II 9.4 REQUIRED HINTS ${DEAL_II_DIR} $ENV{DEAL_II_DIR})
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(GSL REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(GTest REQUIRED)
+find_package(benchmark QUIET)
+
+# The version written into every output (parameters.prm, summary.json, results.h5).
+execute_process(COMMAND git describe --always --dirty --tags
+                WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+                OUTPUT_VARIABLE PSCREEP_GIT_VERSION OUTPUT_STRIP_TRAILING_WHITESPACE
+                ERROR_QUIET)
+if(NOT PSCREEP_GIT_VERSION)
+  set(PSCREEP_GIT_VERSION "${PROJECT_VERSION}")
+endif()
+message(STATUS "pscreep version: ${PSCREEP_GIT_VERSION}")
+
+# deal.II brings its flags, MPI and the HDF5 it was built with (we use the same HDF5).
+# deal.II's imported target carries no usage requirements, so add them once to an
+# interface target that every pscreep target links.
+add_library(pscreep_dealii INTERFACE)
+target_include_directories(pscreep_dealii SYSTEM INTERFACE ${DEAL_II_INCLUDE_DIRS})
+target_link_libraries(pscreep_dealii INTERFACE ${DEAL_II_LIBRARIES_RELEASE})
+separate_arguments(_dealii_flags UNIX_COMMAND "${DEAL_II_CXX_FLAGS} ${DEAL_II_CXX_FLAGS_RELEASE}")
+list(FILTER _dealii_flags EXCLUDE REGEX "^-pedantic$")
+target_compile_options(pscreep_dealii INTERFACE ${_dealii_flags})
+target_compile_definitions(pscreep_dealii INTERFACE ${DEAL_II_USER_DEFINITIONS} ${DEAL_II_USER_DEFINITIONS_RELEASE})
+separate_arguments(_dealii_ldflags UNIX_COMMAND "${DEAL_II_LINKER_FLAGS} ${DEAL_II_LINKER_FLAGS_RELEASE}")
+target_link_options(pscreep_dealii INTERFACE ${_dealii_ldflags})
+
+macro(pscreep_setup_target target)
+  target_link_libraries(${target} PUBLIC pscreep_dealii)
+  target_compile_definitions(${target} PRIVATE PSCREEP_VERSION="${PSCREEP_GIT_VERSION}")
+endmacro()
+
+add_subdirectory(common)
+add_subdirectory(aggregate_dem)
+add_subdirectory(contact_fem)
+add_subdirectory(calibration)
+
+enable_testing()
+add_subdirectory(tests)

@@ -1,0 +1,9 @@
+// `pscreep chain <input.prm>`: creep of the 1-D grain chain (see docs/chain.md).
+#pragma once
+
+#include "../common/command.h"
+
+namespace pscreep
+{
+  std::unique_ptr<Command> make_chain_command();
+}

@@ -1,0 +1,145 @@
+#include "chain_creep.h"
+
+#include "../common/input_error.h"
+#include "../common/progress.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+namespace pscreep
+{
+  void FamilySeries::push(const ChainState &s, const std::vector<double> &du,
+                          const std::vector<double> &rates, const std::vector<std::size_t> &members)
+  {
+    double sa = 0., sa0 = 0., sdu = 0., sr = 0.;
+    for (std::size_t i : members)
+      {
+        sa += s.contacts[i].radius;
+        sa0 += s.flat_radius[i];
+        sdu += du[i];
+        sr += rates[i];
+      }
+    const double m = members.size();
+    a.push_back(sa / m);
+    a0.push_back(sa0 / m);
+    N.push_back(s.force);
+    delta_u.push_back(sdu / m);
+    rate.push_back(sr / m);
+  }
+
+  namespace
+  {
+    // Time in [t0, t1] at which strain(t) = target, for strain increasing on the step.
+    // Illinois-modified regula falsi on the dense output; strain is smooth and monotone here.
+    template <class StrainAt>
+    double locate_strain(StrainAt strain_at, double t0, double e0, double t1, double e1,
+                         double target)
+    {
+      double fa = e0 - target, fb = e1 - target, a = t0, b = t1;
+      int side = 0;
+      for (int it = 0; it < 100 && b - a > 1e-13 * b; ++it)
+        {
+          const double c = (a * fb - b * fa) / (fb - fa);
+          const double fc = strain_at(c) - target;
+          if (fc == 0.) return c;
+          if ((fc > 0.) == (fb > 0.))
+            {
+              b = c;
+              fb = fc;
+              if (side == -1) fa *= 0.5;
+              side = -1;
+            }
+          else
+            {
+              a = c;
+              fa = fc;
+              if (side == +1) fb *= 0.5;
+              side = +1;
+            }
+        }
+      return std::abs(fa) < std::abs(fb) ? a : b;
+    }
+  }  // namespace
+
+  ChainResult run_chain_creep(const GrainChain &chain, const ContactKinetics &kinetics,
+                              const RateLaw &law, const ChainRunSettings &settings,
+                              ProgressReporter *progress)
+  {
+    require_positive("Time stepping/Stop strain", settings.stop_strain, "");
+    if (!(settings.stop_strain < 1.))
+      throw_out_of_range("Time stepping/Stop strain", settings.stop_strain, "< 1");
+    require_positive("Time stepping/Final time", settings.final_time, "s");
+
+    std::vector<std::size_t> gg, gw;
+    for (std::size_t i = 0; i < chain.n_contacts(); ++i)
+      (chain.is_wall_contact(i) ? gw : gg).push_back(i);
+
+    auto rates_of = [&](const std::vector<double> &du, std::vector<double> &dydt) {
+      chain.convergence_rates(chain.equilibrium(du), kinetics, law, dydt);
+    };
+    CreepIntegrator integrator(rates_of, settings.integrator);
+    integrator.initialize(0., std::vector<double>(chain.n_contacts(), 0.));
+
+    ChainResult result;
+    auto record = [&](double t, const std::vector<double> &du, double dt) {
+      const ChainState s = chain.equilibrium(du);
+      std::vector<double> rates;
+      chain.convergence_rates(s, kinetics, law, rates);
+      result.time.push_back(t);
+      result.strain.push_back(s.strain);
+      result.time_step.push_back(dt);
+      if (!gg.empty()) result.grain_grain.push(s, du, rates, gg);
+      result.grain_wall.push(s, du, rates, gw);
+      result.final_state = s;
+      result.final_delta_u = du;
+      result.final_rates = rates;
+    };
+    record(0., integrator.state(), 0.);
+
+    std::vector<double> pending;  // report strains not reached yet, ascending
+    for (double e : settings.report_strains)
+      if (e > 0.) pending.push_back(e);
+    std::sort(pending.begin(), pending.end());
+
+    auto strain_at = [&](double t) { return chain.equilibrium(integrator.interpolate(t)).strain; };
+    double strain = 0.;
+    while (true)
+      {
+        if (integrator.accepted_steps() >= settings.max_steps)
+          {
+            result.stop_reason = "maximum number of steps";
+            break;
+          }
+        integrator.step(settings.final_time);
+        const double t0 = integrator.previous_time(), t1 = integrator.time();
+        const double e1 = chain.equilibrium(integrator.state()).strain;
+        while (!pending.empty() && pending.front() <= e1)
+          {
+            result.time_at_strain[pending.front()] =
+              locate_strain(strain_at, t0, strain, t1, e1, pending.front());
+            pending.erase(pending.begin());
+          }
+        if (e1 >= settings.stop_strain)
+          {
+            const double ts = locate_strain(strain_at, t0, strain, t1, e1, settings.stop_strain);
+            record(ts, integrator.interpolate(ts), ts - t0);
+            result.stop_reason = "stop strain";
+            break;
+          }
+        strain = e1;
+        record(t1, integrator.state(), t1 - t0);
+        if (t1 >= settings.final_time)
+          {
+            result.stop_reason = "final time";
+            break;
+          }
+        if (progress) progress->update(t1, strain, strain / settings.stop_strain);
+      }
+    result.steps = integrator.accepted_steps();
+    result.rejected_steps = integrator.rejected_steps();
+    result.rate_evaluations = integrator.rate_evaluations();
+    if (progress) progress->finish(result.time.back(), result.strain.back());
+    return result;
+  }
+}  // namespace pscreep

@@ -1,0 +1,119 @@
+#include "creep_integrator.h"
+
+#include "../common/input_error.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace pscreep
+{
+  CreepIntegrator::CreepIntegrator(RateFunction f, const Settings &settings)
+    : f_fn_(std::move(f)), s_(settings)
+  {
+    require_positive("Relative tolerance", s_.relative_tolerance, "");
+    require_positive("Absolute tolerance", s_.absolute_tolerance, "m");
+  }
+
+  void CreepIntegrator::eval(const std::vector<double> &y, std::vector<double> &dydt)
+  {
+    dydt.resize(y.size());
+    f_fn_(y, dydt);
+    ++evaluations_;
+  }
+
+  void CreepIntegrator::initialize(double t0, const std::vector<double> &y0)
+  {
+    t_ = t_prev_ = t0;
+    y_ = y_prev_ = y0;
+    eval(y_, f_);
+    f_prev_ = f_;
+    if (s_.initial_step > 0.)
+      h_ = s_.initial_step;
+    else
+      {
+        // A step that changes each Delta u by about the absolute tolerance: the error control
+        // then grows it by at most 5x per step.
+        double max_rate = 0.;
+        for (double r : f_) max_rate = std::max(max_rate, std::abs(r));
+        h_ = max_rate > 0. ? s_.absolute_tolerance / max_rate : 1.;
+      }
+    h_ = std::min(h_, s_.max_step);
+  }
+
+  void CreepIntegrator::restore(double t, const std::vector<double> &y, const std::vector<double> &f,
+                                double h, unsigned long accepted, unsigned long rejected)
+  {
+    t_ = t_prev_ = t;
+    y_ = y_prev_ = y;
+    f_ = f_prev_ = f;
+    h_ = h;
+    accepted_ = accepted;
+    rejected_ = rejected;
+  }
+
+  void CreepIntegrator::step(double t_limit)
+  {
+    const std::size_t n = y_.size();
+    std::vector<double> k2(n), k3(n), k4(n), ytmp(n), y3(n);
+    for (unsigned int attempt = 0;; ++attempt)
+      {
+        if (attempt >= s_.max_rejections_in_a_row)
+          {
+            std::ostringstream m;
+            m << "creep time step rejected " << attempt << " times in a row at t = " << t_
+              << " s (step " << h_ << " s); loosen 'Relative tolerance' or check the material data";
+            throw ConvergenceError(m.str());
+          }
+        const double h = std::min(h_, t_limit - t_);
+        if (!(h > 0.) || t_ + h == t_)
+          throw ConvergenceError("creep time step underflow at t = " + std::to_string(t_) + " s");
+        for (std::size_t i = 0; i < n; ++i) ytmp[i] = y_[i] + 0.5 * h * f_[i];
+        eval(ytmp, k2);
+        for (std::size_t i = 0; i < n; ++i) ytmp[i] = y_[i] + 0.75 * h * k2[i];
+        eval(ytmp, k3);
+        for (std::size_t i = 0; i < n; ++i)
+          y3[i] = y_[i] + h * (2. / 9. * f_[i] + 1. / 3. * k2[i] + 4. / 9. * k3[i]);
+        eval(y3, k4);
+        // Embedded 2nd-order solution: y2 = y + h (7/24 k1 + 1/4 k2 + 1/3 k3 + 1/8 k4).
+        double err = 0.;
+        for (std::size_t i = 0; i < n; ++i)
+          {
+            const double e = h * (-5. / 72. * f_[i] + 1. / 12. * k2[i] + 1. / 9. * k3[i] - 1. / 8. * k4[i]);
+            const double scale =
+              s_.absolute_tolerance + s_.relative_tolerance * std::max(std::abs(y_[i]), std::abs(y3[i]));
+            err = std::max(err, std::abs(e) / scale);
+          }
+        const double factor = err > 0. ? 0.9 * std::pow(err, -1. / 3.) : 5.;
+        if (err <= 1.)
+          {
+            t_prev_ = t_;
+            y_prev_ = y_;
+            f_prev_ = f_;
+            t_ = (h == t_limit - t_) ? t_limit : t_ + h;
+            y_ = y3;
+            f_ = k4;
+            ++accepted_;
+            // Keep the unconstrained step size when only the limit shortened this one.
+            const double grown = h * std::clamp(factor, 0.2, 5.);
+            h_ = std::min(h < h_ ? std::max(h_, grown) : grown, s_.max_step);
+            return;
+          }
+        ++rejected_;
+        h_ = h * std::clamp(factor, 0.1, 0.9);
+      }
+  }
+
+  std::vector<double> CreepIntegrator::interpolate(double t) const
+  {
+    const double h = t_ - t_prev_;
+    std::vector<double> y(y_.size());
+    if (h <= 0.) return y_;
+    const double s = (t - t_prev_) / h;
+    const double h00 = (1. + 2. * s) * (1. - s) * (1. - s), h10 = s * (1. - s) * (1. - s);
+    const double h01 = s * s * (3. - 2. * s), h11 = s * s * (s - 1.);
+    for (std::size_t i = 0; i < y.size(); ++i)
+      y[i] = h00 * y_prev_[i] + h10 * h * f_prev_[i] + h01 * y_[i] + h11 * h * f_[i];
+    return y;
+  }
+}  // namespace pscreep

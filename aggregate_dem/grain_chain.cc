@@ -1,0 +1,110 @@
+#include "grain_chain.h"
+
+#include "../common/cap_geometry.h"
+#include "../common/input_error.h"
+
+#include <cmath>
+#include <sstream>
+
+namespace pscreep
+{
+  void ChainSetup::validate() const
+  {
+    if (n_grains < 1) throw_out_of_range("Chain/Number of grains", n_grains, ">= 1");
+    require_positive("Chain/Grain radius", radius, "m");
+    if (!(initial_flat_grain_grain >= 0. && initial_flat_grain_grain < radius))
+      throw_out_of_range("Chain/Initial grain-grain flat radius", initial_flat_grain_grain,
+                         "in [0, grain radius = " + std::to_string(radius) + ") m");
+    if (!(initial_flat_grain_wall >= 0. && initial_flat_grain_wall < radius))
+      throw_out_of_range("Chain/Initial grain-wall flat radius", initial_flat_grain_wall,
+                         "in [0, grain radius = " + std::to_string(radius) + ") m");
+    require_positive("Conditions/Pressure", pressure, "Pa");
+  }
+
+  GrainChain::GrainChain(const ChainSetup &setup, const Material &material) : setup_(setup)
+  {
+    setup_.validate();
+    const double r = setup_.radius;
+    E_gg_ = material.contact_modulus_grain_grain();
+    E_gw_ = material.contact_modulus_grain_wall();
+    r_ij_gg_ = digby::equivalent_radius(r, r);
+    r_ij_gw_ = digby::equivalent_radius_wall(r);
+    h0_gg_ = cap_geometry::centre_distance_grain_grain(r, r, setup_.initial_flat_grain_grain);
+    h0_gw_ = cap_geometry::centre_distance_grain_wall(r, setup_.initial_flat_grain_wall);
+    const std::vector<double> zero(n_contacts(), 0.);
+    L0_ = wall_distance(zero, 4. * r * r * setup_.pressure, nullptr);
+  }
+
+  double GrainChain::wall_distance(const std::vector<double> &delta_u, double force,
+                                   ChainState *out) const
+  {
+    const double r = setup_.radius;
+    double L = 0.;
+    if (out)
+      {
+        out->flat_radius.resize(n_contacts());
+        out->contacts.resize(n_contacts());
+      }
+    for (std::size_t i = 0; i < n_contacts(); ++i)
+      {
+        const bool wall = is_wall_contact(i);
+        const double h0 = (wall ? h0_gw_ : h0_gg_) - delta_u[i];
+        if (!(h0 > (wall ? 0. : 0.)))
+          throw ConvergenceError("contact " + std::to_string(i) + " has dissolved through the grain");
+        const double a0 = wall ? cap_geometry::flat_radius_grain_wall(r, h0)
+                               : cap_geometry::flat_radius_grain_grain(r, r, h0);
+        const digby::ContactState c =
+          digby::state_from_force(wall ? E_gw_ : E_gg_, wall ? r_ij_gw_ : r_ij_gg_, a0, force);
+        L += h0 - c.approach;
+        if (out)
+          {
+            out->flat_radius[i] = a0;
+            out->contacts[i] = c;
+          }
+      }
+    return L;
+  }
+
+  ChainState GrainChain::equilibrium(const std::vector<double> &delta_u) const
+  {
+    const double r = setup_.radius, p = setup_.pressure;
+    ChainState s;
+    double N = 4. * r * r * p;
+    if (setup_.loading == ChainLoading::isostatic)
+      {
+        // g(N) = N - 4 r^2 p (L(N)/L0)^2 = 0; L decreases with N, so g is increasing and
+        // Newton from the oedometric force converges monotonically. dL/dN = -sum 1/k_i.
+        bool converged = false;
+        for (int it = 0; it < 50; ++it)
+          {
+            ChainState tmp;
+            const double L = wall_distance(delta_u, N, &tmp);
+            double compliance = 0.;
+            for (const auto &c : tmp.contacts) compliance += 1. / c.stiffness;
+            const double g = N - 4. * r * r * p * (L / L0_) * (L / L0_);
+            const double dg = 1. + 8. * r * r * p * L / (L0_ * L0_) * compliance;
+            const double dN = -g / dg;
+            N += dN;
+            if (std::abs(dN) <= 1e-14 * N)
+              {
+                converged = true;
+                break;
+              }
+          }
+        if (!converged)
+          throw ConvergenceError("isostatic chain force balance did not converge in 50 Newton steps");
+      }
+    s.force = N;
+    s.wall_distance = wall_distance(delta_u, N, &s);
+    s.strain = 1. - s.wall_distance / L0_;
+    return s;
+  }
+
+  void GrainChain::convergence_rates(const ChainState &state, const ContactKinetics &kinetics,
+                                     const RateLaw &law, std::vector<double> &rates) const
+  {
+    rates.resize(n_contacts());
+    for (std::size_t i = 0; i < n_contacts(); ++i)
+      rates[i] = law.convergence_rate(kinetics, state.force, state.contacts[i].radius);
+  }
+}  // namespace pscreep

@@ -1,0 +1,68 @@
+// The 1-D chain (spec section 5, "1-D variants"): n identical spheres in a line between two
+// rigid insoluble walls, x-motion only. Frictionless and x-only, so every contact carries the
+// same force N; the wall distance is the sum of the loaded contact distances
+//   L = sum_contacts (h0_i - Delta h_i(N)),   h0_i = h0_i(0) - Delta u_i.
+// Contacts are numbered 0 (left wall), 1..n-1 (grain-grain), n (right wall).
+#pragma once
+
+#include "../common/digby.h"
+#include "../common/material.h"
+#include "../common/rate_law.h"
+
+#include <string>
+#include <vector>
+
+namespace pscreep
+{
+  enum class ChainLoading
+  {
+    oedometric,  // N = 4 r^2 p
+    isostatic    // N = 4 r^2 (1 - eps)^2 p  (fixed packing, isotropic strain)
+  };
+
+  struct ChainSetup
+  {
+    unsigned int n_grains = 10;
+    double radius = 40e-6;                   // m
+    double initial_flat_grain_grain = 2.5e-6;  // a0, m
+    double initial_flat_grain_wall = 9.4e-6;   // a0, m
+    ChainLoading loading = ChainLoading::oedometric;
+    double pressure = 80e6;                  // p_x or p_c, Pa
+    void validate() const;
+  };
+
+  /// The equilibrium state of the chain for given dissolved thicknesses.
+  struct ChainState
+  {
+    double force = 0.;          // N, the same at every contact
+    double wall_distance = 0.;  // L, m
+    double strain = 0.;         // 1 - L/L0
+    std::vector<double> flat_radius;            // a0 per contact, m
+    std::vector<digby::ContactState> contacts;  // a, Delta h, stiffness per contact
+  };
+
+  class GrainChain
+  {
+  public:
+    GrainChain(const ChainSetup &setup, const Material &material);
+
+    std::size_t n_contacts() const { return setup_.n_grains + 1; }
+    bool is_wall_contact(std::size_t i) const { return i == 0 || i == setup_.n_grains; }
+    const ChainSetup &setup() const { return setup_; }
+
+    /// Force equilibrium for dissolved thicknesses delta_u (m). Throws ConvergenceError if the
+    /// isostatic force balance does not converge, InputError if a contact has dissolved away.
+    ChainState equilibrium(const std::vector<double> &delta_u) const;
+    /// d(Delta u)/dt of every contact in `state` by `law`.
+    void convergence_rates(const ChainState &state, const ContactKinetics &kinetics,
+                           const RateLaw &law, std::vector<double> &rates) const;
+
+    double initial_wall_distance() const { return L0_; }
+
+  private:
+    ChainSetup setup_;
+    double E_gg_, E_gw_, r_ij_gg_, r_ij_gw_, h0_gg_, h0_gw_;
+    double L0_;
+    double wall_distance(const std::vector<double> &delta_u, double force, ChainState *out) const;
+  };
+}  // namespace pscreep

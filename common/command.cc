@@ -1,0 +1,144 @@
+#include "command.h"
+
+#include "input_error.h"
+#include "parameters.h"
+#include "run_directory.h"
+
+#include <deal.II/base/exceptions.h>
+
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <sstream>
+#include <iostream>
+
+namespace pscreep
+{
+  namespace
+  {
+    void usage(std::ostream &out, const std::vector<std::unique_ptr<Command>> &commands)
+    {
+      out << "pscreep " << code_version() << ": pressure-solution creep, one contact to an aggregate\n\n"
+          << "usage: pscreep <command> [<input.prm>] [--set \"Section/Name=value\"]... [--output DIR]\n"
+          << "       pscreep <command> --help     (every parameter with default, range and [unit])\n\n"
+          << "commands:\n";
+      for (const auto &c : commands) out << "  " << c->name() << std::string(12 - std::min<std::size_t>(11, c->name().size()), ' ') << c->summary() << "\n";
+    }
+
+    // Every parameter as "Section/Name = default  [unit] documentation  (allowed: pattern)",
+    // read back from deal.II's JSON description of the declared tree.
+    void print_help_tree(std::ostream &out, const nlohmann::json &node, const std::string &path)
+    {
+      for (auto it = node.begin(); it != node.end(); ++it)
+        {
+          const nlohmann::json &v = it.value();
+          const std::string name = path.empty() ? it.key() : path + "/" + it.key();
+          if (v.is_object() && v.contains("default_value"))
+            {
+              out << "  " << name << " = " << v["default_value"].get<std::string>() << "\n"
+                  << "      " << v.value("documentation", std::string()) << "\n"
+                  << "      allowed: " << v.value("pattern_description", std::string()) << "\n";
+            }
+          else if (v.is_object())
+            print_help_tree(out, v, name);
+        }
+    }
+
+    void print_help(std::ostream &out, const dealii::ParameterHandler &prm)
+    {
+      std::ostringstream json;
+      prm.print_parameters(json, dealii::ParameterHandler::OutputStyle::JSON);
+      print_help_tree(out, nlohmann::json::parse(json.str()), "");
+    }
+  }  // namespace
+
+  int pscreep_main(int argc, char **argv, const std::vector<std::unique_ptr<Command>> &commands)
+  {
+    // deal.II would print a long stack trace for a failed Assert; ours are reported as one line.
+    dealii::deal_II_exceptions::disable_abort_on_exception();
+    std::vector<std::string> args(argv + 1, argv + argc);
+    if (args.empty() || args[0] == "--help" || args[0] == "-h")
+      {
+        usage(args.empty() ? std::cerr : std::cout, commands);
+        return args.empty() ? 2 : 0;
+      }
+    const Command *command = nullptr;
+    for (const auto &c : commands)
+      if (c->name() == args[0]) command = c.get();
+    if (!command)
+      {
+        std::cerr << "pscreep: error: unknown command '" << args[0] << "'\n";
+        usage(std::cerr, commands);
+        return 2;
+      }
+
+    try
+      {
+        CommandOptions options;
+        bool help = false;
+        for (std::size_t i = 1; i < args.size(); ++i)
+          {
+            const std::string &a = args[i];
+            auto value = [&](const std::string &flag) {
+              if (i + 1 >= args.size()) throw InputError(flag + " needs a value");
+              return args[++i];
+            };
+            if (a == "--help" || a == "-h") help = true;
+            else if (a == "--set") options.overrides.push_back(value(a));
+            else if (a == "--output" || a == "-o") options.output_directory = value(a);
+            else if (a == "--resume" && command->supports_resume()) options.resume_directory = value(a);
+            else if (a == "--threads")
+              {
+                const std::string v = value(a);
+                try { options.threads = std::stoi(v); } catch (...) { options.threads = 0; }
+                if (options.threads < 1) throw InputError("--threads '" + v + "': must be a whole number >= 1");
+              }
+            else if (!a.empty() && a[0] == '-') throw InputError("unknown option '" + a + "'");
+            else if (options.input_file.empty()) options.input_file = a;
+            else throw InputError("more than one input file given ('" + options.input_file + "', '" + a + "')");
+          }
+
+        dealii::ParameterHandler prm;
+        command->declare_parameters(prm);
+        if (help)
+          {
+            std::cout << "pscreep " << command->name() << ": " << command->summary() << "\n"
+                      << "Each parameter: Section/Name = default, then [unit] documentation and the allowed values.\n"
+                      << "Set them in a .prm file (subsection Section / set Name = value / end) or with --set \"Section/Name=value\".\n\n";
+            print_help(std::cout, prm);
+            return 0;
+          }
+        if (options.input_file.empty() && options.resume_directory.empty())
+          throw InputError("no input file given (run 'pscreep " + command->name() +
+                           " --help' for the parameters)");
+        if (!options.resume_directory.empty() && options.input_file.empty())
+          options.input_file = (std::filesystem::path(options.resume_directory) / "parameters.prm").string();
+        read_parameters(prm, options.input_file, options.overrides);
+        if (options.output_directory.empty())
+          options.output_directory = !options.resume_directory.empty()
+                                       ? options.resume_directory
+                                       : "output-" + std::filesystem::path(options.input_file).stem().string();
+        return command->run(prm, options);
+      }
+    catch (const InputError &e)
+      {
+        std::cerr << "pscreep " << command->name() << ": error: " << e.what() << "\n";
+        return 2;
+      }
+    catch (const ConvergenceError &e)
+      {
+        std::cerr << "pscreep " << command->name() << ": error: solver did not converge: " << e.what() << "\n";
+        return 3;
+      }
+    catch (const dealii::ExceptionBase &e)
+      {
+        std::cerr << "pscreep " << command->name() << ": error: " << e.what() << "\n";
+        return 4;
+      }
+    catch (const std::exception &e)
+      {
+        std::cerr << "pscreep " << command->name() << ": error: " << e.what() << "\n";
+        return 4;
+      }
+  }
+}  // namespace pscreep

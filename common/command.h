@@ -1,0 +1,39 @@
+// The `pscreep <command> <input.prm> [--set "Section/Name=value"]... [--output DIR]` driver.
+// A command declares its parameters, reads and validates them (throwing InputError before
+// it touches the output directory), then runs.
+#pragma once
+
+#include <deal.II/base/parameter_handler.h>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace pscreep
+{
+  struct CommandOptions
+  {
+    std::string input_file;              // may be empty: all defaults
+    std::vector<std::string> overrides;  // "--set" values, in order
+    std::string output_directory;        // --output (default: output-<input name>)
+    std::string resume_directory;        // --resume DIR (commands that support it)
+    int threads = 1;                     // --threads N (commands that support it)
+  };
+
+  class Command
+  {
+  public:
+    virtual ~Command() = default;
+    virtual std::string name() const = 0;
+    virtual std::string summary() const = 0;
+    virtual void declare_parameters(dealii::ParameterHandler &prm) const = 0;
+    /// Reads the parameters from `prm` (already filled), validates them, runs, writes outputs.
+    /// Returns the process exit status.
+    virtual int run(dealii::ParameterHandler &prm, const CommandOptions &options) const = 0;
+    virtual bool supports_resume() const { return false; }
+  };
+
+  /// Parses argv, dispatches to a command, turns errors into one "pscreep: error: ..." line
+  /// and a non-zero exit status.
+  int pscreep_main(int argc, char **argv, const std::vector<std::unique_ptr<Command>> &commands);
+}  // namespace pscreep

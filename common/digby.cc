@@ -1,0 +1,88 @@
+#include "digby.h"
+
+#include <cmath>
+
+namespace pscreep
+{
+  namespace digby
+  {
+    double equivalent_radius(double r_i, double r_j) { return 2. * r_i * r_j / (r_i + r_j); }
+
+    double contact_radius(double r_ij, double a0, double approach)
+    {
+      if (approach <= 0.) return a0;
+      const double a0sq = a0 * a0;
+      return std::sqrt(0.5 * (a0sq + std::sqrt(a0sq * a0sq + r_ij * r_ij * approach * approach)));
+    }
+
+    namespace
+    {
+      // N(s) with s^2 = a^2 - a0^2: N = (E*/r_ij)(2 a0^2 s + 4 s^3 / 3), equivalent to eq. 5
+      // once eq. 6 gives Delta h = 2 a s / r_ij, and free of the cancellation in eq. 5.
+      double force_from_s(double E_star, double r_ij, double a0, double s)
+      {
+        return E_star / r_ij * (2. * a0 * a0 * s + 4. / 3. * s * s * s);
+      }
+    }  // namespace
+
+    double contact_force(double E_star, double r_ij, double a0, double approach)
+    {
+      if (approach <= 0.) return 0.;
+      const double a = contact_radius(r_ij, a0, approach);
+      // s = a^2 - a0^2 over (a + a0) would lose digits; eq. 6 gives s = r_ij dh / (2a) exactly.
+      const double s = r_ij * approach / (2. * a);
+      return force_from_s(E_star, r_ij, a0, s);
+    }
+
+    double normal_stiffness(double E_star, double r_ij, double a0, double approach)
+    {
+      return approach > 0. ? E_star * contact_radius(r_ij, a0, approach) : 0.;
+    }
+
+    ContactState state_from_approach(double E_star, double r_ij, double a0, double approach)
+    {
+      ContactState c;
+      c.approach = approach;
+      c.radius = contact_radius(r_ij, a0, approach);
+      c.force = contact_force(E_star, r_ij, a0, approach);
+      c.stiffness = approach > 0. ? E_star * c.radius : 0.;
+      return c;
+    }
+
+    ContactState state_from_force(double E_star, double r_ij, double a0, double force)
+    {
+      ContactState c;
+      c.force = force;
+      if (force <= 0.)
+        {
+          c.force = 0.;
+          c.radius = a0;
+          return c;
+        }
+      // Depressed cubic s^3 + p s - q = 0 with p, q > 0: one real root (Cardano).
+      const double p = 1.5 * a0 * a0;
+      const double q = 3. * r_ij * force / (4. * E_star);
+      const double u = std::cbrt(0.5 * q + std::sqrt(0.25 * q * q + p * p * p / 27.));
+      const double v = -p / (3. * u);
+      // s = u + v = q / (u^2 - u v + v^2): all terms positive, no cancellation.
+      double s = q / (u * u + p / 3. + v * v);
+      s -= (s * s * s + p * s - q) / (3. * s * s + p);  // Newton polish
+      c.radius = std::sqrt(a0 * a0 + s * s);
+      c.approach = 2. * c.radius * s / r_ij;
+      c.stiffness = E_star * c.radius;
+      return c;
+    }
+
+    double elastic_energy(double E_star, double r_ij, double a0, double approach)
+    {
+      if (approach <= 0.) return 0.;
+      // U = int N dDelta h = (2 E*/r_ij^2) int_{a0}^{a} (8/3 a^4 - 2/3 a0^4) da.
+      const double a = contact_radius(r_ij, a0, approach);
+      const double a0_4 = a0 * a0 * a0 * a0;
+      // a^5 - a0^5 and a - a0 factored through (a - a0) to keep digits for small approaches.
+      const double d = a - a0;
+      const double sum5 = a0_4 + a0 * a0 * a0 * a + a0 * a0 * a * a + a0 * a * a * a + a * a * a * a;
+      return 2. * E_star / (r_ij * r_ij) * d * (8. / 15. * sum5 - 2. / 3. * a0_4);
+    }
+  }  // namespace digby
+}  // namespace pscreep

@@ -1,0 +1,48 @@
+// The output contract every command follows: one run = one directory holding
+//   parameters.prm  (all parameters actually used),
+//   summary.json    (key results; each command documents its keys),
+//   results.h5      (time series under /time_series/<name>, each dataset with `units`).
+// Every file is written to a temporary name and renamed, so a crash never leaves a truncated
+// file in place of a good one.
+#pragma once
+
+#include "hdf5_file.h"
+
+#include <nlohmann/json.hpp>
+
+#include <functional>
+#include <string>
+
+namespace dealii { class ParameterHandler; }
+
+namespace pscreep
+{
+  /// Writes `content` to `path` through `path.tmp` and an atomic rename.
+  void atomic_write_text(const std::string &path, const std::string &content);
+
+  /// `git describe` of the source tree at configure time.
+  std::string code_version();
+  /// Current UTC time, ISO 8601.
+  std::string utc_timestamp();
+
+  class RunDirectory
+  {
+  public:
+    /// Creates the directory if needed (throws InputError if it cannot be created or written).
+    RunDirectory(const std::string &directory, const std::string &command);
+
+    const std::string &directory() const { return directory_; }
+    std::string file(const std::string &name) const;
+
+    void write_parameters(const dealii::ParameterHandler &prm) const;
+    /// Adds "command", "code_version" and "finished_utc" to the summary, then writes it.
+    void write_summary(nlohmann::json summary) const;
+    /// Calls `fill` on a fresh HDF5 file at results.h5.tmp (with provenance attributes on "/")
+    /// and renames it to results.h5 once it is complete.
+    void write_results(const std::function<void(HDF5File &)> &fill,
+                       const std::string &name = "results.h5") const;
+
+  private:
+    std::string directory_, command_, parameters_text_;
+  };
+}  // namespace pscreep

@@ -1,0 +1,1 @@
+# The finite-element solver of one axisymmetric grain contact (deal.II).
