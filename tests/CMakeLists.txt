@@ -1,1 +1,31 @@
+# Tests in the deal.II spirit: small programs whose output is checked (GoogleTest, via ctest).
+# Labels:
+#   unit       fast checks of one piece (default set)
+#   validation comparisons with analytic solutions / references, fast variants (default set)
+#   cli        the pscreep executable end to end (default set)
+#   heavy      full convergence studies and long validations:   ctest -L heavy
+#   bench      performance benchmarks (print timings and ratios): ctest -L bench
+# The default test command excludes heavy and bench: ctest -LE "heavy|bench".
+include(GoogleTest)
 
+# pscreep_add_test(NAME <name> SOURCES <files...> LIBS <libs...> LABELS <labels...> [TIMEOUT s])
+function(pscreep_add_test)
+  cmake_parse_arguments(T "" "NAME;TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
+  add_executable(${T_NAME} ${T_SOURCES})
+  target_link_libraries(${T_NAME} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
+  pscreep_setup_target(${T_NAME})
+  target_compile_definitions(${T_NAME} PRIVATE
+    PSCREEP_SOURCE_DIR="${CMAKE_SOURCE_DIR}" PSCREEP_BINARY="$<TARGET_FILE:pscreep>")
+  if(NOT T_TIMEOUT)
+    set(T_TIMEOUT 600)
+  endif()
+  add_test(NAME ${T_NAME} COMMAND ${T_NAME})
+  set_tests_properties(${T_NAME} PROPERTIES LABELS "${T_LABELS}" TIMEOUT ${T_TIMEOUT}
+                       WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+endfunction()
+
+foreach(dir common chain contact_fem aggregate_dem calibration)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()
