@@ -80,7 +80,8 @@ namespace pscreep
       const double a = contact_radius(r_ij, a0, approach);
       const double a0_4 = a0 * a0 * a0 * a0;
       // a^5 - a0^5 and a - a0 factored through (a - a0) to keep digits for small approaches.
-      const double d = a - a0;
+      const double s = r_ij * approach / (2. * a);
+      const double d = s * s / (a + a0);  // a - a0 without cancellation
       const double sum5 = a0_4 + a0 * a0 * a0 * a + a0 * a0 * a * a + a0 * a * a * a + a * a * a * a;
       return 2. * E_star / (r_ij * r_ij) * d * (8. / 15. * sum5 - 2. / 3. * a0_4);
     }

@@ -1,0 +1,6 @@
+pscreep_add_test(NAME test_material SOURCES test_material.cc LIBS pscreep_common LABELS unit)
+pscreep_add_test(NAME test_digby SOURCES test_digby.cc LIBS pscreep_common LABELS unit validation)
+pscreep_add_test(NAME test_cap_geometry SOURCES test_cap_geometry.cc LIBS pscreep_common LABELS unit)
+pscreep_add_test(NAME test_rate_law SOURCES test_rate_law.cc LIBS pscreep_common GSL::gsl LABELS unit validation)
+pscreep_add_test(NAME test_parameters SOURCES test_parameters.cc LIBS pscreep_common LABELS unit)
+pscreep_add_test(NAME test_run_directory SOURCES test_run_directory.cc LIBS pscreep_common LABELS unit)

@@ -1,0 +1,92 @@
+// Eq. 7: dissolution- and diffusion-controlled limits, the series combination, the Bessel
+// origin of beta = 1/8, and reading a calibrated coefficients file.
+#include "../../common/input_error.h"
+#include "../../common/parameters.h"
+#include "../../common/rate_law.h"
+
+#include <gsl/gsl_sf_bessel.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+
+using namespace pscreep;
+
+namespace
+{
+  const Material quartz;
+  const double N = 0.5, a = 10e-6;
+}
+
+TEST(Eq7, DissolutionControlledLimit)
+{
+  // Z -> infinity: rate -> K_s X / alpha.
+  ContactKinetics k = quartz.kinetics(873., 1.);
+  k.interface_diffusivity_Z *= 1e12;
+  const Eq7RateLaw law(1.3, 0.125, 1.);
+  const double X = k.stress_to_driving_force() * N / (pi * a * a);
+  EXPECT_NEAR(law.convergence_rate(k, N, a) / (k.dissolution_rate_Ks * X / 1.3), 1., 1e-8);
+}
+
+TEST(Eq7, DiffusionControlledLimit)
+{
+  // K_s -> infinity: rate -> rho_f Z X / (beta rho_s a^2).
+  ContactKinetics k = quartz.kinetics(873., 1e-3);
+  k.dissolution_rate_Ks *= 1e12;
+  const Eq7RateLaw law(1., 0.2, 1.);
+  const double X = k.stress_to_driving_force() * N / (pi * a * a);
+  const double expected = k.fluid_density * k.interface_diffusivity_Z * X / (0.2 * k.solid_density * a * a);
+  EXPECT_NEAR(law.convergence_rate(k, N, a) / expected, 1., 1e-8);
+}
+
+TEST(Eq7, ResistancesInSeriesAndMultiplier)
+{
+  const ContactKinetics k = quartz.kinetics(873., 1e-3);
+  const Eq7RateLaw law(1., 0.125, 2.5);
+  const double r1 = law.dissolution_controlled_rate(k, N, a), r2 = law.diffusion_controlled_rate(k, N, a);
+  EXPECT_NEAR(law.convergence_rate(k, N, a) / (1. / (1. / r1 + 1. / r2)), 1., 1e-12);
+  EXPECT_NEAR(law.convergence_rate(k, N, a) / Eq7RateLaw(1., 0.125, 1.).convergence_rate(k, N, a), 2.5, 1e-12);
+  EXPECT_EQ(law.convergence_rate(k, 0., a), 0.);
+}
+
+TEST(Eq7, DefaultBetaIsTheBesselExpansion)
+{
+  // Uniformly loaded disc, linearised: mean rate K_s X 2 I1(ka)/(ka I0(ka)); eq. 7 with
+  // alpha = 1, beta = 1/8 is its [0/1] Pade form 1/(1 + (ka)^2/8): they agree to O((ka)^4).
+  const Eq7RateLaw law;
+  ContactKinetics k = quartz.kinetics(873., 1.);
+  for (double ka : {0.01, 0.1, 0.3})
+    {
+      // choose Z so that k^2 = rho_s K_s/(rho_f Z) gives this ka
+      k.interface_diffusivity_Z = k.solid_density * k.dissolution_rate_Ks * a * a / (k.fluid_density * ka * ka);
+      const double X = k.stress_to_driving_force() * N / (pi * a * a);
+      const double exact = k.dissolution_rate_Ks * X * 2. * gsl_sf_bessel_I1(ka) / (ka * gsl_sf_bessel_I0(ka));
+      const double rel = law.convergence_rate(k, N, a) / exact - 1.;
+      EXPECT_LT(std::abs(rel), std::pow(ka, 4) / 100.) << "ka = " << ka;  // exact O(x^4) term is x^4/192
+      EXPECT_GT(std::abs(rel), std::pow(ka, 4) / 400.) << "the O(x^4) difference should be visible";
+    }
+}
+
+TEST(Eq7, CoefficientsFile)
+{
+  const std::string file = "calibrated_law_test.json";
+  {
+    std::ofstream out(file);
+    out << R"({"coefficients": {"alpha": 1.7, "beta": 0.09}, "standard_errors": {}})";
+  }
+  dealii::ParameterHandler prm;
+  declare_rate_law_parameters(prm);
+  read_parameters(prm, "", {"Rate law/Coefficients file=" + file, "Rate law/Rate multiplier F=3"});
+  const auto law = create_rate_law(prm);
+  EXPECT_EQ(law->alpha, 1.7);
+  EXPECT_EQ(law->beta, 0.09);
+  EXPECT_EQ(law->multiplier_F, 3.);
+  EXPECT_NE(law->description().find(file), std::string::npos);
+
+  { std::ofstream out(file); out << "{\"alpha\": 1}"; }
+  EXPECT_THROW(create_rate_law(prm), InputError);
+  std::remove(file.c_str());
+  EXPECT_THROW(create_rate_law(prm), InputError);  // missing file
+  EXPECT_THROW(Eq7RateLaw(-1., 0.1, 1.), InputError);
+}
