@@ -8,16 +8,26 @@
 
 namespace pscreep
 {
+  namespace
+  {
+    std::string format_length(double x)
+    {
+      std::ostringstream s;
+      s << x;
+      return s.str();
+    }
+  }  // namespace
+
   void ChainSetup::validate() const
   {
     if (n_grains < 1) throw_out_of_range("Chain/Number of grains", n_grains, ">= 1");
     require_positive("Chain/Grain radius", radius, "m");
     if (!(initial_flat_grain_grain >= 0. && initial_flat_grain_grain < radius))
       throw_out_of_range("Chain/Initial grain-grain flat radius", initial_flat_grain_grain,
-                         "in [0, grain radius = " + std::to_string(radius) + ") m");
+                         "in [0, grain radius) = [0, " + format_length(radius) + ") m");
     if (!(initial_flat_grain_wall >= 0. && initial_flat_grain_wall < radius))
       throw_out_of_range("Chain/Initial grain-wall flat radius", initial_flat_grain_wall,
-                         "in [0, grain radius = " + std::to_string(radius) + ") m");
+                         "in [0, grain radius) = [0, " + format_length(radius) + ") m");
     require_positive("Conditions/Pressure", pressure, "Pa");
   }
 
