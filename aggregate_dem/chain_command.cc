@@ -126,6 +126,7 @@ namespace pscreep
         material.parse_parameters(prm);
         const GrainChain chain(setup, material);
         const ContactKinetics kinetics = material.kinetics(T, fr);
+        const auto conditions_outside = check_rate_law_validity(*law, T, fr, setup.radius);
 
         // 2. Run.
         RunDirectory out(options.output_directory, name());
@@ -166,6 +167,19 @@ namespace pscreep
         summary["final_grain_wall"] = family_json(r.grain_wall);
         summary["initial_wall_distance"] = chain.initial_wall_distance();
         summary["rate_law"] = law->description();
+        {
+          // Recorded states whose contacts left the calibrated ranges of a and mean stress.
+          std::size_t outside = 0;
+          for (const FamilySeries *f : {&r.grain_grain, &r.grain_wall})
+            for (std::size_t i = 0; i < f->a.size(); ++i)
+              outside += law->contact_outside_validity(f->N[i], f->a[i]);
+          summary["rate_law_validity"] = {{"ranges_known", law->validity.known},
+                                          {"conditions_outside", conditions_outside},
+                                          {"recorded_contact_states_outside", outside}};
+          if (outside > 0)
+            std::cerr << "pscreep chain: warning: " << outside
+                      << " recorded contact states lie outside the calibrated ranges of a or mean stress\n";
+        }
         summary["steps"] = r.steps;
         summary["rejected_steps"] = r.rejected_steps;
         summary["units"] = {{"time", "s"}, {"a", "m"}, {"a0", "m"}, {"N", "N"},

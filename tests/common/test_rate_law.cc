@@ -90,3 +90,43 @@ TEST(Eq7, CoefficientsFile)
   EXPECT_THROW(create_rate_law(prm), InputError);  // missing file
   EXPECT_THROW(Eq7RateLaw(-1., 0.1, 1.), InputError);
 }
+
+TEST(Eq7, TransitionExponent)
+{
+  const ContactKinetics k = quartz.kinetics(873., 1e-3);
+  const Eq7RateLaw one(1., 0.125, 1., 1.), two(1., 0.125, 1., 2.);
+  const double r1 = one.dissolution_controlled_rate(k, N, a), r2 = one.diffusion_controlled_rate(k, N, a);
+  // q = 2: 1/rate = sqrt(1/r1^2 + 1/r2^2)
+  EXPECT_NEAR(two.convergence_rate(k, N, a) * std::sqrt(1. / (r1 * r1) + 1. / (r2 * r2)), 1., 1e-12);
+  EXPECT_THROW(Eq7RateLaw(1., 0.1, 1., 0.), InputError);
+}
+
+TEST(Eq7, ValidityRangesWarnOrRefuse)
+{
+  const std::string file = "calibrated_law_validity.json";
+  std::ofstream(file) << R"({"coefficients": {"alpha": 1.1, "beta": 0.1},
+    "validity": {"temperature": [773, 873], "film_retardation": [0.001, 1],
+                 "grain_radius": [2e-5, 8e-5], "contact_radius": [1e-6, 3e-5],
+                 "mean_stress": [1e7, 5e9]}})";
+  for (const std::string policy : {"warn", "refuse"})
+    {
+      dealii::ParameterHandler prm;
+      declare_rate_law_parameters(prm);
+      read_parameters(prm, "", {"Rate law/Coefficients file=" + file, "Rate law/Validity check=" + policy});
+      const auto law = create_rate_law(prm);
+      ASSERT_TRUE(law->validity.known);
+      EXPECT_TRUE(check_rate_law_validity(*law, 823., 0.01, 4e-5).empty());
+      EXPECT_FALSE(law->contact_outside_validity(0.5, 10e-6));
+      EXPECT_TRUE(law->contact_outside_validity(0.5, 50e-6));   // a too large
+      EXPECT_TRUE(law->contact_outside_validity(1e-4, 20e-6));  // mean stress too small
+      if (policy == "warn")
+        {
+          const auto v = check_rate_law_validity(*law, 973., 0.01, 4e-5);
+          ASSERT_EQ(v.size(), 1u);
+          EXPECT_NE(v[0].find("temperature"), std::string::npos);
+        }
+      else
+        EXPECT_THROW(check_rate_law_validity(*law, 973., 0.01, 4e-5), InputError);
+    }
+  std::remove(file.c_str());
+}
