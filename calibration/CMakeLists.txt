@@ -1,5 +1,11 @@
-# The pscreep executable (all commands) and, later, the calibration of eq. 7.
+# Calibration of eq. 7 against the contact FEM, the eq. 7 error report, and the pscreep
+# executable (all commands: calibration is at the top of the dependency graph).
+add_library(pscreep_calibration STATIC eq7_fit.cc)
+target_link_libraries(pscreep_calibration PUBLIC pscreep_dem pscreep_common GSL::gsl)
+pscreep_setup_target(pscreep_calibration)
+
 add_executable(pscreep pscreep.cc)
-target_link_libraries(pscreep PUBLIC pscreep_dem pscreep_common)
+target_link_libraries(pscreep PUBLIC pscreep_calibration pscreep_dem pscreep_common)
+target_link_libraries(pscreep PUBLIC pscreep_contact_fem)
 pscreep_setup_target(pscreep)
 set_target_properties(pscreep PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)

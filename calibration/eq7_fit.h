@@ -1,0 +1,50 @@
+// Least-squares fit of the eq. 7 coefficients to convergence rates from the contact FEM.
+//
+// Unknowns: theta = (ln alpha, ln beta[, ln q]) (positivity for free); residuals in log space,
+//   r_i = ln(rate_eq7(theta; N_i, a_i, kinetics_i)) - ln(rate_i),
+// so every sample weighs as a relative error. GSL's trust-region Levenberg-Marquardt
+// (gsl_multifit_nlinear) with the analytic Jacobian; standard errors from the covariance
+// s^2 (J^T J)^-1 with s^2 = sum r_i^2 / (n - p) (see docs/calibration.md).
+#pragma once
+
+#include "../common/material.h"
+
+#include <string>
+#include <vector>
+
+namespace pscreep
+{
+  struct RateSample
+  {
+    ContactKinetics kinetics;
+    double force;   // N, N
+    double radius;  // stressed contact radius a, m
+    double rate;    // d(Delta u)/dt of the FEM, m/s (> 0)
+    double multiplier_F = 1.;
+  };
+
+  struct Eq7FitSettings
+  {
+    bool fit_transition_exponent = false;
+    double alpha_start = 1., beta_start = 0.125, transition_exponent_start = 1.;
+    unsigned int max_iterations = 500;
+  };
+
+  struct Eq7FitResult
+  {
+    double alpha = 1., beta = 0.125, transition_exponent = 1.;
+    /// Standard errors (delta method from the log-parameter covariance), same units.
+    double alpha_error = 0., beta_error = 0., transition_exponent_error = 0.;
+    /// Covariance of (ln alpha, ln beta[, ln q]), row-major p x p.
+    std::vector<double> log_covariance;
+    unsigned int n_parameters = 2;
+    std::vector<double> residuals;  // ln(eq7) - ln(FEM), per sample
+    double rms_residual = 0., max_abs_residual = 0., median_abs_residual = 0.;
+    unsigned int iterations = 0;
+    std::string stop_criterion;
+  };
+
+  /// Throws InputError for unusable data (fewer samples than parameters, rates <= 0) and
+  /// ConvergenceError if the least-squares iteration fails.
+  Eq7FitResult fit_eq7(const std::vector<RateSample> &samples, const Eq7FitSettings &settings);
+}  // namespace pscreep

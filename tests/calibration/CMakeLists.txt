@@ -1,0 +1,1 @@
+pscreep_add_test(NAME test_eq7_fit SOURCES test_eq7_fit.cc LIBS pscreep_calibration LABELS unit validation)
