@@ -1,6 +1,6 @@
 # Calibration of eq. 7 against the contact FEM, the eq. 7 error report, and the pscreep
 # executable (all commands: calibration is at the top of the dependency graph).
-add_library(pscreep_calibration STATIC eq7_fit.cc)
+add_library(pscreep_calibration STATIC eq7_fit.cc eq7_trajectory.cc)
 target_link_libraries(pscreep_calibration PUBLIC pscreep_dem pscreep_common GSL::gsl)
 pscreep_setup_target(pscreep_calibration)
 

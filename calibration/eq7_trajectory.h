@@ -1,0 +1,44 @@
+// One contact evolved by eq. 7 alone, at constant force: d(Delta u)/dt = rate(N, a), where a
+// follows from Digby's law with the flat a0 of the dissolved caps. This is what the aggregate
+// model does at every contact; the error report compares it with the contact FEM.
+#pragma once
+
+#include "../common/material.h"
+#include "../common/rate_law.h"
+
+#include <vector>
+
+namespace pscreep
+{
+  enum class ContactFamily
+  {
+    grain_grain,  // two identical grains of radius R: r_ij = R, E* = E_Y/(1-nu^2)
+    grain_wall    // a grain of radius R on a rigid insoluble wall: r_ij = 2R, 2 E_Y/(1-nu^2)
+  };
+
+  struct Eq7TrajectoryCase
+  {
+    ContactFamily family = ContactFamily::grain_grain;
+    double grain_radius = 40e-6;   // R, m
+    double force = 0.5;            // N, N
+    double initial_flat_radius = 0.;  // a0 at t = 0, m
+    double temperature = 873.;     // K
+    double film_retardation = 1.;
+  };
+
+  struct Eq7Trajectory
+  {
+    std::vector<double> time, delta_u, contact_radius, flat_radius, rate;  // s, m, m, m, m/s
+  };
+
+  /// Integrates until Delta u reaches `delta_u_end` (m), with the embedded integrator at
+  /// `relative_tolerance`.
+  Eq7Trajectory integrate_eq7_trajectory(const Eq7TrajectoryCase &c, const Material &material,
+                                         const RateLaw &law, double delta_u_end,
+                                         double relative_tolerance = 1e-6);
+
+  /// Time at which a monotone series `values(time)` reaches `target`, by linear interpolation
+  /// in (ln t, value) between samples (the series grow geometrically in time); -1 if never.
+  double time_to_reach(const std::vector<double> &time, const std::vector<double> &values,
+                       double target);
+}  // namespace pscreep
