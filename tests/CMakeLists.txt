@@ -8,11 +8,15 @@
 # The default test command excludes heavy and bench: ctest -LE "heavy|bench".
 include(GoogleTest)
 
-# pscreep_add_test(NAME <name> SOURCES <files...> LIBS <libs...> LABELS <labels...> [TIMEOUT s])
+# pscreep_add_test(NAME <name> SOURCES <files...> LIBS <libs...> LABELS <labels...> [TIMEOUT s]
+#                  [OWN_MAIN])   OWN_MAIN: the test defines main() (e.g. to initialise MPI)
 function(pscreep_add_test)
-  cmake_parse_arguments(T "" "NAME;TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
+  cmake_parse_arguments(T "OWN_MAIN" "NAME;TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${T_NAME} ${T_SOURCES})
-  target_link_libraries(${T_NAME} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
+  target_link_libraries(${T_NAME} PRIVATE ${T_LIBS} GTest::gtest)
+  if(NOT T_OWN_MAIN)
+    target_link_libraries(${T_NAME} PRIVATE GTest::gtest_main)
+  endif()
   pscreep_setup_target(${T_NAME})
   target_compile_definitions(${T_NAME} PRIVATE
     PSCREEP_SOURCE_DIR="${CMAKE_SOURCE_DIR}" PSCREEP_BINARY="$<TARGET_FILE:pscreep>")

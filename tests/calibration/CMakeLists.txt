@@ -1,2 +1,3 @@
 pscreep_add_test(NAME test_eq7_fit SOURCES test_eq7_fit.cc LIBS pscreep_calibration LABELS unit validation)
 pscreep_add_test(NAME test_eq7_trajectory SOURCES test_eq7_trajectory.cc LIBS pscreep_calibration LABELS unit validation)
+pscreep_add_test(NAME test_calibration_sweep SOURCES test_calibration_sweep.cc LIBS pscreep_calibration LABELS unit OWN_MAIN)

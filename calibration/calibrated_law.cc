@@ -1,0 +1,88 @@
+#include "calibrated_law.h"
+
+#include "../common/input_error.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace pscreep
+{
+  std::vector<RateSample> fit_samples(const CalibrationCase &c, const ContactRunSeries &s,
+                                      const Material &material, unsigned int samples)
+  {
+    const std::vector<double> &a = s.contact_radius;
+    for (std::size_t i = 1; i < a.size(); ++i)
+      if (a[i] < a[i - 1])
+        throw InputError("case " + c.id() + ": the contact radius of the FEM series is not monotone");
+    const double la0 = std::log(a.front()), la1 = std::log(a.back());
+    if (!(la1 > la0) || samples < 2)
+      throw InputError("case " + c.id() + ": the contact did not grow; nothing to fit");
+    const ContactKinetics k = material.kinetics(c.conditions.temperature, c.conditions.film_retardation);
+    std::vector<RateSample> out;
+    std::size_t j = 1;
+    for (unsigned int m = 0; m < samples; ++m)
+      {
+        const double la = la0 + (la1 - la0) * m / (samples - 1.);
+        while (j + 1 < a.size() && std::log(a[j]) < la) ++j;
+        const double x0 = std::log(a[j - 1]), x1 = std::log(a[j]);
+        const double w = x1 > x0 ? std::clamp((la - x0) / (x1 - x0), 0., 1.) : 1.;
+        RateSample r;
+        r.kinetics = k;
+        r.force = s.force;
+        r.radius = std::exp(la);
+        r.rate = std::exp((1. - w) * std::log(s.dissolution_rate[j - 1]) + w * std::log(s.dissolution_rate[j]));
+        out.push_back(r);
+      }
+    return out;
+  }
+
+  ValidityRanges covered_ranges(const std::vector<CalibrationCase> &cases,
+                                const std::vector<ContactRunSeries> &series)
+  {
+    ValidityRanges v;
+    v.known = true;
+    auto widen = [](double range[2], double x, bool first) {
+      if (first) range[0] = range[1] = x;
+      range[0] = std::min(range[0], x);
+      range[1] = std::max(range[1], x);
+    };
+    for (std::size_t i = 0; i < cases.size(); ++i)
+      {
+        const bool first = i == 0;
+        widen(v.temperature, cases[i].conditions.temperature, first);
+        widen(v.film_retardation, cases[i].conditions.film_retardation, first);
+        widen(v.grain_radius, cases[i].conditions.grain_radius, first);
+        const ContactRunSeries &s = series[i];
+        for (std::size_t j = 0; j < s.contact_radius.size(); ++j)
+          {
+            const double a = s.contact_radius[j];
+            widen(v.contact_radius, a, first && j == 0);
+            widen(v.mean_stress, s.force / (pi * a * a), first && j == 0);
+          }
+      }
+    return v;
+  }
+
+  nlohmann::json calibrated_law_json(const Eq7FitResult &fit, const ValidityRanges &v,
+                                     const nlohmann::json &provenance)
+  {
+    nlohmann::json j;
+    j["format"] = "pscreep calibrated eq. 7 law";
+    j["format_version"] = 1;
+    j["coefficients"] = {{"alpha", fit.alpha}, {"beta", fit.beta}, {"transition_exponent", fit.transition_exponent}};
+    j["standard_errors"] = {{"alpha", fit.alpha_error}, {"beta", fit.beta_error},
+                            {"transition_exponent", fit.transition_exponent_error}};
+    j["fitted_transition_exponent"] = fit.n_parameters == 3;
+    j["log_parameter_covariance"] = fit.log_covariance;
+    j["residuals_ln_rate"] = {{"n_samples", fit.residuals.size()}, {"rms", fit.rms_residual},
+                              {"median_abs", fit.median_abs_residual}, {"max_abs", fit.max_abs_residual}};
+    auto range = [](const double r[2]) { return nlohmann::json::array({r[0], r[1]}); };
+    j["validity"] = {{"temperature", range(v.temperature)},       {"film_retardation", range(v.film_retardation)},
+                     {"grain_radius", range(v.grain_radius)},     {"contact_radius", range(v.contact_radius)},
+                     {"mean_stress", range(v.mean_stress)}};
+    j["units"] = {{"temperature", "K"}, {"grain_radius", "m"}, {"contact_radius", "m"}, {"mean_stress", "Pa"},
+                  {"alpha", "1"}, {"beta", "1"}, {"film_retardation", "1"}};
+    j["provenance"] = provenance;
+    return j;
+  }
+}  // namespace pscreep

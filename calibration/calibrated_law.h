@@ -1,0 +1,30 @@
+// From cached FEM cases to the calibrated law file: the fit samples (each case resampled
+// uniformly in ln a, so every case and every stage of its growth weigh the same), the validity
+// ranges covered by the cases, and the JSON file that `Rate law/Coefficients file` reads.
+#pragma once
+
+#include "calibration_case.h"
+#include "eq7_fit.h"
+
+#include "../common/rate_law.h"
+
+#include <nlohmann/json.hpp>
+
+#include <vector>
+
+namespace pscreep
+{
+  /// `samples` points per case, uniform in ln a between the first and the last stressed
+  /// radius of the FEM series; ln(rate) interpolated linearly in ln a. Throws InputError if a
+  /// does not grow monotonically.
+  std::vector<RateSample> fit_samples(const CalibrationCase &c, const ContactRunSeries &s,
+                                      const Material &material, unsigned int samples);
+
+  /// The ranges of T, f_r, R, a and mean stress N/(pi a^2) that the cases cover.
+  ValidityRanges covered_ranges(const std::vector<CalibrationCase> &cases,
+                                const std::vector<ContactRunSeries> &series);
+
+  /// The calibrated law file (format documented in docs/calibration.md).
+  nlohmann::json calibrated_law_json(const Eq7FitResult &fit, const ValidityRanges &validity,
+                                     const nlohmann::json &provenance);
+}  // namespace pscreep

@@ -1,0 +1,120 @@
+#include "sweep.h"
+
+#include "../common/hdf5_file.h"
+#include "../common/input_error.h"
+
+#include <deal.II/base/mpi.h>
+
+#include <chrono>
+#include <filesystem>
+#include <sstream>
+
+namespace pscreep
+{
+  namespace fs = std::filesystem;
+
+  std::string case_file(const std::string &dir, const CalibrationCase &c)
+  {
+    return (fs::path(dir) / (c.id() + ".h5")).string();
+  }
+
+  namespace
+  {
+    bool cached(const std::string &file, const std::string &fem_key)
+    {
+      if (!fs::exists(file)) return false;
+      try
+        {
+          HDF5File h5(file, HDF5File::Mode::read_only);
+          return h5.read_attribute("/", "fem_key") == fem_key && h5.exists("/series/time");
+        }
+      catch (const std::exception &)
+        {
+          return false;  // unreadable: compute again
+        }
+    }
+
+    void write_case(const std::string &file, const CalibrationCase &c, const ContactRunSeries &s,
+                    const std::string &fem_key, double seconds)
+    {
+      const std::string tmp = file + ".tmp";
+      {
+        HDF5File h5(tmp, HDF5File::Mode::create);
+        h5.write_attribute("/", "fem_key", fem_key);
+        h5.write_attribute("/", "case", c.id());
+        h5.write_attribute("/", "wall_seconds", std::to_string(seconds));
+        s.write(h5, "/series");
+      }
+      fs::rename(tmp, file);
+    }
+  }  // namespace
+
+  SweepResult run_sweep(const std::vector<CalibrationCase> &cases, const CaseRunner &runner,
+                        const std::string &dir, const std::string &fem_key, MPI_Comm comm,
+                        std::ostream &log)
+  {
+    const unsigned int rank = dealii::Utilities::MPI::this_mpi_process(comm);
+    const unsigned int size = dealii::Utilities::MPI::n_mpi_processes(comm);
+    if (rank == 0) fs::create_directories(dir);
+    MPI_Barrier(comm);
+
+    unsigned int computed = 0, reused = 0, failed = 0;
+    std::string first_failure;
+    for (std::size_t i = rank; i < cases.size(); i += size)
+      {
+        const std::string file = case_file(dir, cases[i]);
+        if (cached(file, fem_key))
+          {
+            ++reused;
+            continue;
+          }
+        log << "calibrate [rank " << rank << "]: case " << i + 1 << "/" << cases.size() << " "
+            << cases[i].id() << std::endl;
+        const auto start = std::chrono::steady_clock::now();
+        try
+          {
+            const ContactRunSeries s = runner(cases[i]);
+            s.validate("case " + cases[i].id());
+            const double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+            write_case(file, cases[i], s, fem_key, sec);
+            log << "calibrate [rank " << rank << "]: case " << cases[i].id() << " done in " << sec
+                << " s (" << s.time.size() << " steps)" << std::endl;
+            ++computed;
+          }
+        catch (const std::exception &e)
+          {
+            ++failed;
+            if (first_failure.empty()) first_failure = cases[i].id() + ": " + e.what();
+            log << "calibrate [rank " << rank << "]: case " << cases[i].id() << " FAILED: " << e.what()
+                << std::endl;
+          }
+      }
+    SweepResult result;
+    result.computed = dealii::Utilities::MPI::sum(computed, comm);
+    result.reused = dealii::Utilities::MPI::sum(reused, comm);
+    const unsigned int total_failed = dealii::Utilities::MPI::sum(failed, comm);
+    if (total_failed > 0)
+      throw ConvergenceError(std::to_string(total_failed) + " calibration case(s) failed" +
+                             (first_failure.empty() ? std::string(" on another rank")
+                                                    : std::string(", first: ") + first_failure) +
+                             "; the others are cached in '" + dir + "': fix the case settings and run again to resume");
+    result.series = read_cached_cases(cases, dir);
+    return result;
+  }
+
+  std::vector<ContactRunSeries> read_cached_cases(const std::vector<CalibrationCase> &cases,
+                                                  const std::string &dir)
+  {
+    std::vector<ContactRunSeries> out;
+    for (const CalibrationCase &c : cases)
+      {
+        const std::string file = case_file(dir, c);
+        if (!fs::exists(file))
+          throw InputError("calibration case '" + c.id() + "' is not in '" + dir +
+                           "': run 'pscreep calibrate' first (or resume it)");
+        HDF5File h5(file, HDF5File::Mode::read_only);
+        out.push_back(ContactRunSeries::read(h5, "/series"));
+      }
+    return out;
+  }
+}  // namespace pscreep

@@ -1,0 +1,120 @@
+// The sweep machinery with a model that stands in for the FEM: eq. 7 with known coefficients
+// integrated along the Digby/cap geometry. Checks the cache (no re-run), the resume after a
+// failed case, the FEM key, the fit samples, and that the fit recovers the coefficients.
+#include "../../calibration/calibrated_law.h"
+#include "../../calibration/sweep.h"
+#include "../../common/input_error.h"
+
+#include <deal.II/base/mpi.h>
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <sstream>
+
+using namespace pscreep;
+namespace fs = std::filesystem;
+
+namespace
+{
+  const Material quartz;
+  const Eq7RateLaw truth(1.4, 0.09);
+  int runs = 0;
+
+  ContactRunSeries eq7_model(const CalibrationCase &c)
+  {
+    ++runs;
+    const Eq7Trajectory t = integrate_eq7_trajectory(c.conditions, quartz, truth, 0.05 * c.conditions.grain_radius, 1e-8);
+    ContactRunSeries s;
+    s.time = t.time;
+    s.delta_u = t.delta_u;
+    s.contact_radius = t.contact_radius;
+    s.flat_radius = t.flat_radius;
+    s.elastic_approach.assign(t.time.size(), 0.);
+    s.dissolution_rate = t.rate;
+    s.force = c.conditions.force;
+    s.fem_description = "eq. 7 stand-in";
+    return s;
+  }
+
+  std::vector<CalibrationCase> matrix()
+  {
+    return case_matrix({ContactFamily::grain_grain, ContactFamily::grain_wall}, {40e-6}, {0.5}, {1e-6},
+                       {773., 873.}, {1., 1e-3});
+  }
+}  // namespace
+
+TEST(CalibrationSweep, CachesResumesAndFits)
+{
+  fs::remove_all("sweep_cache");
+  std::ostringstream log;
+  const auto cases = matrix();
+  ASSERT_EQ(cases.size(), 8u);
+  EXPECT_EQ(cases[0].id(), "gg_R4e-05_N0.5_a01e-06_T773_fr1");
+
+  // First pass: one case fails; the others are cached and the error names the failing case.
+  runs = 0;
+  auto failing = [&](const CalibrationCase &c) {
+    if (c.conditions.temperature == 873. && c.conditions.film_retardation == 1e-3 &&
+        c.conditions.family == ContactFamily::grain_wall)
+      throw ConvergenceError("Newton failed");
+    return eq7_model(c);
+  };
+  try
+    {
+      run_sweep(cases, failing, "sweep_cache", "key1", MPI_COMM_WORLD, log);
+      FAIL() << "a failed case must be an error";
+    }
+  catch (const ConvergenceError &e)
+    {
+      EXPECT_NE(std::string(e.what()).find("gw_R4e-05_N0.5_a01e-06_T873_fr0.001"), std::string::npos) << e.what();
+    }
+  EXPECT_EQ(runs, 7);
+
+  // Resume: only the failed case runs.
+  runs = 0;
+  SweepResult r = run_sweep(cases, eq7_model, "sweep_cache", "key1", MPI_COMM_WORLD, log);
+  EXPECT_EQ(runs, 1);
+  EXPECT_EQ(r.computed, 1u);
+  EXPECT_EQ(r.reused, 7u);
+  // Everything cached: nothing runs; another FEM key runs everything again.
+  runs = 0;
+  run_sweep(cases, eq7_model, "sweep_cache", "key1", MPI_COMM_WORLD, log);
+  EXPECT_EQ(runs, 0);
+  r = run_sweep(cases, eq7_model, "sweep_cache", "key2", MPI_COMM_WORLD, log);
+  EXPECT_EQ(runs, 8);
+
+  // Fit samples: uniform in ln a, and the fit recovers the coefficients of the stand-in model
+  // (to the accuracy of the ln-ln interpolation of the series, 1e-4).
+  std::vector<RateSample> samples;
+  for (std::size_t i = 0; i < cases.size(); ++i)
+    {
+      const auto s = fit_samples(cases[i], r.series[i], quartz, 30);
+      ASSERT_EQ(s.size(), 30u);
+      EXPECT_NEAR(std::log(s[2].radius / s[1].radius), std::log(s[29].radius / s[28].radius), 1e-12);
+      EXPECT_DOUBLE_EQ(s.front().radius, r.series[i].contact_radius.front());
+      samples.insert(samples.end(), s.begin(), s.end());
+    }
+  const Eq7FitResult fit = fit_eq7(samples, Eq7FitSettings());
+  EXPECT_NEAR(fit.alpha / 1.4, 1., 1e-4);
+  EXPECT_NEAR(fit.beta / 0.09, 1., 1e-4);
+
+  const ValidityRanges v = covered_ranges(cases, r.series);
+  EXPECT_EQ(v.temperature[0], 773.);
+  EXPECT_EQ(v.temperature[1], 873.);
+  EXPECT_EQ(v.film_retardation[0], 1e-3);
+  EXPECT_LT(v.contact_radius[0], v.contact_radius[1]);
+  const nlohmann::json law = calibrated_law_json(fit, v, {{"test", true}});
+  EXPECT_EQ(law["coefficients"]["alpha"], fit.alpha);
+  EXPECT_EQ(law["validity"]["temperature"][1], 873.);
+
+  fs::remove(case_file("sweep_cache", cases[3]));
+  EXPECT_THROW(read_cached_cases(cases, "sweep_cache"), InputError);
+}
+
+int main(int argc, char **argv)
+{
+  dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
+  ::testing::InitGoogleTest(&argc, argv);
+  return RUN_ALL_TESTS();
+}
