@@ -5,6 +5,7 @@
 #include "run_directory.h"
 
 #include <deal.II/base/exceptions.h>
+#include <deal.II/base/mpi.h>
 
 #include <nlohmann/json.hpp>
 
@@ -98,6 +99,8 @@ namespace pscreep
             else throw InputError("more than one input file given ('" + options.input_file + "', '" + a + "')");
           }
 
+        if (dealii::Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD) > 1 && !command->runs_in_parallel())
+          throw InputError("'pscreep " + command->name() + "' runs on one MPI rank only (only 'calibrate' runs in parallel)");
         dealii::ParameterHandler prm;
         command->declare_parameters(prm);
         if (help)
@@ -107,6 +110,17 @@ namespace pscreep
                       << "Set them in a .prm file (subsection Section / set Name = value / end) or with --set \"Section/Name=value\".\n\n";
             print_help(std::cout, prm);
             return 0;
+          }
+        if (command->takes_run_directory() && !help)
+          {
+            if (options.input_file.empty() || !std::filesystem::is_directory(options.input_file))
+              throw InputError("'pscreep " + command->name() + "' takes a run directory, e.g. 'pscreep " +
+                               command->name() + " output-calibration_quartz' ('" + options.input_file +
+                               "' is not a directory)");
+            options.run_directory = options.input_file;
+            options.input_file = (std::filesystem::path(options.run_directory) / "parameters.prm").string();
+            if (options.output_directory.empty())
+              options.output_directory = (std::filesystem::path(options.run_directory) / command->name()).string();
           }
         if (options.input_file.empty() && options.resume_directory.empty())
           throw InputError("no input file given (run 'pscreep " + command->name() +

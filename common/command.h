@@ -17,6 +17,7 @@ namespace pscreep
     std::vector<std::string> overrides;  // "--set" values, in order
     std::string output_directory;        // --output (default: output-<input name>)
     std::string resume_directory;        // --resume DIR (commands that support it)
+    std::string run_directory;           // the directory argument of commands that take one
     int threads = 1;                     // --threads N (commands that support it)
   };
 
@@ -31,6 +32,11 @@ namespace pscreep
     /// Returns the process exit status.
     virtual int run(dealii::ParameterHandler &prm, const CommandOptions &options) const = 0;
     virtual bool supports_resume() const { return false; }
+    /// Under mpirun with more than one rank, only commands that return true here may run.
+    virtual bool runs_in_parallel() const { return false; }
+    /// The positional argument is an earlier run's directory (its parameters.prm is read, and
+    /// the output goes to DIR/<command> unless --output says otherwise).
+    virtual bool takes_run_directory() const { return false; }
   };
 
   /// Parses argv, dispatches to a command, turns errors into one "pscreep: error: ..." line

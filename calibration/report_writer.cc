@@ -1,0 +1,39 @@
+#include "report_writer.h"
+
+#include "error_report.h"
+
+#include "../common/run_directory.h"
+
+#include <cstdlib>
+#include <iostream>
+
+#ifndef PSCREEP_SOURCE_DIR
+#  define PSCREEP_SOURCE_DIR "."
+#endif
+
+namespace pscreep
+{
+  nlohmann::json write_error_report(const std::string &directory, const CalibrationSettings &settings,
+                                    const std::vector<ContactRunSeries> &series, const Eq7RateLaw &calibrated_law)
+  {
+    const Eq7RateLaw default_law;
+    const ErrorReport report = make_error_report(settings.cases, series, settings.material, default_law,
+                                                 calibrated_law, settings.report_delta_u_fractions);
+    RunDirectory out(directory, "report");
+    out.write_results([&](HDF5File &h5) { write_error_report_h5(report, h5); }, "report.h5");
+    nlohmann::json summary = error_report_summary(report);
+    summary["default_law"] = default_law.description();
+    summary["calibrated_law"] = calibrated_law.description();
+    out.write_summary(summary);
+    atomic_write_text(out.file("report.md"),
+                      error_report_markdown(report, summary, default_law.description(), calibrated_law.description()));
+
+    const std::string cmd = "python3 '" + std::string(PSCREEP_SOURCE_DIR) + "/scripts/plot_eq7_report.py' '" +
+                            directory + "' 1>&2";
+    if (std::system(cmd.c_str()) != 0)
+      std::cerr << "pscreep report: warning: the figures and report.html were not made (needs python3 with h5py and "
+                   "matplotlib: scripts/install_dependencies.sh); report.md and summary.json are complete\n";
+    std::cerr << "pscreep report: eq. 7 error report in " << directory << "/report.html (and report.md, summary.json)\n";
+    return summary;
+  }
+}  // namespace pscreep

@@ -1,0 +1,20 @@
+// Writes the eq. 7 error report into a directory: report.h5, summary.json, report.md, and
+// (through scripts/plot_eq7_report.py, if python3 with h5py and matplotlib is there) the PNG
+// figures and report.html.
+#pragma once
+
+#include "calibration_parameters.h"
+
+#include "../common/rate_law.h"
+
+#include <nlohmann/json.hpp>
+
+#include <string>
+#include <vector>
+
+namespace pscreep
+{
+  /// Returns the report's summary (also written to directory/summary.json).
+  nlohmann::json write_error_report(const std::string &directory, const CalibrationSettings &settings,
+                                    const std::vector<ContactRunSeries> &series, const Eq7RateLaw &calibrated_law);
+}  // namespace pscreep
