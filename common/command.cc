@@ -99,7 +99,8 @@ namespace pscreep
             else throw InputError("more than one input file given ('" + options.input_file + "', '" + a + "')");
           }
 
-        if (dealii::Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD) > 1 && !command->runs_in_parallel())
+        if (dealii::Utilities::MPI::job_supports_mpi() &&
+            dealii::Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD) > 1 && !command->runs_in_parallel())
           throw InputError("'pscreep " + command->name() + "' runs on one MPI rank only (only 'calibrate' runs in parallel)");
         dealii::ParameterHandler prm;
         command->declare_parameters(prm);
