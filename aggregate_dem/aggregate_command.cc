@@ -1,0 +1,232 @@
+#include "aggregate_command.h"
+
+#include "compaction.h"
+#include "pack_io.h"
+#include "preparation.h"
+
+#include "../common/input_error.h"
+#include "../common/material.h"
+#include "../common/rate_law.h"
+#include "../common/parameters.h"
+#include "../common/run_directory.h"
+
+#include <chrono>
+#include <filesystem>
+#include <iostream>
+
+namespace pscreep
+{
+  namespace
+  {
+    using dealii::ParameterHandler;
+
+    /// Everything the command reads, validated before the output directory is touched.
+    struct AggregateInput
+    {
+      std::string task;
+      PackSettings pack;
+      std::string pack_file;
+      double grain_size_scaling = 1.;
+      EquilibriumSettings equilibrium;
+      PreparationSettings preparation;
+      CompactionSettings compaction;
+      Material material;
+      bool write_vtp = true;
+
+      void parse(ParameterHandler &prm)
+      {
+        prm.enter_subsection("Aggregate");
+        task = prm.get("Task");
+        prm.leave_subsection();
+        pack.parse_parameters(prm);
+        prm.enter_subsection("Pack");
+        pack_file = prm.get("Prepared pack file");
+        grain_size_scaling = prm.get_double("Grain size scaling");
+        prm.leave_subsection();
+        require_positive("Pack/Grain size scaling", grain_size_scaling, "");
+        equilibrium.parse_parameters(prm);
+        preparation.parse_parameters(prm);
+        compaction.parse_parameters(prm);
+        material.parse_parameters(prm);
+        prm.enter_subsection("Output");
+        write_vtp = prm.get_bool("Write VTP");
+        prm.leave_subsection();
+      }
+
+      ContactLaw law() const
+      {
+        return {material.contact_modulus_grain_grain(), material.contact_modulus_grain_wall(),
+                preparation.new_contact_flat_radius};
+      }
+    };
+
+    double seconds_since(std::chrono::steady_clock::time_point t0)
+    {
+      return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    }
+
+    void write_snapshot(const RunDirectory &out, HDF5File &h5, const std::string &name,
+                        const SpherePack &pack, const ContactMemoryMap &memory, const ContactLaw &law,
+                        bool vtp)
+    {
+      const auto contacts = find_contacts(pack, memory, law);
+      write_pack(h5, "/snapshots/" + name, pack, memory);
+      write_contacts(h5, "/snapshots/" + name, contacts);
+      if (vtp)
+        {
+          write_vtp_spheres(out.file("spheres_" + name + ".vtp"), pack, contacts);
+          write_vtp_contacts(out.file("contacts_" + name + ".vtp"), pack, contacts);
+        }
+    }
+
+    void write_compaction_table(HDF5File &h5, const std::vector<CompactionRecord> &records)
+    {
+      std::vector<double> p, phi, L, nc, z, znr, nr, agg, agg_s, agw, agw_s, N, N_s, px, py, pz;
+      for (const auto &r : records)
+        {
+          const PackStatistics &s = r.statistics;
+          p.push_back(r.target_pressure);
+          phi.push_back(s.porosity);
+          L.push_back(s.box_side);
+          nc.push_back(s.n_contacts);
+          z.push_back(s.coordination);
+          znr.push_back(s.coordination_without_rattlers);
+          nr.push_back(s.n_rattlers);
+          agg.push_back(s.a_grain_grain.mean);
+          agg_s.push_back(s.a_grain_grain.std);
+          agw.push_back(s.a_grain_wall.mean);
+          agw_s.push_back(s.a_grain_wall.std);
+          N.push_back(s.N_all.mean);
+          N_s.push_back(s.N_all.std);
+          px.push_back(s.p_x);
+          py.push_back(s.p_y);
+          pz.push_back(s.p_z);
+        }
+      const std::string g = "/dry_compaction/";
+      h5.write(g + "confining_pressure", p, "Pa");
+      h5.write(g + "porosity", phi, "1");
+      h5.write(g + "box_side", L, "m");
+      h5.write(g + "contacts", nc, "1");
+      h5.write(g + "coordination", z, "1");
+      h5.write(g + "coordination_without_rattlers", znr, "1");
+      h5.write(g + "rattlers", nr, "1");
+      h5.write(g + "a_grain_grain_mean", agg, "m");
+      h5.write(g + "a_grain_grain_std", agg_s, "m");
+      h5.write(g + "a_grain_wall_mean", agw, "m");
+      h5.write(g + "a_grain_wall_std", agw_s, "m");
+      h5.write(g + "N_mean", N, "N");
+      h5.write(g + "N_std", N_s, "N");
+      h5.write(g + "p_x", px, "Pa");
+      h5.write(g + "p_y", py, "Pa");
+      h5.write(g + "p_z", pz, "Pa");
+    }
+
+    class AggregateCommand : public Command
+    {
+    public:
+      std::string name() const override { return "aggregate"; }
+      std::string summary() const override
+      {
+        return "sphere packs: preparation, dry isostatic compaction, pressure-solution creep";
+      }
+      bool supports_resume() const override { return true; }
+
+      void declare_parameters(ParameterHandler &prm) const override
+      {
+        prm.enter_subsection("Aggregate");
+        declare_entry(prm, "Task", "prepare", dealii::Patterns::Selection("prepare|creep"), "-",
+                      "prepare: generate and prepare a pack (or load 'Pack/Prepared pack file'), save it, "
+                      "then dry compaction; creep: pressure-solution creep of a prepared pack.");
+        prm.leave_subsection();
+        PackSettings::declare_parameters(prm);
+        prm.enter_subsection("Pack");
+        declare_entry(prm, "Prepared pack file", "", dealii::Patterns::Anything(), "path",
+                      "A prepared_pack.h5 of an earlier run; empty: generate and prepare a new pack.");
+        declare_entry(prm, "Grain size scaling", 1., dealii::Patterns::Double(), "-",
+                      "s: every length of the prepared pack (radii, positions, box, flats) is multiplied by s.");
+        prm.leave_subsection();
+        EquilibriumSettings::declare_parameters(prm);
+        PreparationSettings::declare_parameters(prm);
+        CompactionSettings::declare_parameters(prm);
+        prm.enter_subsection("Output");
+        declare_entry(prm, "Write VTP", "true", dealii::Patterns::Bool(), "-",
+                      "ParaView files of the spheres and the contact network at the main states.");
+        prm.leave_subsection();
+        declare_rate_law_parameters(prm);
+        Material::declare_parameters(prm);
+      }
+
+      int run(ParameterHandler &prm, const CommandOptions &options) const override
+      {
+        AggregateInput in;
+        in.parse(prm);
+        const ContactLaw law = in.law();
+        SpherePack pack;
+        ContactMemoryMap memory;
+        if (!in.pack_file.empty()) read_prepared_pack(in.pack_file, pack, memory);
+        else pack = generate_random_pack(in.pack);
+        if (in.task == "creep") throw InputError("Aggregate/Task = creep: not available yet");
+
+        RunDirectory out(options.output_directory, name());
+        out.write_parameters(prm);
+        return prepare(in, law, pack, memory, out);
+      }
+
+    private:
+      int prepare(const AggregateInput &in, const ContactLaw &law, SpherePack &pack, ContactMemoryMap &memory,
+                  const RunDirectory &out) const
+      {
+        nlohmann::json summary;
+        const auto t0 = std::chrono::steady_clock::now();
+        if (in.pack_file.empty())
+          {
+            std::cerr << "pscreep aggregate: preparing " << pack.size() << " spheres (seed " << in.pack.seed << ")\n";
+            PackPreparation prep(in.preparation, law, in.equilibrium);
+            const PreparationResult r = prep.run(pack, memory, true);
+            summary["preparation"] = r.to_json();
+            summary["preparation"]["seconds"] = seconds_since(t0);
+            out.write_results([&](HDF5File &h5) {
+              h5.write_attribute("/", "format", prepared_pack_format());
+              write_pack(h5, "/pack", pack, memory);
+            }, "prepared_pack.h5");
+            summary["prepared_pack_file"] = out.file("prepared_pack.h5");
+          }
+        else
+          summary["prepared_pack_file"] = in.pack_file;
+        if (in.grain_size_scaling != 1.)
+          {
+            pack.scale(in.grain_size_scaling);
+            memory.scale(in.grain_size_scaling);
+          }
+        const double prepared_seconds = seconds_since(t0);
+        SpherePack prepared = pack;
+
+        QuasiStaticEquilibrium eq(law, in.equilibrium);
+        const auto t1 = std::chrono::steady_clock::now();
+        const auto records = dry_compaction(pack, memory, eq, in.compaction, true);
+        const double compaction_seconds = seconds_since(t1);
+
+        out.write_results([&](HDF5File &h5) {
+          write_compaction_table(h5, records);
+          write_snapshot(out, h5, "prepared", prepared, memory, law, in.write_vtp);
+          write_snapshot(out, h5, "compacted", pack, memory, law, in.write_vtp);
+        });
+        nlohmann::json table = nlohmann::json::array();
+        for (const auto &r : records) table.push_back(r.to_json());
+        summary["dry_compaction"] = table;
+        summary["n_spheres"] = pack.size();
+        summary["grain_size_scaling"] = in.grain_size_scaling;
+        summary["seconds"] = {{"preparation", prepared_seconds}, {"compaction", compaction_seconds}};
+        summary["equilibrium_iterations_compaction"] = eq.total_iterations();
+        summary["units"] = {{"pressure", "Pa"}, {"box_side", "m"}, {"a", "m"}, {"N", "N"},
+                            {"porosity", "1"}, {"seconds", "s (wall time)"}};
+        out.write_summary(summary);
+        std::cerr << "pscreep aggregate: prepared in " << prepared_seconds << " s, compacted in "
+                  << compaction_seconds << " s; results in " << out.directory() << "/\n";
+        return 0;
+      }
+    };
+  }  // namespace
+
+  std::unique_ptr<Command> make_aggregate_command() { return std::make_unique<AggregateCommand>(); }
+}  // namespace pscreep

@@ -1,0 +1,28 @@
+// O(n) neighbour search: spheres binned into cubic cells of at least one largest diameter
+// plus the skin, so every pair closer than r_i + r_j + skin lies in neighbouring cells.
+#pragma once
+
+#include "sphere_pack.h"
+
+#include <utility>
+#include <vector>
+
+namespace pscreep
+{
+  class CellList
+  {
+  public:
+    /// Bins the spheres of `pack` (centres slightly outside [0, L] go to the border cells).
+    CellList(const SpherePack &pack, double skin);
+    /// Every pair (i < j) with |x_i - x_j| < r_i + r_j + skin, sorted by (i, j): a
+    /// deterministic order for bitwise reproducible assembly.
+    std::vector<std::pair<unsigned int, unsigned int>> close_pairs() const;
+
+  private:
+    const SpherePack &pack_;
+    double skin_, cell_;
+    int m_;  // cells per side
+    std::vector<unsigned int> cell_start_, sphere_in_cell_;  // counting-sort bins
+    int cell_of(double x) const;
+  };
+}  // namespace pscreep

@@ -1,0 +1,72 @@
+#include "compaction.h"
+
+#include "../common/input_error.h"
+#include "../common/parameters.h"
+
+#include <deal.II/base/parameter_handler.h>
+
+#include <iostream>
+
+namespace pscreep
+{
+  void CompactionSettings::declare_parameters(dealii::ParameterHandler &prm)
+  {
+    prm.enter_subsection("Compaction");
+    declare_entry(prm, "Pressures", "0, 40e6, 80e6, 120e6", dealii::Patterns::Anything(), "Pa",
+                  "Confining pressures of the dry isostatic compaction, ascending, >= 0 "
+                  "(0: the stress-free prepared pack).");
+    prm.leave_subsection();
+  }
+
+  void CompactionSettings::parse_parameters(dealii::ParameterHandler &prm)
+  {
+    prm.enter_subsection("Compaction");
+    pressures = parse_double_list("Compaction/Pressures", prm.get("Pressures"));
+    prm.leave_subsection();
+    validate();
+  }
+
+  void CompactionSettings::validate() const
+  {
+    for (std::size_t k = 0; k < pressures.size(); ++k)
+      {
+        if (!(pressures[k] >= 0.)) throw_out_of_range("Compaction/Pressures", pressures[k], ">= 0 Pa");
+        if (k > 0 && !(pressures[k] > pressures[k - 1]))
+          throw_out_of_range("Compaction/Pressures", pressures[k], "ascending (each larger than the one before)");
+      }
+  }
+
+  nlohmann::json CompactionRecord::to_json() const
+  {
+    nlohmann::json j = statistics.to_json();
+    j["target_pressure"] = target_pressure;
+    j["equilibrium_iterations"] = equilibrium.iterations;
+    j["max_unbalanced_force"] = equilibrium.max_unbalanced_force;
+    j["pressure_error"] = equilibrium.pressure_error;
+    return j;
+  }
+
+  std::vector<CompactionRecord> dry_compaction(SpherePack &pack, const ContactMemoryMap &memory,
+                                               QuasiStaticEquilibrium &equilibrium,
+                                               const CompactionSettings &settings, bool verbose)
+  {
+    settings.validate();
+    std::vector<CompactionRecord> records;
+    for (double p : settings.pressures)
+      {
+        CompactionRecord r;
+        r.target_pressure = p;
+        if (p > 0.)
+          r.equilibrium = equilibrium.solve_stress_controlled(pack, memory, p);
+        else
+          r.equilibrium.box_side = pack.box_side;
+        r.statistics = pack_statistics(pack, memory, find_contacts(pack, memory, equilibrium.law()));
+        if (verbose)
+          std::cerr << "pscreep aggregate: dry compaction p_c = " << p << " Pa: porosity "
+                    << r.statistics.porosity << ", Z = " << r.statistics.coordination << ", "
+                    << r.equilibrium.iterations << " iterations\n";
+        records.push_back(r);
+      }
+    return records;
+  }
+}  // namespace pscreep

@@ -1,0 +1,36 @@
+// Dry isostatic compaction of a prepared (stress-free) pack: stress-controlled equilibrium at
+// each pressure of a list, in order, each from the previous state. Pressure 0 records the
+// stress-free pack itself (under p_c = 0 the box side is not determined by equilibrium).
+#pragma once
+
+#include "equilibrium.h"
+#include "pack_statistics.h"
+
+#include <vector>
+
+namespace dealii { class ParameterHandler; }
+
+namespace pscreep
+{
+  /// Section "Compaction".
+  struct CompactionSettings
+  {
+    std::vector<double> pressures{0., 40e6, 80e6, 120e6};  // Pa, ascending, >= 0
+    static void declare_parameters(dealii::ParameterHandler &prm);
+    void parse_parameters(dealii::ParameterHandler &prm);
+    void validate() const;
+  };
+
+  struct CompactionRecord
+  {
+    double target_pressure = 0.;  // Pa
+    EquilibriumReport equilibrium;
+    PackStatistics statistics;
+    nlohmann::json to_json() const;
+  };
+
+  /// Compacts `pack` in place (it ends at the last pressure).
+  std::vector<CompactionRecord> dry_compaction(SpherePack &pack, const ContactMemoryMap &memory,
+                                               QuasiStaticEquilibrium &equilibrium,
+                                               const CompactionSettings &settings, bool verbose = false);
+}  // namespace pscreep

@@ -1,0 +1,177 @@
+#include "contacts.h"
+
+#include "cell_list.h"
+
+#include "../common/cap_geometry.h"
+#include "../common/input_error.h"
+
+#include <stdexcept>
+
+namespace pscreep
+{
+  const ContactMemory *ContactMemoryMap::find(unsigned int i, unsigned int j) const
+  {
+    const auto it = entries_.find(key(i, j));
+    return it == entries_.end() ? nullptr : &it->second;
+  }
+
+  void ContactMemoryMap::update_geometry(ContactMemory &m, double r_i, double r_j, bool wall)
+  {
+    m.h0 = m.h0_reference - m.dissolved;
+    const double h = m.h_cap - m.dissolved;
+    try
+      {
+        m.a0 = wall ? cap_geometry::flat_radius_grain_wall(r_i, h)
+                    : cap_geometry::flat_radius_grain_grain(r_i, r_j, h);
+      }
+    catch (const std::domain_error &e)
+      {
+        throw ConvergenceError(std::string("a contact has dissolved through a grain (") + e.what() +
+                               "); stop the creep earlier (Stop porosity / Stop strain)");
+      }
+  }
+
+  void ContactMemoryMap::remember(const SpherePack &pack, unsigned int i, unsigned int j, double a0,
+                                  double h0)
+  {
+    ContactMemory m;
+    m.a0_reference = a0;
+    m.h0_reference = h0;
+    const bool wall = is_wall(j);
+    const double r_i = pack.radius[i], r_j = wall ? 0. : pack.radius[j];
+    m.h_cap = wall ? cap_geometry::centre_distance_grain_wall(r_i, a0)
+                   : cap_geometry::centre_distance_grain_grain(r_i, r_j, a0);
+    update_geometry(m, r_i, r_j, wall);
+    entries_[key(i, j)] = m;
+  }
+
+  ContactMemory ContactMemoryMap::new_contact(const SpherePack &pack, unsigned int i, unsigned int j,
+                                              const ContactLaw &law) const
+  {
+    ContactMemory m;
+    const double a0 = law.new_contact_flat_radius, r_i = pack.radius[i];
+    const bool wall = is_wall(j);
+    m.a0_reference = m.a0 = a0;
+    m.h_cap = wall ? cap_geometry::centre_distance_grain_wall(r_i, a0)
+                   : cap_geometry::centre_distance_grain_grain(r_i, pack.radius[j], a0);
+    m.h0_reference = m.h0 = m.h_cap;  // consistent truncated spheres, unstressed when touching
+    return m;
+  }
+
+  std::vector<double> ContactMemoryMap::dissolved() const
+  {
+    std::vector<double> du;
+    du.reserve(entries_.size());
+    for (const auto &e : entries_) du.push_back(e.second.dissolved);
+    return du;
+  }
+
+  void ContactMemoryMap::set_dissolved(const SpherePack &pack, const std::vector<double> &delta_u)
+  {
+    if (delta_u.size() != entries_.size())
+      throw std::logic_error("ContactMemoryMap::set_dissolved: size mismatch");
+    std::size_t k = 0;
+    for (auto &e : entries_)
+      {
+        e.second.dissolved = delta_u[k++];
+        const unsigned int i = first(e.first), j = second(e.first);
+        update_geometry(e.second, pack.radius[i], is_wall(j) ? 0. : pack.radius[j], is_wall(j));
+      }
+  }
+
+  void ContactMemoryMap::scale(double s)
+  {
+    for (auto &e : entries_)
+      {
+        ContactMemory &m = e.second;
+        m.a0_reference *= s;
+        m.h0_reference *= s;
+        m.h_cap *= s;
+        m.dissolved *= s;
+        m.a0 *= s;
+        m.h0 *= s;
+      }
+  }
+
+  double wall_distance(const SpherePack &pack, unsigned int i, unsigned int w, Eigen::Vector3d *normal)
+  {
+    const unsigned int axis = w / 2;
+    const bool upper = w % 2 == 1;
+    if (normal)
+      {
+        normal->setZero();
+        (*normal)[axis] = upper ? 1. : -1.;
+      }
+    const double x = pack.position[i][axis];
+    return upper ? pack.box_side - x : x;
+  }
+
+  ContactForce evaluate_contact(const SpherePack &pack, const ContactMemoryMap &memory,
+                                const ContactLaw &law, unsigned int i, unsigned int j)
+  {
+    ContactForce c;
+    c.i = i;
+    c.j = j;
+    const bool wall = memory.is_wall(j);
+    if (wall)
+      {
+        c.distance = wall_distance(pack, i, j - memory.n_spheres(), &c.normal);
+        c.r_ij = digby::equivalent_radius_wall(pack.radius[i]);
+        c.E_star = law.E_grain_wall;
+      }
+    else
+      {
+        const Eigen::Vector3d d = pack.position[j] - pack.position[i];
+        c.distance = d.norm();
+        c.normal = d / c.distance;
+        c.r_ij = digby::equivalent_radius(pack.radius[i], pack.radius[j]);
+        c.E_star = law.E_grain_grain;
+      }
+    const ContactMemory *m = memory.find(i, j);
+    c.remembered = m != nullptr;
+    const ContactMemory fresh = m ? ContactMemory() : memory.new_contact(pack, i, j, law);
+    if (!m) m = &fresh;
+    c.a0 = m->a0;
+    c.h0 = m->h0;
+    c.state = digby::state_from_approach(c.E_star, c.r_ij, c.a0, c.h0 - c.distance);
+    return c;
+  }
+
+  std::vector<ContactForce> find_contacts(const SpherePack &pack, const ContactMemoryMap &memory,
+                                          const ContactLaw &law)
+  {
+    const unsigned int n = pack.size();
+    std::vector<std::vector<unsigned int>> partners(n);
+    for (const auto &p : CellList(pack, 0.).close_pairs()) partners[p.first].push_back(p.second);
+    std::vector<ContactForce> contacts;
+    for (unsigned int i = 0; i < n; ++i)
+      {
+        for (unsigned int j : partners[i])  // ascending j
+          {
+            ContactForce c = evaluate_contact(pack, memory, law, i, j);
+            if (c.active()) contacts.push_back(c);
+          }
+        for (unsigned int w = 0; w < n_walls; ++w)
+          if (wall_distance(pack, i, w, nullptr) < pack.radius[i])
+            {
+              ContactForce c = evaluate_contact(pack, memory, law, i, n + w);
+              if (c.active()) contacts.push_back(c);
+            }
+      }
+    return contacts;
+  }
+
+  unsigned int remember_new_contacts(const SpherePack &pack, ContactMemoryMap &memory,
+                                     const ContactLaw &law)
+  {
+    unsigned int added = 0;
+    for (const ContactForce &c : find_contacts(pack, memory, law))
+      if (!c.remembered)
+        {
+          memory.remember(pack, c.i, c.j, law.new_contact_flat_radius,
+                          memory.new_contact(pack, c.i, c.j, law).h0_reference);
+          ++added;
+        }
+    return added;
+  }
+}  // namespace pscreep

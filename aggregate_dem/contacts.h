@@ -1,0 +1,98 @@
+// Digby contacts of a sphere pack with a memory of the dissolved geometry (spec section 2).
+//
+// Contact (i, j): j < n is a grain, j >= n is wall j - n (0: x = 0, 1: x = L, 2: y = 0,
+// 3: y = L, 4: z = 0, 5: z = L). Every contact that has ever carried force keeps a memory
+// (a0 and h0 when it was set, plus the thickness Delta u dissolved since); a pair without
+// memory is a "new" contact and gets the new-contact a0 (0 = Hertz, during preparation).
+// The memory survives when a contact opens: if it closes again it has the same flats.
+#pragma once
+
+#include "sphere_pack.h"
+
+#include "../common/digby.h"
+
+#include <cstdint>
+#include <map>
+#include <vector>
+
+namespace pscreep
+{
+  constexpr unsigned int n_walls = 6;
+
+  struct ContactMemory
+  {
+    double a0_reference = 0.;  // flat radius a0 when the memory was set (Delta u = 0), m
+    double h0_reference = 0.;  // unloaded centre(-to-wall) distance h0 then, m
+    double h_cap = 0.;         // distance at which the full spheres intersect in a0_reference, m
+    double dissolved = 0.;     // Delta u since then (both grains together), m
+    // Current geometry: h0 = h0_reference - Delta u; a0 = intersection radius of the spheres
+    // (exact cap geometry) at h_cap - Delta u, so a0 is continuous at Delta u = 0.
+    double a0 = 0., h0 = 0.;
+  };
+
+  /// The elastic law of every contact.
+  struct ContactLaw
+  {
+    double E_grain_grain = 0.;  // E* = E_Y/(1 - nu^2), Pa
+    double E_grain_wall = 0.;   // 2 E_Y/(1 - nu^2), Pa
+    double new_contact_flat_radius = 0.;  // a0 of a pair without memory, m (0: Hertz)
+  };
+
+  class ContactMemoryMap
+  {
+  public:
+    explicit ContactMemoryMap(unsigned int n_spheres = 0) : n_(n_spheres) {}
+    static std::uint64_t key(unsigned int i, unsigned int j) { return (std::uint64_t(i) << 32) | j; }
+    static unsigned int first(std::uint64_t k) { return k >> 32; }
+    static unsigned int second(std::uint64_t k) { return k & 0xffffffffu; }
+    unsigned int n_spheres() const { return n_; }
+    bool is_wall(unsigned int j) const { return j >= n_; }
+
+    const ContactMemory *find(unsigned int i, unsigned int j) const;
+    /// Sets the memory of (i, j) from a flat radius a0 and unloaded distance h0 (Delta u = 0).
+    void remember(const SpherePack &pack, unsigned int i, unsigned int j, double a0, double h0);
+    /// The memory a contact without one would get under `law` (new-contact a0, cap geometry h0).
+    ContactMemory new_contact(const SpherePack &pack, unsigned int i, unsigned int j,
+                              const ContactLaw &law) const;
+    /// Delta u of every remembered contact, in key order (the creep state vector).
+    std::vector<double> dissolved() const;
+    void set_dissolved(const SpherePack &pack, const std::vector<double> &delta_u);
+    std::size_t size() const { return entries_.size(); }
+    const std::map<std::uint64_t, ContactMemory> &entries() const { return entries_; }
+    void clear() { entries_.clear(); }
+    /// Multiplies every length by s (grain-size scaling).
+    void scale(double s);
+
+  private:
+    unsigned int n_;
+    std::map<std::uint64_t, ContactMemory> entries_;
+    static void update_geometry(ContactMemory &m, double r_i, double r_j, bool wall);
+  };
+
+  /// One evaluated contact.
+  struct ContactForce
+  {
+    unsigned int i = 0, j = 0;
+    Eigen::Vector3d normal = Eigen::Vector3d::Zero();  // unit vector from i towards j / the wall
+    double distance = 0.;  // centre distance (grain) or centre-to-wall distance, m
+    double r_ij = 0., E_star = 0., a0 = 0., h0 = 0.;
+    bool remembered = false;
+    digby::ContactState state;  // force N, radius a, approach h0 - distance, stiffness E* a
+    bool active() const { return state.approach > 0.; }
+  };
+
+  /// Geometry and force of the pair (i, j) (j >= n: a wall) at the current positions.
+  ContactForce evaluate_contact(const SpherePack &pack, const ContactMemoryMap &memory,
+                                const ContactLaw &law, unsigned int i, unsigned int j);
+  /// Distance from centre i to wall w (0..5) and the unit normal towards the wall.
+  double wall_distance(const SpherePack &pack, unsigned int i, unsigned int w, Eigen::Vector3d *normal);
+
+  /// Every force-carrying contact (approach > 0), grain-grain through the cell list and
+  /// grain-wall directly, sorted by (i, j).
+  std::vector<ContactForce> find_contacts(const SpherePack &pack, const ContactMemoryMap &memory,
+                                          const ContactLaw &law);
+  /// Gives every force-carrying contact without memory its new-contact memory; returns how
+  /// many were added.
+  unsigned int remember_new_contacts(const SpherePack &pack, ContactMemoryMap &memory,
+                                     const ContactLaw &law);
+}  // namespace pscreep

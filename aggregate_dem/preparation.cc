@@ -1,0 +1,200 @@
+#include "preparation.h"
+
+#include "pack_statistics.h"
+
+#include "../common/input_error.h"
+#include "../common/parameters.h"
+
+#include <deal.II/base/parameter_handler.h>
+
+#include <cmath>
+#include <iostream>
+
+namespace pscreep
+{
+  void PreparationSettings::declare_parameters(dealii::ParameterHandler &prm)
+  {
+    using dealii::Patterns::Double;
+    using dealii::Patterns::Integer;
+    prm.enter_subsection("Preparation");
+    declare_entry(prm, "Jamming strain increment", 0.005, Double(), "-",
+                  "Affine box strain per increment while the loose cloud is compressed to jamming.");
+    declare_entry(prm, "Jamming pressure", 1e5, Double(), "Pa",
+                  "The pack counts as jammed when the equilibrium wall pressure exceeds this.");
+    declare_entry(prm, "Jamming force tolerance", 1e-4, Double(), "N",
+                  "Equilibrium tolerance of the increments before jamming (loose states).");
+    declare_entry(prm, "Jamming iterations per increment", "30", Integer(1), "-",
+                  "Newton iterations an increment of the loose cloud may relax before the next one.");
+    declare_entry(prm, "Maximum pressure", 120e6, Double(), "Pa", "p_max of the compress/unload cycles (Hertz contacts).");
+    declare_entry(prm, "Unload pressure", 1e6, Double(), "Pa",
+                  "'About zero': the cycles unload to this pressure; its contact radii become a0.");
+    declare_entry(prm, "Number of cycles", "2", Integer(1), "-", "Compress/unload cycles.");
+    declare_entry(prm, "Pressure increments", "6", Integer(1), "-",
+                  "Equal pressure increments per loading or unloading branch (stress control).");
+    declare_entry(prm, "New contact flat radius", 0.2e-6, Double(), "m",
+                  "a0 of a contact that first forms after the preparation (spec: 0.2 um).");
+    prm.leave_subsection();
+  }
+
+  void PreparationSettings::parse_parameters(dealii::ParameterHandler &prm)
+  {
+    prm.enter_subsection("Preparation");
+    jamming_strain_increment = prm.get_double("Jamming strain increment");
+    jamming_pressure = prm.get_double("Jamming pressure");
+    jamming_force_tolerance = prm.get_double("Jamming force tolerance");
+    jamming_iterations = prm.get_integer("Jamming iterations per increment");
+    max_pressure = prm.get_double("Maximum pressure");
+    unload_pressure = prm.get_double("Unload pressure");
+    cycles = prm.get_integer("Number of cycles");
+    pressure_increments = prm.get_integer("Pressure increments");
+    new_contact_flat_radius = prm.get_double("New contact flat radius");
+    prm.leave_subsection();
+    validate();
+  }
+
+  void PreparationSettings::validate() const
+  {
+    if (!(jamming_strain_increment > 0. && jamming_strain_increment < 0.1))
+      throw_out_of_range("Preparation/Jamming strain increment", jamming_strain_increment, "in (0, 0.1)");
+    require_positive("Preparation/Jamming pressure", jamming_pressure, "Pa");
+    require_positive("Preparation/Jamming force tolerance", jamming_force_tolerance, "N");
+    require_positive("Preparation/Maximum pressure", max_pressure, "Pa");
+    require_positive("Preparation/Unload pressure", unload_pressure, "Pa");
+    if (!(unload_pressure < max_pressure))
+      throw_out_of_range("Preparation/Unload pressure", unload_pressure,
+                         "< Preparation/Maximum pressure = " + std::to_string(max_pressure) + " Pa");
+    if (!(jamming_pressure < max_pressure))
+      throw_out_of_range("Preparation/Jamming pressure", jamming_pressure, "< Preparation/Maximum pressure");
+    if (!(new_contact_flat_radius >= 0.))
+      throw_out_of_range("Preparation/New contact flat radius", new_contact_flat_radius, ">= 0 m");
+  }
+
+  nlohmann::json PreparationResult::to_json() const
+  {
+    nlohmann::json path = nlohmann::json::array();
+    for (const auto &s : stages)
+      path.push_back({{"stage", s.label}, {"pressure", s.pressure}, {"box_side", s.box_side},
+                      {"porosity", s.porosity}, {"iterations", s.iterations}, {"contacts", s.contacts}});
+    return {{"jamming_increments", jamming_increments},
+            {"jammed_box_side", jammed_box_side},
+            {"equilibrium_iterations", equilibrium_iterations},
+            {"flats_assigned_at_pressure", final_pressure},
+            {"flats_assigned", flats_assigned},
+            {"path", path}};
+  }
+
+  PackPreparation::PackPreparation(const PreparationSettings &settings, const ContactLaw &law,
+                                   const EquilibriumSettings &equilibrium)
+    : settings_(settings), hertz_(law), equilibrium_(equilibrium)
+  {
+    settings_.validate();
+    hertz_.new_contact_flat_radius = 0.;
+  }
+
+  ContactLaw PackPreparation::law_after_preparation() const
+  {
+    ContactLaw law = hertz_;
+    law.new_contact_flat_radius = settings_.new_contact_flat_radius;
+    return law;
+  }
+
+  void PackPreparation::record(const std::string &label, const SpherePack &pack,
+                               const ContactMemoryMap &memory, const EquilibriumReport &rep,
+                               PreparationResult &result) const
+  {
+    PreparationStage s;
+    s.label = label;
+    s.pressure = rep.pressure;
+    s.box_side = pack.box_side;
+    s.porosity = 1. - pack.sphere_volume() / std::pow(pack.box_side, 3);
+    s.iterations = rep.iterations;
+    s.contacts = find_contacts(pack, memory, hertz_).size();
+    result.stages.push_back(s);
+    result.equilibrium_iterations += rep.iterations;
+    if (verbose_)
+      std::cerr << "pscreep aggregate: preparation " << label << ": p = " << rep.pressure
+                << " Pa, porosity " << s.porosity << ", " << s.contacts << " contacts, "
+                << rep.iterations << " iterations\n";
+  }
+
+  void PackPreparation::jam(SpherePack &pack, PreparationResult &result)
+  {
+    const ContactMemoryMap none(pack.size());
+    EquilibriumSettings loose = equilibrium_;
+    loose.force_tolerance = std::max(equilibrium_.force_tolerance, settings_.jamming_force_tolerance);
+    loose.max_iterations = settings_.jamming_iterations;
+    QuasiStaticEquilibrium eq(hertz_, loose);
+    const double factor = 1. - settings_.jamming_strain_increment;
+    for (unsigned int k = 1;; ++k)
+      {
+        if (1. - pack.sphere_volume() / std::pow(pack.box_side, 3) < 0.2)
+          throw ConvergenceError("preparation: the pack did not jam before porosity 0.2; "
+                                 "check 'Preparation/Jamming pressure'");
+        for (auto &x : pack.position) x *= factor;  // affine: the walls carry the spheres along
+        pack.box_side *= factor;
+        // Loose states need not be exact: near jamming the relaxation of an increment is a
+        // long rearrangement, and the cycles that follow are exact equilibria anyway. So
+        // an increment relaxes for at most 'Jamming iterations per increment' iterations.
+        EquilibriumReport rep;
+        const unsigned long before = eq.total_iterations();
+        try
+          {
+            rep = eq.solve_strain_controlled(pack, none);
+          }
+        catch (const ConvergenceError &)
+          {
+            rep.iterations = loose.max_iterations;
+            rep.pressure = pack_statistics(pack, none, find_contacts(pack, none, hertz_)).pressure;
+          }
+        result.equilibrium_iterations += eq.total_iterations() - before;
+        result.jamming_increments = k;
+        if (rep.pressure > settings_.jamming_pressure)
+          {
+            result.equilibrium_iterations -= rep.iterations;
+            record("jammed", pack, none, rep, result);
+            result.jammed_box_side = pack.box_side;
+            return;
+          }
+      }
+  }
+
+  void PackPreparation::cycle(SpherePack &pack, unsigned int c, PreparationResult &result)
+  {
+    const ContactMemoryMap none(pack.size());
+    QuasiStaticEquilibrium eq(hertz_, equilibrium_);
+    const unsigned int m = settings_.pressure_increments;
+    const double p_lo = settings_.unload_pressure, p_hi = settings_.max_pressure;
+    for (unsigned int k = 1; k <= m; ++k)
+      {
+        const double p = p_lo + (p_hi - p_lo) * k / m;
+        record("load " + std::to_string(c), pack, none, eq.solve_stress_controlled(pack, none, p), result);
+      }
+    for (unsigned int k = 1; k <= m; ++k)
+      {
+        const double p = p_hi - (p_hi - p_lo) * k / m;
+        record("unload " + std::to_string(c), pack, none, eq.solve_stress_controlled(pack, none, p), result);
+      }
+  }
+
+  unsigned int PackPreparation::assign_flats(const SpherePack &pack, ContactMemoryMap &memory,
+                                             const ContactLaw &hertz_law)
+  {
+    ContactLaw hertz = hertz_law;
+    hertz.new_contact_flat_radius = 0.;
+    memory = ContactMemoryMap(pack.size());
+    const std::vector<ContactForce> contacts = find_contacts(pack, memory, hertz);
+    for (const ContactForce &c : contacts) memory.remember(pack, c.i, c.j, c.state.radius, c.distance);
+    return contacts.size();
+  }
+
+  PreparationResult PackPreparation::run(SpherePack &pack, ContactMemoryMap &memory, bool verbose)
+  {
+    verbose_ = verbose;
+    PreparationResult result;
+    jam(pack, result);
+    for (unsigned int c = 1; c <= settings_.cycles; ++c) cycle(pack, c, result);
+    result.final_pressure = result.stages.back().pressure;
+    result.flats_assigned = assign_flats(pack, memory, hertz_);
+    return result;
+  }
+}  // namespace pscreep

@@ -1,0 +1,151 @@
+#include "sphere_pack.h"
+
+#include "../common/input_error.h"
+#include "../common/material.h"
+#include "../common/parameters.h"
+
+#include <deal.II/base/parameter_handler.h>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+namespace pscreep
+{
+  double SpherePack::sphere_volume() const
+  {
+    double v = 0.;
+    for (double r : radius) v += 4. / 3. * pi * r * r * r;
+    return v;
+  }
+
+  double SpherePack::mean_radius() const
+  {
+    double s = 0.;
+    for (double r : radius) s += r;
+    return radius.empty() ? 0. : s / radius.size();
+  }
+
+  double SpherePack::max_radius() const
+  {
+    return radius.empty() ? 0. : *std::max_element(radius.begin(), radius.end());
+  }
+
+  double SpherePack::min_radius() const
+  {
+    return radius.empty() ? 0. : *std::min_element(radius.begin(), radius.end());
+  }
+
+  void SpherePack::scale(double s)
+  {
+    for (double &r : radius) r *= s;
+    for (auto &x : position) x *= s;
+    box_side *= s;
+  }
+
+  void PackSettings::declare_parameters(dealii::ParameterHandler &prm)
+  {
+    using dealii::Patterns::Double;
+    using dealii::Patterns::Integer;
+    prm.enter_subsection("Pack");
+    declare_entry(prm, "Number of spheres", "240", Integer(), "-", "Spheres in the pack (n > 0).");
+    declare_entry(prm, "Mean radius", 40e-6, Double(), "m", "Mean of the uniform radius distribution.");
+    declare_entry(prm, "Radius standard deviation", 2.7e-6, Double(), "m",
+                  "Standard deviation of the uniform radius distribution (< mean/sqrt(3), so every radius is > 0).");
+    declare_entry(prm, "Seed", "1", Integer(0), "-", "Seed of the random placement: same seed, same pack.");
+    declare_entry(prm, "Initial porosity", 0.8, Double(), "-",
+                  "Porosity 1 - V_spheres/L^3 of the loose random cloud the preparation starts from "
+                  "(random sequential addition cannot go below about 0.65).");
+    declare_entry(prm, "Maximum placement attempts", "20000", Integer(1), "-",
+                  "Random trials per sphere before the initial porosity is declared unreachable.");
+    prm.leave_subsection();
+  }
+
+  void PackSettings::parse_parameters(dealii::ParameterHandler &prm)
+  {
+    prm.enter_subsection("Pack");
+    const long n = prm.get_integer("Number of spheres");
+    if (n <= 0) throw_out_of_range("Pack/Number of spheres", n, "> 0");
+    n_spheres = n;
+    mean_radius = prm.get_double("Mean radius");
+    radius_std = prm.get_double("Radius standard deviation");
+    seed = prm.get_integer("Seed");
+    initial_porosity = prm.get_double("Initial porosity");
+    max_attempts = prm.get_integer("Maximum placement attempts");
+    prm.leave_subsection();
+    validate();
+  }
+
+  void PackSettings::validate() const
+  {
+    if (n_spheres == 0) throw_out_of_range("Pack/Number of spheres", 0, "> 0");
+    require_positive("Pack/Mean radius", mean_radius, "m");
+    if (!(radius_std >= 0.) || !(radius_std * std::sqrt(3.) < mean_radius))
+      throw_out_of_range("Pack/Radius standard deviation", radius_std,
+                         ">= 0 and < mean radius/sqrt(3) = " + std::to_string(mean_radius / std::sqrt(3.)) +
+                           " m (uniform radii must stay > 0)");
+    if (!(initial_porosity > 0. && initial_porosity < 1.))
+      throw_out_of_range("Pack/Initial porosity", initial_porosity, "in (0, 1)");
+  }
+
+  SpherePack generate_random_pack(const PackSettings &s)
+  {
+    s.validate();
+    std::mt19937_64 rng(s.seed);
+    // Uniform deviates built from the raw engine output (not std::uniform_real_distribution,
+    // whose algorithm differs between standard libraries): same seed, same pack everywhere.
+    auto uniform = [&rng]() { return (rng() >> 11) * 0x1.0p-53; };
+
+    SpherePack pack;
+    const double half_width = std::sqrt(3.) * s.radius_std;
+    for (unsigned int i = 0; i < s.n_spheres; ++i)
+      pack.radius.push_back(s.mean_radius - half_width + 2. * half_width * uniform());
+    const double L = std::cbrt(pack.sphere_volume() / (1. - s.initial_porosity));
+    pack.box_side = L;
+    const double r_max = pack.max_radius();
+    if (2. * r_max >= L)
+      throw_out_of_range("Pack/Initial porosity", s.initial_porosity,
+                         "larger: the box would be smaller than one sphere");
+
+    // A uniform grid of cells of one largest diameter; each placed sphere is checked against
+    // the spheres of the 27 cells around it.
+    const int m = std::max(1, static_cast<int>(L / (2. * r_max)));
+    const double cell = L / m;
+    std::vector<std::vector<unsigned int>> cells(m * m * m);
+    auto cell_of = [&](double x) { return std::clamp(static_cast<int>(x / cell), 0, m - 1); };
+    for (unsigned int i = 0; i < s.n_spheres; ++i)
+      {
+        const double r = pack.radius[i];
+        bool placed = false;
+        for (unsigned int attempt = 0; attempt < s.max_attempts && !placed; ++attempt)
+          {
+            Eigen::Vector3d x;
+            for (int c = 0; c < 3; ++c) x[c] = r + (L - 2. * r) * uniform();
+            const int cx = cell_of(x[0]), cy = cell_of(x[1]), cz = cell_of(x[2]);
+            bool overlap = false;
+            for (int a = std::max(0, cx - 1); a <= std::min(m - 1, cx + 1) && !overlap; ++a)
+              for (int b = std::max(0, cy - 1); b <= std::min(m - 1, cy + 1) && !overlap; ++b)
+                for (int c = std::max(0, cz - 1); c <= std::min(m - 1, cz + 1) && !overlap; ++c)
+                  for (unsigned int j : cells[(a * m + b) * m + c])
+                    if ((pack.position[j] - x).norm() < r + pack.radius[j])
+                      {
+                        overlap = true;
+                        break;
+                      }
+            if (!overlap)
+              {
+                pack.position.push_back(x);
+                cells[(cx * m + cy) * m + cz].push_back(i);
+                placed = true;
+              }
+          }
+        if (!placed)
+          throw InputError("parameter 'Pack/Initial porosity' = " + std::to_string(s.initial_porosity) +
+                           " is unreachable: sphere " + std::to_string(i) + " of " +
+                           std::to_string(s.n_spheres) + " found no free place in " +
+                           std::to_string(s.max_attempts) +
+                           " random trials; use a larger initial porosity (e.g. >= 0.7)");
+      }
+    return pack;
+  }
+}  // namespace pscreep

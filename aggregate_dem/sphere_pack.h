@@ -1,0 +1,51 @@
+// A pack of spheres in a cubic box [0, L]^3 of six rigid, frictionless, insoluble walls
+// (spec section 5), and the random loose cloud it starts from.
+#pragma once
+
+#include <Eigen/Core>
+
+#include <cstdint>
+#include <vector>
+
+namespace dealii { class ParameterHandler; }
+
+namespace pscreep
+{
+  struct SpherePack
+  {
+    std::vector<double> radius;             // m
+    std::vector<Eigen::Vector3d> position;  // centres, m; the walls are the faces of [0, L]^3
+    double box_side = 0.;                   // L, m
+
+    std::size_t size() const { return radius.size(); }
+    /// Sum of the full sphere volumes, m^3 (dissolved caps are accounted for elsewhere).
+    double sphere_volume() const;
+    double mean_radius() const;
+    double max_radius() const;
+    double min_radius() const;
+    /// Multiplies every length (radii, positions, box) by s.
+    void scale(double s);
+  };
+
+  /// Section "Pack": how the loose cloud is generated.
+  struct PackSettings
+  {
+    unsigned int n_spheres = 240;
+    double mean_radius = 40e-6;          // m
+    double radius_std = 2.7e-6;          // m, of a uniform distribution
+    std::uint64_t seed = 1;
+    double initial_porosity = 0.8;       // porosity of the loose cloud in its box
+    unsigned int max_attempts = 20000;   // random trials per sphere before giving up
+
+    static void declare_parameters(dealii::ParameterHandler &prm);
+    void parse_parameters(dealii::ParameterHandler &prm);
+    /// InputError for n <= 0, radius_std >= mean / sqrt(3) (a radius could be <= 0), porosity
+    /// outside (0, 1).
+    void validate() const;
+  };
+
+  /// Radii uniform in [mean - sqrt(3) std, mean + sqrt(3) std], centres placed one by one at
+  /// random without overlap (random sequential addition) in a cube sized for the initial
+  /// porosity. Same seed -> same pack. InputError if the porosity cannot be reached.
+  SpherePack generate_random_pack(const PackSettings &settings);
+}  // namespace pscreep

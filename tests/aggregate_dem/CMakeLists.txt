@@ -1,0 +1,6 @@
+# aggregate_dem: random packs, equilibrium, preparation, compaction, 3-D creep.
+pscreep_add_test(NAME aggregate_lattice SOURCES test_lattice.cc LIBS pscreep_dem LABELS validation TIMEOUT 120)
+pscreep_add_test(NAME aggregate_pack SOURCES test_pack.cc LIBS pscreep_dem LABELS validation TIMEOUT 300)
+pscreep_add_test(NAME aggregate_pack_io SOURCES test_pack_io.cc LIBS pscreep_dem LABELS unit TIMEOUT 60)
+pscreep_add_test(NAME aggregate_cli SOURCES test_aggregate_cli.cc LIBS pscreep_common LABELS cli TIMEOUT 300)
+add_dependencies(aggregate_cli pscreep)

@@ -1,0 +1,232 @@
+// Random packs: generation, cell list, reproducibility, bad input; preparation and dry
+// compaction of a small pack: force balance of every sphere and of the walls, isotropy,
+// stress-free assignment, stress vs strain control.
+#include "../../aggregate_dem/cell_list.h"
+#include "../../aggregate_dem/compaction.h"
+#include "../../aggregate_dem/preparation.h"
+#include "../../common/input_error.h"
+#include "../../common/material.h"
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cmath>
+
+using namespace pscreep;
+
+namespace
+{
+  ContactLaw quartz_law(double new_a0 = 0.)
+  {
+    const Material q;
+    return {q.contact_modulus_grain_grain(), q.contact_modulus_grain_wall(), new_a0};
+  }
+
+  PackSettings small_pack(unsigned int n, std::uint64_t seed = 7)
+  {
+    PackSettings s;
+    s.n_spheres = n;
+    s.seed = seed;
+    return s;
+  }
+
+  // Net force on every sphere and the force on each wall, from the contact list.
+  void force_balance(const SpherePack &pack, const std::vector<ContactForce> &contacts,
+                     std::vector<Eigen::Vector3d> &net, double wall[6])
+  {
+    net.assign(pack.size(), Eigen::Vector3d::Zero());
+    for (int w = 0; w < 6; ++w) wall[w] = 0.;
+    for (const ContactForce &c : contacts)
+      {
+        net[c.i] -= c.state.force * c.normal;
+        if (c.j < pack.size())
+          net[c.j] += c.state.force * c.normal;
+        else
+          wall[c.j - pack.size()] += c.state.force;
+      }
+  }
+
+  // A prepared 60-sphere pack (one cycle) shared by the tests below.
+  struct Prepared
+  {
+    SpherePack pack;
+    ContactMemoryMap memory;
+    PreparationResult result;
+    ContactLaw law;
+    double seconds = 0.;
+    Prepared()
+    {
+      pack = generate_random_pack(small_pack(60));
+      PreparationSettings ps;
+      ps.cycles = 1;
+      PackPreparation prep(ps, quartz_law(), EquilibriumSettings());
+      const auto t0 = std::chrono::steady_clock::now();
+      result = prep.run(pack, memory);
+      seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      law = prep.law_after_preparation();
+    }
+  };
+  const Prepared &prepared()
+  {
+    static const Prepared p;
+    return p;
+  }
+}  // namespace
+
+TEST(RandomPack, NoOverlapAndInsideTheBox)
+{
+  const SpherePack p = generate_random_pack(small_pack(300));
+  ASSERT_EQ(p.size(), 300u);
+  EXPECT_NEAR(1. - p.sphere_volume() / std::pow(p.box_side, 3), 0.8, 1e-12);
+  double mean = 0., var = 0.;
+  for (double r : p.radius) mean += r / p.size();
+  for (double r : p.radius) var += (r - mean) * (r - mean) / p.size();
+  EXPECT_NEAR(mean, 40e-6, 0.5e-6);
+  EXPECT_NEAR(std::sqrt(var), 2.7e-6, 0.3e-6);
+  for (std::size_t i = 0; i < p.size(); ++i)
+    {
+      for (int c = 0; c < 3; ++c)
+        {
+          EXPECT_GE(p.position[i][c], p.radius[i]);
+          EXPECT_LE(p.position[i][c], p.box_side - p.radius[i]);
+        }
+      for (std::size_t j = i + 1; j < p.size(); ++j)
+        EXPECT_GE((p.position[i] - p.position[j]).norm(), p.radius[i] + p.radius[j]);
+    }
+}
+
+TEST(RandomPack, SameSeedSamePack)
+{
+  const SpherePack a = generate_random_pack(small_pack(100, 3)), b = generate_random_pack(small_pack(100, 3));
+  const SpherePack c = generate_random_pack(small_pack(100, 4));
+  EXPECT_EQ(a.radius, b.radius);
+  EXPECT_EQ(a.position, b.position);
+  EXPECT_NE(a.position, c.position);
+}
+
+TEST(RandomPack, BadInput)
+{
+  auto expect_input_error = [](PackSettings s) { EXPECT_THROW(generate_random_pack(s), InputError); };
+  PackSettings s = small_pack(10);
+  s.n_spheres = 0;
+  expect_input_error(s);
+  s = small_pack(10);
+  s.radius_std = s.mean_radius;  // std >= mean
+  expect_input_error(s);
+  s = small_pack(200);
+  s.initial_porosity = 0.4;  // far below random sequential addition
+  s.max_attempts = 2000;
+  expect_input_error(s);
+  s = small_pack(10);
+  s.initial_porosity = 1.2;
+  expect_input_error(s);
+}
+
+TEST(CellList, SameClosePairsAsAllPairs)
+{
+  SpherePack p = generate_random_pack(small_pack(400));
+  p.scale(1.);
+  for (auto &x : p.position) x *= 0.75;  // denser, with overlaps
+  p.box_side *= 0.75;
+  const double skin = 5e-6;
+  std::vector<std::pair<unsigned int, unsigned int>> brute;
+  for (unsigned int i = 0; i < p.size(); ++i)
+    for (unsigned int j = i + 1; j < p.size(); ++j)
+      if ((p.position[i] - p.position[j]).norm() < p.radius[i] + p.radius[j] + skin) brute.emplace_back(i, j);
+  EXPECT_GT(brute.size(), 100u);
+  EXPECT_EQ(CellList(p, skin).close_pairs(), brute);
+}
+
+TEST(Preparation, StressFreeAfterAssignmentAndRigid)
+{
+  const Prepared &P = prepared();
+  std::cout << "60 spheres prepared (1 cycle) in " << P.seconds << " s, " << P.result.jamming_increments
+            << " jamming increments, " << P.result.equilibrium_iterations << " iterations, "
+            << P.result.flats_assigned << " flats at p = " << P.result.final_pressure << " Pa\n";
+  EXPECT_GT(P.result.flats_assigned, 100u);
+  EXPECT_EQ(P.memory.size(), P.result.flats_assigned);
+  // Exactly stress-free: every remembered contact sits at approach 0.
+  for (const auto &e : P.memory.entries())
+    {
+      const ContactForce c = evaluate_contact(P.pack, P.memory, P.law, ContactMemoryMap::first(e.first),
+                                              ContactMemoryMap::second(e.first));
+      EXPECT_LE(c.state.force, 1e-6);
+      EXPECT_GT(c.a0, 0.);
+    }
+  // Rigid: a small isotropic contraction loads most contacts.
+  SpherePack q = P.pack;
+  for (auto &x : q.position) x *= 1. - 1e-4;
+  q.box_side *= 1. - 1e-4;
+  QuasiStaticEquilibrium eq(P.law, EquilibriumSettings());
+  const EquilibriumReport rep = eq.solve_strain_controlled(q, P.memory);
+  std::cout << "after 1e-4 contraction: " << rep.describe() << "\n";
+  unsigned int loaded = 0;
+  for (const ContactForce &c : find_contacts(q, P.memory, P.law)) loaded += c.remembered && c.state.force > 1e-6;
+  std::cout << loaded << " of " << P.memory.size() << " contacts loaded\n";
+  EXPECT_GT(loaded, 0.8 * P.memory.size());
+  EXPECT_GT(rep.pressure, 1e4);  // Pa: stiff from the first strain on
+}
+
+TEST(Compaction, ForceBalanceAndIsotropy)
+{
+  const Prepared &P = prepared();
+  SpherePack pack = P.pack;
+  QuasiStaticEquilibrium eq(P.law, EquilibriumSettings());
+  const auto records = dry_compaction(pack, P.memory, eq, CompactionSettings());
+  ASSERT_EQ(records.size(), 4u);
+  EXPECT_EQ(records[0].statistics.n_contacts, 0u);  // stress-free: no force-carrying contact
+  for (std::size_t k = 1; k < records.size(); ++k)
+    {
+      const auto &s = records[k].statistics;
+      std::cout << "p_c = " << records[k].target_pressure << ": porosity " << s.porosity << ", Z " << s.coordination
+                << ", p_x/p_y/p_z = " << s.p_x << " " << s.p_y << " " << s.p_z << ", "
+                << records[k].equilibrium.iterations << " iterations\n";
+      EXPECT_LT(s.porosity, records[k - 1].statistics.porosity);
+      EXPECT_NEAR(s.pressure, records[k].target_pressure, 1e-6 * records[k].target_pressure);
+      for (double p : {s.p_x, s.p_y, s.p_z}) EXPECT_NEAR(p, s.pressure, 0.1 * s.pressure);  // 60 spheres
+    }
+  std::vector<Eigen::Vector3d> net;
+  double wall[6];
+  force_balance(pack, find_contacts(pack, P.memory, P.law), net, wall);
+  for (const auto &f : net) EXPECT_LE(f.norm(), 1e-6);
+  double total = 0.;
+  for (double w : wall) total += w;
+  for (int axis = 0; axis < 3; ++axis) EXPECT_NEAR(wall[2 * axis], wall[2 * axis + 1], 1e-6 * total);
+}
+
+TEST(Compaction, StressAndStrainControlAgree)
+{
+  const Prepared &P = prepared();
+  SpherePack stress = P.pack;
+  QuasiStaticEquilibrium eq(P.law, EquilibriumSettings());
+  const EquilibriumReport rs = eq.solve_stress_controlled(stress, P.memory, 60e6);
+  // Strain control at the box side stress control found, from the affinely scaled start.
+  SpherePack strain = P.pack;
+  const double s = rs.box_side / strain.box_side;
+  for (auto &x : strain.position) x *= s;
+  strain.box_side = rs.box_side;
+  const EquilibriumReport re = eq.solve_strain_controlled(strain, P.memory);
+  std::cout << rs.describe() << "\n" << re.describe() << "\n";
+  EXPECT_NEAR(re.pressure, 60e6, 1e-5 * 60e6);
+  double dx = 0.;
+  for (std::size_t i = 0; i < stress.size(); ++i) dx = std::max(dx, (stress.position[i] - strain.position[i]).norm());
+  EXPECT_LT(dx, 1e-10);  // m; rattlers excepted there would be none in a jammed pack at 60 MPa
+}
+
+TEST(Compaction, BitwiseReproducible)
+{
+  auto run = []() {
+    SpherePack pack = generate_random_pack(small_pack(40, 11));
+    ContactMemoryMap memory;
+    PreparationSettings ps;
+    ps.cycles = 1;
+    PackPreparation prep(ps, quartz_law(), EquilibriumSettings());
+    prep.run(pack, memory);
+    QuasiStaticEquilibrium eq(prep.law_after_preparation(), EquilibriumSettings());
+    eq.solve_stress_controlled(pack, memory, 80e6);
+    return pack;
+  };
+  const SpherePack a = run(), b = run();
+  EXPECT_EQ(a.position, b.position);
+  EXPECT_EQ(a.box_side, b.box_side);
+}
