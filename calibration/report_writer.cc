@@ -5,6 +5,7 @@
 #include "../common/run_directory.h"
 
 #include <cstdlib>
+#include <filesystem>
 #include <iostream>
 
 #ifndef PSCREEP_SOURCE_DIR
@@ -28,7 +29,10 @@ namespace pscreep
     atomic_write_text(out.file("report.md"),
                       error_report_markdown(report, summary, default_law.description(), calibrated_law.description()));
 
-    const std::string cmd = "python3 '" + std::string(PSCREEP_SOURCE_DIR) + "/scripts/plot_eq7_report.py' '" +
+    // Debian's python3 has the h5py and matplotlib that scripts/install_dependencies.sh
+    // installs; a python3 earlier on PATH (pyenv, conda) may not.
+    const std::string python = std::filesystem::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
+    const std::string cmd = python + " '" + std::string(PSCREEP_SOURCE_DIR) + "/scripts/plot_eq7_report.py' '" +
                             directory + "' 1>&2";
     if (std::system(cmd.c_str()) != 0)
       std::cerr << "pscreep report: warning: the figures and report.html were not made (needs python3 with h5py and "
