@@ -10,5 +10,6 @@ target_compile_definitions(pscreep_calibration PRIVATE PSCREEP_SOURCE_DIR="${CMA
 
 add_executable(pscreep pscreep.cc)
 target_link_libraries(pscreep PUBLIC pscreep_calibration pscreep_dem pscreep_common)
+target_link_libraries(pscreep PUBLIC pscreep_contact_fem)
 pscreep_setup_target(pscreep)
 set_target_properties(pscreep PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)

@@ -1,0 +1,189 @@
+#include "contact_command.h"
+
+#include "elastic_contact.h"
+
+#include "../common/input_error.h"
+#include "../common/parameters.h"
+#include "../common/run_directory.h"
+
+#include <deal.II/base/parameter_handler.h>
+
+#include <iomanip>
+#include <iostream>
+
+namespace pscreep
+{
+  namespace
+  {
+    using namespace contact_fem;
+    using dealii::ParameterHandler;
+    using dealii::Patterns::Bool;
+    using dealii::Patterns::Selection;
+
+    struct ElasticSettings
+    {
+      bool force_control = true;
+      std::vector<double> loads;
+      bool write_vtu = true;
+    };
+
+    void declare_elastic_parameters(ParameterHandler &prm)
+    {
+      prm.enter_subsection("Elastic");
+      declare_entry(prm, "Control", "force", Selection("force|approach"), "-",
+                    "force: each load is a normal force N (N); approach: each load is Delta h (m) "
+                    "of the contact family.");
+      declare_entry(prm, "Loads", "0.01, 0.05, 0.1, 0.5, 1", dealii::Patterns::List(dealii::Patterns::Double()),
+                    "N or m", "Comma-separated list of loads; one solve (and one mesh) per load.");
+      prm.leave_subsection();
+    }
+
+    ElasticSettings parse_elastic_parameters(ParameterHandler &prm)
+    {
+      ElasticSettings s;
+      prm.enter_subsection("Elastic");
+      s.force_control = prm.get("Control") == "force";
+      s.loads = parse_double_list("Elastic/Loads", prm.get("Loads"));
+      prm.leave_subsection();
+      if (s.loads.empty()) throw InputError("Elastic/Loads: give at least one load");
+      for (const double l : s.loads)
+        require_positive("Elastic/Loads", l, s.force_control ? "N" : "m");
+      return s;
+    }
+
+    void declare_output_parameters(ParameterHandler &prm)
+    {
+      prm.enter_subsection("Output");
+      declare_entry(prm, "Write VTU", "true", Bool(), "-",
+                    "Write displacement and stress fields of the grain (VTU, for ParaView).");
+      prm.leave_subsection();
+    }
+
+    bool parse_write_vtu(ParameterHandler &prm)
+    {
+      prm.enter_subsection("Output");
+      const bool v = prm.get_bool("Write VTU");
+      prm.leave_subsection();
+      return v;
+    }
+
+    int run_elastic(ParameterHandler &prm, const CommandOptions &options, const ContactGeometry &geometry,
+                    const Material &material, const MeshParameters &mesh, const ContactSolverSettings &solver)
+    {
+      ElasticSettings settings = parse_elastic_parameters(prm);
+      settings.write_vtu = parse_write_vtu(prm);
+
+      RunDirectory out(options.output_directory, "contact");
+      out.write_parameters(prm);
+      std::cerr << "pscreep contact (elastic): " << geometry.family_name() << ", R = " << geometry.grain_radius
+                << " m, a0 = " << geometry.initial_flat_radius << " m, " << settings.loads.size() << " load(s)\n";
+
+      ElasticContact contact(geometry, material, mesh, solver);
+      std::vector<ElasticLoadResult> results;
+      for (std::size_t k = 0; k < settings.loads.size(); ++k)
+        {
+          const double load = settings.loads[k];
+          results.push_back(settings.force_control ? contact.solve_force(load) : contact.solve_approach(load));
+          const ElasticLoadResult &r = results.back();
+          std::cerr << std::setprecision(5) << "  N = " << r.force << " N: a = " << r.contact_radius
+                    << " m (Digby " << r.digby.radius << "), Delta h = " << r.approach << " m (Digby "
+                    << r.digby.approach << "), max stress " << r.max_stress << " Pa; " << r.active_set_iterations
+                    << " active-set iterations, " << r.n_cells << " cells, " << r.setup_seconds + r.solve_seconds
+                    << " s\n";
+          if (settings.write_vtu) contact.output_results(out.file("elastic_load_" + std::to_string(k) + ".vtu"));
+        }
+
+      auto column = [&](auto member) {
+        std::vector<double> v;
+        for (const auto &r : results) v.push_back(member(r));
+        return v;
+      };
+      out.write_results([&](HDF5File &h5) {
+        h5.write("/elastic/force", column([](const auto &r) { return r.force; }), "N");
+        h5.write("/elastic/approach", column([](const auto &r) { return r.approach; }), "m");
+        h5.write("/elastic/grain_approach", column([](const auto &r) { return r.grain_approach; }), "m");
+        h5.write("/elastic/contact_radius", column([](const auto &r) { return r.contact_radius; }), "m");
+        h5.write("/elastic/max_stress", column([](const auto &r) { return r.max_stress; }), "Pa");
+        h5.write("/elastic/mean_stress", column([](const auto &r) { return r.mean_stress; }), "Pa");
+        h5.write("/elastic/pressure_integral", column([](const auto &r) { return r.pressure_integral; }), "N");
+        h5.write("/elastic/digby_contact_radius", column([](const auto &r) { return r.digby.radius; }), "m");
+        h5.write("/elastic/digby_approach", column([](const auto &r) { return r.digby.approach; }), "m");
+        h5.write("/elastic/digby_force_at_approach", column([](const auto &r) { return r.digby_force_at_approach; }), "N");
+        h5.write("/elastic/active_set_iterations", column([](const auto &r) { return double(r.active_set_iterations); }), "1");
+        for (std::size_t k = 0; k < results.size(); ++k)
+          {
+            const std::string g = "/elastic/profiles/load_" + std::to_string(k);
+            h5.write(g + "/r", results[k].r, "m");
+            h5.write(g + "/sigma_n", results[k].sigma_n, "Pa");
+            h5.write(g + "/gap", results[k].gap, "m");
+            h5.write(g + "/surface_profile", results[k].profile, "m");
+          }
+        h5.write_attribute("/", "contact_family", geometry.family_name());
+      });
+
+      nlohmann::json table = nlohmann::json::array();
+      for (const auto &r : results)
+        table.push_back({{"N", r.force}, {"a", r.contact_radius}, {"approach", r.approach},
+                         {"grain_approach", r.grain_approach}, {"max_stress", r.max_stress},
+                         {"mean_stress", r.mean_stress}, {"pressure_integral", r.pressure_integral},
+                         {"digby_a", r.digby.radius}, {"digby_approach", r.digby.approach},
+                         {"active_set_iterations", r.active_set_iterations}, {"cells", r.n_cells},
+                         {"dofs", r.n_dofs}, {"wall_seconds", r.setup_seconds + r.solve_seconds}});
+      nlohmann::json summary;
+      summary["mode"] = "elastic";
+      summary["contact_family"] = geometry.family_name();
+      summary["grain_radius"] = geometry.grain_radius;
+      summary["initial_flat_radius"] = geometry.initial_flat_radius;
+      summary["loads"] = table;
+      summary["units"] = {{"N", "N"}, {"a", "m"}, {"approach", "m"}, {"max_stress", "Pa"}, {"mean_stress", "Pa"},
+                          {"pressure_integral", "N"}, {"wall_seconds", "s"}};
+      out.write_summary(summary);
+      std::cerr << "pscreep contact: results in " << out.directory() << "/\n";
+      return 0;
+    }
+
+    class ContactCommand : public Command
+    {
+    public:
+      std::string name() const override { return "contact"; }
+      std::string summary() const override
+      {
+        return "finite-element grain contact: elastic (Hertz/Digby) or pressure-solution evolution";
+      }
+      bool supports_resume() const override { return true; }
+
+      void declare_parameters(ParameterHandler &prm) const override
+      {
+        declare_entry(prm, "Mode", "elastic", Selection("elastic|evolution"), "-",
+                      "elastic: load table (section Elastic); evolution: pressure-solution creep of the contact.");
+        ContactGeometry::declare_parameters(prm);
+        MeshParameters::declare_parameters(prm);
+        declare_contact_solver_parameters(prm);
+        declare_elastic_parameters(prm);
+        declare_output_parameters(prm);
+        Material::declare_parameters(prm);
+      }
+
+      int run(ParameterHandler &prm, const CommandOptions &options) const override
+      {
+        // Read and validate everything before the output directory is touched.
+        ContactGeometry geometry;
+        geometry.parse_parameters(prm);
+        MeshParameters mesh;
+        mesh.parse_parameters(prm);
+        const ContactSolverSettings solver = parse_contact_solver_parameters(prm);
+        Material material;
+        material.parse_parameters(prm);
+        if (prm.get("Mode") == "elastic")
+          {
+            if (!options.resume_directory.empty())
+              throw InputError("--resume applies to Mode = evolution only");
+            return run_elastic(prm, options, geometry, material, mesh, solver);
+          }
+        throw InputError("Mode = evolution is not available yet");
+      }
+    };
+  }  // namespace
+
+  std::unique_ptr<Command> make_contact_command() { return std::make_unique<ContactCommand>(); }
+}  // namespace pscreep

@@ -1,0 +1,67 @@
+// The parameters shared by the elastic and the evolution modes of `pscreep contact`: the
+// contact geometry (grain, family, flat), the mesh refinement rules and the contact solver.
+// Each struct declares and parses its own section of the input file.
+#pragma once
+
+#include "elastic_grain.h"
+#include "surface_contact.h"
+
+#include "../common/digby.h"
+#include "../common/material.h"
+
+#include <string>
+
+namespace dealii { class ParameterHandler; }
+
+namespace pscreep
+{
+  namespace contact_fem
+  {
+    /// (a) two identical grains of radius R: the plane is their symmetry plane, Delta h of
+    /// the pair = 2 d, Digby with E* = E_Y/(1-nu^2), r_ij = R; each grain dissolves half.
+    /// (b) a grain on a rigid insoluble wall: Delta h = d, Digby with 2 E_Y/(1-nu^2),
+    /// r_ij = 2R; the grain dissolves all. (d = rigid approach of the modelled grain.)
+    enum class ContactFamily { grain_grain, grain_wall };
+
+    struct ContactGeometry
+    {
+      double grain_radius = 40e-6;        // R, m (for unequal grains: the equivalent pair radius r_ij)
+      ContactFamily family = ContactFamily::grain_grain;
+      double initial_flat_radius = 0.;    // a0, m (0: Hertz)
+
+      /// Delta h of the contact = approach_factor() * d.
+      double approach_factor() const { return family == ContactFamily::grain_grain ? 2. : 1.; }
+      /// Share of the dissolved thickness taken from the modelled grain.
+      double dissolution_share() const { return family == ContactFamily::grain_grain ? 0.5 : 1.; }
+      double equivalent_radius() const;                       // r_ij, m
+      double contact_modulus(const Material &m) const;        // E* of Digby, Pa
+      std::string family_name() const;
+
+      static void declare_parameters(dealii::ParameterHandler &prm);
+      void parse_parameters(dealii::ParameterHandler &prm);
+      void validate() const;
+    };
+
+    /// How the mesh is refined for a contact of (expected) radius a.
+    struct MeshParameters
+    {
+      unsigned int global_refinements = 2;
+      double elements_per_contact_radius = 50.;
+      double zone_radius_factor = 1.6;  // candidate zone = factor * a
+      double grading = 0.15;
+      double body_radius_factor = 1.;   // elastic body radius / R (>> 1: half-space verification)
+
+      MeshSettings for_contact_radius(double grain_radius, double contact_radius) const;
+
+      static void declare_parameters(dealii::ParameterHandler &prm);
+      void parse_parameters(dealii::ParameterHandler &prm);
+    };
+
+    void declare_contact_solver_parameters(dealii::ParameterHandler &prm);
+    ContactSolverSettings parse_contact_solver_parameters(dealii::ParameterHandler &prm);
+
+    /// Digby's prediction (eqs. 5-6) for the contact family at force N.
+    digby::ContactState digby_from_force(const ContactGeometry &g, const Material &m, double N);
+    digby::ContactState digby_from_approach(const ContactGeometry &g, const Material &m, double delta_h);
+  }  // namespace contact_fem
+}  // namespace pscreep

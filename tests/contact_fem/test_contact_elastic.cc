@@ -1,0 +1,103 @@
+// Part 1 validation (fast variant): the axisymmetric FEM contact against Hertz and Digby
+// (eqs. 5-6 through common/digby.h) for both contact families.
+#include "contact_test_utils.h"
+
+#include <gtest/gtest.h>
+
+using namespace contact_test;
+
+namespace
+{
+  ElasticLoadResult solve_at_radius(const ContactGeometry &g, const MeshParameters &m, double a)
+  {
+    const Material q;
+    ElasticContact contact(g, q, m, ContactSolverSettings());
+    return contact.solve_force(force_for_radius(g, q, a));
+  }
+}  // namespace
+
+// The grain itself (body = half sphere R): a(N) within 1%, sigma_n within 3%, N(approach)
+// within 2% while the finite-sphere term is small (a/R <= 0.05). At a/R = 0.1 the centre
+// approach of a finite grain is smaller than the half-space approach of Hertz (N(approach)
+// +3.5%, mesh-converged: physics, not discretisation; see docs/contact_fem.md): bounded here.
+TEST(ContactElastic, HertzGrainGrain)
+{
+  const ContactGeometry g = geometry(ContactFamily::grain_grain, 0.);
+  for (const double aR : {0.01, 0.05, 0.1})
+    {
+      const ElasticLoadResult r = solve_at_radius(g, mesh(), aR * g.grain_radius);
+      const Errors e = errors(r);
+      print("Hertz grain", aR, r, e);
+      EXPECT_LT(std::abs(e.radius), 0.01) << aR;
+      EXPECT_LT(e.stress, 0.03) << aR;
+      EXPECT_LT(std::abs(e.pressure_integral), 0.01) << aR;
+      if (aR <= 0.05) EXPECT_LT(std::abs(e.force_at_approach), 0.02) << aR;
+      else EXPECT_TRUE(e.force_at_approach > 0. && e.force_at_approach < 0.05) << aR;
+      EXPECT_LT(r.complementarity_residual, 1e-10);
+    }
+}
+
+// The same solver with an elastic body of radius 50 R (a half-space for the contact, the
+// profile still the sphere R): Hertz theory exactly applies, all tolerances of the issue.
+TEST(ContactElastic, HertzHalfSpace)
+{
+  const ContactGeometry g = geometry(ContactFamily::grain_grain, 0.);
+  for (const double aR : {0.01, 0.03, 0.1})
+    {
+      const ElasticLoadResult r = solve_at_radius(g, mesh(50., 0.15, 50.), aR * g.grain_radius);
+      const Errors e = errors(r);
+      print("Hertz half-space", aR, r, e);
+      EXPECT_LT(std::abs(e.radius), 0.01) << aR;
+      EXPECT_LT(e.stress, 0.03) << aR;
+      EXPECT_LT(std::abs(e.force_at_approach), 0.02) << aR;
+    }
+}
+
+// Grain on a wall: Digby with 2 E_Y/(1-nu^2) and r_ij = 2R; same a, Delta h = d.
+TEST(ContactElastic, HertzGrainWall)
+{
+  const ContactGeometry g = geometry(ContactFamily::grain_wall, 0.);
+  const ElasticLoadResult r = solve_at_radius(g, mesh(), 0.02 * g.grain_radius);
+  const Errors e = errors(r);
+  print("Hertz grain-wall", 0.02, r, e);
+  EXPECT_LT(std::abs(e.radius), 0.01);
+  EXPECT_LT(std::abs(e.force_at_approach), 0.02);
+  EXPECT_LT(e.stress, 0.03);
+  EXPECT_NEAR(r.approach, r.grain_approach, 1e-15);
+}
+
+// Digby: flat a0/R = 0.05 and 0.1, loads with a = 1.5 a0 and 2 a0.
+TEST(ContactElastic, DigbyFlat)
+{
+  for (const ContactFamily family : {ContactFamily::grain_grain, ContactFamily::grain_wall})
+    for (const double a0R : {0.05, 0.1})
+      for (const double ratio : {1.5, 2.})
+        {
+          const ContactGeometry g = geometry(family, a0R * 40e-6);
+          for (const double body : {1., 50.})
+            {
+              const ElasticLoadResult r = solve_at_radius(g, mesh(50., 0.15, body), ratio * g.initial_flat_radius);
+              const Errors e = errors(r);
+              print(body > 1. ? "Digby half-space" : "Digby grain", ratio * a0R, r, e);
+              EXPECT_LT(std::abs(e.radius), 0.02);
+              EXPECT_LT(std::abs(e.pressure_integral), 0.01);
+              // The grain's centre approach carries the finite-sphere term (as for Hertz):
+              // 2.3% at a/R = 0.075, 10% at 0.2 (docs/contact_fem.md).
+              if (body > 1.) EXPECT_LT(std::abs(e.force_at_approach), 0.02);
+              else if (ratio * a0R <= 0.1) EXPECT_LT(std::abs(e.force_at_approach), 0.05);
+            }
+        }
+}
+
+// Approach control reproduces force control.
+TEST(ContactElastic, ApproachControlInvertsForceControl)
+{
+  const Material q;
+  const ContactGeometry g = geometry(ContactFamily::grain_grain, 2e-6);
+  ElasticContact contact(g, q, mesh(), ContactSolverSettings());
+  const ElasticLoadResult f = contact.solve_force(0.2);
+  const ElasticLoadResult d = contact.solve_approach(f.approach);
+  // (the two solves build their meshes from slightly different Digby estimates)
+  EXPECT_NEAR(d.force, 0.2, 2e-3 * 0.2);
+  EXPECT_NEAR(d.contact_radius, f.contact_radius, 2e-3 * f.contact_radius);
+}
