@@ -88,12 +88,6 @@ namespace pscreep
             else if (a == "--set") options.overrides.push_back(value(a));
             else if (a == "--output" || a == "-o") options.output_directory = value(a);
             else if (a == "--resume" && command->supports_resume()) options.resume_directory = value(a);
-            else if (a == "--threads")
-              {
-                const std::string v = value(a);
-                try { options.threads = std::stoi(v); } catch (...) { options.threads = 0; }
-                if (options.threads < 1) throw InputError("--threads '" + v + "': must be a whole number >= 1");
-              }
             else if (!a.empty() && a[0] == '-') throw InputError("unknown option '" + a + "'");
             else if (options.input_file.empty()) options.input_file = a;
             else throw InputError("more than one input file given ('" + options.input_file + "', '" + a + "')");

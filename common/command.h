@@ -18,7 +18,6 @@ namespace pscreep
     std::string output_directory;        // --output (default: output-<input name>)
     std::string resume_directory;        // --resume DIR (commands that support it)
     std::string run_directory;           // the directory argument of commands that take one
-    int threads = 1;                     // --threads N (commands that support it)
   };
 
   class Command
