@@ -1,5 +1,6 @@
 #include "aggregate_command.h"
 
+#include "aggregate_creep.h"
 #include "compaction.h"
 #include "pack_io.h"
 #include "preparation.h"
@@ -8,6 +9,7 @@
 #include "../common/material.h"
 #include "../common/rate_law.h"
 #include "../common/parameters.h"
+#include "../common/progress.h"
 #include "../common/run_directory.h"
 
 #include <chrono>
@@ -30,6 +32,7 @@ namespace pscreep
       EquilibriumSettings equilibrium;
       PreparationSettings preparation;
       CompactionSettings compaction;
+      CreepSettings creep;
       Material material;
       bool write_vtp = true;
 
@@ -47,6 +50,7 @@ namespace pscreep
         equilibrium.parse_parameters(prm);
         preparation.parse_parameters(prm);
         compaction.parse_parameters(prm);
+        creep.parse_parameters(prm);
         material.parse_parameters(prm);
         prm.enter_subsection("Output");
         write_vtp = prm.get_bool("Write VTP");
@@ -148,6 +152,7 @@ namespace pscreep
         EquilibriumSettings::declare_parameters(prm);
         PreparationSettings::declare_parameters(prm);
         CompactionSettings::declare_parameters(prm);
+        CreepSettings::declare_parameters(prm);
         prm.enter_subsection("Output");
         declare_entry(prm, "Write VTP", "true", dealii::Patterns::Bool(), "-",
                       "ParaView files of the spheres and the contact network at the main states.");
@@ -158,21 +163,98 @@ namespace pscreep
 
       int run(ParameterHandler &prm, const CommandOptions &options) const override
       {
+        // 1. Read and validate everything before the output directory is touched.
         AggregateInput in;
         in.parse(prm);
         const ContactLaw law = in.law();
+        const auto rate_law = create_rate_law(prm);
+        const std::string checkpoint =
+          options.resume_directory.empty() ? "" : (std::filesystem::path(options.resume_directory) / "checkpoint.h5").string();
+        if (!checkpoint.empty() && (in.task != "creep" || !std::filesystem::exists(checkpoint)))
+          throw InputError("--resume " + options.resume_directory + ": no creep checkpoint there (" + checkpoint + ")");
         SpherePack pack;
         ContactMemoryMap memory;
-        if (!in.pack_file.empty()) read_prepared_pack(in.pack_file, pack, memory);
-        else pack = generate_random_pack(in.pack);
-        if (in.task == "creep") throw InputError("Aggregate/Task = creep: not available yet");
+        if (checkpoint.empty())
+          {
+            if (!in.pack_file.empty()) read_prepared_pack(in.pack_file, pack, memory);
+            else pack = generate_random_pack(in.pack);
+          }
 
         RunDirectory out(options.output_directory, name());
-        out.write_parameters(prm);
-        return prepare(in, law, pack, memory, out);
+        if (checkpoint.empty()) out.write_parameters(prm);
+        if (in.task == "prepare") return prepare(in, law, pack, memory, out);
+        return creep(in, law, *rate_law, pack, memory, checkpoint, out);
       }
 
     private:
+      int creep(const AggregateInput &in, const ContactLaw &law, const RateLaw &rate_law, SpherePack &pack,
+                ContactMemoryMap &memory, const std::string &checkpoint, const RunDirectory &out) const
+      {
+        const auto t0 = std::chrono::steady_clock::now();
+        nlohmann::json summary;
+        if (checkpoint.empty() && in.pack_file.empty())
+          {
+            std::cerr << "pscreep aggregate: preparing " << pack.size() << " spheres (seed " << in.pack.seed << ")\n";
+            PackPreparation prep(in.preparation, law, in.equilibrium);
+            summary["preparation"] = prep.run(pack, memory, true).to_json();
+            out.write_results([&](HDF5File &h5) {
+              h5.write_attribute("/", "format", prepared_pack_format());
+              write_pack(h5, "/pack", pack, memory);
+            }, "prepared_pack.h5");
+          }
+        if (checkpoint.empty() && in.grain_size_scaling != 1.)
+          {
+            pack.scale(in.grain_size_scaling);
+            memory.scale(in.grain_size_scaling);
+          }
+        const ContactKinetics kinetics = in.material.kinetics(in.creep.temperature, in.creep.retardation);
+        AggregateCreep creep(pack, memory, law, in.equilibrium, rate_law, kinetics, in.creep);
+        if (checkpoint.empty())
+          creep.setup();
+        else
+          {
+            creep.restore(checkpoint);
+            std::cerr << "pscreep aggregate: resuming from " << checkpoint << " at t = " << creep.series().last("time")
+                      << " s\n";
+          }
+        std::cerr << "pscreep aggregate: creep of " << creep.pack().size() << " spheres at p_c = "
+                  << in.creep.confining_pressure << " Pa, T = " << in.creep.temperature << " K, f_r = "
+                  << in.creep.retardation << "; " << rate_law.description() << "\n";
+        const auto t1 = std::chrono::steady_clock::now();
+        ProgressReporter progress("aggregate creep");
+        creep.run(out.file("checkpoint.h5"), &progress, [&](const std::string &name) {
+          out.write_results([&](HDF5File &h5) {
+            write_pack(h5, "/pack", creep.pack(), creep.memory());
+            write_contacts(h5, "/pack", creep.contacts());
+            h5.write("/time", {creep.series().last("time")}, "s");
+          }, "snapshot_" + name + ".h5");
+          if (in.creep.vtp_snapshots || (in.write_vtp && (name == "initial" || name == "final")))
+            {
+              const auto contacts = creep.contacts();
+              write_vtp_spheres(out.file("spheres_" + name + ".vtp"), creep.pack(), contacts);
+              write_vtp_contacts(out.file("contacts_" + name + ".vtp"), creep.pack(), contacts);
+            }
+        });
+        const double creep_seconds = seconds_since(t1);
+        out.write_results([&](HDF5File &h5) {
+          creep.write_time_series(h5, "/time_series");
+          write_pack(h5, "/final", creep.pack(), creep.memory());
+          write_contacts(h5, "/final", creep.contacts());
+          h5.write_attribute("/", "rate_law", rate_law.description());
+        });
+        summary.update(creep.summary());
+        summary["n_spheres"] = creep.pack().size();
+        summary["grain_size_scaling"] = in.grain_size_scaling;
+        summary["seconds"] = {{"total", seconds_since(t0)}, {"creep", creep_seconds}};
+        summary["units"] = {{"time", "s"}, {"pressure", "Pa"}, {"box_side", "m"}, {"a", "m"}, {"N", "N"},
+                            {"porosity", "1"}, {"strain", "1"}, {"seconds", "s (wall time)"}};
+        out.write_summary(summary);
+        std::cerr << "pscreep aggregate: " << creep.summary()["steps"] << " steps, stopped by "
+                  << creep.stop_reason() << " at t = " << creep.series().last("time") << " s, porosity "
+                  << creep.series().last("porosity") << "; results in " << out.directory() << "/\n";
+        return 0;
+      }
+
       int prepare(const AggregateInput &in, const ContactLaw &law, SpherePack &pack, ContactMemoryMap &memory,
                   const RunDirectory &out) const
       {

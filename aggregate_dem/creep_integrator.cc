@@ -116,4 +116,33 @@ namespace pscreep
       y[i] = h00 * y_prev_[i] + h10 * h * f_prev_[i] + h01 * y_[i] + h11 * h * f_[i];
     return y;
   }
+
+  double locate_crossing(const std::function<double(double)> &g, double a, double fa, double b,
+                         double fb)
+  {
+    if (fa == 0.) return a;
+    if (fb == 0.) return b;
+    int side = 0;
+    for (int it = 0; it < 100 && b - a > 1e-13 * std::abs(b); ++it)
+      {
+        const double c = (a * fb - b * fa) / (fb - fa);
+        const double fc = g(c);
+        if (fc == 0.) return c;
+        if ((fc > 0.) == (fb > 0.))
+          {
+            b = c;
+            fb = fc;
+            if (side == -1) fa *= 0.5;
+            side = -1;
+          }
+        else
+          {
+            a = c;
+            fa = fc;
+            if (side == +1) fb *= 0.5;
+            side = +1;
+          }
+      }
+    return std::abs(fa) < std::abs(fb) ? a : b;
+  }
 }  // namespace pscreep

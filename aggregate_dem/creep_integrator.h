@@ -54,4 +54,10 @@ namespace pscreep
     unsigned long accepted_ = 0, rejected_ = 0, evaluations_ = 0;
     void eval(const std::vector<double> &y, std::vector<double> &dydt);
   };
+
+  /// The time in [t0, t1] where g changes sign (g0 = g(t0), g1 = g(t1) of opposite signs or
+  /// zero), by Illinois-modified regula falsi to 1e-13 relative: used with the dense output
+  /// to hit report and stop values of a monotone quantity within a step.
+  double locate_crossing(const std::function<double(double)> &g, double t0, double g0, double t1,
+                         double g1);
 }  // namespace pscreep

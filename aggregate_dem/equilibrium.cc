@@ -232,6 +232,7 @@ namespace pscreep
     const unsigned int n = pack.size();
     if (stress != analyzed_stress_) pattern_.clear();  // different number of unknowns
     analyzed_stress_ = stress;
+    shift_ = 0.;  // every solve starts afresh: the result depends only on the inputs (restarts)
     setup_candidates(pack, memory);
     const double max_move = settings_.max_displacement * pack.min_radius();
     EquilibriumReport report;

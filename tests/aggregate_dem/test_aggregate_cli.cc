@@ -1,6 +1,8 @@
 // `pscreep aggregate` end to end on a small pack: prepare + dry compaction writes the
 // documented outputs; the saved pack is loaded by a second run and gives the same table;
 // bad input fails with one line, exit status 2 and nothing overwritten.
+#include "../../common/hdf5_file.h"
+
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
@@ -14,7 +16,7 @@ namespace fs = std::filesystem;
 
 namespace
 {
-  int pscreep(const std::string &args, const std::string &log = "cli.log")
+  int run_pscreep(const std::string &args, const std::string &log = "cli.log")
   {
     const std::string cmd = std::string(PSCREEP_BINARY) + " aggregate " + args + " > " + log + " 2>&1";
     const int status = std::system(cmd.c_str());
@@ -27,13 +29,14 @@ namespace
     s << in.rdbuf();
     return s.str();
   }
+  const std::string example = std::string(PSCREEP_SOURCE_DIR) + "/examples/pack_240.prm";
   const std::string small = " --set 'Pack/Number of spheres=40' --set 'Preparation/Number of cycles=1'";
 }  // namespace
 
 TEST(AggregateCli, PrepareCompactAndReload)
 {
   fs::remove_all("cli_prepare");
-  ASSERT_EQ(pscreep(std::string(PSCREEP_SOURCE_DIR) + "/examples/pack_240.prm --output cli_prepare" + small), 0)
+  ASSERT_EQ(run_pscreep(example + " --output cli_prepare" + small), 0)
     << text("cli.log");
   for (const char *f : {"parameters.prm", "summary.json", "results.h5", "prepared_pack.h5",
                         "spheres_prepared.vtp", "contacts_compacted.vtp"})
@@ -47,7 +50,7 @@ TEST(AggregateCli, PrepareCompactAndReload)
 
   // A second run from the saved pack reproduces the table bitwise.
   fs::remove_all("cli_reload");
-  ASSERT_EQ(pscreep("--output cli_reload --set 'Pack/Prepared pack file=cli_prepare/prepared_pack.h5'"), 0)
+  ASSERT_EQ(run_pscreep(example + " --output cli_reload --set 'Pack/Prepared pack file=cli_prepare/prepared_pack.h5'"), 0)
     << text("cli.log");
   const auto r = nlohmann::json::parse(text("cli_reload/summary.json"));
   for (int k = 0; k < 4; ++k)
@@ -62,9 +65,46 @@ TEST(AggregateCli, BadInputNothingOverwritten)
                                 "Pack/Initial porosity=0.3", "Compaction/Pressures=0, -40e6",
                                 "Preparation/Maximum pressure=-1", "Pack/Prepared pack file=cli_bad/summary.json"})
     {
-      EXPECT_EQ(pscreep("--output cli_bad --set '" + set + "'", "bad.log"), 2) << set;
+      EXPECT_EQ(run_pscreep(example + small + " --output cli_bad --set '" + set + "'", "bad.log"), 2) << set;
       const std::string log = text("bad.log");
       EXPECT_NE(log.find("error"), std::string::npos) << log;
+      EXPECT_EQ(log.find("no input file"), std::string::npos) << log;
+      std::cout << log;
       EXPECT_EQ(text("cli_bad/summary.json"), "keep me") << set;
     }
+}
+
+// A creep run killed with SIGKILL part-way and resumed with --resume gives the same time
+// series and final state as an uninterrupted run, bitwise (one thread; every stage solves
+// from the last accepted state, which the checkpoint stores exactly).
+TEST(AggregateCli, KilledCreepResumesToTheSameAnswer)
+{
+  fs::remove_all("cli_pack30");
+  ASSERT_EQ(run_pscreep(example + " --output cli_pack30 --set 'Pack/Number of spheres=30' --set 'Preparation/Number of cycles=1'"
+                    " --set 'Compaction/Pressures=0'"), 0) << text("cli.log");
+  const std::string creep = example + " --set 'Aggregate/Task=creep' --set 'Pack/Prepared pack file=cli_pack30/prepared_pack.h5'"
+                            " --set 'Creep/Stop porosity=0.3' --set 'Creep/Checkpoint interval=5' --set 'Output/Write VTP=false'";
+  fs::remove_all("cli_creep_full");
+  fs::remove_all("cli_creep_killed");
+  ASSERT_EQ(run_pscreep(creep + " --output cli_creep_full"), 0) << text("cli.log");
+  const int killed = run_pscreep(creep + " --output cli_creep_killed --set 'Creep/Kill after steps=12'", "killed.log");
+  EXPECT_NE(killed, 0);  // killed by the signal: no normal exit
+  ASSERT_TRUE(fs::exists("cli_creep_killed/checkpoint.h5"));
+  EXPECT_FALSE(fs::exists("cli_creep_killed/summary.json"));
+  ASSERT_EQ(run_pscreep("--resume cli_creep_killed --set 'Creep/Kill after steps=0'", "resume.log"), 0) << text("resume.log");
+  EXPECT_NE(text("resume.log").find("resuming"), std::string::npos);
+
+  const pscreep::HDF5File a("cli_creep_full/results.h5", pscreep::HDF5File::Mode::read_only);
+  const pscreep::HDF5File b("cli_creep_killed/results.h5", pscreep::HDF5File::Mode::read_only);
+  for (const char *c : {"time", "strain", "porosity", "box_side", "time_step", "equilibrium_iterations",
+                        "contacts", "new_contacts", "grain_grain/N_mean", "grain_wall/a_mean", "p_x"})
+    EXPECT_EQ(a.read(std::string("/time_series/") + c), b.read(std::string("/time_series/") + c)) << c;
+  EXPECT_GT(a.read("/time_series/time").size(), 13u);
+  std::size_t r1, c1, r2, c2;
+  EXPECT_EQ(a.read_matrix("/final/position", r1, c1), b.read_matrix("/final/position", r2, c2));
+  EXPECT_EQ(a.read("/final/memory/dissolved"), b.read("/final/memory/dissolved"));
+  const auto s1 = nlohmann::json::parse(text("cli_creep_full/summary.json"));
+  const auto s2 = nlohmann::json::parse(text("cli_creep_killed/summary.json"));
+  EXPECT_EQ(s1["time_at_porosity"], s2["time_at_porosity"]);
+  EXPECT_EQ(s1["steps"], s2["steps"]);
 }

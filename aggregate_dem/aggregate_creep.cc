@@ -1,0 +1,372 @@
+#include "aggregate_creep.h"
+
+#include "pack_io.h"
+
+#include "../common/hdf5_file.h"
+#include "../common/input_error.h"
+#include "../common/parameters.h"
+#include "../common/progress.h"
+#include "../common/run_directory.h"
+
+#include <deal.II/base/parameter_handler.h>
+
+#include <algorithm>
+#include <cmath>
+#include <csignal>
+#include <iostream>
+#include <sstream>
+
+namespace pscreep
+{
+  CreepSettings::CreepSettings()
+  {
+    integrator.relative_tolerance = 1e-4;
+    integrator.absolute_tolerance = 1e-12;
+  }
+
+  void CreepSettings::declare_parameters(dealii::ParameterHandler &prm)
+  {
+    using dealii::Patterns::Bool;
+    using dealii::Patterns::Double;
+    using dealii::Patterns::Integer;
+    const CreepSettings d;
+    prm.enter_subsection("Creep");
+    declare_entry(prm, "Confining pressure", d.confining_pressure, Double(), "Pa", "p_c, held constant (> 0).");
+    declare_entry(prm, "Temperature", d.temperature, Double(), "K", "T.");
+    declare_entry(prm, "Film retardation f_r", d.retardation, Double(), "-",
+                  "D = f_r D_m in the contact film (1: fast diffusion, 1e-3: slow).");
+    declare_entry(prm, "Loading increments", "4", Integer(1), "-",
+                  "Equal pressure increments from the stress-free prepared pack to p_c before the creep.");
+    declare_entry(prm, "Stop porosity", d.stop_porosity, Double(), "-", "The run stops when the porosity reaches this.");
+    declare_entry(prm, "Stop strain", d.stop_strain, Double(), "-", "... or when eps = 1 - L/L0 reaches this.");
+    declare_entry(prm, "Final time", d.final_time, Double(), "s", "... or at this time.");
+    declare_entry(prm, "Maximum number of steps", "100000", Integer(1), "-", "... or after this many accepted steps.");
+    declare_entry(prm, "Report strains", "0.01, 0.02, 0.05, 0.1", dealii::Patterns::Anything(), "-",
+                  "Strains at which summary.json reports the time (time_at_strain).");
+    declare_entry(prm, "Report porosities", "0.3, 0.25, 0.2, 0.15", dealii::Patterns::Anything(), "-",
+                  "Porosities at which summary.json reports the time (time_at_porosity).");
+    declare_entry(prm, "Relative tolerance", d.integrator.relative_tolerance, Double(), "-",
+                  "Local error tolerance of the Bogacki-Shampine 3(2) pair on every Delta u.");
+    declare_entry(prm, "Absolute tolerance", d.integrator.absolute_tolerance, Double(), "m",
+                  "Error floor on Delta u (young contacts); it also sets the first step.");
+    declare_entry(prm, "Checkpoint interval", "10", Integer(0), "steps",
+                  "checkpoint.h5 (atomic replacement) every this many accepted steps; 0: none. Resume with --resume DIR.");
+    declare_entry(prm, "Snapshot interval", "0", Integer(0), "steps",
+                  "snapshot_<step>.h5 every this many accepted steps; 0: only the initial and final states.");
+    declare_entry(prm, "VTP snapshots", "false", Bool(), "-", "Also write spheres/contacts VTP files at every snapshot.");
+    declare_entry(prm, "Kill after steps", "0", Integer(0), "steps",
+                  "Testing aid: the process SIGKILLs itself after this many accepted steps (0: never).");
+    prm.leave_subsection();
+  }
+
+  void CreepSettings::parse_parameters(dealii::ParameterHandler &prm)
+  {
+    prm.enter_subsection("Creep");
+    confining_pressure = prm.get_double("Confining pressure");
+    temperature = prm.get_double("Temperature");
+    retardation = prm.get_double("Film retardation f_r");
+    loading_increments = prm.get_integer("Loading increments");
+    stop_porosity = prm.get_double("Stop porosity");
+    stop_strain = prm.get_double("Stop strain");
+    final_time = prm.get_double("Final time");
+    max_steps = prm.get_integer("Maximum number of steps");
+    report_strains = parse_double_list("Creep/Report strains", prm.get("Report strains"));
+    report_porosities = parse_double_list("Creep/Report porosities", prm.get("Report porosities"));
+    integrator.relative_tolerance = prm.get_double("Relative tolerance");
+    integrator.absolute_tolerance = prm.get_double("Absolute tolerance");
+    checkpoint_interval = prm.get_integer("Checkpoint interval");
+    snapshot_interval = prm.get_integer("Snapshot interval");
+    vtp_snapshots = prm.get_bool("VTP snapshots");
+    kill_after_steps = prm.get_integer("Kill after steps");
+    prm.leave_subsection();
+    validate();
+  }
+
+  void CreepSettings::validate() const
+  {
+    require_positive("Creep/Confining pressure", confining_pressure, "Pa");
+    require_positive("Creep/Temperature", temperature, "K");
+    require_positive("Creep/Film retardation f_r", retardation, "");
+    require_range("Creep/Stop porosity", stop_porosity, 0., 1., "in [0, 1)");
+    if (!(stop_strain > 0. && stop_strain < 1.)) throw_out_of_range("Creep/Stop strain", stop_strain, "in (0, 1)");
+    require_positive("Creep/Final time", final_time, "s");
+    require_positive("Creep/Relative tolerance", integrator.relative_tolerance, "");
+    require_positive("Creep/Absolute tolerance", integrator.absolute_tolerance, "m");
+    for (double e : report_strains)
+      if (!(e > 0. && e < 1.)) throw_out_of_range("Creep/Report strains", e, "in (0, 1)");
+    for (double p : report_porosities)
+      if (!(p > 0. && p < 1.)) throw_out_of_range("Creep/Report porosities", p, "in (0, 1)");
+  }
+
+  const std::vector<std::pair<std::string, std::string>> &CreepSeries::names_and_units()
+  {
+    static const std::vector<std::pair<std::string, std::string>> n{
+      {"time", "s"}, {"strain", "1"}, {"porosity", "1"}, {"box_side", "m"}, {"time_step", "s"},
+      {"equilibrium_iterations", "1"}, {"coordination", "1"}, {"coordination_without_rattlers", "1"},
+      {"rattlers", "1"}, {"contacts", "1"}, {"new_contacts", "1"},
+      {"grain_grain/N_mean", "N"}, {"grain_grain/N_std", "N"}, {"grain_grain/a_mean", "m"}, {"grain_grain/a_std", "m"},
+      {"grain_wall/N_mean", "N"}, {"grain_wall/N_std", "N"}, {"grain_wall/a_mean", "m"}, {"grain_wall/a_std", "m"},
+      {"N_mean", "N"}, {"N_std", "N"}, {"p_x", "Pa"}, {"p_y", "Pa"}, {"p_z", "Pa"}};
+    return n;
+  }
+
+  void CreepSeries::push(double t, double strain, double dt, unsigned int iterations, unsigned long new_contacts,
+                         const PackStatistics &s)
+  {
+    const double v[] = {t, strain, s.porosity, s.box_side, dt, double(iterations), s.coordination,
+                        s.coordination_without_rattlers, double(s.n_rattlers), double(s.n_contacts),
+                        double(new_contacts), s.N_grain_grain.mean, s.N_grain_grain.std, s.a_grain_grain.mean,
+                        s.a_grain_grain.std, s.N_grain_wall.mean, s.N_grain_wall.std, s.a_grain_wall.mean,
+                        s.a_grain_wall.std, s.N_all.mean, s.N_all.std, s.p_x, s.p_y, s.p_z};
+    std::size_t k = 0;
+    for (const auto &c : names_and_units()) columns[c.first].push_back(v[k++]);
+  }
+
+  AggregateCreep::AggregateCreep(const SpherePack &pack, const ContactMemoryMap &memory, const ContactLaw &law,
+                                 const EquilibriumSettings &equilibrium, const RateLaw &rate_law,
+                                 const ContactKinetics &kinetics, const CreepSettings &settings)
+    : pack_(pack), memory_(memory), law_(law), equilibrium_(law, equilibrium), rate_law_(rate_law),
+      kinetics_(kinetics), settings_(settings),
+      integrator_([this](const std::vector<double> &y, std::vector<double> &f) { rates(y, f); },
+                  settings.integrator)
+  {
+    settings_.validate();
+  }
+
+  double AggregateCreep::porosity_of(const SpherePack &p) const
+  {
+    return 1. - solid_volume(p, memory_) / std::pow(p.box_side, 3);
+  }
+
+  SpherePack AggregateCreep::equilibrium_at(const std::vector<double> &delta_u)
+  {
+    memory_.set_dissolved(pack_, delta_u);
+    SpherePack p = pack_;
+    const EquilibriumReport rep = equilibrium_.solve_stress_controlled(p, memory_, settings_.confining_pressure);
+    step_iterations_ += rep.iterations;
+    equilibrium_iterations_ += rep.iterations;
+    return p;
+  }
+
+  void AggregateCreep::rates(const std::vector<double> &delta_u, std::vector<double> &dydt)
+  {
+    stage_pack_ = equilibrium_at(delta_u);
+    dydt.assign(delta_u.size(), 0.);
+    std::size_t k = 0;
+    for (const auto &e : memory_.entries())
+      {
+        const ContactForce c = evaluate_contact(stage_pack_, memory_, law_, ContactMemoryMap::first(e.first),
+                                                ContactMemoryMap::second(e.first));
+        dydt[k++] = c.active() ? rate_law_.convergence_rate(kinetics_, c.state.force, c.state.radius) : 0.;
+      }
+  }
+
+  void AggregateCreep::record(double t, double dt, const SpherePack &p)
+  {
+    series_.push(t, strain_of(p), dt, step_iterations_, new_contacts_,
+                 pack_statistics(p, memory_, find_contacts(p, memory_, law_)));
+  }
+
+  void AggregateCreep::setup()
+  {
+    const unsigned int m = settings_.loading_increments;
+    for (unsigned int k = 1; k <= m; ++k)
+      {
+        const EquilibriumReport rep =
+          equilibrium_.solve_stress_controlled(pack_, memory_, settings_.confining_pressure * k / m);
+        equilibrium_iterations_ += rep.iterations;
+      }
+    // Contacts formed by the loading get their memory now: they are part of the initial state.
+    remember_new_contacts(pack_, memory_, law_);
+    L0_ = pack_.box_side;
+    integrator_.initialize(0., memory_.dissolved());
+    record(0., 0., pack_);
+  }
+
+  void AggregateCreep::locate_reports(double e0, double phi0, double e1, double phi1)
+  {
+    const double t0 = integrator_.previous_time(), t1 = integrator_.time();
+    const std::vector<double> accepted = integrator_.state();
+    auto at = [&](double t) { return equilibrium_at(integrator_.interpolate(t)); };
+    for (double e : settings_.report_strains)
+      if (!time_at_strain_.count(e) && e > e0 && e <= e1)
+        time_at_strain_[e] = locate_crossing([&](double t) { return strain_of(at(t)) - e; }, t0, e0 - e, t1, e1 - e);
+    for (double phi : settings_.report_porosities)
+      if (!time_at_porosity_.count(phi) && phi < phi0 && phi >= phi1)
+        time_at_porosity_[phi] =
+          locate_crossing([&](double t) { return porosity_of(at(t)) - phi; }, t0, phi0 - phi, t1, phi1 - phi);
+    memory_.set_dissolved(pack_, accepted);
+  }
+
+  void AggregateCreep::run(const std::string &checkpoint_file, ProgressReporter *progress,
+                           const std::function<void(const std::string &)> &snapshot)
+  {
+    snapshot("initial");
+    double e0 = series_.last("strain"), phi0 = series_.last("porosity");
+    const double phi_start = series_.columns.at("porosity").front();
+    while (stop_reason_.empty())
+      {
+        if (integrator_.accepted_steps() >= settings_.max_steps)
+          {
+            stop_reason_ = "maximum number of steps";
+            break;
+          }
+        step_iterations_ = 0;
+        integrator_.step(settings_.final_time);
+        // The last evaluation (FSAL stage) is the accepted state.
+        memory_.set_dissolved(pack_, integrator_.state());
+        const SpherePack accepted = stage_pack_;
+        const double e1 = strain_of(accepted), phi1 = porosity_of(accepted);
+        const double t0 = integrator_.previous_time(), t1 = integrator_.time();
+        locate_reports(e0, phi0, e1, phi1);
+        const bool stop_phi = phi1 <= settings_.stop_porosity, stop_eps = e1 >= settings_.stop_strain;
+        if (stop_phi || stop_eps)
+          {
+            const double ts = stop_phi ? locate_crossing([&](double t) {
+                                           return porosity_of(equilibrium_at(integrator_.interpolate(t))) -
+                                                  settings_.stop_porosity; }, t0, phi0 - settings_.stop_porosity,
+                                                                          t1, phi1 - settings_.stop_porosity)
+                                       : locate_crossing([&](double t) {
+                                           return strain_of(equilibrium_at(integrator_.interpolate(t))) -
+                                                  settings_.stop_strain; }, t0, e0 - settings_.stop_strain,
+                                                                        t1, e1 - settings_.stop_strain);
+            pack_ = equilibrium_at(integrator_.interpolate(ts));
+            record(ts, ts - t0, pack_);
+            stop_reason_ = stop_phi ? "stop porosity" : "stop strain";
+            break;
+          }
+        pack_ = accepted;
+        // Contacts that formed during the step join the state vector with Delta u = 0.
+        const unsigned int added = remember_new_contacts(pack_, memory_, law_);
+        if (added > 0)
+          {
+            new_contacts_ += added;
+            std::vector<double> y = memory_.dissolved(), f;
+            rates(y, f);
+            pack_ = stage_pack_;
+            integrator_.restore(t1, y, f, integrator_.next_step_size(), integrator_.accepted_steps(),
+                                integrator_.rejected_steps());
+          }
+        record(t1, t1 - t0, pack_);
+        e0 = e1;
+        phi0 = phi1;
+        if (t1 >= settings_.final_time) stop_reason_ = "final time";
+        const unsigned long steps = integrator_.accepted_steps();
+        if (settings_.snapshot_interval > 0 && steps % settings_.snapshot_interval == 0)
+          snapshot("step_" + std::to_string(steps));
+        if (!checkpoint_file.empty() && settings_.checkpoint_interval > 0 && steps % settings_.checkpoint_interval == 0)
+          write_checkpoint(checkpoint_file);
+        if (settings_.kill_after_steps > 0 && steps >= settings_.kill_after_steps) std::raise(SIGKILL);
+        if (progress)
+          progress->update(t1, e1, std::clamp((phi_start - phi1) / (phi_start - settings_.stop_porosity), 0., 1.));
+      }
+    if (progress) progress->finish(series_.last("time"), series_.last("strain"));
+    snapshot("final");
+  }
+
+  void AggregateCreep::write_time_series(HDF5File &h5, const std::string &g) const
+  {
+    for (const auto &c : CreepSeries::names_and_units()) h5.write(g + "/" + c.first, series_.columns.at(c.first), c.second);
+  }
+
+  namespace
+  {
+    std::string key(double x)
+    {
+      std::ostringstream s;
+      s << x;
+      return s.str();
+    }
+    nlohmann::json times(const std::vector<double> &reports, const std::map<double, double> &found)
+    {
+      nlohmann::json j = nlohmann::json::object();
+      for (double x : reports)
+        j[key(x)] = found.count(x) ? nlohmann::json(found.at(x)) : nlohmann::json(nullptr);
+      return j;
+    }
+  }  // namespace
+
+  nlohmann::json AggregateCreep::summary() const
+  {
+    nlohmann::json final_state = pack_statistics(pack_, memory_, contacts()).to_json();
+    final_state["time"] = series_.last("time");
+    final_state["strain"] = series_.last("strain");
+    return {{"time_at_strain", times(settings_.report_strains, time_at_strain_)},
+            {"time_at_porosity", times(settings_.report_porosities, time_at_porosity_)},
+            {"initial_porosity", series_.columns.at("porosity").front()},
+            {"initial_box_side", L0_},
+            {"final", final_state},
+            {"stop_reason", stop_reason_},
+            {"steps", integrator_.accepted_steps()},
+            {"rejected_steps", integrator_.rejected_steps()},
+            {"equilibrium_iterations", equilibrium_iterations_},
+            {"new_contacts", new_contacts_},
+            {"first_time_step", series_.size() > 1 ? series_.columns.at("time_step")[1] : 0.},
+            {"conditions", {{"confining_pressure", settings_.confining_pressure},
+                            {"temperature", settings_.temperature},
+                            {"film_retardation", settings_.retardation}}},
+            {"rate_law", rate_law_.description()}};
+  }
+
+  void AggregateCreep::write_checkpoint(const std::string &path) const
+  {
+    // Atomic: written to path.tmp, renamed when complete.
+    const std::string tmp = path + ".tmp";
+    {
+      HDF5File h5(tmp, HDF5File::Mode::create);
+      h5.write_attribute("/", "format", "pscreep aggregate creep checkpoint 1");
+      write_pack(h5, "/pack", pack_, memory_);
+      h5.write("/integrator/time", {integrator_.time()}, "s");
+      h5.write("/integrator/state", integrator_.state(), "m");
+      h5.write("/integrator/rate", integrator_.rate(), "m/s");
+      h5.write("/integrator/next_step", {integrator_.next_step_size()}, "s");
+      h5.write_integers("/integrator/counters",
+                        {(long long)integrator_.accepted_steps(), (long long)integrator_.rejected_steps(),
+                         (long long)new_contacts_, (long long)equilibrium_iterations_});
+      h5.write("/creep/initial_box_side", {L0_}, "m");
+      std::vector<double> ts, tt, ps, pt;
+      for (const auto &e : time_at_strain_) ts.push_back(e.first), tt.push_back(e.second);
+      for (const auto &e : time_at_porosity_) ps.push_back(e.first), pt.push_back(e.second);
+      h5.write("/creep/time_at_strain/strain", ts, "1");
+      h5.write("/creep/time_at_strain/time", tt, "s");
+      h5.write("/creep/time_at_porosity/porosity", ps, "1");
+      h5.write("/creep/time_at_porosity/time", pt, "s");
+      write_time_series(h5, "/time_series");
+    }
+    std::rename(tmp.c_str(), path.c_str());
+  }
+
+  void AggregateCreep::restore(const std::string &path)
+  {
+    const std::string what = "checkpoint '" + path + "'";
+    try
+      {
+        const HDF5File h5(path, HDF5File::Mode::read_only);
+        if (h5.read_attribute("/", "format") != "pscreep aggregate creep checkpoint 1")
+          throw InputError(what + " has an unknown format");
+        read_pack(h5, "/pack", what, pack_, memory_);
+        const auto y = h5.read("/integrator/state"), f = h5.read("/integrator/rate");
+        const auto c = h5.read_integers("/integrator/counters");
+        if (y.size() != memory_.size() || f.size() != y.size() || c.size() != 4)
+          throw InputError(what + " is inconsistent (state and contact memory differ)");
+        integrator_.restore(h5.read("/integrator/time").at(0), y, f, h5.read("/integrator/next_step").at(0), c[0], c[1]);
+        new_contacts_ = c[2];
+        equilibrium_iterations_ = c[3];
+        L0_ = h5.read("/creep/initial_box_side").at(0);
+        const auto ts = h5.read("/creep/time_at_strain/strain"), tt = h5.read("/creep/time_at_strain/time");
+        const auto ps = h5.read("/creep/time_at_porosity/porosity"), pt = h5.read("/creep/time_at_porosity/time");
+        for (std::size_t k = 0; k < ts.size(); ++k) time_at_strain_[ts[k]] = tt[k];
+        for (std::size_t k = 0; k < ps.size(); ++k) time_at_porosity_[ps[k]] = pt[k];
+        for (const auto &col : CreepSeries::names_and_units())
+          series_.columns[col.first] = h5.read("/time_series/" + col.first);
+      }
+    catch (const InputError &)
+      {
+        throw;
+      }
+    catch (const std::exception &e)
+      {
+        throw InputError(what + " cannot be read: " + e.what());
+      }
+  }
+}  // namespace pscreep

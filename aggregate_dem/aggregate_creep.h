@@ -1,0 +1,118 @@
+// Pressure-solution creep of a prepared pack at constant confining pressure and temperature
+// (spec section 5). The state is the dissolved thickness Delta u of every remembered contact;
+// d(Delta u)/dt = RateLaw::convergence_rate(N, a) (eq. 7, the same code path as the chain)
+// with (N, a) from a stress-controlled equilibrium solved at every stage of the embedded
+// Bogacki-Shampine pair (CreepIntegrator), always from the last accepted state so that a
+// stage result depends only on its inputs (bitwise restarts). h0 and a0 follow Delta u by the
+// exact cap geometry (ContactMemoryMap). A contact that first carries force during a step
+// acts with the new-contact a0 and Delta u = 0; after the step it gets a memory and joins
+// the state vector (the integrator is restored with the grown state).
+#pragma once
+
+#include "creep_integrator.h"
+#include "equilibrium.h"
+#include "pack_statistics.h"
+
+#include "../common/rate_law.h"
+
+#include <map>
+#include <string>
+#include <vector>
+
+namespace dealii { class ParameterHandler; }
+
+namespace pscreep
+{
+  class HDF5File;
+  class ProgressReporter;
+
+  /// Section "Creep".
+  struct CreepSettings
+  {
+    double confining_pressure = 80e6;  // p_c, Pa
+    double temperature = 873.;         // T, K
+    double retardation = 1.;           // f_r
+    unsigned int loading_increments = 4;  // prepared (stress-free) -> p_c
+    double stop_porosity = 0.15;
+    double stop_strain = 0.5;
+    double final_time = 1e18;          // s
+    unsigned long max_steps = 100000;
+    std::vector<double> report_strains{0.01, 0.02, 0.05, 0.1};
+    std::vector<double> report_porosities{0.3, 0.25, 0.2, 0.15};
+    CreepIntegrator::Settings integrator;  // relative tolerance 1e-4, absolute 1e-12 m
+    unsigned int checkpoint_interval = 10;  // accepted steps; 0: never
+    unsigned int snapshot_interval = 0;     // accepted steps; 0: only initial and final
+    bool vtp_snapshots = false;
+    unsigned long kill_after_steps = 0;     // testing: SIGKILL itself after this many steps
+
+    CreepSettings();
+    static void declare_parameters(dealii::ParameterHandler &prm);
+    void parse_parameters(dealii::ParameterHandler &prm);
+    void validate() const;
+  };
+
+  /// The time series of a run (one entry per accepted step, plus t = 0 and the stop time).
+  struct CreepSeries
+  {
+    std::map<std::string, std::vector<double>> columns;
+    static const std::vector<std::pair<std::string, std::string>> &names_and_units();
+    void push(double t, double strain, double dt, unsigned int iterations, unsigned long new_contacts,
+              const PackStatistics &s);
+    std::size_t size() const { return columns.at("time").size(); }
+    double last(const std::string &c) const { return columns.at(c).back(); }
+  };
+
+  class AggregateCreep
+  {
+  public:
+    /// `pack` and `memory`: the prepared, stress-free pack (possibly scaled).
+    AggregateCreep(const SpherePack &pack, const ContactMemoryMap &memory, const ContactLaw &law,
+                   const EquilibriumSettings &equilibrium, const RateLaw &rate_law,
+                   const ContactKinetics &kinetics, const CreepSettings &settings);
+
+    /// Loads the pack to p_c and records t = 0.
+    void setup();
+    /// Continues from a checkpoint file instead of setup().
+    void restore(const std::string &checkpoint_file);
+    /// Steps until a stop criterion; checkpoints go to `checkpoint_file` (if not empty),
+    /// snapshots to `snapshot` (a callback given the step number).
+    void run(const std::string &checkpoint_file, ProgressReporter *progress,
+             const std::function<void(const std::string &name)> &snapshot);
+
+    void write_time_series(HDF5File &h5, const std::string &group) const;
+    nlohmann::json summary() const;
+
+    const SpherePack &pack() const { return pack_; }
+    const ContactMemoryMap &memory() const { return memory_; }
+    const CreepSeries &series() const { return series_; }
+    const std::string &stop_reason() const { return stop_reason_; }
+    std::vector<ContactForce> contacts() const { return find_contacts(pack_, memory_, law_); }
+
+  private:
+    SpherePack pack_;           // the last accepted equilibrium (warm start of every stage)
+    ContactMemoryMap memory_;
+    ContactLaw law_;
+    QuasiStaticEquilibrium equilibrium_;
+    const RateLaw &rate_law_;
+    ContactKinetics kinetics_;
+    CreepSettings settings_;
+    CreepIntegrator integrator_;
+
+    double L0_ = 0.;            // box side at the start of the creep (loaded to p_c), m
+    unsigned long new_contacts_ = 0, equilibrium_iterations_ = 0;
+    unsigned int step_iterations_ = 0;
+    SpherePack stage_pack_;     // equilibrium of the last rate evaluation
+    CreepSeries series_;
+    std::map<double, double> time_at_strain_, time_at_porosity_;
+    std::string stop_reason_;
+
+    void rates(const std::vector<double> &delta_u, std::vector<double> &dydt);
+    /// Equilibrium at Delta u from the accepted state; returns its pack.
+    SpherePack equilibrium_at(const std::vector<double> &delta_u);
+    double strain_of(const SpherePack &p) const { return 1. - p.box_side / L0_; }
+    double porosity_of(const SpherePack &p) const;
+    void record(double t, double dt, const SpherePack &p);
+    void locate_reports(double e0, double phi0, double e1, double phi1);
+    void write_checkpoint(const std::string &path) const;
+  };
+}  // namespace pscreep
