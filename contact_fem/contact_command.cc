@@ -1,13 +1,17 @@
 #include "contact_command.h"
 
+#include "contact_evolution.h"
 #include "elastic_contact.h"
 
 #include "../common/input_error.h"
 #include "../common/parameters.h"
+#include "../common/progress.h"
+#include "../common/rate_law.h"
 #include "../common/run_directory.h"
 
 #include <deal.II/base/parameter_handler.h>
 
+#include <filesystem>
 #include <iomanip>
 #include <iostream>
 
@@ -142,6 +146,66 @@ namespace pscreep
       return 0;
     }
 
+    int run_evolution(ParameterHandler &prm, const CommandOptions &options, EvolutionParameters &p)
+    {
+      p.parse_parameters(prm);
+      const bool write_vtu = parse_write_vtu(prm);
+      RunDirectory out(options.output_directory, "contact");
+      if (options.resume_directory.empty()) out.write_parameters(prm);
+      const std::string checkpoint = out.file("checkpoint.h5");
+      std::cerr << "pscreep contact (evolution): " << p.geometry.family_name() << ", R = " << p.geometry.grain_radius
+                << " m, a0 = " << p.geometry.initial_flat_radius << " m, N = " << p.normal_force << " N, T = "
+                << p.temperature << " K, f_r = " << p.retardation_fr
+                << (options.resume_directory.empty() ? "" : ", resumed from " + checkpoint) << "\n";
+      ContactEvolution evolution(p);
+      evolution.set_checkpoint_file(checkpoint);
+      if (!options.resume_directory.empty())
+        {
+          const std::string from = (std::filesystem::path(options.resume_directory) / "checkpoint.h5").string();
+          if (!std::filesystem::exists(from)) throw InputError("--resume: no checkpoint.h5 in '" + options.resume_directory + "'");
+          evolution.resume_from(from);
+        }
+      if (write_vtu)
+        evolution.set_snapshot_callback([&](unsigned int k, const std::function<void(const std::string &)> &write) {
+          write(out.file("evolution_profile_" + std::to_string(k) + ".vtu"));
+        });
+      ProgressReporter progress("contact");
+      evolution.set_progress(&progress);
+      EvolutionResult r = evolution.run();
+      const EvolutionSeries &s = r.series;
+      progress.finish(s.time.back(), s.delta_u.back() / p.geometry.grain_radius);
+
+      out.write_results([&](HDF5File &h5) {
+        write_evolution_datasets(h5, r);
+        h5.write_attribute("/", "contact_family", p.geometry.family_name());
+        h5.write_attribute("/", "rate_law", Eq7RateLaw().description());
+      });
+      nlohmann::json summary;
+      summary["mode"] = "evolution";
+      summary["contact_family"] = p.geometry.family_name();
+      summary["stop_reason"] = r.stop_reason;
+      summary["steps"] = r.steps;
+      summary["rejected_steps"] = r.rejected_steps;
+      summary["remeshes"] = r.remeshes;
+      summary["wall_seconds"] = r.wall_seconds;
+      summary["final_time"] = s.time.back();
+      summary["final_delta_u"] = s.delta_u.back();
+      summary["final_contact_radius"] = s.contact_radius.back();
+      summary["final_flat_radius"] = s.flat_radius.back();
+      summary["final_rate_ratio"] = s.rate_ratio.back();
+      summary["initial_contact_radius"] = s.contact_radius.front();
+      summary["initial_rate_ratio"] = s.rate_ratio.front();
+      summary["profiles"] = r.profiles.size();
+      summary["units"] = {{"final_time", "s"}, {"final_delta_u", "m"}, {"final_contact_radius", "m"},
+                          {"final_flat_radius", "m"}, {"wall_seconds", "s"}};
+      out.write_summary(summary);
+      std::cerr << "pscreep contact: " << r.steps << " steps (" << r.rejected_steps << " rejected, " << r.remeshes
+                << " re-meshes), Delta u = " << s.delta_u.back() << " m at t = " << s.time.back() << " s, a = "
+                << s.contact_radius.back() << " m, FEM/eq. 7 rate " << s.rate_ratio.back() << " (" << r.stop_reason
+                << "); results in " << out.directory() << "/\n";
+      return 0;
+    }
+
     class ContactCommand : public Command
     {
     public:
@@ -161,6 +225,7 @@ namespace pscreep
         declare_contact_solver_parameters(prm);
         declare_elastic_parameters(prm);
         declare_output_parameters(prm);
+        EvolutionParameters::declare_parameters(prm);
         Material::declare_parameters(prm);
       }
 
@@ -180,7 +245,12 @@ namespace pscreep
               throw InputError("--resume applies to Mode = evolution only");
             return run_elastic(prm, options, geometry, material, mesh, solver);
           }
-        throw InputError("Mode = evolution is not available yet");
+        EvolutionParameters p;
+        p.geometry = geometry;
+        p.material = material;
+        p.mesh = mesh;
+        p.contact_solver = solver;
+        return run_evolution(prm, options, p);
       }
     };
   }  // namespace

@@ -10,3 +10,7 @@ pscreep_add_test(NAME bench_contact_elastic SOURCES bench_contact_elastic.cc
                  LIBS pscreep_contact_fem LABELS bench TIMEOUT 1800)
 pscreep_add_test(NAME test_contact_cli SOURCES test_contact_cli.cc LIBS pscreep_common LABELS cli TIMEOUT 300)
 add_dependencies(test_contact_cli pscreep)
+pscreep_add_test(NAME test_film_diffusion SOURCES test_film_diffusion.cc
+                 LIBS pscreep_contact_fem GSL::gsl LABELS validation TIMEOUT 300)
+pscreep_add_test(NAME test_contact_evolution SOURCES test_contact_evolution.cc
+                 LIBS pscreep_contact_fem LABELS validation TIMEOUT 600)
