@@ -5,3 +5,4 @@ pscreep_add_test(NAME aggregate_pack_io SOURCES test_pack_io.cc LIBS pscreep_dem
 pscreep_add_test(NAME aggregate_cli SOURCES test_aggregate_cli.cc LIBS pscreep_common LABELS cli TIMEOUT 300)
 add_dependencies(aggregate_cli pscreep)
 pscreep_add_test(NAME aggregate_creep SOURCES test_creep.cc LIBS pscreep_dem LABELS validation TIMEOUT 300)
+pscreep_add_test(NAME aggregate_bench SOURCES bench_aggregate.cc LIBS pscreep_dem LABELS bench TIMEOUT 1800)

@@ -94,8 +94,10 @@ namespace
       }
     const PackStatistics s = pack_statistics(pack, memory, contacts);
     const double L = pack.box_side;
-    EXPECT_NEAR(s.pressure, m * m * N / (L * L), 1e-5 * s.pressure);
-    EXPECT_NEAR(s.p_x, s.p_z, 1e-5 * s.p_x);
+    // Wall forces are exact to the force tolerance of the contacts on a face.
+    const double p_tol = m * m * 2e-6 / (L * L);
+    EXPECT_NEAR(s.pressure, m * m * N / (L * L), p_tol);
+    EXPECT_NEAR(s.p_x, s.p_z, p_tol);
     EXPECT_NEAR(s.porosity, 1. - m * m * m * 4. / 3. * pi * r * r * r / (L * L * L), 1e-12);
     EXPECT_EQ(s.n_rattlers, 0u);
     EXPECT_DOUBLE_EQ(s.coordination, 6.);

@@ -183,7 +183,9 @@ TEST(Compaction, ForceBalanceAndIsotropy)
                 << records[k].equilibrium.iterations << " iterations\n";
       EXPECT_LT(s.porosity, records[k - 1].statistics.porosity);
       EXPECT_NEAR(s.pressure, records[k].target_pressure, 1e-6 * records[k].target_pressure);
-      for (double p : {s.p_x, s.p_y, s.p_z}) EXPECT_NEAR(p, s.pressure, 0.1 * s.pressure);  // 60 spheres
+      // 60 spheres: ~20 contacts per wall, so the wall averages scatter by ~0.6/sqrt(20) ~ 13 %
+      // (statistics, not solver error: the mean pressure above is exact to 1e-6).
+      for (double p : {s.p_x, s.p_y, s.p_z}) EXPECT_NEAR(p, s.pressure, 0.25 * s.pressure);
     }
   std::vector<Eigen::Vector3d> net;
   double wall[6];
