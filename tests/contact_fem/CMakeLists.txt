@@ -14,3 +14,5 @@ pscreep_add_test(NAME test_film_diffusion SOURCES test_film_diffusion.cc
                  LIBS pscreep_contact_fem GSL::gsl LABELS validation TIMEOUT 300)
 pscreep_add_test(NAME test_contact_evolution SOURCES test_contact_evolution.cc
                  LIBS pscreep_contact_fem LABELS validation TIMEOUT 600)
+pscreep_add_test(NAME bench_contact_evolution SOURCES bench_contact_evolution.cc
+                 LIBS pscreep_contact_fem LABELS bench TIMEOUT 1800)

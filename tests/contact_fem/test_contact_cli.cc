@@ -79,3 +79,28 @@ TEST(ContactCli, BadInputIsOneClearLine)
       EXPECT_FALSE(fs::exists("cli_contact_bad")) << set;
     }
 }
+
+TEST(ContactCli, EvolutionExampleAndResume)
+{
+  fs::remove_all("cli_contact_evo");
+  const std::string short_run = " --set \"Time stepping/Stop Delta u=0.004\" --set \"Output/Profile Delta u=0, 0.004\"";
+  Result r = run_pscreep("contact " + example("contact_evolution_873K_slow.prm") + short_run +
+                         " --set \"Time stepping/Maximum number of steps=20\" --output cli_contact_evo");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(nlohmann::json::parse(std::ifstream("cli_contact_evo/summary.json"))["stop_reason"], "maximum number of steps");
+  r = run_pscreep("contact --resume cli_contact_evo --set \"Time stepping/Maximum number of steps=100000\"");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(std::ifstream("cli_contact_evo/summary.json"));
+  EXPECT_EQ(j["stop_reason"], "stop Delta u");
+  EXPECT_GE(j["final_delta_u"].get<double>(), 0.004 * 40e-6);
+  pscreep::HDF5File h5("cli_contact_evo/results.h5", pscreep::HDF5File::Mode::read_only);
+  for (const char *name : {"time", "delta_u", "elastic_approach", "contact_radius", "flat_radius", "mean_stress",
+                           "delta_u_rate", "fem_rate", "eq7_rate", "rate_ratio"})
+    EXPECT_TRUE(h5.exists(std::string("/time_series/") + name)) << name;
+  EXPECT_EQ(h5.read_attribute("/time_series/eq7_rate", "units"), "m/s");
+  const auto ratio = h5.read("/time_series/rate_ratio"), fem = h5.read("/time_series/fem_rate"),
+             eq7 = h5.read("/time_series/eq7_rate");
+  for (std::size_t i = 0; i < ratio.size(); ++i) EXPECT_NEAR(ratio[i], fem[i] / eq7[i], 1e-12 * ratio[i]);
+  EXPECT_TRUE(h5.exists("/profiles/1/sigma_n") && h5.exists("/profiles/1/c") && h5.exists("/profiles/1/J"));
+  EXPECT_TRUE(fs::exists("cli_contact_evo/evolution_profile_1.vtu"));
+}
