@@ -64,6 +64,14 @@ namespace pscreep
       }
     };
 
+    /// Grain-size scaling s: the new-contact a0 is a length of the pack too (exact invariance
+    /// of the p_c-strain curve under eqs. 5-6).
+    ContactLaw scaled(ContactLaw law, double s)
+    {
+      law.new_contact_flat_radius *= s;
+      return law;
+    }
+
     double seconds_since(std::chrono::steady_clock::time_point t0)
     {
       return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -187,7 +195,7 @@ namespace pscreep
       }
 
     private:
-      int creep(const AggregateInput &in, const ContactLaw &law, const RateLaw &rate_law, SpherePack &pack,
+      int creep(const AggregateInput &in, const ContactLaw &law_unscaled, const RateLaw &rate_law, SpherePack &pack,
                 ContactMemoryMap &memory, const std::string &checkpoint, const RunDirectory &out) const
       {
         const auto t0 = std::chrono::steady_clock::now();
@@ -195,7 +203,7 @@ namespace pscreep
         if (checkpoint.empty() && in.pack_file.empty())
           {
             std::cerr << "pscreep aggregate: preparing " << pack.size() << " spheres (seed " << in.pack.seed << ")\n";
-            PackPreparation prep(in.preparation, law, in.equilibrium);
+            PackPreparation prep(in.preparation, law_unscaled, in.equilibrium);
             summary["preparation"] = prep.run(pack, memory, true).to_json();
             out.write_results([&](HDF5File &h5) {
               h5.write_attribute("/", "format", prepared_pack_format());
@@ -207,6 +215,7 @@ namespace pscreep
             pack.scale(in.grain_size_scaling);
             memory.scale(in.grain_size_scaling);
           }
+        const ContactLaw law = scaled(law_unscaled, in.grain_size_scaling);
         const ContactKinetics kinetics = in.material.kinetics(in.creep.temperature, in.creep.retardation);
         AggregateCreep creep(pack, memory, law, in.equilibrium, rate_law, kinetics, in.creep);
         if (checkpoint.empty())
@@ -255,7 +264,7 @@ namespace pscreep
         return 0;
       }
 
-      int prepare(const AggregateInput &in, const ContactLaw &law, SpherePack &pack, ContactMemoryMap &memory,
+      int prepare(const AggregateInput &in, const ContactLaw &law_unscaled, SpherePack &pack, ContactMemoryMap &memory,
                   const RunDirectory &out) const
       {
         nlohmann::json summary;
@@ -263,7 +272,7 @@ namespace pscreep
         if (in.pack_file.empty())
           {
             std::cerr << "pscreep aggregate: preparing " << pack.size() << " spheres (seed " << in.pack.seed << ")\n";
-            PackPreparation prep(in.preparation, law, in.equilibrium);
+            PackPreparation prep(in.preparation, law_unscaled, in.equilibrium);
             const PreparationResult r = prep.run(pack, memory, true);
             summary["preparation"] = r.to_json();
             summary["preparation"]["seconds"] = seconds_since(t0);
@@ -280,6 +289,7 @@ namespace pscreep
             pack.scale(in.grain_size_scaling);
             memory.scale(in.grain_size_scaling);
           }
+        const ContactLaw law = scaled(law_unscaled, in.grain_size_scaling);
         const double prepared_seconds = seconds_since(t0);
         SpherePack prepared = pack;
 

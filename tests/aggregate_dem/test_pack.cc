@@ -232,3 +232,22 @@ TEST(Compaction, BitwiseReproducible)
   EXPECT_EQ(a.position, b.position);
   EXPECT_EQ(a.box_side, b.box_side);
 }
+
+TEST(Compaction, GrainSizeScalingLeavesPressureStrainUnchanged)
+{
+  // Eqs. 5-6: every length times s -> forces times s^2, so at the same p_c the scaled pack
+  // has the same porosity and the same strain of the box.
+  const Prepared &P = prepared();
+  SpherePack a = P.pack, b = P.pack;
+  ContactMemoryMap mb = P.memory;
+  b.scale(2.);
+  mb.scale(2.);
+  ContactLaw law_b = P.law;
+  law_b.new_contact_flat_radius *= 2.;
+  QuasiStaticEquilibrium ea(P.law, EquilibriumSettings()), eb(law_b, EquilibriumSettings());
+  ea.solve_stress_controlled(a, P.memory, 80e6);
+  eb.solve_stress_controlled(b, mb, 80e6);
+  EXPECT_NEAR(b.box_side / (2. * a.box_side), 1., 1e-8);
+  EXPECT_NEAR(pack_statistics(b, mb, find_contacts(b, mb, law_b)).porosity,
+              pack_statistics(a, P.memory, find_contacts(a, P.memory, P.law)).porosity, 1e-8);
+}
