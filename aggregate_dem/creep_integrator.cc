@@ -68,13 +68,24 @@ namespace pscreep
         const double h = std::min(h_, t_limit - t_);
         if (!(h > 0.) || t_ + h == t_)
           throw ConvergenceError("creep time step underflow at t = " + std::to_string(t_) + " s");
-        for (std::size_t i = 0; i < n; ++i) ytmp[i] = y_[i] + 0.5 * h * f_[i];
-        eval(ytmp, k2);
-        for (std::size_t i = 0; i < n; ++i) ytmp[i] = y_[i] + 0.75 * h * k2[i];
-        eval(ytmp, k3);
-        for (std::size_t i = 0; i < n; ++i)
-          y3[i] = y_[i] + h * (2. / 9. * f_[i] + 1. / 3. * k2[i] + 4. / 9. * k3[i]);
-        eval(y3, k4);
+        try
+          {
+            for (std::size_t i = 0; i < n; ++i) ytmp[i] = y_[i] + 0.5 * h * f_[i];
+            eval(ytmp, k2);
+            for (std::size_t i = 0; i < n; ++i) ytmp[i] = y_[i] + 0.75 * h * k2[i];
+            eval(ytmp, k3);
+            for (std::size_t i = 0; i < n; ++i)
+              y3[i] = y_[i] + h * (2. / 9. * f_[i] + 1. / 3. * k2[i] + 4. / 9. * k3[i]);
+            eval(y3, k4);
+          }
+        catch (const ConvergenceError &)
+          {
+            // A stage whose equilibrium failed: reject the step and retry with a quarter of it
+            // (the rejection limit above still ends a run that cannot proceed).
+            ++rejected_;
+            h_ = 0.25 * h;
+            continue;
+          }
         // Embedded 2nd-order solution: y2 = y + h (7/24 k1 + 1/4 k2 + 1/3 k3 + 1/8 k4).
         double err = 0.;
         for (std::size_t i = 0; i < n; ++i)
