@@ -25,6 +25,7 @@ namespace pscreep
     h5.write(g + "/flat_radius", flat_radius, "m");
     h5.write(g + "/elastic_approach", elastic_approach, "m");
     h5.write(g + "/dissolution_rate", dissolution_rate, "m/s");
+    h5.write(g + "/mean_dissolution_rate", mean_dissolution_rate, "m/s");
     h5.write(g + "/force", {force}, "N");
     h5.write_attribute(g, "fem_description", fem_description);
   }
@@ -38,6 +39,7 @@ namespace pscreep
     s.flat_radius = h5.read(g + "/flat_radius");
     s.elastic_approach = h5.read(g + "/elastic_approach");
     s.dissolution_rate = h5.read(g + "/dissolution_rate");
+    s.mean_dissolution_rate = h5.read(g + "/mean_dissolution_rate");
     s.force = h5.read(g + "/force").at(0);
     s.fem_description = h5.read_attribute(g, "fem_description");
     return s;
@@ -47,12 +49,23 @@ namespace pscreep
   {
     const std::size_t n = time.size();
     if (n < 2 || delta_u.size() != n || contact_radius.size() != n || flat_radius.size() != n ||
-        elastic_approach.size() != n || dissolution_rate.size() != n)
+        elastic_approach.size() != n || dissolution_rate.size() != n || mean_dissolution_rate.size() != n)
       throw InputError(what + ": incomplete time series (" + std::to_string(n) + " steps)");
     for (std::size_t i = 0; i < n; ++i)
       if (!(dissolution_rate[i] > 0.) || !(contact_radius[i] > 0.))
         throw InputError(what + ": non-positive rate or contact radius at step " + std::to_string(i));
     if (!(force > 0.)) throw InputError(what + ": non-positive force");
+  }
+
+  std::vector<double> rate_of_change(const std::vector<double> &t, const std::vector<double> &y)
+  {
+    const std::size_t n = t.size();
+    std::vector<double> r(n, 0.);
+    if (n < 2) return r;
+    r.front() = (y[1] - y[0]) / (t[1] - t[0]);
+    r.back() = (y[n - 1] - y[n - 2]) / (t[n - 1] - t[n - 2]);
+    for (std::size_t i = 1; i + 1 < n; ++i) r[i] = (y[i + 1] - y[i - 1]) / (t[i + 1] - t[i - 1]);
+    return r;
   }
 
   std::vector<CalibrationCase> case_matrix(const std::vector<ContactFamily> &families,

@@ -26,7 +26,12 @@ namespace pscreep
     std::vector<double> contact_radius;    // stressed radius a, m
     std::vector<double> flat_radius;       // a0 of the dissolved flat, m
     std::vector<double> elastic_approach;  // Delta h, m
-    std::vector<double> dissolution_rate;  // d(Delta u)/dt of the FEM (integral of J / (rho_s pi a^2)... see docs), m/s
+    /// d(Delta u)/dt of the FEM, m/s: the rate at which the unloaded centre distance h0
+    /// falls (what eq. 7 predicts and the DEM integrates), by central differences of Delta u(t).
+    std::vector<double> dissolution_rate;
+    /// Mean dissolution rate over the stressed disc, integral of J dA / (rho_s pi a^2), m/s
+    /// (equal to d(Delta u)/dt only when the contact dissolves uniformly; reported, not fitted).
+    std::vector<double> mean_dissolution_rate;
     double force = 0.;                     // N, N (constant)
     std::string fem_description;           // mesh and tolerances, for the provenance
 
@@ -38,6 +43,9 @@ namespace pscreep
 
   /// Runs one contact evolution (the FEM in production; tests may pass any model).
   using CaseRunner = std::function<ContactRunSeries(const CalibrationCase &)>;
+
+  /// dy/dt by central differences on the (non-uniform) samples, one-sided at the ends.
+  std::vector<double> rate_of_change(const std::vector<double> &t, const std::vector<double> &y);
 
   /// The Cartesian product of the lists, in a fixed order (family, R, N, a0, T, f_r).
   std::vector<CalibrationCase> case_matrix(const std::vector<ContactFamily> &families,

@@ -172,10 +172,15 @@ namespace pscreep
                                     const std::string &default_law, const std::string &calibrated_law)
   {
     std::ostringstream s;
-    auto pct = [](double x) {
+    auto pct = [](double x) {  // signed relative error
       std::ostringstream o;
       if (!std::isfinite(x)) return std::string("-");
       o << std::showpos << std::fixed << std::setprecision(1) << 100. * x << "%";
+      return o.str();
+    };
+    auto abs_pct = [](double x) {  // magnitude of a relative error
+      std::ostringstream o;
+      o << std::fixed << std::setprecision(1) << 100. * x << "%";
       return o.str();
     };
     s << "# Eq. 7 error report\n\n"
@@ -188,18 +193,18 @@ namespace pscreep
     for (const char *name : {"eq7_default", "eq7_calibrated"})
       {
         const auto &m = summary["matrix"][name];
-        s << "| " << name << " | " << pct(m["max_abs_rate_error"].get<double>()) << " | "
-          << pct(m["median_abs_rate_error"].get<double>()) << " | " << m["worst_rate_case"].get<std::string>() << " | "
-          << (m.contains("max_abs_time_error") ? pct(m["max_abs_time_error"].get<double>()) : "-") << " | "
+        s << "| " << name << " | " << abs_pct(m["max_abs_rate_error"].get<double>()) << " | "
+          << abs_pct(m["median_abs_rate_error"].get<double>()) << " | " << m["worst_rate_case"].get<std::string>() << " | "
+          << (m.contains("max_abs_time_error") ? abs_pct(m["max_abs_time_error"].get<double>()) : "-") << " | "
           << (m.contains("worst_time_case") ? m["worst_time_case"].get<std::string>() : "-") << " |\n";
       }
     s << "\n## Rate error per case\n\nEq. 7 evaluated at the FEM's own stressed radius a and force N.\n\n"
       << "| case | default: max | default: median | calibrated: max | calibrated: median | worst (calibrated) at Delta u / R |\n"
       << "| --- | --- | --- | --- | --- | --- |\n";
     for (const CaseReport &c : r.cases)
-      s << "| " << c.c.id() << " | " << pct(c.default_law.max_abs_rate_error) << " | "
-        << pct(c.default_law.median_abs_rate_error) << " | " << pct(c.calibrated_law.max_abs_rate_error) << " | "
-        << pct(c.calibrated_law.median_abs_rate_error) << " | " << std::setprecision(3)
+      s << "| " << c.c.id() << " | " << abs_pct(c.default_law.max_abs_rate_error) << " | "
+        << abs_pct(c.default_law.median_abs_rate_error) << " | " << abs_pct(c.calibrated_law.max_abs_rate_error) << " | "
+        << abs_pct(c.calibrated_law.median_abs_rate_error) << " | " << std::setprecision(3)
         << c.calibrated_law.worst_delta_u / c.c.conditions.grain_radius << " |\n";
     s << "\n## Time to reach Delta u (trajectory error)\n\n"
       << "Eq. 7 + Digby + cap geometry integrated alone, against the FEM. Entries: t_FEM [s] / error of eq. 7 default / calibrated.\n\n| case |";

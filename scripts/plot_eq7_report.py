@@ -23,6 +23,10 @@ def pct(x):
     return "-" if x is None else f"{100 * x:+.1f}%"
 
 
+def abs_pct(x):
+    return "-" if x is None else f"{100 * x:.1f}%"
+
+
 def main(report_dir):
     summary = json.load(open(os.path.join(report_dir, "summary.json")))
     with h5py.File(os.path.join(report_dir, "report.h5"), "r") as f:
@@ -71,15 +75,15 @@ def main(report_dir):
     rows = []
     for law in ("eq7_default", "eq7_calibrated"):
         m = summary["matrix"][law]
-        rows.append(f"<tr><td>{law}</td><td>{pct(m['max_abs_rate_error'])}</td><td>{pct(m['median_abs_rate_error'])}</td>"
-                    f"<td>{html.escape(m['worst_rate_case'])}</td><td>{pct(m.get('max_abs_time_error'))}</td>"
+        rows.append(f"<tr><td>{law}</td><td>{abs_pct(m['max_abs_rate_error'])}</td><td>{abs_pct(m['median_abs_rate_error'])}</td>"
+                    f"<td>{html.escape(m['worst_rate_case'])}</td><td>{abs_pct(m.get('max_abs_time_error'))}</td>"
                     f"<td>{html.escape(m.get('worst_time_case', '-'))}</td></tr>")
     case_rows = []
     for c in summary["cases"]:
         d, k = c["eq7_default"], c["eq7_calibrated"]
         times = " ".join(f"{pct(e)}/{pct(g)}" for e, g in zip(d["time_error"], k["time_error"]))
-        case_rows.append(f"<tr><td>{html.escape(c['id'])}</td><td>{pct(d['max_abs_rate_error'])}</td>"
-                         f"<td>{pct(k['max_abs_rate_error'])}</td><td>{pct(k['median_abs_rate_error'])}</td>"
+        case_rows.append(f"<tr><td>{html.escape(c['id'])}</td><td>{abs_pct(d['max_abs_rate_error'])}</td>"
+                         f"<td>{abs_pct(k['max_abs_rate_error'])}</td><td>{abs_pct(k['median_abs_rate_error'])}</td>"
                          f"<td>{times}</td></tr>")
     levels = ", ".join(str(x) for x in summary["delta_u_fractions_of_R"])
     page = f"""<!DOCTYPE html><html><head><meta charset="utf-8"><title>Eq. 7 error report</title>

@@ -32,6 +32,7 @@ namespace
     s.flat_radius = t.flat_radius;
     s.elastic_approach.assign(t.time.size(), 0.);
     s.dissolution_rate = t.rate;
+    s.mean_dissolution_rate = t.rate;
     s.force = c.conditions.force;
     s.fem_description = "eq. 7 stand-in";
     return s;
@@ -110,6 +111,17 @@ TEST(CalibrationSweep, CachesResumesAndFits)
 
   fs::remove(case_file("sweep_cache", cases[3]));
   EXPECT_THROW(read_cached_cases(cases, "sweep_cache"), InputError);
+}
+
+
+TEST(CalibrationSweep, RateOfChange)
+{
+  // exact for a linear function on a non-uniform grid; second order for a quadratic on a uniform one
+  const std::vector<double> t{0., 1., 3., 7., 15.}, y{2., 5., 11., 23., 47.};
+  for (double r : rate_of_change(t, y)) EXPECT_DOUBLE_EQ(r, 3.);
+  const std::vector<double> tu{0., 1., 2., 3.}, yq{0., 1., 4., 9.};
+  EXPECT_DOUBLE_EQ(rate_of_change(tu, yq)[1], 2.);
+  EXPECT_DOUBLE_EQ(rate_of_change(tu, yq)[2], 4.);
 }
 
 int main(int argc, char **argv)

@@ -28,6 +28,7 @@ namespace
     s.flat_radius = t.flat_radius;
     s.elastic_approach.assign(t.time.size(), 0.);
     s.dissolution_rate = t.rate;
+    s.mean_dissolution_rate = t.rate;
     s.force = c.conditions.force;
     s.fem_description = "eq. 7 stand-in";
     return s;

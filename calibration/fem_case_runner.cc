@@ -1,0 +1,104 @@
+#include "fem_case_runner.h"
+
+#include "../common/input_error.h"
+#include "../common/parameters.h"
+#include "../contact_fem/contact_evolution.h"
+
+#include <array>
+#include <sstream>
+
+namespace pscreep
+{
+  namespace
+  {
+    using contact_fem::EvolutionParameters;
+
+    // The entries each case sets from the matrix: a value other than the default in the file
+    // would be silently ignored, so it is an error that points to the Calibration section.
+    const std::vector<std::array<std::string, 3>> case_entries = {
+      {"Contact geometry", "Grain radius", "Calibration/Grain radii"},
+      {"Contact geometry", "Contact family", "Calibration/Contact families"},
+      {"Contact geometry", "Initial flat radius", "Calibration/Initial flat radii"},
+      {"Evolution", "Normal force", "Calibration/Forces"},
+      {"Evolution", "Temperature", "Calibration/Temperatures"},
+      {"Evolution", "Film retardation f_r", "Calibration/Film retardations"}};
+
+    std::string describe(const EvolutionParameters &p)
+    {
+      std::ostringstream s;
+      s << "contact FEM: mesh global refinements " << p.mesh.global_refinements << ", "
+        << p.mesh.elements_per_contact_radius << " elements per contact radius, grading " << p.mesh.grading
+        << "; time stepping max increment " << p.max_increment << " a^2/R, error tolerance "
+        << p.error_tolerance << " a^2/R, stop at Delta u = " << p.stop_delta_u << " R";
+      return s.str();
+    }
+  }  // namespace
+
+  void declare_fem_case_parameters(dealii::ParameterHandler &prm)
+  {
+    contact_fem::ContactGeometry::declare_parameters(prm);
+    contact_fem::MeshParameters::declare_parameters(prm);
+    contact_fem::declare_contact_solver_parameters(prm);
+    EvolutionParameters::declare_parameters(prm);
+    Material::declare_parameters(prm);
+  }
+
+  CaseRunner make_fem_case_runner(dealii::ParameterHandler &prm)
+  {
+    {
+      dealii::ParameterHandler defaults;
+      declare_fem_case_parameters(defaults);
+      for (const auto &[section, name, instead] : case_entries)
+        {
+          prm.enter_subsection(section);
+          defaults.enter_subsection(section);
+          const std::string value = prm.get(name), default_value = defaults.get(name);
+          prm.leave_subsection();
+          defaults.leave_subsection();
+          if (value != default_value)
+            throw InputError("parameter '" + section + "/" + name + "' = " + value +
+                             " is set by the calibration matrix for every case: use '" + instead + "' instead");
+        }
+    }
+    EvolutionParameters base;
+    base.geometry.parse_parameters(prm);
+    base.mesh.parse_parameters(prm);
+    base.contact_solver = contact_fem::parse_contact_solver_parameters(prm);
+    base.material.parse_parameters(prm);
+    base.parse_parameters(prm);
+    base.validate();
+    const std::string description = describe(base);
+
+    return [base, description](const CalibrationCase &c) {
+      EvolutionParameters p = base;
+      const Eq7TrajectoryCase &k = c.conditions;
+      p.geometry.family = k.family == ContactFamily::grain_grain ? contact_fem::ContactFamily::grain_grain
+                                                                 : contact_fem::ContactFamily::grain_wall;
+      p.geometry.grain_radius = k.grain_radius;
+      p.geometry.initial_flat_radius = k.initial_flat_radius;
+      p.normal_force = k.force;
+      p.temperature = k.temperature;
+      p.retardation_fr = k.film_retardation;
+      p.profile_times.clear();
+      p.profile_delta_u.clear();
+      p.geometry.validate();
+      p.validate();
+      const contact_fem::EvolutionResult r = contact_fem::run_contact_evolution(p);
+      if (r.stop_reason.find("Delta u") == std::string::npos)
+        throw ConvergenceError("case " + c.id() + " stopped by '" + r.stop_reason +
+                               "' before the stop Delta u; raise 'Time stepping/Maximum number of steps' or "
+                               "'Time stepping/Final time'");
+      ContactRunSeries s;
+      s.time = r.series.time;
+      s.delta_u = r.series.delta_u;
+      s.contact_radius = r.series.contact_radius;
+      s.flat_radius = r.series.flat_radius;
+      s.elastic_approach = r.series.elastic_approach;
+      s.dissolution_rate = rate_of_change(s.time, s.delta_u);
+      s.mean_dissolution_rate = r.series.fem_rate;
+      s.force = k.force;
+      s.fem_description = description;
+      return s;
+    };
+  }
+}  // namespace pscreep

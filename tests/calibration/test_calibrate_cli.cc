@@ -1,0 +1,110 @@
+// `pscreep calibrate` end to end on a tiny matrix with the real contact FEM (2 cases to
+// Delta u = 0.005 R): the law file and the report; resume from the cache; `pscreep report`;
+// a chain run that uses the law; bad input; and the same sweep under mpirun -np 2.
+#include <nlohmann/json.hpp>
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace fs = std::filesystem;
+
+namespace
+{
+  struct Result
+  {
+    int status;
+    std::string err;
+  };
+
+  Result run(const std::string &prefix, const std::string &args)
+  {
+    const std::string cmd = prefix + std::string(PSCREEP_BINARY) + " " + args + " 2> cal_stderr.txt > /dev/null";
+    const int rc = std::system(cmd.c_str());
+    std::ostringstream s;
+    s << std::ifstream("cal_stderr.txt").rdbuf();
+    return {WEXITSTATUS(rc), s.str()};
+  }
+
+  const std::string tiny = std::string(PSCREEP_SOURCE_DIR) + "/examples/calibration_quartz.prm" +
+                           " --set 'Calibration/Contact families=grain-grain' --set 'Calibration/Temperatures=873'" +
+                           " --set 'Time stepping/Stop Delta u=0.005' --set 'Report/Delta u levels=0.002, 0.005'" +
+                           " --set 'Calibration/Samples per case=15'";
+
+  nlohmann::json json_of(const std::string &file) { return nlohmann::json::parse(std::ifstream(file)); }
+}  // namespace
+
+TEST(CalibrateCli, TinyMatrixLawReportAndUse)
+{
+  fs::remove_all("cal_tiny");
+  Result r = run("", "calibrate " + tiny + " --output cal_tiny");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto law = json_of("cal_tiny/calibrated_law.json");
+  EXPECT_GT(law["coefficients"]["alpha"].get<double>(), 0.);
+  EXPECT_GT(law["standard_errors"]["beta"].get<double>(), 0.);
+  EXPECT_EQ(law["validity"]["temperature"][0], 873.);
+  EXPECT_EQ(law["provenance"]["cases"].size(), 2u);
+  const auto summary = json_of("cal_tiny/summary.json");
+  EXPECT_EQ(summary["cases_computed"], 2);
+  // the calibrated law fits the FEM better than the default law
+  EXPECT_LT(summary["report"]["eq7_calibrated"]["median_abs_rate_error"].get<double>(),
+            summary["report"]["eq7_default"]["median_abs_rate_error"].get<double>());
+  EXPECT_TRUE(fs::exists("cal_tiny/report/report.md"));
+  EXPECT_TRUE(fs::exists("cal_tiny/cases/gg_R4e-05_N0.5_a00_T873_fr1.h5"));
+
+  // resume: everything from the cache
+  r = run("", "calibrate " + tiny + " --output cal_tiny");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(json_of("cal_tiny/summary.json")["cases_cached"], 2);
+  EXPECT_EQ(json_of("cal_tiny/calibrated_law.json")["coefficients"], law["coefficients"]);
+
+  // report again, into another directory
+  fs::remove_all("cal_report");
+  r = run("", "report cal_tiny --output cal_report");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(json_of("cal_report/summary.json")["cases"].size(), 2u);
+
+  // a chain run with the law: recorded, and warned about the grain radius outside the range
+  fs::remove_all("cal_chain");
+  r = run("", "chain " + std::string(PSCREEP_SOURCE_DIR) +
+                "/examples/chain_oedometric.prm --set 'Rate law/Coefficients file=cal_tiny/calibrated_law.json' "
+                "--set 'Conditions/Temperature=823' --output cal_chain");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.err.find("outside the calibrated range"), std::string::npos) << r.err;
+  const auto chain = json_of("cal_chain/summary.json");
+  EXPECT_NE(chain["rate_law"].get<std::string>().find("cal_tiny/calibrated_law.json"), std::string::npos);
+  EXPECT_EQ(chain["rate_law_validity"]["conditions_outside"].size(), 1u);
+  r = run("", "chain " + std::string(PSCREEP_SOURCE_DIR) +
+                "/examples/chain_oedometric.prm --set 'Rate law/Coefficients file=cal_tiny/calibrated_law.json' "
+                "--set 'Conditions/Temperature=823' --set 'Rate law/Validity check=refuse' --output cal_chain2");
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.err.find("temperature"), std::string::npos) << r.err;
+}
+
+TEST(CalibrateCli, BadInput)
+{
+  Result r = run("", "calibrate " + tiny + " --set 'Calibration/Forces=0' --output cal_bad");
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.err.find("Calibration/Forces"), std::string::npos) << r.err;
+  r = run("", "calibrate " + tiny + " --set 'Evolution/Temperature=900' --output cal_bad");
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.err.find("Calibration/Temperatures"), std::string::npos) << r.err;
+  r = run("", "report no_such_dir");
+  EXPECT_NE(r.status, 0);
+  EXPECT_FALSE(fs::exists("cal_bad/calibrated_law.json"));
+}
+
+TEST(CalibrateCli, MpirunTwoRanks)
+{
+  if (std::system("command -v mpirun > /dev/null 2>&1") != 0) GTEST_SKIP() << "no mpirun";
+  fs::remove_all("cal_mpi");
+  const Result r = run("OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun --oversubscribe -np 2 ",
+                       "calibrate " + tiny + " --output cal_mpi");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.err.find("[rank 1]"), std::string::npos) << r.err;
+  const auto law = json_of("cal_mpi/calibrated_law.json");
+  if (fs::exists("cal_tiny/calibrated_law.json"))  // same cases, same fit, on 1 or 2 ranks
+    EXPECT_EQ(law["coefficients"], json_of("cal_tiny/calibrated_law.json")["coefficients"]);
+}
