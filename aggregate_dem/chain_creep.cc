@@ -30,35 +30,11 @@ namespace pscreep
 
   namespace
   {
-    // Time in [t0, t1] at which strain(t) = target, for strain increasing on the step.
-    // Illinois-modified regula falsi on the dense output; strain is smooth and monotone here.
+    // Time in [t0, t1] at which strain(t) = target, on the dense output of the step.
     template <class StrainAt>
-    double locate_strain(StrainAt strain_at, double t0, double e0, double t1, double e1,
-                         double target)
+    double locate_strain(StrainAt strain_at, double t0, double e0, double t1, double e1, double target)
     {
-      double fa = e0 - target, fb = e1 - target, a = t0, b = t1;
-      int side = 0;
-      for (int it = 0; it < 100 && b - a > 1e-13 * b; ++it)
-        {
-          const double c = (a * fb - b * fa) / (fb - fa);
-          const double fc = strain_at(c) - target;
-          if (fc == 0.) return c;
-          if ((fc > 0.) == (fb > 0.))
-            {
-              b = c;
-              fb = fc;
-              if (side == -1) fa *= 0.5;
-              side = -1;
-            }
-          else
-            {
-              a = c;
-              fa = fc;
-              if (side == +1) fb *= 0.5;
-              side = +1;
-            }
-        }
-      return std::abs(fa) < std::abs(fb) ? a : b;
+      return locate_crossing([&](double t) { return strain_at(t) - target; }, t0, e0 - target, t1, e1 - target);
     }
   }  // namespace
 
