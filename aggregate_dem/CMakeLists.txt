@@ -1,7 +1,17 @@
 # The DEM of sphere packs and the 1-D chains. Depends only on common/ (rate-law interface).
 add_library(pscreep_dem STATIC
-  creep_integrator.cc grain_chain.cc chain_creep.cc chain_command.cc
+  creep_integrator.cc grain_chain.cc chain_creep.cc chain_command.cc parallel.cc
+  pack_energy.cc linear_solver.cc fire_relaxation.cc
   sphere_pack.cc cell_list.cc contacts.cc equilibrium.cc pack_statistics.cc
   preparation.cc compaction.cc pack_io.cc aggregate_creep.cc aggregate_command.cc)
-target_link_libraries(pscreep_dem PUBLIC pscreep_common Eigen3::Eigen)
+# CHOLMOD (SuiteSparse, installed with deal.II) for the supernodal Cholesky of Newton; TBB for threads.
+find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
+find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
+find_library(SUITESPARSECONFIG_LIBRARY suitesparseconfig REQUIRED)
+find_package(TBB REQUIRED)
+# libgomp, only to keep CHOLMOD's OpenMP to one thread (omp_set_num_threads; no -fopenmp here)
+find_library(GOMP_LIBRARY NAMES gomp libgomp.so.1 HINTS ${CMAKE_CXX_IMPLICIT_LINK_DIRECTORIES} REQUIRED)
+target_include_directories(pscreep_dem SYSTEM PUBLIC ${CHOLMOD_INCLUDE_DIR})
+target_link_libraries(pscreep_dem PUBLIC pscreep_common Eigen3::Eigen ${CHOLMOD_LIBRARY}
+                      ${SUITESPARSECONFIG_LIBRARY} TBB::tbb ${GOMP_LIBRARY})
 pscreep_setup_target(pscreep_dem)

@@ -141,8 +141,8 @@ namespace pscreep
   SpherePack AggregateCreep::equilibrium_at(const std::vector<double> &delta_u)
   {
     memory_.set_dissolved(pack_, delta_u);
-    SpherePack p = pack_;
-    const EquilibriumReport rep = equilibrium_.solve_stress_controlled(p, memory_, settings_.confining_pressure);
+    SpherePack p;
+    const EquilibriumReport rep = equilibrium_.solve_from_reference(p, memory_);
     step_iterations_ += rep.iterations;
     equilibrium_iterations_ += rep.iterations;
     return p;
@@ -179,6 +179,7 @@ namespace pscreep
     // Contacts formed by the loading get their memory now: they are part of the initial state.
     remember_new_contacts(pack_, memory_, law_);
     L0_ = pack_.box_side;
+    equilibrium_.set_reference_state(pack_, memory_, settings_.confining_pressure);
     integrator_.initialize(0., memory_.dissolved());
     record(0., 0., pack_);
   }
@@ -212,6 +213,10 @@ namespace pscreep
             break;
           }
         step_iterations_ = 0;
+        // Every stage of the step starts from the accepted state pack_ with its factorised
+        // Hessian (predictor and chord steps). Set here, from exactly what a checkpoint holds,
+        // so that a resumed run repeats the same arithmetic.
+        equilibrium_.set_reference_state(pack_, memory_, settings_.confining_pressure);
         integrator_.step(settings_.final_time);
         // The last evaluation (FSAL stage) is the accepted state.
         memory_.set_dissolved(pack_, integrator_.state());

@@ -1,6 +1,6 @@
 #include "equilibrium.h"
 
-#include "cell_list.h"
+#include "parallel.h"
 
 #include "../common/input_error.h"
 #include "../common/parameters.h"
@@ -8,8 +8,6 @@
 #include <deal.II/base/parameter_handler.h>
 
 #include <algorithm>
-#include <cstdlib>
-#include <iostream>
 #include <cmath>
 #include <sstream>
 
@@ -17,18 +15,37 @@ namespace pscreep
 {
   void EquilibriumSettings::declare_parameters(dealii::ParameterHandler &prm)
   {
+    using dealii::Patterns::Bool;
     using dealii::Patterns::Double;
     using dealii::Patterns::Integer;
+    using dealii::Patterns::Selection;
     prm.enter_subsection("Equilibrium");
     declare_entry(prm, "Force tolerance", 1e-6, Double(0.), "N",
                   "Converged when the unbalanced force on every sphere (and, under stress control, "
                   "on the box) is below this.");
-    declare_entry(prm, "Maximum iterations", "1000", Integer(1), "-",
-                  "Newton iterations per solve (the first loading of a just-jammed pack rearranges for hundreds).");
+    declare_entry(prm, "Maximum iterations", "1000", Integer(1, 100000), "-", "Newton iterations per solve.");
     declare_entry(prm, "Neighbour skin", 0.1, Double(0.), "mean radii",
                   "Verlet skin of the neighbour list; the list is rebuilt when a sphere moved half of it.");
     declare_entry(prm, "Maximum displacement per iteration", 0.25, Double(0.), "min radii",
                   "A Newton step is shortened so that no sphere (and no wall) moves farther.");
+    declare_entry(prm, "Relaxation", "true", Bool(), "-",
+                  "Relax far-from-equilibrium states (jamming, first loading) with FIRE before Newton.");
+    declare_entry(prm, "Relaxation handover", 1e-3, Double(0.), "p r_mean^2",
+                  "FIRE hands over to Newton when the unbalanced force is below this times p r_mean^2 "
+                  "(p: the confining pressure, or the wall pressure under strain control).");
+    declare_entry(prm, "Maximum relaxation iterations", "200000", Integer(0, 100000000), "-",
+                  "FIRE iterations per solve before Newton takes over anyway.");
+    declare_entry(prm, "Chord steps", "4", Integer(0, 100), "-",
+                  "Creep stages: steps with the factorised Hessian of the last accepted state before "
+                  "Newton refactorises.");
+    declare_entry(prm, "Linear solver", "auto", Selection("auto|cholmod|ldlt|pcg"), "-",
+                  "Newton's linear solve: supernodal Cholesky (cholmod), simplicial LDL^T (ldlt), "
+                  "incomplete-Cholesky CG (pcg), or auto (ldlt below 3000 unknowns, pcg above 'Iterative solver threshold', cholmod between).");
+    declare_entry(prm, "Iterative solver threshold", "600000", Integer(1), "unknowns",
+                  "'Linear solver = auto' takes pcg above this many unknowns (3 per sphere).");
+    declare_entry(prm, "Threads", "0", Integer(0, 1024), "-",
+                  "Threads for contact detection, evaluation and relaxation (0: all cores). "
+                  "Results are bitwise the same for any number.");
     prm.leave_subsection();
   }
 
@@ -39,18 +56,27 @@ namespace pscreep
     max_iterations = prm.get_integer("Maximum iterations");
     skin = prm.get_double("Neighbour skin");
     max_displacement = prm.get_double("Maximum displacement per iteration");
+    relaxation = prm.get_bool("Relaxation");
+    handover = prm.get_double("Relaxation handover");
+    max_relaxation_iterations = prm.get_integer("Maximum relaxation iterations");
+    chord_steps = prm.get_integer("Chord steps");
+    linear_solver.method = prm.get("Linear solver");
+    linear_solver.iterative_threshold = prm.get_integer("Iterative solver threshold");
+    const unsigned int threads = prm.get_integer("Threads");
     prm.leave_subsection();
     require_positive("Equilibrium/Force tolerance", force_tolerance, "N");
     require_positive("Equilibrium/Neighbour skin", skin, "mean radii");
     require_positive("Equilibrium/Maximum displacement per iteration", max_displacement, "min radii");
+    set_thread_count(threads);
   }
 
   std::string EquilibriumReport::describe() const
   {
     std::ostringstream s;
     s.precision(4);
-    s << (stress_controlled ? "stress control" : "strain control") << ": " << iterations
-      << " iterations, max unbalanced force " << max_unbalanced_force << " N";
+    s << (stress_controlled ? "stress control" : "strain control") << ": " << iterations << " iterations ("
+      << relaxation_iterations << " FIRE, " << factorizations << " factorisations), max unbalanced force "
+      << max_unbalanced_force << " N";
     if (stress_controlled)
       s << ", box force residual " << box_force_residual << " N, p = " << pressure << " Pa (target "
         << target_pressure << " Pa, relative error " << pressure_error << ")";
@@ -60,9 +86,26 @@ namespace pscreep
     return s.str();
   }
 
+  struct QuasiStaticEquilibrium::Reference
+  {
+    explicit Reference(const ContactLaw &law, double skin) : energy(law, skin) {}
+    SpherePack pack;
+    PackEnergy energy;
+    std::unique_ptr<NewtonLinearSolver> solver;
+    double p_c = 0.;
+    bool valid = false;
+  };
+
   QuasiStaticEquilibrium::QuasiStaticEquilibrium(const ContactLaw &law, const EquilibriumSettings &s)
-    : law_(law), settings_(s), debug_(std::getenv("PSCREEP_DEBUG_EQUILIBRIUM") != nullptr)
+    : law_(law), settings_(s), energy_(law, s.skin)
   {}
+
+  QuasiStaticEquilibrium::~QuasiStaticEquilibrium() = default;
+
+  std::string QuasiStaticEquilibrium::linear_solver_name(unsigned int n_dofs) const
+  {
+    return create_linear_solver(settings_.linear_solver, n_dofs)->name();
+  }
 
   EquilibriumReport QuasiStaticEquilibrium::solve_strain_controlled(SpherePack &pack,
                                                                     const ContactMemoryMap &memory)
@@ -78,273 +121,278 @@ namespace pscreep
     return solve(pack, memory, true, p_c);
   }
 
-  void QuasiStaticEquilibrium::setup_candidates(const SpherePack &pack, const ContactMemoryMap &memory)
+  EquilibriumReport QuasiStaticEquilibrium::relax_strain_controlled(SpherePack &pack, const ContactMemoryMap &memory,
+                                                                    double force_target, unsigned int max_iterations)
   {
-    const unsigned int n = pack.size();
-    const double skin = settings_.skin * pack.mean_radius();
-    std::vector<std::vector<unsigned int>> partners(n);
-    for (const auto &p : CellList(pack, skin).close_pairs()) partners[p.first].push_back(p.second);
-    std::vector<std::uint64_t> pattern;
-    candidates_.clear();
-    auto add = [&](unsigned int i, unsigned int j) {
-      const ContactMemory *m = memory.find(i, j);
-      candidates_.push_back({i, j, m ? *m : memory.new_contact(pack, i, j, law_)});
-      pattern.push_back(ContactMemoryMap::key(i, j));
-    };
-    for (unsigned int i = 0; i < n; ++i)
-      {
-        for (unsigned int j : partners[i]) add(i, j);
-        for (unsigned int w = 0; w < n_walls; ++w)
-          if (wall_distance(pack, i, w, nullptr) < pack.radius[i] + skin) add(i, n + w);
-      }
-    if (pattern != pattern_) pattern_changed_ = true;  // cleared once analysed
-    pattern_.swap(pattern);
-    built_at_ = pack.position;
-    built_box_ = pack.box_side;
+    energy_.rebuild(pack, memory);
+    const FireReport fire = fire_relax(energy_, pack, memory, false, 0., force_target, max_iterations);
+    EquilibriumReport report;
+    report.relaxation_iterations = fire.iterations;
+    report.max_unbalanced_force = fire.max_unbalanced_force;
+    finish(pack, false, 0., report);
+    return report;
   }
 
-  bool QuasiStaticEquilibrium::candidates_stale(const SpherePack &pack) const
+  EquilibriumReport QuasiStaticEquilibrium::solve(SpherePack &pack, const ContactMemoryMap &memory, bool stress,
+                                                  double p_c)
   {
-    const double half_skin = 0.5 * settings_.skin * pack.mean_radius();
-    const double box_move = std::abs(pack.box_side - built_box_);
-    for (std::size_t i = 0; i < pack.size(); ++i)
-      if ((pack.position[i] - built_at_[i]).norm() + box_move > half_skin) return true;
-    return false;
-  }
-
-  double QuasiStaticEquilibrium::assemble(const SpherePack &pack, bool stress, double p_c,
-                                          Eigen::VectorXd *g, bool full_hessian, bool with_hessian)
-  {
-    const unsigned int n = pack.size();
-    const unsigned int L_dof = 3 * n, n_dofs = 3 * n + (stress ? 1 : 0);
-    std::vector<Eigen::Triplet<double>> t;
-    if (with_hessian) t.reserve(candidates_.size() * 36 + n_dofs);
-    if (g) g->setZero(n_dofs);
-    double energy = 0.;
-    for (const Candidate &c : candidates_)
-      {
-        const bool wall = c.j >= n;
-        Eigen::Vector3d normal;
-        double d;
-        if (wall)
-          d = wall_distance(pack, c.i, c.j - n, &normal);
-        else
-          {
-            const Eigen::Vector3d dx = pack.position[c.j] - pack.position[c.i];
-            d = dx.norm();
-            normal = dx / d;
-          }
-        const double E_star = wall ? law_.E_grain_wall : law_.E_grain_grain;
-        const double r_ij = wall ? digby::equivalent_radius_wall(pack.radius[c.i])
-                                 : digby::equivalent_radius(pack.radius[c.i], pack.radius[c.j]);
-        const double approach = c.memory.h0 - d;
-        double N = 0., k = 0.;
-        if (approach > 0.)
-          {
-            const digby::ContactState s = digby::state_from_approach(E_star, r_ij, c.memory.a0, approach);
-            N = s.force;
-            k = s.stiffness;
-            energy += digby::elastic_energy(E_star, r_ij, c.memory.a0, approach);
-          }
-        if (wall)
-          {
-            const unsigned int axis = (c.j - n) / 2, dof = 3 * c.i + axis;
-            const bool upper = (c.j - n) % 2 == 1;
-            if (g)
-              {
-                (*g)[dof] += upper ? N : -N;
-                if (upper && stress) (*g)[L_dof] -= N;
-              }
-            if (with_hessian)
-              {
-                t.emplace_back(dof, dof, k);
-                if (upper && stress)
-                  {
-                    t.emplace_back(L_dof, L_dof, k);
-                    t.emplace_back(dof, L_dof, -k);
-                    t.emplace_back(L_dof, dof, -k);
-                  }
-              }
-            continue;
-          }
-        if (g)
-          {
-            g->segment<3>(3 * c.i) += N * normal;
-            g->segment<3>(3 * c.j) -= N * normal;
-          }
-        if (with_hessian)
-          {
-            const Eigen::Matrix3d nn = normal * normal.transpose();
-            Eigen::Matrix3d K = k * nn;
-            if (full_hessian && N > 0.) K -= (N / d) * (Eigen::Matrix3d::Identity() - nn);
-            for (int a = 0; a < 3; ++a)
-              for (int b = 0; b < 3; ++b)
-                {
-                  t.emplace_back(3 * c.i + a, 3 * c.i + b, K(a, b));
-                  t.emplace_back(3 * c.j + a, 3 * c.j + b, K(a, b));
-                  t.emplace_back(3 * c.i + a, 3 * c.j + b, -K(a, b));
-                  t.emplace_back(3 * c.j + a, 3 * c.i + b, -K(a, b));
-                }
-          }
-      }
-    if (stress)
-      {
-        const double L = pack.box_side;
-        energy += p_c * L * L * L;
-        if (g) (*g)[L_dof] += 3. * p_c * L * L;
-        if (with_hessian) t.emplace_back(L_dof, L_dof, 6. * p_c * L);
-      }
-    if (with_hessian)
-      {
-        // A shift of 1e-9 of the largest contact stiffness on every unknown: rattlers stay put
-        // instead of making the matrix singular; negligible for spheres in contact.
-        double k_max = 0.;
-        for (const auto &e : t)
-          if (e.row() == e.col()) k_max = std::max(k_max, e.value());
-        const double shift = std::max(1e-9 * k_max, 1e-30);
-        stiffness_scale_ = std::max(k_max, 1e-30);
-        for (unsigned int i = 0; i < n_dofs; ++i) t.emplace_back(i, i, shift);
-        hessian_.resize(n_dofs, n_dofs);
-        hessian_.setFromTriplets(t.begin(), t.end());
-      }
-    return energy;
-  }
-
-  bool QuasiStaticEquilibrium::newton_direction(const Eigen::VectorXd &g, Eigen::VectorXd &step,
-                                                double mu)
-  {
-    if (pattern_changed_)
-      {
-        ldlt_.analyzePattern(hessian_);
-        pattern_changed_ = false;
-      }
-    ldlt_.setShift(mu);
-    ldlt_.factorize(hessian_);
-    if (ldlt_.info() != Eigen::Success) return false;
-    if (!(ldlt_.vectorD().array() > 0.).all()) return false;  // indefinite
-    step = -ldlt_.solve(g);
-    return ldlt_.info() == Eigen::Success && step.allFinite();
-  }
-
-  EquilibriumReport QuasiStaticEquilibrium::solve(SpherePack &pack, const ContactMemoryMap &memory,
-                                                  bool stress, double p_c)
-  {
-    const unsigned int n = pack.size();
-    if (stress != analyzed_stress_) pattern_.clear();  // different number of unknowns
-    analyzed_stress_ = stress;
-    shift_ = 0.;  // every solve starts afresh: the result depends only on the inputs (restarts)
-    setup_candidates(pack, memory);
-    const double max_move = settings_.max_displacement * pack.min_radius();
     EquilibriumReport report;
     report.stress_controlled = stress;
     report.target_pressure = p_c;
+    last_shift_ = 0.;
+    // A fresh neighbour list: every solve depends only on its inputs (bitwise restarts).
+    energy_.rebuild(pack, memory);
+    if (settings_.relaxation) relax(pack, memory, stress, p_c, report);
+    newton(pack, memory, stress, p_c, report);
+    finish(pack, stress, p_c, report);
+    return report;
+  }
 
+  double QuasiStaticEquilibrium::handover_force(const SpherePack &pack, bool stress, double p_c) const
+  {
+    double p = p_c;
+    if (!stress)
+      {
+        double sum = 0.;
+        for (double f : energy_.wall_forces()) sum += f;
+        p = sum / (6. * pack.box_side * pack.box_side);
+      }
+    const double r = pack.mean_radius();
+    return std::max(settings_.force_tolerance, settings_.handover * p * r * r);
+  }
+
+  void QuasiStaticEquilibrium::relax(SpherePack &pack, const ContactMemoryMap &memory, bool stress, double p_c,
+                                     EquilibriumReport &report)
+  {
+    energy_.evaluate(pack, false);
+    const FireReport fire = fire_relax(energy_, pack, memory, stress, p_c, handover_force(pack, stress, p_c),
+                                       settings_.max_relaxation_iterations);
+    report.relaxation_iterations += fire.iterations;
+  }
+
+  bool QuasiStaticEquilibrium::converged(const Eigen::VectorXd &g, unsigned int n, bool stress,
+                                         EquilibriumReport &report) const
+  {
+    double sphere = 0.;
+    for (unsigned int i = 0; i < n; ++i) sphere = std::max(sphere, g.segment<3>(3 * i).norm());
+    report.max_unbalanced_force = sphere;
+    report.box_force_residual = stress ? std::abs(g[3 * n]) : 0.;
+    return sphere <= settings_.force_tolerance && report.box_force_residual <= settings_.force_tolerance;
+  }
+
+  void QuasiStaticEquilibrium::newton(SpherePack &pack, const ContactMemoryMap &memory, bool stress, double p_c,
+                                      EquilibriumReport &report)
+  {
+    const unsigned int n = pack.size();
     Eigen::VectorXd g, step;
-    auto residuals = [&](const Eigen::VectorXd &grad, double &sphere, double &box) {
-      sphere = 0.;
-      for (unsigned int i = 0; i < n; ++i) sphere = std::max(sphere, grad.segment<3>(3 * i).norm());
-      box = stress ? std::abs(grad[3 * n]) : 0.;
-    };
-    auto move = [&](SpherePack &p, const SpherePack &from, const Eigen::VectorXd &dx, double alpha) {
-      for (unsigned int i = 0; i < n; ++i) p.position[i] = from.position[i] + alpha * dx.segment<3>(3 * i);
-      if (stress) p.box_side = from.box_side + alpha * dx[3 * n];
-    };
-
     for (unsigned int it = 0;; ++it)
       {
-        double energy = assemble(pack, stress, p_c, &g, true, true);
-        residuals(g, report.max_unbalanced_force, report.box_force_residual);
-        report.iterations = it;
-        if (report.max_unbalanced_force <= settings_.force_tolerance &&
-            report.box_force_residual <= settings_.force_tolerance)
-          break;
+        energy_.evaluate(pack, true);
+        const double energy = energy_.energy(pack, stress, p_c);
+        energy_.gradient(pack, stress, p_c, g);
+        if (converged(g, n, stress, report)) return;
         if (it >= settings_.max_iterations)
           {
-            total_iterations_ += it;
-            if (stress) report.box_side = pack.box_side;
+            total_iterations_ += report.iterations;
             std::ostringstream m;
             m << "equilibrium (" << (stress ? "stress" : "strain") << " control) not reached in " << it
-              << " iterations: max unbalanced force " << report.max_unbalanced_force
+              << " Newton iterations: max unbalanced force " << report.max_unbalanced_force
               << " N, box force residual " << report.box_force_residual << " N > tolerance "
               << settings_.force_tolerance
               << " N; raise 'Equilibrium/Maximum iterations', loosen 'Equilibrium/Force tolerance' "
                  "or use smaller load increments";
             throw ConvergenceError(m.str());
           }
-        // Newton direction with the full Hessian; where it is indefinite, shift it by
-        // mu I (mu grown tenfold until the LDL^T factorisation is positive definite: a
-        // Levenberg-Marquardt / trust-region step), then remember mu/10 for the next step.
-        if (!newton_direction(g, step, 0.))
+        ++report.iterations;
+        newton_direction(pack, stress, p_c, g, step, report);
+        limit_step(pack, stress, step);
+        if (!line_search(pack, memory, stress, p_c, g, step, energy))
           {
-            ++report.shifted_steps;
-            double mu = std::max(shift_, 1e-8 * stiffness_scale_);
-            while (!newton_direction(g, step, mu))
-              {
-                mu *= 10.;
-                if (mu > 1e3 * stiffness_scale_)
-                  throw ConvergenceError("equilibrium: the shifted Hessian could not be factorised; "
-                                         "the pack may have lost all contacts (check the pressures)");
-              }
-            shift_ = 0.1 * mu;
-          }
-        else
-          shift_ *= 0.1;
-        if (debug_)
-          std::cerr << "  it " << it << " E " << energy << " res " << report.max_unbalanced_force << " box "
-                    << report.box_force_residual << " shift " << shift_ << "\n";
-        // Cap the step: no sphere moves farther than max_move relative to the affine motion
-        // the box change imposes, and the box side changes by at most max_move per grain
-        // across the box.
-        const double dL = stress ? step[3 * n] : 0.;
-        double largest = 0.;
-        for (unsigned int i = 0; i < n; ++i)
-          largest = std::max(largest, (step.segment<3>(3 * i) - pack.position[i] * (dL / pack.box_side)).norm());
-        double scale = largest > max_move ? max_move / largest : 1.;
-        const double box_cap = max_move * std::max(1., pack.box_side / (2. * pack.mean_radius()));
-        if (std::abs(dL) > box_cap) scale = std::min(scale, box_cap / std::abs(dL));
-        step *= scale;
-
-        // Backtracking (Armijo) line search on the energy; near the solution the decrease
-        // drops below round-off and the Newton step is taken as it is.
-        const SpherePack start = pack;
-        const double slope = g.dot(step);
-        const double roundoff = 1e-13 * std::abs(energy) + 1e-300;
-        double alpha = 1.;
-        bool accepted = false;
-        for (int ls = 0; ls < 40 && !accepted; ++ls, alpha *= 0.5)
-          {
-            move(pack, start, step, alpha);
-            if (candidates_stale(pack)) setup_candidates(pack, memory);
-            const double trial = assemble(pack, stress, p_c, nullptr, false, false);
-            accepted = trial <= energy + 1e-4 * alpha * slope || std::abs(alpha * slope) < roundoff;
-          }
-        if (debug_)
-          std::cerr << "    alpha " << 2. * alpha << " scale " << scale << " largest " << largest << "\n";
-        if (!accepted)
-          {
-            total_iterations_ += it;
-            pack = start;
+            total_iterations_ += report.iterations;
             throw ConvergenceError("equilibrium: line search failed (no decrease of the energy along "
                                    "the Newton direction); use smaller load increments");
           }
       }
-    total_iterations_ += report.iterations;
+  }
 
-    // Wall pressures from the converged forces.
-    double wall_force[n_walls] = {0., 0., 0., 0., 0., 0.};
-    for (const Candidate &c : candidates_)
-      if (c.j >= n)
+  namespace
+  {
+    double next_shift(double mu, double scale) { return mu == 0. ? 1e-8 * scale : 10. * mu; }
+
+    /// Factorises H + mu I from mu = `mu_start`, growing mu (0, then 1e-8 scale, tenfold) until
+    /// the factorisation is positive definite (Levenberg-Marquardt); returns the mu used.
+    double factorize_shifted(NewtonLinearSolver &solver, const Eigen::SparseMatrix<double> &H, double scale,
+                             bool new_pattern, double mu_start, unsigned int &factorizations, double hint = 0.)
+    {
+      for (double mu = mu_start; mu <= 1e3 * scale; mu = next_shift(mu, scale))
         {
-          const double d = wall_distance(pack, c.i, c.j - n, nullptr);
-          const double r_ij = digby::equivalent_radius_wall(pack.radius[c.i]);
-          wall_force[c.j - n] += digby::contact_force(law_.E_grain_wall, r_ij, c.memory.a0, c.memory.h0 - d);
+          ++factorizations;
+          if (solver.factorize(H, mu, new_pattern)) return mu;
+          new_pattern = false;
+          if (mu == 0. && hint > 1e-8 * scale) mu = hint / 10.;  // next_shift makes it the hint
         }
-    const double area = pack.box_side * pack.box_side;
+      throw ConvergenceError("equilibrium: the shifted Hessian could not be factorised; "
+                             "the pack may have lost all contacts (check the pressures)");
+    }
+  }  // namespace
+
+  void QuasiStaticEquilibrium::ensure_solver(unsigned int n_dofs)
+  {
+    if (!solver_ || solver_->name() != linear_solver_name(n_dofs))
+      {
+        solver_ = create_linear_solver(settings_.linear_solver, n_dofs);
+        factorized_pattern_ = ~0ul;
+      }
+  }
+
+  void QuasiStaticEquilibrium::newton_direction(const SpherePack &pack, bool stress, double p_c,
+                                                const Eigen::VectorXd &g, Eigen::VectorXd &step,
+                                                EquilibriumReport &report)
+  {
+    const Eigen::SparseMatrix<double> &H = energy_.hessian(pack, stress, p_c, true);
+    ensure_solver(H.rows());
+    const unsigned long pattern = energy_.pattern_version() * 2 + (stress ? 1 : 0);
+    const bool new_pattern = pattern != factorized_pattern_;
+    factorized_pattern_ = pattern;
+    // Unshifted first; if indefinite, start from a tenth of the last shift that worked
+    // (consecutive iterations of a rearranging pack need similar shifts).
+    double mu = 0.;
+    for (bool first = true;; first = false)
+      {
+        mu = factorize_shifted(*solver_, H, energy_.stiffness_scale(), new_pattern && first, mu,
+                               report.factorizations, first ? last_shift_ : 0.);
+        if (solver_->solve(-g, step)) break;
+        // An iterative solve met negative curvature that the preconditioner did not reveal.
+        mu = next_shift(mu, energy_.stiffness_scale());
+      }
+    last_shift_ = 0.1 * mu;
+    if (mu > 0.) ++report.shifted_steps;
+  }
+
+  void QuasiStaticEquilibrium::limit_step(const SpherePack &pack, bool stress, Eigen::VectorXd &step) const
+  {
+    const unsigned int n = pack.size();
+    const double max_move = settings_.max_displacement * pack.min_radius();
+    const double dL = stress ? step[3 * n] : 0.;
+    double largest = 0.;
+    for (unsigned int i = 0; i < n; ++i)
+      largest = std::max(largest, (step.segment<3>(3 * i) - pack.position[i] * (dL / pack.box_side)).norm());
+    double scale = largest > max_move ? max_move / largest : 1.;
+    const double box_cap = max_move * std::max(1., pack.box_side / (2. * pack.mean_radius()));
+    if (std::abs(dL) > box_cap) scale = std::min(scale, box_cap / std::abs(dL));
+    step *= scale;
+  }
+
+  bool QuasiStaticEquilibrium::line_search(SpherePack &pack, const ContactMemoryMap &memory, bool stress,
+                                           double p_c, const Eigen::VectorXd &g, const Eigen::VectorXd &step,
+                                           double energy)
+  {
+    const unsigned int n = pack.size();
+    const SpherePack start = pack;
+    const double slope = g.dot(step);
+    // Near the solution the decrease drops below round-off: the Newton step is then taken.
+    const double roundoff = 1e-13 * std::abs(energy) + 1e-300;
+    double alpha = 1.;
+    for (int ls = 0; ls < 40; ++ls, alpha *= 0.5)
+      {
+        for (unsigned int i = 0; i < n; ++i) pack.position[i] = start.position[i] + alpha * step.segment<3>(3 * i);
+        if (stress) pack.box_side = start.box_side + alpha * step[3 * n];
+        energy_.update(pack, memory);
+        energy_.evaluate(pack, true);
+        const double trial = energy_.energy(pack, stress, p_c);
+        if (trial <= energy + 1e-4 * alpha * slope || std::abs(alpha * slope) < roundoff) return true;
+      }
+    pack = start;
+    return false;
+  }
+
+  void QuasiStaticEquilibrium::finish(const SpherePack &pack, bool stress, double p_c, EquilibriumReport &report)
+  {
+    total_iterations_ += report.iterations;
     double sum = 0.;
-    for (double f : wall_force) sum += f;
-    report.pressure = sum / (2. * 3. * area);
+    for (double f : energy_.wall_forces()) sum += f;
+    report.pressure = sum / (6. * pack.box_side * pack.box_side);
     report.box_side = pack.box_side;
     if (stress) report.pressure_error = std::abs(report.pressure - p_c) / p_c;
+  }
+
+  void QuasiStaticEquilibrium::set_reference_state(const SpherePack &pack, const ContactMemoryMap &memory,
+                                                   double p_c)
+  {
+    if (!reference_) reference_ = std::make_unique<Reference>(law_, settings_.skin);
+    Reference &ref = *reference_;
+    ref.pack = pack;
+    ref.p_c = p_c;
+    ref.valid = false;
+    if (settings_.chord_steps == 0) return;
+    ref.energy.rebuild(pack, memory);
+    ref.energy.evaluate(pack, false);
+    const Eigen::SparseMatrix<double> &H = ref.energy.hessian(pack, true, p_c, true);
+    ref.solver = create_linear_solver(settings_.linear_solver, H.rows());
+    unsigned int factorizations = 0;
+    try
+      {
+        factorize_shifted(*ref.solver, H, ref.energy.stiffness_scale(), true, 0., factorizations);
+        ref.valid = true;
+      }
+    catch (const ConvergenceError &)
+      {
+        // No predictor from this state: the stages fall back to Newton.
+      }
+  }
+
+  bool QuasiStaticEquilibrium::chord(SpherePack &pack, const ContactMemoryMap &memory, EquilibriumReport &report,
+                                     double &initial, double &reached)
+  {
+    const unsigned int n = pack.size();
+    Eigen::VectorXd g, step;
+    energy_.evaluate(pack, false);
+    energy_.gradient(pack, true, reference_->p_c, g);
+    if (converged(g, n, true, report)) return true;
+    double residual = std::max(report.max_unbalanced_force, report.box_force_residual);
+    initial = reached = residual;
+    for (unsigned int k = 0; k < settings_.chord_steps; ++k)
+      {
+        if (!reference_->solver->solve(-g, step)) return false;
+        ++report.iterations;
+        limit_step(pack, true, step);
+        for (unsigned int i = 0; i < n; ++i) pack.position[i] += step.segment<3>(3 * i);
+        pack.box_side += step[3 * n];
+        energy_.update(pack, memory);
+        energy_.evaluate(pack, false);
+        energy_.gradient(pack, true, reference_->p_c, g);
+        if (converged(g, n, true, report)) return true;
+        const double next = std::max(report.max_unbalanced_force, report.box_force_residual);
+        reached = next;
+        if (!(next < 0.25 * residual)) return false;  // stalls: Newton takes over
+        residual = next;
+      }
+    return false;
+  }
+
+  EquilibriumReport QuasiStaticEquilibrium::solve_from_reference(SpherePack &pack, const ContactMemoryMap &memory)
+  {
+    if (!reference_) throw std::logic_error("QuasiStaticEquilibrium::solve_from_reference without a reference");
+    const double p_c = reference_->p_c;
+    pack = reference_->pack;
+    if (!reference_->valid) return solve(pack, memory, true, p_c);
+    EquilibriumReport report;
+    report.stress_controlled = true;
+    report.target_pressure = p_c;
+    energy_.rebuild(pack, memory);
+    double initial = 0., reached = 0.;
+    if (!chord(pack, memory, report, initial, reached))
+      {
+        // The chord steps stalled: Newton from their last iterate, or from the reference
+        // state if they made things worse.
+        if (!(reached < initial))
+          {
+            pack = reference_->pack;
+            energy_.rebuild(pack, memory);
+          }
+        newton(pack, memory, true, p_c, report);
+      }
+    finish(pack, true, p_c, report);
     return report;
   }
 }  // namespace pscreep

@@ -1,20 +1,23 @@
-// Quasi-static mechanical equilibrium of a frictionless sphere pack (design notes, DEM):
-// the contact forces derive from a potential, so equilibrium is a minimum of
+// Quasi-static mechanical equilibrium of a frictionless sphere pack. The contact forces
+// derive from a potential, so equilibrium is a minimum of
 //   strain control (box side L given):          U(x)
 //   stress control (isostatic cube, p_c given): U(x, L) + p_c L^3   (L is an unknown)
-// found by Newton's method on the sparse Hessian with a backtracking line search on that
-// energy. Where the Hessian (pair block k_n n n^T - (N/d)(I - n n^T)) is indefinite, it is
-// shifted by mu I (Levenberg-Marquardt, mu grown until LDL^T is positive). A tiny diagonal shift keeps
-// rattlers (no or too few contacts) from making the matrix singular.
+// (PackEnergy). A solve runs, each step only when it is needed:
+//   1. FIRE relaxation while the state is far from equilibrium (rearrangement);
+//   2. Newton on the sparse Hessian (NewtonLinearSolver: CHOLMOD, LDL^T or PCG), shifted by
+//      mu I where it is indefinite (Levenberg-Marquardt), with a capped step and a
+//      backtracking line search on the energy.
+// For creep stages, a reference state keeps its factorised Hessian: the stage starts with the
+// first-order predictor dx = -H0^-1 g (g: the force imbalance the dissolution caused) and chord
+// steps with the same factorisation; Newton takes over only if they stall.
 #pragma once
 
-#include "contacts.h"
+#include "fire_relaxation.h"
+#include "linear_solver.h"
+#include "pack_energy.h"
 
-#include <Eigen/SparseCholesky>
-#include <Eigen/SparseCore>
-
+#include <memory>
 #include <string>
-#include <vector>
 
 namespace dealii { class ParameterHandler; }
 
@@ -24,9 +27,14 @@ namespace pscreep
   struct EquilibriumSettings
   {
     double force_tolerance = 1e-6;   // N: max unbalanced force per sphere (and on the box)
-    unsigned int max_iterations = 1000;
+    unsigned int max_iterations = 1000;  // Newton iterations per solve
     double skin = 0.1;               // Verlet skin of the neighbour list, in mean radii
     double max_displacement = 0.25;  // largest move of a sphere per Newton step, in min radii
+    bool relaxation = true;          // FIRE before Newton far from equilibrium
+    double handover = 1e-3;          // FIRE hands over to Newton below handover * p r_mean^2
+    unsigned int max_relaxation_iterations = 200000;
+    unsigned int chord_steps = 4;    // chord steps with the reference factorisation (creep)
+    LinearSolverSettings linear_solver;
 
     static void declare_parameters(dealii::ParameterHandler &prm);
     void parse_parameters(dealii::ParameterHandler &prm);
@@ -36,8 +44,10 @@ namespace pscreep
   struct EquilibriumReport
   {
     bool stress_controlled = false;
-    unsigned int iterations = 0;
-    unsigned int shifted_steps = 0;  // steps where the Hessian was indefinite and shifted
+    unsigned int iterations = 0;          // Newton and chord iterations (linear solves)
+    unsigned int relaxation_iterations = 0;  // FIRE iterations
+    unsigned int factorizations = 0;
+    unsigned int shifted_steps = 0;       // steps where the Hessian was indefinite and shifted
     double max_unbalanced_force = 0.;     // N, max over spheres of |sum of contact forces|
     double box_force_residual = 0.;       // N, d(U + p_c L^3)/dL (stress control)
     double box_side = 0.;                 // L, m
@@ -51,45 +61,63 @@ namespace pscreep
   {
   public:
     QuasiStaticEquilibrium(const ContactLaw &law, const EquilibriumSettings &settings);
+    ~QuasiStaticEquilibrium();
 
     /// Moves the spheres of `pack` to equilibrium in its box (L fixed).
     EquilibriumReport solve_strain_controlled(SpherePack &pack, const ContactMemoryMap &memory);
     /// Moves the spheres and the box side L to equilibrium under the confining pressure p_c.
     EquilibriumReport solve_stress_controlled(SpherePack &pack, const ContactMemoryMap &memory,
                                               double confining_pressure);
+    /// FIRE alone, under strain control, to `force_target` within `max_iterations` (loose
+    /// states that need not be exact equilibria). Returns the state reached.
+    EquilibriumReport relax_strain_controlled(SpherePack &pack, const ContactMemoryMap &memory,
+                                              double force_target, unsigned int max_iterations);
+
+    /// Keeps the factorised Hessian of the equilibrium (`pack`, `memory`) at p_c as the
+    /// reference of later stress-controlled solves that start from this pack.
+    void set_reference_state(const SpherePack &pack, const ContactMemoryMap &memory, double confining_pressure);
+    /// The equilibrium for `memory` (a changed dissolution state), starting from the
+    /// reference pack with the predictor and chord steps, then Newton if needed.
+    EquilibriumReport solve_from_reference(SpherePack &pack, const ContactMemoryMap &memory);
 
     const ContactLaw &law() const { return law_; }
     const EquilibriumSettings &settings() const { return settings_; }
     unsigned long total_iterations() const { return total_iterations_; }
+    std::string linear_solver_name(unsigned int n_dofs) const;
 
   private:
-    struct Candidate
-    {
-      unsigned int i, j;  // j >= n: wall j - n
-      ContactMemory memory;
-    };
     ContactLaw law_;
     EquilibriumSettings settings_;
     unsigned long total_iterations_ = 0;
+    PackEnergy energy_;
+    std::unique_ptr<NewtonLinearSolver> solver_;
+    unsigned long factorized_pattern_ = ~0ul;
+    double last_shift_ = 0.;  // Levenberg-Marquardt memory within one solve
 
-    // Neighbour list (pairs closer than r_i + r_j + skin) and where it was built.
-    std::vector<Candidate> candidates_;
-    std::vector<std::uint64_t> pattern_;  // keys of the candidates: the sparsity pattern
-    std::vector<Eigen::Vector3d> built_at_;
-    double built_box_ = 0.;
-    bool pattern_changed_ = true;
-    bool analyzed_stress_ = false;
-    Eigen::SparseMatrix<double> hessian_;
-    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt_;
+    struct Reference;
+    std::unique_ptr<Reference> reference_;
 
     EquilibriumReport solve(SpherePack &pack, const ContactMemoryMap &memory, bool stress, double p_c);
-    void setup_candidates(const SpherePack &pack, const ContactMemoryMap &memory);
-    bool candidates_stale(const SpherePack &pack) const;
-    /// Energy; with `g` its gradient; with `hessian` the (full or semi-definite) Hessian.
-    double assemble(const SpherePack &pack, bool stress, double p_c, Eigen::VectorXd *g,
-                    bool full_hessian, bool with_hessian);
-    bool newton_direction(const Eigen::VectorXd &g, Eigen::VectorXd &step, double mu);
-    double shift_ = 0., stiffness_scale_ = 1.;
-    bool debug_ = false;
+    void relax(SpherePack &pack, const ContactMemoryMap &memory, bool stress, double p_c, EquilibriumReport &report);
+    void newton(SpherePack &pack, const ContactMemoryMap &memory, bool stress, double p_c, EquilibriumReport &report);
+    /// Predictor and chord steps with the reference factorisation; true when converged.
+    /// `initial`, `reached`: the residual (N) before and after.
+    bool chord(SpherePack &pack, const ContactMemoryMap &memory, EquilibriumReport &report, double &initial,
+               double &reached);
+    /// Residuals of the last evaluation into `report`; true when converged.
+    bool converged(const Eigen::VectorXd &g, unsigned int n, bool stress, EquilibriumReport &report) const;
+    /// The Newton step -(H + mu I)^-1 g, mu grown tenfold from 0 until the factorisation is
+    /// positive definite; throws ConvergenceError if no shift helps.
+    void newton_direction(const SpherePack &pack, bool stress, double p_c, const Eigen::VectorXd &g,
+                          Eigen::VectorXd &step, EquilibriumReport &report);
+    /// Shortens `step` so that no sphere moves farther than the maximum displacement relative
+    /// to the affine motion of the box, and L by as much per grain across the box.
+    void limit_step(const SpherePack &pack, bool stress, Eigen::VectorXd &step) const;
+    /// Backtracking Armijo search along `step` from `pack`; false if the energy never decreased.
+    bool line_search(SpherePack &pack, const ContactMemoryMap &memory, bool stress, double p_c,
+                     const Eigen::VectorXd &g, const Eigen::VectorXd &step, double energy);
+    void finish(const SpherePack &pack, bool stress, double p_c, EquilibriumReport &report);
+    double handover_force(const SpherePack &pack, bool stress, double p_c) const;
+    void ensure_solver(unsigned int n_dofs);
   };
 }  // namespace pscreep

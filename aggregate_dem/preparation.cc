@@ -23,8 +23,8 @@ namespace pscreep
                   "The pack counts as jammed when the equilibrium wall pressure exceeds this.");
     declare_entry(prm, "Jamming force tolerance", 1e-4, Double(), "N",
                   "Equilibrium tolerance of the increments before jamming (loose states).");
-    declare_entry(prm, "Jamming iterations per increment", "30", Integer(1), "-",
-                  "Newton iterations an increment of the loose cloud may relax before the next one.");
+    declare_entry(prm, "Jamming iterations per increment", "5000", Integer(1, 10000000), "-",
+                  "FIRE iterations an increment of the loose cloud may relax before the next one.");
     declare_entry(prm, "Maximum pressure", 120e6, Double(), "Pa", "p_max of the compress/unload cycles (Hertz contacts).");
     declare_entry(prm, "Unload pressure", 1e6, Double(), "Pa",
                   "'About zero': the cycles unload to this pressure; its contact radii become a0.");
@@ -74,10 +74,12 @@ namespace pscreep
     nlohmann::json path = nlohmann::json::array();
     for (const auto &s : stages)
       path.push_back({{"stage", s.label}, {"pressure", s.pressure}, {"box_side", s.box_side},
-                      {"porosity", s.porosity}, {"iterations", s.iterations}, {"contacts", s.contacts}});
+                      {"porosity", s.porosity}, {"iterations", s.iterations},
+                      {"relaxation_iterations", s.relaxation_iterations}, {"contacts", s.contacts}});
     return {{"jamming_increments", jamming_increments},
             {"jammed_box_side", jammed_box_side},
             {"equilibrium_iterations", equilibrium_iterations},
+            {"relaxation_iterations", relaxation_iterations},
             {"flats_assigned_at_pressure", final_pressure},
             {"flats_assigned", flats_assigned},
             {"path", path}};
@@ -110,20 +112,20 @@ namespace pscreep
     s.iterations = rep.iterations;
     s.contacts = find_contacts(pack, memory, hertz_).size();
     result.stages.push_back(s);
+    s.relaxation_iterations = rep.relaxation_iterations;
     result.equilibrium_iterations += rep.iterations;
+    if (label != "jammed") result.relaxation_iterations += rep.relaxation_iterations;
     if (verbose_)
       std::cerr << "pscreep aggregate: preparation " << label << ": p = " << rep.pressure
                 << " Pa, porosity " << s.porosity << ", " << s.contacts << " contacts, "
-                << rep.iterations << " iterations\n";
+                << rep.iterations << " Newton + " << rep.relaxation_iterations << " FIRE iterations\n";
   }
 
   void PackPreparation::jam(SpherePack &pack, PreparationResult &result)
   {
     const ContactMemoryMap none(pack.size());
-    EquilibriumSettings loose = equilibrium_;
-    loose.force_tolerance = std::max(equilibrium_.force_tolerance, settings_.jamming_force_tolerance);
-    loose.max_iterations = settings_.jamming_iterations;
-    QuasiStaticEquilibrium eq(hertz_, loose);
+    QuasiStaticEquilibrium eq(hertz_, equilibrium_);
+    const double tolerance = std::max(equilibrium_.force_tolerance, settings_.jamming_force_tolerance);
     const double factor = 1. - settings_.jamming_strain_increment;
     for (unsigned int k = 1;; ++k)
       {
@@ -133,24 +135,14 @@ namespace pscreep
         for (auto &x : pack.position) x *= factor;  // affine: the walls carry the spheres along
         pack.box_side *= factor;
         // Loose states need not be exact: near jamming the relaxation of an increment is a
-        // long rearrangement, and the cycles that follow are exact equilibria anyway. So
-        // an increment relaxes for at most 'Jamming iterations per increment' iterations.
-        EquilibriumReport rep;
-        const unsigned long before = eq.total_iterations();
-        try
-          {
-            rep = eq.solve_strain_controlled(pack, none);
-          }
-        catch (const ConvergenceError &)
-          {
-            rep.iterations = loose.max_iterations;
-            rep.pressure = pack_statistics(pack, none, find_contacts(pack, none, hertz_)).pressure;
-          }
-        result.equilibrium_iterations += eq.total_iterations() - before;
+        // long rearrangement, and the cycles that follow are exact equilibria anyway. So an
+        // increment relaxes (FIRE) for at most 'Jamming iterations per increment'.
+        const EquilibriumReport rep =
+          eq.relax_strain_controlled(pack, none, tolerance, settings_.jamming_iterations);
+        result.relaxation_iterations += rep.relaxation_iterations;
         result.jamming_increments = k;
         if (rep.pressure > settings_.jamming_pressure)
           {
-            result.equilibrium_iterations -= rep.iterations;
             record("jammed", pack, none, rep, result);
             result.jammed_box_side = pack.box_side;
             return;

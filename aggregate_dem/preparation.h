@@ -1,6 +1,6 @@
 // Preparation of a pack (spec section 5, issue 5 section 3):
 //  1. jamming: from the loose cloud, the box shrinks by affine strain increments
-//     (positions scaled with the box, then strain-controlled equilibrium), as a slow
+//     (positions scaled with the box, then a strain-controlled FIRE relaxation), as a slow
 //     compression would, until the equilibrium pressure exceeds the jamming pressure;
 //  2. cycles: with Hertz contacts (a0 = 0), stress-controlled loading to p_max and unloading
 //     to the unload pressure, in equal pressure increments, twice;
@@ -26,7 +26,7 @@ namespace pscreep
     double jamming_strain_increment = 0.005;  // affine box strain per increment
     double jamming_pressure = 1e5;             // Pa: the pack counts as jammed above this
     double jamming_force_tolerance = 1e-4;     // N: equilibrium tolerance while still loose
-    unsigned int jamming_iterations = 30;      // Newton iterations per loose increment
+    unsigned int jamming_iterations = 5000;    // FIRE iterations per loose increment
     double max_pressure = 120e6;               // p_max, Pa
     double unload_pressure = 1e6;              // "about zero", Pa
     unsigned int cycles = 2;
@@ -43,14 +43,15 @@ namespace pscreep
   {
     std::string label;  // "jamming", "load 1", "unload 1", ...
     double pressure = 0., box_side = 0., porosity = 0.;
-    unsigned int iterations = 0, contacts = 0;
+    unsigned int iterations = 0, relaxation_iterations = 0, contacts = 0;
   };
 
   struct PreparationResult
   {
     std::vector<PreparationStage> stages;
     unsigned int jamming_increments = 0;
-    unsigned long equilibrium_iterations = 0;
+    unsigned long equilibrium_iterations = 0;  // Newton
+    unsigned long relaxation_iterations = 0;   // FIRE
     double jammed_box_side = 0.;  // m
     double final_pressure = 0.;   // Pa, of the state whose radii became a0
     unsigned int flats_assigned = 0;

@@ -6,3 +6,4 @@ pscreep_add_test(NAME aggregate_cli SOURCES test_aggregate_cli.cc LIBS pscreep_c
 add_dependencies(aggregate_cli pscreep)
 pscreep_add_test(NAME aggregate_creep SOURCES test_creep.cc LIBS pscreep_dem LABELS validation TIMEOUT 300)
 pscreep_add_test(NAME aggregate_bench SOURCES bench_aggregate.cc LIBS pscreep_dem LABELS bench TIMEOUT 1800)
+pscreep_add_test(NAME aggregate_equilibrium_solvers SOURCES test_equilibrium_solvers.cc LIBS pscreep_dem LABELS validation TIMEOUT 300)

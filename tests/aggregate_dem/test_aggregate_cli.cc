@@ -46,7 +46,9 @@ TEST(AggregateCli, PrepareCompactAndReload)
   EXPECT_EQ(s["dry_compaction"][0]["contacts"], 0);  // stress-free
   EXPECT_GT(s["dry_compaction"][3]["contacts"], 60);
   EXPECT_LT(s["dry_compaction"][3]["porosity"], s["dry_compaction"][1]["porosity"]);
-  EXPECT_NEAR(s["dry_compaction"][2]["pressure"].get<double>(), 80e6, 1.);
+  // The box residual (<= 1e-6 N) over 3 L^2 and the sphere residuals on the walls bound
+  // |p - p_c| by ~1e-6 p_c here.
+  EXPECT_NEAR(s["dry_compaction"][2]["pressure"].get<double>(), 80e6, 1e-6 * 80e6);
 
   // A second run from the saved pack reproduces the table bitwise.
   fs::remove_all("cli_reload");

@@ -12,6 +12,8 @@
 
 #include <cmath>
 #include <functional>
+#include <string>
+#include <tuple>
 
 using namespace pscreep;
 
@@ -104,18 +106,46 @@ namespace
   }
 }  // namespace
 
-class LatticeTest : public ::testing::TestWithParam<std::pair<double, double>>
-{};
+// (a0 grain-grain, a0 grain-wall), and the solver: a linear solver name, or "fire" for FIRE
+// alone down to the force tolerance (handover 0: Newton has nothing left to do).
+class LatticeTest : public ::testing::TestWithParam<std::tuple<std::pair<double, double>, std::string>>
+{
+protected:
+  EquilibriumSettings settings() const
+  {
+    EquilibriumSettings s;
+    const std::string solver = std::get<1>(GetParam());
+    if (solver == "fire")
+      s.handover = 0.;
+    else
+      {
+        s.relaxation = false;  // Newton alone, with this linear solver
+        s.linear_solver.method = solver;
+      }
+    return s;
+  }
+  void expect_solver_used(const EquilibriumReport &rep) const
+  {
+    if (std::get<1>(GetParam()) == "fire")
+      {
+        EXPECT_EQ(rep.iterations, 0u);
+        EXPECT_GT(rep.relaxation_iterations, 0u);
+      }
+    else
+      EXPECT_GT(rep.iterations, 0u);
+  }
+};
 
 TEST_P(LatticeTest, StrainControl)
 {
-  const auto [a0gg, a0gw] = GetParam();
+  const auto [a0gg, a0gw] = std::get<0>(GetParam());
   const double L = m * 2. * r * (1. - 6e-3);  // 0.6 % strain from touching full spheres
   Lattice lat(L, a0gg, a0gw);
   lat.pack.box_side = L;
-  QuasiStaticEquilibrium eq(lat.law, EquilibriumSettings());
+  QuasiStaticEquilibrium eq(lat.law, settings());
   const EquilibriumReport rep = eq.solve_strain_controlled(lat.pack, lat.memory);
   std::cout << rep.describe() << "\n";
+  expect_solver_used(rep);
   EXPECT_LE(rep.max_unbalanced_force, 1e-6);
   const double d = lat.spacing(L);
   const double N = lat.N_gg(d);
@@ -126,12 +156,13 @@ TEST_P(LatticeTest, StrainControl)
 
 TEST_P(LatticeTest, StressControl)
 {
-  const auto [a0gg, a0gw] = GetParam();
+  const auto [a0gg, a0gw] = std::get<0>(GetParam());
   const double p_c = 80e6;
   Lattice lat(m * 2. * r * (1. - 1e-3), a0gg, a0gw);
-  QuasiStaticEquilibrium eq(lat.law, EquilibriumSettings());
+  QuasiStaticEquilibrium eq(lat.law, settings());
   const EquilibriumReport rep = eq.solve_stress_controlled(lat.pack, lat.memory, p_c);
   std::cout << rep.describe() << "\n";
+  expect_solver_used(rep);
   EXPECT_LE(rep.max_unbalanced_force, 1e-6);
   EXPECT_LE(rep.box_force_residual, 1e-6);
   EXPECT_LT(rep.pressure_error, 1e-6);
@@ -145,4 +176,5 @@ TEST_P(LatticeTest, StressControl)
 }
 
 INSTANTIATE_TEST_SUITE_P(HertzAndDigby, LatticeTest,
-                         ::testing::Values(std::make_pair(0., 0.), std::make_pair(3e-6, 6e-6)));
+                         ::testing::Combine(::testing::Values(std::make_pair(0., 0.), std::make_pair(3e-6, 6e-6)),
+                                            ::testing::Values("cholmod", "ldlt", "pcg", "fire")));

@@ -1,0 +1,49 @@
+// The linear solve of a Newton step, (H + mu I) dx = -g, behind one interface, so that the
+// equilibrium solver does not care whether it is direct or iterative (and a distributed
+// backend can be added as one more implementation). H is given by its lower triangle.
+//  - "cholmod":  supernodal sparse Cholesky (CHOLMOD, METIS/AMD ordering chosen by CHOLMOD);
+//                the symbolic analysis is kept while the sparsity pattern is unchanged.
+//  - "ldlt":     Eigen's simplicial LDL^T (AMD); small packs, and the reference path.
+//  - "pcg":      conjugate gradients preconditioned by an incomplete Cholesky factorisation;
+//                for large packs. Negative curvature (p^T H p <= 0) reports the matrix as
+//                indefinite, exactly as a failed Cholesky does, so the caller shifts it.
+//  - "auto":     ldlt below 3000 unknowns (supernodes do not pay off there), cholmod up to
+//                `Iterative solver threshold` unknowns, pcg above.
+#pragma once
+
+#include <Eigen/SparseCore>
+
+#include <memory>
+#include <string>
+
+namespace pscreep
+{
+  class NewtonLinearSolver
+  {
+  public:
+    virtual ~NewtonLinearSolver() = default;
+    virtual std::string name() const = 0;
+    /// Prepares H + shift I (factorises or builds the preconditioner). `new_pattern`: the
+    /// sparsity pattern differs from the last call. False if H + shift I is not positive
+    /// definite (as far as the method can tell before solving).
+    virtual bool factorize(const Eigen::SparseMatrix<double> &H, double shift, bool new_pattern) = 0;
+    /// x = (H + shift I)^-1 b with the last factorisation. False on negative curvature or if
+    /// an iterative method did not converge.
+    virtual bool solve(const Eigen::VectorXd &b, Eigen::VectorXd &x) = 0;
+    /// Inner iterations of the last solve (1 for direct methods).
+    virtual unsigned int last_iterations() const { return 1; }
+  };
+
+  struct LinearSolverSettings
+  {
+    std::string method = "auto";               // auto | cholmod | ldlt | pcg
+    unsigned int direct_threshold = 3000;      // unknowns below which "auto" takes ldlt
+    unsigned int iterative_threshold = 600000; // unknowns above which "auto" takes pcg
+    double relative_tolerance = 1e-10;         // of pcg: |r| <= tol |b|
+    unsigned int max_iterations = 5000;        // of pcg
+  };
+
+  /// The solver of `settings.method` for a system of n_dofs unknowns.
+  std::unique_ptr<NewtonLinearSolver> create_linear_solver(const LinearSolverSettings &settings,
+                                                           unsigned int n_dofs);
+}  // namespace pscreep

@@ -1,0 +1,247 @@
+#include "pack_energy.h"
+
+#include "cell_list.h"
+#include "parallel.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace pscreep
+{
+  namespace
+  {
+    // Index of (a, b), a >= b, in the 6 lower entries of a 3x3 block, column by column.
+    constexpr int lower_index(int a, int b) { return b == 0 ? a : (b == 1 ? 2 + a : 5); }
+    constexpr std::size_t contact_grain = 256;  // contacts per parallel chunk
+  }  // namespace
+
+  PackEnergy::PackEnergy(const ContactLaw &law, double skin) : law_(law), skin_(skin) {}
+
+  void PackEnergy::rebuild(const SpherePack &pack, const ContactMemoryMap &memory)
+  {
+    const unsigned int n = pack.size();
+    const double skin = skin_ * pack.mean_radius();
+    std::vector<std::vector<unsigned int>> partners(n);
+    for (const auto &p : CellList(pack, skin).close_pairs()) partners[p.first].push_back(p.second);
+    std::vector<std::uint64_t> keys;
+    candidates_.clear();
+    auto add = [&](unsigned int i, unsigned int j) {
+      Candidate c;
+      c.i = i;
+      c.j = j;
+      c.wall = j >= n;
+      c.E_star = c.wall ? law_.E_grain_wall : law_.E_grain_grain;
+      c.r_ij = c.wall ? digby::equivalent_radius_wall(pack.radius[i])
+                      : digby::equivalent_radius(pack.radius[i], pack.radius[j]);
+      const ContactMemory *m = memory.find(i, j);
+      c.memory = m ? *m : memory.new_contact(pack, i, j, law_);
+      candidates_.push_back(c);
+      keys.push_back(ContactMemoryMap::key(i, j));
+    };
+    for (unsigned int i = 0; i < n; ++i)
+      {
+        for (unsigned int j : partners[i]) add(i, j);
+        for (unsigned int w = 0; w < n_walls; ++w)
+          if (wall_distance(pack, i, w, nullptr) < pack.radius[i] + skin) add(i, n + w);
+      }
+    if (keys != keys_ || hessian_.rows() == 0) ++pattern_version_;
+    keys_.swap(keys);
+    evaluations_.assign(candidates_.size(), Evaluation());
+    built_at_ = pack.position;
+    built_box_ = pack.box_side;
+  }
+
+  bool PackEnergy::stale(const SpherePack &pack) const
+  {
+    if (built_at_.size() != pack.size()) return true;
+    const double half_skin = 0.5 * skin_ * pack.mean_radius();
+    const double box_move = std::abs(pack.box_side - built_box_);
+    for (std::size_t i = 0; i < pack.size(); ++i)
+      if ((pack.position[i] - built_at_[i]).norm() + box_move > half_skin) return true;
+    return false;
+  }
+
+  void PackEnergy::update(const SpherePack &pack, const ContactMemoryMap &memory)
+  {
+    if (stale(pack)) rebuild(pack, memory);
+  }
+
+  void PackEnergy::evaluate(const SpherePack &pack, bool with_energy)
+  {
+    const unsigned int n = pack.size();
+    parallel_for(candidates_.size(), contact_grain, [&](std::size_t begin, std::size_t end) {
+      for (std::size_t k = begin; k < end; ++k)
+        {
+          const Candidate &c = candidates_[k];
+          Evaluation &e = evaluations_[k];
+          if (c.wall)
+            e.distance = wall_distance(pack, c.i, c.j - n, &e.normal);
+          else
+            {
+              const Eigen::Vector3d dx = pack.position[c.j] - pack.position[c.i];
+              e.distance = dx.norm();
+              e.normal = dx / e.distance;
+            }
+          const double approach = c.memory.h0 - e.distance;
+          e.force = e.stiffness = e.energy = 0.;
+          if (approach > 0.)
+            {
+              const digby::ContactState s = digby::state_from_approach(c.E_star, c.r_ij, c.memory.a0, approach);
+              e.force = s.force;
+              e.stiffness = s.stiffness;
+              if (with_energy) e.energy = digby::elastic_energy(c.E_star, c.r_ij, c.memory.a0, approach);
+            }
+        }
+    });
+  }
+
+  double PackEnergy::energy(const SpherePack &pack, bool stress, double p_c) const
+  {
+    double u = 0.;
+    for (const Evaluation &e : evaluations_) u += e.energy;
+    if (stress) u += p_c * std::pow(pack.box_side, 3);
+    return u;
+  }
+
+  void PackEnergy::gradient(const SpherePack &pack, bool stress, double p_c, Eigen::VectorXd &g) const
+  {
+    const unsigned int n = pack.size(), L_dof = 3 * n;
+    g.setZero(n_dofs(pack, stress));
+    for (std::size_t k = 0; k < candidates_.size(); ++k)
+      {
+        const Candidate &c = candidates_[k];
+        const Evaluation &e = evaluations_[k];
+        if (e.force == 0.) continue;
+        if (c.wall)
+          {
+            const unsigned int w = c.j - n, dof = 3 * c.i + w / 2;
+            const bool upper = w % 2 == 1;
+            g[dof] += upper ? e.force : -e.force;
+            if (upper && stress) g[L_dof] -= e.force;
+            continue;
+          }
+        g.segment<3>(3 * c.i) += e.force * e.normal;
+        g.segment<3>(3 * c.j) -= e.force * e.normal;
+      }
+    if (stress) g[L_dof] += 3. * p_c * pack.box_side * pack.box_side;
+  }
+
+  void PackEnergy::build_pattern(const SpherePack &pack, bool stress)
+  {
+    const unsigned int n = pack.size(), n_dofs = PackEnergy::n_dofs(pack, stress), L_dof = 3 * n;
+    std::vector<Eigen::Triplet<double>> t;
+    t.reserve(6 * n + 9 * candidates_.size() + 1);
+    for (unsigned int i = 0; i < n; ++i)
+      for (int b = 0; b < 3; ++b)
+        for (int a = b; a < 3; ++a) t.emplace_back(3 * i + a, 3 * i + b, 0.);
+    for (const Candidate &c : candidates_)
+      {
+        if (c.wall)
+          {
+            if (stress && (c.j - n) % 2 == 1) t.emplace_back(L_dof, 3 * c.i + (c.j - n) / 2, 0.);
+            continue;
+          }
+        for (int b = 0; b < 3; ++b)
+          for (int a = 0; a < 3; ++a) t.emplace_back(3 * c.j + a, 3 * c.i + b, 0.);
+      }
+    if (stress) t.emplace_back(L_dof, L_dof, 0.);
+    hessian_.resize(n_dofs, n_dofs);
+    hessian_.setFromTriplets(t.begin(), t.end());
+    hessian_.makeCompressed();
+
+    auto offset = [&](unsigned int row, unsigned int col) {
+      const int *rows = hessian_.innerIndexPtr();
+      const int *begin = rows + hessian_.outerIndexPtr()[col], *end = rows + hessian_.outerIndexPtr()[col + 1];
+      return static_cast<int>(std::lower_bound(begin, end, static_cast<int>(row)) - rows);
+    };
+    diagonal_block_.resize(n);
+    for (unsigned int i = 0; i < n; ++i)
+      for (int b = 0; b < 3; ++b)
+        for (int a = b; a < 3; ++a) diagonal_block_[i][lower_index(a, b)] = offset(3 * i + a, 3 * i + b);
+    coupling_block_.assign(candidates_.size(), {});
+    box_coupling_.assign(candidates_.size(), -1);
+    for (std::size_t k = 0; k < candidates_.size(); ++k)
+      {
+        const Candidate &c = candidates_[k];
+        if (c.wall)
+          {
+            if (stress && (c.j - n) % 2 == 1) box_coupling_[k] = offset(L_dof, 3 * c.i + (c.j - n) / 2);
+            continue;
+          }
+        for (int b = 0; b < 3; ++b)
+          for (int a = 0; a < 3; ++a) coupling_block_[k][3 * b + a] = offset(3 * c.j + a, 3 * c.i + b);
+      }
+    box_diagonal_ = stress ? offset(L_dof, L_dof) : -1;
+    hessian_version_ = pattern_version_;
+    hessian_stress_ = stress;
+  }
+
+  const Eigen::SparseMatrix<double> &PackEnergy::hessian(const SpherePack &pack, bool stress, double p_c, bool full)
+  {
+    if (hessian_version_ != pattern_version_ || hessian_stress_ != stress || hessian_.rows() != n_dofs(pack, stress))
+      build_pattern(pack, stress);
+    const unsigned int n = pack.size();
+    double *v = hessian_.valuePtr();
+    std::fill(v, v + hessian_.nonZeros(), 0.);
+    for (std::size_t k = 0; k < candidates_.size(); ++k)
+      {
+        const Candidate &c = candidates_[k];
+        const Evaluation &e = evaluations_[k];
+        if (e.stiffness == 0. && e.force == 0.) continue;
+        if (c.wall)
+          {
+            const unsigned int w = c.j - n, axis = w / 2;
+            v[diagonal_block_[c.i][lower_index(axis, axis)]] += e.stiffness;
+            if (box_coupling_[k] >= 0)
+              {
+                v[box_coupling_[k]] -= e.stiffness;
+                v[box_diagonal_] += e.stiffness;
+              }
+            continue;
+          }
+        const Eigen::Matrix3d nn = e.normal * e.normal.transpose();
+        Eigen::Matrix3d K = e.stiffness * nn;
+        if (full && e.force > 0.) K -= (e.force / e.distance) * (Eigen::Matrix3d::Identity() - nn);
+        for (int b = 0; b < 3; ++b)
+          for (int a = 0; a < 3; ++a)
+            {
+              if (a >= b)
+                {
+                  v[diagonal_block_[c.i][lower_index(a, b)]] += K(a, b);
+                  v[diagonal_block_[c.j][lower_index(a, b)]] += K(a, b);
+                }
+              v[coupling_block_[k][3 * b + a]] -= K(a, b);
+            }
+      }
+    if (stress) v[box_diagonal_] += 6. * p_c * pack.box_side;
+    // A shift of 1e-9 of the largest stiffness on every unknown: rattlers stay put instead of
+    // making the matrix singular; negligible for spheres in contact.
+    double k_max = 0.;
+    for (unsigned int c = 0; c < hessian_.cols(); ++c)
+      k_max = std::max(k_max, v[hessian_.outerIndexPtr()[c]]);  // first entry of a column: its diagonal
+    stiffness_scale_ = std::max(k_max, 1e-30);
+    const double shift = std::max(1e-9 * k_max, 1e-30);
+    for (unsigned int c = 0; c < hessian_.cols(); ++c) v[hessian_.outerIndexPtr()[c]] += shift;
+    return hessian_;
+  }
+
+  std::array<double, n_walls> PackEnergy::wall_forces() const
+  {
+    std::array<double, n_walls> f{};
+    const unsigned int n = built_at_.size();
+    for (std::size_t k = 0; k < candidates_.size(); ++k)
+      if (candidates_[k].wall) f[candidates_[k].j - n] += evaluations_[k].force;
+    return f;
+  }
+
+  std::vector<double> PackEnergy::sphere_stiffness() const
+  {
+    std::vector<double> k(built_at_.size(), 0.);
+    for (std::size_t m = 0; m < candidates_.size(); ++m)
+      {
+        k[candidates_[m].i] += evaluations_[m].stiffness;
+        if (!candidates_[m].wall) k[candidates_[m].j] += evaluations_[m].stiffness;
+      }
+    return k;
+  }
+}  // namespace pscreep

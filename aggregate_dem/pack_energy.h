@@ -1,0 +1,95 @@
+// The elastic energy of a sphere pack and its derivatives, evaluated contact by contact over a
+// Verlet neighbour list (pairs closer than r_i + r_j + skin, spheres within r + skin of a
+// wall). Equilibrium is a minimum of
+//   strain control (box side L given):          U(x)
+//   stress control (isostatic cube, p_c given): U(x, L) + p_c L^3   (L is the last unknown)
+// The contacts are evaluated in parallel, each into its own slot; every sum (energy,
+// gradient, Hessian) is then taken serially in candidate order, so the result does not depend
+// on the number of threads. The Hessian is assembled into a sparsity pattern built once per
+// neighbour list (lower triangle, compressed columns): no sorting per iteration.
+#pragma once
+
+#include "contacts.h"
+
+#include <Eigen/SparseCore>
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+namespace pscreep
+{
+  class PackEnergy
+  {
+  public:
+    /// `skin` in mean radii.
+    PackEnergy(const ContactLaw &law, double skin);
+
+    /// One neighbour of the list: pair (i, j) or sphere i and wall j - n, with its memory.
+    struct Candidate
+    {
+      unsigned int i = 0, j = 0;
+      bool wall = false;
+      double E_star = 0., r_ij = 0.;
+      ContactMemory memory;
+    };
+    /// The state of one candidate at the last evaluation.
+    struct Evaluation
+    {
+      Eigen::Vector3d normal = Eigen::Vector3d::Zero();  // from i towards j (or the wall)
+      double distance = 0., force = 0., stiffness = 0., energy = 0.;
+    };
+
+    /// Rebuilds the neighbour list at the positions of `pack`.
+    void rebuild(const SpherePack &pack, const ContactMemoryMap &memory);
+    /// True when a sphere (with the box change) has moved half the skin since the rebuild.
+    bool stale(const SpherePack &pack) const;
+    /// Rebuilds if stale (or never built).
+    void update(const SpherePack &pack, const ContactMemoryMap &memory);
+    /// Counts rebuilds whose pairs differ from the previous list (the Hessian pattern changed).
+    unsigned long pattern_version() const { return pattern_version_; }
+
+    /// Evaluates every candidate at the positions of `pack` (in parallel).
+    void evaluate(const SpherePack &pack, bool with_energy);
+    /// U, plus p_c L^3 under stress control.
+    double energy(const SpherePack &pack, bool stress, double p_c) const;
+    /// dU/dx (3 per sphere) and, under stress control, d(U + p_c L^3)/dL as the last entry.
+    void gradient(const SpherePack &pack, bool stress, double p_c, Eigen::VectorXd &g) const;
+    /// Lower triangle of the Hessian: pair blocks k_n n n^T - (N/d)(I - n n^T) (without the
+    /// second, destabilising term unless `full`), wall terms, p_c terms, and a regularising
+    /// shift of 1e-9 of the largest stiffness on every unknown (rattlers stay regular).
+    const Eigen::SparseMatrix<double> &hessian(const SpherePack &pack, bool stress, double p_c, bool full);
+    /// Largest diagonal stiffness of the last Hessian (N/m): the scale of shifts.
+    double stiffness_scale() const { return stiffness_scale_; }
+
+    /// Total force on each wall (N), from the last evaluation.
+    std::array<double, n_walls> wall_forces() const;
+    /// Sum of the contact stiffnesses of each sphere (N/m), from the last evaluation.
+    std::vector<double> sphere_stiffness() const;
+
+    const std::vector<Candidate> &candidates() const { return candidates_; }
+    const std::vector<Evaluation> &evaluations() const { return evaluations_; }
+    static unsigned int n_dofs(const SpherePack &pack, bool stress) { return 3 * pack.size() + (stress ? 1 : 0); }
+
+  private:
+    ContactLaw law_;
+    double skin_;
+    std::vector<Candidate> candidates_;
+    std::vector<Evaluation> evaluations_;
+    std::vector<std::uint64_t> keys_;
+    std::vector<Eigen::Vector3d> built_at_;
+    double built_box_ = 0.;
+    unsigned long pattern_version_ = 0;
+
+    // Hessian pattern and where each term goes in its value array.
+    Eigen::SparseMatrix<double> hessian_;
+    unsigned long hessian_version_ = ~0ul;
+    bool hessian_stress_ = false;
+    std::vector<std::array<int, 6>> diagonal_block_;   // per sphere: lower entries (a >= b)
+    std::vector<std::array<int, 9>> coupling_block_;   // per candidate pair: rows j, columns i
+    std::vector<int> box_coupling_;                    // per candidate: (L, upper-wall dof), or -1
+    int box_diagonal_ = -1;
+    double stiffness_scale_ = 1.;
+    void build_pattern(const SpherePack &pack, bool stress);
+  };
+}  // namespace pscreep

@@ -1,0 +1,144 @@
+// The equilibrium solver's interchangeable parts on a prepared random pack:
+//  - every linear solver (cholmod, ldlt, pcg) reaches the same equilibrium;
+//  - 1 and 2 threads give bitwise the same preparation (FIRE and Newton);
+//  - the creep predictor (reference factorisation + chord steps) reaches the equilibrium a
+//    fresh Newton solve finds, without refactorising for a small dissolution increment.
+#include "../../aggregate_dem/compaction.h"
+#include "../../aggregate_dem/parallel.h"
+#include "../../aggregate_dem/preparation.h"
+#include "../../common/material.h"
+
+#include <gtest/gtest.h>
+
+#include <cstring>
+
+using namespace pscreep;
+
+namespace
+{
+  ContactLaw quartz_law(double new_a0)
+  {
+    const Material q;
+    return {q.contact_modulus_grain_grain(), q.contact_modulus_grain_wall(), new_a0};
+  }
+
+  struct Prepared
+  {
+    SpherePack pack;
+    ContactMemoryMap memory;
+    PreparationResult result;
+    explicit Prepared(unsigned int n)
+    {
+      PackSettings s;
+      s.n_spheres = n;
+      s.seed = 11;
+      pack = generate_random_pack(s);
+      PreparationSettings ps;
+      ps.cycles = 1;
+      PackPreparation prep(ps, quartz_law(0.), EquilibriumSettings());
+      result = prep.run(pack, memory);
+    }
+  };
+
+  const Prepared &pack150()
+  {
+    static const Prepared p(150);
+    return p;
+  }
+
+  double max_distance(const SpherePack &a, const SpherePack &b)
+  {
+    double d = 0.;
+    for (std::size_t i = 0; i < a.size(); ++i) d = std::max(d, (a.position[i] - b.position[i]).norm());
+    return d;
+  }
+}  // namespace
+
+TEST(EquilibriumSolvers, AllLinearSolversReachTheSameEquilibrium)
+{
+  const Prepared &P = pack150();
+  SpherePack reference;
+  for (const std::string method : {"cholmod", "ldlt", "pcg"})
+    {
+      EquilibriumSettings s;
+      s.linear_solver.method = method;
+      QuasiStaticEquilibrium eq(quartz_law(0.2e-6), s);
+      SpherePack pack = P.pack;
+      const EquilibriumReport rep = eq.solve_stress_controlled(pack, P.memory, 60e6);
+      std::cout << method << ": " << rep.describe() << "\n";
+      EXPECT_EQ(eq.linear_solver_name(PackEnergy::n_dofs(pack, true)), method);
+      EXPECT_LE(rep.max_unbalanced_force, s.force_tolerance);
+      EXPECT_LE(rep.box_force_residual, s.force_tolerance);
+      EXPECT_LT(rep.pressure_error, 1e-6);
+      if (reference.size() == 0)
+        {
+          reference = pack;
+          continue;
+        }
+      // Both are equilibria to 1e-6 N; contact stiffnesses E* a ~ 1e5-1e6 N/m put the
+      // difference of positions at ~1e-11 m; 1e-9 m (2.5e-5 radii) would catch a wrong solve.
+      EXPECT_LT(max_distance(pack, reference), 1e-9) << method;
+      // The box: 1e-6 N over the stiffness of the ~40 upper-wall contacts (~2e7 N/m) is ~5e-14 m.
+      EXPECT_NEAR(pack.box_side, reference.box_side, 1e-10 * reference.box_side) << method;
+    }
+}
+
+TEST(EquilibriumSolvers, OneAndTwoThreadsAreBitwiseIdentical)
+{
+  SpherePack packs[2];
+  unsigned long fire[2];
+  for (unsigned int t : {1u, 2u})
+    {
+      set_thread_count(t);
+      PackSettings s;
+      s.n_spheres = 400;  // > 2 x 256 candidates per chunk: the loops really split
+      s.seed = 5;
+      SpherePack pack = generate_random_pack(s);
+      ContactMemoryMap memory;
+      PreparationSettings ps;
+      ps.cycles = 1;
+      ps.pressure_increments = 2;
+      PackPreparation prep(ps, quartz_law(0.), EquilibriumSettings());
+      fire[t - 1] = prep.run(pack, memory).relaxation_iterations;
+      packs[t - 1] = pack;
+    }
+  set_thread_count(0);
+  EXPECT_EQ(fire[0], fire[1]);
+  EXPECT_GT(fire[0], 0u);
+  EXPECT_EQ(packs[0].box_side, packs[1].box_side);
+  EXPECT_EQ(0, std::memcmp(packs[0].position.data(), packs[1].position.data(),
+                           packs[0].size() * sizeof(Eigen::Vector3d)));
+}
+
+TEST(EquilibriumSolvers, CreepPredictorReachesTheNewtonEquilibrium)
+{
+  const Prepared &P = pack150();
+  const double p_c = 60e6;
+  QuasiStaticEquilibrium eq(quartz_law(0.2e-6), EquilibriumSettings());
+  SpherePack loaded = P.pack;
+  ContactMemoryMap memory = P.memory;
+  eq.solve_stress_controlled(loaded, memory, p_c);
+  remember_new_contacts(loaded, memory, quartz_law(0.2e-6));
+  eq.set_reference_state(loaded, memory, p_c);
+
+  // A small dissolution increment on every contact, as in one creep stage.
+  std::vector<double> du = memory.dissolved();
+  for (std::size_t k = 0; k < du.size(); ++k) du[k] = 2e-10 * (1. + 0.5 * std::sin(double(k)));
+  memory.set_dissolved(loaded, du);
+
+  SpherePack predicted;
+  const EquilibriumReport rp = eq.solve_from_reference(predicted, memory);
+  std::cout << "predictor: " << rp.describe() << "\n";
+  EXPECT_LE(rp.max_unbalanced_force, 1e-6);
+  EXPECT_LE(rp.box_force_residual, 1e-6);
+  EXPECT_EQ(rp.factorizations, 0u);  // the chord steps converged with the reference factorisation
+  EXPECT_GE(rp.iterations, 1u);
+
+  QuasiStaticEquilibrium fresh(quartz_law(0.2e-6), EquilibriumSettings());
+  SpherePack newton = loaded;
+  const EquilibriumReport rn = fresh.solve_stress_controlled(newton, memory, p_c);
+  std::cout << "Newton:    " << rn.describe() << "\n";
+  EXPECT_LT(max_distance(predicted, newton), 1e-9);
+  EXPECT_NEAR(predicted.box_side, newton.box_side, 1e-10 * newton.box_side);  // ~5e-14 m, as above
+  EXPECT_LT(predicted.box_side, loaded.box_side);  // dissolution compacts
+}
