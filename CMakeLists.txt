@@ -1,4 +1,4 @@
-cmake_minimum_required(VERSION 3.16)
+cmake_minimum_required(VERSION 3.24)  # 3.24: $<LINK_LIBRARY:WHOLE_ARCHIVE,...>
 project(pscreep VERSION 0.1.0 LANGUAGES CXX)
 
 if(NOT CMAKE_BUILD_TYPE)
@@ -7,6 +7,8 @@ endif()
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+include(GNUInstallDirs)
 
 find_package(deal.II 9.4 REQUIRED HINTS ${DEAL_II_DIR} $ENV{DEAL_II_DIR})
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
@@ -43,10 +45,15 @@ macro(pscreep_setup_target target)
   target_compile_definitions(${target} PRIVATE PSCREEP_VERSION="${PSCREEP_GIT_VERSION}")
 endmacro()
 
+# The laws register themselves by name from static initialisers: link their library whole.
+set(PSCREEP_LAWS "$<LINK_LIBRARY:WHOLE_ARCHIVE,pscreep_laws>")
+
 add_subdirectory(common)
+add_subdirectory(laws)
 add_subdirectory(aggregate_dem)
 add_subdirectory(contact_fem)
 add_subdirectory(calibration)
+add_subdirectory(app)
 
 enable_testing()
 add_subdirectory(tests)

@@ -1,5 +1,5 @@
 // Pressure-solution creep of a prepared pack at constant confining pressure and temperature
-// (spec section 5). The state is the dissolved thickness Delta u of every remembered contact;
+// (docs/physics.md, section 6). The state is the dissolved thickness Delta u of every remembered contact;
 // d(Delta u)/dt = RateLaw::convergence_rate(N, a) (eq. 7, the same code path as the chain)
 // with (N, a) from a stress-controlled equilibrium solved at every stage of the embedded
 // Bogacki-Shampine pair (CreepIntegrator), always from the last accepted state so that a
@@ -9,7 +9,7 @@
 // the state vector (the integrator is restored with the grown state).
 #pragma once
 
-#include "creep_integrator.h"
+#include "../common/creep_integrator.h"
 #include "equilibrium.h"
 #include "pack_statistics.h"
 

@@ -8,7 +8,6 @@
 #include "../common/run_directory.h"
 
 #include <iostream>
-#include <sstream>
 
 namespace pscreep
 {
@@ -18,13 +17,6 @@ namespace pscreep
     using dealii::Patterns::Double;
     using dealii::Patterns::Integer;
     using dealii::Patterns::Selection;
-
-    std::string strain_key(double e)
-    {
-      std::ostringstream s;
-      s << e;
-      return s.str();
-    }
 
     nlohmann::json family_json(const FamilySeries &f)
     {
@@ -85,6 +77,7 @@ namespace pscreep
         prm.leave_subsection();
 
         declare_rate_law_parameters(prm);
+        declare_contact_law_parameters(prm);
         Material::declare_parameters(prm);
       }
 
@@ -122,9 +115,10 @@ namespace pscreep
         require_positive("Time stepping/Absolute tolerance", run.integrator.absolute_tolerance, "m");
 
         const auto law = create_rate_law(prm);
+        const auto contact_law = create_contact_law(prm);
         Material material;
         material.parse_parameters(prm);
-        const GrainChain chain(setup, material);
+        const GrainChain chain(setup, material, *contact_law);
         const ContactKinetics kinetics = material.kinetics(T, fr);
         const auto conditions_outside = check_rate_law_validity(*law, T, fr, setup.radius);
 
@@ -149,6 +143,7 @@ namespace pscreep
           if (setup.n_grains > 1) write_family(h5, "/time_series/grain_grain", r.grain_grain);
           write_family(h5, "/time_series/grain_wall", r.grain_wall);
           h5.write_attribute("/", "rate_law", law->description());
+          h5.write_attribute("/", "contact_law", contact_law->description());
         });
 
         nlohmann::json summary;
@@ -156,7 +151,7 @@ namespace pscreep
         for (double e : run.report_strains)
           {
             const auto it = r.time_at_strain.find(e);
-            tas[strain_key(e)] = it == r.time_at_strain.end() ? nlohmann::json(nullptr)
+            tas[format_number(e)] = it == r.time_at_strain.end() ? nlohmann::json(nullptr)
                                                               : nlohmann::json(it->second);
           }
         summary["time_at_strain"] = tas;
@@ -167,12 +162,13 @@ namespace pscreep
         summary["final_grain_wall"] = family_json(r.grain_wall);
         summary["initial_wall_distance"] = chain.initial_wall_distance();
         summary["rate_law"] = law->description();
+        summary["contact_law"] = contact_law->description();
         {
           // Recorded states whose contacts left the calibrated ranges of a and mean stress.
           std::size_t outside = 0;
           for (const FamilySeries *f : {&r.grain_grain, &r.grain_wall})
             for (std::size_t i = 0; i < f->a.size(); ++i)
-              outside += law->contact_outside_validity(f->N[i], f->a[i]);
+              outside += law->validity.contact_outside(f->N[i], f->a[i]);
           summary["rate_law_validity"] = {{"ranges_known", law->validity.known},
                                           {"conditions_outside", conditions_outside},
                                           {"recorded_contact_states_outside", outside}};

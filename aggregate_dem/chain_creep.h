@@ -2,7 +2,7 @@
 // with the chain in force equilibrium at every stage, until a stop strain or a final time.
 #pragma once
 
-#include "creep_integrator.h"
+#include "../common/creep_integrator.h"
 #include "grain_chain.h"
 
 #include <map>

@@ -1,4 +1,4 @@
-// Digby contacts of a sphere pack with a memory of the dissolved geometry (spec section 2).
+// Digby contacts of a sphere pack with a memory of the dissolved geometry (docs/physics.md, section 3).
 //
 // Contact (i, j): j < n is a grain, j >= n is wall j - n (0: x = 0, 1: x = L, 2: y = 0,
 // 3: y = L, 4: z = 0, 5: z = L). Every contact that has ever carried force keeps a memory

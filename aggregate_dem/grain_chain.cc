@@ -1,46 +1,35 @@
 #include "grain_chain.h"
 
-#include "../common/cap_geometry.h"
 #include "../common/input_error.h"
 
 #include <cmath>
-#include <sstream>
 
 namespace pscreep
 {
-  namespace
-  {
-    std::string format_length(double x)
-    {
-      std::ostringstream s;
-      s << x;
-      return s.str();
-    }
-  }  // namespace
-
   void ChainSetup::validate() const
   {
     if (n_grains < 1) throw_out_of_range("Chain/Number of grains", n_grains, ">= 1");
     require_positive("Chain/Grain radius", radius, "m");
     if (!(initial_flat_grain_grain >= 0. && initial_flat_grain_grain < radius))
       throw_out_of_range("Chain/Initial grain-grain flat radius", initial_flat_grain_grain,
-                         "in [0, grain radius) = [0, " + format_length(radius) + ") m");
+                         "in [0, grain radius) = [0, " + format_number(radius) + ") m");
     if (!(initial_flat_grain_wall >= 0. && initial_flat_grain_wall < radius))
       throw_out_of_range("Chain/Initial grain-wall flat radius", initial_flat_grain_wall,
-                         "in [0, grain radius) = [0, " + format_length(radius) + ") m");
+                         "in [0, grain radius) = [0, " + format_number(radius) + ") m");
     require_positive("Conditions/Pressure", pressure, "Pa");
   }
 
-  GrainChain::GrainChain(const ChainSetup &setup, const Material &material) : setup_(setup)
+  GrainChain::GrainChain(const ChainSetup &setup, const Material &material, const NormalContactLaw &contact_law)
+    : setup_(setup), contact_law_(contact_law)
   {
     setup_.validate();
+    auto make = [&](ContactFamily f, double a0) {
+      const FamilyContact c = FamilyContact::identical_grains(f, setup_.radius);
+      return Family{c, c.contact_modulus(material), c.equivalent_radius(), c.centre_distance(a0)};
+    };
+    grains_ = make(ContactFamily::grain_grain, setup_.initial_flat_grain_grain);
+    wall_ = make(ContactFamily::grain_wall, setup_.initial_flat_grain_wall);
     const double r = setup_.radius;
-    E_gg_ = material.contact_modulus_grain_grain();
-    E_gw_ = material.contact_modulus_grain_wall();
-    r_ij_gg_ = digby::equivalent_radius(r, r);
-    r_ij_gw_ = digby::equivalent_radius_wall(r);
-    h0_gg_ = cap_geometry::centre_distance_grain_grain(r, r, setup_.initial_flat_grain_grain);
-    h0_gw_ = cap_geometry::centre_distance_grain_wall(r, setup_.initial_flat_grain_wall);
     const std::vector<double> zero(n_contacts(), 0.);
     L0_ = wall_distance(zero, 4. * r * r * setup_.pressure, nullptr);
   }
@@ -48,7 +37,6 @@ namespace pscreep
   double GrainChain::wall_distance(const std::vector<double> &delta_u, double force,
                                    ChainState *out) const
   {
-    const double r = setup_.radius;
     double L = 0.;
     if (out)
       {
@@ -57,14 +45,12 @@ namespace pscreep
       }
     for (std::size_t i = 0; i < n_contacts(); ++i)
       {
-        const bool wall = is_wall_contact(i);
-        const double h0 = (wall ? h0_gw_ : h0_gg_) - delta_u[i];
-        if (!(h0 > (wall ? 0. : 0.)))
+        const Family &f = family(i);
+        const double h0 = f.h0 - delta_u[i];
+        if (!(h0 > 0.))
           throw ConvergenceError("contact " + std::to_string(i) + " has dissolved through the grain");
-        const double a0 = wall ? cap_geometry::flat_radius_grain_wall(r, h0)
-                               : cap_geometry::flat_radius_grain_grain(r, r, h0);
-        const digby::ContactState c =
-          digby::state_from_force(wall ? E_gw_ : E_gg_, wall ? r_ij_gw_ : r_ij_gg_, a0, force);
+        const double a0 = f.contact.flat_radius(h0);
+        const ContactState c = contact_law_.state_from_force(f.E_star, f.r_ij, a0, force);
         L += h0 - c.approach;
         if (out)
           {

@@ -1,11 +1,12 @@
-// The 1-D chain (spec section 5, "1-D variants"): n identical spheres in a line between two
+// The 1-D chain (docs/physics.md, "1-D chains"): n identical spheres in a line between two
 // rigid insoluble walls, x-motion only. Frictionless and x-only, so every contact carries the
 // same force N; the wall distance is the sum of the loaded contact distances
 //   L = sum_contacts (h0_i - Delta h_i(N)),   h0_i = h0_i(0) - Delta u_i.
 // Contacts are numbered 0 (left wall), 1..n-1 (grain-grain), n (right wall).
 #pragma once
 
-#include "../common/digby.h"
+#include "../common/contact_family.h"
+#include "../common/contact_law.h"
 #include "../common/material.h"
 #include "../common/rate_law.h"
 
@@ -38,13 +39,15 @@ namespace pscreep
     double wall_distance = 0.;  // L, m
     double strain = 0.;         // 1 - L/L0
     std::vector<double> flat_radius;            // a0 per contact, m
-    std::vector<digby::ContactState> contacts;  // a, Delta h, stiffness per contact
+    std::vector<ContactState> contacts;  // a, Delta h, stiffness per contact
   };
 
   class GrainChain
   {
   public:
-    GrainChain(const ChainSetup &setup, const Material &material);
+    /// `contact_law` must outlive the chain.
+    GrainChain(const ChainSetup &setup, const Material &material,
+               const NormalContactLaw &contact_law = default_contact_law());
 
     std::size_t n_contacts() const { return setup_.n_grains + 1; }
     bool is_wall_contact(std::size_t i) const { return i == 0 || i == setup_.n_grains; }
@@ -60,8 +63,17 @@ namespace pscreep
     double initial_wall_distance() const { return L0_; }
 
   private:
+    /// The family of contact i and its modulus, r_ij and initial h0.
+    struct Family
+    {
+      FamilyContact contact;
+      double E_star, r_ij, h0;
+    };
+    const Family &family(std::size_t i) const { return is_wall_contact(i) ? wall_ : grains_; }
+
     ChainSetup setup_;
-    double E_gg_, E_gw_, r_ij_gg_, r_ij_gw_, h0_gg_, h0_gw_;
+    const NormalContactLaw &contact_law_;
+    Family grains_, wall_;
     double L0_;
     double wall_distance(const std::vector<double> &delta_u, double force, ChainState *out) const;
   };

@@ -1,4 +1,4 @@
-// Preparation of a pack (spec section 5, issue 5 section 3):
+// Preparation of a pack (docs/physics.md, section 6; docs/aggregate_dem.md):
 //  1. jamming: from the loose cloud, the box shrinks by affine strain increments
 //     (positions scaled with the box, then strain-controlled equilibrium), as a slow
 //     compression would, until the equilibrium pressure exceeds the jamming pressure;

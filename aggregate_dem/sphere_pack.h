@@ -1,5 +1,5 @@
 // A pack of spheres in a cubic box [0, L]^3 of six rigid, frictionless, insoluble walls
-// (spec section 5), and the random loose cloud it starts from.
+// (docs/physics.md, section 6), and the random loose cloud it starts from.
 #pragma once
 
 #include <Eigen/Core>

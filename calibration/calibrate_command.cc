@@ -21,14 +21,6 @@ namespace pscreep
   {
     namespace fs = std::filesystem;
 
-    Eq7RateLaw law_from_file(const std::string &file)
-    {
-      dealii::ParameterHandler prm;
-      declare_rate_law_parameters(prm);
-      read_parameters(prm, "", {"Rate law/Coefficients file=" + file});
-      return *create_rate_law(prm);
-    }
-
     nlohmann::json provenance(const dealii::ParameterHandler &prm, const CalibrationSettings &s,
                               const std::vector<ContactRunSeries> &series)
     {
@@ -103,7 +95,7 @@ namespace pscreep
           h5.write("/fit_samples/residual_ln_rate", res, "1");
         });
 
-        const Eq7RateLaw calibrated = law_from_file(law_file);
+        const Eq7RateLaw calibrated = Eq7RateLaw::from_calibrated_file(law_file, "calibrated law file");
         const nlohmann::json report = write_error_report(out->file("report"), s, sweep.series, calibrated);
 
         nlohmann::json summary;
@@ -145,7 +137,7 @@ namespace pscreep
         const std::string law_file = (fs::path(dir) / "calibrated_law.json").string();
         if (!fs::exists(law_file))
           throw InputError("'" + dir + "' holds no calibrated_law.json: run 'pscreep calibrate' to the end first");
-        const Eq7RateLaw calibrated = law_from_file(law_file);
+        const Eq7RateLaw calibrated = Eq7RateLaw::from_calibrated_file(law_file, "calibrated law file");
         const auto series = read_cached_cases(s.cases, (fs::path(dir) / "cases").string());
         write_error_report(options.output_directory, s, series, calibrated);
         return 0;

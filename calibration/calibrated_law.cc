@@ -66,23 +66,18 @@ namespace pscreep
   nlohmann::json calibrated_law_json(const Eq7FitResult &fit, const ValidityRanges &v,
                                      const nlohmann::json &provenance)
   {
-    nlohmann::json j;
-    j["format"] = "pscreep calibrated eq. 7 law";
-    j["format_version"] = 1;
-    j["coefficients"] = {{"alpha", fit.alpha}, {"beta", fit.beta}, {"transition_exponent", fit.transition_exponent}};
-    j["standard_errors"] = {{"alpha", fit.alpha_error}, {"beta", fit.beta_error},
-                            {"transition_exponent", fit.transition_exponent_error}};
-    j["fitted_transition_exponent"] = fit.n_parameters == 3;
-    j["log_parameter_covariance"] = fit.log_covariance;
-    j["residuals_ln_rate"] = {{"n_samples", fit.residuals.size()}, {"rms", fit.rms_residual},
-                              {"median_abs", fit.median_abs_residual}, {"max_abs", fit.max_abs_residual}};
-    auto range = [](const double r[2]) { return nlohmann::json::array({r[0], r[1]}); };
-    j["validity"] = {{"temperature", range(v.temperature)},       {"film_retardation", range(v.film_retardation)},
-                     {"grain_radius", range(v.grain_radius)},     {"contact_radius", range(v.contact_radius)},
-                     {"mean_stress", range(v.mean_stress)}};
-    j["units"] = {{"temperature", "K"}, {"grain_radius", "m"}, {"contact_radius", "m"}, {"mean_stress", "Pa"},
-                  {"alpha", "1"}, {"beta", "1"}, {"film_retardation", "1"}};
-    j["provenance"] = provenance;
-    return j;
+    CalibratedEq7Law law;
+    law.alpha = fit.alpha;
+    law.beta = fit.beta;
+    law.transition_exponent = fit.transition_exponent;
+    law.validity = v;
+    law.statistics["standard_errors"] = {{"alpha", fit.alpha_error}, {"beta", fit.beta_error},
+                                         {"transition_exponent", fit.transition_exponent_error}};
+    law.statistics["fitted_transition_exponent"] = fit.n_parameters == 3;
+    law.statistics["log_parameter_covariance"] = fit.log_covariance;
+    law.statistics["residuals_ln_rate"] = {{"n_samples", fit.residuals.size()}, {"rms", fit.rms_residual},
+                                           {"median_abs", fit.median_abs_residual}, {"max_abs", fit.max_abs_residual}};
+    law.provenance = provenance;
+    return calibrated_law_file_json(law);
   }
 }  // namespace pscreep

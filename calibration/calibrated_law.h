@@ -1,12 +1,13 @@
 // From cached FEM cases to the calibrated law file: the fit samples (each case resampled
 // uniformly in ln a, so every case and every stage of its growth weigh the same), the validity
-// ranges covered by the cases, and the JSON file that `Rate law/Coefficients file` reads.
+// ranges covered by the cases, and the contents of the calibrated law file
+// (laws/eq7_calibrated_file.h) that `Rate law/Coefficients file` reads.
 #pragma once
 
 #include "calibration_case.h"
 #include "eq7_fit.h"
 
-#include "../common/rate_law.h"
+#include "../laws/eq7_calibrated_file.h"
 
 #include <nlohmann/json.hpp>
 
@@ -24,7 +25,7 @@ namespace pscreep
   ValidityRanges covered_ranges(const std::vector<CalibrationCase> &cases,
                                 const std::vector<ContactRunSeries> &series);
 
-  /// The calibrated law file (format documented in docs/calibration.md).
+  /// The calibrated law file (format documented in docs/calibration.md) of a fit.
   nlohmann::json calibrated_law_json(const Eq7FitResult &fit, const ValidityRanges &validity,
                                      const nlohmann::json &provenance);
 }  // namespace pscreep

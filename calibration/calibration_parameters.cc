@@ -64,7 +64,7 @@ namespace pscreep
         {
           f.erase(0, f.find_first_not_of(' '));
           f.erase(f.find_last_not_of(' ') + 1);
-          if (!f.empty()) families.push_back(f == "grain-wall" ? ContactFamily::grain_wall : ContactFamily::grain_grain);
+          if (!f.empty()) families.push_back(parse_family("Calibration/Contact families", f));
         }
       if (families.empty()) throw InputError("parameter 'Calibration/Contact families' is empty");
     }

@@ -1,7 +1,7 @@
 #include "eq7_fit.h"
 
 #include "../common/input_error.h"
-#include "../common/rate_law.h"
+#include "../laws/eq7_rate_law.h"
 
 #include <gsl/gsl_blas.h>
 #include <gsl/gsl_errno.h>

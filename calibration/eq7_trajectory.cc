@@ -1,8 +1,6 @@
 #include "eq7_trajectory.h"
 
-#include "../aggregate_dem/creep_integrator.h"
-#include "../common/cap_geometry.h"
-#include "../common/digby.h"
+#include "../common/creep_integrator.h"
 #include "../common/input_error.h"
 
 #include <cmath>
@@ -11,24 +9,18 @@ namespace pscreep
 {
   Eq7Trajectory integrate_eq7_trajectory(const Eq7TrajectoryCase &c, const Material &material,
                                          const RateLaw &law, double delta_u_end,
-                                         double relative_tolerance)
+                                         double relative_tolerance, const NormalContactLaw &contact_law)
   {
     require_positive("grain radius", c.grain_radius, "m");
     require_positive("force", c.force, "N");
     require_positive("Delta u end", delta_u_end, "m");
-    const bool wall = c.family == ContactFamily::grain_wall;
-    const double R = c.grain_radius;
-    const double E_star = wall ? material.contact_modulus_grain_wall() : material.contact_modulus_grain_grain();
-    const double r_ij = wall ? digby::equivalent_radius_wall(R) : R;
-    const double h0_initial = wall ? cap_geometry::centre_distance_grain_wall(R, c.initial_flat_radius)
-                                   : cap_geometry::centre_distance_grain_grain(R, R, c.initial_flat_radius);
+    const FamilyContact contact = FamilyContact::identical_grains(c.family, c.grain_radius);
+    const double E_star = contact.contact_modulus(material), r_ij = contact.equivalent_radius();
+    const double h0_initial = contact.centre_distance(c.initial_flat_radius);
     const ContactKinetics kinetics = material.kinetics(c.temperature, c.film_retardation);
 
-    auto flat = [&](double du) {
-      const double h0 = h0_initial - du;
-      return wall ? cap_geometry::flat_radius_grain_wall(R, h0) : cap_geometry::flat_radius_grain_grain(R, R, h0);
-    };
-    auto radius = [&](double du) { return digby::state_from_force(E_star, r_ij, flat(du), c.force).radius; };
+    auto flat = [&](double du) { return contact.flat_radius(h0_initial - du); };
+    auto radius = [&](double du) { return contact_law.state_from_force(E_star, r_ij, flat(du), c.force).radius; };
 
     CreepIntegrator::Settings s;
     s.relative_tolerance = relative_tolerance;

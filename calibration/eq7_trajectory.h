@@ -1,8 +1,10 @@
 // One contact evolved by eq. 7 alone, at constant force: d(Delta u)/dt = rate(N, a), where a
-// follows from Digby's law with the flat a0 of the dissolved caps. This is what the aggregate
+// follows from the contact law (Digby) with the flat a0 of the dissolved caps. This is what the aggregate
 // model does at every contact; the error report compares it with the contact FEM.
 #pragma once
 
+#include "../common/contact_family.h"
+#include "../common/contact_law.h"
 #include "../common/material.h"
 #include "../common/rate_law.h"
 
@@ -10,15 +12,9 @@
 
 namespace pscreep
 {
-  enum class ContactFamily
-  {
-    grain_grain,  // two identical grains of radius R: r_ij = R, E* = E_Y/(1-nu^2)
-    grain_wall    // a grain of radius R on a rigid insoluble wall: r_ij = 2R, 2 E_Y/(1-nu^2)
-  };
-
   struct Eq7TrajectoryCase
   {
-    ContactFamily family = ContactFamily::grain_grain;
+    ContactFamily family = ContactFamily::grain_grain;  // two grains of radius R, or one on a wall
     double grain_radius = 40e-6;   // R, m
     double force = 0.5;            // N, N
     double initial_flat_radius = 0.;  // a0 at t = 0, m
@@ -35,7 +31,8 @@ namespace pscreep
   /// `relative_tolerance`.
   Eq7Trajectory integrate_eq7_trajectory(const Eq7TrajectoryCase &c, const Material &material,
                                          const RateLaw &law, double delta_u_end,
-                                         double relative_tolerance = 1e-6);
+                                         double relative_tolerance = 1e-6,
+                                         const NormalContactLaw &contact_law = default_contact_law());
 
   /// Time at which a monotone series `values(time)` reaches `target`, by linear interpolation
   /// in (ln t, value) between samples (the series grow geometrically in time); -1 if never.

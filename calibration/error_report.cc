@@ -144,7 +144,7 @@ namespace pscreep
     for (const CaseReport &c : r.cases)
       {
         nlohmann::json cj = {{"id", c.c.id()},
-                             {"family", c.c.conditions.family == ContactFamily::grain_grain ? "grain-grain" : "grain-wall"},
+                             {"family", family_name(c.c.conditions.family)},
                              {"grain_radius", c.c.conditions.grain_radius},
                              {"force", c.c.conditions.force},
                              {"initial_flat_radius", c.c.conditions.initial_flat_radius},

@@ -7,7 +7,7 @@
 
 #include "calibration_case.h"
 
-#include "../common/rate_law.h"
+#include "../laws/eq7_rate_law.h"
 
 #include <nlohmann/json.hpp>
 

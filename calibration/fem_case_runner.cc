@@ -72,8 +72,7 @@ namespace pscreep
     return [base, description](const CalibrationCase &c) {
       EvolutionParameters p = base;
       const Eq7TrajectoryCase &k = c.conditions;
-      p.geometry.family = k.family == ContactFamily::grain_grain ? contact_fem::ContactFamily::grain_grain
-                                                                 : contact_fem::ContactFamily::grain_wall;
+      p.geometry.family = k.family;
       p.geometry.grain_radius = k.grain_radius;
       p.geometry.initial_flat_radius = k.initial_flat_radius;
       p.normal_force = k.force;

@@ -5,7 +5,7 @@
 
 #include "calibration_parameters.h"
 
-#include "../common/rate_law.h"
+#include "../laws/eq7_rate_law.h"
 
 #include <nlohmann/json.hpp>
 

@@ -1,4 +1,4 @@
-// Geometry of grains dissolved at a contact (spec section 2): each grain is a sphere
+// Geometry of grains dissolved at a contact (docs/physics.md, section 3): each grain is a sphere
 // truncated by a plane. The accumulated dissolved thickness Delta u reduces the unloaded
 // centre distance h0 by Delta u; the flat radius a0 is the radius of the circle in which the
 // two full spheres intersect at centre distance h0. Walls are flat and insoluble.

@@ -1,4 +1,4 @@
-// Digby's law for the normal contact of two truncated spheres (spec section 2, eqs. 5-6).
+// Digby's law for the normal contact of two truncated spheres (docs/physics.md, eqs. 5-6).
 //
 // Two spheres of radii r_i, r_j act like two identical spheres of radius r_ij with
 // 2/r_ij = 1/r_i + 1/r_j; at zero load they touch over a flat disc of radius a0. Under the

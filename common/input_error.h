@@ -21,6 +21,9 @@ namespace pscreep
     explicit ConvergenceError(const std::string &message) : std::runtime_error(message) {}
   };
 
+  /// x as `operator<<` writes it (6 significant digits): for messages and JSON keys.
+  std::string format_number(double x);
+
   /// Throws InputError("parameter 'name' = value is out of range: must be <allowed>").
   [[noreturn]] void throw_out_of_range(const std::string &name, double value,
                                        const std::string &allowed);

@@ -75,7 +75,7 @@ namespace pscreep
     declare_entry(prm, "Dm activation energy", q.Dm_activation_energy, Double(0.), "J/mol",
                   "D_m(T): activation energy E.");
     declare_entry(prm, "Gas constant", q.gas_constant, Double(0.), "J/(mol K)",
-                  "R in the D_m law (the spec's 8.31036).");
+                  "R in the D_m law (8.31036 for the quartz D_m law).");
     declare_entry(prm, "Film thickness", q.film_thickness, Double(0.), "m", "w, thickness of the fluid film in the contact.");
     declare_entry(prm, "Solid density", q.solid_density, Double(0.), "kg/m^3", "rho_s.");
     declare_entry(prm, "Fluid density", q.fluid_density, Double(0.), "kg/m^3", "rho_f.");

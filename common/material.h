@@ -1,4 +1,4 @@
-// Material data of the solid and the pore fluid (spec section 1, "Quartz defaults").
+// Material data of the solid and the pore fluid (docs/physics.md, "Quartz defaults").
 // Every constant is a run-time parameter; the quartz values are only defaults.
 #pragma once
 
@@ -29,7 +29,7 @@ namespace pscreep
     double stress_to_driving_force() const { return molecular_volume / kT; }
   };
 
-  /// Solid (quartz by default) and fluid properties with the temperature laws of the spec:
+  /// Solid (quartz by default) and fluid properties with the temperature laws of docs/physics.md:
   ///   K_s(T) = Ks_prefactor * 10^-(Ks_a + Ks_b T + Ks_c / T)        m/s
   ///   c0(T)  = c0_prefactor * 10^-(c0_a + c0_b / T)
   ///   D_m(T) = Dm_prefactor * exp(-Dm_activation_energy / (R T))   m^2/s
@@ -64,7 +64,7 @@ namespace pscreep
 
     /// Contact modulus of two grains of this solid: E* = E_Y / (1 - nu^2).
     double contact_modulus_grain_grain() const;
-    /// Contact modulus of one grain on a rigid wall: 2 E_Y / (1 - nu^2) (spec section 2).
+    /// Contact modulus of one grain on a rigid wall: 2 E_Y / (1 - nu^2) (docs/physics.md, "Contact families").
     double contact_modulus_grain_wall() const;
 
     ContactKinetics kinetics(double T, double retardation_fr) const;

@@ -6,7 +6,7 @@
 #include "../common/input_error.h"
 #include "../common/parameters.h"
 #include "../common/progress.h"
-#include "../common/rate_law.h"
+#include "../laws/eq7_rate_law.h"
 #include "../common/run_directory.h"
 
 #include <deal.II/base/parameter_handler.h>

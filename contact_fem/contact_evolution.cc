@@ -5,7 +5,7 @@
 #include "../common/hdf5_file.h"
 #include "../common/input_error.h"
 #include "../common/progress.h"
-#include "../common/rate_law.h"
+#include "../laws/eq7_rate_law.h"
 
 #include <deal.II/base/timer.h>
 
@@ -271,7 +271,7 @@ namespace pscreep
       Evaluation current;
       if (owner.resume_file.empty())
         {
-          const digby::ContactState initial = digby_from_force(p.geometry, p.material, p.normal_force);
+          const ContactState initial = digby_from_force(p.geometry, p.material, p.normal_force);
           if (initial.radius > 0.5 * R)
             throw InputError("Evolution/Normal force " + std::to_string(p.normal_force) +
                              " N gives an initial contact radius > 0.5 R: outside small-strain contact theory");

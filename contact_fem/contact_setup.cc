@@ -15,21 +15,6 @@ namespace pscreep
     using dealii::Patterns::Integer;
     using dealii::Patterns::Selection;
 
-    double ContactGeometry::equivalent_radius() const
-    {
-      return family == ContactFamily::grain_grain ? grain_radius : digby::equivalent_radius_wall(grain_radius);
-    }
-
-    double ContactGeometry::contact_modulus(const Material &m) const
-    {
-      return family == ContactFamily::grain_grain ? m.contact_modulus_grain_grain() : m.contact_modulus_grain_wall();
-    }
-
-    std::string ContactGeometry::family_name() const
-    {
-      return family == ContactFamily::grain_grain ? "grain-grain" : "grain-wall";
-    }
-
     void ContactGeometry::declare_parameters(dealii::ParameterHandler &prm)
     {
       const ContactGeometry d;
@@ -48,7 +33,7 @@ namespace pscreep
     {
       prm.enter_subsection("Contact geometry");
       grain_radius = prm.get_double("Grain radius");
-      family = prm.get("Contact family") == "grain-wall" ? ContactFamily::grain_wall : ContactFamily::grain_grain;
+      family = parse_family("Contact geometry/Contact family", prm.get("Contact family"));
       initial_flat_radius = prm.get_double("Initial flat radius");
       prm.leave_subsection();
       validate();
@@ -119,14 +104,15 @@ namespace pscreep
       return s;
     }
 
-    digby::ContactState digby_from_force(const ContactGeometry &g, const Material &m, double N)
+    ContactState digby_from_force(const ContactGeometry &g, const Material &m, double N, const NormalContactLaw &law)
     {
-      return digby::state_from_force(g.contact_modulus(m), g.equivalent_radius(), g.initial_flat_radius, N);
+      return law.state_from_force(g.contact_modulus(m), g.equivalent_radius(), g.initial_flat_radius, N);
     }
 
-    digby::ContactState digby_from_approach(const ContactGeometry &g, const Material &m, double dh)
+    ContactState digby_from_approach(const ContactGeometry &g, const Material &m, double dh,
+                                     const NormalContactLaw &law)
     {
-      return digby::state_from_approach(g.contact_modulus(m), g.equivalent_radius(), g.initial_flat_radius, dh);
+      return law.state_from_approach(g.contact_modulus(m), g.equivalent_radius(), g.initial_flat_radius, dh);
     }
   }  // namespace contact_fem
 }  // namespace pscreep

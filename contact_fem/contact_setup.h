@@ -6,7 +6,8 @@
 #include "elastic_grain.h"
 #include "surface_contact.h"
 
-#include "../common/digby.h"
+#include "../common/contact_family.h"
+#include "../common/contact_law.h"
 #include "../common/material.h"
 
 #include <string>
@@ -17,12 +18,11 @@ namespace pscreep
 {
   namespace contact_fem
   {
+    /// The FEM models one grain of the contact family (common/contact_family.h):
     /// (a) two identical grains of radius R: the plane is their symmetry plane, Delta h of
-    /// the pair = 2 d, Digby with E* = E_Y/(1-nu^2), r_ij = R; each grain dissolves half.
-    /// (b) a grain on a rigid insoluble wall: Delta h = d, Digby with 2 E_Y/(1-nu^2),
-    /// r_ij = 2R; the grain dissolves all. (d = rigid approach of the modelled grain.)
-    enum class ContactFamily { grain_grain, grain_wall };
-
+    /// the pair = 2 d; each grain dissolves half.
+    /// (b) a grain on a rigid insoluble wall: Delta h = d; the grain dissolves all.
+    /// (d = rigid approach of the modelled grain.)
     struct ContactGeometry
     {
       double grain_radius = 40e-6;        // R, m (for unequal grains: the equivalent pair radius r_ij)
@@ -33,9 +33,10 @@ namespace pscreep
       double approach_factor() const { return family == ContactFamily::grain_grain ? 2. : 1.; }
       /// Share of the dissolved thickness taken from the modelled grain.
       double dissolution_share() const { return family == ContactFamily::grain_grain ? 0.5 : 1.; }
-      double equivalent_radius() const;                       // r_ij, m
-      double contact_modulus(const Material &m) const;        // E* of Digby, Pa
-      std::string family_name() const;
+      FamilyContact contact() const { return FamilyContact::identical_grains(family, grain_radius); }
+      double equivalent_radius() const { return contact().equivalent_radius(); }           // r_ij, m
+      double contact_modulus(const Material &m) const { return contact().contact_modulus(m); }  // E*, Pa
+      std::string family_name() const { return pscreep::family_name(family); }
 
       static void declare_parameters(dealii::ParameterHandler &prm);
       void parse_parameters(dealii::ParameterHandler &prm);
@@ -60,8 +61,11 @@ namespace pscreep
     void declare_contact_solver_parameters(dealii::ParameterHandler &prm);
     ContactSolverSettings parse_contact_solver_parameters(dealii::ParameterHandler &prm);
 
-    /// Digby's prediction (eqs. 5-6) for the contact family at force N.
-    digby::ContactState digby_from_force(const ContactGeometry &g, const Material &m, double N);
-    digby::ContactState digby_from_approach(const ContactGeometry &g, const Material &m, double delta_h);
+    /// The analytic contact law's prediction (Digby, eqs. 5-6, by default) for the contact
+    /// family at force N, or at approach Delta h.
+    ContactState digby_from_force(const ContactGeometry &g, const Material &m, double N,
+                                  const NormalContactLaw &law = default_contact_law());
+    ContactState digby_from_approach(const ContactGeometry &g, const Material &m, double delta_h,
+                                     const NormalContactLaw &law = default_contact_law());
   }  // namespace contact_fem
 }  // namespace pscreep

@@ -35,7 +35,7 @@ namespace pscreep
     ElasticLoadResult ElasticContact::solve(bool force_control, double value)
     {
       const double R = geometry.grain_radius;
-      const digby::ContactState estimate = force_control ? digby_from_force(geometry, material, value)
+      const ContactState estimate = force_control ? digby_from_force(geometry, material, value)
                                                          : digby_from_approach(geometry, material, value);
       if (estimate.radius > 0.5 * R)
         throw InputError("the load gives a contact radius a ~ " + std::to_string(estimate.radius) +
@@ -66,9 +66,7 @@ namespace pscreep
       res.mean_stress = s.mean_stress();
       res.pressure_integral = contact.pressure_integral(s);
       res.digby = digby_from_force(geometry, material, res.force);
-      res.digby_force_at_approach = digby::contact_force(geometry.contact_modulus(material),
-                                                         geometry.equivalent_radius(),
-                                                         geometry.initial_flat_radius, res.approach);
+      res.digby_force_at_approach = digby_from_approach(geometry, material, res.approach).force;
       res.active_set_iterations = s.iterations;
       res.complementarity_residual = s.complementarity_residual;
       res.r = grain->node_radii();

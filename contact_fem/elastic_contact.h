@@ -21,7 +21,7 @@ namespace pscreep
       double max_stress = 0.;         // max sigma_n, Pa
       double mean_stress = 0.;        // N / (pi a^2), Pa
       double pressure_integral = 0.;  // integral of sigma_n(r) over the disc, N (check against N)
-      digby::ContactState digby;      // eqs. 5-6 at the same force
+      ContactState digby;         // eqs. 5-6 at the same force
       double digby_force_at_approach = 0.;  // eq. 5 at the FEM approach, N
       unsigned int active_set_iterations = 0;
       double complementarity_residual = 0.;

@@ -1,5 +1,5 @@
 // The embedded Bogacki-Shampine integrator against ODEs with known solutions.
-#include "../../aggregate_dem/creep_integrator.h"
+#include "../../common/creep_integrator.h"
 #include "../../common/input_error.h"
 
 #include <gtest/gtest.h>

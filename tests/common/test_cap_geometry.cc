@@ -9,7 +9,7 @@
 
 using namespace pscreep::cap_geometry;
 
-TEST(CapGeometry, EqualRadiiFormulaOfTheSpec)
+TEST(CapGeometry, EqualRadiiFormula)
 {
   const double r = 40e-6;
   for (double h0 : {79.99e-6, 79e-6, 70e-6, 50e-6})

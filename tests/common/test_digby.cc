@@ -1,4 +1,4 @@
-// Digby's law (spec eqs. 5-6): Hertz limit, scaling, force <-> approach round trip,
+// Digby's law (docs/physics.md, eqs. 5-6): Hertz limit, scaling, force <-> approach round trip,
 // stiffness and energy consistency, and eq. 5 written out literally.
 #include "../../common/digby.h"
 
@@ -12,7 +12,7 @@ namespace
 {
   const double E_star = 94.5e9 / (1. - 0.074 * 0.074);
 
-  // Eq. 5 and eq. 6 exactly as printed in the spec (an independent transcription).
+  // Eq. 5 and eq. 6 exactly as written in docs/physics.md (an independent transcription).
   double eq5_literal(double E, double r, double a0, double dh)
   {
     const double a = std::sqrt(0.5 * (a0 * a0 + std::sqrt(std::pow(a0, 4) + r * r * dh * dh)));

@@ -1,5 +1,5 @@
-// The quartz defaults reproduce the spec's reference values at 873 K, to half a unit of the
-// last digit the spec quotes.
+// The quartz defaults reproduce the reference values of docs/physics.md at 873 K, to half a
+// unit of the last digit quoted there.
 #include "../../common/input_error.h"
 #include "../../common/material.h"
 #include "../../common/parameters.h"

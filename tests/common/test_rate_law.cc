@@ -2,7 +2,7 @@
 // origin of beta = 1/8, and reading a calibrated coefficients file.
 #include "../../common/input_error.h"
 #include "../../common/parameters.h"
-#include "../../common/rate_law.h"
+#include "../../laws/eq7_rate_law.h"
 
 #include <gsl/gsl_sf_bessel.h>
 #include <gtest/gtest.h>
@@ -78,10 +78,13 @@ TEST(Eq7, CoefficientsFile)
   dealii::ParameterHandler prm;
   declare_rate_law_parameters(prm);
   read_parameters(prm, "", {"Rate law/Coefficients file=" + file, "Rate law/Rate multiplier F=3"});
-  const auto law = create_rate_law(prm);
+  const auto created = create_rate_law(prm);
+  const auto *law = dynamic_cast<const Eq7RateLaw *>(created.get());
+  ASSERT_NE(law, nullptr) << "the default Rate law/Model is eq7";
   EXPECT_EQ(law->alpha, 1.7);
   EXPECT_EQ(law->beta, 0.09);
   EXPECT_EQ(law->multiplier_F, 3.);
+  EXPECT_FALSE(law->validity.known);
   EXPECT_NE(law->description().find(file), std::string::npos);
 
   { std::ofstream out(file); out << "{\"alpha\": 1}"; }
@@ -116,9 +119,9 @@ TEST(Eq7, ValidityRangesWarnOrRefuse)
       const auto law = create_rate_law(prm);
       ASSERT_TRUE(law->validity.known);
       EXPECT_TRUE(check_rate_law_validity(*law, 823., 0.01, 4e-5).empty());
-      EXPECT_FALSE(law->contact_outside_validity(0.5, 10e-6));
-      EXPECT_TRUE(law->contact_outside_validity(0.5, 50e-6));   // a too large
-      EXPECT_TRUE(law->contact_outside_validity(1e-4, 20e-6));  // mean stress too small
+      EXPECT_FALSE(law->validity.contact_outside(0.5, 10e-6));
+      EXPECT_TRUE(law->validity.contact_outside(0.5, 50e-6));   // a too large
+      EXPECT_TRUE(law->validity.contact_outside(1e-4, 20e-6));  // mean stress too small
       if (policy == "warn")
         {
           const auto v = check_rate_law_validity(*law, 973., 0.01, 4e-5);
@@ -129,4 +132,19 @@ TEST(Eq7, ValidityRangesWarnOrRefuse)
         EXPECT_THROW(check_rate_law_validity(*law, 973., 0.01, 4e-5), InputError);
     }
   std::remove(file.c_str());
+}
+
+TEST(RateLawRegistry, DefaultsAndUnknownModel)
+{
+  dealii::ParameterHandler prm;
+  declare_rate_law_parameters(prm);
+  read_parameters(prm, "", {});
+  const auto law = create_rate_law(prm);
+  const auto *eq7 = dynamic_cast<const Eq7RateLaw *>(law.get());
+  ASSERT_NE(eq7, nullptr);
+  EXPECT_TRUE(eq7->has_default_coefficients());
+  EXPECT_EQ(eq7->alpha, 1.);
+  EXPECT_EQ(eq7->beta, 0.125);
+  EXPECT_EQ(law->description(), Eq7RateLaw().description());
+  EXPECT_THROW(read_parameters(prm, "", {"Rate law/Model=no such law"}), InputError);
 }

@@ -38,7 +38,7 @@ TEST(ContactElastic, HertzGrainGrain)
 }
 
 // The same solver with an elastic body of radius 50 R (a half-space for the contact, the
-// profile still the sphere R): Hertz theory exactly applies, all tolerances of the issue.
+// profile still the sphere R): Hertz theory exactly applies, all tolerances of docs/contact_fem.md.
 TEST(ContactElastic, HertzHalfSpace)
 {
   const ContactGeometry g = geometry(ContactFamily::grain_grain, 0.);

@@ -1,9 +1,8 @@
-// The pscreep executable. calibration/ sits at the top of the dependency graph (it uses
-// contact_fem and aggregate_dem), so the driver that registers every command lives here.
-#include "calibrate_command.h"
-
+// The pscreep executable: the list of commands (the command registry) and main(). A new
+// command is one make_*_command() line here; common/command.h parses the command line.
 #include "../aggregate_dem/aggregate_command.h"
 #include "../aggregate_dem/chain_command.h"
+#include "../calibration/calibrate_command.h"
 #include "../contact_fem/contact_command.h"
 #include "../common/command.h"
 

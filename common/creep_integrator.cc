@@ -1,6 +1,6 @@
 #include "creep_integrator.h"
 
-#include "../common/input_error.h"
+#include "input_error.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,0 +1,15 @@
+# The pscreep executable: main() and the list of commands.
+add_executable(pscreep pscreep.cc)
+target_link_libraries(pscreep PRIVATE pscreep_calibration pscreep_aggregate_dem pscreep_contact_fem pscreep_common)
+pscreep_setup_target(pscreep)
+set_target_properties(pscreep PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+install(TARGETS pscreep RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+# What pscreep runs at run time lives in share/pscreep, found relative to the executable
+# (common/installation.h): copied there in the build tree, installed there by cmake --install.
+set(pscreep_runtime_files ${PROJECT_SOURCE_DIR}/scripts/plot_eq7_report.py)
+foreach(f ${pscreep_runtime_files})
+  configure_file(${f} ${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_DATADIR}/pscreep/ COPYONLY)
+endforeach()
+install(PROGRAMS ${pscreep_runtime_files} DESTINATION ${CMAKE_INSTALL_DATADIR}/pscreep)
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/examples/ DESTINATION ${CMAKE_INSTALL_DATADIR}/pscreep/examples)

@@ -1,0 +1,64 @@
+#include "eq7_calibrated_file.h"
+
+#include "../common/input_error.h"
+#include "../common/parameters.h"
+
+#include <array>
+
+namespace pscreep
+{
+  namespace
+  {
+    const char *const format_name = "pscreep calibrated eq. 7 law";
+    const char *const range_keys[] = {"temperature", "film_retardation", "grain_radius", "contact_radius",
+                                      "mean_stress"};
+
+    // The ranges of ValidityRanges in the order of range_keys.
+    template <class Ranges>
+    auto ranges_of(Ranges &v)
+    {
+      using Range = decltype(&v.temperature[0]);  // double * or const double *
+      return std::array<Range, 5>{{v.temperature, v.film_retardation, v.grain_radius, v.contact_radius, v.mean_stress}};
+    }
+  }  // namespace
+
+  nlohmann::json calibrated_law_file_json(const CalibratedEq7Law &law)
+  {
+    nlohmann::json j = law.statistics;
+    j["format"] = format_name;
+    j["format_version"] = 1;
+    j["coefficients"] = {{"alpha", law.alpha}, {"beta", law.beta}, {"transition_exponent", law.transition_exponent}};
+    const auto r = ranges_of(law.validity);
+    for (std::size_t i = 0; i < r.size(); ++i) j["validity"][range_keys[i]] = {r[i][0], r[i][1]};
+    j["units"] = {{"temperature", "K"}, {"grain_radius", "m"}, {"contact_radius", "m"}, {"mean_stress", "Pa"},
+                  {"alpha", "1"}, {"beta", "1"}, {"film_retardation", "1"}};
+    j["provenance"] = law.provenance;
+    return j;
+  }
+
+  CalibratedEq7Law read_calibrated_law_file(const std::string &path, const std::string &parameter)
+  {
+    CalibratedEq7Law law;
+    try
+      {
+        const nlohmann::json j = nlohmann::json::parse(read_text_file(path));
+        law.alpha = j.at("coefficients").at("alpha").get<double>();
+        law.beta = j.at("coefficients").at("beta").get<double>();
+        law.transition_exponent = j.at("coefficients").value("transition_exponent", 1.);
+        if (j.contains("validity"))
+          {
+            const auto r = ranges_of(law.validity);
+            for (std::size_t i = 0; i < r.size(); ++i)
+              for (int k = 0; k < 2; ++k) r[i][k] = j.at("validity").at(range_keys[i]).at(k).get<double>();
+            law.validity.known = true;
+          }
+        law.provenance = j.value("provenance", nlohmann::json::object());
+      }
+    catch (const nlohmann::json::exception &e)
+      {
+        throw InputError("parameter '" + parameter + "' = '" + path + "': not a calibrated law file (" +
+                         e.what() + ")");
+      }
+    return law;
+  }
+}  // namespace pscreep

@@ -1,0 +1,26 @@
+// The calibrated law file that `pscreep calibrate` writes and `Rate law/Coefficients file`
+// reads (JSON; format in docs/calibration.md): eq. 7 coefficients, the validity ranges of
+// the fit, the fit statistics and the provenance. Read and written here only.
+#pragma once
+
+#include "../common/rate_law.h"
+
+#include <nlohmann/json.hpp>
+
+#include <string>
+
+namespace pscreep
+{
+  struct CalibratedEq7Law
+  {
+    double alpha = 1., beta = 0.125, transition_exponent = 1.;
+    ValidityRanges validity;
+    /// Fit statistics written as they are (standard_errors, log_parameter_covariance, ...).
+    nlohmann::json statistics = nlohmann::json::object();
+    nlohmann::json provenance = nlohmann::json::object();
+  };
+
+  nlohmann::json calibrated_law_file_json(const CalibratedEq7Law &law);
+  /// Throws InputError naming `parameter` if the file cannot be read or is not a calibrated law.
+  CalibratedEq7Law read_calibrated_law_file(const std::string &path, const std::string &parameter);
+}  // namespace pscreep

@@ -1,0 +1,36 @@
+// A test rate law added as one file plus its registration line (nothing else edited):
+// dissolution control with a plain coefficient C, d(Delta u)/dt = C K_s (Omega_s/kT) N/(pi a^2).
+#include "../../common/parameters.h"
+#include "../../common/rate_law.h"
+
+namespace pscreep
+{
+  class LinearStressRateLaw : public RateLaw
+  {
+  public:
+    explicit LinearStressRateLaw(double c) : coefficient(c) {}
+    double convergence_rate(const ContactKinetics &k, double force, double radius) const override
+    {
+      return coefficient * k.dissolution_rate_Ks * k.stress_to_driving_force() * force / (pi * radius * radius);
+    }
+    std::string description() const override { return "linear stress, C = " + format_number(coefficient); }
+
+    static void declare_parameters(dealii::ParameterHandler &prm)
+    {
+      prm.enter_subsection("Linear stress");
+      declare_entry(prm, "Coefficient", 1., dealii::Patterns::Double(0.), "-", "C.");
+      prm.leave_subsection();
+    }
+    static std::unique_ptr<RateLaw> create(dealii::ParameterHandler &prm)
+    {
+      prm.enter_subsection("Linear stress");
+      const double c = prm.get_double("Coefficient");
+      prm.leave_subsection();
+      return std::make_unique<LinearStressRateLaw>(c);
+    }
+
+    double coefficient;
+  };
+}  // namespace pscreep
+
+PSCREEP_REGISTER_RATE_LAW(LinearStressRateLaw, "linear stress", "test law: C K_s X")
