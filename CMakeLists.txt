@@ -42,7 +42,6 @@ target_link_options(pscreep_dealii INTERFACE ${_dealii_ldflags})
 
 macro(pscreep_setup_target target)
   target_link_libraries(${target} PUBLIC pscreep_dealii)
-  target_compile_definitions(${target} PRIVATE PSCREEP_VERSION="${PSCREEP_GIT_VERSION}")
 endmacro()
 
 # The laws register themselves by name from static initialisers: link their library whole.

@@ -8,6 +8,7 @@
 #pragma once
 
 #include "../common/material.h"
+#include "../laws/eq7_rate_law.h"
 
 #include <string>
 #include <vector>
@@ -20,19 +21,22 @@ namespace pscreep
     double force;   // N, N
     double radius;  // stressed contact radius a, m
     double rate;    // d(Delta u)/dt of the FEM, m/s (> 0)
-    double multiplier_F = 1.;
+    double multiplier_F = Eq7RateLaw::default_multiplier_F;
   };
 
   struct Eq7FitSettings
   {
     bool fit_transition_exponent = false;
-    double alpha_start = 1., beta_start = 0.125, transition_exponent_start = 1.;
+    // The fit starts from the default coefficients.
+    double alpha_start = Eq7RateLaw::default_alpha, beta_start = Eq7RateLaw::default_beta,
+           transition_exponent_start = Eq7RateLaw::default_transition_exponent;
     unsigned int max_iterations = 500;
   };
 
   struct Eq7FitResult
   {
-    double alpha = 1., beta = 0.125, transition_exponent = 1.;
+    double alpha = Eq7RateLaw::default_alpha, beta = Eq7RateLaw::default_beta,
+           transition_exponent = Eq7RateLaw::default_transition_exponent;
     /// Standard errors (delta method from the log-parameter covariance), same units.
     double alpha_error = 0., beta_error = 0., transition_exponent_error = 0.;
     /// Covariance of (ln alpha, ln beta[, ln q]), row-major p x p.

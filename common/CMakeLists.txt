@@ -9,3 +9,5 @@ pscreep_setup_target(pscreep_common)
 # bin/ -> share/pscreep, the same in the build tree and the installed tree (app/CMakeLists.txt).
 file(RELATIVE_PATH _data_from_bin /${CMAKE_INSTALL_BINDIR} /${CMAKE_INSTALL_DATADIR}/pscreep)
 set_source_files_properties(installation.cc PROPERTIES COMPILE_DEFINITIONS PSCREEP_DATA_FROM_BIN="${_data_from_bin}")
+# The version only where it is used, so that a new commit recompiles one file, not all.
+set_source_files_properties(run_directory.cc PROPERTIES COMPILE_DEFINITIONS PSCREEP_VERSION="${PSCREEP_GIT_VERSION}")

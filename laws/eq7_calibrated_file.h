@@ -3,7 +3,7 @@
 // the fit, the fit statistics and the provenance. Read and written here only.
 #pragma once
 
-#include "../common/rate_law.h"
+#include "eq7_rate_law.h"
 
 #include <nlohmann/json.hpp>
 
@@ -13,7 +13,8 @@ namespace pscreep
 {
   struct CalibratedEq7Law
   {
-    double alpha = 1., beta = 0.125, transition_exponent = 1.;
+    double alpha = Eq7RateLaw::default_alpha, beta = Eq7RateLaw::default_beta,
+           transition_exponent = Eq7RateLaw::default_transition_exponent;
     ValidityRanges validity;
     /// Fit statistics written as they are (standard_errors, log_parameter_covariance, ...).
     nlohmann::json statistics = nlohmann::json::object();
