@@ -4,6 +4,7 @@
 #include "../common/parameters.h"
 
 #include <array>
+#include <cmath>
 
 namespace pscreep
 {
@@ -19,6 +20,32 @@ namespace pscreep
     {
       using Range = decltype(&v.temperature[0]);  // double * or const double *
       return std::array<Range, 5>{{v.temperature, v.film_retardation, v.grain_radius, v.contact_radius, v.mean_stress}};
+    }
+    // A law file is read only if it says what it is, in a version this code writes, with
+    // finite coefficients > 0 and ranges [low, high], 0 <= low <= high.
+    void check_law_file(const nlohmann::json &j, const std::string &what)
+    {
+      if (!j.is_object() || !j.contains("format") || j["format"] != format_name)
+        throw InputError(what + ": not a calibrated law file (format is not \"" + format_name + "\")");
+      if (!j.contains("format_version") || !j["format_version"].is_number_integer() || j["format_version"] != 1)
+        throw InputError(what + ": format_version " +
+                         (j.contains("format_version") ? j["format_version"].dump() : "missing") +
+                         ", this pscreep reads version 1");
+      for (const char *key : {"alpha", "beta"})
+        {
+          const auto &c = j.at("coefficients").at(key);
+          if (!c.is_number() || !std::isfinite(c.get<double>()) || !(c.get<double>() > 0.))
+            throw InputError(what + ": coefficient " + key + " is not a finite number > 0");
+        }
+      if (j.contains("validity"))
+        for (const char *key : range_keys)
+          {
+            const auto &r = j.at("validity").at(key);
+            if (!r.is_array() || r.size() != 2 || !r[0].is_number() || !r[1].is_number() ||
+                !(std::isfinite(r[0].get<double>()) && std::isfinite(r[1].get<double>()) && r[0].get<double>() >= 0. &&
+                  r[0].get<double>() <= r[1].get<double>()))
+              throw InputError(what + ": validity range '" + key + "' is not [low, high] with 0 <= low <= high");
+          }
     }
   }  // namespace
 
@@ -42,6 +69,7 @@ namespace pscreep
     try
       {
         const nlohmann::json j = nlohmann::json::parse(read_text_file(path));
+        check_law_file(j, "parameter '" + parameter + "' = '" + path + "'");
         law.alpha = j.at("coefficients").at("alpha").get<double>();
         law.beta = j.at("coefficients").at("beta").get<double>();
         law.transition_exponent = j.at("coefficients").value("transition_exponent", 1.);
