@@ -1,4 +1,4 @@
-// Quasi-static mechanical equilibrium of a frictionless sphere pack (design notes, DEM):
+// Quasi-static mechanical equilibrium of a frictionless sphere pack (docs/aggregate_dem.md):
 // the contact forces derive from a potential, so equilibrium is a minimum of
 //   strain control (box side L given):          U(x)
 //   stress control (isostatic cube, p_c given): U(x, L) + p_c L^3   (L is an unknown)
