@@ -6,3 +6,8 @@ pscreep_add_test(NAME aggregate_cli SOURCES test_aggregate_cli.cc LIBS pscreep_c
 add_dependencies(aggregate_cli pscreep)
 pscreep_add_test(NAME aggregate_creep SOURCES test_creep.cc LIBS pscreep_dem LABELS validation TIMEOUT 300)
 pscreep_add_test(NAME aggregate_bench SOURCES bench_aggregate.cc LIBS pscreep_dem LABELS bench TIMEOUT 1800)
+# The loose cloud of generate_random_pack as CSV, for scripts/yade_compare.sh (not a test).
+add_executable(pscreep_export_cloud export_loose_cloud.cc)
+target_link_libraries(pscreep_export_cloud PRIVATE pscreep_dem)
+pscreep_setup_target(pscreep_export_cloud)
+set_target_properties(pscreep_export_cloud PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
