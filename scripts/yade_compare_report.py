@@ -49,6 +49,15 @@ def pscreep_stages(n_dir):
     return path, table, None
 
 
+def last_yade_step(n_dir):
+    """Time steps done by a Yade run that was stopped: its last progress line."""
+    try:
+        steps = re.findall(r"^  step (\d+)", open(os.path.join(n_dir, "yade.log")).read(), re.M)
+    except OSError:
+        return None
+    return int(steps[-1]) if steps else None
+
+
 def fmt(x, spec):
     return "-" if x is None else format(x, spec)
 
@@ -70,6 +79,7 @@ def report(out, n):
     p_status, p_wall, p_cpu = read_time(os.path.join(d, "pscreep.time"))
     p_path, p_table, p_summary = pscreep_stages(d)
     y_stages = yade["stages"]
+    y_steps = yade.get("steps") if yade.get("complete") else last_yade_step(d)
     total = 1 + 2 * 12 + len(PRESSURES)
     print("## n = %s spheres\n" % n)
     print("| | pscreep | Yade | Yade / pscreep |")
@@ -85,7 +95,7 @@ def report(out, n):
                                       status_text(y_status, y_wall, len(y_stages), total, None)))
     print("| work | %s Newton iterations | %s time steps | |" % (
         (p_summary["preparation"]["equilibrium_iterations"] + p_summary["equilibrium_iterations_compaction"])
-        if p_summary else "-", yade.get("steps", sum(s["steps"] for s in y_stages))))
+        if p_summary else "-", y_steps if y_steps is not None else "-"))
     print()
     print("Dry compaction (pscreep: `Compaction/Pressures` after the flats are assigned; Yade: Hertz loading after the same two cycles)\n")
     print("| p_c (MPa) | porosity pscreep | porosity Yade | Yade - pscreep | Z pscreep | Z Yade | Z w/o rattlers pscreep | Z w/o rattlers Yade |")

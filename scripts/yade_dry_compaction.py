@@ -40,6 +40,7 @@ OPTIONS = {
     "check_every": 100,      # steps between convergence checks
     "max_steps_stage": 4000000,
     "verbose": 0,            # 1: a progress line at every check
+    "progress_every": 20000, # steps between progress lines (so a stopped run shows how far it got)
 }
 
 
@@ -168,9 +169,10 @@ def equilibrate(target, wall_ids, opts, loose=False):
         O.run(opts["check_every"], True)
         p = wall_pressures(wall_ids)
         unb = utils.unbalancedForce()
-        if opts["verbose"]:
-            print("  step %d  p/target %s  unbalanced %.2e  dt %.2e  L %s" % (
-                O.iter, ["%.3f" % (q / target) for q in p], unb, O.dt, ["%.4e" % s for s in box_sides(wall_ids)]))
+        if opts["verbose"] or (O.iter - start) % opts["progress_every"] < opts["check_every"]:
+            print("  step %d (stage %d)  p/target %s  unbalanced %.2e  dt %.2e  L %s" % (
+                O.iter, O.iter - start, ["%.3f" % (q / target) for q in p], unb, O.dt,
+                ["%.4e" % s for s in box_sides(wall_ids)]), flush=True)
         stress_error = max(abs(q - target) for q in p) / target
         if loose and stress_error < 0.05:
             return O.iter - start, unb
