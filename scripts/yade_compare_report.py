@@ -88,7 +88,7 @@ def report(out, n):
     print("| process wall time (s) | %s | %s | %s |" % (fmt(p_wall, ".1f"), fmt(y_wall, ".1f"), ratio(y_wall, p_wall)))
     print("| process CPU time, user + sys (s) | %s | %s | %s |" % (fmt(p_cpu, ".1f"), fmt(y_cpu, ".1f"), ratio(y_cpu, p_cpu)))
     p_solver = (p_summary["seconds"]["preparation"] + p_summary["seconds"]["compaction"]) if p_summary else None
-    y_solver = yade.get("seconds", {}).get("wall")
+    y_solver = yade["seconds"]["wall"] if yade.get("complete") else None
     print("| solver wall time, without start-up (s) | %s | %s | %s |"
           % (fmt(p_solver, ".1f"), fmt(y_solver, ".1f"), ratio(y_solver, p_solver)))
     print("| status | %s | %s | |" % (status_text(p_status, p_wall, len(p_path) + len(p_table), total + 1, None),
