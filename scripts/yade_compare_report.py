@@ -138,6 +138,11 @@ def main():
     if len(sys.argv) < 3:
         sys.exit("usage: yade_compare_report.py OUT_DIR N [N ...]")
     print("# pscreep vs Yade: dry preparation + compaction (scripts/yade_compare.sh)\n")
+    print("Same loose cloud (pscreep_export_cloud), same frictionless Hertz law, same protocol in both codes:\n"
+          "jamming at 0.1 MPa, 2 preload cycles 1 -> 120 -> 1 MPa (6 equilibrium steps per branch), then\n"
+          "40, 80, 120 MPa. pscreep gives its contacts flats at the end of the cycles (Digby contacts, stress-free\n"
+          "pack) before the compaction; Yade has no flats, so its compaction is a third Hertz loading.\n"
+          "Times are of one process on one core; see docs/yade_comparison.md for the fairness notes.\n")
     for n in sys.argv[2:]:
         report(sys.argv[1], n)
 
