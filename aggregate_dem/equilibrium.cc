@@ -30,6 +30,9 @@ namespace pscreep
                   "A Newton step is shortened so that no sphere (and no wall) moves farther.");
     declare_entry(prm, "Relaxation", "true", Bool(), "-",
                   "Relax far-from-equilibrium states (jamming, first loading) with FIRE before Newton.");
+    declare_entry(prm, "Newton iterations before relaxation", "8", Integer(0, 1000), "-",
+                  "With Relaxation, Newton tries this many iterations first; if it has not converged, "
+                  "FIRE relaxes the pack and Newton finishes (0: FIRE first).");
     declare_entry(prm, "Relaxation handover", 1e-3, Double(0.), "p r_mean^2",
                   "FIRE hands over to Newton when the unbalanced force is below this times p r_mean^2 "
                   "(p: the confining pressure, or the wall pressure under strain control).");
@@ -58,6 +61,7 @@ namespace pscreep
     max_displacement = prm.get_double("Maximum displacement per iteration");
     relaxation = prm.get_bool("Relaxation");
     handover = prm.get_double("Relaxation handover");
+    newton_budget = prm.get_integer("Newton iterations before relaxation");
     max_relaxation_iterations = prm.get_integer("Maximum relaxation iterations");
     chord_steps = prm.get_integer("Chord steps");
     linear_solver.method = prm.get("Linear solver");
@@ -142,8 +146,15 @@ namespace pscreep
     last_shift_ = 0.;
     // A fresh neighbour list: every solve depends only on its inputs (bitwise restarts).
     energy_.rebuild(pack, memory);
-    if (settings_.relaxation) relax(pack, memory, stress, p_c, report);
-    newton(pack, memory, stress, p_c, report);
+    // Newton first: near equilibrium (unloading, small load steps) it needs a few iterations.
+    // If it has not converged within its budget the pack is rearranging: FIRE, then Newton.
+    const bool done = settings_.relaxation && settings_.newton_budget > 0 &&
+                      newton(pack, memory, stress, p_c, report, settings_.newton_budget);
+    if (!done)
+      {
+        if (settings_.relaxation) relax(pack, memory, stress, p_c, report);
+        newton(pack, memory, stress, p_c, report);
+      }
     finish(pack, stress, p_c, report);
     return report;
   }
@@ -180,8 +191,8 @@ namespace pscreep
     return sphere <= settings_.force_tolerance && report.box_force_residual <= settings_.force_tolerance;
   }
 
-  void QuasiStaticEquilibrium::newton(SpherePack &pack, const ContactMemoryMap &memory, bool stress, double p_c,
-                                      EquilibriumReport &report)
+  bool QuasiStaticEquilibrium::newton(SpherePack &pack, const ContactMemoryMap &memory, bool stress, double p_c,
+                                      EquilibriumReport &report, unsigned int budget)
   {
     const unsigned int n = pack.size();
     Eigen::VectorXd g, step;
@@ -190,7 +201,8 @@ namespace pscreep
         energy_.evaluate(pack, true);
         const double energy = energy_.energy(pack, stress, p_c);
         energy_.gradient(pack, stress, p_c, g);
-        if (converged(g, n, stress, report)) return;
+        if (converged(g, n, stress, report)) return true;
+        if (budget > 0 && it >= budget) return false;
         if (it >= settings_.max_iterations)
           {
             total_iterations_ += report.iterations;
@@ -208,6 +220,7 @@ namespace pscreep
         limit_step(pack, stress, step);
         if (!line_search(pack, memory, stress, p_c, g, step, energy))
           {
+            if (budget > 0) return false;
             total_iterations_ += report.iterations;
             throw ConvergenceError("equilibrium: line search failed (no decrease of the energy along "
                                    "the Newton direction); use smaller load increments");

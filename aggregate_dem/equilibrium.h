@@ -3,7 +3,7 @@
 //   strain control (box side L given):          U(x)
 //   stress control (isostatic cube, p_c given): U(x, L) + p_c L^3   (L is an unknown)
 // (PackEnergy). A solve runs, each step only when it is needed:
-//   1. FIRE relaxation while the state is far from equilibrium (rearrangement);
+//   1. FIRE relaxation when a few Newton iterations did not converge (rearrangement);
 //   2. Newton on the sparse Hessian (NewtonLinearSolver: CHOLMOD, LDL^T or PCG), shifted by
 //      mu I where it is indefinite (Levenberg-Marquardt), with a capped step and a
 //      backtracking line search on the energy.
@@ -30,7 +30,8 @@ namespace pscreep
     unsigned int max_iterations = 1000;  // Newton iterations per solve
     double skin = 0.1;               // Verlet skin of the neighbour list, in mean radii
     double max_displacement = 0.25;  // largest move of a sphere per Newton step, in min radii
-    bool relaxation = true;          // FIRE before Newton far from equilibrium
+    bool relaxation = true;          // FIRE when Newton does not converge within newton_budget
+    unsigned int newton_budget = 8;  // Newton iterations tried before FIRE
     double handover = 1e-3;          // FIRE hands over to Newton below handover * p r_mean^2
     unsigned int max_relaxation_iterations = 200000;
     unsigned int chord_steps = 4;    // chord steps with the reference factorisation (creep)
@@ -99,7 +100,10 @@ namespace pscreep
 
     EquilibriumReport solve(SpherePack &pack, const ContactMemoryMap &memory, bool stress, double p_c);
     void relax(SpherePack &pack, const ContactMemoryMap &memory, bool stress, double p_c, EquilibriumReport &report);
-    void newton(SpherePack &pack, const ContactMemoryMap &memory, bool stress, double p_c, EquilibriumReport &report);
+    /// Newton iterations to convergence (true). With a `budget` > 0, false once the budget is
+    /// spent or the line search fails; without one, those throw ConvergenceError.
+    bool newton(SpherePack &pack, const ContactMemoryMap &memory, bool stress, double p_c, EquilibriumReport &report,
+                unsigned int budget = 0);
     /// Predictor and chord steps with the reference factorisation; true when converged.
     /// `initial`, `reached`: the residual (N) before and after.
     bool chord(SpherePack &pack, const ContactMemoryMap &memory, EquilibriumReport &report, double &initial,

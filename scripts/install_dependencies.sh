@@ -7,6 +7,7 @@ packages=(
   build-essential cmake pkg-config git
   libdeal.ii-dev            # deal.II 9.4: contact_fem
   libeigen3-dev             # sparse Newton of the DEM
+  libsuitesparse-dev libtbb-dev   # CHOLMOD and threads of the DEM (also pulled in by deal.II)
   libgsl-dev                # nonlinear least squares of the calibration, Bessel functions
   libhdf5-openmpi-dev       # results.h5, checkpoints (the HDF5 deal.II is built with)
   libgtest-dev googletest   # unit tests

@@ -57,14 +57,21 @@ namespace
 TEST(EquilibriumSolvers, AllLinearSolversReachTheSameEquilibrium)
 {
   const Prepared &P = pack150();
+  // From the equilibrium at 60 MPa, each solver finds the one at 63 MPa: close enough that the
+  // Hessian is positive definite along the way, so the paths differ only by the linear solves.
+  // (From far away, where it is indefinite, the shifts and so the paths may differ, and a
+  // frictionless pack has many equilibria.)
+  SpherePack start = P.pack;
+  QuasiStaticEquilibrium(quartz_law(0.2e-6), EquilibriumSettings()).solve_stress_controlled(start, P.memory, 60e6);
   SpherePack reference;
   for (const std::string method : {"cholmod", "ldlt", "pcg"})
     {
       EquilibriumSettings s;
       s.linear_solver.method = method;
+      s.relaxation = false;  // the same Newton path for every solver: only the linear solve differs
       QuasiStaticEquilibrium eq(quartz_law(0.2e-6), s);
-      SpherePack pack = P.pack;
-      const EquilibriumReport rep = eq.solve_stress_controlled(pack, P.memory, 60e6);
+      SpherePack pack = start;
+      const EquilibriumReport rep = eq.solve_stress_controlled(pack, P.memory, 63e6);
       std::cout << method << ": " << rep.describe() << "\n";
       EXPECT_EQ(eq.linear_solver_name(PackEnergy::n_dofs(pack, true)), method);
       EXPECT_LE(rep.max_unbalanced_force, s.force_tolerance);

@@ -116,7 +116,10 @@ protected:
     EquilibriumSettings s;
     const std::string solver = std::get<1>(GetParam());
     if (solver == "fire")
-      s.handover = 0.;
+      {
+        s.newton_budget = 0;  // FIRE first ...
+        s.handover = 0.;      // ... all the way to the force tolerance
+      }
     else
       {
         s.relaxation = false;  // Newton alone, with this linear solver
