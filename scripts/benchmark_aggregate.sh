@@ -29,6 +29,7 @@ shift $((OPTIND - 1))
 cases=${*:-prep240 creep240_fast compact4000}
 [ -x "$binary" ] || { echo "benchmark_aggregate: no pscreep binary at $binary (build first: bash scripts/build.sh)" >&2; exit 2; }
 work=${PSCREEP_BENCH_DIR:-$(mktemp -d /tmp/pscreep_bench.XXXXXX)}
+mkdir -p "$work"
 echo "benchmark_aggregate: binary $binary, threads $threads, repeat $repeat, work directory $work"
 echo "machine: $(nproc) cores, load $(cut -d' ' -f1-3 /proc/loadavg)"
 
