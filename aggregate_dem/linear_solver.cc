@@ -16,7 +16,37 @@ namespace pscreep
   {
     using SparseMatrix = Eigen::SparseMatrix<double>;
 
-    class CholmodSolver : public NewtonLinearSolver
+    /// A sparse direct factorisation (Eigen's interface): the symbolic analysis is redone only
+    /// when the pattern changed.
+    template <class Factorization>
+    class DirectSolver : public NewtonLinearSolver
+    {
+    public:
+      bool factorize(const SparseMatrix &H, double shift, bool new_pattern) override
+      {
+        if (new_pattern || !analyzed_)
+          {
+            factorization_.analyzePattern(H);
+            analyzed_ = true;
+          }
+        factorization_.setShift(shift);
+        factorization_.factorize(H);
+        return factorization_.info() == Eigen::Success && positive_definite();
+      }
+      bool solve(const Eigen::VectorXd &b, Eigen::VectorXd &x) override
+      {
+        x = factorization_.solve(b);
+        return factorization_.info() == Eigen::Success && x.allFinite();
+      }
+
+    protected:
+      Factorization factorization_;
+      bool analyzed_ = false;
+      /// A successful factorisation that is still not positive definite (LDL^T: a pivot <= 0).
+      virtual bool positive_definite() const { return true; }
+    };
+
+    class CholmodSolver : public DirectSolver<Eigen::CholmodSupernodalLLT<SparseMatrix, Eigen::Lower>>
     {
     public:
       // CHOLMOD parallelises parts of its numeric factorisation with OpenMP. One thread: on
@@ -26,55 +56,18 @@ namespace pscreep
       CholmodSolver()
       {
         omp_set_num_threads(1);
-        llt_.cholmod().print = 0;  // "not positive definite" is an answer here, not a warning
+        factorization_.cholmod().print = 0;  // "not positive definite" is an answer here, not a warning
       }
       std::string name() const override { return "cholmod"; }
-      bool factorize(const SparseMatrix &H, double shift, bool new_pattern) override
-      {
-        if (new_pattern || !analyzed_)
-          {
-            llt_.analyzePattern(H);
-            analyzed_ = true;
-          }
-        llt_.setShift(shift);
-        llt_.factorize(H);
-        return llt_.info() == Eigen::Success;
-      }
-      bool solve(const Eigen::VectorXd &b, Eigen::VectorXd &x) override
-      {
-        x = llt_.solve(b);
-        return llt_.info() == Eigen::Success && x.allFinite();
-      }
-
-    private:
-      Eigen::CholmodSupernodalLLT<SparseMatrix, Eigen::Lower> llt_;
-      bool analyzed_ = false;
     };
 
-    class SimplicialSolver : public NewtonLinearSolver
+    class SimplicialSolver : public DirectSolver<Eigen::SimplicialLDLT<SparseMatrix, Eigen::Lower>>
     {
     public:
       std::string name() const override { return "ldlt"; }
-      bool factorize(const SparseMatrix &H, double shift, bool new_pattern) override
-      {
-        if (new_pattern || !analyzed_)
-          {
-            ldlt_.analyzePattern(H);
-            analyzed_ = true;
-          }
-        ldlt_.setShift(shift);
-        ldlt_.factorize(H);
-        return ldlt_.info() == Eigen::Success && (ldlt_.vectorD().array() > 0.).all();
-      }
-      bool solve(const Eigen::VectorXd &b, Eigen::VectorXd &x) override
-      {
-        x = ldlt_.solve(b);
-        return ldlt_.info() == Eigen::Success && x.allFinite();
-      }
 
     private:
-      Eigen::SimplicialLDLT<SparseMatrix, Eigen::Lower> ldlt_;
-      bool analyzed_ = false;
+      bool positive_definite() const override { return (factorization_.vectorD().array() > 0.).all(); }
     };
 
     /// CG on H + shift I, preconditioned by an incomplete Cholesky factorisation (Eigen's
