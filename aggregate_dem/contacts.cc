@@ -116,17 +116,15 @@ namespace pscreep
     if (wall)
       {
         c.distance = wall_distance(pack, i, j - memory.n_spheres(), &c.normal);
-        c.r_ij = digby::equivalent_radius_wall(pack.radius[i]);
-        c.E_star = law.E_grain_wall;
       }
     else
       {
         const Eigen::Vector3d d = pack.position[j] - pack.position[i];
         c.distance = d.norm();
         c.normal = d / c.distance;
-        c.r_ij = digby::equivalent_radius(pack.radius[i], pack.radius[j]);
-        c.E_star = law.E_grain_grain;
       }
+    c.r_ij = equivalent_radius(pack, i, j, wall);
+    c.E_star = law.modulus(wall);
     const ContactMemory *m = memory.find(i, j);
     c.remembered = m != nullptr;
     const ContactMemory fresh = m ? ContactMemory() : memory.new_contact(pack, i, j, law);

@@ -36,7 +36,14 @@ namespace pscreep
     double E_grain_grain = 0.;  // E* = E_Y/(1 - nu^2), Pa
     double E_grain_wall = 0.;   // 2 E_Y/(1 - nu^2), Pa
     double new_contact_flat_radius = 0.;  // a0 of a pair without memory, m (0: Hertz)
+    double modulus(bool wall) const { return wall ? E_grain_wall : E_grain_grain; }
   };
+
+  /// r_ij of grain i with grain j, or with a wall (r_ij = 2 r_i).
+  inline double equivalent_radius(const SpherePack &pack, unsigned int i, unsigned int j, bool wall)
+  {
+    return wall ? digby::equivalent_radius_wall(pack.radius[i]) : digby::equivalent_radius(pack.radius[i], pack.radius[j]);
+  }
 
   class ContactMemoryMap
   {

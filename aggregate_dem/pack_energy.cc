@@ -30,9 +30,8 @@ namespace pscreep
       c.i = i;
       c.j = j;
       c.wall = j >= n;
-      c.E_star = c.wall ? law_.E_grain_wall : law_.E_grain_grain;
-      c.r_ij = c.wall ? digby::equivalent_radius_wall(pack.radius[i])
-                      : digby::equivalent_radius(pack.radius[i], pack.radius[j]);
+      c.E_star = law_.modulus(c.wall);
+      c.r_ij = equivalent_radius(pack, i, j, c.wall);
       const ContactMemory *m = memory.find(i, j);
       c.memory = m ? *m : memory.new_contact(pack, i, j, law_);
       candidates_.push_back(c);
