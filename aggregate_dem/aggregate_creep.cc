@@ -20,8 +20,11 @@ namespace pscreep
 {
   CreepSettings::CreepSettings()
   {
-    integrator.relative_tolerance = 1e-4;
-    integrator.absolute_tolerance = 1e-12;
+    // Chosen by a convergence study of the default pack (docs/aggregate_dem.md): the reported
+    // times agree with those of max-norm 1e-4 / 1e-12 m to 1e-4, at a quarter of the steps.
+    integrator.relative_tolerance = 1e-3;
+    integrator.absolute_tolerance = 1e-10;
+    integrator.error_norm = CreepIntegrator::Settings::Norm::rms;
   }
 
   void CreepSettings::declare_parameters(dealii::ParameterHandler &prm)
@@ -49,6 +52,9 @@ namespace pscreep
                   "Local error tolerance of the Bogacki-Shampine 3(2) pair on every Delta u.");
     declare_entry(prm, "Absolute tolerance", d.integrator.absolute_tolerance, Double(), "m",
                   "Error floor on Delta u (young contacts); it also sets the first step.");
+    declare_entry(prm, "Error norm", "rms", dealii::Patterns::Selection("max|rms"), "-",
+                  "Norm of the scaled local error over the contacts: max (every Delta u within its "
+                  "tolerance) or rms (root mean square).");
     declare_entry(prm, "Checkpoint interval", "10", Integer(0), "steps",
                   "checkpoint.h5 (atomic replacement) every this many accepted steps; 0: none. Resume with --resume DIR.");
     declare_entry(prm, "Snapshot interval", "0", Integer(0), "steps",
@@ -74,6 +80,8 @@ namespace pscreep
     report_porosities = parse_double_list("Creep/Report porosities", prm.get("Report porosities"));
     integrator.relative_tolerance = prm.get_double("Relative tolerance");
     integrator.absolute_tolerance = prm.get_double("Absolute tolerance");
+    integrator.error_norm =
+      prm.get("Error norm") == "rms" ? CreepIntegrator::Settings::Norm::rms : CreepIntegrator::Settings::Norm::max;
     checkpoint_interval = prm.get_integer("Checkpoint interval");
     snapshot_interval = prm.get_integer("Snapshot interval");
     vtp_snapshots = prm.get_bool("VTP snapshots");
@@ -151,11 +159,16 @@ namespace pscreep
   void AggregateCreep::rates(const std::vector<double> &delta_u, std::vector<double> &dydt)
   {
     stage_pack_ = equilibrium_at(delta_u);
-    dydt.assign(delta_u.size(), 0.);
+    contact_rates(stage_pack_, dydt);
+  }
+
+  void AggregateCreep::contact_rates(const SpherePack &p, std::vector<double> &dydt) const
+  {
+    dydt.assign(memory_.size(), 0.);
     std::size_t k = 0;
     for (const auto &e : memory_.entries())
       {
-        const ContactForce c = evaluate_contact(stage_pack_, memory_, law_, ContactMemoryMap::first(e.first),
+        const ContactForce c = evaluate_contact(p, memory_, law_, ContactMemoryMap::first(e.first),
                                                 ContactMemoryMap::second(e.first));
         dydt[k++] = c.active() ? rate_law_.convergence_rate(kinetics_, c.state.force, c.state.radius) : 0.;
       }
@@ -246,9 +259,11 @@ namespace pscreep
         if (added > 0)
           {
             new_contacts_ += added;
+            // A remembered new contact has the state it had as an unremembered one (Delta u =
+            // 0, the new-contact flat), so pack_ is still the equilibrium: only the rates of
+            // the grown state are needed, not another solve.
             std::vector<double> y = memory_.dissolved(), f;
-            rates(y, f);
-            pack_ = stage_pack_;
+            contact_rates(pack_, f);
             integrator_.restore(t1, y, f, integrator_.next_step_size(), integrator_.accepted_steps(),
                                 integrator_.rejected_steps());
           }
@@ -305,6 +320,9 @@ namespace pscreep
             {"steps", integrator_.accepted_steps()},
             {"rejected_steps", integrator_.rejected_steps()},
             {"equilibrium_iterations", equilibrium_iterations_},
+            {"factorizations", equilibrium_.counters().factorizations},
+            {"stages_converged_by_chord_steps", equilibrium_.counters().chord_solves},
+            {"stages_finished_by_newton", equilibrium_.counters().newton_fallbacks},
             {"new_contacts", new_contacts_},
             {"first_time_step", series_.size() > 1 ? series_.columns.at("time_step")[1] : 0.},
             {"conditions", {{"confining_pressure", settings_.confining_pressure},

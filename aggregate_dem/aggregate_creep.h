@@ -39,7 +39,7 @@ namespace pscreep
     unsigned long max_steps = 100000;
     std::vector<double> report_strains{0.01, 0.02, 0.05, 0.1};
     std::vector<double> report_porosities{0.3, 0.25, 0.2, 0.15};
-    CreepIntegrator::Settings integrator;  // relative tolerance 1e-4, absolute 1e-12 m
+    CreepIntegrator::Settings integrator;  // rms norm, relative tolerance 1e-3, absolute 1e-10 m
     unsigned int checkpoint_interval = 10;  // accepted steps; 0: never
     unsigned int snapshot_interval = 0;     // accepted steps; 0: only initial and final
     bool vtp_snapshots = false;
@@ -107,6 +107,8 @@ namespace pscreep
     std::string stop_reason_;
 
     void rates(const std::vector<double> &delta_u, std::vector<double> &dydt);
+    /// d(Delta u)/dt of every remembered contact at the equilibrium `p` (eq. 7).
+    void contact_rates(const SpherePack &p, std::vector<double> &dydt) const;
     /// Equilibrium at Delta u from the accepted state; returns its pack.
     SpherePack equilibrium_at(const std::vector<double> &delta_u);
     double strain_of(const SpherePack &p) const { return 1. - p.box_side / L0_; }

@@ -268,8 +268,10 @@ namespace pscreep
     const bool new_pattern = pattern != factorized_pattern_;
     factorized_pattern_ = pattern;
     // Unshifted first; if indefinite, start from a tenth of the last shift that worked
-    // (consecutive iterations of a rearranging pack need similar shifts).
-    double mu = 0.;
+    // (consecutive iterations of a rearranging pack need similar shifts). Right after a
+    // shifted iteration the unshifted attempt is skipped: it fails again in most cases, and
+    // the shift shrinks tenfold per iteration once the Hessian is positive definite again.
+    double mu = last_shift_ > 1e-7 * energy_.stiffness_scale() ? last_shift_ : 0.;
     for (bool first = true;; first = false)
       {
         mu = factorize_shifted(*solver_, H, energy_.stiffness_scale(), new_pattern && first, mu,
@@ -322,6 +324,7 @@ namespace pscreep
   void QuasiStaticEquilibrium::finish(const SpherePack &pack, bool stress, double p_c, EquilibriumReport &report)
   {
     total_iterations_ += report.iterations;
+    counters_.factorizations += report.factorizations;
     double sum = 0.;
     for (double f : energy_.wall_forces()) sum += f;
     report.pressure = sum / (6. * pack.box_side * pack.box_side);
@@ -340,7 +343,10 @@ namespace pscreep
     if (settings_.chord_steps == 0) return;
     ref.energy.rebuild(pack, memory);
     ref.energy.evaluate(pack, false);
-    const Eigen::SparseMatrix<double> &H = ref.energy.hessian(pack, true, p_c, true);
+    // Contacts about to touch (within 1e-4 r_mean) enter the reference Hessian with their
+    // first-touch stiffness: a rattler resting on a wall or a neighbour would otherwise be a
+    // free mode of H0, and the first small force on it would give it a huge chord step.
+    const Eigen::SparseMatrix<double> &H = ref.energy.hessian(pack, true, p_c, true, 1e-4 * pack.mean_radius());
     ref.solver = create_linear_solver(settings_.linear_solver, H.rows());
     unsigned int factorizations = 0;
     try
@@ -352,6 +358,7 @@ namespace pscreep
       {
         // No predictor from this state: the stages fall back to Newton.
       }
+    counters_.factorizations += factorizations;
   }
 
   bool QuasiStaticEquilibrium::chord(SpherePack &pack, const ContactMemoryMap &memory, EquilibriumReport &report,
@@ -392,16 +399,20 @@ namespace pscreep
     EquilibriumReport report;
     report.stress_controlled = true;
     report.target_pressure = p_c;
-    energy_.rebuild(pack, memory);
+    // The reference's list at the reference's positions: as a rebuild, without the search.
+    energy_.adopt_list(reference_->energy, memory, pack);
     double initial = 0., reached = 0.;
-    if (!chord(pack, memory, report, initial, reached))
+    if (chord(pack, memory, report, initial, reached))
+      ++counters_.chord_solves;
+    else
       {
+        ++counters_.newton_fallbacks;
         // The chord steps stalled: Newton from their last iterate, or from the reference
         // state if they made things worse.
         if (!(reached < initial))
           {
             pack = reference_->pack;
-            energy_.rebuild(pack, memory);
+            energy_.adopt_list(reference_->energy, memory, pack);
           }
         newton(pack, memory, true, p_c, report);
       }

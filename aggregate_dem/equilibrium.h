@@ -84,12 +84,21 @@ namespace pscreep
     const ContactLaw &law() const { return law_; }
     const EquilibriumSettings &settings() const { return settings_; }
     unsigned long total_iterations() const { return total_iterations_; }
+    /// Work done since construction (reported in summary.json).
+    struct Counters
+    {
+      unsigned long factorizations = 0;    // of Newton and of the reference states
+      unsigned long chord_solves = 0;      // stages converged by predictor + chord steps alone
+      unsigned long newton_fallbacks = 0;  // stages where Newton had to finish
+    };
+    const Counters &counters() const { return counters_; }
     std::string linear_solver_name(unsigned int n_dofs) const;
 
   private:
     ContactLaw law_;
     EquilibriumSettings settings_;
     unsigned long total_iterations_ = 0;
+    Counters counters_;
     PackEnergy energy_;
     std::unique_ptr<NewtonLinearSolver> solver_;
     unsigned long factorized_pattern_ = ~0ul;

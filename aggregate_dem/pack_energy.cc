@@ -50,6 +50,21 @@ namespace pscreep
     built_box_ = pack.box_side;
   }
 
+  void PackEnergy::adopt_list(const PackEnergy &source, const ContactMemoryMap &memory, const SpherePack &pack)
+  {
+    if (source.keys_ != keys_ || hessian_.rows() == 0) ++pattern_version_;
+    candidates_ = source.candidates_;
+    keys_ = source.keys_;
+    for (Candidate &c : candidates_)
+      {
+        const ContactMemory *m = memory.find(c.i, c.j);
+        c.memory = m ? *m : memory.new_contact(pack, c.i, c.j, law_);
+      }
+    evaluations_.assign(candidates_.size(), Evaluation());
+    built_at_ = source.built_at_;
+    built_box_ = source.built_box_;
+  }
+
   bool PackEnergy::stale(const SpherePack &pack) const
   {
     if (built_at_.size() != pack.size()) return true;
@@ -175,7 +190,8 @@ namespace pscreep
     hessian_stress_ = stress;
   }
 
-  const Eigen::SparseMatrix<double> &PackEnergy::hessian(const SpherePack &pack, bool stress, double p_c, bool full)
+  const Eigen::SparseMatrix<double> &PackEnergy::hessian(const SpherePack &pack, bool stress, double p_c, bool full,
+                                                         double incipient_gap)
   {
     if (hessian_version_ != pattern_version_ || hessian_stress_ != stress || hessian_.rows() != n_dofs(pack, stress))
       build_pattern(pack, stress);
@@ -186,20 +202,23 @@ namespace pscreep
       {
         const Candidate &c = candidates_[k];
         const Evaluation &e = evaluations_[k];
-        if (e.stiffness == 0. && e.force == 0.) continue;
+        double stiffness = e.stiffness;
+        if (stiffness == 0. && incipient_gap > 0. && c.memory.h0 - e.distance > -incipient_gap)
+          stiffness = incipient_stiffness(c);
+        if (stiffness == 0. && e.force == 0.) continue;
         if (c.wall)
           {
             const unsigned int w = c.j - n, axis = w / 2;
-            v[diagonal_block_[c.i][lower_index(axis, axis)]] += e.stiffness;
+            v[diagonal_block_[c.i][lower_index(axis, axis)]] += stiffness;
             if (box_coupling_[k] >= 0)
               {
-                v[box_coupling_[k]] -= e.stiffness;
-                v[box_diagonal_] += e.stiffness;
+                v[box_coupling_[k]] -= stiffness;
+                v[box_diagonal_] += stiffness;
               }
             continue;
           }
         const Eigen::Matrix3d nn = e.normal * e.normal.transpose();
-        Eigen::Matrix3d K = e.stiffness * nn;
+        Eigen::Matrix3d K = stiffness * nn;
         if (full && e.force > 0.) K -= (e.force / e.distance) * (Eigen::Matrix3d::Identity() - nn);
         for (int b = 0; b < 3; ++b)
           for (int a = 0; a < 3; ++a)
@@ -222,6 +241,13 @@ namespace pscreep
     const double shift = std::max(1e-9 * k_max, 1e-30);
     for (unsigned int c = 0; c < hessian_.cols(); ++c) v[hessian_.outerIndexPtr()[c]] += shift;
     return hessian_;
+  }
+
+  double PackEnergy::incipient_stiffness(const Candidate &c) const
+  {
+    // The stiffness at first touch: E* a0 with a flat (dN/dDelta h = E* a, at an approach of
+    // 1e-9 r_ij); nearly zero for a Hertz contact, which is also stiffness-free at touch.
+    return digby::state_from_approach(c.E_star, c.r_ij, c.memory.a0, 1e-9 * c.r_ij).stiffness;
   }
 
   std::array<double, n_walls> PackEnergy::wall_forces() const

@@ -42,6 +42,10 @@ namespace pscreep
 
     /// Rebuilds the neighbour list at the positions of `pack`.
     void rebuild(const SpherePack &pack, const ContactMemoryMap &memory);
+    /// Takes the neighbour list of `source` (built at the same positions as `pack`) and only
+    /// refreshes the contact memories from `memory`: the same list as rebuild(pack, memory),
+    /// without the cell search, and the Hessian pattern is kept when the pairs are the same.
+    void adopt_list(const PackEnergy &source, const ContactMemoryMap &memory, const SpherePack &pack);
     /// True when a sphere (with the box change) has moved half the skin since the rebuild.
     bool stale(const SpherePack &pack) const;
     /// Rebuilds if stale (or never built).
@@ -58,7 +62,12 @@ namespace pscreep
     /// Lower triangle of the Hessian: pair blocks k_n n n^T - (N/d)(I - n n^T) (without the
     /// second, destabilising term unless `full`), wall terms, p_c terms, and a regularising
     /// shift of 1e-9 of the largest stiffness on every unknown (rattlers stay regular).
-    const Eigen::SparseMatrix<double> &hessian(const SpherePack &pack, bool stress, double p_c, bool full);
+    /// `incipient_gap` (m, > 0 only for the reference of chord steps): candidates that carry
+    /// no force but are closer than this to touching contribute the stiffness they will have
+    /// at first touch, so that a rattler resting on a wall or a neighbour is not a free mode
+    /// (it would take a huge step from the first small force).
+    const Eigen::SparseMatrix<double> &hessian(const SpherePack &pack, bool stress, double p_c, bool full,
+                                               double incipient_gap = 0.);
     /// Largest diagonal stiffness of the last Hessian (N/m): the scale of shifts.
     double stiffness_scale() const { return stiffness_scale_; }
 
@@ -72,6 +81,7 @@ namespace pscreep
     static unsigned int n_dofs(const SpherePack &pack, bool stress) { return 3 * pack.size() + (stress ? 1 : 0); }
 
   private:
+    double incipient_stiffness(const Candidate &c) const;
     ContactLaw law_;
     double skin_;
     std::vector<Candidate> candidates_;

@@ -93,8 +93,10 @@ namespace pscreep
             const double e = h * (-5. / 72. * f_[i] + 1. / 12. * k2[i] + 1. / 9. * k3[i] - 1. / 8. * k4[i]);
             const double scale =
               s_.absolute_tolerance + s_.relative_tolerance * std::max(std::abs(y_[i]), std::abs(y3[i]));
-            err = std::max(err, std::abs(e) / scale);
+            const double r = std::abs(e) / scale;
+            err = s_.error_norm == Settings::Norm::max ? std::max(err, r) : err + r * r;
           }
+        if (s_.error_norm == Settings::Norm::rms && n > 0) err = std::sqrt(err / n);
         const double factor = err > 0. ? 0.9 * std::pow(err, -1. / 3.) : 5.;
         if (err <= 1.)
           {
@@ -105,8 +107,10 @@ namespace pscreep
             y_ = y3;
             f_ = k4;
             ++accepted_;
-            // Keep the unconstrained step size when only the limit shortened this one.
-            const double grown = h * std::clamp(factor, 0.2, 5.);
+            // Keep the unconstrained step size when only the limit shortened this one. No
+            // growth right after a rejection (Hairer, Norsett and Wanner, II.4): the error
+            // estimate just proved optimistic.
+            const double grown = h * std::clamp(factor, 0.2, attempt > 0 ? 1. : 5.);
             h_ = std::min(h < h_ ? std::max(h_, grown) : grown, s_.max_step);
             return;
           }

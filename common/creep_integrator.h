@@ -22,6 +22,10 @@ namespace pscreep
       double initial_step = 0.;           // s; 0: chosen from the initial rates
       double max_step = 1e30;             // s
       unsigned int max_rejections_in_a_row = 50;
+      /// Norm of the scaled local error over the components: the largest (`max`, every
+      /// component within its tolerance) or the root mean square (`rms`, as in CVODE and
+      /// Hairer's codes: one component whose rate jumps at an event does not reject the step).
+      enum class Norm { max, rms } error_norm = Norm::max;
     };
 
     CreepIntegrator(RateFunction f, const Settings &settings);

@@ -4,6 +4,7 @@
 //  - the creep predictor (reference factorisation + chord steps) reaches the equilibrium a
 //    fresh Newton solve finds, without refactorising for a small dissolution increment.
 #include "../../aggregate_dem/compaction.h"
+#include "../../aggregate_dem/pack_energy.h"
 #include "../../aggregate_dem/parallel.h"
 #include "../../aggregate_dem/preparation.h"
 #include "../../common/material.h"
@@ -148,4 +149,52 @@ TEST(EquilibriumSolvers, CreepPredictorReachesTheNewtonEquilibrium)
   EXPECT_LT(max_distance(predicted, newton), 1e-9);
   EXPECT_NEAR(predicted.box_side, newton.box_side, 1e-10 * newton.box_side);  // ~5e-14 m, as above
   EXPECT_LT(predicted.box_side, loaded.box_side);  // dissolution compacts
+}
+
+TEST(EquilibriumSolvers, AdoptedNeighbourListEvaluatesAsARebuiltOne)
+{
+  // A creep stage takes the reference's list instead of searching again: same candidates,
+  // memories refreshed, so the same energy and gradient (bitwise) as a rebuild.
+  const Prepared &P = pack150();
+  const ContactLaw law = quartz_law(0.2e-6);
+  ContactMemoryMap memory = P.memory;
+  PackEnergy reference(law, 0.1), rebuilt(law, 0.1), adopted(law, 0.1);
+  reference.rebuild(P.pack, memory);
+  std::vector<double> du = memory.dissolved();
+  for (std::size_t k = 0; k < du.size(); ++k) du[k] = 3e-9 * (1. + std::cos(double(k)));
+  memory.set_dissolved(P.pack, du);
+  rebuilt.rebuild(P.pack, memory);
+  adopted.adopt_list(reference, memory, P.pack);
+  ASSERT_EQ(adopted.candidates().size(), rebuilt.candidates().size());
+  rebuilt.evaluate(P.pack, true);
+  adopted.evaluate(P.pack, true);
+  Eigen::VectorXd g_rebuilt, g_adopted;
+  rebuilt.gradient(P.pack, true, 60e6, g_rebuilt);
+  adopted.gradient(P.pack, true, 60e6, g_adopted);
+  EXPECT_EQ(adopted.energy(P.pack, true, 60e6), rebuilt.energy(P.pack, true, 60e6));
+  EXPECT_EQ((g_adopted - g_rebuilt).cwiseAbs().maxCoeff(), 0.);
+  EXPECT_GT(g_rebuilt.norm(), 0.);  // the dissolution unbalanced the pack: a real comparison
+}
+
+TEST(EquilibriumSolvers, IncipientContactsStiffenTheReferenceHessian)
+{
+  // One sphere (r = 40 um) touching the lower x wall at zero force, in a box far larger than
+  // it: without the incipient term its x stiffness is only the 1e-9 regularisation; with it,
+  // the first-touch stiffness of a flat contact, dN/dDelta h = E* a0 (Digby's a -> a0).
+  const Material q;
+  const double a0 = 0.2e-6, r = 40e-6;
+  const ContactLaw law = quartz_law(a0);
+  SpherePack pack;
+  pack.box_side = 1e-3;
+  pack.radius = {r};
+  ContactMemoryMap memory(1);
+  const ContactMemory m = memory.new_contact(pack, 0, 1, law);  // j = n + 0: the lower x wall
+  pack.position = {Eigen::Vector3d(m.h0, 0.5e-3, 0.5e-3)};  // centre at h0 from the wall: zero approach
+  PackEnergy energy(law, 0.1);
+  energy.rebuild(pack, memory);
+  energy.evaluate(pack, false);
+  const double bare = energy.hessian(pack, false, 0., true).coeff(0, 0);
+  const double stiffened = energy.hessian(pack, false, 0., true, 1e-4 * r).coeff(0, 0);
+  EXPECT_LT(bare, 1e-20);
+  EXPECT_NEAR(stiffened, q.contact_modulus_grain_wall() * a0, 1e-6 * stiffened);
 }

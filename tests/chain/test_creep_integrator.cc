@@ -34,6 +34,39 @@ TEST(CreepIntegrator, ErrorFollowsTheTolerance)
   EXPECT_LT(e6, e4 / 10.);  // tightening the tolerance 100x reduces the error > 10x
 }
 
+TEST(CreepIntegrator, RmsNormControlsTheErrorOfManyComponents)
+{
+  // 100 components y_k' = c_k / y_k with y_k = sqrt(y0^2 + 2 c_k t); the rms of the scaled
+  // errors is at most their max, so the rms norm takes fewer steps, and its error still
+  // follows the tolerance.
+  auto run = [](CreepIntegrator::Settings::Norm norm, double rtol, unsigned long &steps) {
+    CreepIntegrator::Settings s;
+    s.relative_tolerance = rtol;
+    s.absolute_tolerance = 1e-12;
+    s.error_norm = norm;
+    const std::size_t n = 100;
+    CreepIntegrator integ([](const std::vector<double> &y, std::vector<double> &f) {
+      for (std::size_t k = 0; k < y.size(); ++k) f[k] = (1. + k) / y[k];
+    }, s);
+    integ.initialize(0., std::vector<double>(n, 1e-3));
+    const double t_end = 1e4;
+    while (integ.time() < t_end) integ.step(t_end);
+    steps = integ.accepted_steps();
+    double worst = 0.;
+    for (std::size_t k = 0; k < n; ++k)
+      worst = std::max(worst, std::abs(integ.state()[k] / std::sqrt(1e-6 + 2. * (1. + k) * t_end) - 1.));
+    return worst;
+  };
+  unsigned long s_max = 0, s_rms = 0, s_rms_tight = 0;
+  const double e_max = run(CreepIntegrator::Settings::Norm::max, 1e-4, s_max);
+  const double e_rms = run(CreepIntegrator::Settings::Norm::rms, 1e-4, s_rms);
+  const double e_rms_tight = run(CreepIntegrator::Settings::Norm::rms, 1e-6, s_rms_tight);
+  EXPECT_LE(s_rms, s_max);
+  EXPECT_LT(e_max, 1e-3);
+  EXPECT_LT(e_rms, 1e-3);
+  EXPECT_LT(e_rms_tight, e_rms / 10.);
+}
+
 TEST(CreepIntegrator, StepGrowsByOrdersOfMagnitude)
 {
   unsigned long steps = 0;
