@@ -3,6 +3,7 @@
 #include "../aggregate_dem/aggregate_command.h"
 #include "../aggregate_dem/chain_command.h"
 #include "../calibration/calibrate_command.h"
+#include "analyze_command.h"
 #include "../contact_fem/contact_command.h"
 #include "../common/command.h"
 
@@ -18,5 +19,6 @@ int main(int argc, char **argv)
   commands.push_back(pscreep::make_contact_command());
   commands.push_back(pscreep::make_calibrate_command());
   commands.push_back(pscreep::make_report_command());
+  commands.push_back(pscreep::make_analyze_command());
   return pscreep::pscreep_main(argc, argv, commands);
 }

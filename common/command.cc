@@ -113,11 +113,13 @@ namespace pscreep
                                command->name() + " output-calibration_quartz' ('" + options.input_file +
                                "' is not a directory)");
             options.run_directory = options.input_file;
-            options.input_file = (std::filesystem::path(options.run_directory) / "parameters.prm").string();
+            options.input_file = command->reads_run_parameters()
+                                   ? (std::filesystem::path(options.run_directory) / "parameters.prm").string()
+                                   : "";
             if (options.output_directory.empty())
               options.output_directory = (std::filesystem::path(options.run_directory) / command->name()).string();
           }
-        if (options.input_file.empty() && options.resume_directory.empty())
+        if (options.input_file.empty() && options.resume_directory.empty() && options.run_directory.empty())
           throw InputError("no input file given (run 'pscreep " + command->name() +
                            " --help' for the parameters)");
         if (!options.resume_directory.empty() && options.input_file.empty())

@@ -36,6 +36,9 @@ namespace pscreep
     /// The positional argument is an earlier run's directory (its parameters.prm is read, and
     /// the output goes to DIR/<command> unless --output says otherwise).
     virtual bool takes_run_directory() const { return false; }
+    /// With takes_run_directory(): whether DIR/parameters.prm is this command's input (false:
+    /// the command's own parameters are the defaults plus --set overrides).
+    virtual bool reads_run_parameters() const { return true; }
   };
 
   /// Parses argv, dispatches to a command, turns errors into one "pscreep: error: ..." line

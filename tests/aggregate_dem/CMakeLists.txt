@@ -12,3 +12,5 @@ add_executable(pscreep_export_cloud export_loose_cloud.cc)
 target_link_libraries(pscreep_export_cloud PRIVATE pscreep_dem)
 pscreep_setup_target(pscreep_export_cloud)
 set_target_properties(pscreep_export_cloud PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+# The constitutive analysis on synthetic runs with known exponents; `pscreep analyze` end to end.
+pscreep_add_test(NAME aggregate_analysis SOURCES test_analysis.cc LIBS pscreep_analysis LABELS validation TIMEOUT 120)

@@ -1,0 +1,18 @@
+// The files of `pscreep analyze`: analysis.json (everything, with the `table2` key),
+// table2.md (the Table-2-like Markdown table), CSV tables with units in the headers
+// (runs.csv, apparent_parameters.csv, classic_law.csv) and one curves/<run>.csv per run
+// (eps, phi, d eps/dt and the microstructure at every recorded state). All written
+// atomically into `directory`.
+#pragma once
+
+#include "study_analysis.h"
+
+#include <string>
+
+namespace pscreep
+{
+  void write_analysis_tables(const StudyAnalysis &analysis, const std::string &directory);
+
+  /// The Table-2 Markdown table (also printed by the command).
+  std::string table2_markdown(const StudyAnalysis &analysis);
+}  // namespace pscreep

@@ -1,0 +1,77 @@
+// The constitutive analysis of a study: every creep run found under the study directory is
+// smoothed and differentiated (SmoothCreepCurve), its exponents xi, a, b are fitted in the
+// early and late windows (CreepExponents) and the classic law is tested (ClassicLawTest);
+// across runs, n, H and m are fitted at fixed strain levels (ApparentFamily), and the
+// Table-2 summary (xi_late, H_0, n_0, H_inf, n_inf per geometry and f_r) is assembled.
+//
+// Table 2 definitions: H_0 and n_0 are H and n at the smallest strain level at which they
+// are available (nominally 0.5 %), H_inf and n_inf at the largest (nominally 14 %), from the
+// family with the most runs of that geometry and f_r; xi_late is the late-window xi of the
+// run shared by the n and H families (the reference run), else of the first run.
+#pragma once
+
+#include "apparent_parameters.h"
+#include "classic_law_test.h"
+#include "creep_exponents.h"
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace pscreep
+{
+  struct StudyAnalysisSettings
+  {
+    SmoothingSettings smoothing;
+    ExponentWindowSettings windows;
+    ClassicLawSettings classic_law;
+    std::vector<double> strain_levels = {0.005, 0.01, 0.02, 0.05, 0.1, 0.14};
+  };
+
+  struct Table2Record
+  {
+    std::string geometry;
+    double film_retardation = 0.;
+    std::string reference_run;
+    // NaN where not available (written as null)
+    double xi_late = NAN, xi_late_uncertainty = NAN;
+    double H0 = NAN, H0_uncertainty = NAN, H0_strain = NAN, H_inf = NAN, H_inf_uncertainty = NAN, H_inf_strain = NAN;
+    double n0 = NAN, n0_uncertainty = NAN, n0_strain = NAN, n_inf = NAN, n_inf_uncertainty = NAN, n_inf_strain = NAN;
+    std::vector<std::string> notes;
+    nlohmann::json to_json() const;
+  };
+
+  class StudyAnalysis
+  {
+  public:
+    /// Reads every run under `study_directory` (except `excluded`, the output directory).
+    /// Unreadable runs are skipped and listed; no readable run at all is an InputError.
+    StudyAnalysis(const std::string &study_directory, const std::string &excluded,
+                  const StudyAnalysisSettings &settings);
+
+    const std::vector<AnalysedRun> &runs() const { return runs_; }
+    const std::vector<CreepExponents> &exponents() const { return exponents_; }
+    const std::vector<ClassicLawTest> &classic_law() const { return classic_; }
+    const std::vector<ApparentFamily> &families() const { return families_; }
+    const std::vector<Table2Record> &table2() const { return table2_; }
+    /// (run directory, reason) of every run that could not be analysed.
+    const std::vector<std::pair<std::string, std::string>> &skipped() const { return skipped_; }
+
+    nlohmann::json to_json() const;
+
+  private:
+    StudyAnalysisSettings settings_;
+    std::vector<AnalysedRun> runs_;
+    std::vector<CreepExponents> exponents_;
+    std::vector<ClassicLawTest> classic_;
+    std::vector<ApparentFamily> families_;
+    std::vector<Table2Record> table2_;
+    std::vector<std::pair<std::string, std::string>> skipped_;
+
+    void read_runs(const std::string &study_directory, const std::string &excluded);
+    void assemble_table2();
+  };
+}  // namespace pscreep

@@ -1,0 +1,97 @@
+#include "analyze_command.h"
+
+#include "../aggregate_dem/analysis/analysis_tables.h"
+#include "../aggregate_dem/analysis/study_analysis.h"
+#include "../common/input_error.h"
+#include "../common/parameters.h"
+#include "../common/run_directory.h"
+
+#include <filesystem>
+#include <iostream>
+
+namespace pscreep
+{
+  namespace
+  {
+    using dealii::ParameterHandler;
+    using dealii::Patterns::Double;
+    using dealii::Patterns::Integer;
+
+    StudyAnalysisSettings parse_settings(ParameterHandler &prm)
+    {
+      StudyAnalysisSettings s;
+      prm.enter_subsection("Analysis");
+      s.strain_levels = parse_double_list("Analysis/Strain levels", prm.get("Strain levels"));
+      s.smoothing.half_width_decades = prm.get_double("Smoothing half-width");
+      s.smoothing.minimum_points = prm.get_integer("Smoothing minimum points");
+      const auto early = parse_double_list("Analysis/Early window strains", prm.get("Early window strains"));
+      s.windows.late_decades = prm.get_double("Late window decades");
+      s.classic_law.from_strain = prm.get_double("Classic law from strain");
+      prm.leave_subsection();
+      for (double e : s.strain_levels)
+        if (!(e > 0. && e < 1.)) throw_out_of_range("Analysis/Strain levels", e, "0 < strain < 1");
+      if (early.size() != 2 || !(early[0] > 0. && early[1] > early[0] && early[1] < 1.))
+        throw InputError("Analysis/Early window strains must be two strains 0 < begin < end < 1");
+      s.windows.early_strain_begin = early[0];
+      s.windows.early_strain_end = early[1];
+      require_positive("Analysis/Smoothing half-width", s.smoothing.half_width_decades, "decades");
+      require_positive("Analysis/Late window decades", s.windows.late_decades, "decades");
+      require_positive("Analysis/Classic law from strain", s.classic_law.from_strain, "");
+      return s;
+    }
+
+    class AnalyzeCommand : public Command
+    {
+    public:
+      std::string name() const override { return "analyze"; }
+      std::string summary() const override
+      {
+        return "constitutive analysis of a directory of creep runs: xi, n, H, m, Table 2, eq. 9 tests";
+      }
+      bool takes_run_directory() const override { return true; }
+      bool reads_run_parameters() const override { return false; }
+
+      void declare_parameters(ParameterHandler &prm) const override
+      {
+        const StudyAnalysisSettings d;
+        prm.enter_subsection("Analysis");
+        declare_entry(prm, "Strain levels", "0.005, 0.01, 0.02, 0.05, 0.1, 0.14", dealii::Patterns::Anything(), "-",
+                      "Strains at which n, H and m are fitted across runs.");
+        declare_entry(prm, "Smoothing half-width", d.smoothing.half_width_decades, Double(0.), "decades",
+                      "Half-width in log10 t of the local quadratic fits of ln eps(ln t) (at least this).");
+        declare_entry(prm, "Smoothing minimum points", std::to_string(d.smoothing.minimum_points), Integer(3), "-",
+                      "The window is widened until it holds this many recorded states.");
+        declare_entry(prm, "Early window strains", "0.001, 0.01", dealii::Patterns::Anything(), "-",
+                      "The early power-law window runs from the time of the first strain to that of the second.");
+        declare_entry(prm, "Late window decades", d.windows.late_decades, Double(0.), "decades",
+                      "The late power-law window is the last this many decades of time of each run.");
+        declare_entry(prm, "Classic law from strain", d.classic_law.from_strain, Double(0.), "-",
+                      "The eq. 9 / 1-over-rate fits use each run from this strain to its end.");
+        prm.leave_subsection();
+      }
+
+      int run(ParameterHandler &prm, const CommandOptions &options) const override
+      {
+        const StudyAnalysisSettings settings = parse_settings(prm);
+        const StudyAnalysis analysis(options.run_directory, options.output_directory, settings);
+        RunDirectory out(options.output_directory, name());
+        out.write_parameters(prm);
+        write_analysis_tables(analysis, out.directory());
+        for (const auto &[run, why] : analysis.skipped())
+          std::cerr << "pscreep analyze: warning: skipped " << run << ": " << why << "\n";
+        out.write_summary({{"study_directory", options.run_directory},
+                           {"runs", analysis.runs().size()},
+                           {"skipped_runs", analysis.skipped().size()},
+                           {"table2", analysis.to_json()["table2"]},
+                           {"files", {"analysis.json", "table2.md", "runs.csv", "apparent_parameters.csv",
+                                      "classic_law.csv", "curves/"}}});
+        std::cout << table2_markdown(analysis);
+        std::cerr << "pscreep analyze: " << analysis.runs().size() << " runs analysed ("
+                  << analysis.skipped().size() << " skipped); results in " << out.directory() << "/\n";
+        return 0;
+      }
+    };
+  }  // namespace
+
+  std::unique_ptr<Command> make_analyze_command() { return std::make_unique<AnalyzeCommand>(); }
+}  // namespace pscreep
