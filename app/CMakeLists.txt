@@ -7,7 +7,7 @@ install(TARGETS pscreep RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 # What pscreep runs at run time lives in share/pscreep, found relative to the executable
 # (common/installation.h): copied there in the build tree, installed there by cmake --install.
-set(pscreep_runtime_files ${PROJECT_SOURCE_DIR}/scripts/plot_eq7_report.py)
+set(pscreep_runtime_files ${PROJECT_SOURCE_DIR}/scripts/plot_eq7_report.py ${PROJECT_SOURCE_DIR}/scripts/plot_analysis.py)
 foreach(f ${pscreep_runtime_files})
   get_filename_component(name ${f} NAME)
   configure_file(${f} ${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_DATADIR}/pscreep/${name} COPYONLY)

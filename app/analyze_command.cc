@@ -3,9 +3,11 @@
 #include "../aggregate_dem/analysis/analysis_tables.h"
 #include "../aggregate_dem/analysis/study_analysis.h"
 #include "../common/input_error.h"
+#include "../common/installation.h"
 #include "../common/parameters.h"
 #include "../common/run_directory.h"
 
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 
@@ -40,6 +42,20 @@ namespace pscreep
       return s;
     }
 
+    /// PNG figures and analysis.html by scripts/plot_analysis.py (installed with the
+    /// executable); the tables are complete without them.
+    void plot(const std::string &directory)
+    {
+      const std::string python = std::filesystem::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
+      const std::string script = installed_data_file("plot_analysis.py");
+      if (script.empty())
+        std::cerr << "pscreep analyze: warning: plot_analysis.py is not in share/pscreep next to this executable; "
+                     "no figures (the tables are complete)\n";
+      else if (std::system((python + " '" + script + "' '" + directory + "' 1>&2").c_str()) != 0)
+        std::cerr << "pscreep analyze: warning: the figures and analysis.html were not made (needs python3 with numpy "
+                     "and matplotlib: scripts/install_dependencies.sh); the tables are complete\n";
+    }
+
     class AnalyzeCommand : public Command
     {
     public:
@@ -67,6 +83,8 @@ namespace pscreep
                       "The late power-law window is the last this many decades of time of each run.");
         declare_entry(prm, "Classic law from strain", d.classic_law.from_strain, Double(0.), "-",
                       "The eq. 9 / 1-over-rate fits use each run from this strain to its end.");
+        declare_entry(prm, "Figures", "true", dealii::Patterns::Bool(), "-",
+                      "PNG figures and analysis.html (python3 with matplotlib; scripts/plot_analysis.py).");
         prm.leave_subsection();
       }
 
@@ -77,6 +95,10 @@ namespace pscreep
         RunDirectory out(options.output_directory, name());
         out.write_parameters(prm);
         write_analysis_tables(analysis, out.directory());
+        prm.enter_subsection("Analysis");
+        const bool figures = prm.get_bool("Figures");
+        prm.leave_subsection();
+        if (figures) plot(out.directory());
         for (const auto &[run, why] : analysis.skipped())
           std::cerr << "pscreep analyze: warning: skipped " << run << ": " << why << "\n";
         out.write_summary({{"study_directory", options.run_directory},
@@ -84,10 +106,11 @@ namespace pscreep
                            {"skipped_runs", analysis.skipped().size()},
                            {"table2", analysis.to_json()["table2"]},
                            {"files", {"analysis.json", "table2.md", "runs.csv", "apparent_parameters.csv",
-                                      "classic_law.csv", "curves/"}}});
+                                      "classic_law.csv", "curves/", "analysis.html", "*.png"}}});
         std::cout << table2_markdown(analysis);
         std::cerr << "pscreep analyze: " << analysis.runs().size() << " runs analysed ("
-                  << analysis.skipped().size() << " skipped); results in " << out.directory() << "/\n";
+                  << analysis.skipped().size() << " skipped); results in " << out.directory() << "/ (page: "
+                  << out.directory() << "/analysis.html)\n";
         return 0;
       }
     };

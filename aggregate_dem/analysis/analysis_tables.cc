@@ -144,12 +144,12 @@ namespace pscreep
   void write_analysis_tables(const StudyAnalysis &a, const std::string &directory)
   {
     const fs::path d(directory);
+    fs::create_directories(d / "curves");
     atomic_write_text((d / "analysis.json").string(), a.to_json().dump(2) + "\n");
     atomic_write_text((d / "table2.md").string(), table2_markdown(a));
     atomic_write_text((d / "runs.csv").string(), runs_csv(a));
     atomic_write_text((d / "apparent_parameters.csv").string(), apparent_csv(a));
     atomic_write_text((d / "classic_law.csv").string(), classic_csv(a));
-    fs::create_directories(d / "curves");
     for (const auto &r : a.runs()) atomic_write_text((d / "curves" / file_name(r.run.name)).string(), curve_csv(r));
   }
 }  // namespace pscreep

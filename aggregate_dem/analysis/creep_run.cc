@@ -88,8 +88,9 @@ namespace pscreep
       if (run.time.size() != run.strain.size() || (!run.porosity.empty() && run.porosity.size() != run.time.size()))
         throw InputError("run " + d + ": time, strain and porosity series differ in length");
       for (std::size_t i = 1; i < run.time.size(); ++i)
-        if (!(run.time[i] > run.time[i - 1]))
-          throw InputError("run " + d + ": /time_series/time is not strictly increasing");
+        if (!(run.time[i] >= run.time[i - 1]))
+          throw InputError("run " + d + ": /time_series/time decreases (or is not a number) at state " +
+                           std::to_string(i));
       const auto positive = std::count_if(run.strain.begin(), run.strain.end(), [](double e) { return e > 0.; });
       if (positive < 8)
         throw InputError("run " + d + ": fewer than 8 recorded states with positive strain (" +

@@ -162,7 +162,15 @@ namespace pscreep
     for (std::size_t i = 0; i < runs_.size(); ++i)
       {
         const auto &r = runs_[i];
+        nlohmann::json at_strain = nlohmann::json::array();
+        for (double e : settings_.strain_levels)
+          {
+            const double t = r.curve.time_at_strain(e);
+            at_strain.push_back({{"strain", e}, {"time_s", number_or_null(t > 0. ? t : NAN)},
+                                 {"rate_per_s", number_or_null(t > 0. ? r.curve.strain_rate(t) : NAN)}});
+          }
         runs.push_back({{"name", r.run.name}, {"conditions", conditions_json(r.run.conditions)},
+                        {"at_strain_levels", at_strain},
                         {"final_time_s", r.run.time.back()}, {"final_strain", r.run.strain.back()},
                         {"exponents", exponents_[i].to_json()}, {"classic_law", classic_[i].to_json()}});
       }

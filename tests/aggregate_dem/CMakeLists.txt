@@ -14,3 +14,5 @@ pscreep_setup_target(pscreep_export_cloud)
 set_target_properties(pscreep_export_cloud PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 # The constitutive analysis on synthetic runs with known exponents; `pscreep analyze` end to end.
 pscreep_add_test(NAME aggregate_analysis SOURCES test_analysis.cc LIBS pscreep_analysis LABELS validation TIMEOUT 120)
+pscreep_add_test(NAME aggregate_analyze_cli SOURCES test_analyze_cli.cc LIBS pscreep_common LABELS cli TIMEOUT 300)
+add_dependencies(aggregate_analyze_cli pscreep)

@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <map>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -35,6 +36,7 @@ namespace synthetic
     std::string geometry = "3d";  // or 1d_isostatic, 1d_oedometric
     double T = 873., p = 80e6, fr = 1., r = 40e-6;
     std::vector<double> time, strain, porosity;
+    std::map<std::string, std::vector<double>> extra;  // more /time_series/<name> datasets
   };
 
   /// eps = f(k t) at `per_decade` log-uniform times from t0 until eps reaches eps_end, after a
@@ -78,5 +80,6 @@ namespace synthetic
     h5.write("/time_series/time", run.time, "s");
     if (with_strain) h5.write("/time_series/strain", run.strain, "1");
     if (!run.porosity.empty()) h5.write("/time_series/porosity", run.porosity, "1");
+    for (const auto &[name, values] : run.extra) h5.write("/time_series/" + name, values, "1");
   }
 }  // namespace synthetic

@@ -3,13 +3,16 @@
 // one-line errors or entries marked not available.
 #include "synthetic_creep_runs.h"
 
+#include "../../aggregate_dem/analysis/analysis_tables.h"
 #include "../../aggregate_dem/analysis/study_analysis.h"
 #include "../../common/input_error.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 #include <iostream>
+#include <sstream>
 
 namespace fs = std::filesystem;
 using namespace pscreep;
@@ -299,4 +302,46 @@ TEST(AnalysisInput, TooShortRunIsSkipped)
   r.strain = {0., 1e-3, 2e-3, 3e-3};
   synthetic::write_run(d / "short", r);
   EXPECT_THROW(StudyAnalysis(d.string(), "", default_settings()), InputError);
+}
+
+TEST(AnalysisTables, CurvesCarryTheMicrostructureRatios)
+{
+  // A 3-D run with N_mean = 0.5 (1 - eps), N_std = 0.3, z_c = 6 + 10 eps, a_mean = 1e-5 (1 + eps):
+  // curves/<run>.csv holds N/N_0, sigma_N/N_0, z_c and a/r (r = 40 um) at every state.
+  const fs::path d = fresh("analysis_tables");
+  synthetic::Run r;
+  synthetic::sample(r, [](double s) { return 0.01 * std::pow(s, 0.4); }, 1., 1e-3, 0.1);
+  for (double e : r.strain)
+    {
+      r.porosity.push_back(0.4 - 3 * e);
+      r.extra["N_mean"].push_back(0.5 * (1 - e));
+      r.extra["N_std"].push_back(0.3);
+      r.extra["coordination_without_rattlers"].push_back(6 + 10 * e);
+      r.extra["grain_grain/a_mean"].push_back(1e-5 * (1 + e));
+    }
+  synthetic::write_run(d / "run", r);
+  const StudyAnalysis a(d.string(), "", default_settings());
+  write_analysis_tables(a, (d / "out").string());
+  std::ifstream in(d / "out" / "curves" / "run.csv");
+  std::string header, line;
+  std::getline(in, header);
+  EXPECT_EQ(header, "time [s],strain [1],strain_smoothed [1],porosity [1],strain_rate [1/s],local_exponent [1],"
+                    "z_c [1],N_over_N0 [1],sigma_N_over_N0 [1],a_over_r [1]");
+  std::size_t rows = 0;
+  while (std::getline(in, line))
+    {
+      std::vector<double> v;
+      std::stringstream s(line);
+      for (std::string c; std::getline(s, c, ',');) v.push_back(c.empty() ? NAN : std::stod(c));
+      ASSERT_EQ(v.size(), 10u) << line;
+      const double e = r.strain[rows++];
+      EXPECT_NEAR(v[6], 6 + 10 * e, 1e-4);
+      EXPECT_NEAR(v[7], 1 - e, 1e-5);
+      EXPECT_NEAR(v[8], 0.6, 1e-5);
+      EXPECT_NEAR(v[9], 0.25 * (1 + e), 1e-5);
+      if (e > 0) { EXPECT_NEAR(v[4] / (0.4 * e / v[0]), 1., 1e-6); }  // rate = xi eps / t
+    }
+  EXPECT_EQ(rows, r.time.size());
+  for (const char *f : {"analysis.json", "table2.md", "runs.csv", "apparent_parameters.csv", "classic_law.csv"})
+    EXPECT_TRUE(fs::exists(d / "out" / f)) << f;
 }

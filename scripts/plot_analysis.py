@@ -1,0 +1,221 @@
+#!/usr/bin/env python3
+"""Figures and the HTML page of `pscreep analyze` (in the spirit of the paper's Figures 3-11).
+
+usage: plot_analysis.py <analysis directory>   (the directory holding analysis.json)
+
+Reads analysis.json and curves/*.csv (written by pscreep analyze) and writes PNG figures and
+analysis.html next to them. Needs python3 with numpy and matplotlib
+(scripts/install_dependencies.sh installs them).
+"""
+import csv
+import html
+import json
+import os
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+
+def read_curve(path):
+    """Columns of a curves/<run>.csv by the name before the unit bracket; empty cells None."""
+    with open(path) as f:
+        rows = list(csv.reader(f))
+    names = [h.split(" [")[0] for h in rows[0]]
+    cols = {n: [] for n in names}
+    for row in rows[1:]:
+        for n, v in zip(names, row):
+            cols[n].append(float(v) if v else None)
+    return cols
+
+
+def pairs(x, y):
+    """(x, y) where both are defined and positive-safe for log axes handled by the caller."""
+    xy = [(a, b) for a, b in zip(x, y) if a is not None and b is not None]
+    return [a for a, _ in xy], [b for _, b in xy]
+
+
+def label(run):
+    c = run["conditions"]
+    return "%s %g K %g MPa f_r=%g r=%g um" % (c["geometry"], c["temperature_K"], c["pressure_Pa"] / 1e6,
+                                              c["film_retardation"], c["mean_radius_m"] * 1e6)
+
+
+def family_label(f):
+    fixed = f["fixed"]
+    parts = ["%g K" % fixed["temperature_K"] if "temperature_K" in fixed else "",
+             "%g MPa" % (fixed["pressure_Pa"] / 1e6) if "pressure_Pa" in fixed else "",
+             "r=%g um" % (fixed["mean_radius_m"] * 1e6) if "mean_radius_m" in fixed else ""]
+    return "%s f_r=%g %s" % (f["geometry"], f["film_retardation"], " ".join(p for p in parts if p))
+
+
+def legend(ax, **kw):
+    if ax.get_legend_handles_labels()[0]:
+        ax.legend(**kw)
+
+
+def figure(name, directory, figures, title):
+    path = os.path.join(directory, name)
+    plt.suptitle(title, fontsize=9)
+    plt.tight_layout()
+    plt.savefig(path, dpi=110)
+    plt.close()
+    figures.append((name, title))
+
+
+def curve_figures(analysis, curves, directory, figures):
+    fig, ax = plt.subplots(1, 2, figsize=(11, 4))
+    for run in analysis["runs"]:
+        c = curves[run["name"]]
+        t, e = pairs(c["time"], c["strain"])
+        ax[0].plot(t, [100 * v for v in e], lw=1, label=label(run))
+        t, e = pairs(c["time"], c["strain_smoothed"])
+        ax[1].loglog(t, e, lw=1)
+    ax[0].set_xlabel("t (s)"); ax[0].set_ylabel("strain (%)")
+    ax[1].set_xlabel("t (s)"); ax[1].set_ylabel("strain")
+    legend(ax[0], fontsize=5)
+    figure("strain_time.png", directory, figures, "Strain against time (linear, log-log)")
+
+    fig, ax = plt.subplots(1, 3, figsize=(14, 4))
+    for run in analysis["runs"]:
+        c = curves[run["name"]]
+        t, r = pairs(c["time"], c["strain_rate"])
+        ax[0].loglog(t, r, lw=1, label=label(run))
+        p, r2 = pairs(c["porosity"], c["strain_rate"])
+        if p:
+            ax[1].semilogy(p, r2, lw=1)
+        ax[2].plot(t, [1 / v for v in r], lw=1)
+    ax[0].set_xlabel("t (s)"); ax[0].set_ylabel("d eps/dt (1/s)")
+    ax[1].set_xlabel("porosity"); ax[1].set_ylabel("d eps/dt (1/s)"); ax[1].invert_xaxis()
+    ax[2].set_xlabel("t (s)"); ax[2].set_ylabel("1/(d eps/dt) (s)")
+    legend(ax[0], fontsize=5)
+    figure("rate.png", directory, figures, "Strain rate against t; against phi (eq. 9: a line); 1/rate against t (eq. 11: a line)")
+
+
+def family_figures(analysis, directory, figures):
+    runs = {r["name"]: r for r in analysis["runs"]}
+    families = analysis["apparent_parameters"]
+    if not families:
+        return
+    fig, ax = plt.subplots(1, 3, figsize=(14, 4))
+    axes = {"n": ax[0], "H": ax[1], "m": ax[2]}
+    for f in families:
+        q = f["quantity"]
+        for level_index, level in enumerate(analysis["strain_levels"]):
+            xs, ys = [], []
+            for name in f["runs"]:
+                rec = runs[name]["at_strain_levels"][level_index]
+                if rec["rate_per_s"] is None:
+                    continue
+                c = runs[name]["conditions"]
+                xs.append({"n": c["pressure_Pa"] / 1e6, "H": 1e3 / c["temperature_K"],
+                           "m": 2e6 * c["mean_radius_m"]}[q])
+                ys.append(rec["rate_per_s"])
+            if xs:
+                order = sorted(range(len(xs)), key=lambda i: xs[i])
+                axes[q].plot([xs[i] for i in order], [ys[i] for i in order], "o-", ms=3,
+                             label="%s, %g %%" % (family_label(f), 100 * level))
+    for q, a in axes.items():
+        a.set_yscale("log")
+        if q != "H":
+            a.set_xscale("log")
+        legend(a, fontsize=4)
+    ax[0].set_xlabel("p (MPa)"); ax[1].set_xlabel("1000/T (1/K)"); ax[2].set_xlabel("d (um)")
+    ax[0].set_ylabel("d eps/dt (1/s)")
+    figure("rate_conditions.png", directory, figures, "Rate at the strain levels against p, 1/T and d")
+
+    fig, ax = plt.subplots(1, 3, figsize=(14, 4))
+    axes = {"n": ax[0], "H": ax[1], "m": ax[2]}
+    for f in families:
+        pts = [(v["strain"] * 100, v["value"], v.get("uncertainty") or 0.) for v in f["values"] if v["available"]]
+        if pts:
+            axes[f["quantity"]].errorbar([p[0] for p in pts], [p[1] for p in pts], yerr=[p[2] for p in pts],
+                                         marker="o", ms=3, capsize=2,
+                                         label=family_label(f))
+    for q, a in axes.items():
+        a.set_xlabel("strain (%)"); legend(a, fontsize=6)
+    ax[0].set_ylabel("n"); ax[1].set_ylabel("H (kJ/mol)"); ax[2].set_ylabel("m")
+    figure("n_H_m.png", directory, figures, "Apparent n, H and m against strain")
+
+
+def microstructure_figures(analysis, curves, directory, figures):
+    with_micro = [r for r in analysis["runs"] if "z_c" in curves[r["name"]]]
+    if not with_micro:
+        return
+    fig, ax = plt.subplots(1, 3, figsize=(14, 4))
+    for run in with_micro:
+        c = curves[run["name"]]
+        ax[0].plot(*pairs(c["porosity"], c["z_c"]), lw=1, label=label(run))
+        e = [None if v is None else 100 * v for v in c["strain"]]
+        ax[1].plot(*pairs(e, c["N_over_N0"]), lw=1)
+        ax[1].plot(*pairs(e, c["sigma_N_over_N0"]), lw=1, ls="--")
+        ax[2].plot(*pairs(e, c["a_over_r"]), lw=1)
+    ax[0].set_xlabel("porosity"); ax[0].set_ylabel("z_c (without rattlers)"); ax[0].invert_xaxis()
+    ax[1].set_xlabel("strain (%)"); ax[1].set_ylabel("N/N_0 (solid), sigma_N/N_0 (dashed)")
+    ax[2].set_xlabel("strain (%)"); ax[2].set_ylabel("mean a/r (grain-grain)")
+    legend(ax[0], fontsize=5)
+    figure("microstructure.png", directory, figures, "Coordination against porosity; force statistics and contact size against strain")
+
+
+def cell(x, u=None, digits=4):
+    if x is None:
+        return "n/a"
+    s = "%.*g" % (digits, x)
+    return s + (" &plusmn; %.2g" % u if u is not None else "")
+
+
+def write_html(analysis, directory, figures):
+    rows = "".join(
+        "<tr><td>%s</td><td>%g</td><td>%s</td><td>%s</td><td>%s</td><td>%s</td><td>%s</td><td>%s</td></tr>"
+        % (t["geometry"], t["film_retardation"], cell(t["xi_late"], t["xi_late_uncertainty"], 3),
+           cell(t["H0_kJ_per_mol"], t["H0_uncertainty_kJ_per_mol"]), cell(t["H_inf_kJ_per_mol"], t["H_inf_uncertainty_kJ_per_mol"]),
+           cell(t["n0"], t["n0_uncertainty"], 3), cell(t["n_inf"], t["n_inf_uncertainty"], 3),
+           html.escape("; ".join(t["notes"])))
+        for t in analysis["table2"])
+    classic = "".join(
+        "<tr><td>%s</td><td>%s</td><td>%s</td><td>%s</td></tr>"
+        % (html.escape(r["name"]),
+           cell(r["classic_law"]["log_rate_vs_porosity"].get("slope")),
+           cell(r["classic_law"]["log_rate_vs_porosity"].get("r_squared"), None, 5),
+           cell(r["classic_law"]["inverse_rate_vs_time"].get("r_squared"), None, 5))
+        for r in analysis["runs"])
+    imgs = "".join('<h3>%s</h3><img src="%s" style="max-width:100%%">' % (html.escape(t), n) for n, t in figures)
+    skipped = "".join("<li>%s: %s</li>" % (html.escape(s["run"]), html.escape(s["reason"])) for s in analysis["skipped_runs"])
+    page = """<!DOCTYPE html><html><head><meta charset="utf-8"><title>pscreep analyze</title>
+<style>body{font-family:sans-serif;max-width:1200px;margin:auto} td,th{border:1px solid #999;padding:2px 6px}
+table{border-collapse:collapse}</style></head><body>
+<h1>Constitutive analysis (%d runs)</h1>
+<h2>Table 2</h2><table><tr><th>geometry</th><th>f_r</th><th>xi late</th><th>H_0 (kJ/mol)</th><th>H_inf (kJ/mol)</th>
+<th>n_0</th><th>n_inf</th><th>notes</th></tr>%s</table>
+<p>H_0, n_0 at the smallest strain level where available, H_inf, n_inf at the largest (analysis.json).</p>
+<h2>Classic law (eq. 9: ln rate linear in phi; eq. 11: 1/rate linear in t)</h2>
+<table><tr><th>run</th><th>q</th><th>R^2 eq. 9</th><th>R^2 1/rate vs t</th></tr>%s</table>
+%s<h2>Figures</h2>%s</body></html>
+""" % (len(analysis["runs"]), rows, classic, ("<h2>Skipped runs</h2><ul>%s</ul>" % skipped) if skipped else "", imgs)
+    with open(os.path.join(directory, "analysis.html.tmp"), "w") as f:
+        f.write(page)
+    os.replace(os.path.join(directory, "analysis.html.tmp"), os.path.join(directory, "analysis.html"))
+
+
+def main():
+    if len(sys.argv) != 2:
+        sys.exit(__doc__)
+    directory = sys.argv[1]
+    with open(os.path.join(directory, "analysis.json")) as f:
+        analysis = json.load(f)
+    curves = {}
+    for run in analysis["runs"]:
+        name = run["name"].replace("/", "_").replace("\\", "_") + ".csv"
+        curves[run["name"]] = read_curve(os.path.join(directory, "curves", name))
+    figures = []
+    curve_figures(analysis, curves, directory, figures)
+    family_figures(analysis, directory, figures)
+    microstructure_figures(analysis, curves, directory, figures)
+    write_html(analysis, directory, figures)
+    print("plot_analysis.py: %d figures and analysis.html in %s" % (len(figures), directory))
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,155 @@
+// `pscreep analyze` end to end: on a synthetic study it writes the documented files with the
+// Table 2 of the truth; on real `pscreep chain` runs (2 temperatures x 2 pressures) it gives
+// finite n and H and xi_late with a = 1 - xi; bad input fails with one line and exit status 2.
+#include "synthetic_creep_runs.h"
+
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <sstream>
+
+namespace fs = std::filesystem;
+
+namespace
+{
+  int run_pscreep(const std::string &args, const std::string &log = "analyze_cli.log")
+  {
+    const std::string cmd = std::string(PSCREEP_BINARY) + " " + args + " > " + log + " 2>&1";
+    const int status = std::system(cmd.c_str());
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  }
+  std::string text(const std::string &path)
+  {
+    std::ifstream in(path);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+  }
+  std::string first_line(const std::string &path)
+  {
+    std::ifstream in(path);
+    std::string l;
+    std::getline(in, l);
+    return l;
+  }
+}  // namespace
+
+TEST(AnalyzeCli, SyntheticStudyGivesTheTruthInAllFiles)
+{
+  const synthetic::Truth truth;
+  fs::remove_all("cli_study");
+  int i = 0;
+  for (double T : {823., 873., 923.})
+    for (double p : {40e6, 80e6})
+      {
+        synthetic::Run r;
+        r.T = T, r.p = p;
+        synthetic::sample(r, [](double s) { return 0.01 * std::pow(s, 0.35); }, truth.rate_constant(p, T, r.r), 1e-2,
+                          0.15);
+        for (double e : r.strain) r.porosity.push_back(0.4 - 3 * e);
+        synthetic::write_run(fs::path("cli_study") / "runs" / ("run_" + std::to_string(i++)), r);
+      }
+  ASSERT_EQ(run_pscreep("analyze cli_study"), 0) << text("analyze_cli.log");
+  const fs::path out = "cli_study/analyze";
+  for (const char *f : {"analysis.json", "table2.md", "runs.csv", "apparent_parameters.csv", "classic_law.csv",
+                        "summary.json", "parameters.prm", "curves/runs_run_0.csv"})
+    EXPECT_TRUE(fs::exists(out / f)) << f;
+  const auto j = nlohmann::json::parse(text((out / "analysis.json").string()));
+  ASSERT_EQ(j["runs"].size(), 6u);
+  ASSERT_EQ(j["table2"].size(), 1u);
+  const auto &t = j["table2"][0];
+  EXPECT_EQ(t["geometry"], "3d");
+  EXPECT_NEAR(t["xi_late"].get<double>(), 0.35, 1e-6);
+  EXPECT_NEAR(t["H0_kJ_per_mol"].get<double>(), 150., 0.15);
+  EXPECT_NEAR(t["H_inf_kJ_per_mol"].get<double>(), 150., 0.15);
+  EXPECT_NEAR(t["n0"].get<double>(), 1.7, 1.7e-3);
+  EXPECT_NEAR(t["n_inf"].get<double>(), 1.7, 1.7e-3);
+  EXPECT_TRUE(t["n0_uncertainty"].is_null());  // two pressures: the standard error is undefined
+  EXPECT_FALSE(t["H0_uncertainty_kJ_per_mol"].is_null());
+  // Units in the CSV headers; the Markdown table on stdout and in table2.md.
+  EXPECT_NE(first_line((out / "runs.csv").string()).find("temperature [K]"), std::string::npos);
+  EXPECT_NE(first_line((out / "curves/runs_run_0.csv").string()).find("strain_rate [1/s]"), std::string::npos);
+  EXPECT_NE(text((out / "table2.md").string()).find("| 3d | 1 | 0.35"), std::string::npos) << text((out / "table2.md").string());
+  EXPECT_NE(text("analyze_cli.log").find("| geometry |"), std::string::npos);
+}
+
+TEST(AnalyzeCli, RealChainRunsGiveConsistentExponents)
+{
+  fs::remove_all("cli_chains");
+  const std::string example = std::string(PSCREEP_SOURCE_DIR) + "/examples/chain_oedometric.prm";
+  for (double T : {823., 873.})
+    for (double p : {40e6, 80e6})
+      {
+        std::ostringstream args;
+        args << "chain " << example << " --set 'Conditions/Temperature=" << T << "' --set 'Conditions/Pressure=" << p
+             << "' --output cli_chains/T" << T << "_p" << p / 1e6;
+        ASSERT_EQ(run_pscreep(args.str(), "chain.log"), 0) << text("chain.log");
+      }
+  ASSERT_EQ(run_pscreep("analyze cli_chains"), 0) << text("analyze_cli.log");
+  const auto j = nlohmann::json::parse(text("cli_chains/analyze/analysis.json"));
+  ASSERT_EQ(j["runs"].size(), 4u);
+  ASSERT_EQ(j["table2"].size(), 1u);
+  const auto &t = j["table2"][0];
+  EXPECT_EQ(t["geometry"], "1d_oedometric");
+  std::cout << "MEASURED chains: " << t.dump() << "\n";
+  for (const char *k : {"xi_late", "H0_kJ_per_mol", "H_inf_kJ_per_mol", "n0", "n_inf"})
+    ASSERT_TRUE(t[k].is_number()) << k << ": " << t.dump();
+  EXPECT_GT(t["xi_late"].get<double>(), 0.);
+  EXPECT_LT(t["xi_late"].get<double>(), 1.);
+  EXPECT_GT(t["H0_kJ_per_mol"].get<double>(), 0.);
+  EXPECT_GT(t["n0"].get<double>(), 0.);
+  // Against an independent estimate from the raw states of the late decade [t_end/10, t_end]:
+  // xi by least squares of ln eps on ln t, a from central differences of the steps. (The
+  // chain is not a power law there: the local exponent falls from ~0.70 to ~0.57 across the
+  // decade, so a - (1 - xi) ~ -d ln(xi_local)/d ln t ~ 0.09 is a real departure, which the
+  // paper's consistency check exists to show.)
+  for (const auto &r : j["runs"])
+    {
+      const pscreep::HDF5File h5("cli_chains/" + r["name"].get<std::string>() + "/results.h5",
+                                 pscreep::HDF5File::Mode::read_only);
+      const auto t = h5.read("/time_series/time"), e = h5.read("/time_series/strain");
+      std::vector<double> lt, le, lr;
+      for (std::size_t i = 1; i + 1 < t.size(); ++i)
+        if (t[i] >= t.back() / 10)
+          {
+            lt.push_back(std::log(t[i]));
+            le.push_back(std::log(e[i]));
+            lr.push_back(std::log((e[i + 1] - e[i - 1]) / (t[i + 1] - t[i - 1])));
+          }
+      const auto slope = [&](const std::vector<double> &y) {
+        double mx = 0, my = 0, sxy = 0, sxx = 0;
+        for (std::size_t i = 0; i < lt.size(); ++i) mx += lt[i] / lt.size(), my += y[i] / lt.size();
+        for (std::size_t i = 0; i < lt.size(); ++i) sxy += (lt[i] - mx) * (y[i] - my), sxx += (lt[i] - mx) * (lt[i] - mx);
+        return sxy / sxx;
+      };
+      const auto &late = r["exponents"]["late"];
+      ASSERT_TRUE(late["a"]["available"].get<bool>()) << r.dump();
+      ASSERT_GE(lt.size(), 15u);
+      std::cout << "MEASURED " << r["name"] << ": xi_late " << late["xi"]["value"] << " (raw states " << slope(le)
+                << "), a_late " << late["a"]["value"] << " (finite differences " << -slope(lr) << "), a - (1 - xi) "
+                << late["checks"]["a_minus_1_minus_xi"] << "\n";
+      EXPECT_NEAR(late["xi"]["value"].get<double>(), slope(le), 3e-3) << r["name"];
+      EXPECT_NEAR(late["a"]["value"].get<double>(), -slope(lr), 5e-3) << r["name"];
+      EXPECT_GT(late["xi"]["uncertainty"].get<double>(), 0.01);  // the curvature is reported
+    }
+  // The chains record no porosity: eq. 9 not available, the 1/rate test made.
+  EXPECT_FALSE(j["runs"][0]["classic_law"]["log_rate_vs_porosity"]["available"].get<bool>());
+  EXPECT_TRUE(j["runs"][0]["classic_law"]["inverse_rate_vs_time"]["available"].get<bool>());
+}
+
+TEST(AnalyzeCli, BadInputFailsWithOneLine)
+{
+  fs::remove_all("cli_no_runs");
+  fs::create_directories("cli_no_runs/empty");
+  EXPECT_EQ(run_pscreep("analyze cli_no_runs"), 2);
+  const std::string log = text("analyze_cli.log");
+  EXPECT_NE(log.find("pscreep analyze: error: no creep runs to analyse"), std::string::npos) << log;
+  EXPECT_EQ(std::count(log.begin(), log.end(), '\n'), 1) << log;
+  EXPECT_EQ(run_pscreep("analyze does_not_exist"), 2);
+  EXPECT_EQ(run_pscreep("analyze cli_no_runs --set 'Analysis/Strain levels=0.01, 2'"), 2);
+  EXPECT_NE(text("analyze_cli.log").find("Analysis/Strain levels"), std::string::npos);
+}
