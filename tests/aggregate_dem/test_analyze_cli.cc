@@ -10,31 +10,28 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <iterator>
 #include <sstream>
 
 namespace fs = std::filesystem;
 
 namespace
 {
+  /// Exit status of `pscreep <args>`, its stdout and stderr in `log`.
   int run_pscreep(const std::string &args, const std::string &log = "analyze_cli.log")
   {
-    const std::string cmd = std::string(PSCREEP_BINARY) + " " + args + " > " + log + " 2>&1";
-    const int status = std::system(cmd.c_str());
+    const int status = std::system((std::string(PSCREEP_BINARY) + " " + args + " > " + log + " 2>&1").c_str());
     return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   }
   std::string text(const std::string &path)
   {
     std::ifstream in(path);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
+    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
   }
   std::string first_line(const std::string &path)
   {
-    std::ifstream in(path);
-    std::string l;
-    std::getline(in, l);
-    return l;
+    const std::string all = text(path);
+    return all.substr(0, all.find('\n'));
   }
 }  // namespace
 
@@ -50,13 +47,21 @@ TEST(AnalyzeCli, SyntheticStudyGivesTheTruthInAllFiles)
         r.T = T, r.p = p;
         synthetic::sample(r, [](double s) { return 0.01 * std::pow(s, 0.35); }, truth.rate_constant(p, T, r.r), 1e-2,
                           0.15);
-        for (double e : r.strain) r.porosity.push_back(0.4 - 3 * e);
+        for (double e : r.strain)
+          {
+            r.porosity.push_back(0.4 - 3 * e);
+            r.extra["N_mean"].push_back(0.5 * (1 - 3 * e));
+            r.extra["N_std"].push_back(0.3);
+            r.extra["coordination_without_rattlers"].push_back(6 + 20 * e);
+            r.extra["grain_grain/a_mean"].push_back(1e-5 * (1 + 5 * e));
+          }
         synthetic::write_run(fs::path("cli_study") / "runs" / ("run_" + std::to_string(i++)), r);
       }
   ASSERT_EQ(run_pscreep("analyze cli_study"), 0) << text("analyze_cli.log");
   const fs::path out = "cli_study/analyze";
   for (const char *f : {"analysis.json", "table2.md", "runs.csv", "apparent_parameters.csv", "classic_law.csv",
-                        "summary.json", "parameters.prm", "curves/runs_run_0.csv"})
+                        "summary.json", "parameters.prm", "curves/runs_run_0.csv", "analysis.html", "strain_time.png",
+                        "rate.png", "rate_conditions.png", "n_H_m.png", "microstructure.png"})
     EXPECT_TRUE(fs::exists(out / f)) << f;
   const auto j = nlohmann::json::parse(text((out / "analysis.json").string()));
   ASSERT_EQ(j["runs"].size(), 6u);
@@ -89,7 +94,7 @@ TEST(AnalyzeCli, RealChainRunsGiveConsistentExponents)
              << "' --output cli_chains/T" << T << "_p" << p / 1e6;
         ASSERT_EQ(run_pscreep(args.str(), "chain.log"), 0) << text("chain.log");
       }
-  ASSERT_EQ(run_pscreep("analyze cli_chains"), 0) << text("analyze_cli.log");
+  ASSERT_EQ(run_pscreep("analyze cli_chains --set Analysis/Figures=false"), 0) << text("analyze_cli.log");
   const auto j = nlohmann::json::parse(text("cli_chains/analyze/analysis.json"));
   ASSERT_EQ(j["runs"].size(), 4u);
   ASSERT_EQ(j["table2"].size(), 1u);
