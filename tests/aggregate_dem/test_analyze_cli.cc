@@ -158,3 +158,61 @@ TEST(AnalyzeCli, BadInputFailsWithOneLine)
   EXPECT_EQ(run_pscreep("analyze cli_no_runs --set 'Analysis/Strain levels=0.01, 2'"), 2);
   EXPECT_NE(text("analyze_cli.log").find("Analysis/Strain levels"), std::string::npos);
 }
+
+TEST(AnalyzeCli, RealAggregateStudyIsInvariantToAGlobalRateFactor)
+{
+  // Two small 3-D studies (30 spheres, to phi = 0.3) from one prepared pack: T = 823, 873 K at
+  // 80 MPa and 40 MPa at 873 K, with the rate law's multiplier F = 1 and F = 4. The creep under
+  // F = 4 passes through the same states at t/4, so every dimensionless result must agree and
+  // every rate at a strain level must be 4 times larger.
+  const std::string example = std::string(PSCREEP_SOURCE_DIR) + "/examples/pack_240.prm";
+  fs::remove_all("cli_agg");
+  ASSERT_EQ(run_pscreep("aggregate " + example + " --output cli_agg/F1/pack --set 'Pack/Number of spheres=30'"
+                        " --set 'Preparation/Number of cycles=1' --set 'Compaction/Pressures=0'", "agg.log"), 0)
+    << text("agg.log");
+  const struct { const char *name, *T, *p; } runs[] = {{"T823_p80", "823", "80e6"}, {"T873_p40", "873", "40e6"},
+                                                      {"T873_p80", "873", "80e6"}};
+  for (const char *F : {"1", "4"})
+    for (const auto &c : runs)
+      ASSERT_EQ(run_pscreep("aggregate " + example + " --output cli_agg/F" + F + "/" + c.name +
+                              " --set 'Aggregate/Task=creep' --set 'Pack/Prepared pack file=cli_agg/F1/pack/prepared_pack.h5'"
+                              " --set 'Creep/Stop porosity=0.3' --set 'Output/Write VTP=false'" +
+                              " --set 'Rate law/Rate multiplier F=" + F + "' --set 'Creep/Temperature=" + c.T +
+                              "' --set 'Creep/Confining pressure=" + c.p + "'",
+                            "agg.log"),
+                0)
+        << text("agg.log");
+  for (const char *F : {"1", "4"})
+    ASSERT_EQ(run_pscreep(std::string("analyze cli_agg/F") + F + " --set Analysis/Figures=false"), 0)
+      << text("analyze_cli.log");
+  const auto a = nlohmann::json::parse(text("cli_agg/F1/analyze/analysis.json"));
+  const auto b = nlohmann::json::parse(text("cli_agg/F4/analyze/analysis.json"));
+  // The prepare run is skipped with its reason; the three creep runs are read with their conditions.
+  ASSERT_EQ(a["skipped_runs"].size(), 1u);
+  EXPECT_NE(a["skipped_runs"][0]["reason"].get<std::string>().find("not a creep run"), std::string::npos);
+  ASSERT_EQ(a["runs"].size(), 3u);
+  ASSERT_EQ(b["runs"].size(), 3u);
+  EXPECT_EQ(a["runs"][0]["conditions"]["geometry"], "3d");
+  EXPECT_EQ(a["runs"][0]["conditions"]["temperature_K"], 823.);
+  EXPECT_EQ(a["runs"][1]["conditions"]["pressure_Pa"], 40e6);
+  const double r = a["runs"][0]["conditions"]["mean_radius_m"].get<double>();
+  EXPECT_GT(r, 0.9 * 40e-6);  // mean 40 um, standard deviation 2.7 um, 30 spheres
+  EXPECT_LT(r, 1.1 * 40e-6);
+  EXPECT_TRUE(a["runs"][0]["classic_law"]["log_rate_vs_porosity"]["available"].get<bool>());
+  // Table 2 agrees; rates at every strain level scale by F.
+  const auto &ta = a["table2"][0], &tb = b["table2"][0];
+  std::cout << "MEASURED 3-D F=1: " << ta.dump() << "\nMEASURED 3-D F=4: " << tb.dump() << "\n";
+  for (const char *k : {"xi_late", "H0_kJ_per_mol", "H_inf_kJ_per_mol", "n0", "n_inf"})
+    {
+      ASSERT_TRUE(ta[k].is_number()) << k << ": " << ta.dump();
+      EXPECT_NEAR(tb[k].get<double>() / ta[k].get<double>(), 1., 1e-4) << k;
+    }
+  for (std::size_t i = 0; i < 3; ++i)
+    for (std::size_t k = 0; k < a["runs"][i]["at_strain_levels"].size(); ++k)
+      {
+        const auto &x = a["runs"][i]["at_strain_levels"][k], &y = b["runs"][i]["at_strain_levels"][k];
+        if (x["rate_per_s"].is_null()) continue;
+        EXPECT_NEAR(y["rate_per_s"].get<double>() / x["rate_per_s"].get<double>(), 4., 4e-9);
+        EXPECT_NEAR(y["time_s"].get<double>() / x["time_s"].get<double>(), 0.25, 1e-12);
+      }
+}
