@@ -67,54 +67,61 @@ namespace pscreep
       bool takes_run_directory() const override { return true; }
       bool reads_run_parameters() const override { return false; }
 
-      void declare_parameters(ParameterHandler &prm) const override
-      {
-        const StudyAnalysisSettings d;
-        prm.enter_subsection("Analysis");
-        declare_entry(prm, "Strain levels", "0.005, 0.01, 0.02, 0.05, 0.1, 0.14", dealii::Patterns::Anything(), "-",
-                      "Strains at which n, H and m are fitted across runs.");
-        declare_entry(prm, "Smoothing half-width", d.smoothing.half_width_decades, Double(0.), "decades",
-                      "Half-width in log10 t of the local quadratic fits of ln eps(ln t) (at least this).");
-        declare_entry(prm, "Smoothing minimum points", std::to_string(d.smoothing.minimum_points), Integer(3), "-",
-                      "The window is widened until it holds this many recorded states.");
-        declare_entry(prm, "Early window strains", "0.001, 0.01", dealii::Patterns::Anything(), "-",
-                      "The early power-law window runs from the time of the first strain to that of the second.");
-        declare_entry(prm, "Late window decades", d.windows.late_decades, Double(0.), "decades",
-                      "The late power-law window is the last this many decades of time of each run.");
-        declare_entry(prm, "Classic law from strain", d.classic_law.from_strain, Double(0.), "-",
-                      "The eq. 9 / 1-over-rate fits use each run from this strain to its end.");
-        declare_entry(prm, "Figures", "true", dealii::Patterns::Bool(), "-",
-                      "PNG figures and analysis.html (python3 with matplotlib; scripts/plot_analysis.py).");
-        prm.leave_subsection();
-      }
+      void declare_parameters(ParameterHandler &prm) const override { declare_analysis_parameters(prm); }
 
       int run(ParameterHandler &prm, const CommandOptions &options) const override
       {
-        const StudyAnalysisSettings settings = parse_settings(prm);
-        const StudyAnalysis analysis(options.run_directory, options.output_directory, settings);
-        RunDirectory out(options.output_directory, name());
-        out.write_parameters(prm);
-        write_analysis_tables(analysis, out.directory());
-        prm.enter_subsection("Analysis");
-        const bool figures = prm.get_bool("Figures");
-        prm.leave_subsection();
-        if (figures) plot(out.directory());
-        for (const auto &[run, why] : analysis.skipped())
-          std::cerr << "pscreep analyze: warning: skipped " << run << ": " << why << "\n";
-        out.write_summary({{"study_directory", options.run_directory},
-                           {"runs", analysis.runs().size()},
-                           {"skipped_runs", analysis.skipped().size()},
-                           {"table2", analysis.to_json()["table2"]},
-                           {"files", {"analysis.json", "table2.md", "runs.csv", "apparent_parameters.csv",
-                                      "classic_law.csv", "curves/", "analysis.html", "*.png"}}});
-        std::cout << table2_markdown(analysis);
-        std::cerr << "pscreep analyze: " << analysis.runs().size() << " runs analysed ("
-                  << analysis.skipped().size() << " skipped); results in " << out.directory() << "/ (page: "
-                  << out.directory() << "/analysis.html)\n";
+        analyze_study(prm, options.run_directory, options.output_directory);
         return 0;
       }
     };
   }  // namespace
+
+  void declare_analysis_parameters(ParameterHandler &prm)
+  {
+    const StudyAnalysisSettings d;
+    prm.enter_subsection("Analysis");
+    declare_entry(prm, "Strain levels", "0.005, 0.01, 0.02, 0.05, 0.1, 0.14", dealii::Patterns::Anything(), "-",
+                  "Strains at which n, H and m are fitted across runs.");
+    declare_entry(prm, "Smoothing half-width", d.smoothing.half_width_decades, Double(0.), "decades",
+                  "Half-width in log10 t of the local quadratic fits of ln eps(ln t) (at least this).");
+    declare_entry(prm, "Smoothing minimum points", std::to_string(d.smoothing.minimum_points), Integer(3), "-",
+                  "The window is widened until it holds this many recorded states.");
+    declare_entry(prm, "Early window strains", "0.001, 0.01", dealii::Patterns::Anything(), "-",
+                  "The early power-law window runs from the time of the first strain to that of the second.");
+    declare_entry(prm, "Late window decades", d.windows.late_decades, Double(0.), "decades",
+                  "The late power-law window is the last this many decades of time of each run.");
+    declare_entry(prm, "Classic law from strain", d.classic_law.from_strain, Double(0.), "-",
+                  "The eq. 9 / 1-over-rate fits use each run from this strain to its end.");
+    declare_entry(prm, "Figures", "true", dealii::Patterns::Bool(), "-",
+                  "PNG figures and analysis.html (python3 with matplotlib; scripts/plot_analysis.py).");
+    prm.leave_subsection();
+  }
+
+  void analyze_study(ParameterHandler &prm, const std::string &study_directory, const std::string &output_directory)
+  {
+    const StudyAnalysisSettings settings = parse_settings(prm);
+    const StudyAnalysis analysis(study_directory, output_directory, settings);
+    RunDirectory out(output_directory, "analyze");
+    out.write_parameters(prm);
+    write_analysis_tables(analysis, out.directory());
+    prm.enter_subsection("Analysis");
+    const bool figures = prm.get_bool("Figures");
+    prm.leave_subsection();
+    if (figures) plot(out.directory());
+    for (const auto &[run, why] : analysis.skipped())
+      std::cerr << "pscreep analyze: warning: skipped " << run << ": " << why << "\n";
+    out.write_summary({{"study_directory", study_directory},
+                       {"runs", analysis.runs().size()},
+                       {"skipped_runs", analysis.skipped().size()},
+                       {"table2", analysis.to_json()["table2"]},
+                       {"files", {"analysis.json", "table2.md", "runs.csv", "apparent_parameters.csv",
+                                  "classic_law.csv", "curves/", "analysis.html", "*.png"}}});
+    std::cout << table2_markdown(analysis);
+    std::cerr << "pscreep analyze: " << analysis.runs().size() << " runs analysed ("
+              << analysis.skipped().size() << " skipped); results in " << out.directory() << "/ (page: "
+              << out.directory() << "/analysis.html)\n";
+  }
 
   std::unique_ptr<Command> make_analyze_command() { return std::make_unique<AnalyzeCommand>(); }
 }  // namespace pscreep
