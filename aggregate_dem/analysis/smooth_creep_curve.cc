@@ -82,12 +82,14 @@ namespace pscreep
 
   double SmoothCreepCurve::time_at_strain(double eps) const
   {
-    const double le = std::log(eps);
+    // A run stopped at a strain level ends there only to the location tolerance of its
+    // stop (~1e-13): a relative shortfall below 1e-9 counts as reaching it.
+    const double le = std::log(eps), reached = le - 1e-9;
     if (log_eps_.front() >= le) return 0.;
     for (std::size_t i = 1; i < u_.size(); ++i)
-      if (log_eps_[i] >= le)
+      if (log_eps_[i] >= reached)
         {
-          const double s = (le - log_eps_[i - 1]) / (log_eps_[i] - log_eps_[i - 1]);
+          const double s = std::min(1., (le - log_eps_[i - 1]) / (log_eps_[i] - log_eps_[i - 1]));
           return std::exp(u_[i - 1] + s * (u_[i] - u_[i - 1]));
         }
     return -1.;

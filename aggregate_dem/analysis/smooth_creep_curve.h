@@ -39,7 +39,8 @@ namespace pscreep
     double porosity(double t) const;
     /// The first time at which the recorded strain reaches `eps` (log-log interpolation
     /// between recorded states); 0 if the first used state is already at or above it, -1 if
-    /// it is never reached.
+    /// it is never reached. A run that ends within 1e-9 (relative) below `eps` reaches it
+    /// (runs stopped at a strain level end there to rounding).
     double time_at_strain(double eps) const;
 
     /// n_per_decade log-uniform times from first_time() to last_time(), both included.

@@ -48,6 +48,18 @@ TEST(SmoothCreepCurve, PowerLawRateIsExact)
     }
 }
 
+TEST(SmoothCreepCurve, RunStoppedAtAStrainLevelReachesIt)
+{
+  // Real runs stop at the stop strain to rounding (0.1399999999999998 for 0.14).
+  synthetic::Run r;
+  synthetic::sample(r, [](double s) { return 0.01 * std::pow(s, 0.4); }, 1., 1e-4, 0.1);
+  r.time.push_back(std::pow(14., 2.5));
+  r.strain.push_back(0.1399999999999998);
+  const SmoothCreepCurve c(r.time, r.strain, {}, SmoothingSettings{});
+  EXPECT_NEAR(c.time_at_strain(0.14), std::pow(14., 2.5), 1e-6);
+  EXPECT_LT(c.time_at_strain(0.1401), 0.);
+}
+
 TEST(SmoothCreepCurve, NoisyCurveRateWithinOnePercent)
 {
   // 1e-4 relative noise on a non-power-law curve: finite differences of 20 states per decade
