@@ -44,8 +44,10 @@ namespace pscreep
       ContactState c;
       c.approach = approach;
       c.radius = contact_radius(r_ij, a0, approach);
-      c.force = contact_force(E_star, r_ij, a0, approach);
-      c.stiffness = approach > 0. ? E_star * c.radius : 0.;
+      if (approach <= 0.) return c;
+      // As contact_force, from the radius just computed (the hot path of every relaxation).
+      c.force = force_from_s(E_star, r_ij, a0, r_ij * approach / (2. * c.radius));
+      c.stiffness = E_star * c.radius;
       return c;
     }
 
