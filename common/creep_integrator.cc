@@ -56,6 +56,7 @@ namespace pscreep
   {
     const std::size_t n = y_.size();
     std::vector<double> k2(n), k3(n), k4(n), ytmp(n), y3(n);
+    double rejected_err = 0., rejected_h = 0.;  // the last error rejection of this step
     for (unsigned int attempt = 0;; ++attempt)
       {
         if (attempt >= s_.max_rejections_in_a_row)
@@ -115,7 +116,18 @@ namespace pscreep
             return;
           }
         ++rejected_;
-        h_ = h * std::clamp(factor, 0.1, 0.9);
+        // Two error rejections in a row tell how the error really scales with h: near an event
+        // (the pack rearranges, a contact opens) it falls far more slowly than h^3, and the
+        // h^3 model would reject again and again.
+        double shrink = factor;
+        if (rejected_h > h && err < rejected_err)
+          {
+            const double order = std::clamp(std::log(rejected_err / err) / std::log(rejected_h / h), 0.5, 3.);
+            shrink = 0.9 * std::pow(err, -1. / order);
+          }
+        rejected_err = err;
+        rejected_h = h;
+        h_ = h * std::clamp(shrink, 0.1, 0.9);
       }
   }
 

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <iostream>
 
 using namespace pscreep;
 
@@ -65,6 +66,22 @@ TEST(CreepIntegrator, RmsNormControlsTheErrorOfManyComponents)
   EXPECT_LT(e_max, 1e-3);
   EXPECT_LT(e_rms, 1e-3);
   EXPECT_LT(e_rms_tight, e_rms / 10.);
+}
+
+TEST(CreepIntegrator, AccurateAcrossAJumpOfTheRate)
+{
+  // y' = 1 + 0.5 H(y - 1): the rate jumps where y crosses 1 (as when a contact opens). The
+  // error control must find the jump (local error ~ h there, not h^3) without a storm of
+  // rejections, and the result stays within the tolerance.
+  CreepIntegrator::Settings s;
+  s.relative_tolerance = 1e-6;
+  s.absolute_tolerance = 1e-12;
+  CreepIntegrator integ([](const std::vector<double> &y, std::vector<double> &f) { f[0] = y[0] < 1. ? 1. : 1.5; }, s);
+  integ.initialize(0., {0.});
+  while (integ.time() < 4.) integ.step(4.);
+  const double exact = 1. + 1.5 * 3.;  // y = 1 at t = 1, then 1.5 per second
+  EXPECT_NEAR(integ.state()[0], exact, 1e-5 * exact);
+  EXPECT_LE(integ.rejected_steps(), 15u);  // 11 today: the step homes in on the jump
 }
 
 TEST(CreepIntegrator, StepGrowsByOrdersOfMagnitude)
