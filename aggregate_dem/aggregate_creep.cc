@@ -3,7 +3,9 @@
 #include "pack_io.h"
 
 #include "../common/hdf5_file.h"
+#include "../common/hdf5_checksum.h"
 #include "../common/input_error.h"
+#include "../common/physical_ranges.h"
 #include "../common/parameters.h"
 #include "../common/progress.h"
 #include "../common/run_directory.h"
@@ -84,9 +86,10 @@ namespace pscreep
 
   void CreepSettings::validate() const
   {
-    require_positive("Creep/Confining pressure", confining_pressure, "Pa");
-    require_positive("Creep/Temperature", temperature, "K");
-    require_positive("Creep/Film retardation f_r", retardation, "");
+    require_pressure("Creep/Confining pressure", confining_pressure);
+    require_temperature("Creep/Temperature", temperature);
+    require_retardation("Creep/Film retardation f_r", retardation);
+    require_count("Creep/Loading increments", loading_increments, 1000);
     require_range("Creep/Stop porosity", stop_porosity, 0., 1., "in [0, 1)");
     if (!(stop_strain > 0. && stop_strain < 1.)) throw_out_of_range("Creep/Stop strain", stop_strain, "in (0, 1)");
     require_positive("Creep/Final time", final_time, "s");
@@ -333,6 +336,7 @@ namespace pscreep
       h5.write("/creep/time_at_porosity/time", pt, "s");
       write_time_series(h5, "/time_series");
     }
+    add_hdf5_content_checksum(tmp);
     std::rename(tmp.c_str(), path.c_str());
   }
 
@@ -341,6 +345,7 @@ namespace pscreep
     const std::string what = "checkpoint '" + path + "'";
     try
       {
+        verify_hdf5_content_checksum(path, what);
         const HDF5File h5(path, HDF5File::Mode::read_only);
         if (h5.read_attribute("/", "format") != "pscreep aggregate creep checkpoint 1")
           throw InputError(what + " has an unknown format");
@@ -349,7 +354,12 @@ namespace pscreep
         const auto c = h5.read_integers("/integrator/counters");
         if (y.size() != memory_.size() || f.size() != y.size() || c.size() != 4)
           throw InputError(what + " is inconsistent (state and contact memory differ)");
-        integrator_.restore(h5.read("/integrator/time").at(0), y, f, h5.read("/integrator/next_step").at(0), c[0], c[1]);
+        const double t = h5.read("/integrator/time").at(0), h = h5.read("/integrator/next_step").at(0);
+        if (!(std::isfinite(t) && t >= 0. && std::isfinite(h) && h > 0.) || c[0] < 0 || c[1] < 0 || c[2] < 0 || c[3] < 0)
+          throw InputError(what + " is inconsistent (time, step size or counters out of range)");
+        for (std::size_t k = 0; k < y.size(); ++k)
+          if (!std::isfinite(y[k]) || !std::isfinite(f[k])) throw InputError(what + " holds a non-finite state");
+        integrator_.restore(t, y, f, h, c[0], c[1]);
         new_contacts_ = c[2];
         equilibrium_iterations_ = c[3];
         L0_ = h5.read("/creep/initial_box_side").at(0);
@@ -359,6 +369,11 @@ namespace pscreep
         for (std::size_t k = 0; k < ps.size(); ++k) time_at_porosity_[ps[k]] = pt[k];
         for (const auto &col : CreepSeries::names_and_units())
           series_.columns[col.first] = h5.read("/time_series/" + col.first);
+        const std::size_t n = series_.columns.at("time").size();
+        for (const auto &col : series_.columns)
+          if (col.second.size() != n || n == 0) throw InputError(what + " is inconsistent (time series of unequal length)");
+        if (series_.columns.at("time").back() != t) throw InputError(what + " is inconsistent (series and integrator times differ)");
+        if (ts.size() != tt.size() || ps.size() != pt.size()) throw InputError(what + " is inconsistent (report tables)");
       }
     catch (const InputError &)
       {

@@ -4,6 +4,7 @@
 
 #include "../common/input_error.h"
 #include "../common/parameters.h"
+#include "../common/physical_ranges.h"
 #include "../common/progress.h"
 #include "../common/run_directory.h"
 
@@ -106,8 +107,11 @@ namespace pscreep
         setup.pressure = prm.get_double("Pressure");
         const double fr = prm.get_double("Film retardation f_r");
         prm.leave_subsection();
-        require_positive("Conditions/Temperature", T, "K");
-        require_positive("Conditions/Film retardation f_r", fr, "");
+        require_temperature("Conditions/Temperature", T);
+        require_pressure("Conditions/Pressure", setup.pressure);
+        require_retardation("Conditions/Film retardation f_r", fr);
+        // State, stages and equilibrium of the integrator: about 40 doubles per grain.
+        require_memory("Chain/Number of grains", setup.n_grains, 320. * setup.n_grains);
 
         ChainRunSettings run;
         prm.enter_subsection("Time stepping");
@@ -120,6 +124,9 @@ namespace pscreep
         prm.leave_subsection();
         require_positive("Time stepping/Relative tolerance", run.integrator.relative_tolerance, "");
         require_positive("Time stepping/Absolute tolerance", run.integrator.absolute_tolerance, "m");
+        require_positive("Time stepping/Final time", run.final_time, "s");
+        if (!(run.stop_strain > 0. && run.stop_strain < 1.))
+          throw_out_of_range("Time stepping/Stop strain", run.stop_strain, "in (0, 1)");
 
         const auto law = create_rate_law(prm);
         Material material;

@@ -1,5 +1,6 @@
 #include "pack_io.h"
 
+#include "../common/hdf5_checksum.h"
 #include "../common/input_error.h"
 #include "../common/run_directory.h"
 
@@ -113,6 +114,7 @@ namespace pscreep
   {
     const std::string what = "prepared pack file '" + path + "'";
     std::string format;
+    verify_hdf5_content_checksum(path, what);
     try
       {
         const HDF5File h5(path, HDF5File::Mode::read_only);

@@ -3,6 +3,7 @@
 #include "pack_statistics.h"
 
 #include "../common/input_error.h"
+#include "../common/physical_ranges.h"
 #include "../common/parameters.h"
 
 #include <deal.II/base/parameter_handler.h>
@@ -54,8 +55,12 @@ namespace pscreep
 
   void PreparationSettings::validate() const
   {
-    if (!(jamming_strain_increment > 0. && jamming_strain_increment < 0.1))
-      throw_out_of_range("Preparation/Jamming strain increment", jamming_strain_increment, "in (0, 0.1)");
+    // Bounds on the work of the preparation loops (a count of 2^31 or a strain step of 1e-12 never ends).
+    if (!(jamming_strain_increment >= 1e-4 && jamming_strain_increment < 0.1))
+      throw_out_of_range("Preparation/Jamming strain increment", jamming_strain_increment, "in [1e-4, 0.1)");
+    require_count("Preparation/Number of cycles", cycles, 100);
+    require_count("Preparation/Pressure increments", pressure_increments, 1000);
+    require_count("Preparation/Jamming iterations per increment", jamming_iterations, 10000);
     require_positive("Preparation/Jamming pressure", jamming_pressure, "Pa");
     require_positive("Preparation/Jamming force tolerance", jamming_force_tolerance, "N");
     require_positive("Preparation/Maximum pressure", max_pressure, "Pa");

@@ -1,6 +1,7 @@
 #include "sphere_pack.h"
 
 #include "../common/input_error.h"
+#include "../common/physical_ranges.h"
 #include "../common/material.h"
 #include "../common/parameters.h"
 
@@ -84,8 +85,13 @@ namespace pscreep
       throw_out_of_range("Pack/Radius standard deviation", radius_std,
                          ">= 0 and < mean radius/sqrt(3) = " + std::to_string(mean_radius / std::sqrt(3.)) +
                            " m (uniform radii must stay > 0)");
-    if (!(initial_porosity > 0. && initial_porosity < 1.))
-      throw_out_of_range("Pack/Initial porosity", initial_porosity, "in (0, 1)");
+    // Random sequential addition jams near porosity 0.62: below 0.65 the placement fails.
+    if (!(initial_porosity >= 0.65 && initial_porosity < 1.))
+      throw_out_of_range("Pack/Initial porosity", initial_porosity, "in [0.65, 1) (random sequential addition jams near 0.62)");
+    require_count("Pack/Maximum placement attempts", max_attempts, 1000000);
+    // Neighbour lists, the sparse Newton Hessian of the equilibrium (3 x 3 blocks per contact)
+    // and its factorisation: about 20 kB per sphere.
+    require_memory("Pack/Number of spheres", n_spheres, 2e4 * n_spheres);
   }
 
   SpherePack generate_random_pack(const PackSettings &s)

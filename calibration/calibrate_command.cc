@@ -56,7 +56,7 @@ namespace pscreep
       int run(dealii::ParameterHandler &prm, const CommandOptions &options) const override
       {
         const CalibrationSettings s = parse_calibration_parameters(prm);
-        const CaseRunner runner = make_fem_case_runner(prm);
+        const CaseRunner runner = make_fem_case_runner(prm, s.cases);
         const bool root = dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0;
         const std::string dir = options.output_directory;
         std::unique_ptr<RunDirectory> out;

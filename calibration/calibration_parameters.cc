@@ -3,10 +3,12 @@
 #include "fem_case_runner.h"
 
 #include "../common/input_error.h"
+#include "../common/physical_ranges.h"
 #include "../common/parameters.h"
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <sstream>
 
 namespace pscreep
@@ -46,6 +48,9 @@ namespace pscreep
     {
       const std::vector<double> v = parse_double_list("Calibration/" + name, prm.get(name));
       if (v.empty()) throw InputError("parameter 'Calibration/" + name + "' is empty: give at least one value");
+      for (std::size_t i = 0; i < v.size(); ++i)
+        for (std::size_t k = 0; k < i; ++k)
+          if (v[i] == v[k]) throw_out_of_range("Calibration/" + name, v[i], "listed once (it appears twice)");
       for (double x : v)
         if (allow_zero ? x < 0. : !(x > 0.))
           throw_out_of_range("Calibration/" + name, x, allow_zero ? ">= 0 " + unit : "> 0 " + unit);
@@ -64,7 +69,13 @@ namespace pscreep
         {
           f.erase(0, f.find_first_not_of(' '));
           f.erase(f.find_last_not_of(' ') + 1);
-          if (!f.empty()) families.push_back(f == "grain-wall" ? ContactFamily::grain_wall : ContactFamily::grain_grain);
+          if (f != "grain-grain" && f != "grain-wall")
+            throw InputError("parameter 'Calibration/Contact families': '" + f.substr(0, 40) +
+                             "' is not grain-grain or grain-wall");
+          const ContactFamily family = f == "grain-wall" ? ContactFamily::grain_wall : ContactFamily::grain_grain;
+          if (std::find(families.begin(), families.end(), family) != families.end())
+            throw InputError("parameter 'Calibration/Contact families': '" + f + "' is listed twice");
+          families.push_back(family);
         }
       if (families.empty()) throw InputError("parameter 'Calibration/Contact families' is empty");
     }
@@ -74,6 +85,8 @@ namespace pscreep
     const auto temperatures = positive_list(prm, "Temperatures", "K");
     const auto retardations = positive_list(prm, "Film retardations", "");
     s.samples_per_case = prm.get_integer("Samples per case");
+    for (double T : temperatures) require_temperature("Calibration/Temperatures", T);
+    for (double fr : retardations) require_retardation("Calibration/Film retardations", fr);
     s.fit.fit_transition_exponent = prm.get_bool("Fit transition exponent");
     prm.leave_subsection();
     for (double R : radii)
@@ -86,6 +99,9 @@ namespace pscreep
       if (!(f > 0. && f < 1.)) throw_out_of_range("Report/Delta u levels", f, "in (0, 1)");
     s.material.parse_parameters(prm);
     s.cases = case_matrix(families, radii, forces, flats, temperatures, retardations);
+    // Samples, their Jacobian rows and the report: about 200 bytes per sample.
+    require_count("Calibration/Samples per case", s.samples_per_case, 100000);
+    require_memory("Calibration/Samples per case", s.samples_per_case, 200. * s.samples_per_case * s.cases.size());
     return s;
   }
 

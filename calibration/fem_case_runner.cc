@@ -32,6 +32,32 @@ namespace pscreep
         << p.error_tolerance << " a^2/R, stop at Delta u = " << p.stop_delta_u << " R";
       return s.str();
     }
+
+    // The contact-FEM parameters of one case of the matrix, validated (InputError naming the case).
+    EvolutionParameters case_parameters(const EvolutionParameters &base, const CalibrationCase &c)
+    {
+      EvolutionParameters p = base;
+      const Eq7TrajectoryCase &k = c.conditions;
+      p.geometry.family = k.family == ContactFamily::grain_grain ? contact_fem::ContactFamily::grain_grain
+                                                                 : contact_fem::ContactFamily::grain_wall;
+      p.geometry.grain_radius = k.grain_radius;
+      p.geometry.initial_flat_radius = k.initial_flat_radius;
+      p.normal_force = k.force;
+      p.temperature = k.temperature;
+      p.retardation_fr = k.film_retardation;
+      p.profile_times.clear();
+      p.profile_delta_u.clear();
+      try
+        {
+          p.geometry.validate();
+          p.validate();
+        }
+      catch (const InputError &e)
+        {
+          throw InputError("calibration case " + c.id() + ": " + e.what());
+        }
+      return p;
+    }
   }  // namespace
 
   void declare_fem_case_parameters(dealii::ParameterHandler &prm)
@@ -43,7 +69,7 @@ namespace pscreep
     Material::declare_parameters(prm);
   }
 
-  CaseRunner make_fem_case_runner(dealii::ParameterHandler &prm)
+  CaseRunner make_fem_case_runner(dealii::ParameterHandler &prm, const std::vector<CalibrationCase> &cases)
   {
     {
       dealii::ParameterHandler defaults;
@@ -68,21 +94,11 @@ namespace pscreep
     base.parse_parameters(prm);
     base.validate();
     const std::string description = describe(base);
+    for (const CalibrationCase &c : cases) case_parameters(base, c);  // every case valid before any runs
 
     return [base, description](const CalibrationCase &c) {
-      EvolutionParameters p = base;
+      const EvolutionParameters p = case_parameters(base, c);
       const Eq7TrajectoryCase &k = c.conditions;
-      p.geometry.family = k.family == ContactFamily::grain_grain ? contact_fem::ContactFamily::grain_grain
-                                                                 : contact_fem::ContactFamily::grain_wall;
-      p.geometry.grain_radius = k.grain_radius;
-      p.geometry.initial_flat_radius = k.initial_flat_radius;
-      p.normal_force = k.force;
-      p.temperature = k.temperature;
-      p.retardation_fr = k.film_retardation;
-      p.profile_times.clear();
-      p.profile_delta_u.clear();
-      p.geometry.validate();
-      p.validate();
       const contact_fem::EvolutionResult r = contact_fem::run_contact_evolution(p);
       if (r.stop_reason.find("Delta u") == std::string::npos)
         throw ConvergenceError("case " + c.id() + " stopped by '" + r.stop_reason +

@@ -11,6 +11,7 @@ namespace pscreep
 {
   /// Declares the contact-FEM sections (and Material) used by every case.
   void declare_fem_case_parameters(dealii::ParameterHandler &prm);
-  /// Reads and validates them; the returned runner runs one FEM evolution per case.
-  CaseRunner make_fem_case_runner(dealii::ParameterHandler &prm);
+  /// Reads and validates them, and the parameters of each case; the returned runner runs one
+  /// FEM evolution per case.
+  CaseRunner make_fem_case_runner(dealii::ParameterHandler &prm, const std::vector<CalibrationCase> &cases);
 }  // namespace pscreep

@@ -1,5 +1,6 @@
 #include "sweep.h"
 
+#include "../common/hdf5_checksum.h"
 #include "../common/hdf5_file.h"
 #include "../common/input_error.h"
 
@@ -25,6 +26,7 @@ namespace pscreep
       if (!fs::exists(file)) return false;
       try
         {
+          verify_hdf5_content_checksum(file, file);
           HDF5File h5(file, HDF5File::Mode::read_only);
           return h5.read_attribute("/", "fem_key") == fem_key && h5.exists("/series/time");
         }
@@ -45,6 +47,7 @@ namespace pscreep
         h5.write_attribute("/", "wall_seconds", std::to_string(seconds));
         s.write(h5, "/series");
       }
+      add_hdf5_content_checksum(tmp);
       fs::rename(tmp, file);
     }
   }  // namespace
@@ -112,8 +115,18 @@ namespace pscreep
         if (!fs::exists(file))
           throw InputError("calibration case '" + c.id() + "' is not in '" + dir +
                            "': run 'pscreep calibrate' first (or resume it)");
-        HDF5File h5(file, HDF5File::Mode::read_only);
-        out.push_back(ContactRunSeries::read(h5, "/series"));
+        const std::string what = "cached calibration case '" + file + "'";
+        verify_hdf5_content_checksum(file, what);
+        try
+          {
+            HDF5File h5(file, HDF5File::Mode::read_only);
+            out.push_back(ContactRunSeries::read(h5, "/series"));
+          }
+        catch (const std::exception &e)
+          {
+            throw InputError(what + " cannot be read: " + e.what());
+          }
+        out.back().validate(what);
       }
     return out;
   }

@@ -10,6 +10,8 @@
 #include <nlohmann/json.hpp>
 
 #include <filesystem>
+#include <functional>
+#include <new>
 #include <sstream>
 #include <iostream>
 
@@ -51,6 +53,60 @@ namespace pscreep
       prm.print_parameters(json, dealii::ParameterHandler::OutputStyle::JSON);
       print_help_tree(out, nlohmann::json::parse(json.str()), "");
     }
+
+    // One printable line: control bytes and broken UTF-8 shown as '?', at most 500 bytes.
+    std::string one_printable_line(const std::string &message)
+    {
+      std::string out;
+      for (std::size_t i = 0; i < message.size() && out.size() < 500;)
+        {
+          const unsigned char c = message[i];
+          std::size_t n = c < 0x80 ? 1 : (c >> 5) == 0x6 ? 2 : (c >> 4) == 0xe ? 3 : (c >> 3) == 0x1e ? 4 : 0;
+          bool valid = n > 0 && i + n <= message.size();
+          for (std::size_t k = 1; valid && k < n; ++k) valid = (static_cast<unsigned char>(message[i + k]) >> 6) == 0x2;
+          if (!valid) n = 1;
+          if (c == '\n' || c == '\t' || c == '\r') out += ' ';
+          else if (!valid || c < 0x20 || c == 0x7f) out += '?';
+          else out += message.substr(i, n);
+          i += n;
+        }
+      if (out.size() >= 500) out += "...";
+      return out;
+    }
+
+    // deal.II's what() carries a stack trace; its print_info() is the message itself.
+    std::string dealii_message(const dealii::ExceptionBase &e)
+    {
+      std::ostringstream s;
+      e.print_info(s);
+      return e.get_exc_name() + std::string(": ") + s.str();
+    }
+
+    // The parameter text goes into an HDF5 attribute (at most 64 KiB in an object header).
+    void check_parameters_size(const dealii::ParameterHandler &prm, const std::string &command)
+    {
+      const std::size_t limit = 60000, size = parameters_text(prm, command).size();
+      if (size <= limit) return;
+      std::ostringstream json;
+      prm.print_parameters(json, dealii::ParameterHandler::OutputStyle::ShortJSON);
+      std::string longest;
+      std::size_t longest_size = 0;
+      std::function<void(const nlohmann::json &, const std::string &)> walk = [&](const nlohmann::json &n,
+                                                                                 const std::string &path) {
+        for (auto it = n.begin(); it != n.end(); ++it)
+          {
+            const std::string name = path.empty() ? it.key() : path + "/" + it.key();
+            if (it.value().is_string() && it.value().get<std::string>().size() > longest_size)
+              longest = name, longest_size = it.value().get<std::string>().size();
+            else if (it.value().is_object())
+              walk(it.value(), name);
+          }
+      };
+      walk(nlohmann::json::parse(json.str()), "");
+      throw InputError("the parameters take " + std::to_string(size) + " bytes, more than the " +
+                       std::to_string(limit) + " that results.h5 can store; the longest is '" + longest + "' (" +
+                       std::to_string(longest_size) + " bytes)");
+    }
   }  // namespace
 
   int pscreep_main(int argc, char **argv, const std::vector<std::unique_ptr<Command>> &commands)
@@ -64,11 +120,15 @@ namespace pscreep
         return args.empty() ? 2 : 0;
       }
     const Command *command = nullptr;
+    auto fail = [&](int status, const std::string &message) {
+      std::cerr << "pscreep " << command->name() << ": error: " << one_printable_line(message) << "\n";
+      return status;
+    };
     for (const auto &c : commands)
       if (c->name() == args[0]) command = c.get();
     if (!command)
       {
-        std::cerr << "pscreep: error: unknown command '" << args[0] << "'\n";
+        std::cerr << "pscreep: error: unknown command '" << one_printable_line(args[0]) << "'\n";
         usage(std::cerr, commands);
         return 2;
       }
@@ -86,7 +146,11 @@ namespace pscreep
             };
             if (a == "--help" || a == "-h") help = true;
             else if (a == "--set") options.overrides.push_back(value(a));
-            else if (a == "--output" || a == "-o") options.output_directory = value(a);
+            else if (a == "--output" || a == "-o")
+              {
+                options.output_directory = value(a);
+                if (options.output_directory.empty()) throw InputError(a + " needs a directory name (got \"\")");
+              }
             else if (a == "--resume" && command->supports_resume()) options.resume_directory = value(a);
             else if (!a.empty() && a[0] == '-') throw InputError("unknown option '" + a + "'");
             else if (options.input_file.empty()) options.input_file = a;
@@ -123,31 +187,39 @@ namespace pscreep
         if (!options.resume_directory.empty() && options.input_file.empty())
           options.input_file = (std::filesystem::path(options.resume_directory) / "parameters.prm").string();
         read_parameters(prm, options.input_file, options.overrides);
+        check_parameters_size(prm, command->name());
         if (options.output_directory.empty())
           options.output_directory = !options.resume_directory.empty()
                                        ? options.resume_directory
                                        : "output-" + std::filesystem::path(options.input_file).stem().string();
-        return command->run(prm, options);
+        const int status = command->run(prm, options);
+        keep_run_directory_changes();
+        return status;
       }
     catch (const InputError &e)
       {
-        std::cerr << "pscreep " << command->name() << ": error: " << e.what() << "\n";
-        return 2;
+        undo_run_directory_changes();
+        return fail(2, e.what());
       }
     catch (const ConvergenceError &e)
       {
-        std::cerr << "pscreep " << command->name() << ": error: solver did not converge: " << e.what() << "\n";
-        return 3;
+        keep_run_directory_changes();
+        return fail(3, std::string("solver did not converge: ") + e.what());
       }
     catch (const dealii::ExceptionBase &e)
       {
-        std::cerr << "pscreep " << command->name() << ": error: " << e.what() << "\n";
-        return 4;
+        keep_run_directory_changes();
+        return fail(4, dealii_message(e));
+      }
+    catch (const std::bad_alloc &)
+      {
+        keep_run_directory_changes();
+        return fail(4, "out of memory (std::bad_alloc): reduce the problem size");
       }
     catch (const std::exception &e)
       {
-        std::cerr << "pscreep " << command->name() << ": error: " << e.what() << "\n";
-        return 4;
+        keep_run_directory_changes();
+        return fail(4, e.what());
       }
   }
 }  // namespace pscreep

@@ -4,7 +4,15 @@
 
 #include <deal.II/base/exceptions.h>
 
+#include <nlohmann/json.hpp>
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
 #include <fstream>
+#include <limits>
+#include <regex>
 #include <sstream>
 
 namespace pscreep
@@ -59,31 +67,199 @@ namespace pscreep
 
   std::string read_text_file(const std::string &path)
   {
-    std::ifstream in(path);
+    std::error_code ec;
+    if (std::filesystem::is_directory(path, ec))
+      throw InputError("cannot read file '" + path + "': it is a directory");
+    std::ifstream in(path, std::ios::binary);
     if (!in) throw InputError("cannot open file '" + path + "' for reading");
     std::ostringstream s;
     s << in.rdbuf();
     return s.str();
   }
 
+  namespace
+  {
+    // One parameter file as deal.II should see it: the UTF-8 byte-order mark dropped, CRLF
+    // line ends made LF, no control bytes, and every `include` expanded in place (so that a
+    // file that includes itself, directly or through others, is an error and not a crash).
+    struct PrmSource
+    {
+      std::string text;
+      // For each line of `text`, the file and line it came from.
+      std::vector<std::pair<std::string, unsigned int>> origin;
+    };
+
+    // Text a parameter file may hold: UTF-8 without control bytes (tabs allowed).
+    bool is_text(const std::string &s)
+    {
+      for (std::size_t i = 0; i < s.size();)
+        {
+          const unsigned char c = s[i];
+          if ((c < 0x20 && c != '\t') || c == 0x7f) return false;
+          const std::size_t n = c < 0x80 ? 1 : (c >> 5) == 0x6 ? 2 : (c >> 4) == 0xe ? 3 : (c >> 3) == 0x1e ? 4 : 0;
+          if (n == 0 || i + n > s.size()) return false;
+          for (std::size_t k = 1; k < n; ++k)
+            if ((static_cast<unsigned char>(s[i + k]) >> 6) != 0x2) return false;
+          i += n;
+        }
+      return true;
+    }
+
+    constexpr unsigned int max_include_depth = 16;
+    constexpr std::size_t max_input_bytes = 16u << 20;
+
+    void append_file(PrmSource &out, const std::string &file, std::vector<std::string> &stack)
+    {
+      namespace fs = std::filesystem;
+      std::error_code ec;
+      const std::string key = fs::weakly_canonical(fs::path(file), ec).string();
+      for (const std::string &f : stack)
+        if (f == key) throw InputError("input file '" + file + "' includes itself (through " + stack.back() + ")");
+      if (stack.size() >= max_include_depth)
+        throw InputError("input file '" + file + "': includes nested deeper than " + std::to_string(max_include_depth));
+      if (fs::is_directory(file, ec)) throw InputError("cannot read input file '" + file + "': it is a directory");
+      if (fs::exists(file, ec) && fs::file_size(file, ec) > max_input_bytes)
+        throw InputError("input file '" + file + "' is larger than 16 MiB: not a parameter file");
+      std::ifstream in(file, std::ios::binary);
+      if (!in) throw InputError("cannot open input file '" + file + "'");
+      std::ostringstream raw;
+      raw << in.rdbuf();
+      std::string text = raw.str();
+      if (text.compare(0, 3, "\xEF\xBB\xBF") == 0) text.erase(0, 3);
+      stack.push_back(key);
+      std::istringstream lines(text);
+      unsigned int number = 0;
+      for (std::string line; std::getline(lines, line);)
+        {
+          ++number;
+          if (!line.empty() && line.back() == '\r') line.pop_back();
+          if (!is_text(line))
+            throw InputError("input file '" + file + "' line " + std::to_string(number) +
+                             ": control or binary bytes (not a UTF-8 text parameter file)");
+          const std::string t = trim(line);
+          if (t.size() > 8 && (t.compare(0, 8, "include ") == 0 || t.compare(0, 8, "INCLUDE ") == 0 ||
+                               t.compare(0, 8, "include\t") == 0))
+            {
+              const std::string target = trim(t.substr(8));
+              if (target.empty()) throw InputError("input file '" + file + "' line " + std::to_string(number) + ": include needs a file name");
+              append_file(out, target, stack);
+              continue;
+            }
+          out.text += line + "\n";
+          out.origin.emplace_back(file, number);
+        }
+      stack.pop_back();
+    }
+
+    // deal.II reports "Line <n> of file <name>" of the expanded text: name the real place.
+    std::string locate(const std::string &message, const PrmSource &source)
+    {
+      static const std::regex line_ref("Line <([0-9]+)> of file <[^>]*>");
+      std::smatch m;
+      if (!std::regex_search(message, m, line_ref)) return message;
+      const unsigned long n = std::stoul(m[1].str());
+      if (n == 0 || n > source.origin.size()) return message;
+      const auto &[file, line] = source.origin[n - 1];
+      return m.prefix().str() + "line " + std::to_string(line) + " of file '" + file + "'" + m.suffix().str();
+    }
+
+    // A number as a user means it: the whole text is one finite value of normal size.
+    bool strict_double(const std::string &text, double &value)
+    {
+      const std::string t = trim(text);
+      if (t.empty()) return false;
+      errno = 0;
+      char *end = nullptr;
+      value = std::strtod(t.c_str(), &end);
+      if (end != t.c_str() + t.size() || errno == ERANGE) return false;
+      return std::isfinite(value) && (value == 0. || std::abs(value) >= std::numeric_limits<double>::min());
+    }
+
+    std::string printable(const std::string &value)
+    {
+      return value.size() > 60 ? value.substr(0, 60) + "..." : value;
+    }
+
+    void check_double(const std::string &name, const std::string &item)
+    {
+      double v;
+      if (!strict_double(item, v))
+        throw InputError("parameter '" + name + "' = '" + printable(item) +
+                         "' is not a finite number of normal size (|v| between 2.2e-308 and 1.8e308, or 0)");
+    }
+
+    // Every Double and list-of-Double entry of the tree is checked after reading: deal.II's
+    // patterns accept underflowing and subnormal values that later fail inside get_double().
+    void check_values(const nlohmann::json &node, const std::string &path)
+    {
+      for (auto it = node.begin(); it != node.end(); ++it)
+        {
+          const nlohmann::json &v = it.value();
+          if (!v.is_object()) continue;
+          const std::string name = path.empty() ? it.key() : path + "/" + it.key();
+          if (!v.contains("value"))
+            {
+              check_values(v, name);
+              continue;
+            }
+          const std::string value = v["value"].get<std::string>();
+          if (!is_text(value)) throw InputError("parameter '" + name + "': the value contains control or binary bytes");
+          const std::string pattern = v.value("pattern_description", std::string());
+          if (pattern.compare(0, 7, "[Double") == 0)
+            check_double(name, value);
+          else if (pattern.compare(0, 17, "[List of <[Double") == 0)
+            parse_double_list(name, value);
+        }
+    }
+
+    void check_parameter_values(const dealii::ParameterHandler &prm)
+    {
+      std::ostringstream json;
+      prm.print_parameters(json, dealii::ParameterHandler::OutputStyle::JSON);
+      nlohmann::json tree;
+      try
+        {
+          tree = nlohmann::json::parse(json.str());
+        }
+      catch (const nlohmann::json::exception &)
+        {
+          throw InputError("the parameter values are not UTF-8 text");
+        }
+      check_values(tree, "");
+    }
+  }  // namespace
+
   void read_parameters(dealii::ParameterHandler &prm, const std::string &input_file,
                        const std::vector<std::string> &overrides)
   {
     if (!input_file.empty())
       {
-        std::ifstream test(input_file);
-        if (!test) throw InputError("cannot open input file '" + input_file + "'");
+        PrmSource source;
+        std::vector<std::string> stack;
+        append_file(source, input_file, stack);
+        bool sets_something = false;
+        for (std::istringstream lines(source.text); !sets_something;)
+          {
+            std::string line;
+            if (!std::getline(lines, line)) break;
+            const std::string t = trim(line.substr(0, line.find('#')));
+            sets_something = !t.empty();
+          }
+        if (!sets_something)
+          throw InputError("input file '" + input_file + "' sets no parameter (empty?): give at least one 'set' line");
         try
           {
-            prm.parse_input(input_file, "", false, false);
+            std::istringstream in(source.text);
+            prm.parse_input(in, input_file, "", false);
           }
         catch (const dealii::ExceptionBase &e)
           {
-            throw InputError("in input file '" + input_file + "': " + one_line(e));
+            throw InputError("in input file '" + input_file + "': " + locate(one_line(e), source));
           }
       }
     for (const std::string &o : overrides)
       {
+        if (!is_text(o)) throw InputError("--set: the value contains control or binary bytes (not UTF-8 text)");
         const auto eq = o.find('=');
         if (eq == std::string::npos)
           throw InputError("--set '" + o + "': expected \"Section/Name=value\"");
@@ -109,28 +285,21 @@ namespace pscreep
           }
         for (; entered > 0; --entered) prm.leave_subsection();
       }
+    check_parameter_values(prm);
   }
 
   std::vector<double> parse_double_list(const std::string &name, const std::string &text)
   {
     std::vector<double> values;
-    std::istringstream in(text);
+    if (trim(text).empty()) return values;
+    std::istringstream in(text + ",");  // a trailing comma leaves an empty last item
     for (std::string item; std::getline(in, item, ',');)
       {
         item = trim(item);
-        if (item.empty()) continue;
-        std::size_t used = 0;
-        double v;
-        try
-          {
-            v = std::stod(item, &used);
-          }
-        catch (...)
-          {
-            used = 0;
-          }
-        if (used != item.size())
-          throw InputError("parameter '" + name + "': '" + item + "' is not a number");
+        if (item.empty())
+          throw InputError("parameter '" + name + "': empty item in the list '" + printable(text) + "'");
+        double v = 0.;
+        if (!strict_double(item, v)) check_double(name, item);
         values.push_back(v);
       }
     return values;

@@ -1,14 +1,18 @@
 #include "run_directory.h"
 
+#include "hdf5_checksum.h"
 #include "input_error.h"
 
 #include <deal.II/base/parameter_handler.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <sstream>
 #include <stdexcept>
 
@@ -37,6 +41,19 @@ namespace pscreep
 
   std::string code_version() { return PSCREEP_VERSION; }
 
+  void require_finite_results(const nlohmann::json &summary, const std::string &path)
+  {
+    if (summary.is_number_float() && !std::isfinite(summary.get<double>()))
+      throw ConvergenceError("result '" + path + "' is " + (std::isnan(summary.get<double>()) ? "NaN" : "infinite") +
+                             ": the run left the range where the model is defined; check the inputs");
+    if (summary.is_object())
+      for (auto it = summary.begin(); it != summary.end(); ++it)
+        require_finite_results(it.value(), path.empty() ? it.key() : path + "/" + it.key());
+    if (summary.is_array())
+      for (std::size_t k = 0; k < summary.size(); ++k)
+        require_finite_results(summary[k], path + "[" + std::to_string(k) + "]");
+  }
+
   std::string utc_timestamp()
   {
     const std::time_t now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
@@ -45,10 +62,96 @@ namespace pscreep
     return buf;
   }
 
+  namespace
+  {
+    // The undo journal of the run directories of this process: hard links to every file a
+    // directory held when the run opened it, so that a run rejected for bad input (InputError,
+    // exit status 2) leaves the directory exactly as it found it, whatever was already written.
+    struct Journal
+    {
+      fs::path directory, backup;
+      bool created = false;  // the run created the directory
+      std::vector<std::string> originals;
+    };
+    std::vector<Journal> journals;
+    const char *const undo_name = ".pscreep-undo";
+
+    void open_journal(const fs::path &directory, bool created)
+    {
+      Journal j{directory, directory / undo_name, created, {}};
+      std::error_code ec;
+      fs::remove_all(j.backup, ec);  // left by a killed run
+      if (!created)
+        {
+          fs::create_directory(j.backup, ec);
+          if (ec) return;
+          for (const auto &e : fs::directory_iterator(directory, ec))
+            {
+              const std::string name = e.path().filename().string();
+              if (name == undo_name || !e.is_regular_file()) continue;
+              fs::create_hard_link(e.path(), j.backup / name, ec);
+              if (ec)
+                {
+                  fs::remove_all(j.backup, ec);
+                  return;  // no hard links here: no undo
+                }
+              j.originals.push_back(name);
+            }
+        }
+      journals.push_back(j);
+    }
+
+    void undo(const Journal &j)
+    {
+      std::error_code ec;
+      if (j.created)
+        {
+          fs::remove_all(j.directory, ec);
+          return;
+        }
+      std::vector<fs::path> now;
+      for (const auto &e : fs::directory_iterator(j.directory, ec))
+        if (e.is_regular_file() && e.path().filename() != undo_name) now.push_back(e.path());
+      for (const fs::path &f : now)
+        if (std::find(j.originals.begin(), j.originals.end(), f.filename().string()) == j.originals.end())
+          fs::remove(f, ec);
+      for (const std::string &name : j.originals)
+        if (!fs::exists(j.directory / name) || !fs::equivalent(j.directory / name, j.backup / name, ec))
+          fs::rename(j.backup / name, j.directory / name, ec);
+      fs::remove_all(j.backup, ec);
+    }
+  }  // namespace
+
+  void undo_run_directory_changes()
+  {
+    for (auto j = journals.rbegin(); j != journals.rend(); ++j) undo(*j);
+    journals.clear();
+  }
+
+  void keep_run_directory_changes()
+  {
+    std::error_code ec;
+    for (const Journal &j : journals) fs::remove_all(j.backup, ec);
+    journals.clear();
+  }
+
+  std::string parameters_text(const dealii::ParameterHandler &prm, const std::string &command)
+  {
+    std::ostringstream s;
+    s << "# Parameters of pscreep " << command << ", " << code_version() << ", " << utc_timestamp() << "\n";
+    prm.print_parameters(s, dealii::ParameterHandler::OutputStyle::PRM);
+    // Testing aids are never saved: a plain --resume of a run that killed itself must not
+    // kill itself again.
+    static const std::regex kill("(set Kill after steps *= *)[0-9]+");
+    return std::regex_replace(s.str(), kill, "$010");
+  }
+
   RunDirectory::RunDirectory(const std::string &directory, const std::string &command)
     : directory_(directory), command_(command)
   {
     std::error_code ec;
+    if (directory_.empty()) throw InputError("the output directory name is empty");
+    const bool created = !fs::exists(directory_, ec);
     fs::create_directories(directory_, ec);
     if (ec || !fs::is_directory(directory_))
       throw InputError("cannot create output directory '" + directory_ + "'" +
@@ -59,6 +162,10 @@ namespace pscreep
       if (!out) throw InputError("output directory '" + directory_ + "' is not writable");
     }
     fs::remove(probe, ec);
+    // Temporary files of a killed run are incomplete by definition.
+    for (const auto &e : fs::directory_iterator(directory_, ec))
+      if (e.is_regular_file() && e.path().extension() == ".tmp") fs::remove(e.path(), ec);
+    open_journal(directory_, created);
   }
 
   std::string RunDirectory::file(const std::string &name) const
@@ -68,16 +175,14 @@ namespace pscreep
 
   void RunDirectory::write_parameters(const dealii::ParameterHandler &prm) const
   {
-    std::ostringstream s;
-    s << "# Parameters of pscreep " << command_ << ", " << code_version() << ", "
-      << utc_timestamp() << "\n";
-    prm.print_parameters(s, dealii::ParameterHandler::OutputStyle::PRM);
-    const_cast<RunDirectory *>(this)->parameters_text_ = s.str();
-    atomic_write_text(file("parameters.prm"), s.str());
+    const std::string text = parameters_text(prm, command_);
+    const_cast<RunDirectory *>(this)->parameters_text_ = text;
+    atomic_write_text(file("parameters.prm"), text);
   }
 
   void RunDirectory::write_summary(nlohmann::json summary) const
   {
+    require_finite_results(summary, "");
     summary["command"] = command_;
     summary["code_version"] = code_version();
     summary["finished_utc"] = utc_timestamp();
@@ -96,6 +201,7 @@ namespace pscreep
       if (!parameters_text_.empty()) h5.write_attribute("/", "parameters", parameters_text_);
       fill(h5);
     }
+    add_hdf5_content_checksum(tmp);
     std::error_code ec;
     fs::rename(tmp, path, ec);
     if (ec) throw std::runtime_error("cannot rename '" + tmp + "' to '" + path + "': " + ec.message());

@@ -25,6 +25,18 @@ namespace pscreep
   /// Current UTC time, ISO 8601.
   std::string utc_timestamp();
 
+  /// The parameter file text a run saves (parameters.prm and the `parameters` attribute).
+  std::string parameters_text(const dealii::ParameterHandler &prm, const std::string &command);
+
+  /// Throws ConvergenceError naming the first NaN or infinite number in a summary.
+  void require_finite_results(const nlohmann::json &summary, const std::string &path);
+
+  /// Bad input found after a run opened its directory: put back every file it replaced or
+  /// added (the run directories keep an undo journal of hard links until the run ends).
+  void undo_run_directory_changes();
+  /// The run ended (successfully, or with a solver failure whose checkpoint is kept).
+  void keep_run_directory_changes();
+
   class RunDirectory
   {
   public:

@@ -76,6 +76,17 @@ namespace pscreep
     {
       ElasticSettings settings = parse_elastic_parameters(prm);
       settings.write_vtu = parse_write_vtu(prm);
+      geometry.validate();
+      material.validate();
+      for (const double load : settings.loads)
+        {
+          const double a = (settings.force_control ? digby_from_force(geometry, material, load)
+                                                   : digby_from_approach(geometry, material, load)).radius;
+          if (!(a <= 0.5 * geometry.grain_radius))
+            throw_out_of_range("Elastic/Loads", load,
+                               "smaller: it gives a contact radius " + std::to_string(a) +
+                                 " m > 0.5 R, outside small-strain contact theory");
+        }
 
       RunDirectory out(options.output_directory, "contact");
       out.write_parameters(prm);

@@ -2,6 +2,7 @@
 
 #include "surface_profile.h"
 
+#include "../common/hdf5_checksum.h"
 #include "../common/hdf5_file.h"
 #include "../common/input_error.h"
 #include "../common/progress.h"
@@ -75,6 +76,7 @@ namespace pscreep
       void snapshot(const Evaluation &e);
       void write_checkpoint() const;
       void read_checkpoint(const std::string &file);
+      void read_checkpoint_content(const std::string &file, const std::string &what);
       [[noreturn]] void fail(const std::string &what) const;
     };
 
@@ -215,14 +217,38 @@ namespace pscreep
         write_evolution_datasets(h5, const_cast<EvolutionResult &>(result));
         h5.write("/profiles/count", {double(result.profiles.size())}, "1");
       }
+      add_hdf5_content_checksum(tmp);
       std::rename(tmp.c_str(), owner.checkpoint_file.c_str());
     }
 
     void ContactEvolution::Implementation::read_checkpoint(const std::string &file)
     {
+      const std::string what = "checkpoint '" + file + "'";
+      verify_hdf5_content_checksum(file, what);
+      try
+        {
+          read_checkpoint_content(file, what);
+        }
+      catch (const InputError &)
+        {
+          throw;
+        }
+      catch (const std::exception &e)
+        {
+          throw InputError(what + " cannot be read: " + e.what());
+        }
+    }
+
+    void ContactEvolution::Implementation::read_checkpoint_content(const std::string &file, const std::string &what)
+    {
       HDF5File h5(file, HDF5File::Mode::read_only);
       const std::vector<double> s = h5.read("/state/scalars");
-      if (s.size() != 11) throw InputError("checkpoint '" + file + "' is not a contact evolution checkpoint");
+      if (s.size() != 11) throw InputError(what + " is not a contact evolution checkpoint");
+      for (const double x : s)
+        if (!std::isfinite(x)) throw InputError(what + " holds a non-finite time, step or counter");
+      if (!(s[0] >= 0. && s[1] > 0. && s[4] > 0. && s[5] > 0.) || s[6] < 0. || s[7] < 0. || s[8] < 0. ||
+          s[6] != std::floor(s[6]) || s[7] != std::floor(s[7]) || s[8] != std::floor(s[8]))
+        throw InputError(what + " is inconsistent (time, step size, mesh or counters out of range)");
       t = s[0], dt = s[1], m0 = s[2], approach0 = s[3];
       build_grain(s[4], s[5]);
       result.steps = s[6], result.rejected_steps = s[7], result.remeshes = s[8];
@@ -232,7 +258,13 @@ namespace pscreep
           max_abs_difference(h5.read("/state/r"), grain->node_radii()) > 1e-12 * p.geometry.grain_radius)
         throw InputError("checkpoint '" + file + "' does not match the mesh of these parameters (were Mesh settings changed?)");
       for (auto &[name, v] : result.series.columns()) *v = h5.read("/time_series/" + name);
-      const unsigned int n = h5.read("/profiles/count")[0];
+      for (auto &[name, v] : result.series.columns())
+        if (v->size() != result.series.time.size() || v->empty())
+          throw InputError(what + " is inconsistent (time series of unequal length)");
+      if (result.series.time.back() != t) throw InputError(what + " is inconsistent (series and state times differ)");
+      const double count = h5.read("/profiles/count").at(0);
+      if (!(count >= 0. && count <= 1e4 && count == std::floor(count))) throw InputError(what + " has an invalid profile count");
+      const unsigned int n = count;
       for (unsigned int k = 0; k < n; ++k)
         {
           ProfileSnapshot sn;

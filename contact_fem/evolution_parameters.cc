@@ -2,6 +2,7 @@
 
 #include "../common/input_error.h"
 #include "../common/parameters.h"
+#include "../common/physical_ranges.h"
 
 #include <deal.II/base/parameter_handler.h>
 
@@ -97,10 +98,16 @@ namespace pscreep
       geometry.validate();
       material.validate();
       require_positive("Evolution/Normal force", normal_force, "N");
-      require_positive("Evolution/Temperature", temperature, "K");
-      if (!(retardation_fr > 0. && retardation_fr <= 1.))
-        throw_out_of_range("Evolution/Film retardation f_r", retardation_fr, "in (0, 1]");
+      require_temperature("Evolution/Temperature", temperature);
+      require_retardation("Evolution/Film retardation f_r", retardation_fr);
+      const double a = digby_from_force(geometry, material, normal_force).radius;
+      if (!(a <= 0.5 * geometry.grain_radius))
+        throw_out_of_range("Evolution/Normal force", normal_force,
+                           "smaller: it gives an initial contact radius " + std::to_string(a) +
+                             " m > 0.5 R, outside small-strain contact theory");
       require_positive("Film transport/Newton tolerance", film.newton_tolerance, "");
+      require_count("Film transport/Maximum Newton iterations", film.max_newton_iterations, 1000);
+      require_count("Time stepping/Maximum fixed-point iterations", max_fixed_point_iterations, 1000);
       if (!(max_increment > 0. && max_increment <= 0.05))
         throw_out_of_range("Time stepping/Maximum increment", max_increment, "in (0, 0.05] (fraction of a^2/R)");
       if (!(error_tolerance > 0. && error_tolerance <= 0.05))

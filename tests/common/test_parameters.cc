@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <fstream>
 
 using namespace pscreep;
@@ -80,4 +81,75 @@ TEST(Parameters, DoubleLists)
   EXPECT_EQ(parse_double_list("x", "0.01, 0.05,0.1"), (std::vector<double>{0.01, 0.05, 0.1}));
   EXPECT_TRUE(parse_double_list("x", "").empty());
   EXPECT_THROW(parse_double_list("x", "0.1, abc"), InputError);
+}
+
+// Lists: an empty item (",,", a trailing comma) is a mistake, not a value to skip.
+TEST(Parameters, DoubleListsRejectEmptyItemsAndNonFinite)
+{
+  for (const char *bad : {"0.1,,0.2", "0.1, 0.2,", ",0.1", "0.1, nan", "inf", "1e400", "1e-400", "4e-320"})
+    EXPECT_THROW(parse_double_list("x", bad), InputError) << bad;
+  EXPECT_EQ(parse_double_list("x", "0, -2.5e-300"), (std::vector<double>{0., -2.5e-300}));
+}
+
+// Underflowing and subnormal numbers match deal.II's Double pattern and used to fail later,
+// inside get_double(), with a stack trace: now they are one-line errors naming the entry.
+TEST(Parameters, SubnormalAndUnderflowingValuesAreErrors)
+{
+  for (const std::string v : {"1e-400", "4e-320", "1e400", "nan", "-inf"})
+    {
+      dealii::ParameterHandler prm;
+      declare(prm);
+      std::string m = message_of(prm, "", {"Chain/Grain radius=" + v});
+      EXPECT_NE(m.find("Chain/Grain radius"), std::string::npos) << v << ": " << m;
+      m = message_of(prm, write("subnormal.prm", "subsection Chain\n set Grain radius = " + v + "\nend\n"), {});
+      EXPECT_NE(m.find("Grain radius"), std::string::npos) << v << ": " << m;
+      EXPECT_EQ(m.find('\n'), std::string::npos) << m;
+    }
+}
+
+// Windows line ends and a UTF-8 byte-order mark read like the plain file.
+TEST(Parameters, CrlfAndByteOrderMarkParseLikeThePlainFile)
+{
+  dealii::ParameterHandler prm;
+  declare(prm);
+  read_parameters(prm, write("crlf.prm", "\xEF\xBB\xBFsubsection Chain\r\n set Grain radius = 2.5e-5\r\nend\r\n"), {});
+  prm.enter_subsection("Chain");
+  EXPECT_EQ(prm.get_double("Grain radius"), 2.5e-5);
+  prm.leave_subsection();
+}
+
+// include: cycles (which overflowed the stack), directories, missing files are errors naming
+// the file; a real include works and an error in it names the included file and its line.
+TEST(Parameters, IncludesAreCheckedAndExpanded)
+{
+  dealii::ParameterHandler prm;
+  declare(prm);
+  write("inc_self.prm", "include inc_self.prm\n");
+  write("inc_a.prm", "subsection Chain\ninclude inc_b.prm\nend\n");
+  write("inc_b.prm", "include inc_a.prm\n");
+  std::filesystem::create_directories("inc_dir");
+  write("inc_dir.prm", "include inc_dir\n");
+  EXPECT_NE(message_of(prm, "inc_self.prm", {}).find("includes itself"), std::string::npos);
+  EXPECT_NE(message_of(prm, "inc_a.prm", {}).find("includes itself"), std::string::npos);
+  EXPECT_NE(message_of(prm, "inc_dir.prm", {}).find("directory"), std::string::npos);
+  EXPECT_NE(message_of(prm, "inc_dir", {}).find("directory"), std::string::npos);
+  EXPECT_NE(message_of(prm, write("empty.prm", "# nothing\n"), {}).find("sets no parameter"), std::string::npos);
+
+  write("inc_inner.prm", "# a comment\n set Grain radius = 3e-5\n");
+  read_parameters(prm, write("inc_outer.prm", "subsection Chain\n  include inc_inner.prm\nend\n"), {});
+  prm.enter_subsection("Chain");
+  EXPECT_EQ(prm.get_double("Grain radius"), 3e-5);
+  prm.leave_subsection();
+  write("inc_inner_bad.prm", "# a comment\n set Grain radiuss = 3e-5\n");
+  const std::string m = message_of(prm, write("inc_outer_bad.prm", "subsection Chain\n  include inc_inner_bad.prm\nend\n"), {});
+  EXPECT_NE(m.find("line 2 of file 'inc_inner_bad.prm'"), std::string::npos) << m;
+}
+
+TEST(Parameters, ControlBytesAreRejectedWithoutEcho)
+{
+  dealii::ParameterHandler prm;
+  declare(prm);
+  const std::string m = message_of(prm, write("binary.prm", std::string("subsection Chain\n set Grain radius = \x01\x02\nend\n")), {});
+  EXPECT_NE(m.find("binary.prm"), std::string::npos) << m;
+  EXPECT_EQ(m.find('\x01'), std::string::npos);
 }

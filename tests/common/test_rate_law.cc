@@ -73,7 +73,7 @@ TEST(Eq7, CoefficientsFile)
   const std::string file = "calibrated_law_test.json";
   {
     std::ofstream out(file);
-    out << R"({"coefficients": {"alpha": 1.7, "beta": 0.09}, "standard_errors": {}})";
+    out << R"({"format": "pscreep calibrated eq. 7 law", "format_version": 1, "coefficients": {"alpha": 1.7, "beta": 0.09}, "standard_errors": {}})";
   }
   dealii::ParameterHandler prm;
   declare_rate_law_parameters(prm);
@@ -104,7 +104,7 @@ TEST(Eq7, TransitionExponent)
 TEST(Eq7, ValidityRangesWarnOrRefuse)
 {
   const std::string file = "calibrated_law_validity.json";
-  std::ofstream(file) << R"({"coefficients": {"alpha": 1.1, "beta": 0.1},
+  std::ofstream(file) << R"({"format": "pscreep calibrated eq. 7 law", "format_version": 1, "coefficients": {"alpha": 1.1, "beta": 0.1},
     "validity": {"temperature": [773, 873], "film_retardation": [0.001, 1],
                  "grain_radius": [2e-5, 8e-5], "contact_radius": [1e-6, 3e-5],
                  "mean_stress": [1e7, 5e9]}})";

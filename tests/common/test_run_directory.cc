@@ -1,4 +1,5 @@
 // The output contract: atomic files, HDF5 datasets with units, provenance attributes.
+#include "../../common/hdf5_checksum.h"
 #include "../../common/input_error.h"
 #include "../../common/run_directory.h"
 
@@ -6,8 +7,10 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 using namespace pscreep;
 namespace fs = std::filesystem;
@@ -60,4 +63,80 @@ TEST(RunDirectory, UnwritableDirectoryIsAnInputError)
 {
   std::ofstream("rd_file") << "x";
   EXPECT_THROW(RunDirectory("rd_file/sub", "test"), InputError);
+}
+
+// A run rejected for bad input after it opened its directory puts back every file it
+// replaced or added; a run that ends keeps its files.
+TEST(RunDirectory, UndoAfterBadInputRestoresTheDirectory)
+{
+  fs::remove_all("rd_undo");
+  fs::create_directories("rd_undo");
+  std::ofstream("rd_undo/summary.json") << "old summary";
+  std::ofstream("rd_undo/parameters.prm") << "old parameters";
+  {
+    RunDirectory out("rd_undo", "test");
+    dealii::ParameterHandler prm;
+    prm.declare_entry("X", "1", dealii::Patterns::Double());
+    out.write_parameters(prm);
+    out.write_results([](HDF5File &h5) { h5.write("/a", {1.}, "m"); });
+  }
+  undo_run_directory_changes();
+  EXPECT_EQ(std::distance(fs::directory_iterator("rd_undo"), fs::directory_iterator()), 2);
+  std::ostringstream s;
+  s << std::ifstream("rd_undo/parameters.prm").rdbuf();
+  EXPECT_EQ(s.str(), "old parameters");
+
+  fs::remove_all("rd_new");
+  { RunDirectory out("rd_new", "test"); out.write_summary({{"x", 1.}}); }
+  undo_run_directory_changes();
+  EXPECT_FALSE(fs::exists("rd_new")) << "a directory the rejected run created is removed";
+
+  { RunDirectory out("rd_undo", "test"); out.write_summary({{"x", 1.}}); }
+  keep_run_directory_changes();
+  EXPECT_FALSE(fs::exists("rd_undo/.pscreep-undo"));
+  EXPECT_NE(nlohmann::json::parse(std::ifstream("rd_undo/summary.json"))["x"], nullptr);
+}
+
+TEST(RunDirectory, NonFiniteResultsAreErrorsAndKillAfterStepsIsNotSaved)
+{
+  fs::remove_all("rd_nan");
+  RunDirectory out("rd_nan", "test");
+  EXPECT_THROW(out.write_summary({{"a", {{"b", std::nan("")}}}}), ConvergenceError);
+  EXPECT_THROW(out.write_summary({{"a", {1., HUGE_VAL}}}), ConvergenceError);
+  EXPECT_FALSE(fs::exists("rd_nan/summary.json"));
+  out.write_summary({{"not_reached", nullptr}});  // an explicit null is a documented "none"
+  keep_run_directory_changes();
+
+  dealii::ParameterHandler prm;
+  prm.enter_subsection("Creep");
+  prm.declare_entry("Kill after steps", "0", dealii::Patterns::Integer(0));
+  prm.leave_subsection();
+  prm.enter_subsection("Creep");
+  prm.set("Kill after steps", "12");
+  prm.leave_subsection();
+  EXPECT_NE(parameters_text(prm, "test").find("set Kill after steps = 0"), std::string::npos);
+}
+
+// Files read back carry a checksum of their content: one flipped bit is found.
+TEST(RunDirectory, ResultsCarryAContentChecksum)
+{
+  fs::remove_all("rd_sum");
+  RunDirectory out("rd_sum", "test");
+  out.write_results([](HDF5File &h5) { h5.write("/a", std::vector<double>(1000, 1.25), "m"); });
+  keep_run_directory_changes();
+  EXPECT_NO_THROW(verify_hdf5_content_checksum("rd_sum/results.h5", "results"));
+  std::string bytes;
+  {
+    std::ifstream in("rd_sum/results.h5", std::ios::binary);
+    std::ostringstream s;
+    s << in.rdbuf();
+    bytes = s.str();
+  }
+  const std::size_t at = bytes.find(std::string("\x00\x00\x00\x00\x00\x00\xf4\x3f", 8));  // 1.25
+  ASSERT_NE(at, std::string::npos);
+  bytes[at + 6] ^= 0x01;
+  std::ofstream("rd_sum/flipped.h5", std::ios::binary) << bytes;
+  EXPECT_THROW(verify_hdf5_content_checksum("rd_sum/flipped.h5", "flipped"), InputError);
+  { HDF5File plain("rd_sum/plain.h5", HDF5File::Mode::create); }
+  EXPECT_THROW(verify_hdf5_content_checksum("rd_sum/plain.h5", "plain"), InputError);
 }
