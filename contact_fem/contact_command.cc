@@ -3,6 +3,7 @@
 #include "contact_evolution.h"
 #include "elastic_contact.h"
 
+#include "../common/hdf5_checksum.h"
 #include "../common/input_error.h"
 #include "../common/parameters.h"
 #include "../common/progress.h"
@@ -161,6 +162,12 @@ namespace pscreep
     {
       p.parse_parameters(prm);
       const bool write_vtu = parse_write_vtu(prm);
+      const std::string from = (std::filesystem::path(options.resume_directory) / "checkpoint.h5").string();
+      if (!options.resume_directory.empty())
+        {
+          if (!std::filesystem::exists(from)) throw InputError("--resume: no checkpoint.h5 in '" + options.resume_directory + "'");
+          verify_hdf5_content_checksum(from, "checkpoint '" + from + "'");
+        }
       RunDirectory out(options.output_directory, "contact");
       if (options.resume_directory.empty()) out.write_parameters(prm);
       const std::string checkpoint = out.file("checkpoint.h5");
@@ -171,11 +178,7 @@ namespace pscreep
       ContactEvolution evolution(p);
       evolution.set_checkpoint_file(checkpoint);
       if (!options.resume_directory.empty())
-        {
-          const std::string from = (std::filesystem::path(options.resume_directory) / "checkpoint.h5").string();
-          if (!std::filesystem::exists(from)) throw InputError("--resume: no checkpoint.h5 in '" + options.resume_directory + "'");
-          evolution.resume_from(from);
-        }
+        evolution.resume_from(from);
       if (write_vtu)
         evolution.set_snapshot_callback([&](unsigned int k, const std::function<void(const std::string &)> &write) {
           write(out.file("evolution_profile_" + std::to_string(k) + ".vtu"));

@@ -10,6 +10,15 @@ include(GoogleTest)
 
 # pscreep_add_test(NAME <name> SOURCES <files...> LIBS <libs...> LABELS <labels...> [TIMEOUT s]
 #                  [OWN_MAIN])   OWN_MAIN: the test defines main() (e.g. to initialise MPI)
+# pscreep_add_test_run(NAME <name> EXECUTABLE <test> LABELS <labels...> [TIMEOUT s] ARGS <args...>)
+#                  a second ctest entry of an existing test executable, with arguments
+function(pscreep_add_test_run)
+  cmake_parse_arguments(T "" "NAME;EXECUTABLE;TIMEOUT" "LABELS;ARGS" ${ARGN})
+  add_test(NAME ${T_NAME} COMMAND ${T_EXECUTABLE} ${T_ARGS})
+  set_tests_properties(${T_NAME} PROPERTIES LABELS "${T_LABELS}" TIMEOUT ${T_TIMEOUT}
+                       WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+endfunction()
+
 function(pscreep_add_test)
   cmake_parse_arguments(T "OWN_MAIN" "NAME;TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${T_NAME} ${T_SOURCES})
@@ -28,7 +37,7 @@ function(pscreep_add_test)
                        WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 endfunction()
 
-foreach(dir common chain contact_fem aggregate_dem calibration)
+foreach(dir common chain contact_fem aggregate_dem calibration cli)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()

@@ -2,6 +2,7 @@
 // documented outputs; the saved pack is loaded by a second run and gives the same table;
 // bad input fails with one line, exit status 2 and nothing overwritten.
 #include "../../common/hdf5_file.h"
+#include "../cli_helpers.h"
 
 #include <gtest/gtest.h>
 
@@ -16,19 +17,15 @@ namespace fs = std::filesystem;
 
 namespace
 {
+  // `pscreep aggregate <args>`; its stderr in <log>.
   int run_pscreep(const std::string &args, const std::string &log = "cli.log")
   {
-    const std::string cmd = std::string(PSCREEP_BINARY) + " aggregate " + args + " > " + log + " 2>&1";
-    const int status = std::system(cmd.c_str());
-    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    const auto tag = log.substr(0, log.rfind('.'));
+    const auto r = pscreep_test::run_pscreep("aggregate " + args, "", tag);
+    std::ofstream(log) << r.err;
+    return r.status;
   }
-  std::string text(const std::string &path)
-  {
-    std::ifstream in(path);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-  }
+  std::string text(const std::string &path) { return pscreep_test::slurp(path); }
   const std::string example = std::string(PSCREEP_SOURCE_DIR) + "/examples/pack_240.prm";
   const std::string small = " --set 'Pack/Number of spheres=40' --set 'Preparation/Number of cycles=1'";
 }  // namespace

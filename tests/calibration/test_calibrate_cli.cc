@@ -1,6 +1,8 @@
 // `pscreep calibrate` end to end on a tiny matrix with the real contact FEM (2 cases to
 // Delta u = 0.005 R): the law file and the report; resume from the cache; `pscreep report`;
 // a chain run that uses the law; bad input; and the same sweep under mpirun -np 2.
+#include "../cli_helpers.h"
+
 #include <nlohmann/json.hpp>
 
 #include <gtest/gtest.h>
@@ -13,20 +15,9 @@ namespace fs = std::filesystem;
 
 namespace
 {
-  struct Result
-  {
-    int status;
-    std::string err;
-  };
+  using Result = pscreep_test::CliResult;
 
-  Result run(const std::string &prefix, const std::string &args)
-  {
-    const std::string cmd = prefix + std::string(PSCREEP_BINARY) + " " + args + " 2> cal_stderr.txt > /dev/null";
-    const int rc = std::system(cmd.c_str());
-    std::ostringstream s;
-    s << std::ifstream("cal_stderr.txt").rdbuf();
-    return {WEXITSTATUS(rc), s.str()};
-  }
+  Result run(const std::string &prefix, const std::string &args) { return pscreep_test::run_pscreep(args, prefix, "cal"); }
 
   const std::string tiny = std::string(PSCREEP_SOURCE_DIR) + "/examples/calibration_quartz.prm" +
                            " --set 'Calibration/Contact families=grain-grain' --set 'Calibration/Temperatures=873'" +

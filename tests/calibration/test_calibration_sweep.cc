@@ -4,6 +4,7 @@
 #include "../../calibration/calibrated_law.h"
 #include "../../calibration/sweep.h"
 #include "../../common/input_error.h"
+#include "eq7_stand_in.h"
 
 #include <deal.II/base/mpi.h>
 
@@ -24,18 +25,7 @@ namespace
   ContactRunSeries eq7_model(const CalibrationCase &c)
   {
     ++runs;
-    const Eq7Trajectory t = integrate_eq7_trajectory(c.conditions, quartz, truth, 0.05 * c.conditions.grain_radius, 1e-8);
-    ContactRunSeries s;
-    s.time = t.time;
-    s.delta_u = t.delta_u;
-    s.contact_radius = t.contact_radius;
-    s.flat_radius = t.flat_radius;
-    s.elastic_approach.assign(t.time.size(), 0.);
-    s.dissolution_rate = t.rate;
-    s.mean_dissolution_rate = t.rate;
-    s.force = c.conditions.force;
-    s.fem_description = "eq. 7 stand-in";
-    return s;
+    return pscreep_test::eq7_stand_in(c, quartz, truth, 0.05, 1e-8);
   }
 
   std::vector<CalibrationCase> matrix()

@@ -4,6 +4,7 @@
 #include "../../calibration/error_report.h"
 #include "../../calibration/report_writer.h"
 #include "../../common/hdf5_file.h"
+#include "eq7_stand_in.h"
 
 #include <gtest/gtest.h>
 
@@ -20,18 +21,7 @@ namespace
 
   ContactRunSeries stand_in(const CalibrationCase &c)
   {
-    const Eq7Trajectory t = integrate_eq7_trajectory(c.conditions, quartz, truth, 0.06 * c.conditions.grain_radius, 1e-9);
-    ContactRunSeries s;
-    s.time = t.time;
-    s.delta_u = t.delta_u;
-    s.contact_radius = t.contact_radius;
-    s.flat_radius = t.flat_radius;
-    s.elastic_approach.assign(t.time.size(), 0.);
-    s.dissolution_rate = t.rate;
-    s.mean_dissolution_rate = t.rate;
-    s.force = c.conditions.force;
-    s.fem_description = "eq. 7 stand-in";
-    return s;
+    return pscreep_test::eq7_stand_in(c, quartz, truth, 0.06, 1e-9);
   }
 }  // namespace
 

@@ -1,6 +1,7 @@
 // `pscreep chain` end to end: the two examples run and write the output contract; bad input
 // gives one clear error line, a non-zero exit status, and leaves earlier results intact.
 #include "../../common/hdf5_file.h"
+#include "../cli_helpers.h"
 
 #include <nlohmann/json.hpp>
 
@@ -12,35 +13,10 @@
 
 namespace fs = std::filesystem;
 
-namespace
-{
-  struct Result
-  {
-    int status;
-    std::string err;
-  };
-
-  Result run_pscreep(const std::string &args)
-  {
-    const std::string cmd = std::string(PSCREEP_BINARY) + " " + args + " 2> cli_stderr.txt > cli_stdout.txt";
-    const int rc = std::system(cmd.c_str());
-    std::ostringstream s;
-    s << std::ifstream("cli_stderr.txt").rdbuf();
-    return {WEXITSTATUS(rc), s.str()};
-  }
-
-  std::string example(const std::string &name)
-  {
-    return std::string(PSCREEP_SOURCE_DIR) + "/examples/" + name;
-  }
-
-  std::string slurp(const std::string &path)
-  {
-    std::ostringstream s;
-    s << std::ifstream(path).rdbuf();
-    return s.str();
-  }
-}  // namespace
+using pscreep_test::example;
+using pscreep_test::run_pscreep;
+using pscreep_test::slurp;
+using Result = pscreep_test::CliResult;
 
 TEST(ChainCli, OedometricExampleWritesTheContract)
 {

@@ -3,6 +3,7 @@
 #include "../../common/digby.h"
 #include "../../common/hdf5_file.h"
 #include "../../common/material.h"
+#include "../cli_helpers.h"
 
 #include <nlohmann/json.hpp>
 
@@ -15,27 +16,12 @@
 
 namespace fs = std::filesystem;
 
+using pscreep_test::example;
+using Result = pscreep_test::CliResult;
+
 namespace
 {
-  struct Result
-  {
-    int status;
-    std::string err;
-  };
-
-  Result run_pscreep(const std::string &args)
-  {
-    const std::string cmd = std::string(PSCREEP_BINARY) + " " + args + " 2> contact_cli_stderr.txt > contact_cli_stdout.txt";
-    const int rc = std::system(cmd.c_str());
-    std::ostringstream s;
-    s << std::ifstream("contact_cli_stderr.txt").rdbuf();
-    return {WEXITSTATUS(rc), s.str()};
-  }
-
-  std::string example(const std::string &name)
-  {
-    return std::string(PSCREEP_SOURCE_DIR) + "/examples/" + name;
-  }
+  Result run_pscreep(const std::string &args) { return pscreep_test::run_pscreep(args, "", "contact_cli"); }
 }  // namespace
 
 TEST(ContactCli, ElasticHertzExample)

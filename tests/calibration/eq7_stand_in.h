@@ -1,0 +1,31 @@
+// A stand-in for the contact FEM in the calibration tests: eq. 7 with known coefficients
+// integrated along the Digby/cap geometry, so that fits and reports have a known answer.
+#pragma once
+
+#include "../../calibration/calibration_case.h"
+#include "../../common/material.h"
+#include "../../common/rate_law.h"
+
+namespace pscreep_test
+{
+  /// The series of case `c` under `law` up to Delta u = delta_u_end_fraction R (relative
+  /// tolerance `tolerance` of the integration).
+  inline pscreep::ContactRunSeries eq7_stand_in(const pscreep::CalibrationCase &c, const pscreep::Material &material,
+                                                const pscreep::Eq7RateLaw &law, double delta_u_end_fraction,
+                                                double tolerance)
+  {
+    const pscreep::Eq7Trajectory t = pscreep::integrate_eq7_trajectory(
+      c.conditions, material, law, delta_u_end_fraction * c.conditions.grain_radius, tolerance);
+    pscreep::ContactRunSeries s;
+    s.time = t.time;
+    s.delta_u = t.delta_u;
+    s.contact_radius = t.contact_radius;
+    s.flat_radius = t.flat_radius;
+    s.elastic_approach.assign(t.time.size(), 0.);
+    s.dissolution_rate = t.rate;
+    s.mean_dissolution_rate = t.rate;
+    s.force = c.conditions.force;
+    s.fem_description = "eq. 7 stand-in";
+    return s;
+  }
+}  // namespace pscreep_test
