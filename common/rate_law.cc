@@ -1,6 +1,7 @@
 #include "rate_law.h"
 
 #include "input_error.h"
+#include "law_file_checks.h"
 #include "parameters.h"
 
 #include <deal.II/base/parameter_handler.h>
@@ -129,26 +130,6 @@ namespace pscreep
     prm.leave_subsection();
   }
 
-  namespace
-  {
-    // A law file is read only if it says what it is, in a version this code writes.
-    void check_law_file_format(const nlohmann::json &j, const std::string &file)
-    {
-      const std::string what = "parameter 'Rate law/Coefficients file' = '" + file + "'";
-      if (!j.is_object() || !j.contains("format") || j["format"] != "pscreep calibrated eq. 7 law")
-        throw InputError(what + ": not a calibrated law file (format is not \"pscreep calibrated eq. 7 law\")");
-      if (!j.contains("format_version") || !j["format_version"].is_number_integer() || j["format_version"] != 1)
-        throw InputError(what + ": format_version " + (j.contains("format_version") ? j["format_version"].dump() : "missing") +
-                         ", this pscreep reads version 1");
-      for (const char *key : {"alpha", "beta"})
-        {
-          const auto &c = j.at("coefficients").at(key);
-          if (!c.is_number() || !std::isfinite(c.get<double>()) || !(c.get<double>() > 0.))
-            throw InputError(what + ": coefficient " + key + " is not a finite number > 0");
-        }
-    }
-  }  // namespace
-
   std::unique_ptr<Eq7RateLaw> create_rate_law(dealii::ParameterHandler &prm)
   {
     prm.enter_subsection("Rate law");
@@ -166,7 +147,7 @@ namespace pscreep
         try
           {
             j = nlohmann::json::parse(read_text_file(file));
-            check_law_file_format(j, file);
+            check_calibrated_law_file(j, "parameter 'Rate law/Coefficients file' = '" + file + "'");
             alpha = j.at("coefficients").at("alpha").get<double>();
             beta = j.at("coefficients").at("beta").get<double>();
             q = j.at("coefficients").value("transition_exponent", 1.);
@@ -176,10 +157,6 @@ namespace pscreep
                 auto range = [&](const char *key, double out[2]) {
                   out[0] = v.at(key).at(0).get<double>();
                   out[1] = v.at(key).at(1).get<double>();
-                  if (v.at(key).size() != 2 || !(std::isfinite(out[0]) && std::isfinite(out[1]) && out[0] >= 0. &&
-                                                 out[0] <= out[1]))
-                    throw InputError("parameter 'Rate law/Coefficients file' = '" + file + "': validity range '" + key +
-                                     "' is not [low, high] with 0 <= low <= high");
                 };
                 range("temperature", validity.temperature);
                 range("film_retardation", validity.film_retardation);

@@ -2,6 +2,7 @@
 // incompatible files rejected with InputError.
 #include "../../aggregate_dem/pack_io.h"
 #include "../../aggregate_dem/pack_statistics.h"
+#include "../../common/hdf5_checksum.h"
 #include "../../common/input_error.h"
 #include "../../common/material.h"
 
@@ -30,9 +31,12 @@ namespace
   void write(const std::string &path, const SpherePack &pack, const ContactMemoryMap &memory,
              const std::string &format = prepared_pack_format())
   {
-    HDF5File h5(path, HDF5File::Mode::create);
-    h5.write_attribute("/", "format", format);
-    write_pack(h5, "/pack", pack, memory);
+    {
+      HDF5File h5(path, HDF5File::Mode::create);
+      h5.write_attribute("/", "format", format);
+      write_pack(h5, "/pack", pack, memory);
+    }
+    add_hdf5_content_checksum(path);  // as RunDirectory::write_results does
   }
 }  // namespace
 
@@ -91,5 +95,13 @@ TEST(PreparedPackFile, CorruptOrIncompatibleFilesAreInputErrors)
     h5.write_attribute("/", "format", prepared_pack_format());
     h5.write("/pack/radius", pack.radius, "m");
   }
+  add_hdf5_content_checksum("missing_memory.h5");
   EXPECT_THROW(read_prepared_pack("missing_memory.h5", back, mback), InputError);
+  // A pack without its content checksum (not written by pscreep, or damaged) is refused.
+  {
+    HDF5File h5("no_checksum.h5", HDF5File::Mode::create);
+    h5.write_attribute("/", "format", prepared_pack_format());
+    write_pack(h5, "/pack", pack, memory);
+  }
+  EXPECT_THROW(read_prepared_pack("no_checksum.h5", back, mback), InputError);
 }

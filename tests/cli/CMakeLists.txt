@@ -3,5 +3,13 @@
 pscreep_add_test(NAME cli_bad_input SOURCES test_bad_input.cc LIBS pscreep_calibration LABELS cli TIMEOUT 600)
 add_dependencies(cli_bad_input pscreep)
 
+# Every example's key results against tests/reference/*.json (regenerate deliberately with
+# scripts/update_references.sh). The default set runs the shortened variants; heavy the full ones.
+pscreep_add_test(NAME regression_references SOURCES test_regression_references.cc LIBS pscreep_common
+                 LABELS cli TIMEOUT 900)
+add_dependencies(regression_references pscreep)
+set_tests_properties(regression_references PROPERTIES ENVIRONMENT "PSCREEP_REFERENCE_VARIANT=default")
+pscreep_add_test_run(NAME regression_references_full EXECUTABLE regression_references LABELS heavy TIMEOUT 36000)
+set_tests_properties(regression_references_full PROPERTIES ENVIRONMENT "PSCREEP_REFERENCE_VARIANT=full")
 pscreep_add_test_run(NAME cli_bad_input_full EXECUTABLE cli_bad_input LABELS heavy TIMEOUT 3600)
 set_tests_properties(cli_bad_input_full PROPERTIES ENVIRONMENT "PSCREEP_FUZZ=full")

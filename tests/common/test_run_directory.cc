@@ -140,3 +140,17 @@ TEST(RunDirectory, ResultsCarryAContentChecksum)
   { HDF5File plain("rd_sum/plain.h5", HDF5File::Mode::create); }
   EXPECT_THROW(verify_hdf5_content_checksum("rd_sum/plain.h5", "plain"), InputError);
 }
+
+// A killed run leaves <name>.tmp files behind: the next run that opens the directory removes
+// them (they are incomplete by definition); everything else stays.
+TEST(RunDirectory, TemporaryFilesOfAKilledRunAreRemoved)
+{
+  fs::remove_all("rd_tmp");
+  fs::create_directories("rd_tmp");
+  std::ofstream("rd_tmp/evolution_profile_0.vtu.tmp") << "partial";
+  std::ofstream("rd_tmp/checkpoint.h5") << "kept";
+  { RunDirectory out("rd_tmp", "test"); }
+  keep_run_directory_changes();
+  EXPECT_FALSE(fs::exists("rd_tmp/evolution_profile_0.vtu.tmp"));
+  EXPECT_TRUE(fs::exists("rd_tmp/checkpoint.h5"));
+}
