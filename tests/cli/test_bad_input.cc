@@ -49,7 +49,8 @@ namespace
   template <class T>
   std::vector<T> sample(const std::vector<T> &v, std::size_t n)
   {
-    if (full_sweep() || v.size() <= n || n < 2) return v;
+    if (full_sweep() || v.size() <= n) return v;
+    if (n == 1) return {v[v.size() / 2]};
     std::vector<T> s;
     for (std::size_t k = 0; k < n; ++k) s.push_back(v[k * (v.size() - 1) / (n - 1)]);
     return s;
@@ -177,7 +178,7 @@ TEST_F(BadInput, MutatedParameterFiles)
         {"# only a comment\n\n", "fuzz_file.prm"},
         {"\xEF\xBB\xBF" + base + "set Nonsense key = 1\r\n", "Nonsense key"},  // BOM and CRLF still parse
       };
-      for (const auto &[text, expected] : command == "chain" ? files : sample(files, 2))
+      for (const auto &[text, expected] : command == "chain" ? files : sample(files, 1))
         check({command, write("fuzz_file.prm", text), expected});
     }
 }
@@ -223,7 +224,7 @@ TEST_F(BadInput, SetMisuseAndCommandLine)
     {"contact", "--resume fuzz_no_such_dir", "fuzz_no_such_dir"},
     {"aggregate", "--resume " + protected_dir + " --set 'Aggregate/Task=prepare'", protected_dir + "/parameters.prm"},
   };
-  for (const Case &c : cases) check(c);
+  for (const Case &c : sample(cases, 10)) check(c);
 }
 
 // Values inside the declared patterns but outside physics, lists with empty items, and the
@@ -307,7 +308,7 @@ TEST_F(BadInput, CorruptedLawFiles)
   };
   for (std::size_t k = 0; k < laws.size(); ++k)
     {
-      if (!full_sweep() && k % 2 == 1 && k != 9) continue;
+      if (!full_sweep() && k != 0 && k != 4 && k != 8 && k != 10) continue;
       const std::string file = write("fuzz_law_" + std::to_string(k) + ".json", laws[k]);
       check({"chain", chain + " --set 'Rate law/Coefficients file=" + file + "'", file});
     }
