@@ -69,10 +69,8 @@ namespace pscreep
         {
           f.erase(0, f.find_first_not_of(' '));
           f.erase(f.find_last_not_of(' ') + 1);
-          if (f != "grain-grain" && f != "grain-wall")
-            throw InputError("parameter 'Calibration/Contact families': '" + f.substr(0, 40) +
-                             "' is not grain-grain or grain-wall");
-          const ContactFamily family = f == "grain-wall" ? ContactFamily::grain_wall : ContactFamily::grain_grain;
+          if (f.empty()) continue;
+          const ContactFamily family = parse_family("Calibration/Contact families", f);
           if (std::find(families.begin(), families.end(), family) != families.end())
             throw InputError("parameter 'Calibration/Contact families': '" + f + "' is listed twice");
           families.push_back(family);
