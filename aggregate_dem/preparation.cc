@@ -116,8 +116,8 @@ namespace pscreep
     s.porosity = 1. - pack.sphere_volume() / std::pow(pack.box_side, 3);
     s.iterations = rep.iterations;
     s.contacts = find_contacts(pack, memory, hertz_).size();
-    result.stages.push_back(s);
     s.relaxation_iterations = rep.relaxation_iterations;
+    result.stages.push_back(s);
     result.equilibrium_iterations += rep.iterations;
     if (label != "jammed") result.relaxation_iterations += rep.relaxation_iterations;
     if (verbose_)
