@@ -4,9 +4,10 @@
 // Every case must end within seconds with exit status 2 and ONE error line (the last)
 // "pscreep <command>: error: ..." naming the parameter or file, and leave the output directory
 // it was pointed at byte for byte as it was (no new files either).
-// Every pscreep start costs about a second (MPI start-up), so the default set runs the cases
-// the first sweep failed on plus a spread sample of the systematic ones; the heavy test
-// cli_bad_input_full (PSCREEP_FUZZ=full) runs every case.
+// Every pscreep start costs about a second (loading deal.II, MPI start-up), so the default set
+// runs one representative case of each class of bad input (about 30 runs; the parser's cases
+// are also unit tests in tests/common/test_parameters.cc); the heavy test cli_bad_input_full
+// (PSCREEP_FUZZ=full) runs every case.
 #include "../../calibration/calibration_case.h"
 #include "../../calibration/calibration_parameters.h"
 #include "../../common/hdf5_checksum.h"
@@ -38,6 +39,7 @@ namespace
   };
 
   const std::string protected_dir = "fuzz_protected";
+  const std::string checksum_mismatch = "is corrupt: its content checksum does not match";
 
   bool full_sweep()
   {
@@ -45,14 +47,14 @@ namespace
     return v && std::string(v) == "full";
   }
 
-  // All of `v` in the full sweep, else about `n` of them spread over it (first and last included).
+  // All of `v` in the full sweep, else its entries at `chosen` (the representatives of the
+  // default set).
   template <class T>
-  std::vector<T> sample(const std::vector<T> &v, std::size_t n)
+  std::vector<T> pick(const std::vector<T> &v, const std::vector<std::size_t> &chosen)
   {
-    if (full_sweep() || v.size() <= n) return v;
-    if (n == 1) return {v[v.size() / 2]};
+    if (full_sweep()) return v;
     std::vector<T> s;
-    for (std::size_t k = 0; k < n; ++k) s.push_back(v[k * (v.size() - 1) / (n - 1)]);
+    for (const std::size_t k : chosen) s.push_back(v.at(k));
     return s;
   }
 
@@ -141,16 +143,18 @@ protected:
 
 // Values that are not finite numbers of normal size, for every Double parameter of every
 // command: NaN, infinities, overflow, underflow and subnormals (each parameter gets one of
-// them in turn, alternately by --set and in the file).
+// them in turn, alternately by --set and in the file). Default set: a subnormal by --set in
+// the chain (the in-file path: parser unit tests).
 TEST_F(BadInput, NonFiniteAndSubnormalValuesOfEveryParameter)
 {
-  const std::vector<std::string> bad = {"nan", "inf", "-inf", "1e400", "1e-400", "4e-320", "-1e-310", "0x1p-1074"};
+  const std::vector<std::string> bad = {"4e-320", "nan", "1e-400", "inf", "-inf", "1e400", "-1e-310", "0x1p-1074"};
   std::size_t k = 0;
   for (const auto &[command, example] : command_examples)
     {
+      if (!full_sweep() && command != "chain") continue;
       const auto names = double_parameters(command);
       ASSERT_GT(names.size(), 5u) << command;
-      for (const std::string &name : sample(names, 3))
+      for (const std::string &name : pick(names, {names.size() / 2}))
         {
           const std::string value = bad[k % bad.size()];
           if (k++ % 2 == 0)
@@ -178,7 +182,10 @@ TEST_F(BadInput, MutatedParameterFiles)
         {"# only a comment\n\n", "fuzz_file.prm"},
         {"\xEF\xBB\xBF" + base + "set Nonsense key = 1\r\n", "Nonsense key"},  // BOM and CRLF still parse
       };
-      for (const auto &[text, expected] : command == "chain" ? files : sample(files, 1))
+      // Default set: in the chain, a broken subsection, binary garbage, and BOM + CRLF with an
+      // unknown key (unknown names, missing '=', control bytes, empty files: parser unit tests).
+      if (!full_sweep() && command != "chain") continue;
+      for (const auto &[text, expected] : pick(files, {2, 6, 9}))
         check({command, write("fuzz_file.prm", text), expected});
     }
 }
@@ -194,8 +201,9 @@ TEST_F(BadInput, IncludeCyclesDirectoriesAndMissingFiles)
   write("fuzz_includes_missing.prm", "include fuzz_no_such_file.prm\n");
   for (const auto &[command, example] : command_examples)
     {
+      if (command != "chain" && !full_sweep()) continue;  // default set: the chain's self-include
       check({command, "fuzz_self.prm", "fuzz_self.prm"});
-      if (command != "chain" && !full_sweep()) continue;
+      if (!full_sweep()) continue;
       check({command, "fuzz_a.prm", "fuzz_a.prm"});
       check({command, "fuzz_includes_dir.prm", "fuzz_dir"});
       check({command, "fuzz_includes_missing.prm", "fuzz_no_such_file.prm"});
@@ -224,7 +232,9 @@ TEST_F(BadInput, SetMisuseAndCommandLine)
     {"contact", "--resume fuzz_no_such_dir", "fuzz_no_such_dir"},
     {"aggregate", "--resume " + protected_dir + " --set 'Aggregate/Task=prepare'", protected_dir + "/parameters.prm"},
   };
-  for (const Case &c : sample(cases, 10)) check(c);
+  // Default set: control bytes, an unknown option, an empty --output (a non-number: parser
+  // unit tests).
+  for (const Case &c : pick(cases, {7, 9, 12})) check(c);
 }
 
 // Values inside the declared patterns but outside physics, lists with empty items, and the
@@ -258,7 +268,10 @@ TEST_F(BadInput, NonsenseValuesAndLateChecksWriteNothing)
     {"calibrate", calibrate + " --set 'Calibration/Initial flat radii=30e-6'", "Initial flat radius"},
     {"calibrate", calibrate + " --set 'Calibration/Contact families=grain-grain, grain-grain'", "Contact families"},
   };
-  for (const Case &c : cases) check(c);
+  // Default set: NaN results, the HDF5 attribute limit, a late check of the contact, an
+  // aggregate temperature outside physics, and calibrate's late HDF5 error (empty list items:
+  // parser unit tests).
+  for (const Case &c : pick(cases, {0, 7, 8, 13, 15})) check(c);
 }
 
 // Counts that set the work of a loop, at the largest int, and sizes beyond the machine: each
@@ -279,10 +292,13 @@ TEST_F(BadInput, HugeCountsAndSizesFailAtOnce)
     {"calibrate", pscreep_test::example("calibration_quartz.prm") + " --set 'Calibration/Samples per case=1000000000'",
      "Samples per case"},
   };
-  for (const Case &c : cases) check(c);
-  const auto r = run_pscreep("aggregate " + aggregate + " --set 'Pack/Number of spheres=1000000000' --output fuzz_new",
-                             "", "fuzz");
-  EXPECT_NE(r.err.find("Number of spheres"), std::string::npos) << r.err;
+  // Default set: a count at the largest int, the calibration's sample count, and (below) the
+  // sphere count, into a new directory.
+  for (const Case &c : pick(cases, {0, 8})) check(c);
+  fs::remove_all("fuzz_new");
+  check({"aggregate", aggregate + " --set 'Pack/Number of spheres=1000000000'", "GB"}, "fuzz_new");
+  const std::string err = slurp("fuzz_stderr.txt");
+  EXPECT_NE(err.find("Number of spheres"), std::string::npos) << err;
   EXPECT_FALSE(fs::exists("fuzz_new")) << "a rejected run leaves no new directory";
 }
 
@@ -308,7 +324,7 @@ TEST_F(BadInput, CorruptedLawFiles)
   };
   for (std::size_t k = 0; k < laws.size(); ++k)
     {
-      if (!full_sweep() && k != 0 && k != 4 && k != 8 && k != 10) continue;
+      if (!full_sweep() && k != 4 && k != 8) continue;  // default set: a wrong version, inverted ranges
       const std::string file = write("fuzz_law_" + std::to_string(k) + ".json", laws[k]);
       check({"chain", chain + " --set 'Rate law/Coefficients file=" + file + "'", file});
     }
@@ -365,9 +381,13 @@ protected:
       "coefficients": {"alpha": 1.4, "beta": 0.09}})");
   }
 
+  enum Damage { truncated, signature, flipped_value };
+
   // Damaged copies of `file`: truncated, the signature broken, one bit flipped in a value of
   // each of `datasets` (a flip in unused bytes of the file would change nothing), empty, garbage.
-  static std::vector<std::string> damaged(const std::string &file, const std::vector<std::string> &datasets)
+  // The default set takes only the `representative` one (a flip: in the first dataset).
+  static std::vector<std::string> damaged(const std::string &file, const std::vector<std::string> &datasets,
+                                          Damage representative = flipped_value)
   {
     const std::string good = slurp(file);
     std::vector<std::string> v = {good.substr(0, good.size() / 2), good};
@@ -388,7 +408,7 @@ protected:
         v.push_back(good);
         v.back()[at + 3] ^= 0x10;
       }
-    if (!full_sweep()) return {v[0], v[2]};
+    if (!full_sweep()) return {v.at(representative)};
     v.push_back(good.substr(0, 100));
     v.push_back("");
     v.push_back("garbage, not HDF5");
@@ -407,7 +427,8 @@ TEST_F(CorruptedFiles, PreparedPack)
       check({"aggregate", args, "fuzz_copy/prepared_pack.h5"});
     }
   // A valid HDF5 file that is not a prepared pack.
-  check({"aggregate", pscreep_test::example("pack_240.prm") + " --set 'Pack/Prepared pack file=fuzz_pack/results.h5'",
+  if (full_sweep())
+    check({"aggregate", pscreep_test::example("pack_240.prm") + " --set 'Pack/Prepared pack file=fuzz_pack/results.h5'",
          "fuzz_pack/results.h5"});
 }
 
@@ -420,16 +441,18 @@ TEST_F(CorruptedFiles, Checkpoints)
       fs::remove_all("fuzz_copy");
       fs::copy("fuzz_creep", "fuzz_copy", fs::copy_options::recursive);
       write("fuzz_copy/checkpoint.h5", bytes);
-      check({"aggregate", "--resume fuzz_copy", "checkpoint"}, "fuzz_copy");
+      check({"aggregate", "--resume fuzz_copy", full_sweep() ? "checkpoint" : checksum_mismatch}, "fuzz_copy");
     }
-  for (const std::string &bytes : damaged("fuzz_contact/checkpoint.h5", {"/state/scalars", "/time_series/delta_u"}))
+  for (const std::string &bytes : damaged("fuzz_contact/checkpoint.h5", {"/state/scalars", "/time_series/delta_u"}, truncated))
     {
       fs::remove_all("fuzz_copy");
       fs::copy("fuzz_contact", "fuzz_copy", fs::copy_options::recursive);
       write("fuzz_copy/checkpoint.h5", bytes);
       check({"contact", "--resume fuzz_copy", "checkpoint"}, "fuzz_copy");
     }
-  // The undamaged checkpoints resume (the cases above fail for the damage, not for the set-up).
+  // The undamaged checkpoints resume (the cases above fail for the damage, not for the set-up;
+  // in the default set the flip's checksum error shows that).
+  if (!full_sweep()) return;
   fs::remove_all("fuzz_copy");
   fs::copy("fuzz_creep", "fuzz_copy", fs::copy_options::recursive);
   EXPECT_EQ(run_pscreep("aggregate --resume fuzz_copy --set 'Creep/Maximum number of steps=6'", "", "fuzz").status, 0);
@@ -437,17 +460,22 @@ TEST_F(CorruptedFiles, Checkpoints)
 
 TEST_F(CorruptedFiles, CalibrationCasesAndLaw)
 {
-  // The undamaged directory gives a report.
-  const auto good = run_pscreep("report fuzz_calibration --output fuzz_report", "", "fuzz");
-  ASSERT_EQ(good.status, 0) << good.err;
+  // The undamaged directory gives a report (the full sweep: a report with figures takes seconds;
+  // in the default set the flip's checksum error shows that the set-up is not what fails).
+  if (full_sweep())
+    {
+      const auto good = run_pscreep("report fuzz_calibration --output fuzz_report", "", "fuzz");
+      ASSERT_EQ(good.status, 0) << good.err;
+    }
   const std::string id = fs::directory_iterator("fuzz_calibration/cases")->path().filename().string();
   for (const std::string &bytes : damaged("fuzz_calibration/cases/" + id, {"/series/time", "/series/contact_radius"}))
     {
       fs::remove_all("fuzz_copy");
       fs::copy("fuzz_calibration", "fuzz_copy", fs::copy_options::recursive);
       write("fuzz_copy/cases/" + id, bytes);
-      check({"report", "fuzz_copy", id}, "fuzz_report");
+      check({"report", "fuzz_copy", full_sweep() ? id : id + "' " + checksum_mismatch}, "fuzz_report");
     }
+  if (!full_sweep()) return;  // the law file's checks: CorruptedLawFiles
   fs::remove_all("fuzz_copy");
   fs::copy("fuzz_calibration", "fuzz_copy", fs::copy_options::recursive);
   write("fuzz_copy/calibrated_law.json", R"({"format": "pscreep calibrated eq. 7 law", "format_version": 7})");
