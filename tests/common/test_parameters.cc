@@ -19,6 +19,14 @@ namespace
     prm.leave_subsection();
   }
 
+  double grain_radius(dealii::ParameterHandler &prm)
+  {
+    prm.enter_subsection("Chain");
+    const double r = prm.get_double("Grain radius");
+    prm.leave_subsection();
+    return r;
+  }
+
   std::string write(const std::string &name, const std::string &text)
   {
     std::ofstream(name) << text;
@@ -45,13 +53,9 @@ TEST(Parameters, ReadsFileAndOverrides)
   dealii::ParameterHandler prm;
   declare(prm);
   read_parameters(prm, write("good.prm", "subsection Chain\n set Grain radius = 2e-5\nend\n"), {});
-  prm.enter_subsection("Chain");
-  EXPECT_EQ(prm.get_double("Grain radius"), 2e-5);
-  prm.leave_subsection();
+  EXPECT_EQ(grain_radius(prm), 2e-5);
   read_parameters(prm, "", {"Chain/Grain radius = 3e-5"});
-  prm.enter_subsection("Chain");
-  EXPECT_EQ(prm.get_double("Grain radius"), 3e-5);
-  prm.leave_subsection();
+  EXPECT_EQ(grain_radius(prm), 3e-5);
 }
 
 TEST(Parameters, UnknownAndInvalidAreErrors)
@@ -113,9 +117,7 @@ TEST(Parameters, CrlfAndByteOrderMarkParseLikeThePlainFile)
   dealii::ParameterHandler prm;
   declare(prm);
   read_parameters(prm, write("crlf.prm", "\xEF\xBB\xBFsubsection Chain\r\n set Grain radius = 2.5e-5\r\nend\r\n"), {});
-  prm.enter_subsection("Chain");
-  EXPECT_EQ(prm.get_double("Grain radius"), 2.5e-5);
-  prm.leave_subsection();
+  EXPECT_EQ(grain_radius(prm), 2.5e-5);
 }
 
 // include: cycles (which overflowed the stack), directories, missing files are errors naming
@@ -137,9 +139,7 @@ TEST(Parameters, IncludesAreCheckedAndExpanded)
 
   write("inc_inner.prm", "# a comment\n set Grain radius = 3e-5\n");
   read_parameters(prm, write("inc_outer.prm", "subsection Chain\n  include inc_inner.prm\nend\n"), {});
-  prm.enter_subsection("Chain");
-  EXPECT_EQ(prm.get_double("Grain radius"), 3e-5);
-  prm.leave_subsection();
+  EXPECT_EQ(grain_radius(prm), 3e-5);
   write("inc_inner_bad.prm", "# a comment\n set Grain radiuss = 3e-5\n");
   const std::string m = message_of(prm, write("inc_outer_bad.prm", "subsection Chain\n  include inc_inner_bad.prm\nend\n"), {});
   EXPECT_NE(m.find("line 2 of file 'inc_inner_bad.prm'"), std::string::npos) << m;
