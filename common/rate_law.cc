@@ -1,6 +1,7 @@
 #include "rate_law.h"
 
 #include "input_error.h"
+#include "law_file_checks.h"
 #include "parameters.h"
 
 #include <deal.II/base/parameter_handler.h>

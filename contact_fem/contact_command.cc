@@ -3,6 +3,7 @@
 #include "contact_evolution.h"
 #include "elastic_contact.h"
 
+#include "../common/hdf5_checksum.h"
 #include "../common/input_error.h"
 #include "../common/parameters.h"
 #include "../common/progress.h"
@@ -76,6 +77,17 @@ namespace pscreep
     {
       ElasticSettings settings = parse_elastic_parameters(prm);
       settings.write_vtu = parse_write_vtu(prm);
+      geometry.validate();
+      material.validate();
+      for (const double load : settings.loads)
+        {
+          const double a = (settings.force_control ? digby_from_force(geometry, material, load)
+                                                   : digby_from_approach(geometry, material, load)).radius;
+          if (!(a <= 0.5 * geometry.grain_radius))
+            throw_out_of_range("Elastic/Loads", load,
+                               "smaller: it gives a contact radius " + std::to_string(a) +
+                                 " m > 0.5 R, outside small-strain contact theory");
+        }
 
       RunDirectory out(options.output_directory, "contact");
       out.write_parameters(prm);
@@ -150,6 +162,12 @@ namespace pscreep
     {
       p.parse_parameters(prm);
       const bool write_vtu = parse_write_vtu(prm);
+      const std::string from = (std::filesystem::path(options.resume_directory) / "checkpoint.h5").string();
+      if (!options.resume_directory.empty())
+        {
+          if (!std::filesystem::exists(from)) throw InputError("--resume: no checkpoint.h5 in '" + options.resume_directory + "'");
+          verify_hdf5_content_checksum(from, "checkpoint '" + from + "'");
+        }
       RunDirectory out(options.output_directory, "contact");
       if (options.resume_directory.empty()) out.write_parameters(prm);
       const std::string checkpoint = out.file("checkpoint.h5");
@@ -160,11 +178,7 @@ namespace pscreep
       ContactEvolution evolution(p);
       evolution.set_checkpoint_file(checkpoint);
       if (!options.resume_directory.empty())
-        {
-          const std::string from = (std::filesystem::path(options.resume_directory) / "checkpoint.h5").string();
-          if (!std::filesystem::exists(from)) throw InputError("--resume: no checkpoint.h5 in '" + options.resume_directory + "'");
-          evolution.resume_from(from);
-        }
+        evolution.resume_from(from);
       if (write_vtu)
         evolution.set_snapshot_callback([&](unsigned int k, const std::function<void(const std::string &)> &write) {
           write(out.file("evolution_profile_" + std::to_string(k) + ".vtu"));
