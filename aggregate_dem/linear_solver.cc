@@ -8,6 +8,7 @@
 
 #include <cmath>
 
+#include <dlfcn.h>
 #include <omp.h>
 
 namespace pscreep
@@ -15,6 +16,16 @@ namespace pscreep
   namespace
   {
     using SparseMatrix = Eigen::SparseMatrix<double>;
+
+    /// CHOLMOD's supernodes call the system BLAS. Debian's default is OpenBLAS with its own
+    /// pthreads, which ignore OpenMP's setting: without this a "one-thread" run used both
+    /// cores and spent a fifth of its time spinning in the kernel. Looked up at run time so
+    /// that any other BLAS works unchanged.
+    void single_threaded_blas()
+    {
+      using SetThreads = void (*)(int);
+      if (auto set = reinterpret_cast<SetThreads>(dlsym(RTLD_DEFAULT, "openblas_set_num_threads"))) set(1);
+    }
 
     /// A sparse direct factorisation (Eigen's interface): the symbolic analysis is redone only
     /// when the pattern changed.
@@ -56,6 +67,7 @@ namespace pscreep
       CholmodSolver()
       {
         omp_set_num_threads(1);
+        single_threaded_blas();
         factorization_.cholmod().print = 0;  // "not positive definite" is an answer here, not a warning
       }
       std::string name() const override { return "cholmod"; }
