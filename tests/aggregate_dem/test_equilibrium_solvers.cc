@@ -13,6 +13,8 @@
 
 #include <cstring>
 
+#include <dlfcn.h>
+
 using namespace pscreep;
 
 namespace
@@ -197,4 +199,18 @@ TEST(EquilibriumSolvers, IncipientContactsStiffenTheReferenceHessian)
   const double stiffened = energy.hessian(pack, false, 0., true, 1e-4 * r).coeff(0, 0);
   EXPECT_LT(bare, 1e-20);
   EXPECT_NEAR(stiffened, q.contact_modulus_grain_wall() * a0, 1e-6 * stiffened);
+}
+
+TEST(EquilibriumSolvers, CholmodHoldsOpenBlasAtOneThread)
+{
+  // OpenBLAS's pthreads ignore OpenMP: left alone they made cholmod-sized results depend on
+  // the machine's core count. The CHOLMOD solver holds them at one thread.
+  using GetThreads = int (*)();
+  const auto get = reinterpret_cast<GetThreads>(dlsym(RTLD_DEFAULT, "openblas_get_num_threads"));
+  if (!get) GTEST_SKIP() << "the BLAS in this process is not OpenBLAS";
+  LinearSolverSettings s;
+  s.method = "cholmod";
+  const auto solver = create_linear_solver(s, 3000);
+  EXPECT_EQ(solver->name(), "cholmod");
+  EXPECT_EQ(get(), 1);
 }
