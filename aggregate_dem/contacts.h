@@ -61,6 +61,12 @@ namespace pscreep
     /// The memory a contact without one would get under `law` (new-contact a0, cap geometry h0).
     ContactMemory new_contact(const SpherePack &pack, unsigned int i, unsigned int j,
                               const ContactLaw &law) const;
+    /// The memory of (i, j) if it has one, else new_contact(pack, i, j, law).
+    ContactMemory find_or_new(const SpherePack &pack, unsigned int i, unsigned int j, const ContactLaw &law) const
+    {
+      const ContactMemory *m = find(i, j);
+      return m ? *m : new_contact(pack, i, j, law);
+    }
     /// Delta u of every remembered contact, in key order (the creep state vector).
     std::vector<double> dissolved() const;
     void set_dissolved(const SpherePack &pack, const std::vector<double> &delta_u);

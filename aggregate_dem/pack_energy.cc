@@ -32,8 +32,7 @@ namespace pscreep
       c.wall = j >= n;
       c.E_star = law_.modulus(c.wall);
       c.r_ij = equivalent_radius(pack, i, j, c.wall);
-      const ContactMemory *m = memory.find(i, j);
-      c.memory = m ? *m : memory.new_contact(pack, i, j, law_);
+      c.memory = memory.find_or_new(pack, i, j, law_);
       candidates_.push_back(c);
       keys.push_back(ContactMemoryMap::key(i, j));
     };
@@ -55,11 +54,7 @@ namespace pscreep
     if (source.keys_ != keys_ || hessian_.rows() == 0) ++pattern_version_;
     candidates_ = source.candidates_;
     keys_ = source.keys_;
-    for (Candidate &c : candidates_)
-      {
-        const ContactMemory *m = memory.find(c.i, c.j);
-        c.memory = m ? *m : memory.new_contact(pack, c.i, c.j, law_);
-      }
+    for (Candidate &c : candidates_) c.memory = memory.find_or_new(pack, c.i, c.j, law_);
     evaluations_.assign(candidates_.size(), Evaluation());
     built_at_ = source.built_at_;
     built_box_ = source.built_box_;

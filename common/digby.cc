@@ -44,10 +44,8 @@ namespace pscreep
       ContactState c;
       c.approach = approach;
       c.radius = contact_radius(r_ij, a0, approach);
-      if (approach <= 0.) return c;
-      // As contact_force, from the radius just computed (the hot path of every relaxation).
-      c.force = force_from_s(E_star, r_ij, a0, r_ij * approach / (2. * c.radius));
-      c.stiffness = E_star * c.radius;
+      c.force = contact_force(E_star, r_ij, a0, approach);
+      c.stiffness = approach > 0. ? E_star * c.radius : 0.;
       return c;
     }
 
