@@ -3,6 +3,7 @@
 #include "aggregate_creep.h"
 #include "compaction.h"
 #include "pack_io.h"
+#include "parallel.h"
 #include "preparation.h"
 
 #include "../common/input_error.h"
@@ -253,6 +254,7 @@ namespace pscreep
         });
         summary.update(creep.summary());
         summary["n_spheres"] = creep.pack().size();
+        summary["threads"] = thread_count();
         summary["grain_size_scaling"] = in.grain_size_scaling;
         summary["seconds"] = {{"total", seconds_since(t0)}, {"creep", creep_seconds}};
         summary["units"] = {{"time", "s"}, {"pressure", "Pa"}, {"box_side", "m"}, {"a", "m"}, {"N", "N"},
@@ -307,6 +309,7 @@ namespace pscreep
         for (const auto &r : records) table.push_back(r.to_json());
         summary["dry_compaction"] = table;
         summary["n_spheres"] = pack.size();
+        summary["threads"] = thread_count();
         summary["grain_size_scaling"] = in.grain_size_scaling;
         summary["seconds"] = {{"preparation", prepared_seconds}, {"compaction", compaction_seconds}};
         summary["equilibrium_iterations_compaction"] = eq.total_iterations();

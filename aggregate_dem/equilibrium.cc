@@ -36,6 +36,9 @@ namespace pscreep
     declare_entry(prm, "Relaxation handover", 1e-3, Double(0.), "p r_mean^2",
                   "FIRE hands over to Newton when the unbalanced force is below this times p r_mean^2 "
                   "(p: the confining pressure, or the wall pressure under strain control).");
+    declare_entry(prm, "Relaxation time step", 0.7, Double(0.01, 1.4), "1/sqrt(k/m)",
+                  "Largest FIRE time step, in units of the stiffest sphere's period / 2 pi (masses are the "
+                  "spheres' contact stiffnesses, so 1.4 is the stability limit of the stiffest mode).");
     declare_entry(prm, "Maximum relaxation iterations", "200000", Integer(0, 100000000), "-",
                   "FIRE iterations per solve before Newton takes over anyway.");
     declare_entry(prm, "Chord steps", "4", Integer(0, 100), "-",
@@ -63,6 +66,7 @@ namespace pscreep
     handover = prm.get_double("Relaxation handover");
     newton_budget = prm.get_integer("Newton iterations before relaxation");
     max_relaxation_iterations = prm.get_integer("Maximum relaxation iterations");
+    relaxation_time_step = prm.get_double("Relaxation time step");
     chord_steps = prm.get_integer("Chord steps");
     linear_solver.method = prm.get("Linear solver");
     linear_solver.iterative_threshold = prm.get_integer("Iterative solver threshold");
@@ -81,6 +85,7 @@ namespace pscreep
     s << (stress_controlled ? "stress control" : "strain control") << ": " << iterations << " iterations ("
       << relaxation_iterations << " FIRE, " << factorizations << " factorisations), max unbalanced force "
       << max_unbalanced_force << " N";
+    if (relaxation_restarts > 0) s << ", " << relaxation_restarts << " FIRE restarts after Newton";
     if (stress_controlled)
       s << ", box force residual " << box_force_residual << " N, p = " << pressure << " Pa (target "
         << target_pressure << " Pa, relative error " << pressure_error << ")";
@@ -129,7 +134,7 @@ namespace pscreep
                                                                     double force_target, unsigned int max_iterations)
   {
     energy_.rebuild(pack, memory);
-    const FireReport fire = fire_relax(energy_, pack, memory, false, 0., force_target, max_iterations);
+    const FireReport fire = fire_relax(energy_, pack, memory, false, 0., force_target, max_iterations, fire_settings());
     EquilibriumReport report;
     report.relaxation_iterations = fire.iterations;
     report.max_unbalanced_force = fire.max_unbalanced_force;
@@ -152,8 +157,8 @@ namespace pscreep
                       newton(pack, memory, stress, p_c, report, settings_.newton_budget);
     if (!done)
       {
-        if (settings_.relaxation) relax(pack, memory, stress, p_c, report);
-        newton(pack, memory, stress, p_c, report);
+        if (settings_.relaxation) relax_then_newton(pack, memory, stress, p_c, report);
+        else newton(pack, memory, stress, p_c, report);
       }
     finish(pack, stress, p_c, report);
     return report;
@@ -172,13 +177,34 @@ namespace pscreep
     return std::max(settings_.force_tolerance, settings_.handover * p * r * r);
   }
 
-  void QuasiStaticEquilibrium::relax(SpherePack &pack, const ContactMemoryMap &memory, bool stress, double p_c,
-                                     EquilibriumReport &report)
+  FireSettings QuasiStaticEquilibrium::fire_settings() const
   {
-    energy_.evaluate(pack, false);
-    const FireReport fire = fire_relax(energy_, pack, memory, stress, p_c, handover_force(pack, stress, p_c),
-                                       settings_.max_relaxation_iterations);
-    report.relaxation_iterations += fire.iterations;
+    FireSettings s;
+    s.dt_max = settings_.relaxation_time_step;
+    s.dt_start = std::min(s.dt_start, s.dt_max);
+    return s;
+  }
+
+  void QuasiStaticEquilibrium::relax_then_newton(SpherePack &pack, const ContactMemoryMap &memory, bool stress,
+                                                 double p_c, EquilibriumReport &report)
+  {
+    // FIRE to the handover force, then a few Newton iterations. If Newton has not converged by
+    // then, the pack was still rearranging: relax further (to a tenth of the force) and retry,
+    // until FIRE reaches the tolerance itself and Newton finishes without a budget.
+    for (double target = handover_force(pack, stress, p_c);; target = std::max(settings_.force_tolerance, 0.1 * target))
+      {
+        energy_.evaluate(pack, false);
+        const FireReport fire = fire_relax(energy_, pack, memory, stress, p_c, target,
+                                           settings_.max_relaxation_iterations, fire_settings());
+        report.relaxation_iterations += fire.iterations;
+        if (target <= settings_.force_tolerance || fire.iterations >= settings_.max_relaxation_iterations)
+          {
+            newton(pack, memory, stress, p_c, report);
+            return;
+          }
+        if (newton(pack, memory, stress, p_c, report, settings_.newton_budget_after_relaxation)) return;
+        ++report.relaxation_restarts;
+      }
   }
 
   bool QuasiStaticEquilibrium::converged(const Eigen::VectorXd &g, unsigned int n, bool stress,

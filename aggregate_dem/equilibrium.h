@@ -33,7 +33,9 @@ namespace pscreep
     bool relaxation = true;          // FIRE when Newton does not converge within newton_budget
     unsigned int newton_budget = 8;  // Newton iterations tried before FIRE
     double handover = 1e-3;          // FIRE hands over to Newton below handover * p r_mean^2
+    unsigned int newton_budget_after_relaxation = 8;  // then FIRE resumes to a tenth of the force
     unsigned int max_relaxation_iterations = 200000;
+    double relaxation_time_step = 0.7;  // FIRE's largest time step (FireSettings::dt_max)
     unsigned int chord_steps = 4;    // chord steps with the reference factorisation (creep)
     LinearSolverSettings linear_solver;
 
@@ -49,6 +51,7 @@ namespace pscreep
     unsigned int relaxation_iterations = 0;  // FIRE iterations
     unsigned int factorizations = 0;
     unsigned int shifted_steps = 0;       // steps where the Hessian was indefinite and shifted
+    unsigned int relaxation_restarts = 0;  // FIRE resumed because Newton did not converge after it
     double max_unbalanced_force = 0.;     // N, max over spheres of |sum of contact forces|
     double box_force_residual = 0.;       // N, d(U + p_c L^3)/dL (stress control)
     double box_side = 0.;                 // L, m
@@ -108,7 +111,10 @@ namespace pscreep
     std::unique_ptr<Reference> reference_;
 
     EquilibriumReport solve(SpherePack &pack, const ContactMemoryMap &memory, bool stress, double p_c);
-    void relax(SpherePack &pack, const ContactMemoryMap &memory, bool stress, double p_c, EquilibriumReport &report);
+    /// FIRE to the handover force, then Newton; FIRE again to a tenth of that force whenever
+    /// Newton does not converge within its budget.
+    void relax_then_newton(SpherePack &pack, const ContactMemoryMap &memory, bool stress, double p_c,
+                           EquilibriumReport &report);
     /// Newton iterations to convergence (true). With a `budget` > 0, false once the budget is
     /// spent or the line search fails; without one, those throw ConvergenceError.
     bool newton(SpherePack &pack, const ContactMemoryMap &memory, bool stress, double p_c, EquilibriumReport &report,
@@ -131,6 +137,7 @@ namespace pscreep
                      const Eigen::VectorXd &g, const Eigen::VectorXd &step, double energy);
     void finish(const SpherePack &pack, bool stress, double p_c, EquilibriumReport &report);
     double handover_force(const SpherePack &pack, bool stress, double p_c) const;
+    FireSettings fire_settings() const;
     void ensure_solver(unsigned int n_dofs);
   };
 }  // namespace pscreep

@@ -60,13 +60,15 @@ namespace pscreep
     class CholmodSolver : public DirectSolver<Eigen::CholmodSupernodalLLT<SparseMatrix, Eigen::Lower>>
     {
     public:
-      // CHOLMOD parallelises parts of its numeric factorisation with OpenMP. One thread: on
-      // a shared or oversubscribed machine OpenMP's spinning barriers cost more than they
-      // gain on these sizes, and one thread keeps the factorisation independent of the
-      // thread count (bitwise results).
+      // CHOLMOD parallelises parts of its numeric factorisation with OpenMP, with a thread
+      // count fixed at compile time (4) that omp_set_num_threads does not override. One
+      // thread: the idle workers' futex wake-ups cost a fifth of a 1000-sphere preparation
+      // (perf), and one thread keeps the factorisation independent of the machine (bitwise
+      // results). No active parallel level is the one limit a num_threads clause obeys.
       CholmodSolver()
       {
         omp_set_num_threads(1);
+        omp_set_max_active_levels(0);
         single_threaded_blas();
         factorization_.cholmod().print = 0;  // "not positive definite" is an answer here, not a warning
       }

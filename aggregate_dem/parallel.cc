@@ -1,30 +1,24 @@
 #include "parallel.h"
 
-#include <tbb/blocked_range.h>
-#include <tbb/global_control.h>
-#include <tbb/parallel_for.h>
+#include <deal.II/base/multithread_info.h>
+#include <deal.II/base/numbers.h>
 
-#include <memory>
-#include <thread>
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
 
 namespace pscreep
 {
-  namespace
-  {
-    std::unique_ptr<tbb::global_control> limit;
-    unsigned int threads = 0;  // 0: not set, all cores
-  }  // namespace
-
   void set_thread_count(unsigned int n)
   {
-    threads = n;
-    limit.reset();
-    if (n > 0) limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, n);
+    // deal.II owns TBB's process-wide limit (a tbb::global_control; when several exist, TBB
+    // takes the smallest). pscreep's main sets it to one thread per MPI rank, so a limit of our
+    // own could only lower it: raise it through deal.II instead.
+    dealii::MultithreadInfo::set_thread_limit(n > 0 ? n : dealii::numbers::invalid_unsigned_int);
   }
 
   unsigned int thread_count()
   {
-    return threads > 0 ? threads : std::max(1u, std::thread::hardware_concurrency());
+    return dealii::MultithreadInfo::n_threads();  // the limit TBB actually works under
   }
 
   void parallel_for(std::size_t n, std::size_t grain,

@@ -8,11 +8,12 @@
 #include "../common/command.h"
 
 #include <deal.II/base/mpi.h>
+#include <deal.II/base/multithread_info.h>
+
+#include <optional>
 
 int main(int argc, char **argv)
 {
-  // MPI for `mpirun -np P pscreep calibrate`; one thread per rank keeps runs reproducible.
-  dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
   std::vector<std::unique_ptr<pscreep::Command>> commands;
   commands.push_back(pscreep::make_chain_command());
   commands.push_back(pscreep::make_aggregate_command());
@@ -20,5 +21,12 @@ int main(int argc, char **argv)
   commands.push_back(pscreep::make_calibrate_command());
   commands.push_back(pscreep::make_report_command());
   commands.push_back(pscreep::make_analyze_command());
+  // MPI only for commands that use it, or under an MPI launcher: starting it alone costs about
+  // 1.5 s of wall time (Open MPI spawns its daemon even for one rank).
+  std::optional<dealii::Utilities::MPI::MPI_InitFinalize> mpi;
+  if (pscreep::needs_mpi(argc, argv, commands)) mpi.emplace(argc, argv, 1);
+  // One thread per rank keeps runs reproducible; the aggregate model raises this with
+  // 'Equilibrium/Threads' (its results do not depend on the thread count).
+  dealii::MultithreadInfo::set_thread_limit(1);
   return pscreep::pscreep_main(argc, argv, commands);
 }

@@ -9,6 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cstdlib>
 #include <filesystem>
 #include <functional>
 #include <new>
@@ -108,6 +109,17 @@ namespace pscreep
                        std::to_string(longest_size) + " bytes)");
     }
   }  // namespace
+
+  bool needs_mpi(int argc, char **argv, const std::vector<std::unique_ptr<Command>> &commands)
+  {
+    // Open MPI, MPICH/Hydra, PMIx and Slurm's PMI each set one of these in every rank.
+    for (const char *v : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "PMIX_RANK", "MPI_LOCALNRANKS", "PMI_RANK"})
+      if (std::getenv(v)) return true;
+    if (argc < 2) return false;
+    for (const auto &c : commands)
+      if (c->name() == argv[1]) return c->runs_in_parallel();
+    return false;
+  }
 
   int pscreep_main(int argc, char **argv, const std::vector<std::unique_ptr<Command>> &commands)
   {

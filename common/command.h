@@ -41,6 +41,10 @@ namespace pscreep
     virtual bool reads_run_parameters() const { return true; }
   };
 
+  /// True if the process was started by an MPI launcher (mpirun, mpiexec, srun with PMI) or if
+  /// argv names a command that runs in parallel: only then does main start MPI.
+  bool needs_mpi(int argc, char **argv, const std::vector<std::unique_ptr<Command>> &commands);
+
   /// Parses argv, dispatches to a command, turns errors into one "pscreep: error: ..." line
   /// and a non-zero exit status.
   int pscreep_main(int argc, char **argv, const std::vector<std::unique_ptr<Command>> &commands);

@@ -49,9 +49,12 @@ TEST(AggregateCli, PrepareCompactAndReload)
 
   // A second run from the saved pack reproduces the table bitwise.
   fs::remove_all("cli_reload");
-  ASSERT_EQ(run_pscreep(example + " --output cli_reload --set 'Pack/Prepared pack file=cli_prepare/prepared_pack.h5'"), 0)
+  // Two threads: the run really gets them (main's one-thread default is raised), same table.
+  ASSERT_EQ(run_pscreep(example + " --output cli_reload --set 'Pack/Prepared pack file=cli_prepare/prepared_pack.h5'"
+                                  " --set 'Equilibrium/Threads=2'"), 0)
     << text("cli.log");
   const auto r = nlohmann::json::parse(text("cli_reload/summary.json"));
+  EXPECT_EQ(r["threads"], 2);
   for (int k = 0; k < 4; ++k)
     EXPECT_EQ(r["dry_compaction"][k]["porosity"], s["dry_compaction"][k]["porosity"]);
 }

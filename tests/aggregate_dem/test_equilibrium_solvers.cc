@@ -9,7 +9,12 @@
 #include "../../aggregate_dem/preparation.h"
 #include "../../common/material.h"
 
+#include <deal.II/base/multithread_info.h>
+
 #include <gtest/gtest.h>
+
+#include <omp.h>
+#include <tbb/global_control.h>
 
 #include <cstring>
 
@@ -201,8 +206,26 @@ TEST(EquilibriumSolvers, IncipientContactsStiffenTheReferenceHessian)
   EXPECT_NEAR(stiffened, q.contact_modulus_grain_wall() * a0, 1e-6 * stiffened);
 }
 
+TEST(EquilibriumSolvers, ThreadCountRaisesTheProcessLimit)
+{
+  // pscreep's main holds TBB at one thread; TBB obeys the smallest of all limits, so
+  // 'Equilibrium/Threads' must replace that limit, not add one (it once did: 2 threads ran as 1).
+  dealii::MultithreadInfo::set_thread_limit(1);
+  set_thread_count(2);
+  EXPECT_EQ(tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism), 2u);
+  EXPECT_EQ(thread_count(), 2u);
+  set_thread_count(0);
+}
+
 TEST(EquilibriumSolvers, CholmodHoldsOpenBlasAtOneThread)
 {
+  // CHOLMOD's OpenMP loops ask for a fixed 4 threads; no active level keeps them on one.
+  {
+    LinearSolverSettings s;
+    s.method = "cholmod";
+    create_linear_solver(s, 3000);
+    EXPECT_EQ(omp_get_max_active_levels(), 0);
+  }
   // OpenBLAS's pthreads ignore OpenMP: left alone they made cholmod-sized results depend on
   // the machine's core count. The CHOLMOD solver holds them at one thread.
   using GetThreads = int (*)();
