@@ -30,9 +30,10 @@ namespace pscreep
                   "A Newton step is shortened so that no sphere (and no wall) moves farther.");
     declare_entry(prm, "Relaxation", "true", Bool(), "-",
                   "Relax far-from-equilibrium states (jamming, first loading) with FIRE before Newton.");
-    declare_entry(prm, "Newton iterations before relaxation", "8", Integer(0, 1000), "-",
+    declare_entry(prm, "Newton iterations before relaxation", "0", Integer(0, 1000), "-",
                   "With Relaxation, Newton tries this many iterations first; if it has not converged, "
-                  "FIRE relaxes the pack and Newton finishes (0: FIRE first).");
+                  "FIRE relaxes the pack and Newton finishes (0: FIRE first, the default: Newton "
+                  "iterations cost 100 FIRE iterations at 500 spheres and most load steps rearrange).");
     declare_entry(prm, "Relaxation handover", 1e-3, Double(0.), "p r_mean^2",
                   "FIRE hands over to Newton when the unbalanced force is below this times p r_mean^2 "
                   "(p: the confining pressure, or the wall pressure under strain control).");
@@ -151,8 +152,8 @@ namespace pscreep
     last_shift_ = 0.;
     // A fresh neighbour list: every solve depends only on its inputs (bitwise restarts).
     energy_.rebuild(pack, memory);
-    // Newton first: near equilibrium (unloading, small load steps) it needs a few iterations.
-    // If it has not converged within its budget the pack is rearranging: FIRE, then Newton.
+    // Optionally Newton first (near equilibrium it needs a few iterations); otherwise, or if it
+    // has not converged within its budget, FIRE, then Newton.
     const bool done = settings_.relaxation && settings_.newton_budget > 0 &&
                       newton(pack, memory, stress, p_c, report, settings_.newton_budget);
     if (!done)

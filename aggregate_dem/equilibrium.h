@@ -3,7 +3,7 @@
 //   strain control (box side L given):          U(x)
 //   stress control (isostatic cube, p_c given): U(x, L) + p_c L^3   (L is an unknown)
 // (PackEnergy). A solve runs, each step only when it is needed:
-//   1. FIRE relaxation when a few Newton iterations did not converge (rearrangement);
+//   1. FIRE relaxation to a modest force (or first a few Newton iterations, if asked for);
 //   2. Newton on the sparse Hessian (NewtonLinearSolver: CHOLMOD, LDL^T or PCG), shifted by
 //      mu I where it is indefinite (Levenberg-Marquardt), with a capped step and a
 //      backtracking line search on the energy.
@@ -31,7 +31,7 @@ namespace pscreep
     double skin = 0.1;               // Verlet skin of the neighbour list, in mean radii
     double max_displacement = 0.25;  // largest move of a sphere per Newton step, in min radii
     bool relaxation = true;          // FIRE when Newton does not converge within newton_budget
-    unsigned int newton_budget = 8;  // Newton iterations tried before FIRE
+    unsigned int newton_budget = 0;  // Newton iterations tried before FIRE (0: FIRE first)
     double handover = 1e-3;          // FIRE hands over to Newton below handover * p r_mean^2
     unsigned int newton_budget_after_relaxation = 8;  // then FIRE resumes to a tenth of the force
     unsigned int max_relaxation_iterations = 200000;
