@@ -22,7 +22,7 @@ namespace pscreep
     /// `k_floor`; for the box log-strain the stiffness of the affine mode, sum of k d^2, plus
     /// the curvature 9 p_c L^3 of the p_c L^3 term.
     void update_masses(const PackEnergy &energy, const SpherePack &pack, bool stress, double p_c, double k_floor,
-                       std::vector<double> &mass, double &box_mass)
+                       double r_mean, std::vector<double> &mass, double &box_mass)
     {
       for (double &m : mass) m = std::max(m, k_floor);
       if (!stress) return;
@@ -30,7 +30,7 @@ namespace pscreep
       const auto &e = energy.evaluations();
       for (std::size_t k = 0; k < e.size(); ++k) affine += e[k].stiffness * e[k].distance * e[k].distance;
       box_mass = std::max(affine + 9. * p_c * std::pow(pack.box_side, 3),
-                          k_floor * pack.size() * pack.mean_radius() * pack.mean_radius());
+                          k_floor * pack.size() * r_mean * r_mean);
     }
   }  // namespace
 
@@ -45,7 +45,7 @@ namespace pscreep
     Eigen::VectorXd g;
     FireReport report;
     // No sphere moves farther than this per iteration, nor the box by as much per grain.
-    const double max_move = s.max_move * pack.min_radius();
+    const double max_move = s.max_move * pack.min_radius(), r_mean = pack.mean_radius();
     double k_floor = 0.;
     for (unsigned int it = 0;; ++it)
       {
@@ -70,11 +70,11 @@ namespace pscreep
         if (it >= max_iterations) return report;
         // The floor of the masses follows the stiffest sphere seen, so that a sphere (or a
         // pack) whose contacts all opened does not get a vanishing mass.
-        mass = energy.sphere_stiffness();
+        energy.sphere_stiffness(mass);
         for (double k : mass) k_floor = std::max(k_floor, s.mass_floor * k);
         if (k_floor == 0.)  // no contact yet: a contact of radius r_mean / 1000 sets the scale
-          k_floor = energy.candidates().empty() ? 1. : 1e-3 * energy.candidates().front().E_star * pack.mean_radius();
-        update_masses(energy, pack, stress, p_c, k_floor, mass, box_mass);
+          k_floor = energy.candidates().empty() ? 1. : 1e-3 * energy.candidates().front().E_star * r_mean;
+        update_masses(energy, pack, stress, p_c, k_floor, r_mean, mass, box_mass);
 
         // Power of the forces on the current velocities: uphill means overshoot.
         double power = stress ? f_box * v_box : 0.;
@@ -123,7 +123,7 @@ namespace pscreep
             });
             v_box = (1. - alpha) * v_box + alpha * ratio * f_box / box_mass;
           }
-        double largest = std::abs(dt * v_box) * 0.5 * pack.box_side / std::max(1., pack.box_side / (2. * pack.mean_radius()));
+        double largest = std::abs(dt * v_box) * 0.5 * pack.box_side / std::max(1., pack.box_side / (2. * r_mean));
         for (unsigned int i = 0; i < n; ++i) largest = std::max(largest, dt * v[i].norm());
         const double h = largest > max_move ? dt * max_move / largest : dt;
         const double strain = h * v_box;

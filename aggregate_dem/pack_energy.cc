@@ -13,6 +13,7 @@ namespace pscreep
     // Index of (a, b), a >= b, in the 6 lower entries of a 3x3 block, column by column.
     constexpr int lower_index(int a, int b) { return b == 0 ? a : (b == 1 ? 2 + a : 5); }
     constexpr std::size_t contact_grain = 256;  // contacts per parallel chunk
+    constexpr std::size_t sphere_grain = 256;   // spheres per parallel chunk
   }  // namespace
 
   PackEnergy::PackEnergy(const ContactLaw &law, double skin) : law_(law), skin_(skin) {}
@@ -45,8 +46,32 @@ namespace pscreep
     if (keys != keys_ || hessian_.rows() == 0) ++pattern_version_;
     keys_.swap(keys);
     evaluations_.assign(candidates_.size(), Evaluation());
+    force_vectors_.assign(candidates_.size(), Eigen::Vector3d::Zero());
     built_at_ = pack.position;
     built_box_ = pack.box_side;
+    built_half_skin_ = 0.5 * skin;
+    build_incidence(n);
+  }
+
+  void PackEnergy::build_incidence(unsigned int n)
+  {
+    // Candidate order within each sphere: the per-sphere sums below add in the order of a
+    // serial pass over the candidates, so they are bitwise the same as one.
+    incident_begin_.assign(n + 1, 0);
+    for (const Candidate &c : candidates_)
+      {
+        ++incident_begin_[c.i + 1];
+        if (!c.wall) ++incident_begin_[c.j + 1];
+      }
+    for (unsigned int i = 0; i < n; ++i) incident_begin_[i + 1] += incident_begin_[i];
+    incident_.resize(incident_begin_[n]);
+    std::vector<unsigned int> next(incident_begin_.begin(), incident_begin_.end() - 1);
+    for (unsigned int k = 0; k < candidates_.size(); ++k)
+      {
+        const Candidate &c = candidates_[k];
+        incident_[next[c.i]++] = {k, 1.};
+        if (!c.wall) incident_[next[c.j]++] = {k, -1.};
+      }
   }
 
   void PackEnergy::adopt_list(const PackEnergy &source, const ContactMemoryMap &memory, const SpherePack &pack)
@@ -56,17 +81,20 @@ namespace pscreep
     keys_ = source.keys_;
     for (Candidate &c : candidates_) c.memory = memory.find_or_new(pack, c.i, c.j, law_);
     evaluations_.assign(candidates_.size(), Evaluation());
+    force_vectors_.assign(candidates_.size(), Eigen::Vector3d::Zero());
     built_at_ = source.built_at_;
     built_box_ = source.built_box_;
+    built_half_skin_ = source.built_half_skin_;
+    incident_begin_ = source.incident_begin_;
+    incident_ = source.incident_;
   }
 
   bool PackEnergy::stale(const SpherePack &pack) const
   {
     if (built_at_.size() != pack.size()) return true;
-    const double half_skin = 0.5 * skin_ * pack.mean_radius();
     const double box_move = std::abs(pack.box_side - built_box_);
     for (std::size_t i = 0; i < pack.size(); ++i)
-      if ((pack.position[i] - built_at_[i]).norm() + box_move > half_skin) return true;
+      if ((pack.position[i] - built_at_[i]).norm() + box_move > built_half_skin_) return true;
     return false;
   }
 
@@ -100,6 +128,7 @@ namespace pscreep
               e.stiffness = s.stiffness;
               if (with_energy) e.energy = digby::elastic_energy(c.E_star, c.r_ij, c.memory.a0, approach);
             }
+          force_vectors_[k] = e.force > 0. ? Eigen::Vector3d(e.force * e.normal) : Eigen::Vector3d::Zero();
         }
     });
   }
@@ -115,24 +144,28 @@ namespace pscreep
   void PackEnergy::gradient(const SpherePack &pack, bool stress, double p_c, Eigen::VectorXd &g) const
   {
     const unsigned int n = pack.size(), L_dof = 3 * n;
-    g.setZero(n_dofs(pack, stress));
+    g.resize(n_dofs(pack, stress));
+    // Each sphere gathers its own candidates (in parallel; candidate order within a sphere).
+    parallel_for(n, sphere_grain, [&](std::size_t begin, std::size_t end) {
+      for (std::size_t i = begin; i < end; ++i)
+        {
+          Eigen::Vector3d f = Eigen::Vector3d::Zero();
+          // Open candidates add +0, which leaves f bitwise unchanged; a wall's normal
+          // is +-1 on its axis, so its term is the wall force on that coordinate alone.
+          for (unsigned int m = incident_begin_[i]; m < incident_begin_[i + 1]; ++m)
+            {
+              const Incidence &r = incident_[m];
+              if (r.sign > 0.) f += force_vectors_[r.candidate];
+              else f -= force_vectors_[r.candidate];
+            }
+          g.segment<3>(3 * i) = f;
+        }
+    });
+    if (!stress) return;
+    g[L_dof] = 0.;
     for (std::size_t k = 0; k < candidates_.size(); ++k)
-      {
-        const Candidate &c = candidates_[k];
-        const Evaluation &e = evaluations_[k];
-        if (e.force == 0.) continue;
-        if (c.wall)
-          {
-            const unsigned int w = c.j - n, dof = 3 * c.i + w / 2;
-            const bool upper = w % 2 == 1;
-            g[dof] += upper ? e.force : -e.force;
-            if (upper && stress) g[L_dof] -= e.force;
-            continue;
-          }
-        g.segment<3>(3 * c.i) += e.force * e.normal;
-        g.segment<3>(3 * c.j) -= e.force * e.normal;
-      }
-    if (stress) g[L_dof] += 3. * p_c * pack.box_side * pack.box_side;
+      if (candidates_[k].wall && (candidates_[k].j - n) % 2 == 1) g[L_dof] -= evaluations_[k].force;
+    g[L_dof] += 3. * p_c * pack.box_side * pack.box_side;
   }
 
   void PackEnergy::build_pattern(const SpherePack &pack, bool stress)
@@ -254,14 +287,18 @@ namespace pscreep
     return f;
   }
 
-  std::vector<double> PackEnergy::sphere_stiffness() const
+  void PackEnergy::sphere_stiffness(std::vector<double> &k) const
   {
-    std::vector<double> k(built_at_.size(), 0.);
-    for (std::size_t m = 0; m < candidates_.size(); ++m)
-      {
-        k[candidates_[m].i] += evaluations_[m].stiffness;
-        if (!candidates_[m].wall) k[candidates_[m].j] += evaluations_[m].stiffness;
-      }
-    return k;
+    const std::size_t n = built_at_.size();
+    k.resize(n);
+    parallel_for(n, sphere_grain, [&](std::size_t begin, std::size_t end) {
+      for (std::size_t i = begin; i < end; ++i)
+        {
+          double sum = 0.;
+          for (unsigned int m = incident_begin_[i]; m < incident_begin_[i + 1]; ++m)
+            sum += evaluations_[incident_[m].candidate].stiffness;
+          k[i] = sum;
+        }
+    });
   }
 }  // namespace pscreep

@@ -73,8 +73,8 @@ namespace pscreep
 
     /// Total force on each wall (N), from the last evaluation.
     std::array<double, n_walls> wall_forces() const;
-    /// Sum of the contact stiffnesses of each sphere (N/m), from the last evaluation.
-    std::vector<double> sphere_stiffness() const;
+    /// Sum of the contact stiffnesses of each sphere (N/m), from the last evaluation, into `k`.
+    void sphere_stiffness(std::vector<double> &k) const;
 
     const std::vector<Candidate> &candidates() const { return candidates_; }
     const std::vector<Evaluation> &evaluations() const { return evaluations_; }
@@ -88,7 +88,17 @@ namespace pscreep
     std::vector<Evaluation> evaluations_;
     std::vector<std::uint64_t> keys_;
     std::vector<Eigen::Vector3d> built_at_;
-    double built_box_ = 0.;
+    double built_box_ = 0., built_half_skin_ = 0.;
+    // Per sphere, the candidates it belongs to (CSR, candidate order): parallel gathers.
+    struct Incidence
+    {
+      unsigned int candidate;
+      double sign;  // +1: the sphere is i of the pair (or the sphere on a wall), -1: it is j
+    };
+    std::vector<Eigen::Vector3d> force_vectors_;  // N n per candidate, from the last evaluation
+    std::vector<unsigned int> incident_begin_;
+    std::vector<Incidence> incident_;
+    void build_incidence(unsigned int n);
     unsigned long pattern_version_ = 0;
 
     // Hessian pattern and where each term goes in its value array.

@@ -8,47 +8,6 @@ namespace pscreep
   {
     double equivalent_radius(double r_i, double r_j) { return 2. * r_i * r_j / (r_i + r_j); }
 
-    double contact_radius(double r_ij, double a0, double approach)
-    {
-      if (approach <= 0.) return a0;
-      const double a0sq = a0 * a0;
-      return std::sqrt(0.5 * (a0sq + std::sqrt(a0sq * a0sq + r_ij * r_ij * approach * approach)));
-    }
-
-    namespace
-    {
-      // N(s) with s^2 = a^2 - a0^2: N = (E*/r_ij)(2 a0^2 s + 4 s^3 / 3), equivalent to eq. 5
-      // once eq. 6 gives Delta h = 2 a s / r_ij, and free of the cancellation in eq. 5.
-      double force_from_s(double E_star, double r_ij, double a0, double s)
-      {
-        return E_star / r_ij * (2. * a0 * a0 * s + 4. / 3. * s * s * s);
-      }
-    }  // namespace
-
-    double contact_force(double E_star, double r_ij, double a0, double approach)
-    {
-      if (approach <= 0.) return 0.;
-      const double a = contact_radius(r_ij, a0, approach);
-      // s = a^2 - a0^2 over (a + a0) would lose digits; eq. 6 gives s = r_ij dh / (2a) exactly.
-      const double s = r_ij * approach / (2. * a);
-      return force_from_s(E_star, r_ij, a0, s);
-    }
-
-    double normal_stiffness(double E_star, double r_ij, double a0, double approach)
-    {
-      return approach > 0. ? E_star * contact_radius(r_ij, a0, approach) : 0.;
-    }
-
-    ContactState state_from_approach(double E_star, double r_ij, double a0, double approach)
-    {
-      ContactState c;
-      c.approach = approach;
-      c.radius = contact_radius(r_ij, a0, approach);
-      c.force = contact_force(E_star, r_ij, a0, approach);
-      c.stiffness = approach > 0. ? E_star * c.radius : 0.;
-      return c;
-    }
-
     ContactState state_from_force(double E_star, double r_ij, double a0, double force)
     {
       ContactState c;
