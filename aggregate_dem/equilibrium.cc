@@ -37,6 +37,9 @@ namespace pscreep
     declare_entry(prm, "Relaxation handover", 1e-3, Double(0.), "p r_mean^2",
                   "FIRE hands over to Newton when the unbalanced force is below this times p r_mean^2 "
                   "(p: the confining pressure, or the wall pressure under strain control).");
+    declare_entry(prm, "Newton iterations after relaxation", "8", Integer(1, 1000), "-",
+                  "Newton iterations after FIRE handed over; if Newton has not converged by then, FIRE "
+                  "relaxes again to a tenth of the handover force.");
     declare_entry(prm, "Relaxation time step", 0.7, Double(0.01, 1.4), "1/sqrt(k/m)",
                   "Largest FIRE time step, in units of the stiffest sphere's period / 2 pi (masses are the "
                   "spheres' contact stiffnesses, so 1.4 is the stability limit of the stiffest mode).");
@@ -66,6 +69,7 @@ namespace pscreep
     relaxation = prm.get_bool("Relaxation");
     handover = prm.get_double("Relaxation handover");
     newton_budget = prm.get_integer("Newton iterations before relaxation");
+    newton_budget_after_relaxation = prm.get_integer("Newton iterations after relaxation");
     max_relaxation_iterations = prm.get_integer("Maximum relaxation iterations");
     relaxation_time_step = prm.get_double("Relaxation time step");
     chord_steps = prm.get_integer("Chord steps");
