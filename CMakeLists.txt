@@ -17,15 +17,6 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(GTest REQUIRED)
 find_package(benchmark QUIET)
 
-# The version written into every output (parameters.prm, summary.json, results.h5).
-execute_process(COMMAND git describe --always --dirty --tags
-                WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
-                OUTPUT_VARIABLE PSCREEP_GIT_VERSION OUTPUT_STRIP_TRAILING_WHITESPACE
-                ERROR_QUIET)
-if(NOT PSCREEP_GIT_VERSION)
-  set(PSCREEP_GIT_VERSION "${PROJECT_VERSION}")
-endif()
-message(STATUS "pscreep version: ${PSCREEP_GIT_VERSION}")
 
 # deal.II brings its flags, MPI and the HDF5 it was built with (we use the same HDF5).
 # deal.II's imported target carries no usage requirements, so add them once to an

@@ -10,5 +10,13 @@ pscreep_setup_target(pscreep_common)
 # bin/ -> share/pscreep, the same in the build tree and the installed tree (app/CMakeLists.txt).
 file(RELATIVE_PATH _data_from_bin /${CMAKE_INSTALL_BINDIR} /${CMAKE_INSTALL_DATADIR}/pscreep)
 set_source_files_properties(installation.cc PROPERTIES COMPILE_DEFINITIONS PSCREEP_DATA_FROM_BIN="${_data_from_bin}")
-# The version only where it is used, so that a new commit recompiles one file, not all.
-set_source_files_properties(run_directory.cc PROPERTIES COMPILE_DEFINITIONS PSCREEP_VERSION="${PSCREEP_GIT_VERSION}")
+# The version of the tree at build time (not at configure time: a rebuild after a new commit
+# must not record the old one), in one generated file rewritten only when it changes.
+set(_version_cc ${CMAKE_CURRENT_BINARY_DIR}/built_version.cc)
+add_custom_target(pscreep_version
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -DOUT=${_version_cc}
+          -DFALLBACK=${PROJECT_VERSION} -P ${CMAKE_CURRENT_SOURCE_DIR}/write_version.cmake
+  BYPRODUCTS ${_version_cc}
+  COMMENT "pscreep version of the source tree")
+target_sources(pscreep_common PRIVATE ${_version_cc})
+add_dependencies(pscreep_common pscreep_version)

@@ -16,10 +16,6 @@
 #include <sstream>
 #include <stdexcept>
 
-#ifndef PSCREEP_VERSION
-#  define PSCREEP_VERSION "unknown"
-#endif
-
 namespace pscreep
 {
   namespace fs = std::filesystem;
@@ -39,7 +35,9 @@ namespace pscreep
     if (ec) throw std::runtime_error("cannot rename '" + tmp + "' to '" + path + "': " + ec.message());
   }
 
-  std::string code_version() { return PSCREEP_VERSION; }
+  std::string built_version();  // generated at build time (common/write_version.cmake)
+
+  std::string code_version() { return built_version(); }
 
   void require_finite_results(const nlohmann::json &summary, const std::string &path)
   {
