@@ -17,3 +17,4 @@ target_link_libraries(pscreep_aggregate_dem PUBLIC ${PSCREEP_LAWS} pscreep_commo
 pscreep_setup_target(pscreep_aggregate_dem)
 add_library(pscreep_dem ALIAS pscreep_aggregate_dem)  # former name, still used by tests/aggregate_dem
 add_subdirectory(analysis)
+add_subdirectory(study)

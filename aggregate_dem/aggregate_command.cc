@@ -189,6 +189,7 @@ namespace pscreep
             else pack = generate_random_pack(in.pack);
           }
 
+        if (options.check_only) return 0;
         RunDirectory out(options.output_directory, name());
         if (checkpoint.empty()) out.write_parameters(prm);
         if (in.task == "prepare") return prepare(in, law, pack, memory, out);

@@ -130,6 +130,7 @@ namespace pscreep
         const auto conditions_outside = check_rate_law_validity(*law, T, fr, setup.radius);
 
         // 2. Run.
+        if (options.check_only) return 0;
         RunDirectory out(options.output_directory, name());
         out.write_parameters(prm);
         std::cerr << "pscreep chain: " << setup.n_grains << " grains, "

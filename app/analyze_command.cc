@@ -98,6 +98,8 @@ namespace pscreep
     prm.leave_subsection();
   }
 
+  void check_analysis_parameters(ParameterHandler &prm) { parse_settings(prm); }
+
   void analyze_study(ParameterHandler &prm, const std::string &study_directory, const std::string &output_directory)
   {
     const StudyAnalysisSettings settings = parse_settings(prm);

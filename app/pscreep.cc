@@ -4,6 +4,7 @@
 #include "../aggregate_dem/chain_command.h"
 #include "../calibration/calibrate_command.h"
 #include "analyze_command.h"
+#include "study_command.h"
 #include "../contact_fem/contact_command.h"
 #include "../common/command.h"
 
@@ -21,6 +22,7 @@ int main(int argc, char **argv)
   commands.push_back(pscreep::make_calibrate_command());
   commands.push_back(pscreep::make_report_command());
   commands.push_back(pscreep::make_analyze_command());
+  commands.push_back(pscreep::make_study_command());
   // MPI only for commands that use it, or under an MPI launcher: starting it alone costs about
   // 1.5 s of wall time (Open MPI spawns its daemon even for one rank).
   std::optional<dealii::Utilities::MPI::MPI_InitFinalize> mpi;

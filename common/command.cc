@@ -171,7 +171,12 @@ namespace pscreep
 
         if (dealii::Utilities::MPI::job_supports_mpi() &&
             dealii::Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD) > 1 && !command->runs_in_parallel())
-          throw InputError("'pscreep " + command->name() + "' runs on one MPI rank only (only 'calibrate' runs in parallel)");
+          {
+            std::string parallel;
+            for (const auto &c : commands)
+              if (c->runs_in_parallel()) parallel += (parallel.empty() ? "'" : ", '") + c->name() + "'";
+            throw InputError("'pscreep " + command->name() + "' runs on one MPI rank only (in parallel: " + parallel + ")");
+          }
         dealii::ParameterHandler prm;
         command->declare_parameters(prm);
         if (help)

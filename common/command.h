@@ -18,6 +18,7 @@ namespace pscreep
     std::string output_directory;        // --output (default: output-<input name>)
     std::string resume_directory;        // --resume DIR (commands that support it)
     std::string run_directory;           // the directory argument of commands that take one
+    bool check_only = false;             // validate the inputs, return 0 before touching any directory
   };
 
   class Command

@@ -16,3 +16,6 @@ set_target_properties(pscreep_export_cloud PROPERTIES RUNTIME_OUTPUT_DIRECTORY $
 pscreep_add_test(NAME aggregate_analysis SOURCES test_analysis.cc LIBS pscreep_analysis LABELS validation TIMEOUT 120)
 pscreep_add_test(NAME aggregate_analyze_cli SOURCES test_analyze_cli.cc LIBS pscreep_common LABELS cli TIMEOUT 300)
 add_dependencies(aggregate_analyze_cli pscreep)
+# `pscreep study` end to end: layout, cache, kill and resume, two MPI ranks, a failed run.
+pscreep_add_test(NAME aggregate_study_cli SOURCES test_study_cli.cc LIBS pscreep_common LABELS cli TIMEOUT 300)
+add_dependencies(aggregate_study_cli pscreep)

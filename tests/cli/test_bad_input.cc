@@ -274,6 +274,23 @@ TEST_F(BadInput, NonsenseValuesAndLateChecksWriteNothing)
   for (const Case &c : pick(cases, {0, 7, 8, 13, 15})) check(c);
 }
 
+// The study: entries its matrix owns, duplicated or unphysical matrix lists, an empty list, a
+// setting that one run's command refuses, and the analysis settings; each is found before the
+// study directory or any run directory is written.
+TEST_F(BadInput, StudyMatrixRunsAndAnalysis)
+{
+  const std::string study = pscreep_test::example("study_small.prm");
+  const std::vector<Case> cases = {
+    {"study", study + " --set 'Creep/Temperature=900'", "Creep/Temperature"},
+    {"study", study + " --set 'Study/Temperatures=823, 823'", "Study/Temperatures"},
+    {"study", study + " --set 'Study/Pressures=1e300'", "Study/Pressures"},
+    {"study", study + " --set 'Study/Geometries='", "Study/Geometries"},
+    {"study", study + " --set 'Time stepping/Final time=0'", "Time stepping/Final time"},
+    {"study", study + " --set 'Analysis/Strain levels=0.01, 2'", "Analysis/Strain levels"},
+  };
+  for (const Case &c : cases) check(c);
+}
+
 // Counts that set the work of a loop, at the largest int, and sizes beyond the machine: each
 // fails at once (the sizes with the memory they would need).
 TEST_F(BadInput, HugeCountsAndSizesFailAtOnce)

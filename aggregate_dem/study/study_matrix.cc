@@ -1,0 +1,108 @@
+#include "study_matrix.h"
+
+#include "../../common/input_error.h"
+#include "../../common/parameters.h"
+#include "../../common/physical_ranges.h"
+
+#include <algorithm>
+#include <sstream>
+
+namespace pscreep
+{
+  namespace
+  {
+    using dealii::ParameterHandler;
+
+    std::vector<double> distinct_list(ParameterHandler &prm, const std::string &entry, const std::string &name)
+    {
+      const auto v = parse_double_list("Study/" + entry, prm.get(entry));
+      for (std::size_t i = 0; i < v.size(); ++i)
+        for (std::size_t k = 0; k < i; ++k)
+          if (format_number(v[i]) == format_number(v[k]))
+            throw InputError("Study/" + entry + ": the " + name + " " + format_number(v[i]) +
+                             " is listed twice (values equal to 6 significant digits are one run)");
+      return v;
+    }
+  }  // namespace
+
+  std::string StudyRun::name() const
+  {
+    std::ostringstream s;
+    s << geometry << "_fr" << format_number(retardation) << "_T" << format_number(temperature) << "_p"
+      << format_number(pressure / 1e6) << "MPa_r" << format_number(radius / 1e-6) << "um";
+    return s.str();
+  }
+
+  void StudyMatrixSettings::declare_parameters(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Study");
+    declare_entry(prm, "Geometries", "3d, 1d_isostatic, 1d_oedometric",
+                  dealii::Patterns::MultipleSelection("3d|1d_isostatic|1d_oedometric"), "-",
+                  "3d: `pscreep aggregate` creep of the prepared pack; 1d_*: `pscreep chain` in that loading mode.");
+    declare_entry(prm, "Reference temperature", 873., dealii::Patterns::Double(0.), "K",
+                  "T of the pressure and grain-size series (and of the reference run).");
+    declare_entry(prm, "Reference pressure", 80e6, dealii::Patterns::Double(0.), "Pa",
+                  "p of the temperature and grain-size series: p_c (3d, 1d_isostatic) or p_x (1d_oedometric).");
+    declare_entry(prm, "Temperatures", "773, 873, 973", dealii::Patterns::Anything(), "K",
+                  "Temperature series at the reference pressure (may be empty).");
+    declare_entry(prm, "Pressures", "40e6, 80e6, 120e6", dealii::Patterns::Anything(), "Pa",
+                  "Pressure series at the reference temperature (may be empty).");
+    declare_entry(prm, "Film retardations", "1, 1e-3", dealii::Patterns::Anything(), "-",
+                  "Every series is run at each f_r.");
+    declare_entry(prm, "Mean radii", "20e-6, 40e-6, 80e-6", dealii::Patterns::Anything(), "m",
+                  "Grain-size series at the reference T and p (may be empty). 3d: Pack/Grain size scaling = "
+                  "radius / Pack/Mean radius; chains: Chain/Grain radius = radius, flats scaled alike.");
+    prm.leave_subsection();
+  }
+
+  void StudyMatrixSettings::parse_parameters(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Study");
+    geometries.clear();
+    std::istringstream in(prm.get("Geometries"));
+    for (std::string g; std::getline(in, g, ',');)
+      {
+        g.erase(0, g.find_first_not_of(' '));
+        g.erase(g.find_last_not_of(' ') + 1);
+        if (!g.empty() && std::find(geometries.begin(), geometries.end(), g) == geometries.end())
+          geometries.push_back(g);
+      }
+    reference_temperature = prm.get_double("Reference temperature");
+    reference_pressure = prm.get_double("Reference pressure");
+    temperatures = distinct_list(prm, "Temperatures", "temperature");
+    pressures = distinct_list(prm, "Pressures", "pressure");
+    retardations = distinct_list(prm, "Film retardations", "film retardation");
+    radii = distinct_list(prm, "Mean radii", "radius");
+    prm.leave_subsection();
+    if (geometries.empty()) throw InputError("Study/Geometries is empty: name at least one of 3d, 1d_isostatic, 1d_oedometric");
+    if (retardations.empty()) throw InputError("Study/Film retardations is empty: give at least one f_r");
+    require_temperature("Study/Reference temperature", reference_temperature);
+    require_pressure("Study/Reference pressure", reference_pressure);
+    for (double T : temperatures) require_temperature("Study/Temperatures", T);
+    for (double p : pressures) require_pressure("Study/Pressures", p);
+    for (double fr : retardations) require_retardation("Study/Film retardations", fr);
+    for (double r : radii) require_range("Study/Mean radii", r, 1e-7, 1e-2, "in [1e-7, 1e-2] m");
+  }
+
+  std::vector<StudyRun> study_matrix(const StudyMatrixSettings &s, double reference_radius_3d,
+                                     double reference_radius_chain)
+  {
+    std::vector<StudyRun> runs;
+    auto add = [&](const std::string &g, double T, double p, double fr, double r) {
+      const StudyRun run{g, T, p, fr, r, 0.};
+      for (const StudyRun &other : runs)
+        if (other.name() == run.name()) return;
+      runs.push_back(run);
+    };
+    for (const std::string &g : s.geometries)
+      for (const double fr : s.retardations)
+        {
+          const double r0 = g == "3d" ? reference_radius_3d : reference_radius_chain;
+          add(g, s.reference_temperature, s.reference_pressure, fr, r0);
+          for (const double T : s.temperatures) add(g, T, s.reference_pressure, fr, r0);
+          for (const double p : s.pressures) add(g, s.reference_temperature, p, fr, r0);
+          for (const double r : s.radii) add(g, s.reference_temperature, s.reference_pressure, fr, r);
+        }
+    return runs;
+  }
+}  // namespace pscreep

@@ -1,0 +1,43 @@
+// The matrix of a study (section "Study"): which creep runs it holds. For every geometry
+// (3-D aggregate, 1-D chain isostatic or oedometric) and film retardation f_r: the reference
+// run (reference T, p and radius), the temperatures at the reference pressure, the pressures
+// at the reference temperature and the mean radii at both references. Runs equal to 6
+// significant digits are one run (the reference run belongs to all three series).
+#pragma once
+
+#include <deal.II/base/parameter_handler.h>
+
+#include <string>
+#include <vector>
+
+namespace pscreep
+{
+  struct StudyRun
+  {
+    std::string geometry;  // "3d", "1d_isostatic", "1d_oedometric"
+    double temperature = 0., pressure = 0., retardation = 0., radius = 0.;  // K, Pa, -, m
+    double cost = 0.;      // expected work (study_cost_model.h)
+    /// The run directory's name, e.g. "3d_fr1_T873_p80MPa_r40um" (6 significant digits).
+    std::string name() const;
+    bool is_3d() const { return geometry == "3d"; }
+  };
+
+  struct StudyMatrixSettings
+  {
+    std::vector<std::string> geometries{"3d", "1d_isostatic", "1d_oedometric"};
+    double reference_temperature = 873., reference_pressure = 80e6;  // K, Pa
+    std::vector<double> temperatures{773., 873., 973.};   // K, at the reference pressure
+    std::vector<double> pressures{40e6, 80e6, 120e6};     // Pa, at the reference temperature
+    std::vector<double> retardations{1., 1e-3};
+    std::vector<double> radii{20e-6, 40e-6, 80e-6};       // m, at the reference T and p
+
+    static void declare_parameters(dealii::ParameterHandler &prm);
+    /// Reads and validates (physical ranges, no duplicates); throws InputError.
+    void parse_parameters(dealii::ParameterHandler &prm);
+  };
+
+  /// The runs of the matrix, in matrix order (geometry, f_r, reference, T, p, radius);
+  /// `reference_radius_3d` is Pack/Mean radius, `reference_radius_chain` Chain/Grain radius.
+  std::vector<StudyRun> study_matrix(const StudyMatrixSettings &s, double reference_radius_3d,
+                                     double reference_radius_chain);
+}  // namespace pscreep

@@ -1,0 +1,168 @@
+// `pscreep study` end to end on examples/study_small.prm (60 spheres and 10-grain chains,
+// 2 temperatures x 2 pressures, f_r = 1): the runs are made in the documented layout and
+// analysed (finite n and H for the 3-D aggregate and the chains); a second start reuses every
+// run; a study SIGKILLed inside a 3-D run resumes (the pack reused, the run from its
+// checkpoint) to the same analysis; two MPI ranks give the same analysis as one.
+#include "../cli_helpers.h"
+
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <set>
+
+namespace fs = std::filesystem;
+using pscreep_test::run_pscreep;
+using pscreep_test::slurp;
+
+namespace
+{
+  const std::string study = pscreep_test::example("study_small.prm");
+
+  nlohmann::json json_file(const fs::path &p) { return nlohmann::json::parse(slurp(p.string())); }
+
+  std::size_t count(const std::string &text, const std::string &what)
+  {
+    std::size_t n = 0;
+    for (auto at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
+    return n;
+  }
+
+  /// The uninterrupted one-rank study, made once for the tests of this file.
+  const fs::path &reference_study()
+  {
+    static const fs::path dir = "study_one";
+    static bool made = false;
+    if (!made)
+      {
+        fs::remove_all(dir);
+        const auto r = run_pscreep("study " + study + " --output " + dir.string(), "", "study_one");
+        EXPECT_EQ(r.status, 0) << r.err;
+        made = true;
+      }
+    return dir;
+  }
+
+  /// What must not depend on how the study was run: the analysis and each run's results.
+  void expect_same_results(const fs::path &a, const fs::path &b)
+  {
+    const auto ja = json_file(a / "analyze/analysis.json"), jb = json_file(b / "analyze/analysis.json");
+    EXPECT_EQ(ja["runs"], jb["runs"]);
+    EXPECT_EQ(ja["table2"], jb["table2"]);
+    EXPECT_EQ(ja["apparent_parameters"], jb["apparent_parameters"]);
+    for (const auto &run : ja["runs"])
+      {
+        const std::string name = run["name"];
+        auto sa = json_file(a / name / "summary.json"), sb = json_file(b / name / "summary.json");
+        for (auto *s : {&sa, &sb})
+          for (const char *k : {"seconds", "finished_utc", "code_version"}) s->erase(k);
+        EXPECT_EQ(sa, sb) << name;
+      }
+  }
+}  // namespace
+
+TEST(StudyCli, SmallStudyRunsInTheAnalysedLayout)
+{
+  const fs::path dir = reference_study();
+  const auto s = json_file(dir / "summary.json");
+  ASSERT_EQ(s["runs"].size(), 7u) << s.dump(1);  // the pack, 3 aggregate and 3 chain runs
+  EXPECT_EQ(s["runs"][0]["name"], "pack");
+  for (const auto &r : s["runs"]) EXPECT_EQ(r["status"], "computed") << r.dump();
+  EXPECT_NE(s["rate_law"].get<std::string>().find("eq. 7"), std::string::npos) << s["rate_law"];
+  EXPECT_TRUE(fs::exists(dir / "parameters.prm"));
+  for (const char *run : {"3d_fr1_T873_p80MPa_r40um", "3d_fr1_T823_p80MPa_r40um", "3d_fr1_T873_p40MPa_r40um"})
+    for (const char *f : {"parameters.prm", "summary.json", "results.h5", "checkpoint.h5", "run.log"})
+      EXPECT_TRUE(fs::exists(dir / run / f)) << run << "/" << f;
+  for (const char *run : {"1d_oedometric_fr1_T873_p80MPa_r40um", "1d_oedometric_fr1_T823_p80MPa_r40um",
+                          "1d_oedometric_fr1_T873_p40MPa_r40um"})
+    EXPECT_TRUE(fs::exists(dir / run / "results.h5")) << run;
+  // Each run is an ordinary `pscreep aggregate` / `pscreep chain` run of its conditions.
+  const std::string prm = slurp((dir / "3d_fr1_T823_p80MPa_r40um/parameters.prm").string());
+  EXPECT_NE(prm.find("set Temperature "), std::string::npos);
+  EXPECT_NE(prm.find("= 823"), std::string::npos);
+  EXPECT_NE(prm.find((fs::absolute(dir) / "pack/prepared_pack.h5").lexically_normal().string()), std::string::npos);
+
+  const auto a = json_file(dir / "analyze/analysis.json");
+  ASSERT_EQ(a["runs"].size(), 6u);
+  ASSERT_EQ(a["skipped_runs"].size(), 1u);  // the pack preparation: not a creep run
+  EXPECT_EQ(a["skipped_runs"][0]["run"], "pack");
+  ASSERT_EQ(a["table2"].size(), 2u);
+  for (const auto &t : a["table2"])
+    {
+      std::cout << "MEASURED study table2: " << t.dump() << "\n";
+      for (const char *k : {"n0", "n_inf", "H0_kJ_per_mol", "H_inf_kJ_per_mol", "xi_late"})
+        ASSERT_TRUE(t[k].is_number()) << k << ": " << t.dump();
+      EXPECT_GT(t["H0_kJ_per_mol"].get<double>(), 10.);   // the eq. 7 kinetics: tens of kJ/mol
+      EXPECT_LT(t["H0_kJ_per_mol"].get<double>(), 200.);
+      EXPECT_GT(t["n0"].get<double>(), 0.);
+      EXPECT_LT(t["n0"].get<double>(), 5.);
+      EXPECT_EQ(t["reference_run"], t["geometry"].get<std::string>() + "_fr1_T873_p80MPa_r40um");
+    }
+  EXPECT_EQ(a["table2"][0]["geometry"], "3d");
+  EXPECT_EQ(a["table2"][1]["geometry"], "1d_oedometric");
+}
+
+TEST(StudyCli, SecondStartReusesEveryRun)
+{
+  const fs::path dir = reference_study();
+  const auto before = fs::last_write_time(dir / "3d_fr1_T873_p80MPa_r40um/results.h5");
+  const auto r = run_pscreep("study " + study + " --output " + dir.string(), "", "study_again");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(count(r.err, ": cached "), 7u) << r.err;
+  EXPECT_EQ(count(r.err, ": started "), 0u) << r.err;
+  EXPECT_EQ(fs::last_write_time(dir / "3d_fr1_T873_p80MPa_r40um/results.h5"), before);
+  const auto s = json_file(dir / "summary.json");
+  for (const auto &run : s["runs"]) EXPECT_EQ(run["status"], "cached");
+}
+
+TEST(StudyCli, KilledStudyResumesToTheSameResults)
+{
+  const fs::path dir = "study_killed";
+  fs::remove_all(dir);
+  // The first 3-D run kills the whole study after its 12th step (checkpoint at step 10).
+  const auto killed = run_pscreep("study " + study + " --output " + dir.string() + " --set 'Creep/Kill after steps=12'",
+                                  "", "study_killed");
+  ASSERT_EQ(killed.status, 128 + 9) << killed.err;
+  EXPECT_FALSE(fs::exists(dir / "analyze"));
+  const auto resumed = run_pscreep("study " + study + " --output " + dir.string(), "", "study_resumed");
+  ASSERT_EQ(resumed.status, 0) << resumed.err;
+  EXPECT_EQ(count(resumed.err, ": cached pack"), 1u) << resumed.err;
+  EXPECT_EQ(count(resumed.err, ": cached 1d_oedometric"), 3u) << resumed.err;  // the chains ran first
+  EXPECT_EQ(count(resumed.err, ": resumed 3d_fr1_T873_p80MPa"), 1u) << resumed.err;
+  EXPECT_NE(slurp((dir / "3d_fr1_T873_p80MPa_r40um/run.log").string()).find("resuming from"), std::string::npos);
+  expect_same_results(reference_study(), dir);
+}
+
+TEST(StudyCli, TwoRanksGiveTheSameResultsAsOne)
+{
+  if (std::system("command -v mpirun > /dev/null 2>&1") != 0) GTEST_SKIP() << "no mpirun";
+  const fs::path dir = "study_mpi";
+  fs::remove_all(dir);
+  const auto r = run_pscreep("study " + study + " --output " + dir.string(),
+                             "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun --oversubscribe -np 2 ",
+                             "study_mpi");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto s = json_file(dir / "summary.json");
+  EXPECT_EQ(s["ranks"], 2);
+  std::set<int> ranks;
+  for (const auto &run : s["runs"]) ranks.insert(run["rank"].get<int>());
+  EXPECT_EQ(ranks, (std::set<int>{0, 1})) << s.dump(1);  // both ranks worked
+  expect_same_results(reference_study(), dir);
+}
+
+TEST(StudyCli, AFailedRunIsNamedAndDoesNotStopTheOthers)
+{
+  // An equilibrium allowed one iteration cannot prepare the pack (ConvergenceError): the pack
+  // and the three 3-D runs that need it fail, each named on one line; the chains still run.
+  const fs::path dir = "study_failed";
+  fs::remove_all(dir);
+  const auto r = run_pscreep("study " + study + " --output " + dir.string() +
+                               " --set 'Equilibrium/Maximum iterations=1' --set 'Study/Analyze=false'",
+                             "", "study_failed");
+  EXPECT_EQ(r.status, 3) << r.err;
+  EXPECT_NE(r.err.find("FAILED pack"), std::string::npos) << r.err;
+  EXPECT_EQ(count(r.err, "FAILED 3d_"), 3u) << r.err;
+  EXPECT_EQ(count(r.err, "finished 1d_oedometric"), 3u) << r.err;  // the chains ran
+  EXPECT_NE(r.err.find("pscreep study: error: 4 of 7 failed: pack, 3d_"), std::string::npos) << r.err;
+}
