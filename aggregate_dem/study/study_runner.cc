@@ -91,15 +91,17 @@ namespace pscreep
       walk(nlohmann::json::parse(json.str()), "");
     }
 
-    /// parameters.prm without the comment lines (code version and time stamp).
+    /// parameters.prm without its comments (code version, time stamp, "# default: ..."
+    /// after a changed value, which the saved testing aids keep) and blank lines.
     std::string settings_of(const std::string &text)
     {
       std::istringstream in(text);
       std::string out;
       for (std::string line; std::getline(in, line);)
         {
-          const auto b = line.find_first_not_of(" \t\r");
-          if (b != std::string::npos && line[b] != '#') out += line + "\n";
+          line = line.substr(0, line.find('#'));
+          line.erase(line.find_last_not_of(" \t\r") + 1);
+          if (!line.empty()) out += line + "\n";
         }
       return out;
     }
@@ -112,15 +114,15 @@ namespace pscreep
       return s.str();
     }
 
-    /// Expected work of a run (docs/study.md, "Cost model"), in sphere-steps: a 3-D run takes
-    /// ~200 steps at f_r = 1 and ~700 at f_r = 1e-3, each an equilibrium solve of cost
-    /// ~n^1.2; the preparation ~400 solves; a chain step costs ~1/50 of a sphere's.
+    /// Expected CPU seconds of a run on one core (docs/study.md, "Cost model"): a 3-D run
+    /// 0.01 s n^1.2 (f_r >= 0.1; twice that below), the preparation 0.003 s n^1.2, a chain
+    /// 0.001 s per grain (twice that below f_r = 0.1). Only the ratios matter.
     double expected_cost(const StudyRun &r, double n_spheres, double n_grains)
     {
-      const double steps = r.retardation >= 0.1 ? 200. : 700.;
-      return r.is_3d() ? std::pow(n_spheres, 1.2) * steps : 0.02 * n_grains * steps;
+      const double slow = r.retardation >= 0.1 ? 1. : 2.;
+      return slow * (r.is_3d() ? 0.01 * std::pow(n_spheres, 1.2) : 1e-3 * n_grains);
     }
-    double preparation_cost(double n_spheres) { return std::pow(n_spheres, 1.2) * 400.; }
+    double preparation_cost(double n_spheres) { return 0.003 * std::pow(n_spheres, 1.2); }
 
     RunState survey(const PlannedRun &p)
     {

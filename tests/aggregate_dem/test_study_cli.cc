@@ -55,8 +55,12 @@ namespace
       {
         const std::string name = run["name"];
         auto sa = json_file(a / name / "summary.json"), sb = json_file(b / name / "summary.json");
+        // Wall times, and the solver work counters that a checkpoint does not carry (a resumed
+        // run counts its factorisations and stages from the resume on).
         for (auto *s : {&sa, &sb})
-          for (const char *k : {"seconds", "finished_utc", "code_version"}) s->erase(k);
+          for (const char *k : {"seconds", "finished_utc", "code_version", "factorizations",
+                                "stages_converged_by_chord_steps", "stages_finished_by_newton"})
+            s->erase(k);
         EXPECT_EQ(sa, sb) << name;
       }
   }
