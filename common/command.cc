@@ -218,6 +218,9 @@ namespace pscreep
     catch (const InputError &e)
       {
         undo_run_directory_changes();
+        // Bad input is found alike on every MPI rank: one line, from rank 0.
+        if (dealii::Utilities::MPI::job_supports_mpi() && dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) > 0)
+          return 2;
         return fail(2, e.what());
       }
     catch (const ConvergenceError &e)

@@ -364,7 +364,17 @@ namespace pscreep
     const int size = dealii::Utilities::MPI::n_mpi_processes(comm);
     const std::string who = "pscreep study" + (size > 1 ? " [rank " + std::to_string(rank) + "]" : std::string()) + ": ";
     std::vector<RunState> states;
-    for (const PlannedRun &p : runs) states.push_back(survey(p));
+    for (const PlannedRun &p : runs)
+      {
+        try
+          {
+            states.push_back(survey(p));
+          }
+        catch (const std::exception &)  // an unreadable directory: run it again
+          {
+            states.push_back(RunState::stale);
+          }
+      }
     MPI_Barrier(comm);  // every rank has seen the directories as they were before any run
 
     std::vector<StudyRecord> mine(runs.size());
