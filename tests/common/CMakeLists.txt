@@ -9,3 +9,4 @@ pscreep_add_test(NAME test_law_plugins SOURCES test_law_plugins.cc linear_stress
                  flat_punch_contact_law.cc LIBS pscreep_aggregate_dem LABELS unit)
 pscreep_add_test(NAME test_parameters SOURCES test_parameters.cc LIBS pscreep_common LABELS unit)
 pscreep_add_test(NAME test_run_directory SOURCES test_run_directory.cc LIBS pscreep_common LABELS unit)
+pscreep_add_test(NAME test_work_distribution SOURCES test_work_distribution.cc LIBS pscreep_common LABELS unit)
