@@ -1,8 +1,5 @@
 #include "study_runner.h"
 
-#include "../aggregate_command.h"
-#include "../chain_command.h"
-
 #include "../../common/input_error.h"
 #include "../../common/run_directory.h"
 #include "../../common/work_distribution.h"
@@ -17,10 +14,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
-#include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <functional>
 #include <iomanip>
 #include <iostream>
 #include <sstream>
@@ -31,81 +26,6 @@ namespace pscreep
 {
   namespace
   {
-    using dealii::ParameterHandler;
-
-    /// Entries the matrix sets in every run: the study file must leave them alone.
-    const std::vector<std::pair<std::string, std::string>> matrix_entries = {
-      {"Aggregate/Task", "the study"}, {"Pack/Prepared pack file", "the study (its pack/ run)"},
-      {"Pack/Grain size scaling", "Study/Mean radii"}, {"Creep/Temperature", "Study/Temperatures"},
-      {"Creep/Confining pressure", "Study/Pressures"}, {"Creep/Film retardation f_r", "Study/Film retardations"},
-      {"Compaction/Pressures", "Study/Pressures"}, {"Conditions/Temperature", "Study/Temperatures"},
-      {"Conditions/Pressure", "Study/Pressures"}, {"Conditions/Film retardation f_r", "Study/Film retardations"},
-      {"Chain/Loading mode", "Study/Geometries"}};
-
-    std::vector<std::string> split_path(const std::string &path)
-    {
-      std::vector<std::string> parts;
-      std::istringstream in(path);
-      for (std::string p; std::getline(in, p, '/');) parts.push_back(p);
-      return parts;
-    }
-
-    std::string get(ParameterHandler &prm, const std::string &path)
-    {
-      const auto parts = split_path(path);
-      for (std::size_t i = 0; i + 1 < parts.size(); ++i) prm.enter_subsection(parts[i]);
-      const std::string v = prm.get(parts.back());
-      for (std::size_t i = 0; i + 1 < parts.size(); ++i) prm.leave_subsection();
-      return v;
-    }
-
-    void set(ParameterHandler &prm, const std::string &path, const std::string &value)
-    {
-      const auto parts = split_path(path);
-      for (std::size_t i = 0; i + 1 < parts.size(); ++i) prm.enter_subsection(parts[i]);
-      prm.set(parts.back(), value);
-      for (std::size_t i = 0; i + 1 < parts.size(); ++i) prm.leave_subsection();
-    }
-
-    std::string exact(double x)
-    {
-      std::ostringstream s;
-      s << std::setprecision(17) << x;
-      return s.str();
-    }
-
-    /// Every entry `to` declares gets the value `from` holds (from declares them all).
-    void copy_entries(ParameterHandler &from, ParameterHandler &to)
-    {
-      std::ostringstream json;
-      to.print_parameters(json, ParameterHandler::OutputStyle::ShortJSON);
-      std::function<void(const nlohmann::json &, const std::string &)> walk = [&](const nlohmann::json &n,
-                                                                                 const std::string &path) {
-        for (auto it = n.begin(); it != n.end(); ++it)
-          {
-            const std::string name = path.empty() ? it.key() : path + "/" + it.key();
-            if (it.value().is_object()) walk(it.value(), name);
-            else set(to, name, get(from, name));
-          }
-      };
-      walk(nlohmann::json::parse(json.str()), "");
-    }
-
-    /// parameters.prm without its comments (code version, time stamp, "# default: ..."
-    /// after a changed value, which the saved testing aids keep) and blank lines.
-    std::string settings_of(const std::string &text)
-    {
-      std::istringstream in(text);
-      std::string out;
-      for (std::string line; std::getline(in, line);)
-        {
-          line = line.substr(0, line.find('#'));
-          line.erase(line.find_last_not_of(" \t\r") + 1);
-          if (!line.empty()) out += line + "\n";
-        }
-      return out;
-    }
-
     std::string read_text(const fs::path &p)
     {
       std::ifstream in(p, std::ios::binary);
@@ -114,21 +34,11 @@ namespace pscreep
       return s.str();
     }
 
-    /// Expected CPU seconds of a run on one core (docs/study.md, "Cost model"): a 3-D run
-    /// 0.01 s n^1.2 (f_r >= 0.1; twice that below), the preparation 0.003 s n^1.2, a chain
-    /// 0.001 s per grain (twice that below f_r = 0.1). Only the ratios matter.
-    double expected_cost(const StudyRun &r, double n_spheres, double n_grains)
-    {
-      const double slow = r.retardation >= 0.1 ? 1. : 2.;
-      return slow * (r.is_3d() ? 0.01 * std::pow(n_spheres, 1.2) : 1e-3 * n_grains);
-    }
-    double preparation_cost(double n_spheres) { return 0.003 * std::pow(n_spheres, 1.2); }
-
     RunState survey(const PlannedRun &p)
     {
       const fs::path d(p.directory);
       if (!fs::exists(d / "parameters.prm")) return fs::exists(d) ? RunState::stale : RunState::fresh;
-      if (settings_of(read_text(d / "parameters.prm")) != p.settings) return RunState::stale;
+      if (saved_settings(read_text(d / "parameters.prm")) != p.settings) return RunState::stale;
       bool complete = fs::exists(d / "results.h5") && (!p.is_pack || fs::exists(d / "prepared_pack.h5"));
       try
         {
@@ -242,120 +152,6 @@ namespace pscreep
         case RunStatus::failed: return "failed";
         default: return "not run";
       }
-  }
-
-  StudyPlanner::StudyPlanner() : aggregate_(make_aggregate_command()), chain_(make_chain_command()) {}
-
-  void StudyPlanner::declare_parameters(ParameterHandler &prm) const
-  {
-    aggregate_->declare_parameters(prm);
-    chain_->declare_parameters(prm);
-    StudyMatrixSettings::declare_parameters(prm);
-  }
-
-  std::vector<PlannedRun> StudyPlanner::plan(ParameterHandler &study, const std::string &study_directory) const
-  {
-    {
-      ParameterHandler defaults;
-      declare_parameters(defaults);
-      for (const auto &[entry, owner] : matrix_entries)
-        if (get(study, entry) != get(defaults, entry))
-          throw InputError("'" + entry + "' is set by the study matrix (" + owner +
-                           "); remove it from the study file");
-    }
-    StudyMatrixSettings matrix;
-    matrix.parse_parameters(study);
-    const double r3d = std::stod(get(study, "Pack/Mean radius")), r1d = std::stod(get(study, "Chain/Grain radius"));
-    const double n_spheres = std::stod(get(study, "Pack/Number of spheres"));
-    const double n_grains = std::stod(get(study, "Chain/Number of grains"));
-    const std::vector<StudyRun> matrix_runs = study_matrix(matrix, r3d, r1d);
-    const fs::path dir = fs::absolute(study_directory).lexically_normal();
-    const std::string pack_file = (dir / "pack" / "prepared_pack.h5").string();
-
-    auto new_run = [&](const Command &command, const std::string &name) {
-      PlannedRun p;
-      p.name = name;
-      p.directory = (fs::path(study_directory) / name).string();
-      p.command = &command;
-      p.prm = std::make_unique<ParameterHandler>();
-      command.declare_parameters(*p.prm);
-      copy_entries(study, *p.prm);
-      return p;
-    };
-    // Validates a run by its command before anything is written (its messages are dropped:
-    // they come again in the run's log); a 3-D run is checked on a generated pack.
-    auto validate = [&](const PlannedRun &p) {
-      std::ostringstream sink;
-      std::streambuf *saved = std::cerr.rdbuf(sink.rdbuf());
-      CommandOptions o;
-      o.check_only = true;
-      o.output_directory = p.directory;
-      try
-        {
-          if (p.needs_pack) set(*p.prm, "Pack/Prepared pack file", "");
-          p.command->run(*p.prm, o);
-          if (p.needs_pack) set(*p.prm, "Pack/Prepared pack file", pack_file);
-        }
-      catch (const std::exception &e)
-        {
-          std::cerr.rdbuf(saved);
-          throw InputError("run " + p.name + ": " + e.what());
-        }
-      std::cerr.rdbuf(saved);
-    };
-
-    std::vector<PlannedRun> runs;
-    std::vector<double> pressures_3d{0.};
-    for (const StudyRun &r : matrix_runs)
-      if (r.is_3d() && std::find(pressures_3d.begin(), pressures_3d.end(), r.pressure) == pressures_3d.end())
-        pressures_3d.push_back(r.pressure);
-    std::sort(pressures_3d.begin(), pressures_3d.end());
-    if (pressures_3d.size() > 1)
-      {
-        PlannedRun p = new_run(*aggregate_, "pack");
-        p.is_pack = true;
-        set(*p.prm, "Aggregate/Task", "prepare");
-        std::string list;
-        for (double x : pressures_3d) list += (list.empty() ? "" : ", ") + exact(x);
-        set(*p.prm, "Compaction/Pressures", list);
-        p.cost = preparation_cost(n_spheres);
-        runs.push_back(std::move(p));
-      }
-    for (const StudyRun &r : matrix_runs)
-      {
-        PlannedRun p = new_run(r.is_3d() ? *aggregate_ : *chain_, r.name());
-        p.run = r;
-        p.cost = expected_cost(r, n_spheres, n_grains);
-        ParameterHandler &q = *p.prm;
-        if (r.is_3d())
-          {
-            p.needs_pack = true;
-            set(q, "Aggregate/Task", "creep");
-            set(q, "Pack/Prepared pack file", pack_file);
-            set(q, "Pack/Grain size scaling", exact(r.radius / r3d));
-            set(q, "Creep/Temperature", exact(r.temperature));
-            set(q, "Creep/Confining pressure", exact(r.pressure));
-            set(q, "Creep/Film retardation f_r", exact(r.retardation));
-          }
-        else
-          {
-            const double s = r.radius / r1d;
-            set(q, "Chain/Loading mode", r.geometry.substr(3));
-            set(q, "Chain/Grain radius", exact(r.radius));
-            for (const char *flat : {"Chain/Initial grain-grain flat radius", "Chain/Initial grain-wall flat radius"})
-              set(q, flat, exact(s * std::stod(get(q, flat))));
-            set(q, "Conditions/Temperature", exact(r.temperature));
-            set(q, "Conditions/Pressure", exact(r.pressure));
-            set(q, "Conditions/Film retardation f_r", exact(r.retardation));
-          }
-        runs.push_back(std::move(p));
-      }
-    for (PlannedRun &p : runs)
-      {
-        validate(p);
-        p.settings = settings_of(parameters_text(*p.prm, p.command->name()));
-      }
-    return runs;
   }
 
   std::vector<StudyRecord> run_study(const std::vector<PlannedRun> &runs, MPI_Comm comm, std::ostream &log)
