@@ -58,11 +58,15 @@ namespace pscreep
       for (std::size_t i = 0; i + 1 < parts.size(); ++i) prm.leave_subsection();
     }
 
+    /// x as the shortest text that reads back as x (20e-6 -> "2e-05", not 2.0000000000000002e-05).
     std::string exact(double x)
     {
-      std::ostringstream s;
-      s << std::setprecision(17) << x;
-      return s.str();
+      for (int digits = 15;; ++digits)
+        {
+          std::ostringstream s;
+          s << std::setprecision(digits) << x;
+          if (std::stod(s.str()) == x || digits == 17) return s.str();
+        }
     }
 
     /// Every entry `to` declares gets the value `from` holds (from declares them all).

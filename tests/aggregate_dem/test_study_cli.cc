@@ -170,3 +170,40 @@ TEST(StudyCli, AFailedRunIsNamedAndDoesNotStopTheOthers)
   EXPECT_EQ(count(r.err, "finished 1d_oedometric"), 3u) << r.err;  // the chains ran
   EXPECT_NE(r.err.find("pscreep study: error: 4 of 7 failed: pack, 3d_"), std::string::npos) << r.err;
 }
+
+TEST(StudyCli, GrainSizeSeriesScalesThePackAndTheChains)
+{
+  // Radii 20 and 40 um at 873 K, 80 MPa: the 3-D run at 20 um is the reference pack scaled by
+  // s = 0.5 (same initial porosity: eqs. 5-6 leave p_c-strain unchanged), the chains get
+  // r = 20 um and flats halved; the analysis fits m from each pair.
+  const fs::path dir = "study_radii";
+  fs::remove_all(dir);
+  const auto r = run_pscreep("study " + study + " --output " + dir.string() +
+                               " --set 'Study/Geometries=3d, 1d_isostatic' --set 'Study/Temperatures='"
+                               " --set 'Study/Pressures=' --set 'Study/Mean radii=20e-6, 40e-6'",
+                             "", "study_radii");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto a = json_file(dir / "analyze/analysis.json");
+  ASSERT_EQ(a["runs"].size(), 4u);
+  const auto s20 = json_file(dir / "3d_fr1_T873_p80MPa_r20um/summary.json");
+  const auto s40 = json_file(dir / "3d_fr1_T873_p80MPa_r40um/summary.json");
+  EXPECT_EQ(s20["grain_size_scaling"], 0.5);
+  EXPECT_NEAR(s20["initial_porosity"].get<double>(), s40["initial_porosity"].get<double>(), 1e-8);
+  EXPECT_NEAR(s20["initial_box_side"].get<double>(), 0.5 * s40["initial_box_side"].get<double>(),
+              1e-10 * s40["initial_box_side"].get<double>());
+  const std::string chain = slurp((dir / "1d_isostatic_fr1_T873_p80MPa_r20um/parameters.prm").string());
+  EXPECT_NE(chain.find("set Initial grain-grain flat radius = 1.25e-06"), std::string::npos) << chain;
+  EXPECT_NE(chain.find("set Loading mode                    = isostatic"), std::string::npos) << chain;
+  std::size_t m_families = 0;
+  for (const auto &f : a["apparent_parameters"])
+    if (f["quantity"] == "m")
+      {
+        ++m_families;
+        const auto &v = f["values"][0];
+        std::cout << "MEASURED m " << f["geometry"] << ": " << v.dump() << "\n";
+        ASSERT_TRUE(v["value"].is_number()) << f.dump();
+        EXPECT_GT(v["value"].get<double>(), 0.5);  // eq. 7: between reaction (1) and diffusion (3) control
+        EXPECT_LT(v["value"].get<double>(), 3.5);
+      }
+  EXPECT_EQ(m_families, 2u) << a["apparent_parameters"].dump();
+}
