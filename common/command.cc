@@ -171,7 +171,12 @@ namespace pscreep
 
         if (dealii::Utilities::MPI::job_supports_mpi() &&
             dealii::Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD) > 1 && !command->runs_in_parallel())
-          throw InputError("'pscreep " + command->name() + "' runs on one MPI rank only (only 'calibrate' runs in parallel)");
+          {
+            std::string parallel;
+            for (const auto &c : commands)
+              if (c->runs_in_parallel()) parallel += (parallel.empty() ? "'" : ", '") + c->name() + "'";
+            throw InputError("'pscreep " + command->name() + "' runs on one MPI rank only (in parallel: " + parallel + ")");
+          }
         dealii::ParameterHandler prm;
         command->declare_parameters(prm);
         if (help)
@@ -213,6 +218,9 @@ namespace pscreep
     catch (const InputError &e)
       {
         undo_run_directory_changes();
+        // Bad input is found alike on every MPI rank: one line, from rank 0.
+        if (dealii::Utilities::MPI::job_supports_mpi() && dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) > 0)
+          return 2;
         return fail(2, e.what());
       }
     catch (const ConvergenceError &e)

@@ -1,0 +1,35 @@
+// The runs of a study (study_plan.h), each executed by its command's own run() in its own
+// directory under the study directory. Cache by settings: a directory whose
+// parameters.prm equals the planned one (comment lines aside) and whose summary.json is
+// complete is reused; one with a checkpoint resumes; any other is run again from scratch.
+// Over MPI the pending runs are handed out by expected cost, longest first; the study
+// directory is the only shared state.
+#pragma once
+
+#include "study_plan.h"
+
+#include <mpi.h>
+
+#include <memory>
+#include <ostream>
+#include <string>
+#include <vector>
+
+namespace pscreep
+{
+  enum class RunState { fresh, stale, resumable, complete };
+  enum class RunStatus { none = 0, cached = 1, computed = 2, resumed = 3, failed = 4 };
+  std::string to_string(RunStatus s);
+
+  struct StudyRecord
+  {
+    RunStatus status = RunStatus::none;
+    double seconds = 0.;
+    int rank = -1;
+  };
+
+  /// Surveys every run's directory, hands the pending runs out over the ranks of `comm`
+  /// (longest first, the pack on rank 0 first), runs them (a failed run is reported by name
+  /// in one line and does not stop the others) and gathers every run's record on every rank.
+  std::vector<StudyRecord> run_study(const std::vector<PlannedRun> &runs, MPI_Comm comm, std::ostream &log);
+}  // namespace pscreep
