@@ -54,7 +54,8 @@ namespace pscreep
     declare_entry(prm, "Iterative solver threshold", "600000", Integer(1), "unknowns",
                   "'Linear solver = auto' takes pcg above this many unknowns (3 per sphere).");
     declare_entry(prm, "Threads", "0", Integer(0, 1024), "-",
-                  "Threads for contact detection, evaluation and relaxation (0: all cores). "
+                  "Threads for contact detection, evaluation and relaxation (0: all cores; one per rank "
+                  "under mpirun with several ranks). "
                   "Results are bitwise the same for any number.");
     prm.leave_subsection();
   }

@@ -1,5 +1,6 @@
 #include "parallel.h"
 
+#include <deal.II/base/mpi.h>
 #include <deal.II/base/multithread_info.h>
 #include <deal.II/base/numbers.h>
 
@@ -13,6 +14,11 @@ namespace pscreep
     // deal.II owns TBB's process-wide limit (a tbb::global_control; when several exist, TBB
     // takes the smallest). pscreep's main sets it to one thread per MPI rank, so a limit of our
     // own could only lower it: raise it through deal.II instead.
+    // 0: all cores, but one thread per rank when several MPI ranks share the machine (a study
+    // under mpirun): more threads than cores made the runs slower, not faster.
+    const bool ranks = dealii::Utilities::MPI::job_supports_mpi() &&
+                       dealii::Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD) > 1;
+    if (n == 0 && ranks) n = 1;
     dealii::MultithreadInfo::set_thread_limit(n > 0 ? n : dealii::numbers::invalid_unsigned_int);
   }
 

@@ -8,7 +8,8 @@
 
 namespace pscreep
 {
-  /// Limits the threads of every later parallel_for (0: all cores). Process-wide.
+  /// Limits the threads of every later parallel_for (0: all cores, one per rank under mpirun
+  /// with several ranks). Process-wide.
   void set_thread_count(unsigned int n);
   /// The limit in force (all cores unless set).
   unsigned int thread_count();

@@ -200,7 +200,12 @@ TEST(Compaction, StressAndStrainControlAgree)
 {
   const Prepared &P = prepared();
   SpherePack stress = P.pack;
-  QuasiStaticEquilibrium eq(P.law, EquilibriumSettings());
+  // Newton first: both solves then converge to the minimum nearest to their (equal) starts. FIRE
+  // first may coast into a neighbouring minimum (2e-10 m away here, with forces 4e-4 N apart):
+  // an equally valid equilibrium, but not what this test compares.
+  EquilibriumSettings settings;
+  settings.newton_budget = 8;
+  QuasiStaticEquilibrium eq(P.law, settings);
   const EquilibriumReport rs = eq.solve_stress_controlled(stress, P.memory, 60e6);
   // Strain control at the box side stress control found, from the affinely scaled start.
   SpherePack strain = P.pack;
