@@ -75,7 +75,7 @@ namespace pscreep
                                          {"transition_exponent", fit.transition_exponent_error}};
     law.statistics["fitted_transition_exponent"] = fit.n_parameters == 3;
     law.statistics["log_parameter_covariance"] = fit.log_covariance;
-    law.statistics["residuals_ln_rate"] = {{"n_samples", fit.residuals.size()}, {"rms", fit.rms_residual},
+    law.statistics["residuals"] = {{"quantity", fit.residual_quantity}, {"n_samples", fit.residuals.size()}, {"rms", fit.rms_residual},
                                            {"median_abs", fit.median_abs_residual}, {"max_abs", fit.max_abs_residual}};
     law.provenance = provenance;
     return calibrated_law_file_json(law);

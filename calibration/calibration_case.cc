@@ -17,6 +17,13 @@ namespace pscreep
     return s.str();
   }
 
+  std::vector<double> ContactRunSeries::convergence() const
+  {
+    std::vector<double> c(delta_u.size());
+    for (std::size_t i = 0; i < c.size(); ++i) c[i] = delta_u[i] + elastic_approach[i] - elastic_approach.front();
+    return c;
+  }
+
   void ContactRunSeries::write(HDF5File &h5, const std::string &g) const
   {
     h5.write(g + "/time", time, "s");

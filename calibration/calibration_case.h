@@ -35,6 +35,9 @@ namespace pscreep
     double force = 0.;                     // N, N (constant)
     std::string fem_description;           // mesh and tolerances, for the provenance
 
+    /// Centre convergence since t = 0: Delta u + Delta h - Delta h(0), m (what the aggregate feels).
+    std::vector<double> convergence() const;
+
     void write(HDF5File &h5, const std::string &group) const;
     static ContactRunSeries read(const HDF5File &h5, const std::string &group);
     /// Throws InputError if the series is unusable (empty, lengths differ, rates <= 0).

@@ -1,4 +1,6 @@
-// Least-squares fit of the eq. 7 coefficients to convergence rates from the contact FEM.
+// Least-squares fit of the eq. 7 coefficients to the instantaneous dissolution rates of the
+// contact FEM (`Calibration/Fit objective = dissolution rate`; the default objective, the
+// time to reach each centre convergence, is calibration/convergence_time_fit.h).
 //
 // Unknowns: theta = (ln alpha, ln beta[, ln q]) (positivity for free); residuals in log space,
 //   r_i = ln(rate_eq7(theta; N_i, a_i, kinetics_i)) - ln(rate_i),
@@ -6,6 +8,8 @@
 // (gsl_multifit_nlinear) with the analytic Jacobian; standard errors from the covariance
 // s^2 (J^T J)^-1 with s^2 = sum r_i^2 / (n - p) (see docs/calibration.md).
 #pragma once
+
+#include "least_squares.h"
 
 #include "../common/material.h"
 #include "../laws/eq7_rate_law.h"
@@ -26,6 +30,9 @@ namespace pscreep
 
   struct Eq7FitSettings
   {
+    /// What the fit matches: the FEM's time to reach each level of centre convergence along
+    /// the aggregate's one-contact model, or its instantaneous d(Delta u)/dt at its own a.
+    enum class Objective { convergence_time, dissolution_rate } objective = Objective::convergence_time;
     bool fit_transition_exponent = false;
     // The fit starts from the default coefficients.
     double alpha_start = Eq7RateLaw::default_alpha, beta_start = Eq7RateLaw::default_beta,
@@ -42,7 +49,8 @@ namespace pscreep
     /// Covariance of (ln alpha, ln beta[, ln q]), row-major p x p.
     std::vector<double> log_covariance;
     unsigned int n_parameters = 2;
-    std::vector<double> residuals;  // ln(eq7) - ln(FEM), per sample
+    std::vector<double> residuals;  // ln(eq7) - ln(FEM) of `residual_quantity`, per sample
+    std::string residual_quantity = "ln rate";
     double rms_residual = 0., max_abs_residual = 0., median_abs_residual = 0.;
     unsigned int iterations = 0;
     std::string stop_criterion;
@@ -51,4 +59,10 @@ namespace pscreep
   /// Throws InputError for unusable data (fewer samples than parameters, rates <= 0) and
   /// ConvergenceError if the least-squares iteration fails.
   Eq7FitResult fit_eq7(const std::vector<RateSample> &samples, const Eq7FitSettings &settings);
+
+  /// Starting point (ln alpha, ln beta[, ln q]) of a fit.
+  std::vector<double> eq7_fit_start(const Eq7FitSettings &settings);
+  /// The coefficients and their standard errors (delta method) from a least-squares solution
+  /// in (ln alpha, ln beta[, ln q]).
+  Eq7FitResult eq7_fit_result(const LeastSquaresResult &solution);
 }  // namespace pscreep

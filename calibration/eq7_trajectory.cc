@@ -7,20 +7,27 @@
 
 namespace pscreep
 {
+  ContactAtConstantForce::ContactAtConstantForce(const Eq7TrajectoryCase &c, const Material &material,
+                                                 const NormalContactLaw &contact_law)
+    : law_(contact_law), contact_(FamilyContact::identical_grains(c.family, c.grain_radius)), force_(c.force)
+  {
+    require_positive("grain radius", c.grain_radius, "m");
+    require_positive("force", c.force, "N");
+    E_star_ = contact_.contact_modulus(material);
+    r_ij_ = contact_.equivalent_radius();
+    h0_initial_ = contact_.centre_distance(c.initial_flat_radius);
+    approach0_ = 0.;
+    approach0_ = state(0.).approach;
+  }
+
   Eq7Trajectory integrate_eq7_trajectory(const Eq7TrajectoryCase &c, const Material &material,
                                          const RateLaw &law, double delta_u_end,
                                          double relative_tolerance, const NormalContactLaw &contact_law)
   {
-    require_positive("grain radius", c.grain_radius, "m");
-    require_positive("force", c.force, "N");
     require_positive("Delta u end", delta_u_end, "m");
-    const FamilyContact contact = FamilyContact::identical_grains(c.family, c.grain_radius);
-    const double E_star = contact.contact_modulus(material), r_ij = contact.equivalent_radius();
-    const double h0_initial = contact.centre_distance(c.initial_flat_radius);
+    const ContactAtConstantForce contact(c, material, contact_law);
     const ContactKinetics kinetics = material.kinetics(c.temperature, c.film_retardation);
-
-    auto flat = [&](double du) { return contact.flat_radius(h0_initial - du); };
-    auto radius = [&](double du) { return contact_law.state_from_force(E_star, r_ij, flat(du), c.force).radius; };
+    auto radius = [&](double du) { return contact.state(du).radius; };
 
     CreepIntegrator::Settings s;
     s.relative_tolerance = relative_tolerance;
@@ -34,11 +41,14 @@ namespace pscreep
 
     Eq7Trajectory t;
     auto record = [&](double time, double du) {
-      const double a = radius(du);
+      const ContactState st = contact.state(du);
+      const double a = st.radius;
       t.time.push_back(time);
       t.delta_u.push_back(du);
       t.contact_radius.push_back(a);
-      t.flat_radius.push_back(flat(du));
+      t.elastic_approach.push_back(st.approach);
+      t.convergence.push_back(du + st.approach - contact.approach0());
+      t.flat_radius.push_back(contact.flat_radius(du));
       t.rate.push_back(law.convergence_rate(kinetics, c.force, a));
     };
     record(0., 0.);

@@ -22,9 +22,35 @@ namespace pscreep
     double film_retardation = 1.;
   };
 
+  /// The contact of a case at its constant force, as a function of the dissolved thickness
+  /// Delta u: the flat of the truncated caps, the contact law's state and the centre convergence.
+  class ContactAtConstantForce
+  {
+  public:
+    ContactAtConstantForce(const Eq7TrajectoryCase &c, const Material &material, const NormalContactLaw &contact_law);
+    double flat_radius(double delta_u) const { return contact_.flat_radius(h0_initial_ - delta_u); }
+    ContactState state(double delta_u) const
+    {
+      return law_.state_from_force(E_star_, r_ij_, flat_radius(delta_u), force_);
+    }
+    /// Delta u + Delta h(Delta u) - Delta h(0), m.
+    double convergence(double delta_u) const { return delta_u + state(delta_u).approach - approach0_; }
+    double approach0() const { return approach0_; }
+    /// The unloaded centre(-to-wall) distance at t = 0, m (Delta u must stay below it).
+    double initial_centre_distance() const { return h0_initial_; }
+
+  private:
+    const NormalContactLaw &law_;
+    FamilyContact contact_;
+    double force_, E_star_, r_ij_, h0_initial_, approach0_;
+  };
+
   struct Eq7Trajectory
   {
     std::vector<double> time, delta_u, contact_radius, flat_radius, rate;  // s, m, m, m, m/s
+    std::vector<double> elastic_approach;  // Delta h of the contact law at the force, m
+    /// Centre convergence since t = 0: Delta u + Delta h - Delta h(0), m.
+    std::vector<double> convergence;
   };
 
   /// Integrates until Delta u reaches `delta_u_end` (m), with the embedded integrator at

@@ -1,5 +1,7 @@
 #include "error_report.h"
 
+#include "convergence_path.h"
+
 #include "../common/hdf5_file.h"
 
 #include <algorithm>
@@ -18,8 +20,8 @@ namespace pscreep
       return v[v.size() / 2];
     }
 
-    LawComparison compare(const CalibrationCase &c, const ContactRunSeries &fem, const Material &material,
-                          const Eq7RateLaw &law, const std::vector<double> &levels,
+    LawComparison compare(const CalibrationCase &c, const ContactRunSeries &fem, const ConvergencePath &path,
+                          const Material &material, const Eq7RateLaw &law, const std::vector<double> &levels,
                           const std::vector<double> &fem_times)
     {
       LawComparison out;
@@ -39,12 +41,36 @@ namespace pscreep
         }
       out.max_abs_rate_error = worst;
       out.median_abs_rate_error = median_abs(out.relative_error);
-      out.trajectory = integrate_eq7_trajectory(c.conditions, material, law, fem.delta_u.back(), 1e-7);
+      out.trajectory = path.trajectory(law);
+      out.time_to_convergence = path.times_to_convergence(law, levels);
       for (std::size_t l = 0; l < levels.size(); ++l)
         {
-          const double t = time_to_reach(out.trajectory.time, out.trajectory.delta_u, levels[l]);
-          out.time_to_delta_u.push_back(t);
+          const double t = out.time_to_convergence[l];
           out.time_error.push_back(t > 0. && fem_times[l] > 0. ? t / fem_times[l] - 1. : std::nan(""));
+        }
+      return out;
+    }
+
+    std::vector<CaseReport> case_reports(const std::vector<CalibrationCase> &cases,
+                                         const std::vector<ContactRunSeries> &series, const Material &material,
+                                         const Eq7RateLaw &default_law, const Eq7RateLaw &calibrated_law,
+                                         const std::vector<double> &fractions)
+    {
+      std::vector<CaseReport> out;
+      for (std::size_t i = 0; i < cases.size(); ++i)
+        {
+          CaseReport c;
+          c.c = cases[i];
+          c.fem = series[i];
+          const std::vector<double> conv = c.fem.convergence();
+          std::vector<double> levels;
+          for (double f : fractions) levels.push_back(f * cases[i].conditions.grain_radius);
+          for (double l : levels)
+            c.fem_time_to_convergence.push_back(l <= conv.back() ? time_to_reach(c.fem.time, conv, l) : -1.);
+          const ConvergencePath path(c.c.conditions, material, conv.back());
+          c.default_law = compare(c.c, c.fem, path, material, default_law, levels, c.fem_time_to_convergence);
+          c.calibrated_law = compare(c.c, c.fem, path, material, calibrated_law, levels, c.fem_time_to_convergence);
+          out.push_back(std::move(c));
         }
       return out;
     }
@@ -88,83 +114,155 @@ namespace pscreep
       for (double x : v) a.push_back(std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr));
       return a;
     }
+
+    const std::vector<std::pair<std::string, const LawComparison CaseReport::*>> laws = {
+      {"eq7_default", &CaseReport::default_law}, {"eq7_calibrated", &CaseReport::calibrated_law}};
+
+    nlohmann::json cases_json(const std::vector<CaseReport> &cases)
+    {
+      nlohmann::json out = nlohmann::json::array();
+      for (const CaseReport &c : cases)
+        {
+          nlohmann::json cj = {{"id", c.c.id()},
+                               {"family", family_name(c.c.conditions.family)},
+                               {"grain_radius", c.c.conditions.grain_radius},
+                               {"force", c.c.conditions.force},
+                               {"initial_flat_radius", c.c.conditions.initial_flat_radius},
+                               {"temperature", c.c.conditions.temperature},
+                               {"film_retardation", c.c.conditions.film_retardation},
+                               {"fem_final_delta_u", c.fem.delta_u.back()},
+                               {"fem_final_convergence", c.fem.convergence().back()},
+                               {"fem_final_time", c.fem.time.back()},
+                               {"fem_time_to_convergence", finite_or_null(c.fem_time_to_convergence)}};
+          for (const auto &[name, member] : laws)
+            {
+              const LawComparison &l = c.*member;
+              cj[name] = {{"max_abs_rate_error", l.max_abs_rate_error},
+                          {"median_abs_rate_error", l.median_abs_rate_error},
+                          {"worst_at_delta_u", l.worst_delta_u},
+                          {"worst_at_contact_radius", l.worst_contact_radius},
+                          {"time_to_convergence", finite_or_null(l.time_to_convergence)},
+                          {"time_error", errors_or_null(l.time_error)}};
+            }
+          out.push_back(cj);
+        }
+      return out;
+    }
+
+    void write_cases_h5(const std::vector<CaseReport> &cases, const std::string &root, HDF5File &h5)
+    {
+      for (const CaseReport &c : cases)
+        {
+          const std::string g = root + "/" + c.c.id();
+          c.fem.write(h5, g + "/fem");
+          h5.write(g + "/fem/convergence", c.fem.convergence(), "m");
+          h5.write(g + "/fem_time_to_convergence", c.fem_time_to_convergence, "s");
+          for (const auto &[name, member] : laws)
+            {
+              const LawComparison &l = c.*member;
+              h5.write(g + "/" + name + "/rate", l.rate, "m/s");
+              h5.write(g + "/" + name + "/relative_rate_error", l.relative_error, "1");
+              h5.write(g + "/" + name + "/trajectory/time", l.trajectory.time, "s");
+              h5.write(g + "/" + name + "/trajectory/delta_u", l.trajectory.delta_u, "m");
+              h5.write(g + "/" + name + "/trajectory/convergence", l.trajectory.convergence, "m");
+              h5.write(g + "/" + name + "/trajectory/contact_radius", l.trajectory.contact_radius, "m");
+              h5.write(g + "/" + name + "/time_to_convergence", l.time_to_convergence, "s");
+            }
+          h5.write_attribute(g, "grain_radius", std::to_string(c.c.conditions.grain_radius));
+        }
+    }
+
+    std::string pct(double x)  // signed relative error
+    {
+      if (!std::isfinite(x)) return "-";
+      std::ostringstream o;
+      o << std::showpos << std::fixed << std::setprecision(1) << 100. * x << "%";
+      return o.str();
+    }
+    std::string abs_pct(double x)  // magnitude of a relative error
+    {
+      std::ostringstream o;
+      o << std::fixed << std::setprecision(1) << 100. * x << "%";
+      return o.str();
+    }
+
+    void summary_table(std::ostringstream &s, const nlohmann::json &m)
+    {
+      s << "| law | max abs time error | median abs time error | worst case (time) | max abs rate error | "
+           "median abs rate error | worst case (rate) |\n| --- | --- | --- | --- | --- | --- | --- |\n";
+      for (const auto &[name, member] : laws)
+        {
+          const auto &l = m[name];
+          auto get = [&](const char *key) { return l.contains(key) ? abs_pct(l[key].get<double>()) : "-"; };
+          s << "| " << name << " | " << get("max_abs_time_error") << " | " << get("median_abs_time_error") << " | "
+            << (l.contains("worst_time_case") ? l["worst_time_case"].get<std::string>() : "-") << " | "
+            << get("max_abs_rate_error") << " | " << get("median_abs_rate_error") << " | "
+            << l["worst_rate_case"].get<std::string>() << " |\n";
+        }
+    }
+
+    void case_tables(std::ostringstream &s, const std::vector<CaseReport> &cases, const std::vector<double> &fractions)
+    {
+      s << "Time to reach each level of total centre convergence: t_FEM, and the error of the one-contact model "
+           "(eq. 7 + Digby + cap geometry) with the default and the calibrated law.\n\n| case |";
+      for (double f : fractions) s << " t_FEM at " << f << " R [s] | default at " << f << " R | calibrated at " << f << " R |";
+      s << "\n| --- |";
+      for (std::size_t l = 0; l < 3 * fractions.size(); ++l) s << " --- |";
+      s << "\n";
+      for (const CaseReport &c : cases)
+        {
+          s << "| " << c.c.id() << " |";
+          for (std::size_t l = 0; l < fractions.size(); ++l)
+            {
+              if (c.fem_time_to_convergence[l] < 0.) s << " - |";
+              else s << " " << std::setprecision(4) << c.fem_time_to_convergence[l] << " |";
+              s << " " << pct(c.default_law.time_error[l]) << " | " << pct(c.calibrated_law.time_error[l]) << " |";
+            }
+          s << "\n";
+        }
+      s << "\nRate error (diagnostic): eq. 7 evaluated at the FEM's own stressed radius a and force N.\n\n"
+        << "| case | default: max | default: median | calibrated: max | calibrated: median | worst (calibrated) at Delta u / R |\n"
+        << "| --- | --- | --- | --- | --- | --- |\n";
+      for (const CaseReport &c : cases)
+        s << "| " << c.c.id() << " | " << abs_pct(c.default_law.max_abs_rate_error) << " | "
+          << abs_pct(c.default_law.median_abs_rate_error) << " | " << abs_pct(c.calibrated_law.max_abs_rate_error)
+          << " | " << abs_pct(c.calibrated_law.median_abs_rate_error) << " | " << std::setprecision(3)
+          << c.calibrated_law.worst_delta_u / c.c.conditions.grain_radius << " |\n";
+    }
   }  // namespace
 
-  ErrorReport make_error_report(const std::vector<CalibrationCase> &cases,
-                                const std::vector<ContactRunSeries> &series, const Material &material,
+  ErrorReport make_error_report(const std::vector<CalibrationCase> &cases, const std::vector<ContactRunSeries> &series,
+                                const std::vector<CalibrationCase> &validation_cases,
+                                const std::vector<ContactRunSeries> &validation_series, const Material &material,
                                 const Eq7RateLaw &default_law, const Eq7RateLaw &calibrated_law,
                                 const std::vector<double> &fractions)
   {
     ErrorReport r;
-    r.delta_u_fractions = fractions;
-    for (std::size_t i = 0; i < cases.size(); ++i)
-      {
-        CaseReport c;
-        c.c = cases[i];
-        c.fem = series[i];
-        std::vector<double> levels;
-        for (double f : fractions) levels.push_back(f * cases[i].conditions.grain_radius);
-        for (double l : levels) c.fem_time_to_delta_u.push_back(time_to_reach(c.fem.time, c.fem.delta_u, l));
-        c.default_law = compare(c.c, c.fem, material, default_law, levels, c.fem_time_to_delta_u);
-        c.calibrated_law = compare(c.c, c.fem, material, calibrated_law, levels, c.fem_time_to_delta_u);
-        r.cases.push_back(std::move(c));
-      }
+    r.convergence_fractions = fractions;
+    r.cases = case_reports(cases, series, material, default_law, calibrated_law, fractions);
+    r.validation = case_reports(validation_cases, validation_series, material, default_law, calibrated_law, fractions);
     return r;
   }
 
   void write_error_report_h5(const ErrorReport &r, HDF5File &h5)
   {
-    h5.write("/delta_u_fractions", r.delta_u_fractions, "1");
-    for (std::size_t i = 0; i < r.cases.size(); ++i)
-      {
-        const CaseReport &c = r.cases[i];
-        const std::string g = "/cases/" + c.c.id();
-        c.fem.write(h5, g + "/fem");
-        h5.write(g + "/fem_time_to_delta_u", c.fem_time_to_delta_u, "s");
-        for (const auto &[name, l] : {std::pair<std::string, const LawComparison *>{"eq7_default", &c.default_law},
-                                      {"eq7_calibrated", &c.calibrated_law}})
-          {
-            h5.write(g + "/" + name + "/rate", l->rate, "m/s");
-            h5.write(g + "/" + name + "/relative_rate_error", l->relative_error, "1");
-            h5.write(g + "/" + name + "/trajectory/time", l->trajectory.time, "s");
-            h5.write(g + "/" + name + "/trajectory/delta_u", l->trajectory.delta_u, "m");
-            h5.write(g + "/" + name + "/trajectory/contact_radius", l->trajectory.contact_radius, "m");
-            h5.write(g + "/" + name + "/time_to_delta_u", l->time_to_delta_u, "s");
-          }
-        h5.write_attribute(g, "grain_radius", std::to_string(c.c.conditions.grain_radius));
-      }
+    h5.write("/convergence_fractions", r.convergence_fractions, "1");
+    write_cases_h5(r.cases, "/cases", h5);
+    write_cases_h5(r.validation, "/validation_cases", h5);
   }
 
   nlohmann::json error_report_summary(const ErrorReport &r)
   {
     nlohmann::json j;
-    j["delta_u_fractions_of_R"] = r.delta_u_fractions;
+    j["convergence_fractions_of_R"] = r.convergence_fractions;
     j["matrix"] = {{"eq7_default", law_summary(r.cases, false)}, {"eq7_calibrated", law_summary(r.cases, true)}};
-    nlohmann::json cases = nlohmann::json::array();
-    for (const CaseReport &c : r.cases)
-      {
-        nlohmann::json cj = {{"id", c.c.id()},
-                             {"family", family_name(c.c.conditions.family)},
-                             {"grain_radius", c.c.conditions.grain_radius},
-                             {"force", c.c.conditions.force},
-                             {"initial_flat_radius", c.c.conditions.initial_flat_radius},
-                             {"temperature", c.c.conditions.temperature},
-                             {"film_retardation", c.c.conditions.film_retardation},
-                             {"fem_final_delta_u", c.fem.delta_u.back()},
-                             {"fem_final_time", c.fem.time.back()},
-                             {"fem_time_to_delta_u", finite_or_null(c.fem_time_to_delta_u)}};
-        for (const auto &[name, l] : {std::pair<std::string, const LawComparison *>{"eq7_default", &c.default_law},
-                                      {"eq7_calibrated", &c.calibrated_law}})
-          cj[name] = {{"max_abs_rate_error", l->max_abs_rate_error},
-                      {"median_abs_rate_error", l->median_abs_rate_error},
-                      {"worst_at_delta_u", l->worst_delta_u},
-                      {"worst_at_contact_radius", l->worst_contact_radius},
-                      {"time_to_delta_u", finite_or_null(l->time_to_delta_u)},
-                      {"time_error", errors_or_null(l->time_error)}};
-        cases.push_back(cj);
-      }
-    j["cases"] = cases;
-    j["units"] = {{"time", "s"}, {"delta_u", "m"}, {"contact_radius", "m"}, {"errors", "relative (eq7/FEM - 1)"}};
+    if (!r.validation.empty())
+      j["validation"] = {{"eq7_default", law_summary(r.validation, false)},
+                         {"eq7_calibrated", law_summary(r.validation, true)}};
+    j["cases"] = cases_json(r.cases);
+    j["validation_cases"] = cases_json(r.validation);
+    j["units"] = {{"time", "s"}, {"convergence", "m"}, {"delta_u", "m"}, {"contact_radius", "m"},
+                  {"errors", "relative (eq7/FEM - 1)"}};
     return j;
   }
 
@@ -172,61 +270,28 @@ namespace pscreep
                                     const std::string &default_law, const std::string &calibrated_law)
   {
     std::ostringstream s;
-    auto pct = [](double x) {  // signed relative error
-      std::ostringstream o;
-      if (!std::isfinite(x)) return std::string("-");
-      o << std::showpos << std::fixed << std::setprecision(1) << 100. * x << "%";
-      return o.str();
-    };
-    auto abs_pct = [](double x) {  // magnitude of a relative error
-      std::ostringstream o;
-      o << std::fixed << std::setprecision(1) << 100. * x << "%";
-      return o.str();
-    };
     s << "# Eq. 7 error report\n\n"
-      << "How far the approximate one-contact law (eq. 7) is from the finite-element contact.\n"
-      << "Errors are relative: eq. 7 / FEM - 1 (positive: eq. 7 too fast). How to read this report: docs/calibration.md.\n\n"
+      << "How far the aggregate's one-contact model (eq. 7 + Digby + cap geometry) is from the finite-element "
+         "contact. Errors are relative: model / FEM - 1 (a positive time error: the model is late). How to read "
+         "this report: docs/calibration.md.\n\n"
       << "- default law: " << default_law << "\n- calibrated law: " << calibrated_law << "\n\n"
-      << "## Summary over the matrix (" << r.cases.size() << " cases)\n\n"
-      << "| law | max abs rate error | median abs rate error | worst case (rate) | max abs time error | worst case (time) |\n"
-      << "| --- | --- | --- | --- | --- | --- |\n";
-    for (const char *name : {"eq7_default", "eq7_calibrated"})
+      << "## Summary over the fitted matrix (" << r.cases.size() << " cases)\n\n";
+    summary_table(s, summary["matrix"]);
+    if (!r.validation.empty())
       {
-        const auto &m = summary["matrix"][name];
-        s << "| " << name << " | " << abs_pct(m["max_abs_rate_error"].get<double>()) << " | "
-          << abs_pct(m["median_abs_rate_error"].get<double>()) << " | " << m["worst_rate_case"].get<std::string>() << " | "
-          << (m.contains("max_abs_time_error") ? abs_pct(m["max_abs_time_error"].get<double>()) : "-") << " | "
-          << (m.contains("worst_time_case") ? m["worst_time_case"].get<std::string>() : "-") << " |\n";
+        s << "\n## Summary over the held-out validation cases (" << r.validation.size() << " cases, never fitted)\n\n";
+        summary_table(s, summary["validation"]);
       }
-    s << "\n## Rate error per case\n\nEq. 7 evaluated at the FEM's own stressed radius a and force N.\n\n"
-      << "| case | default: max | default: median | calibrated: max | calibrated: median | worst (calibrated) at Delta u / R |\n"
-      << "| --- | --- | --- | --- | --- | --- |\n";
-    for (const CaseReport &c : r.cases)
-      s << "| " << c.c.id() << " | " << abs_pct(c.default_law.max_abs_rate_error) << " | "
-        << abs_pct(c.default_law.median_abs_rate_error) << " | " << abs_pct(c.calibrated_law.max_abs_rate_error) << " | "
-        << abs_pct(c.calibrated_law.median_abs_rate_error) << " | " << std::setprecision(3)
-        << c.calibrated_law.worst_delta_u / c.c.conditions.grain_radius << " |\n";
-    s << "\n## Time to reach Delta u (trajectory error)\n\n"
-      << "Eq. 7 + Digby + cap geometry integrated alone, against the FEM. Entries: t_FEM [s] / error of eq. 7 default / calibrated.\n\n| case |";
-    for (double f : r.delta_u_fractions) s << " Delta u = " << f << " R |";
-    s << "\n| --- |";
-    for (std::size_t l = 0; l < r.delta_u_fractions.size(); ++l) s << " --- |";
-    s << "\n";
-    for (const CaseReport &c : r.cases)
+    s << "\n## Fitted cases\n\n";
+    case_tables(s, r.cases, r.convergence_fractions);
+    if (!r.validation.empty())
       {
-        s << "| " << c.c.id() << " |";
-        for (std::size_t l = 0; l < r.delta_u_fractions.size(); ++l)
-          {
-            if (c.fem_time_to_delta_u[l] < 0.) s << " not reached |";
-            else
-              s << " " << std::setprecision(3) << std::scientific << c.fem_time_to_delta_u[l] << std::defaultfloat
-                << " / " << pct(c.default_law.time_error[l]) << " / " << pct(c.calibrated_law.time_error[l]) << " |";
-          }
-        s << "\n";
+        s << "\n## Held-out validation cases\n\n";
+        case_tables(s, r.validation, r.convergence_fractions);
       }
     s << "\n## Figures\n\n"
-      << "![rate error vs Delta u](rate_error_vs_delta_u.png)\n\n![rate error vs a](rate_error_vs_a.png)\n\n"
-      << "![Delta u(t)](trajectories.png)\n";
+      << "![time error vs convergence](time_error_vs_convergence.png)\n\n"
+      << "![rate error vs a](rate_error_vs_a.png)\n\n![rate error vs Delta u](rate_error_vs_delta_u.png)\n";
     return s.str();
   }
 }  // namespace pscreep

@@ -2,6 +2,7 @@
 
 #include "error_report.h"
 
+#include "../common/input_error.h"
 #include "../common/installation.h"
 #include "../common/run_directory.h"
 
@@ -15,8 +16,13 @@ namespace pscreep
                                     const std::vector<ContactRunSeries> &series, const Eq7RateLaw &calibrated_law)
   {
     const Eq7RateLaw default_law;
-    const ErrorReport report = make_error_report(settings.cases, series, settings.material, default_law,
-                                                 calibrated_law, settings.report_delta_u_fractions);
+    const std::size_t n = settings.cases.size();
+    if (series.size() != n + settings.validation_cases.size())
+      throw InputError("error report: " + std::to_string(series.size()) + " FEM series for " +
+                       std::to_string(n + settings.validation_cases.size()) + " cases");
+    const ErrorReport report = make_error_report(
+      settings.cases, {series.begin(), series.begin() + n}, settings.validation_cases, {series.begin() + n, series.end()},
+      settings.material, default_law, calibrated_law, settings.report_convergence_fractions);
     RunDirectory out(directory, "report");
     out.write_results([&](HDF5File &h5) { write_error_report_h5(report, h5); }, "report.h5");
     nlohmann::json summary = error_report_summary(report);

@@ -6,8 +6,10 @@
 
 #include <deal.II/base/mpi.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
+#include <numeric>
 #include <sstream>
 
 namespace pscreep
@@ -17,6 +19,27 @@ namespace pscreep
   std::string case_file(const std::string &dir, const CalibrationCase &c)
   {
     return (fs::path(dir) / (c.id() + ".h5")).string();
+  }
+
+  double expected_case_cost(const CalibrationCase &c)
+  {
+    return c.conditions.family == ContactFamily::grain_wall ? 5. : 1.;
+  }
+
+  std::vector<unsigned int> assign_longest_first(const std::vector<double> &costs, unsigned int n_ranks)
+  {
+    std::vector<std::size_t> order(costs.size());
+    std::iota(order.begin(), order.end(), 0);
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return costs[a] > costs[b]; });
+    std::vector<double> load(std::max(n_ranks, 1u), 0.);
+    std::vector<unsigned int> rank(costs.size(), 0);
+    for (std::size_t i : order)
+      {
+        const auto least = std::min_element(load.begin(), load.end());  // the first of equal loads
+        rank[i] = static_cast<unsigned int>(least - load.begin());
+        *least += costs[i];
+      }
+    return rank;
   }
 
   namespace
@@ -61,12 +84,26 @@ namespace pscreep
     if (rank == 0) fs::create_directories(dir);
     MPI_Barrier(comm);
 
+    // Rank 0 looks at the cache once, so that every rank hands out the same assignment; a
+    // cached case costs nothing.
+    std::vector<int> is_cached(cases.size(), 0);
+    if (rank == 0)
+      for (std::size_t i = 0; i < cases.size(); ++i) is_cached[i] = cached(case_file(dir, cases[i]), fem_key) ? 1 : 0;
+    if (!cases.empty()) MPI_Bcast(is_cached.data(), static_cast<int>(cases.size()), MPI_INT, 0, comm);
+    std::vector<double> costs(cases.size());
+    for (std::size_t i = 0; i < cases.size(); ++i) costs[i] = is_cached[i] ? 0. : expected_case_cost(cases[i]);
+    const std::vector<unsigned int> owner = assign_longest_first(costs, size);
+    std::vector<std::size_t> order(cases.size());
+    std::iota(order.begin(), order.end(), 0);
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return costs[a] > costs[b]; });
+
     unsigned int computed = 0, reused = 0, failed = 0;
     std::string first_failure;
-    for (std::size_t i = rank; i < cases.size(); i += size)
+    for (std::size_t i : order)
       {
+        if (owner[i] != rank) continue;
         const std::string file = case_file(dir, cases[i]);
-        if (cached(file, fem_key))
+        if (is_cached[i])
           {
             ++reused;
             continue;

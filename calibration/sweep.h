@@ -1,7 +1,8 @@
 // The calibration sweep: every case of the matrix is one contact evolution, cached as one
 // HDF5 file in the sweep's directory so that re-fitting and re-reporting never re-run the FEM
-// and a killed sweep resumes where it stopped. Cases are distributed round-robin over the MPI
-// ranks (mpirun -np P pscreep calibrate ...); each rank writes only its own case files.
+// and a killed sweep resumes where it stopped. Cases are handed out to the MPI ranks by their
+// expected cost, longest first (mpirun -np P pscreep calibrate ...); each rank writes only its
+// own case files, and no result depends on the number of ranks.
 #pragma once
 
 #include "calibration_case.h"
@@ -32,4 +33,13 @@ namespace pscreep
                                                   const std::string &cache_directory);
 
   std::string case_file(const std::string &cache_directory, const CalibrationCase &c);
+
+  /// Expected wall time of a case's FEM evolution, relative to a grain-grain case: a
+  /// grain-wall case costs 5x (measured: 7-8 s against 1-1.5 s at the same R, N, T and f_r;
+  /// its contact is larger and its mesh finer). The other conditions are not modelled.
+  double expected_case_cost(const CalibrationCase &c);
+  /// Longest processing time first: the cases in order of decreasing cost (ties: list order),
+  /// each to the rank with the least total cost so far (ties: the lowest rank). Returns the rank
+  /// of every case.
+  std::vector<unsigned int> assign_longest_first(const std::vector<double> &costs, unsigned int n_ranks);
 }  // namespace pscreep

@@ -4,7 +4,8 @@
 usage: plot_eq7_report.py REPORT_DIR
 
 Reads REPORT_DIR/report.h5 and REPORT_DIR/summary.json (written by `pscreep report`) and
-writes rate_error_vs_delta_u.png, rate_error_vs_a.png, trajectories.png and report.html.
+writes time_error_vs_convergence.png, rate_error_vs_a.png, rate_error_vs_delta_u.png and
+report.html. Fitted cases are solid lines, held-out validation cases dashed.
 """
 import html
 import json
@@ -18,6 +19,8 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
+LAWS = ("eq7_default", "eq7_calibrated")
+
 
 def pct(x):
     return "-" if x is None else f"{100 * x:+.1f}%"
@@ -27,81 +30,110 @@ def abs_pct(x):
     return "-" if x is None else f"{100 * x:.1f}%"
 
 
+def groups(f):
+    """(group, case id, line style) of every fitted and held-out case."""
+    out = []
+    for root, style in (("cases", "-"), ("validation_cases", "--")):
+        if root in f:
+            out += [(f[root][c], c, style) for c in f[root].keys()]
+    return out
+
+
+def time_error(g, law):
+    """Along the FEM's convergence: t_model(c) / t_FEM(c) - 1."""
+    c_fem, t_fem = g["fem"]["convergence"][:], g["fem"]["time"][:]
+    c_mod, t_mod = g[law]["trajectory"]["convergence"][:], g[law]["trajectory"]["time"][:]
+    keep = (t_fem > 0) & (c_fem > 0.01 * c_fem[-1]) & (c_fem <= c_mod[-1])
+    c_mod = np.maximum.accumulate(c_mod)
+    return c_fem[keep], np.interp(c_fem[keep], c_mod, t_mod) / t_fem[keep] - 1
+
+
+def figures(f, report_dir):
+    cases = groups(f)
+    colors = plt.cm.viridis(np.linspace(0, 0.9, max(len(cases), 1)))
+    fig, axes = plt.subplots(1, 2, figsize=(11, 4.2), sharey=True)
+    for ax, law in zip(axes, LAWS):
+        for (g, name, style), col in zip(cases, colors):
+            R = float(g.attrs["grain_radius"])
+            c, e = time_error(g, law)
+            ax.plot(c / R, 100 * e, color=col, ls=style, label=name)
+        ax.axhline(0, color="k", lw=0.5)
+        ax.set_xscale("log")
+        ax.set_xlabel("total centre convergence / R")
+        ax.set_title(law.replace("_", " "))
+        ax.grid(alpha=0.3)
+    axes[0].set_ylabel("time to reach it: model / FEM - 1  [%]")
+    axes[1].legend(fontsize=6, loc="best")
+    fig.tight_layout()
+    fig.savefig(os.path.join(report_dir, "time_error_vs_convergence.png"), dpi=110)
+    plt.close(fig)
+
+    for xname, fname, xlabel in (("contact_radius", "rate_error_vs_a.png", r"$a / R$"),
+                                 ("delta_u", "rate_error_vs_delta_u.png", r"$\Delta u / R$")):
+        fig, axes = plt.subplots(1, 2, figsize=(11, 4.2), sharey=True)
+        for ax, law in zip(axes, LAWS):
+            for (g, name, style), col in zip(cases, colors):
+                R = float(g.attrs["grain_radius"])
+                x = g["fem"][xname][:] / R
+                ax.plot(x[1:], 100 * g[law]["relative_rate_error"][1:], color=col, ls=style, label=name)
+            ax.axhline(0, color="k", lw=0.5)
+            ax.set_xscale("log")
+            ax.set_xlabel(xlabel)
+            ax.set_title(law.replace("_", " ") + " (at the FEM's a and N)")
+            ax.grid(alpha=0.3)
+        axes[0].set_ylabel("eq. 7 rate / FEM rate - 1  [%]")
+        axes[1].legend(fontsize=6, loc="best")
+        fig.tight_layout()
+        fig.savefig(os.path.join(report_dir, fname), dpi=110)
+        plt.close(fig)
+
+
+def summary_table(m):
+    rows = []
+    for law in LAWS:
+        s = m[law]
+        rows.append(f"<tr><td>{law}</td><td>{abs_pct(s.get('max_abs_time_error'))}</td>"
+                    f"<td>{abs_pct(s.get('median_abs_time_error'))}</td>"
+                    f"<td>{html.escape(s.get('worst_time_case', '-'))}</td><td>{abs_pct(s['max_abs_rate_error'])}</td>"
+                    f"<td>{abs_pct(s['median_abs_rate_error'])}</td><td>{html.escape(s['worst_rate_case'])}</td></tr>")
+    return ("<table><tr><th>law</th><th>max |time error|</th><th>median |time error|</th><th>worst case (time)</th>"
+            "<th>max |rate error|</th><th>median |rate error|</th><th>worst case (rate)</th></tr>"
+            + "".join(rows) + "</table>")
+
+
+def case_table(cases, levels):
+    head = "".join(f"<th>t_FEM at {x} R [s]</th><th>default at {x} R</th><th>calibrated at {x} R</th>" for x in levels)
+    rows = []
+    for c in cases:
+        cells = ""
+        for t, d, k in zip(c["fem_time_to_convergence"], c["eq7_default"]["time_error"], c["eq7_calibrated"]["time_error"]):
+            cells += f"<td>{'-' if t is None else f'{t:.4g}'}</td><td>{pct(d)}</td><td>{pct(k)}</td>"
+        rows.append(f"<tr><td>{html.escape(c['id'])}</td>{cells}</tr>")
+    return f"<table><tr><th>case</th>{head}</tr>{''.join(rows)}</table>"
+
+
 def main(report_dir):
     summary = json.load(open(os.path.join(report_dir, "summary.json")))
     with h5py.File(os.path.join(report_dir, "report.h5"), "r") as f:
-        cases = list(f["cases"].keys())
-        colors = plt.cm.viridis(np.linspace(0, 0.9, max(len(cases), 1)))
-
-        for xname, fname, xlabel in (("delta_u", "rate_error_vs_delta_u.png", r"$\Delta u / R$"),
-                                     ("contact_radius", "rate_error_vs_a.png", r"$a / R$")):
-            fig, axes = plt.subplots(1, 2, figsize=(11, 4.2), sharey=True)
-            for ax, law in zip(axes, ("eq7_default", "eq7_calibrated")):
-                for c, col in zip(cases, colors):
-                    g = f["cases"][c]
-                    R = float(g.attrs["grain_radius"])
-                    x = g["fem"][xname][:] / R
-                    err = g[law]["relative_rate_error"][:]
-                    ax.plot(x[1:], 100 * err[1:], color=col, label=c)
-                ax.axhline(0, color="k", lw=0.5)
-                ax.set_xscale("log")
-                ax.set_xlabel(xlabel)
-                ax.set_title(law.replace("_", " "))
-                ax.grid(alpha=0.3)
-            axes[0].set_ylabel("eq. 7 rate / FEM rate - 1  [%]")
-            axes[1].legend(fontsize=6, loc="best")
-            fig.tight_layout()
-            fig.savefig(os.path.join(report_dir, fname), dpi=110)
-            plt.close(fig)
-
-        fig, ax = plt.subplots(figsize=(7, 4.5))
-        for c, col in zip(cases, colors):
-            g = f["cases"][c]
-            R = float(g.attrs["grain_radius"])
-            ax.loglog(g["fem"]["time"][1:], g["fem"]["delta_u"][1:] / R, color=col, lw=2, label=c + " FEM")
-            ax.loglog(g["eq7_default"]["trajectory"]["time"][1:], g["eq7_default"]["trajectory"]["delta_u"][1:] / R,
-                      color=col, ls=":")
-            ax.loglog(g["eq7_calibrated"]["trajectory"]["time"][1:],
-                      g["eq7_calibrated"]["trajectory"]["delta_u"][1:] / R, color=col, ls="--")
-        ax.set_xlabel("t [s]")
-        ax.set_ylabel(r"$\Delta u / R$")
-        ax.set_title("FEM (solid), eq. 7 default (dotted), calibrated (dashed)")
-        ax.grid(alpha=0.3, which="both")
-        ax.legend(fontsize=6)
-        fig.tight_layout()
-        fig.savefig(os.path.join(report_dir, "trajectories.png"), dpi=110)
-        plt.close(fig)
-
-    rows = []
-    for law in ("eq7_default", "eq7_calibrated"):
-        m = summary["matrix"][law]
-        rows.append(f"<tr><td>{law}</td><td>{abs_pct(m['max_abs_rate_error'])}</td><td>{abs_pct(m['median_abs_rate_error'])}</td>"
-                    f"<td>{html.escape(m['worst_rate_case'])}</td><td>{abs_pct(m.get('max_abs_time_error'))}</td>"
-                    f"<td>{html.escape(m.get('worst_time_case', '-'))}</td></tr>")
-    case_rows = []
-    for c in summary["cases"]:
-        d, k = c["eq7_default"], c["eq7_calibrated"]
-        times = " ".join(f"{pct(e)}/{pct(g)}" for e, g in zip(d["time_error"], k["time_error"]))
-        case_rows.append(f"<tr><td>{html.escape(c['id'])}</td><td>{abs_pct(d['max_abs_rate_error'])}</td>"
-                         f"<td>{abs_pct(k['max_abs_rate_error'])}</td><td>{abs_pct(k['median_abs_rate_error'])}</td>"
-                         f"<td>{times}</td></tr>")
-    levels = ", ".join(str(x) for x in summary["delta_u_fractions_of_R"])
+        figures(f, report_dir)
+    levels = summary["convergence_fractions_of_R"]
+    validation = ""
+    if "validation" in summary:
+        validation = (f"<h2>Summary over the held-out validation cases (never fitted)</h2>{summary_table(summary['validation'])}"
+                      f"<h2>Held-out validation cases</h2>{case_table(summary['validation_cases'], levels)}")
     page = f"""<!DOCTYPE html><html><head><meta charset="utf-8"><title>Eq. 7 error report</title>
-<style>body{{font-family:sans-serif;max-width:1100px;margin:auto}}table{{border-collapse:collapse}}
+<style>body{{font-family:sans-serif;max-width:1200px;margin:auto}}table{{border-collapse:collapse}}
 td,th{{border:1px solid #aaa;padding:3px 8px;font-size:13px}}</style></head><body>
 <h1>Eq. 7 error report</h1>
-<p>Relative errors, eq. 7 / FEM - 1 (positive: eq. 7 too fast). Default law: {html.escape(summary.get('default_law', ''))}.
+<p>The aggregate's one-contact model (eq. 7 + Digby + cap geometry) against the contact FEM: relative errors,
+model / FEM - 1 (a positive time error: the model is late). Default law: {html.escape(summary.get('default_law', ''))}.
 Calibrated law: {html.escape(summary.get('calibrated_law', ''))}.</p>
-<h2>Summary over the matrix</h2>
-<table><tr><th>law</th><th>max |rate error|</th><th>median |rate error|</th><th>worst case</th>
-<th>max |time error|</th><th>worst case (time)</th></tr>{''.join(rows)}</table>
-<h2>Per case</h2>
-<p>Time errors at Delta u / R = {levels} (default/calibrated).</p>
-<table><tr><th>case</th><th>default max</th><th>calibrated max</th><th>calibrated median</th><th>time errors</th></tr>
-{''.join(case_rows)}</table>
+<h2>Summary over the fitted matrix</h2>{summary_table(summary['matrix'])}
+<h2>Fitted cases: time to reach each level of total centre convergence</h2>{case_table(summary['cases'], levels)}
+{validation}
 <h2>Figures</h2>
-<img src="rate_error_vs_delta_u.png" width="100%"><img src="rate_error_vs_a.png" width="100%">
-<img src="trajectories.png" width="70%">
+<img src="time_error_vs_convergence.png" width="100%"><img src="rate_error_vs_a.png" width="100%">
+<img src="rate_error_vs_delta_u.png" width="100%">
 </body></html>"""
     tmp = os.path.join(report_dir, "report.html.tmp")
     with open(tmp, "w") as out:

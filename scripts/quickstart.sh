@@ -12,7 +12,7 @@ P=./build/bin/pscreep
 echo "== 1. pscreep calibrate (small matrix)"
 $P calibrate examples/calibration_quartz.prm --output output-quickstart/calibration \
    --set "Calibration/Contact families=grain-grain" --set "Calibration/Temperatures=873" \
-   --set "Time stepping/Stop Delta u=0.02" --set "Report/Delta u levels=0.005, 0.01, 0.02"
+   --set "Time stepping/Stop Delta u=0.02" --set "Report/Convergence levels=0.005, 0.01, 0.02"
 echo "== 2. pscreep chain with the calibrated law"
 $P chain examples/chain_oedometric.prm --output output-quickstart/chain_calibrated \
    --set "Rate law/Coefficients file=output-quickstart/calibration/calibrated_law.json"

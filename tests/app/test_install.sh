@@ -16,11 +16,11 @@ cd "$work"
 "$pscreep" calibrate "$work/moved/share/pscreep/examples/calibration_quartz.prm" \
   --set "Calibration/Contact families=grain-grain" --set "Calibration/Temperatures=873" \
   --set "Calibration/Samples per case=8" --set "Time stepping/Stop Delta u=0.002" \
-  --set "Report/Delta u levels=0.001, 0.002" --set "Mesh/Elements per contact radius=12" \
+  --set "Report/Convergence levels=0.001, 0.002" --set "Mesh/Elements per contact radius=12" \
   --output cal 2> calibrate.log || { cat calibrate.log; exit 1; }
 test -f cal/calibrated_law.json
 "$pscreep" report cal --output rep 2> report.log || { cat report.log; exit 1; }
-for f in report.md summary.json report.html rate_error_vs_a.png rate_error_vs_delta_u.png trajectories.png; do
+for f in report.md summary.json report.html rate_error_vs_a.png rate_error_vs_delta_u.png time_error_vs_convergence.png; do
   test -s "rep/$f" || { echo "missing rep/$f"; cat report.log; exit 1; }
 done
 if grep -q warning report.log; then cat report.log; exit 1; fi

@@ -1,5 +1,6 @@
 // A stand-in for the contact FEM in the calibration tests: eq. 7 with known coefficients
-// integrated along the Digby/cap geometry, so that fits and reports have a known answer.
+// integrated along the Digby/cap geometry (with Digby's elastic approach, so that its centre
+// convergence is the model's), so that fits and reports have a known answer.
 #pragma once
 
 #include "../../calibration/calibration_case.h"
@@ -21,7 +22,7 @@ namespace pscreep_test
     s.delta_u = t.delta_u;
     s.contact_radius = t.contact_radius;
     s.flat_radius = t.flat_radius;
-    s.elastic_approach.assign(t.time.size(), 0.);
+    s.elastic_approach = t.elastic_approach;
     s.dissolution_rate = t.rate;
     s.mean_dissolution_rate = t.rate;
     s.force = c.conditions.force;

@@ -1,6 +1,7 @@
 // `pscreep calibrate` end to end on a tiny matrix with the real contact FEM (2 cases to
-// Delta u = 0.005 R): the law file and the report; resume from the cache; `pscreep report`;
-// a chain run that uses the law; bad input; and the same sweep under mpirun -np 2.
+// Delta u = 0.005 R, and one held-out validation case set with --set): the law file and the
+// report; resume from the cache; `pscreep report`; a chain run that uses the law; bad input;
+// and the same sweep (without the validation case) under mpirun -np 2.
 #include "../cli_helpers.h"
 
 #include <nlohmann/json.hpp>
@@ -21,8 +22,10 @@ namespace
 
   const std::string tiny = std::string(PSCREEP_SOURCE_DIR) + "/examples/calibration_quartz.prm" +
                            " --set 'Calibration/Contact families=grain-grain' --set 'Calibration/Temperatures=873'" +
-                           " --set 'Time stepping/Stop Delta u=0.005' --set 'Report/Delta u levels=0.002, 0.005'" +
+                           " --set 'Time stepping/Stop Delta u=0.005' --set 'Report/Convergence levels=0.002, 0.005'" +
                            " --set 'Calibration/Samples per case=15'";
+
+  const std::string validated = tiny + " --set 'Validation/Film retardations=0.01'";
 
   nlohmann::json json_of(const std::string &file) { return nlohmann::json::parse(std::ifstream(file)); }
 }  // namespace
@@ -30,25 +33,37 @@ namespace
 TEST(CalibrateCli, TinyMatrixLawReportAndUse)
 {
   fs::remove_all("cal_tiny");
-  Result r = run("", "calibrate " + tiny + " --output cal_tiny");
+  Result r = run("", "calibrate " + validated + " --output cal_tiny");
   ASSERT_EQ(r.status, 0) << r.err;
   const auto law = json_of("cal_tiny/calibrated_law.json");
+  EXPECT_EQ(law["provenance"]["objective"], "convergence time");
+  EXPECT_EQ(law["provenance"]["validation_cases"], nlohmann::json::array({"gg_R4e-05_N0.5_a00_T873_fr0.01"}));
   EXPECT_GT(law["coefficients"]["alpha"].get<double>(), 0.);
   EXPECT_GT(law["standard_errors"]["beta"].get<double>(), 0.);
   EXPECT_EQ(law["validity"]["temperature"][0], 873.);
   EXPECT_EQ(law["provenance"]["cases"].size(), 2u);
   const auto summary = json_of("cal_tiny/summary.json");
-  EXPECT_EQ(summary["cases_computed"], 2);
-  // the calibrated law fits the FEM better than the default law
-  EXPECT_LT(summary["report"]["eq7_calibrated"]["median_abs_rate_error"].get<double>(),
-            summary["report"]["eq7_default"]["median_abs_rate_error"].get<double>());
+  EXPECT_EQ(summary["cases_computed"], 3);
+  EXPECT_EQ(summary["validation_cases"], 1);
+  EXPECT_EQ(summary["residuals"]["quantity"], "ln time to convergence level");
+  // the held-out case is reported apart, with the same per-law fields, on total convergence
+  const auto report = json_of("cal_tiny/report/summary.json");
+  for (const char *key : {"max_abs_time_error", "median_abs_time_error", "worst_time_case", "max_abs_rate_error"})
+    EXPECT_TRUE(report["validation"]["eq7_calibrated"].contains(key)) << key;
+  EXPECT_EQ(report["validation"]["eq7_calibrated"]["worst_time_case"], "gg_R4e-05_N0.5_a00_T873_fr0.01");
+  EXPECT_EQ(report["validation_cases"].size(), 1u);
+  EXPECT_EQ(report["cases"].size(), 2u);
+  EXPECT_TRUE(fs::exists("cal_tiny/cases/gg_R4e-05_N0.5_a00_T873_fr0.01.h5"));
+  // the calibrated law reaches the convergence levels closer to the FEM than the default law
+  EXPECT_LT(summary["report"]["eq7_calibrated"]["median_abs_time_error"].get<double>(),
+            summary["report"]["eq7_default"]["median_abs_time_error"].get<double>());
   EXPECT_TRUE(fs::exists("cal_tiny/report/report.md"));
   EXPECT_TRUE(fs::exists("cal_tiny/cases/gg_R4e-05_N0.5_a00_T873_fr1.h5"));
 
   // resume: everything from the cache
-  r = run("", "calibrate " + tiny + " --output cal_tiny");
+  r = run("", "calibrate " + validated + " --output cal_tiny");
   ASSERT_EQ(r.status, 0) << r.err;
-  EXPECT_EQ(json_of("cal_tiny/summary.json")["cases_cached"], 2);
+  EXPECT_EQ(json_of("cal_tiny/summary.json")["cases_cached"], 3);
   EXPECT_EQ(json_of("cal_tiny/calibrated_law.json")["coefficients"], law["coefficients"]);
 
   // report again, into another directory
@@ -56,6 +71,7 @@ TEST(CalibrateCli, TinyMatrixLawReportAndUse)
   r = run("", "report cal_tiny --output cal_report");
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(json_of("cal_report/summary.json")["cases"].size(), 2u);
+  EXPECT_EQ(json_of("cal_report/summary.json")["validation_cases"].size(), 1u);
 
   // a chain run with the law: recorded, and warned about the grain radius outside the range
   fs::remove_all("cal_chain");
@@ -96,6 +112,7 @@ TEST(CalibrateCli, MpirunTwoRanks)
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.err.find("[rank 1]"), std::string::npos) << r.err;
   const auto law = json_of("cal_mpi/calibrated_law.json");
-  if (fs::exists("cal_tiny/calibrated_law.json"))  // same cases, same fit, on 1 or 2 ranks
+  // same cases, same fit, on 1 or 2 ranks (and the held-out case of cal_tiny changed nothing)
+  if (fs::exists("cal_tiny/calibrated_law.json"))
     EXPECT_EQ(law["coefficients"], json_of("cal_tiny/calibrated_law.json")["coefficients"]);
 }

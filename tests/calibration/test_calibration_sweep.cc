@@ -10,6 +10,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <sstream>
 
@@ -112,6 +113,30 @@ TEST(CalibrationSweep, RateOfChange)
   const std::vector<double> tu{0., 1., 2., 3.}, yq{0., 1., 4., 9.};
   EXPECT_DOUBLE_EQ(rate_of_change(tu, yq)[1], 2.);
   EXPECT_DOUBLE_EQ(rate_of_change(tu, yq)[2], 4.);
+}
+
+TEST(CalibrationSweep, LongestFirstHandOut)
+{
+  // Two grain-wall and two grain-grain cases on 2 ranks: one of each per rank (round-robin
+  // would put both grain-wall cases on rank 0).
+  const auto cases = case_matrix({ContactFamily::grain_grain, ContactFamily::grain_wall}, {40e-6}, {0.5}, {0.}, {873.},
+                                 {1., 1e-3});
+  std::vector<double> costs;
+  for (const auto &c : cases) costs.push_back(expected_case_cost(c));
+  EXPECT_EQ(costs, (std::vector<double>{1., 1., 5., 5.}));
+  EXPECT_EQ(assign_longest_first(costs, 2), (std::vector<unsigned int>{0, 1, 0, 1}));
+  // Every case on a valid rank; the longest-first bound: the makespan is at most 4/3 of the
+  // optimum (here the optimum is 6 for 3 ranks: {5, 1}, {5, 1}, {3, 3}).
+  const std::vector<double> mixed{5., 1., 3., 5., 1., 3.};
+  const auto owner = assign_longest_first(mixed, 3);
+  std::vector<double> load(3, 0.);
+  for (std::size_t i = 0; i < mixed.size(); ++i)
+    {
+      ASSERT_LT(owner[i], 3u);
+      load[owner[i]] += mixed[i];
+    }
+  EXPECT_LE(*std::max_element(load.begin(), load.end()), 6. * 4. / 3.);
+  EXPECT_EQ(assign_longest_first(mixed, 1), std::vector<unsigned int>(6, 0));
 }
 
 int main(int argc, char **argv)

@@ -1,6 +1,7 @@
 // The error report against a known answer: the "FEM" series is eq. 7 with alpha = 1.4,
 // beta = 0.09 along the Digby/cap geometry, so the default law's rate error is known in
-// closed form at every point and the calibrated law (the truth) has none.
+// closed form at every point and the calibrated law (the truth) has none, neither in rate nor
+// in the time to reach a level of centre convergence.
 #include "../../calibration/error_report.h"
 #include "../../calibration/report_writer.h"
 #include "../../common/hdf5_file.h"
@@ -29,10 +30,10 @@ TEST(ErrorReport, KnownErrorsOfTheDefaultAndCalibratedLaws)
 {
   CalibrationSettings s;
   s.cases = case_matrix({ContactFamily::grain_grain, ContactFamily::grain_wall}, {40e-6}, {0.5}, {0.}, {873.}, {1., 1e-3});
-  s.report_delta_u_fractions = {0.01, 0.05, 0.5};
+  s.report_convergence_fractions = {0.01, 0.03, 0.5};  // of the centre convergence / R
   std::vector<ContactRunSeries> series;
   for (const auto &c : s.cases) series.push_back(stand_in(c));
-  const ErrorReport r = make_error_report(s.cases, series, quartz, Eq7RateLaw(), truth, s.report_delta_u_fractions);
+  const ErrorReport r = make_error_report(s.cases, series, {}, {}, quartz, Eq7RateLaw(), truth, s.report_convergence_fractions);
   ASSERT_EQ(r.cases.size(), 4u);
   for (const CaseReport &c : r.cases)
     {
@@ -50,9 +51,11 @@ TEST(ErrorReport, KnownErrorsOfTheDefaultAndCalibratedLaws)
       // the default law (alpha = 1 < 1.4) dissolves faster at small contacts: it is early
       EXPECT_LT(c.default_law.time_error[0], 0.) << c.c.id();
       EXPECT_TRUE(std::isnan(c.default_law.time_error[2]));  // 0.5 R is beyond the run
-      EXPECT_EQ(c.fem_time_to_delta_u[2], -1.);
+      EXPECT_EQ(c.fem_time_to_convergence[2], -1.);
     }
   const auto summary = error_report_summary(r);
+  EXPECT_FALSE(summary.contains("validation"));  // no held-out cases
+  EXPECT_LT(summary["matrix"]["eq7_calibrated"]["max_abs_time_error"].get<double>(), 1e-4);
   EXPECT_LT(summary["matrix"]["eq7_calibrated"]["max_abs_rate_error"].get<double>(), 1e-12);
   EXPECT_GT(summary["matrix"]["eq7_default"]["max_abs_rate_error"].get<double>(), 0.05);
 
@@ -65,7 +68,7 @@ TEST(ErrorReport, KnownErrorsOfTheDefaultAndCalibratedLaws)
   EXPECT_EQ(h5.read_attribute(g + "/fem/time", "units"), "s");
   std::ifstream md("report_test/report.md");
   std::string text((std::istreambuf_iterator<char>(md)), std::istreambuf_iterator<char>());
-  EXPECT_NE(text.find("Summary over the matrix"), std::string::npos);
+  EXPECT_NE(text.find("Summary over the fitted matrix"), std::string::npos);
   EXPECT_NE(text.find(s.cases[3].id()), std::string::npos);
   EXPECT_TRUE(std::filesystem::exists("report_test/summary.json"));
 }

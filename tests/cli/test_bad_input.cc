@@ -377,7 +377,7 @@ protected:
     fs::remove_all(dir);
     fs::create_directories(dir + "/cases");
     const std::string prm_text = "subsection Calibration\n  set Contact families = grain-grain\n  set Temperatures = 873\n"
-                                 "  set Film retardations = 1\nend\nsubsection Report\n  set Delta u levels = 0.01\nend\n";
+                                 "  set Film retardations = 1\nend\nsubsection Report\n  set Convergence levels = 0.01\nend\n";
     write(dir + "/parameters.prm", prm_text);
     dealii::ParameterHandler prm;
     declare_calibration_parameters(prm);

@@ -1,0 +1,68 @@
+#include "calibration_fit.h"
+
+#include "calibrated_law.h"
+#include "convergence_time_fit.h"
+
+#include "../common/hdf5_file.h"
+#include "../common/input_error.h"
+
+namespace pscreep
+{
+  namespace
+  {
+    bool fits_rates(const CalibrationSettings &s) { return objective_name(s.fit) == "dissolution rate"; }
+  }  // namespace
+
+  std::string objective_name(const Eq7FitSettings &fit)
+  {
+    return fit.objective == Eq7FitSettings::Objective::dissolution_rate ? "dissolution rate" : "convergence time";
+  }
+
+  CalibrationFit fit_calibration(const CalibrationSettings &s, const std::vector<ContactRunSeries> &series)
+  {
+    if (series.size() < s.cases.size()) throw InputError("calibration fit: fewer FEM series than calibration cases");
+    CalibrationFit out;
+    if (fits_rates(s))
+      {
+        std::vector<RateSample> samples;
+        for (std::size_t i = 0; i < s.cases.size(); ++i)
+          for (const RateSample &r : fit_samples(s.cases[i], series[i], s.material, s.samples_per_case))
+            {
+              samples.push_back(r);
+              out.case_index.push_back(double(i));
+              out.abscissa.push_back(r.radius);
+              out.fem_value.push_back(r.rate);
+            }
+        out.fit = fit_eq7(samples, s.fit);
+        return out;
+      }
+    std::vector<ConvergenceTimes> data;
+    for (std::size_t i = 0; i < s.cases.size(); ++i)
+      {
+        data.push_back(convergence_times(s.cases[i], series[i], s.material, s.samples_per_case));
+        out.case_index.insert(out.case_index.end(), data.back().levels.size(), double(i));
+        out.abscissa.insert(out.abscissa.end(), data.back().levels.begin(), data.back().levels.end());
+        out.fem_value.insert(out.fem_value.end(), data.back().fem_times.begin(), data.back().fem_times.end());
+      }
+    out.fit = fit_eq7_to_convergence_times(data, s.fit);
+    return out;
+  }
+
+  void write_fit_data(const CalibrationSettings &s, const CalibrationFit &f, HDF5File &h5)
+  {
+    if (fits_rates(s))
+      {
+        h5.write("/fit_samples/contact_radius", f.abscissa, "m");
+        h5.write("/fit_samples/fem_rate", f.fem_value, "m/s");
+        h5.write("/fit_samples/case_index", f.case_index, "1");
+        h5.write("/fit_samples/residual_ln_rate", f.fit.residuals, "1");
+      }
+    else
+      {
+        h5.write("/fit_levels/convergence", f.abscissa, "m");
+        h5.write("/fit_levels/fem_time", f.fem_value, "s");
+        h5.write("/fit_levels/case_index", f.case_index, "1");
+        h5.write("/fit_levels/residual_ln_time", f.fit.residuals, "1");
+      }
+  }
+}  // namespace pscreep

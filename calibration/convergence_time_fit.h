@@ -1,0 +1,35 @@
+// The calibration's objective: what the aggregate feels at a contact is its total centre
+// convergence (dissolution plus the change of the elastic approach) against time. For every
+// case, the FEM's time to reach each of a grid of convergence levels is compared with the time
+// the aggregate's one-contact model (the rate law along Digby and the cap geometry of the
+// family, calibration/convergence_path.h) takes from the same initial state at the same N.
+// Residuals r = ln t_model - ln t_FEM, GSL least squares in (ln alpha, ln beta[, ln q]) with
+// forward-difference Jacobian (the quadrature is smooth in the coefficients).
+#pragma once
+
+#include "calibration_case.h"
+#include "convergence_path.h"
+#include "eq7_fit.h"
+
+#include <vector>
+
+namespace pscreep
+{
+  /// One case's data: the FEM's times to the levels and the model's path through them.
+  struct ConvergenceTimes
+  {
+    ConvergencePath path;
+    std::vector<double> levels;     // centre convergence, m
+    std::vector<double> fem_times;  // s
+  };
+
+  /// `n_levels` levels uniform in ln between 1 % of the FEM's final convergence and the final
+  /// one: every case and every factor of growth of the convergence weigh the same.
+  ConvergenceTimes convergence_times(const CalibrationCase &c, const ContactRunSeries &fem, const Material &material,
+                                     unsigned int n_levels,
+                                     const NormalContactLaw &contact_law = default_contact_law());
+
+  /// Throws InputError for too few levels and ConvergenceError if the iteration fails.
+  Eq7FitResult fit_eq7_to_convergence_times(const std::vector<ConvergenceTimes> &data,
+                                            const Eq7FitSettings &settings);
+}  // namespace pscreep
