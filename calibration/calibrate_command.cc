@@ -32,6 +32,7 @@ namespace pscreep
               {"created_utc", utc_timestamp()},
               {"fem", series.empty() ? "" : series.front().fem_description},
               {"objective", objective_name(s.fit)},
+              {"level_spacing", s.fit.logarithmic_levels ? "logarithmic" : "linear"},
               {"cases", cases},
               {"validation_cases", held_out},
               {"samples_per_case", s.samples_per_case},

@@ -129,6 +129,11 @@ namespace pscreep
                   "convergence time: the FEM's time to reach each centre-convergence level against the "
                   "aggregate's one-contact model (rate law + Digby + cap geometry) integrated from the same "
                   "state; dissolution rate: the FEM's d(Delta u)/dt at its own contact radius.");
+    declare_entry(prm, "Level spacing", "linear", dealii::Patterns::Selection("linear|logarithmic"), "-",
+                  "Objective convergence time: the levels from 1% of a case's final convergence to the final one, "
+                  "uniform in c (linear: the mature contact, where aggregate strains of several % live, dominates) "
+                  "or in ln c (logarithmic: every factor of growth weighs the same, the young contact as much as "
+                  "the mature one).");
     declare_entry(prm, "Fit transition exponent", "false", Bool(), "-",
                   "Also fit the shape parameter q of the resistance combination (R_d^q + R_f^q)^(1/q).");
     prm.leave_subsection();
@@ -159,6 +164,7 @@ namespace pscreep
     s.fit.objective = prm.get("Fit objective") == "dissolution rate" ? Eq7FitSettings::Objective::dissolution_rate
                                                                       : Eq7FitSettings::Objective::convergence_time;
     s.fit.fit_transition_exponent = prm.get_bool("Fit transition exponent");
+    s.fit.logarithmic_levels = prm.get("Level spacing") == "logarithmic";
     prm.leave_subsection();
     s.cases = cases_of(calibration);
 

@@ -7,7 +7,7 @@
 namespace pscreep
 {
   ConvergenceTimes convergence_times(const CalibrationCase &c, const ContactRunSeries &fem, const Material &material,
-                                     unsigned int n_levels, const NormalContactLaw &contact_law)
+                                     unsigned int n_levels, bool logarithmic, const NormalContactLaw &contact_law)
   {
     const std::vector<double> conv = fem.convergence();
     const double end = conv.back();
@@ -16,7 +16,8 @@ namespace pscreep
     ConvergenceTimes d{ConvergencePath(c.conditions, material, end, contact_law), {}, {}};
     for (unsigned int j = 0; j < n_levels; ++j)
       {
-        const double level = end * std::pow(10., -2. * (1. - j / (n_levels - 1.)));
+        const double x = j / (n_levels - 1.);
+        const double level = end * (logarithmic ? std::pow(10., -2. * (1. - x)) : 0.01 + 0.99 * x);
         const double t = time_to_reach(fem.time, conv, level);
         if (!(t > 0.)) continue;  // reached at t = 0: no information on the rate
         d.levels.push_back(level);

@@ -23,10 +23,10 @@ namespace pscreep
     std::vector<double> fem_times;  // s
   };
 
-  /// `n_levels` levels uniform in ln between 1 % of the FEM's final convergence and the final
-  /// one: every case and every factor of growth of the convergence weigh the same.
+  /// `n_levels` levels between 1 % of the FEM's final convergence and the final one, uniform in
+  /// ln c (`logarithmic`: every case and every factor of growth weigh the same) or in c.
   ConvergenceTimes convergence_times(const CalibrationCase &c, const ContactRunSeries &fem, const Material &material,
-                                     unsigned int n_levels,
+                                     unsigned int n_levels, bool logarithmic = false,
                                      const NormalContactLaw &contact_law = default_contact_law());
 
   /// Throws InputError for too few levels and ConvergenceError if the iteration fails.

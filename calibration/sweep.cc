@@ -23,7 +23,7 @@ namespace pscreep
 
   double expected_case_cost(const CalibrationCase &c)
   {
-    return c.conditions.family == ContactFamily::grain_wall ? 5. : 1.;
+    return (c.conditions.family == ContactFamily::grain_wall ? 2. : 1.) * (c.conditions.film_retardation < 0.1 ? 2. : 1.);
   }
 
   std::vector<unsigned int> assign_longest_first(const std::vector<double> &costs, unsigned int n_ranks)

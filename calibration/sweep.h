@@ -34,9 +34,10 @@ namespace pscreep
 
   std::string case_file(const std::string &cache_directory, const CalibrationCase &c);
 
-  /// Expected wall time of a case's FEM evolution, relative to a grain-grain case: a
-  /// grain-wall case costs 5x (measured: 7-8 s against 1-1.5 s at the same R, N, T and f_r;
-  /// its contact is larger and its mesh finer). The other conditions are not modelled.
+  /// Expected wall time of a case's FEM evolution, relative to a grain-grain case with a fast
+  /// film: x2 for a grain-wall contact, x2 for a slow film (f_r < 0.1). Measured to Delta u =
+  /// 0.1 R at R = 40 um, N = 0.5 N, 823/873 K on one core: grain-grain 51-55 s (f_r = 1) and
+  /// 86-89 s (1e-3), grain-wall 83-100 s and 188-224 s. R, N and T are not modelled.
   double expected_case_cost(const CalibrationCase &c);
   /// Longest processing time first: the cases in order of decreasing cost (ties: list order),
   /// each to the rank with the least total cost so far (ties: the lowest rank). Returns the rank

@@ -117,14 +117,14 @@ TEST(CalibrationSweep, RateOfChange)
 
 TEST(CalibrationSweep, LongestFirstHandOut)
 {
-  // Two grain-wall and two grain-grain cases on 2 ranks: one of each per rank (round-robin
-  // would put both grain-wall cases on rank 0).
+  // Grain-grain and grain-wall, fast and slow film, on 2 ranks: costs 1, 2, 2, 4; longest
+  // first gives loads 5 and 4 (round-robin: 3 and 6).
   const auto cases = case_matrix({ContactFamily::grain_grain, ContactFamily::grain_wall}, {40e-6}, {0.5}, {0.}, {873.},
                                  {1., 1e-3});
   std::vector<double> costs;
   for (const auto &c : cases) costs.push_back(expected_case_cost(c));
-  EXPECT_EQ(costs, (std::vector<double>{1., 1., 5., 5.}));
-  EXPECT_EQ(assign_longest_first(costs, 2), (std::vector<unsigned int>{0, 1, 0, 1}));
+  EXPECT_EQ(costs, (std::vector<double>{1., 2., 2., 4.}));
+  EXPECT_EQ(assign_longest_first(costs, 2), (std::vector<unsigned int>{0, 1, 1, 0}));
   // Every case on a valid rank; the longest-first bound: the makespan is at most 4/3 of the
   // optimum (here the optimum is 6 for 3 ranks: {5, 1}, {5, 1}, {3, 3}).
   const std::vector<double> mixed{5., 1., 3., 5., 1., 3.};
