@@ -3,13 +3,12 @@
 #include "../common/hdf5_checksum.h"
 #include "../common/hdf5_file.h"
 #include "../common/input_error.h"
+#include "../common/work_distribution.h"
 
 #include <deal.II/base/mpi.h>
 
-#include <algorithm>
 #include <chrono>
 #include <filesystem>
-#include <numeric>
 #include <sstream>
 
 namespace pscreep
@@ -24,22 +23,6 @@ namespace pscreep
   double expected_case_cost(const CalibrationCase &c)
   {
     return (c.conditions.family == ContactFamily::grain_wall ? 2. : 1.) * (c.conditions.film_retardation < 0.1 ? 2. : 1.);
-  }
-
-  std::vector<unsigned int> assign_longest_first(const std::vector<double> &costs, unsigned int n_ranks)
-  {
-    std::vector<std::size_t> order(costs.size());
-    std::iota(order.begin(), order.end(), 0);
-    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return costs[a] > costs[b]; });
-    std::vector<double> load(std::max(n_ranks, 1u), 0.);
-    std::vector<unsigned int> rank(costs.size(), 0);
-    for (std::size_t i : order)
-      {
-        const auto least = std::min_element(load.begin(), load.end());  // the first of equal loads
-        rank[i] = static_cast<unsigned int>(least - load.begin());
-        *least += costs[i];
-      }
-    return rank;
   }
 
   namespace
@@ -92,16 +75,12 @@ namespace pscreep
     if (!cases.empty()) MPI_Bcast(is_cached.data(), static_cast<int>(cases.size()), MPI_INT, 0, comm);
     std::vector<double> costs(cases.size());
     for (std::size_t i = 0; i < cases.size(); ++i) costs[i] = is_cached[i] ? 0. : expected_case_cost(cases[i]);
-    const std::vector<unsigned int> owner = assign_longest_first(costs, size);
-    std::vector<std::size_t> order(cases.size());
-    std::iota(order.begin(), order.end(), 0);
-    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return costs[a] > costs[b]; });
+    const std::vector<std::vector<unsigned int>> plan = longest_first_assignment(costs, size);
 
     unsigned int computed = 0, reused = 0, failed = 0;
     std::string first_failure;
-    for (std::size_t i : order)
+    for (const unsigned int i : plan[rank])
       {
-        if (owner[i] != rank) continue;
         const std::string file = case_file(dir, cases[i]);
         if (is_cached[i])
           {

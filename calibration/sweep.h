@@ -1,7 +1,7 @@
 // The calibration sweep: every case of the matrix is one contact evolution, cached as one
 // HDF5 file in the sweep's directory so that re-fitting and re-reporting never re-run the FEM
 // and a killed sweep resumes where it stopped. Cases are handed out to the MPI ranks by their
-// expected cost, longest first (mpirun -np P pscreep calibrate ...); each rank writes only its
+// expected cost, longest first (common/work_distribution.h; mpirun -np P pscreep calibrate ...); each rank writes only its
 // own case files, and no result depends on the number of ranks.
 #pragma once
 
@@ -39,8 +39,5 @@ namespace pscreep
   /// 0.1 R at R = 40 um, N = 0.5 N, 823/873 K on one core: grain-grain 51-55 s (f_r = 1) and
   /// 86-89 s (1e-3), grain-wall 83-100 s and 188-224 s. R, N and T are not modelled.
   double expected_case_cost(const CalibrationCase &c);
-  /// Longest processing time first: the cases in order of decreasing cost (ties: list order),
-  /// each to the rank with the least total cost so far (ties: the lowest rank). Returns the rank
-  /// of every case.
-  std::vector<unsigned int> assign_longest_first(const std::vector<double> &costs, unsigned int n_ranks);
+
 }  // namespace pscreep
