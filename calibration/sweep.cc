@@ -3,6 +3,7 @@
 #include "../common/hdf5_checksum.h"
 #include "../common/hdf5_file.h"
 #include "../common/input_error.h"
+#include "../common/work_distribution.h"
 
 #include <deal.II/base/mpi.h>
 
@@ -17,6 +18,11 @@ namespace pscreep
   std::string case_file(const std::string &dir, const CalibrationCase &c)
   {
     return (fs::path(dir) / (c.id() + ".h5")).string();
+  }
+
+  double expected_case_cost(const CalibrationCase &c)
+  {
+    return (c.conditions.family == ContactFamily::grain_wall ? 2. : 1.) * (c.conditions.film_retardation < 0.1 ? 2. : 1.);
   }
 
   namespace
@@ -61,12 +67,22 @@ namespace pscreep
     if (rank == 0) fs::create_directories(dir);
     MPI_Barrier(comm);
 
+    // Rank 0 looks at the cache once, so that every rank hands out the same assignment; a
+    // cached case costs nothing.
+    std::vector<int> is_cached(cases.size(), 0);
+    if (rank == 0)
+      for (std::size_t i = 0; i < cases.size(); ++i) is_cached[i] = cached(case_file(dir, cases[i]), fem_key) ? 1 : 0;
+    if (!cases.empty()) MPI_Bcast(is_cached.data(), static_cast<int>(cases.size()), MPI_INT, 0, comm);
+    std::vector<double> costs(cases.size());
+    for (std::size_t i = 0; i < cases.size(); ++i) costs[i] = is_cached[i] ? 0. : expected_case_cost(cases[i]);
+    const std::vector<std::vector<unsigned int>> plan = longest_first_assignment(costs, size);
+
     unsigned int computed = 0, reused = 0, failed = 0;
     std::string first_failure;
-    for (std::size_t i = rank; i < cases.size(); i += size)
+    for (const unsigned int i : plan[rank])
       {
         const std::string file = case_file(dir, cases[i]);
-        if (cached(file, fem_key))
+        if (is_cached[i])
           {
             ++reused;
             continue;

@@ -1,7 +1,8 @@
 // The calibration sweep: every case of the matrix is one contact evolution, cached as one
 // HDF5 file in the sweep's directory so that re-fitting and re-reporting never re-run the FEM
-// and a killed sweep resumes where it stopped. Cases are distributed round-robin over the MPI
-// ranks (mpirun -np P pscreep calibrate ...); each rank writes only its own case files.
+// and a killed sweep resumes where it stopped. Cases are handed out to the MPI ranks by their
+// expected cost, longest first (common/work_distribution.h; mpirun -np P pscreep calibrate ...); each rank writes only its
+// own case files, and no result depends on the number of ranks.
 #pragma once
 
 #include "calibration_case.h"
@@ -32,4 +33,11 @@ namespace pscreep
                                                   const std::string &cache_directory);
 
   std::string case_file(const std::string &cache_directory, const CalibrationCase &c);
+
+  /// Expected wall time of a case's FEM evolution, relative to a grain-grain case with a fast
+  /// film: x2 for a grain-wall contact, x2 for a slow film (f_r < 0.1). Measured to Delta u =
+  /// 0.1 R at R = 40 um, N = 0.5 N, 823/873 K on one core: grain-grain 51-55 s (f_r = 1) and
+  /// 86-89 s (1e-3), grain-wall 83-100 s and 188-224 s. R, N and T are not modelled.
+  double expected_case_cost(const CalibrationCase &c);
+
 }  // namespace pscreep

@@ -4,6 +4,7 @@
 #include "../../calibration/calibrated_law.h"
 #include "../../calibration/sweep.h"
 #include "../../common/input_error.h"
+#include "../../common/work_distribution.h"
 #include "eq7_stand_in.h"
 
 #include <deal.II/base/mpi.h>
@@ -112,6 +113,21 @@ TEST(CalibrationSweep, RateOfChange)
   const std::vector<double> tu{0., 1., 2., 3.}, yq{0., 1., 4., 9.};
   EXPECT_DOUBLE_EQ(rate_of_change(tu, yq)[1], 2.);
   EXPECT_DOUBLE_EQ(rate_of_change(tu, yq)[2], 4.);
+}
+
+TEST(CalibrationSweep, LongestFirstHandOut)
+{
+  // Grain-grain and grain-wall, fast and slow film, on 2 ranks: costs 1, 2, 2, 4; longest
+  // first gives rank 0 the cases {3, 0} (load 5) and rank 1 {1, 2} (load 4); round-robin would
+  // give 3 and 6.
+  const auto cases = case_matrix({ContactFamily::grain_grain, ContactFamily::grain_wall}, {40e-6}, {0.5}, {0.}, {873.},
+                                 {1., 1e-3});
+  std::vector<double> costs;
+  for (const auto &c : cases) costs.push_back(expected_case_cost(c));
+  EXPECT_EQ(costs, (std::vector<double>{1., 2., 2., 4.}));
+  const auto plan = longest_first_assignment(costs, 2);
+  EXPECT_EQ(plan[0], (std::vector<unsigned int>{3, 0}));
+  EXPECT_EQ(plan[1], (std::vector<unsigned int>{1, 2}));
 }
 
 int main(int argc, char **argv)
