@@ -21,6 +21,14 @@ namespace pscreep
 {
   namespace
   {
+    /// Contacts whose stressed radius or mean stress leave the law's calibrated ranges.
+    std::size_t contacts_outside(const RateLaw &law, const std::vector<ContactForce> &contacts)
+    {
+      std::size_t n = 0;
+      for (const ContactForce &c : contacts) n += law.validity.contact_outside(c.state.force, c.state.radius);
+      return n;
+    }
+
     using dealii::ParameterHandler;
 
     /// Everything the command reads, validated before the output directory is touched.
@@ -189,16 +197,24 @@ namespace pscreep
             else pack = generate_random_pack(in.pack);
           }
 
+        // A calibrated law outside its ranges: refused here, or warned about (as the chain does).
+        // The grain radius compared is the pack's mean radius (the FEM's R).
+        const double mean_radius = (pack.size() > 0 ? pack.mean_radius() : in.pack.mean_radius) * in.grain_size_scaling;
+        const auto conditions_outside =
+          in.task == "creep" ? check_rate_law_validity(*rate_law, in.creep.temperature, in.creep.retardation, mean_radius)
+                             : std::vector<std::string>();
+
         if (options.check_only) return 0;
         RunDirectory out(options.output_directory, name());
         if (checkpoint.empty()) out.write_parameters(prm);
         if (in.task == "prepare") return prepare(in, law, pack, memory, out);
-        return creep(in, law, *rate_law, pack, memory, checkpoint, out);
+        return creep(in, law, *rate_law, pack, memory, checkpoint, conditions_outside, out);
       }
 
     private:
       int creep(const AggregateInput &in, const ContactLaw &law_unscaled, const RateLaw &rate_law, SpherePack &pack,
-                ContactMemoryMap &memory, const std::string &checkpoint, const RunDirectory &out) const
+                ContactMemoryMap &memory, const std::string &checkpoint,
+                const std::vector<std::string> &conditions_outside, const RunDirectory &out) const
       {
         const auto t0 = std::chrono::steady_clock::now();
         nlohmann::json summary;
@@ -231,6 +247,7 @@ namespace pscreep
         std::cerr << "pscreep aggregate: creep of " << creep.pack().size() << " spheres at p_c = "
                   << in.creep.confining_pressure << " Pa, T = " << in.creep.temperature << " K, f_r = "
                   << in.creep.retardation << "; " << rate_law.description() << "\n";
+        const std::size_t outside_initial = contacts_outside(rate_law, creep.contacts());
         const auto t1 = std::chrono::steady_clock::now();
         ProgressReporter progress("aggregate creep");
         creep.run(out.file("checkpoint.h5"), &progress, [&](const std::string &name) {
@@ -258,6 +275,18 @@ namespace pscreep
         summary["threads"] = thread_count();
         summary["grain_size_scaling"] = in.grain_size_scaling;
         summary["seconds"] = {{"total", seconds_since(t0)}, {"creep", creep_seconds}};
+        {
+          // Contacts whose a or mean stress lie outside the calibrated ranges, at the start of
+          // the creep (or of the resumed part) and at its end.
+          const std::size_t outside_final = contacts_outside(rate_law, creep.contacts());
+          summary["rate_law_validity"] = {{"ranges_known", rate_law.validity.known},
+                                          {"conditions_outside", conditions_outside},
+                                          {"contacts_outside_at_start", outside_initial},
+                                          {"contacts_outside_at_end", outside_final}};
+          if (outside_initial + outside_final > 0)
+            std::cerr << "pscreep aggregate: warning: " << outside_initial << " contacts at the start and "
+                      << outside_final << " at the end lie outside the calibrated ranges of a or mean stress\n";
+        }
         summary["units"] = {{"time", "s"}, {"pressure", "Pa"}, {"box_side", "m"}, {"a", "m"}, {"N", "N"},
                             {"porosity", "1"}, {"strain", "1"}, {"seconds", "s (wall time)"}};
         out.write_summary(summary);

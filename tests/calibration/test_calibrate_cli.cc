@@ -88,6 +88,27 @@ TEST(CalibrateCli, TinyMatrixLawReportAndUse)
                 "--set 'Conditions/Temperature=823' --set 'Rate law/Validity check=refuse' --output cal_chain2");
   EXPECT_NE(r.status, 0);
   EXPECT_NE(r.err.find("temperature"), std::string::npos) << r.err;
+
+  // the same for a (tiny) aggregate creep: warned and recorded, or refused before any output
+  const std::string creep = "aggregate " + std::string(PSCREEP_SOURCE_DIR) +
+                            "/examples/creep_3d_873K_80MPa_fast.prm --set 'Rate law/Coefficients file=cal_tiny/calibrated_law.json' "
+                            "--set 'Creep/Temperature=823' --set 'Pack/Number of spheres=40' "
+                            "--set 'Preparation/Number of cycles=1' --set 'Creep/Stop strain=0.001' "
+                            "--set 'Creep/Checkpoint interval=0' --set 'Output/Write VTP=false'";
+  fs::remove_all("cal_creep");
+  r = run("", creep + " --output cal_creep");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.err.find("outside the calibrated range"), std::string::npos) << r.err;
+  const auto agg = json_of("cal_creep/summary.json")["rate_law_validity"];
+  EXPECT_TRUE(agg["ranges_known"].get<bool>());
+  EXPECT_GE(agg["conditions_outside"].size(), 1u);
+  EXPECT_NE(agg["conditions_outside"].dump().find("temperature"), std::string::npos);
+  EXPECT_GE(agg["contacts_outside_at_start"].get<int>(), 0);
+  fs::remove_all("cal_creep2");
+  r = run("", creep + " --set 'Rate law/Validity check=refuse' --output cal_creep2");
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_NE(r.err.find("temperature"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists("cal_creep2"));
 }
 
 TEST(CalibrateCli, BadInput)
