@@ -9,7 +9,6 @@ namespace pscreep
 {
   namespace
   {
-    constexpr std::size_t sphere_grain = 512;
 
     double max_sphere_force(const Eigen::VectorXd &g, unsigned int n)
     {

@@ -12,8 +12,6 @@ namespace pscreep
   {
     // Index of (a, b), a >= b, in the 6 lower entries of a 3x3 block, column by column.
     constexpr int lower_index(int a, int b) { return b == 0 ? a : (b == 1 ? 2 + a : 5); }
-    constexpr std::size_t contact_grain = 256;  // contacts per parallel chunk
-    constexpr std::size_t sphere_grain = 256;   // spheres per parallel chunk
   }  // namespace
 
   PackEnergy::PackEnergy(const ContactLaw &law, double skin) : law_(law), skin_(skin) {}

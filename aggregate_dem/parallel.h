@@ -14,6 +14,10 @@ namespace pscreep
   /// The limit in force (all cores unless set).
   unsigned int thread_count();
 
+  /// Items per parallel chunk: below twice this a loop runs inline (threads do not pay off).
+  /// The chunking never changes a result: every item writes only its own output.
+  constexpr std::size_t sphere_grain = 256, contact_grain = 256;
+
   /// Calls f(begin, end) on chunks of [0, n) of at least `grain` items, possibly in parallel.
   /// Short loops (n < 2 grain or one thread) run inline: threads only pay off on large packs.
   void parallel_for(std::size_t n, std::size_t grain,

@@ -108,6 +108,13 @@ namespace pscreep
                        std::to_string(limit) + " that results.h5 can store; the longest is '" + longest + "' (" +
                        std::to_string(longest_size) + " bytes)");
     }
+
+    const Command *find_command(const std::string &name, const std::vector<std::unique_ptr<Command>> &commands)
+    {
+      for (const auto &c : commands)
+        if (c->name() == name) return c.get();
+      return nullptr;
+    }
   }  // namespace
 
   bool needs_mpi(int argc, char **argv, const std::vector<std::unique_ptr<Command>> &commands)
@@ -115,10 +122,8 @@ namespace pscreep
     // Open MPI, MPICH/Hydra, PMIx and Slurm's PMI each set one of these in every rank.
     for (const char *v : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "PMIX_RANK", "MPI_LOCALNRANKS", "PMI_RANK"})
       if (std::getenv(v)) return true;
-    if (argc < 2) return false;
-    for (const auto &c : commands)
-      if (c->name() == argv[1]) return c->runs_in_parallel();
-    return false;
+    const Command *command = argc < 2 ? nullptr : find_command(argv[1], commands);
+    return command && command->runs_in_parallel();
   }
 
   int pscreep_main(int argc, char **argv, const std::vector<std::unique_ptr<Command>> &commands)
@@ -136,8 +141,7 @@ namespace pscreep
       std::cerr << "pscreep " << command->name() << ": error: " << one_printable_line(message) << "\n";
       return status;
     };
-    for (const auto &c : commands)
-      if (c->name() == args[0]) command = c.get();
+    command = find_command(args[0], commands);
     if (!command)
       {
         std::cerr << "pscreep: error: unknown command '" << one_printable_line(args[0]) << "'\n";
