@@ -20,6 +20,12 @@
 
 namespace pscreep
 {
+  namespace
+  {
+    // Version 2 adds the equilibrium counters (summary.json reports the same counts after a resume).
+    constexpr const char *checkpoint_format = "pscreep aggregate creep checkpoint 2";
+  }  // namespace
+
   CreepSettings::CreepSettings()
   {
     // Chosen by a convergence study of the default pack (docs/aggregate_dem.md): the reported
@@ -340,7 +346,7 @@ namespace pscreep
     const std::string tmp = path + ".tmp";
     {
       HDF5File h5(tmp, HDF5File::Mode::create);
-      h5.write_attribute("/", "format", "pscreep aggregate creep checkpoint 1");
+      h5.write_attribute("/", "format", checkpoint_format);
       write_pack(h5, "/pack", pack_, memory_);
       h5.write("/integrator/time", {integrator_.time()}, "s");
       h5.write("/integrator/state", integrator_.state(), "m");
@@ -349,6 +355,9 @@ namespace pscreep
       h5.write_integers("/integrator/counters",
                         {(long long)integrator_.accepted_steps(), (long long)integrator_.rejected_steps(),
                          (long long)new_contacts_, (long long)equilibrium_iterations_});
+      const auto &e = equilibrium_.counters();
+      h5.write_integers("/equilibrium/counters", {(long long)e.factorizations, (long long)e.chord_solves,
+                                                  (long long)e.newton_fallbacks});
       h5.write("/creep/initial_box_side", {L0_}, "m");
       std::vector<double> ts, tt, ps, pt;
       for (const auto &e : time_at_strain_) ts.push_back(e.first), tt.push_back(e.second);
@@ -370,8 +379,9 @@ namespace pscreep
       {
         verify_hdf5_content_checksum(path, what);
         const HDF5File h5(path, HDF5File::Mode::read_only);
-        if (h5.read_attribute("/", "format") != "pscreep aggregate creep checkpoint 1")
-          throw InputError(what + " has an unknown format");
+        if (h5.read_attribute("/", "format") != checkpoint_format)
+          throw InputError(what + " has an unknown format (expected '" + std::string(checkpoint_format) +
+                           "'; a checkpoint of another version cannot be resumed)");
         read_pack(h5, "/pack", what, pack_, memory_);
         const auto y = h5.read("/integrator/state"), f = h5.read("/integrator/rate");
         const auto c = h5.read_integers("/integrator/counters");
@@ -385,6 +395,10 @@ namespace pscreep
         integrator_.restore(t, y, f, h, c[0], c[1]);
         new_contacts_ = c[2];
         equilibrium_iterations_ = c[3];
+        const auto e = h5.read_integers("/equilibrium/counters");
+        if (e.size() != 3 || e[0] < 0 || e[1] < 0 || e[2] < 0)
+          throw InputError(what + " is inconsistent (equilibrium counters)");
+        equilibrium_.restore_counters({(unsigned long)e[0], (unsigned long)e[1], (unsigned long)e[2]});
         L0_ = h5.read("/creep/initial_box_side").at(0);
         const auto ts = h5.read("/creep/time_at_strain/strain"), tt = h5.read("/creep/time_at_strain/time");
         const auto ps = h5.read("/creep/time_at_porosity/porosity"), pt = h5.read("/creep/time_at_porosity/time");

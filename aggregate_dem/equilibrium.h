@@ -95,6 +95,8 @@ namespace pscreep
       unsigned long newton_fallbacks = 0;  // stages where Newton had to finish
     };
     const Counters &counters() const { return counters_; }
+    /// Continues the counts of an interrupted run (from its checkpoint).
+    void restore_counters(const Counters &c) { counters_ = c; }
     std::string linear_solver_name(unsigned int n_dofs) const;
 
   private:

@@ -108,5 +108,9 @@ TEST(AggregateCli, KilledCreepResumesToTheSameAnswer)
   const auto s1 = nlohmann::json::parse(text("cli_creep_full/summary.json"));
   const auto s2 = nlohmann::json::parse(text("cli_creep_killed/summary.json"));
   EXPECT_EQ(s1["time_at_porosity"], s2["time_at_porosity"]);
-  EXPECT_EQ(s1["steps"], s2["steps"]);
+  // The work counters continue across the resume (the checkpoint holds them).
+  for (const char *k : {"steps", "rejected_steps", "equilibrium_iterations", "new_contacts", "factorizations",
+                        "stages_converged_by_chord_steps", "stages_finished_by_newton"})
+    EXPECT_EQ(s1[k], s2[k]) << k;
+  EXPECT_GT(s1["factorizations"].get<long>(), 0);
 }
