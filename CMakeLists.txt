@@ -26,7 +26,11 @@ target_include_directories(pscreep_dealii SYSTEM INTERFACE ${DEAL_II_INCLUDE_DIR
 target_link_libraries(pscreep_dealii INTERFACE ${DEAL_II_LIBRARIES_RELEASE})
 separate_arguments(_dealii_flags UNIX_COMMAND "${DEAL_II_CXX_FLAGS} ${DEAL_II_CXX_FLAGS_RELEASE}")
 list(FILTER _dealii_flags EXCLUDE REGEX "^-pedantic$")
-target_compile_options(pscreep_dealii INTERFACE ${_dealii_flags})
+# Flags that must come after deal.II's (which bring -O2 and loop unrolling), e.g. the
+# sanitizer build's -O1 (scripts/run_sanitizer_tests.sh).
+set(PSCREEP_CXX_FLAGS_AFTER_DEALII "" CACHE STRING "Compiler flags placed after deal.II's own")
+separate_arguments(_after_dealii UNIX_COMMAND "${PSCREEP_CXX_FLAGS_AFTER_DEALII}")
+target_compile_options(pscreep_dealii INTERFACE ${_dealii_flags} ${_after_dealii})
 target_compile_definitions(pscreep_dealii INTERFACE ${DEAL_II_USER_DEFINITIONS} ${DEAL_II_USER_DEFINITIONS_RELEASE})
 separate_arguments(_dealii_ldflags UNIX_COMMAND "${DEAL_II_LINKER_FLAGS} ${DEAL_II_LINKER_FLAGS_RELEASE}")
 target_link_options(pscreep_dealii INTERFACE ${_dealii_ldflags})

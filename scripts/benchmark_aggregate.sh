@@ -12,7 +12,9 @@
 #   creep240_slow  the same with f_r = 1e-3                                                        target 20 s
 #   compact4000    4000 spheres: loose cloud to dry compaction at 80 MPa                          target 15 s
 #   prep10k        1e4 spheres: preparation + compaction to 120 MPa                                target 60 s
-#   scaling        preparation + compaction at n = 240, 1000, 4000, 10000 (and more with -n LIST)
+#   scaling        preparation + compaction at n = 240, 1000, 4000, 10000 (and more with -n LIST), then
+#                  the scaling table (Markdown) and the fitted exponent of CPU time against n
+#                  (scripts/scaling_table.py WORK/runs.txt reprints it from an earlier work directory)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 repeat=1
@@ -67,9 +69,14 @@ print(", ".join(parts))
 PY
 )
     printf "%-14s run %d: cpu %8s s  wall %8s s  peak %6.0f MiB  | %s\n" "$name" "$k" "$cpu" "$wall" "$(python3 -c "print($rss / 1024)")" "$its"
+    echo "$name $k $cpu $wall $rss $out" >> "$work/runs.txt"
     if [ -z "$best" ] || python3 -c "import sys; sys.exit(0 if $cpu < $best else 1)"; then best=$cpu; fi
   done
-  printf "%-14s best cpu %s s, target %s s: ratio %s\n" "$name" "$best" "$target" "$(python3 -c "print(f'{$best / $target:.2f}')")"
+  if [ "$target" = "-" ]; then
+    printf "%-14s best cpu %s s\n" "$name" "$best"
+  else
+    printf "%-14s best cpu %s s, target %s s: ratio %s\n" "$name" "$best" "$target" "$(python3 -c "print(f'{$best / $target:.2f}')")"
+  fi
 }
 
 prepared() {  # the saved default pack for the creep cases
@@ -86,7 +93,9 @@ for c in $cases; do
     creep240_slow) run creep240_slow 20 examples/creep_3d_873K_80MPa_slow.prm --set "Pack/Prepared pack file=$(prepared)" --set "Creep/Checkpoint interval=0" ;;
     compact4000) run compact4000 15 examples/pack_240.prm --set "Pack/Number of spheres=4000" --set "Compaction/Pressures=0, 80e6" ;;
     prep10k) run prep10k 60 examples/pack_240.prm --set "Pack/Number of spheres=10000" ;;
-    scaling) for n in $sizes; do run "scaling_$n" 1 examples/pack_240.prm --set "Pack/Number of spheres=$n"; done ;;
+    scaling)
+      for n in $sizes; do run "scaling_$n" - examples/pack_240.prm --set "Pack/Number of spheres=$n"; done
+      python3 scripts/scaling_table.py "$work/runs.txt" ;;
     *) echo "benchmark_aggregate: unknown case '$c'" >&2; exit 2 ;;
   esac
 done
