@@ -31,10 +31,11 @@ namespace pscreep
 
     using dealii::ParameterHandler;
 
-    /// Everything the command reads, validated before the output directory is touched.
+    /// Everything the command reads, bound to its entries and validated before the output
+    /// directory is touched.
     struct AggregateInput
     {
-      std::string task;
+      std::string task = "prepare";
       PackSettings pack;
       std::string pack_file;
       double grain_size_scaling = 1.;
@@ -42,28 +43,48 @@ namespace pscreep
       PreparationSettings preparation;
       CompactionSettings compaction;
       CreepSettings creep;
-      Material material;
       bool write_vtp = true;
+      RateLawParameters rate_law;
+      Material material;
 
-      void parse(ParameterHandler &prm)
+      void add_parameters(ParameterHandler &prm)
       {
         prm.enter_subsection("Aggregate");
-        task = prm.get("Task");
+        add_parameter(prm, "Task", task, "-",
+                      "prepare: generate and prepare a pack (or load 'Pack/Prepared pack file'), save it, "
+                      "then dry compaction; creep: pressure-solution creep of a prepared pack.",
+                      dealii::Patterns::Selection("prepare|creep"));
         prm.leave_subsection();
-        pack.parse_parameters(prm);
+        pack.add_parameters(prm);
         prm.enter_subsection("Pack");
-        pack_file = prm.get("Prepared pack file");
-        grain_size_scaling = prm.get_double("Grain size scaling");
+        add_parameter(prm, "Prepared pack file", pack_file, "path",
+                      "A prepared_pack.h5 of an earlier run; empty: generate and prepare a new pack.",
+                      dealii::Patterns::Anything());
+        add_parameter(prm, "Grain size scaling", grain_size_scaling, "-",
+                      "s: every length of the prepared pack (radii, positions, box, flats) is multiplied by s.",
+                      dealii::Patterns::Double());
         prm.leave_subsection();
-        require_positive("Pack/Grain size scaling", grain_size_scaling, "");
-        equilibrium.parse_parameters(prm);
-        preparation.parse_parameters(prm);
-        compaction.parse_parameters(prm);
-        creep.parse_parameters(prm);
-        material.parse_parameters(prm);
+        equilibrium.add_parameters(prm);
+        preparation.add_parameters(prm);
+        compaction.add_parameters(prm);
+        creep.add_parameters(prm);
         prm.enter_subsection("Output");
-        write_vtp = prm.get_bool("Write VTP");
+        add_parameter(prm, "Write VTP", write_vtp, "-",
+                      "ParaView files of the spheres and the contact network at the main states.");
         prm.leave_subsection();
+        rate_law.add_parameters(prm);
+        material.add_parameters(prm);
+      }
+
+      void validate() const
+      {
+        pack.validate();
+        require_positive("Pack/Grain size scaling", grain_size_scaling, "");
+        equilibrium.validate();
+        preparation.validate();
+        compaction.validate();
+        creep.validate();
+        material.validate();
       }
 
       ContactLaw law() const
@@ -86,6 +107,14 @@ namespace pscreep
       return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     }
 
+    /// ParaView files of the spheres and of the contact network of one state.
+    void write_vtp(const RunDirectory &out, const std::string &name, const SpherePack &pack,
+                   const std::vector<ContactForce> &contacts)
+    {
+      write_vtp_spheres(out.file("spheres_" + name + ".vtp"), pack, contacts);
+      write_vtp_contacts(out.file("contacts_" + name + ".vtp"), pack, contacts);
+    }
+
     void write_snapshot(const RunDirectory &out, HDF5File &h5, const std::string &name,
                         const SpherePack &pack, const ContactMemoryMap &memory, const ContactLaw &law,
                         bool vtp)
@@ -93,11 +122,43 @@ namespace pscreep
       const auto contacts = find_contacts(pack, memory, law);
       write_pack(h5, "/snapshots/" + name, pack, memory);
       write_contacts(h5, "/snapshots/" + name, contacts);
-      if (vtp)
-        {
-          write_vtp_spheres(out.file("spheres_" + name + ".vtp"), pack, contacts);
-          write_vtp_contacts(out.file("contacts_" + name + ".vtp"), pack, contacts);
-        }
+      if (vtp) write_vtp(out, name, pack, contacts);
+    }
+
+    /// Generates the pack's preparation path (docs/aggregate_dem.md) and saves the prepared
+    /// pack as prepared_pack.h5; returns the preparation's summary.
+    nlohmann::json prepare_and_save(const AggregateInput &in, const ContactLaw &law, SpherePack &pack,
+                                    ContactMemoryMap &memory, const RunDirectory &out)
+    {
+      std::cerr << "pscreep aggregate: preparing " << pack.size() << " spheres (seed " << in.pack.seed << ")\n";
+      PackPreparation prep(in.preparation, law, in.equilibrium);
+      const nlohmann::json summary = prep.run(pack, memory, true).to_json();
+      out.write_results([&](HDF5File &h5) {
+        h5.write_attribute("/", "format", prepared_pack_format());
+        write_pack(h5, "/pack", pack, memory);
+      }, "prepared_pack.h5");
+      return summary;
+    }
+
+    void scale_pack(double s, SpherePack &pack, ContactMemoryMap &memory)
+    {
+      if (s == 1.) return;
+      pack.scale(s);
+      memory.scale(s);
+    }
+
+    /// Contacts whose a or mean stress lie outside the calibrated ranges, at the start of the
+    /// creep (or of the resumed part) and at its end.
+    nlohmann::json creep_validity_json(const RateLaw &rate_law, const std::vector<std::string> &conditions_outside,
+                                       std::size_t outside_initial, std::size_t outside_final)
+    {
+      if (outside_initial + outside_final > 0)
+        std::cerr << "pscreep aggregate: warning: " << outside_initial << " contacts at the start and "
+                  << outside_final << " at the end lie outside the calibrated ranges of a or mean stress\n";
+      return {{"ranges_known", rate_law.validity.known},
+              {"conditions_outside", conditions_outside},
+              {"contacts_outside_at_start", outside_initial},
+              {"contacts_outside_at_end", outside_final}};
     }
 
     void write_compaction_table(HDF5File &h5, const std::vector<CompactionRecord> &records)
@@ -152,141 +213,117 @@ namespace pscreep
       }
       bool supports_resume() const override { return true; }
 
-      void declare_parameters(ParameterHandler &prm) const override
-      {
-        prm.enter_subsection("Aggregate");
-        declare_entry(prm, "Task", "prepare", dealii::Patterns::Selection("prepare|creep"), "-",
-                      "prepare: generate and prepare a pack (or load 'Pack/Prepared pack file'), save it, "
-                      "then dry compaction; creep: pressure-solution creep of a prepared pack.");
-        prm.leave_subsection();
-        PackSettings::declare_parameters(prm);
-        prm.enter_subsection("Pack");
-        declare_entry(prm, "Prepared pack file", "", dealii::Patterns::Anything(), "path",
-                      "A prepared_pack.h5 of an earlier run; empty: generate and prepare a new pack.");
-        declare_entry(prm, "Grain size scaling", 1., dealii::Patterns::Double(), "-",
-                      "s: every length of the prepared pack (radii, positions, box, flats) is multiplied by s.");
-        prm.leave_subsection();
-        EquilibriumSettings::declare_parameters(prm);
-        PreparationSettings::declare_parameters(prm);
-        CompactionSettings::declare_parameters(prm);
-        CreepSettings::declare_parameters(prm);
-        prm.enter_subsection("Output");
-        declare_entry(prm, "Write VTP", "true", dealii::Patterns::Bool(), "-",
-                      "ParaView files of the spheres and the contact network at the main states.");
-        prm.leave_subsection();
-        declare_rate_law_parameters(prm);
-        Material::declare_parameters(prm);
-      }
+      void declare_parameters(ParameterHandler &prm) override { in_.add_parameters(prm); }
 
-      int run(ParameterHandler &prm, const CommandOptions &options) const override
+      int run(ParameterHandler &prm, const CommandOptions &options) override
       {
-        // 1. Read and validate everything before the output directory is touched.
-        AggregateInput in;
-        in.parse(prm);
-        const ContactLaw law = in.law();
-        const auto rate_law = create_rate_law(prm);
-        const std::string checkpoint =
-          options.resume_directory.empty() ? "" : (std::filesystem::path(options.resume_directory) / "checkpoint.h5").string();
-        if (!checkpoint.empty() && (in.task != "creep" || !std::filesystem::exists(checkpoint)))
-          throw InputError("--resume " + options.resume_directory + ": no creep checkpoint there (" + checkpoint + ")");
+        // 1. Validate everything before the output directory is touched.
+        in_.validate();
+        set_thread_count(in_.equilibrium.threads);
+        const ContactLaw law = in_.law();
+        const auto rate_law = create_rate_law(in_.rate_law);
+        const std::string checkpoint = checkpoint_file(options);
         SpherePack pack;
         ContactMemoryMap memory;
         if (checkpoint.empty())
           {
-            if (!in.pack_file.empty()) read_prepared_pack(in.pack_file, pack, memory);
-            else pack = generate_random_pack(in.pack);
+            if (!in_.pack_file.empty()) read_prepared_pack(in_.pack_file, pack, memory);
+            else pack = generate_random_pack(in_.pack);
           }
 
         // A calibrated law outside its ranges: refused here, or warned about (as the chain does).
         // The grain radius compared is the pack's mean radius (the FEM's R).
-        const double mean_radius = (pack.size() > 0 ? pack.mean_radius() : in.pack.mean_radius) * in.grain_size_scaling;
+        const double mean_radius = (pack.size() > 0 ? pack.mean_radius() : in_.pack.mean_radius) * in_.grain_size_scaling;
         const auto conditions_outside =
-          in.task == "creep" ? check_rate_law_validity(*rate_law, in.creep.temperature, in.creep.retardation, mean_radius)
-                             : std::vector<std::string>();
+          in_.task == "creep" ? check_rate_law_validity(*rate_law, in_.creep.temperature, in_.creep.retardation, mean_radius)
+                              : std::vector<std::string>();
 
         if (options.check_only) return 0;
         RunDirectory out(options.output_directory, name());
         if (checkpoint.empty()) out.write_parameters(prm);
-        if (in.task == "prepare") return prepare(in, law, pack, memory, out);
-        return creep(in, law, *rate_law, pack, memory, checkpoint, conditions_outside, out);
+        if (in_.task == "prepare") return prepare(law, pack, memory, out);
+        return creep(law, *rate_law, pack, memory, checkpoint, conditions_outside, out);
       }
 
     private:
-      int creep(const AggregateInput &in, const ContactLaw &law_unscaled, const RateLaw &rate_law, SpherePack &pack,
-                ContactMemoryMap &memory, const std::string &checkpoint,
-                const std::vector<std::string> &conditions_outside, const RunDirectory &out) const
+      AggregateInput in_;
+
+      /// The checkpoint a --resume continues from (empty: a new run).
+      std::string checkpoint_file(const CommandOptions &options) const
       {
-        const auto t0 = std::chrono::steady_clock::now();
-        nlohmann::json summary;
-        if (checkpoint.empty() && in.pack_file.empty())
-          {
-            std::cerr << "pscreep aggregate: preparing " << pack.size() << " spheres (seed " << in.pack.seed << ")\n";
-            PackPreparation prep(in.preparation, law_unscaled, in.equilibrium);
-            summary["preparation"] = prep.run(pack, memory, true).to_json();
-            out.write_results([&](HDF5File &h5) {
-              h5.write_attribute("/", "format", prepared_pack_format());
-              write_pack(h5, "/pack", pack, memory);
-            }, "prepared_pack.h5");
-          }
-        if (checkpoint.empty() && in.grain_size_scaling != 1.)
-          {
-            pack.scale(in.grain_size_scaling);
-            memory.scale(in.grain_size_scaling);
-          }
-        const ContactLaw law = scaled(law_unscaled, in.grain_size_scaling);
-        const ContactKinetics kinetics = in.material.kinetics(in.creep.temperature, in.creep.retardation);
-        AggregateCreep creep(pack, memory, law, in.equilibrium, rate_law, kinetics, in.creep);
+        if (options.resume_directory.empty()) return "";
+        const std::string checkpoint = (std::filesystem::path(options.resume_directory) / "checkpoint.h5").string();
+        if (in_.task != "creep" || !std::filesystem::exists(checkpoint))
+          throw InputError("--resume " + options.resume_directory + ": no creep checkpoint there (" + checkpoint + ")");
+        return checkpoint;
+      }
+
+      /// A new creep starts from the prepared pack loaded to p_c; a resumed one from its checkpoint.
+      void start_creep(AggregateCreep &creep, const std::string &checkpoint) const
+      {
         if (checkpoint.empty())
-          creep.setup();
-        else
           {
-            creep.restore(checkpoint);
-            std::cerr << "pscreep aggregate: resuming from " << checkpoint << " at t = " << creep.series().last("time")
-                      << " s\n";
+            creep.setup();
+            return;
           }
-        std::cerr << "pscreep aggregate: creep of " << creep.pack().size() << " spheres at p_c = "
-                  << in.creep.confining_pressure << " Pa, T = " << in.creep.temperature << " K, f_r = "
-                  << in.creep.retardation << "; " << rate_law.description() << "\n";
-        const std::size_t outside_initial = contacts_outside(rate_law, creep.contacts());
-        const auto t1 = std::chrono::steady_clock::now();
-        ProgressReporter progress("aggregate creep");
-        creep.run(out.file("checkpoint.h5"), &progress, [&](const std::string &name) {
-          out.write_results([&](HDF5File &h5) {
-            write_pack(h5, "/pack", creep.pack(), creep.memory());
-            write_contacts(h5, "/pack", creep.contacts());
-            h5.write("/time", {creep.series().last("time")}, "s");
-          }, "snapshot_" + name + ".h5");
-          if (in.creep.vtp_snapshots || (in.write_vtp && (name == "initial" || name == "final")))
-            {
-              const auto contacts = creep.contacts();
-              write_vtp_spheres(out.file("spheres_" + name + ".vtp"), creep.pack(), contacts);
-              write_vtp_contacts(out.file("contacts_" + name + ".vtp"), creep.pack(), contacts);
-            }
-        });
-        const double creep_seconds = seconds_since(t1);
+        creep.restore(checkpoint);
+        std::cerr << "pscreep aggregate: resuming from " << checkpoint << " at t = " << creep.series().last("time")
+                  << " s\n";
+      }
+
+      /// snapshot_<name>.h5, and its VTP files at the initial and final states (or at every one).
+      void write_creep_snapshot(const RunDirectory &out, const AggregateCreep &creep, const std::string &name) const
+      {
+        out.write_results([&](HDF5File &h5) {
+          write_pack(h5, "/pack", creep.pack(), creep.memory());
+          write_contacts(h5, "/pack", creep.contacts());
+          h5.write("/time", {creep.series().last("time")}, "s");
+        }, "snapshot_" + name + ".h5");
+        if (in_.creep.vtp_snapshots || (in_.write_vtp && (name == "initial" || name == "final")))
+          write_vtp(out, name, creep.pack(), creep.contacts());
+      }
+
+      void write_creep_results(const RunDirectory &out, const AggregateCreep &creep, const RateLaw &rate_law) const
+      {
         out.write_results([&](HDF5File &h5) {
           creep.write_time_series(h5, "/time_series");
           write_pack(h5, "/final", creep.pack(), creep.memory());
           write_contacts(h5, "/final", creep.contacts());
           h5.write_attribute("/", "rate_law", rate_law.description());
         });
+      }
+
+      int creep(const ContactLaw &law_unscaled, const RateLaw &rate_law, SpherePack &pack, ContactMemoryMap &memory,
+                const std::string &checkpoint, const std::vector<std::string> &conditions_outside,
+                const RunDirectory &out) const
+      {
+        const auto t0 = std::chrono::steady_clock::now();
+        nlohmann::json summary;
+        if (checkpoint.empty() && in_.pack_file.empty())
+          summary["preparation"] = prepare_and_save(in_, law_unscaled, pack, memory, out);
+        if (checkpoint.empty()) scale_pack(in_.grain_size_scaling, pack, memory);
+        const ContactLaw law = scaled(law_unscaled, in_.grain_size_scaling);
+        const ContactKinetics kinetics = in_.material.kinetics(in_.creep.temperature, in_.creep.retardation);
+        AggregateCreep creep(pack, memory, law, in_.equilibrium, rate_law, kinetics, in_.creep);
+        start_creep(creep, checkpoint);
+        std::cerr << "pscreep aggregate: creep of " << creep.pack().size() << " spheres at p_c = "
+                  << in_.creep.confining_pressure << " Pa, T = " << in_.creep.temperature << " K, f_r = "
+                  << in_.creep.retardation << "; " << rate_law.description() << "\n";
+        const std::size_t outside_initial = contacts_outside(rate_law, creep.contacts());
+        const auto t1 = std::chrono::steady_clock::now();
+        ProgressReporter progress("aggregate creep");
+        creep.run(out.file("checkpoint.h5"), &progress,
+                  [&](const std::string &name) { write_creep_snapshot(out, creep, name); });
+        const double creep_seconds = seconds_since(t1);
+        write_creep_results(out, creep, rate_law);
+
         summary.update(creep.summary());
         summary["n_spheres"] = creep.pack().size();
         summary["threads"] = thread_count();
-        summary["grain_size_scaling"] = in.grain_size_scaling;
+        summary["grain_size_scaling"] = in_.grain_size_scaling;
         summary["seconds"] = {{"total", seconds_since(t0)}, {"creep", creep_seconds}};
-        {
-          // Contacts whose a or mean stress lie outside the calibrated ranges, at the start of
-          // the creep (or of the resumed part) and at its end.
-          const std::size_t outside_final = contacts_outside(rate_law, creep.contacts());
-          summary["rate_law_validity"] = {{"ranges_known", rate_law.validity.known},
-                                          {"conditions_outside", conditions_outside},
-                                          {"contacts_outside_at_start", outside_initial},
-                                          {"contacts_outside_at_end", outside_final}};
-          if (outside_initial + outside_final > 0)
-            std::cerr << "pscreep aggregate: warning: " << outside_initial << " contacts at the start and "
-                      << outside_final << " at the end lie outside the calibrated ranges of a or mean stress\n";
-        }
+        summary["rate_law_validity"] = creep_validity_json(rate_law, conditions_outside, outside_initial,
+                                                           contacts_outside(rate_law, creep.contacts()));
         summary["units"] = {{"time", "s"}, {"pressure", "Pa"}, {"box_side", "m"}, {"a", "m"}, {"N", "N"},
                             {"porosity", "1"}, {"strain", "1"}, {"seconds", "s (wall time)"}};
         out.write_summary(summary);
@@ -296,51 +333,40 @@ namespace pscreep
         return 0;
       }
 
-      int prepare(const AggregateInput &in, const ContactLaw &law_unscaled, SpherePack &pack, ContactMemoryMap &memory,
+      int prepare(const ContactLaw &law_unscaled, SpherePack &pack, ContactMemoryMap &memory,
                   const RunDirectory &out) const
       {
         nlohmann::json summary;
         const auto t0 = std::chrono::steady_clock::now();
-        if (in.pack_file.empty())
+        if (in_.pack_file.empty())
           {
-            std::cerr << "pscreep aggregate: preparing " << pack.size() << " spheres (seed " << in.pack.seed << ")\n";
-            PackPreparation prep(in.preparation, law_unscaled, in.equilibrium);
-            const PreparationResult r = prep.run(pack, memory, true);
-            summary["preparation"] = r.to_json();
+            summary["preparation"] = prepare_and_save(in_, law_unscaled, pack, memory, out);
             summary["preparation"]["seconds"] = seconds_since(t0);
-            out.write_results([&](HDF5File &h5) {
-              h5.write_attribute("/", "format", prepared_pack_format());
-              write_pack(h5, "/pack", pack, memory);
-            }, "prepared_pack.h5");
             summary["prepared_pack_file"] = out.file("prepared_pack.h5");
           }
         else
-          summary["prepared_pack_file"] = in.pack_file;
-        if (in.grain_size_scaling != 1.)
-          {
-            pack.scale(in.grain_size_scaling);
-            memory.scale(in.grain_size_scaling);
-          }
-        const ContactLaw law = scaled(law_unscaled, in.grain_size_scaling);
+          summary["prepared_pack_file"] = in_.pack_file;
+        scale_pack(in_.grain_size_scaling, pack, memory);
+        const ContactLaw law = scaled(law_unscaled, in_.grain_size_scaling);
         const double prepared_seconds = seconds_since(t0);
         SpherePack prepared = pack;
 
-        QuasiStaticEquilibrium eq(law, in.equilibrium);
+        QuasiStaticEquilibrium eq(law, in_.equilibrium);
         const auto t1 = std::chrono::steady_clock::now();
-        const auto records = dry_compaction(pack, memory, eq, in.compaction, true);
+        const auto records = dry_compaction(pack, memory, eq, in_.compaction, true);
         const double compaction_seconds = seconds_since(t1);
 
         out.write_results([&](HDF5File &h5) {
           write_compaction_table(h5, records);
-          write_snapshot(out, h5, "prepared", prepared, memory, law, in.write_vtp);
-          write_snapshot(out, h5, "compacted", pack, memory, law, in.write_vtp);
+          write_snapshot(out, h5, "prepared", prepared, memory, law, in_.write_vtp);
+          write_snapshot(out, h5, "compacted", pack, memory, law, in_.write_vtp);
         });
         nlohmann::json table = nlohmann::json::array();
         for (const auto &r : records) table.push_back(r.to_json());
         summary["dry_compaction"] = table;
         summary["n_spheres"] = pack.size();
         summary["threads"] = thread_count();
-        summary["grain_size_scaling"] = in.grain_size_scaling;
+        summary["grain_size_scaling"] = in_.grain_size_scaling;
         summary["seconds"] = {{"preparation", prepared_seconds}, {"compaction", compaction_seconds}};
         summary["equilibrium_iterations_compaction"] = eq.total_iterations();
         summary["units"] = {{"pressure", "Pa"}, {"box_side", "m"}, {"a", "m"}, {"N", "N"},

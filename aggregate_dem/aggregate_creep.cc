@@ -9,6 +9,7 @@
 #include "../common/parameters.h"
 #include "../common/progress.h"
 #include "../common/run_directory.h"
+#include "../common/test_hooks.h"
 
 #include <deal.II/base/parameter_handler.h>
 
@@ -35,71 +36,50 @@ namespace pscreep
     integrator.error_norm = CreepIntegrator::Settings::Norm::rms;
   }
 
-  void CreepSettings::declare_parameters(dealii::ParameterHandler &prm)
+  void CreepSettings::add_parameters(dealii::ParameterHandler &prm)
   {
-    using dealii::Patterns::Bool;
     using dealii::Patterns::Double;
     using dealii::Patterns::Integer;
-    const CreepSettings d;
     prm.enter_subsection("Creep");
-    declare_entry(prm, "Confining pressure", d.confining_pressure, Double(), "Pa", "p_c, held constant (> 0).");
-    declare_entry(prm, "Temperature", d.temperature, Double(), "K", "T.");
-    declare_entry(prm, "Film retardation f_r", d.retardation, Double(), "-",
-                  "D = f_r D_m in the contact film (1: fast diffusion, 1e-3: slow).");
-    declare_entry(prm, "Loading increments", "4", Integer(1), "-",
-                  "Equal pressure increments from the stress-free prepared pack to p_c before the creep.");
-    declare_entry(prm, "Stop porosity", d.stop_porosity, Double(), "-", "The run stops when the porosity reaches this.");
-    declare_entry(prm, "Stop strain", d.stop_strain, Double(), "-", "... or when eps = 1 - L/L0 reaches this.");
-    declare_entry(prm, "Final time", d.final_time, Double(), "s", "... or at this time.");
-    declare_entry(prm, "Maximum number of steps", "100000", Integer(1), "-", "... or after this many accepted steps.");
-    declare_entry(prm, "Report strains", "0.01, 0.02, 0.05, 0.1", dealii::Patterns::Anything(), "-",
-                  "Strains at which summary.json reports the time (time_at_strain).");
-    declare_entry(prm, "Report porosities", "0.3, 0.25, 0.2, 0.15", dealii::Patterns::Anything(), "-",
-                  "Porosities at which summary.json reports the time (time_at_porosity).");
-    declare_entry(prm, "Relative tolerance", d.integrator.relative_tolerance, Double(), "-",
-                  "Local error tolerance of the Bogacki-Shampine 3(2) pair on every Delta u.");
-    declare_entry(prm, "Absolute tolerance", d.integrator.absolute_tolerance, Double(), "m",
-                  "Error floor on Delta u (young contacts); it also sets the first step.");
-    declare_entry(prm, "Error norm", "rms", dealii::Patterns::Selection("max|rms"), "-",
+    add_parameter(prm, "Confining pressure", confining_pressure, "Pa", "p_c, held constant (> 0).", Double());
+    add_parameter(prm, "Temperature", temperature, "K", "T.", Double());
+    add_parameter(prm, "Film retardation f_r", retardation, "-",
+                  "D = f_r D_m in the contact film (1: fast diffusion, 1e-3: slow).", Double());
+    add_parameter(prm, "Loading increments", loading_increments, "-",
+                  "Equal pressure increments from the stress-free prepared pack to p_c before the creep.", Integer(1));
+    add_parameter(prm, "Stop porosity", stop_porosity, "-", "The run stops when the porosity reaches this.", Double());
+    add_parameter(prm, "Stop strain", stop_strain, "-", "... or when eps = 1 - L/L0 reaches this.", Double());
+    add_parameter(prm, "Final time", final_time, "s", "... or at this time.", Double());
+    add_parameter(prm, "Maximum number of steps", max_steps, "-",
+                  "... or after this many accepted steps.", Integer(1));
+    add_parameter(prm, "Report strains", report_strains, "-",
+                  "Strains at which summary.json reports the time (time_at_strain).", dealii::Patterns::Anything());
+    add_parameter(prm, "Report porosities", report_porosities, "-",
+                  "Porosities at which summary.json reports the time (time_at_porosity).",
+                  dealii::Patterns::Anything());
+    add_parameter(prm, "Relative tolerance", integrator.relative_tolerance, "-",
+                  "Local error tolerance of the Bogacki-Shampine 3(2) pair on every Delta u.", Double());
+    add_parameter(prm, "Absolute tolerance", integrator.absolute_tolerance, "m",
+                  "Error floor on Delta u (young contacts); it also sets the first step.", Double());
+    add_parameter(prm, "Error norm", integrator.error_norm,
+                  {{"max", CreepIntegrator::Settings::Norm::max}, {"rms", CreepIntegrator::Settings::Norm::rms}}, "-",
                   "Norm of the scaled local error over the contacts: max (every Delta u within its "
                   "tolerance) or rms (root mean square).");
-    declare_entry(prm, "Checkpoint interval", "10", Integer(0), "steps",
-                  "checkpoint.h5 (atomic replacement) every this many accepted steps; 0: none. Resume with --resume DIR.");
-    declare_entry(prm, "Snapshot interval", "0", Integer(0), "steps",
-                  "snapshot_<step>.h5 every this many accepted steps; 0: only the initial and final states.");
-    declare_entry(prm, "VTP snapshots", "false", Bool(), "-", "Also write spheres/contacts VTP files at every snapshot.");
-    declare_entry(prm, "Kill after steps", "0", Integer(0), "steps",
-                  "Testing aid: the process SIGKILLs itself after this many accepted steps (0: never).");
+    add_parameter(prm, "Checkpoint interval", checkpoint_interval, "steps",
+                  "checkpoint.h5 (atomic replacement) every this many accepted steps; 0: none. Resume with --resume DIR.",
+                  Integer(0));
+    add_parameter(prm, "Snapshot interval", snapshot_interval, "steps",
+                  "snapshot_<step>.h5 every this many accepted steps; 0: only the initial and final states.",
+                  Integer(0));
+    add_parameter(prm, "VTP snapshots", vtp_snapshots, "-",
+                  "Also write spheres/contacts VTP files at every snapshot.");
     prm.leave_subsection();
-  }
-
-  void CreepSettings::parse_parameters(dealii::ParameterHandler &prm)
-  {
-    prm.enter_subsection("Creep");
-    confining_pressure = prm.get_double("Confining pressure");
-    temperature = prm.get_double("Temperature");
-    retardation = prm.get_double("Film retardation f_r");
-    loading_increments = prm.get_integer("Loading increments");
-    stop_porosity = prm.get_double("Stop porosity");
-    stop_strain = prm.get_double("Stop strain");
-    final_time = prm.get_double("Final time");
-    max_steps = prm.get_integer("Maximum number of steps");
-    report_strains = parse_double_list("Creep/Report strains", prm.get("Report strains"));
-    report_porosities = parse_double_list("Creep/Report porosities", prm.get("Report porosities"));
-    integrator.relative_tolerance = prm.get_double("Relative tolerance");
-    integrator.absolute_tolerance = prm.get_double("Absolute tolerance");
-    integrator.error_norm =
-      prm.get("Error norm") == "rms" ? CreepIntegrator::Settings::Norm::rms : CreepIntegrator::Settings::Norm::max;
-    checkpoint_interval = prm.get_integer("Checkpoint interval");
-    snapshot_interval = prm.get_integer("Snapshot interval");
-    vtp_snapshots = prm.get_bool("VTP snapshots");
-    kill_after_steps = prm.get_integer("Kill after steps");
-    prm.leave_subsection();
-    validate();
   }
 
   void CreepSettings::validate() const
   {
+    report_strains.check("Creep/Report strains");
+    report_porosities.check("Creep/Report porosities");
     require_pressure("Creep/Confining pressure", confining_pressure);
     require_temperature("Creep/Temperature", temperature);
     require_retardation("Creep/Film retardation f_r", retardation);
@@ -143,7 +123,7 @@ namespace pscreep
                                  const EquilibriumSettings &equilibrium, const RateLaw &rate_law,
                                  const ContactKinetics &kinetics, const CreepSettings &settings)
     : pack_(pack), memory_(memory), law_(law), equilibrium_(law, equilibrium), rate_law_(rate_law),
-      kinetics_(kinetics), settings_(settings),
+      kinetics_(kinetics), settings_(settings), kill_after_steps_(test_kill_after_steps()),
       integrator_([this](const std::vector<double> &y, std::vector<double> &f) { rates(y, f); },
                   settings.integrator)
   {
@@ -285,7 +265,7 @@ namespace pscreep
           snapshot("step_" + std::to_string(steps));
         if (!checkpoint_file.empty() && settings_.checkpoint_interval > 0 && steps % settings_.checkpoint_interval == 0)
           write_checkpoint(checkpoint_file);
-        if (settings_.kill_after_steps > 0 && steps >= settings_.kill_after_steps) std::raise(SIGKILL);
+        if (kill_after_steps_ > 0 && steps >= kill_after_steps_) std::raise(SIGKILL);
         if (progress)
           progress->update(t1, e1, std::clamp((phi_start - phi1) / (phi_start - settings_.stop_porosity), 0., 1.));
       }
@@ -320,8 +300,8 @@ namespace pscreep
     nlohmann::json final_state = pack_statistics(pack_, memory_, contacts()).to_json();
     final_state["time"] = series_.last("time");
     final_state["strain"] = series_.last("strain");
-    return {{"time_at_strain", times(settings_.report_strains, time_at_strain_)},
-            {"time_at_porosity", times(settings_.report_porosities, time_at_porosity_)},
+    return {{"time_at_strain", times(settings_.report_strains.values, time_at_strain_)},
+            {"time_at_porosity", times(settings_.report_porosities.values, time_at_porosity_)},
             {"initial_porosity", series_.columns.at("porosity").front()},
             {"initial_box_side", L0_},
             {"final", final_state},

@@ -13,6 +13,7 @@
 #include "equilibrium.h"
 #include "pack_statistics.h"
 
+#include "../common/parameters.h"
 #include "../common/rate_law.h"
 
 #include <map>
@@ -37,17 +38,15 @@ namespace pscreep
     double stop_strain = 0.5;
     double final_time = 1e18;          // s
     unsigned long max_steps = 100000;
-    std::vector<double> report_strains{0.01, 0.02, 0.05, 0.1};
-    std::vector<double> report_porosities{0.3, 0.25, 0.2, 0.15};
+    NumberList report_strains{"0.01, 0.02, 0.05, 0.1"};
+    NumberList report_porosities{"0.3, 0.25, 0.2, 0.15"};
     CreepIntegrator::Settings integrator;  // rms norm, relative tolerance 1e-3, absolute 1e-10 m
     unsigned int checkpoint_interval = 10;  // accepted steps; 0: never
     unsigned int snapshot_interval = 0;     // accepted steps; 0: only initial and final
     bool vtp_snapshots = false;
-    unsigned long kill_after_steps = 0;     // testing: SIGKILL itself after this many steps
 
     CreepSettings();
-    static void declare_parameters(dealii::ParameterHandler &prm);
-    void parse_parameters(dealii::ParameterHandler &prm);
+    void add_parameters(dealii::ParameterHandler &prm);
     void validate() const;
   };
 
@@ -96,6 +95,7 @@ namespace pscreep
     const RateLaw &rate_law_;
     ContactKinetics kinetics_;
     CreepSettings settings_;
+    unsigned long kill_after_steps_;  // test hook PSCREEP_TEST_KILL_AFTER_STEPS (0: never)
     CreepIntegrator integrator_;
 
     double L0_ = 0.;            // box side at the start of the creep (loaded to p_c), m

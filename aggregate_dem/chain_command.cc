@@ -17,7 +17,6 @@ namespace pscreep
     using dealii::ParameterHandler;
     using dealii::Patterns::Double;
     using dealii::Patterns::Integer;
-    using dealii::Patterns::Selection;
 
     nlohmann::json family_json(const FamilySeries &f)
     {
@@ -34,6 +33,135 @@ namespace pscreep
       h5.write(group + "/rate", f.rate, "m/s");
     }
 
+    /// Everything `pscreep chain` reads, bound to its entries and validated before the output
+    /// directory is touched.
+    struct ChainInput
+    {
+      ChainSetup setup;
+      double temperature = 873.;  // K
+      double retardation = 1.;    // f_r
+      ChainRunSettings run;
+      RateLawParameters rate_law;
+      ContactLawParameters contact_law;
+      Material material;
+
+      void add_parameters(ParameterHandler &prm)
+      {
+        prm.enter_subsection("Chain");
+        add_parameter(prm, "Number of grains", setup.n_grains, "-", "Identical spheres in the chain.", Integer(1));
+        add_parameter(prm, "Grain radius", setup.radius, "m", "Radius r of every sphere.", Double(0.));
+        add_parameter(prm, "Initial grain-grain flat radius", setup.initial_flat_grain_grain, "m",
+                      "a0 of the grain-grain contacts at t = 0 (sets h0 by the cap geometry).", Double(0.));
+        add_parameter(prm, "Initial grain-wall flat radius", setup.initial_flat_grain_wall, "m",
+                      "a0 of the two grain-wall contacts at t = 0.", Double(0.));
+        add_parameter(prm, "Loading mode", setup.loading,
+                      {{"oedometric", ChainLoading::oedometric}, {"isostatic", ChainLoading::isostatic}}, "-",
+                      "oedometric: constant wall force N = 4 r^2 p; isostatic (fixed packing): "
+                      "N = 4 r^2 (1 - eps)^2 p.");
+        prm.leave_subsection();
+
+        prm.enter_subsection("Conditions");
+        add_parameter(prm, "Temperature", temperature, "K", "Temperature T.", Double(0.));
+        add_parameter(prm, "Pressure", setup.pressure, "Pa",
+                      "Effective pressure p (p_x in oedometric mode, p_c in isostatic mode).", Double(0.));
+        add_parameter(prm, "Film retardation f_r", retardation, "-",
+                      "Retardation factor of diffusion in the film, D = f_r D_m (1: fast, 1e-3: slow).", Double(0.));
+        prm.leave_subsection();
+
+        prm.enter_subsection("Time stepping");
+        add_parameter(prm, "Relative tolerance", run.integrator.relative_tolerance, "-",
+                      "Local error tolerance of the embedded Bogacki-Shampine 3(2) pair on every Delta u.", Double(0.));
+        add_parameter(prm, "Absolute tolerance", run.integrator.absolute_tolerance, "m",
+                      "Error floor on Delta u where Delta u is still ~0 (first steps).", Double(0.));
+        add_parameter(prm, "Stop strain", run.stop_strain, "-", "The run stops when the strain reaches this value.",
+                      Double(0., 1.));
+        add_parameter(prm, "Report strains", run.report_strains, "-",
+                      "Strains at which summary.json reports the time (time_at_strain).",
+                      dealii::Patterns::List(Double(0., 1.)));
+        add_parameter(prm, "Final time", run.final_time, "s",
+                      "The run stops at this time if the stop strain is not reached.", Double(0.));
+        add_parameter(prm, "Maximum number of steps", run.max_steps, "-", "Upper bound on accepted time steps.",
+                      Integer(1));
+        prm.leave_subsection();
+
+        rate_law.add_parameters(prm);
+        contact_law.add_parameters(prm);
+        material.add_parameters(prm);
+      }
+
+      void validate() const
+      {
+        require_temperature("Conditions/Temperature", temperature);
+        require_pressure("Conditions/Pressure", setup.pressure);
+        require_retardation("Conditions/Film retardation f_r", retardation);
+        // State, stages and equilibrium of the integrator: about 40 doubles per grain.
+        require_memory("Chain/Number of grains", setup.n_grains, 320. * setup.n_grains);
+        run.report_strains.check("Time stepping/Report strains");
+        require_positive("Time stepping/Relative tolerance", run.integrator.relative_tolerance, "");
+        require_positive("Time stepping/Absolute tolerance", run.integrator.absolute_tolerance, "m");
+        require_positive("Time stepping/Final time", run.final_time, "s");
+        if (!(run.stop_strain > 0. && run.stop_strain < 1.))
+          throw_out_of_range("Time stepping/Stop strain", run.stop_strain, "in (0, 1)");
+      }
+    };
+
+    void write_results(const RunDirectory &out, const ChainSetup &setup, const ChainResult &r, const RateLaw &law,
+                       const NormalContactLaw &contact_law)
+    {
+      out.write_results([&](HDF5File &h5) {
+        h5.write("/time_series/time", r.time, "s");
+        h5.write("/time_series/strain", r.strain, "1");
+        h5.write("/time_series/time_step", r.time_step, "s");
+        if (setup.n_grains > 1) write_family(h5, "/time_series/grain_grain", r.grain_grain);
+        write_family(h5, "/time_series/grain_wall", r.grain_wall);
+        h5.write_attribute("/", "rate_law", law.description());
+        h5.write_attribute("/", "contact_law", contact_law.description());
+      });
+    }
+
+    /// Recorded states whose contacts left the calibrated ranges of a and mean stress.
+    nlohmann::json validity_json(const RateLaw &law, const ChainResult &r,
+                                 const std::vector<std::string> &conditions_outside)
+    {
+      std::size_t outside = 0;
+      for (const FamilySeries *f : {&r.grain_grain, &r.grain_wall})
+        for (std::size_t i = 0; i < f->a.size(); ++i) outside += law.validity.contact_outside(f->N[i], f->a[i]);
+      if (outside > 0)
+        std::cerr << "pscreep chain: warning: " << outside
+                  << " recorded contact states lie outside the calibrated ranges of a or mean stress\n";
+      return {{"ranges_known", law.validity.known},
+              {"conditions_outside", conditions_outside},
+              {"recorded_contact_states_outside", outside}};
+    }
+
+    nlohmann::json summary_json(const ChainInput &in, const GrainChain &chain, const ChainResult &r,
+                                const RateLaw &law, const NormalContactLaw &contact_law,
+                                const std::vector<std::string> &conditions_outside)
+    {
+      nlohmann::json summary;
+      nlohmann::json tas = nlohmann::json::object();
+      for (double e : in.run.report_strains)
+        {
+          const auto it = r.time_at_strain.find(e);
+          tas[format_number(e)] = it == r.time_at_strain.end() ? nlohmann::json(nullptr) : nlohmann::json(it->second);
+        }
+      summary["time_at_strain"] = tas;
+      summary["final_strain"] = r.strain.back();
+      summary["final_time"] = r.time.back();
+      summary["stop_reason"] = r.stop_reason;
+      if (in.setup.n_grains > 1) summary["final_grain_grain"] = family_json(r.grain_grain);
+      summary["final_grain_wall"] = family_json(r.grain_wall);
+      summary["initial_wall_distance"] = chain.initial_wall_distance();
+      summary["rate_law"] = law.description();
+      summary["contact_law"] = contact_law.description();
+      summary["rate_law_validity"] = validity_json(law, r, conditions_outside);
+      summary["steps"] = r.steps;
+      summary["rejected_steps"] = r.rejected_steps;
+      summary["units"] = {{"time", "s"}, {"a", "m"}, {"a0", "m"}, {"N", "N"},
+                          {"delta_u", "m"}, {"rate", "m/s"}, {"strain", "1"}};
+      return summary;
+    }
+
     class ChainCommand : public Command
     {
     public:
@@ -43,91 +171,19 @@ namespace pscreep
         return "pressure-solution creep of a 1-D chain of grains between two walls";
       }
 
-      void declare_parameters(ParameterHandler &prm) const override
+      void declare_parameters(ParameterHandler &prm) override { in_.add_parameters(prm); }
+
+      int run(ParameterHandler &prm, const CommandOptions &options) override
       {
-        prm.enter_subsection("Chain");
-        declare_entry(prm, "Number of grains", "10", Integer(1), "-", "Identical spheres in the chain.");
-        declare_entry(prm, "Grain radius", 40e-6, Double(0.), "m", "Radius r of every sphere.");
-        declare_entry(prm, "Initial grain-grain flat radius", 2.5e-6, Double(0.), "m",
-                      "a0 of the grain-grain contacts at t = 0 (sets h0 by the cap geometry).");
-        declare_entry(prm, "Initial grain-wall flat radius", 9.4e-6, Double(0.), "m",
-                      "a0 of the two grain-wall contacts at t = 0.");
-        declare_entry(prm, "Loading mode", "oedometric", Selection("oedometric|isostatic"), "-",
-                      "oedometric: constant wall force N = 4 r^2 p; isostatic (fixed packing): "
-                      "N = 4 r^2 (1 - eps)^2 p.");
-        prm.leave_subsection();
-
-        prm.enter_subsection("Conditions");
-        declare_entry(prm, "Temperature", 873., Double(0.), "K", "Temperature T.");
-        declare_entry(prm, "Pressure", 80e6, Double(0.), "Pa",
-                      "Effective pressure p (p_x in oedometric mode, p_c in isostatic mode).");
-        declare_entry(prm, "Film retardation f_r", 1., Double(0.), "-",
-                      "Retardation factor of diffusion in the film, D = f_r D_m (1: fast, 1e-3: slow).");
-        prm.leave_subsection();
-
-        prm.enter_subsection("Time stepping");
-        declare_entry(prm, "Relative tolerance", 1e-5, Double(0.), "-",
-                      "Local error tolerance of the embedded Bogacki-Shampine 3(2) pair on every Delta u.");
-        declare_entry(prm, "Absolute tolerance", 1e-12, Double(0.), "m",
-                      "Error floor on Delta u where Delta u is still ~0 (first steps).");
-        declare_entry(prm, "Stop strain", 0.14, Double(0., 1.), "-", "The run stops when the strain reaches this value.");
-        declare_entry(prm, "Report strains", "0.01, 0.02, 0.05, 0.1, 0.14", dealii::Patterns::List(Double(0., 1.)), "-",
-                      "Strains at which summary.json reports the time (time_at_strain).");
-        declare_entry(prm, "Final time", 1e18, Double(0.), "s", "The run stops at this time if the stop strain is not reached.");
-        declare_entry(prm, "Maximum number of steps", "1000000", Integer(1), "-", "Upper bound on accepted time steps.");
-        prm.leave_subsection();
-
-        declare_rate_law_parameters(prm);
-        declare_contact_law_parameters(prm);
-        Material::declare_parameters(prm);
-      }
-
-      int run(ParameterHandler &prm, const CommandOptions &options) const override
-      {
-        // 1. Read and validate everything before the output directory is touched.
-        ChainSetup setup;
-        prm.enter_subsection("Chain");
-        setup.n_grains = prm.get_integer("Number of grains");
-        setup.radius = prm.get_double("Grain radius");
-        setup.initial_flat_grain_grain = prm.get_double("Initial grain-grain flat radius");
-        setup.initial_flat_grain_wall = prm.get_double("Initial grain-wall flat radius");
-        setup.loading = prm.get("Loading mode") == "isostatic" ? ChainLoading::isostatic
-                                                                : ChainLoading::oedometric;
-        prm.leave_subsection();
-
-        prm.enter_subsection("Conditions");
-        const double T = prm.get_double("Temperature");
-        setup.pressure = prm.get_double("Pressure");
-        const double fr = prm.get_double("Film retardation f_r");
-        prm.leave_subsection();
-        require_temperature("Conditions/Temperature", T);
-        require_pressure("Conditions/Pressure", setup.pressure);
-        require_retardation("Conditions/Film retardation f_r", fr);
-        // State, stages and equilibrium of the integrator: about 40 doubles per grain.
-        require_memory("Chain/Number of grains", setup.n_grains, 320. * setup.n_grains);
-
-        ChainRunSettings run;
-        prm.enter_subsection("Time stepping");
-        run.integrator.relative_tolerance = prm.get_double("Relative tolerance");
-        run.integrator.absolute_tolerance = prm.get_double("Absolute tolerance");
-        run.stop_strain = prm.get_double("Stop strain");
-        run.report_strains = parse_double_list("Time stepping/Report strains", prm.get("Report strains"));
-        run.final_time = prm.get_double("Final time");
-        run.max_steps = prm.get_integer("Maximum number of steps");
-        prm.leave_subsection();
-        require_positive("Time stepping/Relative tolerance", run.integrator.relative_tolerance, "");
-        require_positive("Time stepping/Absolute tolerance", run.integrator.absolute_tolerance, "m");
-        require_positive("Time stepping/Final time", run.final_time, "s");
-        if (!(run.stop_strain > 0. && run.stop_strain < 1.))
-          throw_out_of_range("Time stepping/Stop strain", run.stop_strain, "in (0, 1)");
-
-        const auto law = create_rate_law(prm);
-        const auto contact_law = create_contact_law(prm);
-        Material material;
-        material.parse_parameters(prm);
-        const GrainChain chain(setup, material, *contact_law);
-        const ContactKinetics kinetics = material.kinetics(T, fr);
-        const auto conditions_outside = check_rate_law_validity(*law, T, fr, setup.radius);
+        // 1. Validate everything before the output directory is touched.
+        in_.validate();
+        const auto law = create_rate_law(in_.rate_law);
+        const auto contact_law = create_contact_law(in_.contact_law);
+        in_.material.validate();
+        const ChainSetup &setup = in_.setup;
+        const GrainChain chain(setup, in_.material, *contact_law);
+        const ContactKinetics kinetics = in_.material.kinetics(in_.temperature, in_.retardation);
+        const auto conditions_outside = check_rate_law_validity(*law, in_.temperature, in_.retardation, setup.radius);
 
         // 2. Run.
         if (options.check_only) return 0;
@@ -135,65 +191,25 @@ namespace pscreep
         out.write_parameters(prm);
         std::cerr << "pscreep chain: " << setup.n_grains << " grains, "
                   << (setup.loading == ChainLoading::isostatic ? "isostatic" : "oedometric")
-                  << ", T = " << T << " K, p = " << setup.pressure << " Pa, f_r = " << fr << "; "
-                  << law->description() << "\n";
+                  << ", T = " << in_.temperature << " K, p = " << setup.pressure << " Pa, f_r = " << in_.retardation
+                  << "; " << law->description() << "\n";
         ProgressReporter progress("chain");
-        const ChainResult r = run_chain_creep(chain, kinetics, *law, run, &progress);
+        const ChainResult r = run_chain_creep(chain, kinetics, *law, in_.run, &progress);
         if (r.stop_reason != "stop strain")
           std::cerr << "pscreep chain: warning: stopped by " << r.stop_reason << " at strain "
-                    << r.strain.back() << " before the stop strain " << run.stop_strain << "\n";
+                    << r.strain.back() << " before the stop strain " << in_.run.stop_strain << "\n";
 
         // 3. Outputs.
-        out.write_results([&](HDF5File &h5) {
-          h5.write("/time_series/time", r.time, "s");
-          h5.write("/time_series/strain", r.strain, "1");
-          h5.write("/time_series/time_step", r.time_step, "s");
-          if (setup.n_grains > 1) write_family(h5, "/time_series/grain_grain", r.grain_grain);
-          write_family(h5, "/time_series/grain_wall", r.grain_wall);
-          h5.write_attribute("/", "rate_law", law->description());
-          h5.write_attribute("/", "contact_law", contact_law->description());
-        });
-
-        nlohmann::json summary;
-        nlohmann::json tas = nlohmann::json::object();
-        for (double e : run.report_strains)
-          {
-            const auto it = r.time_at_strain.find(e);
-            tas[format_number(e)] = it == r.time_at_strain.end() ? nlohmann::json(nullptr)
-                                                              : nlohmann::json(it->second);
-          }
-        summary["time_at_strain"] = tas;
-        summary["final_strain"] = r.strain.back();
-        summary["final_time"] = r.time.back();
-        summary["stop_reason"] = r.stop_reason;
-        if (setup.n_grains > 1) summary["final_grain_grain"] = family_json(r.grain_grain);
-        summary["final_grain_wall"] = family_json(r.grain_wall);
-        summary["initial_wall_distance"] = chain.initial_wall_distance();
-        summary["rate_law"] = law->description();
-        summary["contact_law"] = contact_law->description();
-        {
-          // Recorded states whose contacts left the calibrated ranges of a and mean stress.
-          std::size_t outside = 0;
-          for (const FamilySeries *f : {&r.grain_grain, &r.grain_wall})
-            for (std::size_t i = 0; i < f->a.size(); ++i)
-              outside += law->validity.contact_outside(f->N[i], f->a[i]);
-          summary["rate_law_validity"] = {{"ranges_known", law->validity.known},
-                                          {"conditions_outside", conditions_outside},
-                                          {"recorded_contact_states_outside", outside}};
-          if (outside > 0)
-            std::cerr << "pscreep chain: warning: " << outside
-                      << " recorded contact states lie outside the calibrated ranges of a or mean stress\n";
-        }
-        summary["steps"] = r.steps;
-        summary["rejected_steps"] = r.rejected_steps;
-        summary["units"] = {{"time", "s"}, {"a", "m"}, {"a0", "m"}, {"N", "N"},
-                            {"delta_u", "m"}, {"rate", "m/s"}, {"strain", "1"}};
-        out.write_summary(summary);
+        write_results(out, setup, r, *law, *contact_law);
+        out.write_summary(summary_json(in_, chain, r, *law, *contact_law, conditions_outside));
         std::cerr << "pscreep chain: " << r.steps << " steps (" << r.rejected_steps
                   << " rejected), final strain " << r.strain.back() << " at t = " << r.time.back()
                   << " s; results in " << out.directory() << "/\n";
         return 0;
       }
+
+    private:
+      ChainInput in_;
     };
   }  // namespace
 

@@ -38,19 +38,65 @@ namespace pscreep
     }
   }  // namespace
 
+  namespace
+  {
+    void require_stop_criteria(const ChainRunSettings &settings)
+    {
+      require_positive("Time stepping/Stop strain", settings.stop_strain, "");
+      if (!(settings.stop_strain < 1.))
+        throw_out_of_range("Time stepping/Stop strain", settings.stop_strain, "< 1");
+      require_positive("Time stepping/Final time", settings.final_time, "s");
+    }
+
+    /// Records the chain's state (equilibrium, rates, family means) at the times of a run.
+    class ChainRecorder
+    {
+    public:
+      ChainRecorder(const GrainChain &chain, const ContactKinetics &kinetics, const RateLaw &law, ChainResult &result)
+        : chain_(chain), kinetics_(kinetics), law_(law), result_(result)
+      {
+        for (std::size_t i = 0; i < chain.n_contacts(); ++i) (chain.is_wall_contact(i) ? gw_ : gg_).push_back(i);
+      }
+
+      void record(double t, const std::vector<double> &du, double dt)
+      {
+        const ChainState s = chain_.equilibrium(du);
+        std::vector<double> rates;
+        chain_.convergence_rates(s, kinetics_, law_, rates);
+        result_.time.push_back(t);
+        result_.strain.push_back(s.strain);
+        result_.time_step.push_back(dt);
+        if (!gg_.empty()) result_.grain_grain.push(s, du, rates, gg_);
+        result_.grain_wall.push(s, du, rates, gw_);
+        result_.final_state = s;
+        result_.final_delta_u = du;
+        result_.final_rates = rates;
+      }
+
+    private:
+      const GrainChain &chain_;
+      const ContactKinetics &kinetics_;
+      const RateLaw &law_;
+      ChainResult &result_;
+      std::vector<std::size_t> gg_, gw_;  // grain-grain and grain-wall contacts
+    };
+
+    /// The report strains not reached yet, ascending.
+    std::vector<double> pending_report_strains(const ChainRunSettings &settings)
+    {
+      std::vector<double> pending;
+      for (double e : settings.report_strains)
+        if (e > 0.) pending.push_back(e);
+      std::sort(pending.begin(), pending.end());
+      return pending;
+    }
+  }  // namespace
+
   ChainResult run_chain_creep(const GrainChain &chain, const ContactKinetics &kinetics,
                               const RateLaw &law, const ChainRunSettings &settings,
                               ProgressReporter *progress)
   {
-    require_positive("Time stepping/Stop strain", settings.stop_strain, "");
-    if (!(settings.stop_strain < 1.))
-      throw_out_of_range("Time stepping/Stop strain", settings.stop_strain, "< 1");
-    require_positive("Time stepping/Final time", settings.final_time, "s");
-
-    std::vector<std::size_t> gg, gw;
-    for (std::size_t i = 0; i < chain.n_contacts(); ++i)
-      (chain.is_wall_contact(i) ? gw : gg).push_back(i);
-
+    require_stop_criteria(settings);
     auto rates_of = [&](const std::vector<double> &du, std::vector<double> &dydt) {
       chain.convergence_rates(chain.equilibrium(du), kinetics, law, dydt);
     };
@@ -58,26 +104,9 @@ namespace pscreep
     integrator.initialize(0., std::vector<double>(chain.n_contacts(), 0.));
 
     ChainResult result;
-    auto record = [&](double t, const std::vector<double> &du, double dt) {
-      const ChainState s = chain.equilibrium(du);
-      std::vector<double> rates;
-      chain.convergence_rates(s, kinetics, law, rates);
-      result.time.push_back(t);
-      result.strain.push_back(s.strain);
-      result.time_step.push_back(dt);
-      if (!gg.empty()) result.grain_grain.push(s, du, rates, gg);
-      result.grain_wall.push(s, du, rates, gw);
-      result.final_state = s;
-      result.final_delta_u = du;
-      result.final_rates = rates;
-    };
-    record(0., integrator.state(), 0.);
-
-    std::vector<double> pending;  // report strains not reached yet, ascending
-    for (double e : settings.report_strains)
-      if (e > 0.) pending.push_back(e);
-    std::sort(pending.begin(), pending.end());
-
+    ChainRecorder recorder(chain, kinetics, law, result);
+    recorder.record(0., integrator.state(), 0.);
+    std::vector<double> pending = pending_report_strains(settings);
     auto strain_at = [&](double t) { return chain.equilibrium(integrator.interpolate(t)).strain; };
     double strain = 0.;
     while (true)
@@ -90,21 +119,17 @@ namespace pscreep
         integrator.step(settings.final_time);
         const double t0 = integrator.previous_time(), t1 = integrator.time();
         const double e1 = chain.equilibrium(integrator.state()).strain;
-        while (!pending.empty() && pending.front() <= e1)
-          {
-            result.time_at_strain[pending.front()] =
-              locate_strain(strain_at, t0, strain, t1, e1, pending.front());
-            pending.erase(pending.begin());
-          }
+        for (; !pending.empty() && pending.front() <= e1; pending.erase(pending.begin()))
+          result.time_at_strain[pending.front()] = locate_strain(strain_at, t0, strain, t1, e1, pending.front());
         if (e1 >= settings.stop_strain)
           {
             const double ts = locate_strain(strain_at, t0, strain, t1, e1, settings.stop_strain);
-            record(ts, integrator.interpolate(ts), ts - t0);
+            recorder.record(ts, integrator.interpolate(ts), ts - t0);
             result.stop_reason = "stop strain";
             break;
           }
         strain = e1;
-        record(t1, integrator.state(), t1 - t0);
+        recorder.record(t1, integrator.state(), t1 - t0);
         if (t1 >= settings.final_time)
           {
             result.stop_reason = "final time";

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "../common/creep_integrator.h"
+#include "../common/parameters.h"
 #include "grain_chain.h"
 
 #include <map>
@@ -16,7 +17,7 @@ namespace pscreep
   struct ChainRunSettings
   {
     double stop_strain = 0.14;
-    std::vector<double> report_strains{0.01, 0.02, 0.05, 0.1, 0.14};
+    NumberList report_strains{"0.01, 0.02, 0.05, 0.1, 0.14"};
     double final_time = 1e18;  // s
     unsigned long max_steps = 1000000;
     CreepIntegrator::Settings integrator;

@@ -9,25 +9,19 @@
 
 namespace pscreep
 {
-  void CompactionSettings::declare_parameters(dealii::ParameterHandler &prm)
+  void CompactionSettings::add_parameters(dealii::ParameterHandler &prm)
   {
     prm.enter_subsection("Compaction");
-    declare_entry(prm, "Pressures", "0, 40e6, 80e6, 120e6", dealii::Patterns::Anything(), "Pa",
+    add_parameter(prm, "Pressures", pressures, "Pa",
                   "Confining pressures of the dry isostatic compaction, ascending, >= 0 "
-                  "(0: the stress-free prepared pack).");
+                  "(0: the stress-free prepared pack).",
+                  dealii::Patterns::Anything());
     prm.leave_subsection();
-  }
-
-  void CompactionSettings::parse_parameters(dealii::ParameterHandler &prm)
-  {
-    prm.enter_subsection("Compaction");
-    pressures = parse_double_list("Compaction/Pressures", prm.get("Pressures"));
-    prm.leave_subsection();
-    validate();
   }
 
   void CompactionSettings::validate() const
   {
+    pressures.check("Compaction/Pressures");
     for (std::size_t k = 0; k < pressures.size(); ++k)
       {
         if (!(pressures[k] >= 0.)) throw_out_of_range("Compaction/Pressures", pressures[k], ">= 0 Pa");

@@ -6,6 +6,8 @@
 #include "equilibrium.h"
 #include "pack_statistics.h"
 
+#include "../common/parameters.h"
+
 #include <vector>
 
 namespace dealii { class ParameterHandler; }
@@ -15,9 +17,8 @@ namespace pscreep
   /// Section "Compaction".
   struct CompactionSettings
   {
-    std::vector<double> pressures{0., 40e6, 80e6, 120e6};  // Pa, ascending, >= 0
-    static void declare_parameters(dealii::ParameterHandler &prm);
-    void parse_parameters(dealii::ParameterHandler &prm);
+    NumberList pressures{"0, 40e6, 80e6, 120e6"};  // Pa, ascending, >= 0
+    void add_parameters(dealii::ParameterHandler &prm);
     void validate() const;
   };
 

@@ -13,75 +13,65 @@
 
 namespace pscreep
 {
-  void EquilibriumSettings::declare_parameters(dealii::ParameterHandler &prm)
+  void EquilibriumSettings::add_parameters(dealii::ParameterHandler &prm)
   {
-    using dealii::Patterns::Bool;
     using dealii::Patterns::Double;
     using dealii::Patterns::Integer;
     using dealii::Patterns::Selection;
     prm.enter_subsection("Equilibrium");
-    declare_entry(prm, "Force tolerance", 1e-6, Double(0.), "N",
+    add_parameter(prm, "Force tolerance", force_tolerance, "N",
                   "Converged when the unbalanced force on every sphere (and, under stress control, "
-                  "on the box) is below this.");
-    declare_entry(prm, "Maximum iterations", "1000", Integer(1, 100000), "-", "Newton iterations per solve.");
-    declare_entry(prm, "Neighbour skin", 0.1, Double(0.), "mean radii",
-                  "Verlet skin of the neighbour list; the list is rebuilt when a sphere moved half of it.");
-    declare_entry(prm, "Maximum displacement per iteration", 0.25, Double(0.), "min radii",
-                  "A Newton step is shortened so that no sphere (and no wall) moves farther.");
-    declare_entry(prm, "Relaxation", "true", Bool(), "-",
+                  "on the box) is below this.",
+                  Double(0.));
+    add_parameter(prm, "Maximum iterations", max_iterations, "-", "Newton iterations per solve.", Integer(1, 100000));
+    add_parameter(prm, "Neighbour skin", skin, "mean radii",
+                  "Verlet skin of the neighbour list; the list is rebuilt when a sphere moved half of it.", Double(0.));
+    add_parameter(prm, "Maximum displacement per iteration", max_displacement, "min radii",
+                  "A Newton step is shortened so that no sphere (and no wall) moves farther.", Double(0.));
+    add_parameter(prm, "Relaxation", relaxation, "-",
                   "Relax far-from-equilibrium states (jamming, first loading) with FIRE before Newton.");
-    declare_entry(prm, "Newton iterations before relaxation", "0", Integer(0, 1000), "-",
+    add_parameter(prm, "Newton iterations before relaxation", newton_budget, "-",
                   "With Relaxation, Newton tries this many iterations first; if it has not converged, "
                   "FIRE relaxes the pack and Newton finishes (0: FIRE first, the default: Newton "
-                  "iterations cost 100 FIRE iterations at 500 spheres and most load steps rearrange).");
-    declare_entry(prm, "Relaxation handover", 1e-3, Double(0.), "p r_mean^2",
+                  "iterations cost 100 FIRE iterations at 500 spheres and most load steps rearrange).",
+                  Integer(0, 1000));
+    add_parameter(prm, "Relaxation handover", handover, "p r_mean^2",
                   "FIRE hands over to Newton when the unbalanced force is below this times p r_mean^2 "
-                  "(p: the confining pressure, or the wall pressure under strain control).");
-    declare_entry(prm, "Newton iterations after relaxation", "8", Integer(1, 1000), "-",
+                  "(p: the confining pressure, or the wall pressure under strain control).",
+                  Double(0.));
+    add_parameter(prm, "Newton iterations after relaxation", newton_budget_after_relaxation, "-",
                   "Newton iterations after FIRE handed over; if Newton has not converged by then, FIRE "
-                  "relaxes again to a tenth of the handover force.");
-    declare_entry(prm, "Relaxation time step", 0.7, Double(0.01, 1.4), "1/sqrt(k/m)",
+                  "relaxes again to a tenth of the handover force.",
+                  Integer(1, 1000));
+    add_parameter(prm, "Relaxation time step", relaxation_time_step, "1/sqrt(k/m)",
                   "Largest FIRE time step, in units of the stiffest sphere's period / 2 pi (masses are the "
-                  "spheres' contact stiffnesses, so 1.4 is the stability limit of the stiffest mode).");
-    declare_entry(prm, "Maximum relaxation iterations", "200000", Integer(0, 100000000), "-",
-                  "FIRE iterations per solve before Newton takes over anyway.");
-    declare_entry(prm, "Chord steps", "4", Integer(0, 100), "-",
+                  "spheres' contact stiffnesses, so 1.4 is the stability limit of the stiffest mode).",
+                  Double(0.01, 1.4));
+    add_parameter(prm, "Maximum relaxation iterations", max_relaxation_iterations, "-",
+                  "FIRE iterations per solve before Newton takes over anyway.", Integer(0, 100000000));
+    add_parameter(prm, "Chord steps", chord_steps, "-",
                   "Creep stages: steps with the factorised Hessian of the last accepted state before "
-                  "Newton refactorises.");
-    declare_entry(prm, "Linear solver", "auto", Selection("auto|cholmod|ldlt|pcg"), "-",
+                  "Newton refactorises.",
+                  Integer(0, 100));
+    add_parameter(prm, "Linear solver", linear_solver.method, "-",
                   "Newton's linear solve: supernodal Cholesky (cholmod), simplicial LDL^T (ldlt), "
-                  "incomplete-Cholesky CG (pcg), or auto (ldlt below 3000 unknowns, pcg above 'Iterative solver threshold', cholmod between).");
-    declare_entry(prm, "Iterative solver threshold", "600000", Integer(1), "unknowns",
-                  "'Linear solver = auto' takes pcg above this many unknowns (3 per sphere).");
-    declare_entry(prm, "Threads", "0", Integer(0, 1024), "-",
+                  "incomplete-Cholesky CG (pcg), or auto (ldlt below 3000 unknowns, pcg above 'Iterative solver threshold', cholmod between).",
+                  Selection("auto|cholmod|ldlt|pcg"));
+    add_parameter(prm, "Iterative solver threshold", linear_solver.iterative_threshold, "unknowns",
+                  "'Linear solver = auto' takes pcg above this many unknowns (3 per sphere).", Integer(1));
+    add_parameter(prm, "Threads", threads, "-",
                   "Threads for contact detection, evaluation and relaxation (0: all cores; one per rank "
                   "under mpirun with several ranks). "
-                  "Results are bitwise the same for any number.");
+                  "Results are bitwise the same for any number.",
+                  Integer(0, 1024));
     prm.leave_subsection();
   }
 
-  void EquilibriumSettings::parse_parameters(dealii::ParameterHandler &prm)
+  void EquilibriumSettings::validate() const
   {
-    prm.enter_subsection("Equilibrium");
-    force_tolerance = prm.get_double("Force tolerance");
-    max_iterations = prm.get_integer("Maximum iterations");
-    skin = prm.get_double("Neighbour skin");
-    max_displacement = prm.get_double("Maximum displacement per iteration");
-    relaxation = prm.get_bool("Relaxation");
-    handover = prm.get_double("Relaxation handover");
-    newton_budget = prm.get_integer("Newton iterations before relaxation");
-    newton_budget_after_relaxation = prm.get_integer("Newton iterations after relaxation");
-    max_relaxation_iterations = prm.get_integer("Maximum relaxation iterations");
-    relaxation_time_step = prm.get_double("Relaxation time step");
-    chord_steps = prm.get_integer("Chord steps");
-    linear_solver.method = prm.get("Linear solver");
-    linear_solver.iterative_threshold = prm.get_integer("Iterative solver threshold");
-    const unsigned int threads = prm.get_integer("Threads");
-    prm.leave_subsection();
     require_positive("Equilibrium/Force tolerance", force_tolerance, "N");
     require_positive("Equilibrium/Neighbour skin", skin, "mean radii");
     require_positive("Equilibrium/Maximum displacement per iteration", max_displacement, "min radii");
-    set_thread_count(threads);
   }
 
   std::string EquilibriumReport::describe() const

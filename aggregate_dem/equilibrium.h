@@ -38,9 +38,10 @@ namespace pscreep
     double relaxation_time_step = 0.7;  // FIRE's largest time step (FireSettings::dt_max)
     unsigned int chord_steps = 4;    // chord steps with the reference factorisation (creep)
     LinearSolverSettings linear_solver;
+    unsigned int threads = 0;        // for set_thread_count (0: all cores)
 
-    static void declare_parameters(dealii::ParameterHandler &prm);
-    void parse_parameters(dealii::ParameterHandler &prm);
+    void add_parameters(dealii::ParameterHandler &prm);
+    void validate() const;
   };
 
   /// What every equilibrium solve reports.

@@ -31,105 +31,165 @@ namespace pscreep
       box_mass = std::max(affine + 9. * p_c * std::pow(pack.box_side, 3),
                           k_floor * pack.size() * r_mean * r_mean);
     }
+
+    /// One FIRE 2.0 relaxation in mass-scaled coordinates: the spheres, and under stress
+    /// control the box log-strain eps = ln L as one more degree of freedom.
+    class FireRelaxation
+    {
+    public:
+      FireRelaxation(PackEnergy &energy, SpherePack &pack, const ContactMemoryMap &memory, bool stress, double p_c,
+                     const FireSettings &s)
+        : energy_(energy), pack_(pack), memory_(memory), stress_(stress), p_c_(p_c), s_(s), n_(pack.size()),
+          v_(n_, Eigen::Vector3d::Zero()), dt_(s.dt_start), alpha_(s.alpha_start),
+          // No sphere moves farther than this per iteration, nor the box by as much per grain.
+          max_move_(s.max_move * pack.min_radius()), r_mean_(pack.mean_radius())
+      {}
+
+      /// The energy gradient g at the current state; returns the generalised force on
+      /// eps = ln L: -(sum x_i . g_i + L dH/dL at fixed x).
+      double evaluate_forces()
+      {
+        energy_.update(pack_, memory_);
+        energy_.evaluate(pack_, false);
+        energy_.gradient(pack_, stress_, p_c_, g_);
+        double f_box = 0.;
+        if (stress_)
+          {
+            for (unsigned int i = 0; i < n_; ++i) f_box -= pack_.position[i].dot(g_.segment<3>(3 * i));
+            f_box -= pack_.box_side * g_[3 * n_];
+          }
+        return f_box;
+      }
+
+      void report_forces(FireReport &report) const
+      {
+        report.max_unbalanced_force = max_sphere_force(g_, n_);
+        report.box_force_residual = stress_ ? std::abs(g_[3 * n_]) : 0.;
+      }
+
+      /// The floor of the masses follows the stiffest sphere seen, so that a sphere (or a pack)
+      /// whose contacts all opened does not get a vanishing mass.
+      void update_masses()
+      {
+        energy_.sphere_stiffness(mass_);
+        for (double k : mass_) k_floor_ = std::max(k_floor_, s_.mass_floor * k);
+        if (k_floor_ == 0.)  // no contact yet: a contact of radius r_mean / 1000 sets the scale
+          k_floor_ = energy_.candidates().empty() ? 1. : 1e-3 * energy_.candidates().front().E_star * r_mean_;
+        pscreep::update_masses(energy_, pack_, stress_, p_c_, k_floor_, r_mean_, mass_, box_mass_);
+      }
+
+      /// Power of the forces on the current velocities: uphill means overshoot.
+      double power(double f_box) const
+      {
+        double power = stress_ ? f_box * v_box_ : 0.;
+        for (unsigned int i = 0; i < n_; ++i) power -= g_.segment<3>(3 * i).dot(v_[i]);
+        return power;
+      }
+
+      /// Downhill long enough: longer steps, less mixing. Uphill (FIRE 2.0): step half back,
+      /// stop, and restart cautiously.
+      void adapt_time_step(double power, unsigned int it)
+      {
+        if (power > 0.)
+          {
+            if (++positive_ > s_.delay)
+              {
+                dt_ = std::min(dt_ * s_.dt_grow, s_.dt_max);
+                alpha_ *= s_.alpha_shrink;
+              }
+            return;
+          }
+        positive_ = 0;
+        if (it > s_.delay) dt_ = std::max(dt_ * s_.dt_shrink, s_.dt_min);
+        alpha_ = s_.alpha_start;
+        const double back = -0.5 * dt_ * v_box_;
+        for (unsigned int i = 0; i < n_; ++i) pack_.position[i] = pack_.position[i] * (1. + back) - 0.5 * dt_ * v_[i];
+        pack_.box_side *= 1. + back;
+        std::fill(v_.begin(), v_.end(), Eigen::Vector3d::Zero());
+        v_box_ = 0.;
+      }
+
+      /// Semi-implicit Euler in mass-scaled coordinates, then the FIRE mixing of the velocity
+      /// towards the force direction.
+      void accelerate(double power, double f_box)
+      {
+        double v2 = 0., a2 = 0.;
+        for (unsigned int i = 0; i < n_; ++i)
+          {
+            v_[i] -= dt_ * g_.segment<3>(3 * i) / mass_[i];
+            v2 += mass_[i] * v_[i].squaredNorm();
+            a2 += g_.segment<3>(3 * i).squaredNorm() / mass_[i];
+          }
+        if (stress_)
+          {
+            v_box_ += dt_ * f_box / box_mass_;
+            v2 += box_mass_ * v_box_ * v_box_;
+            a2 += f_box * f_box / box_mass_;
+          }
+        if (power > 0. && a2 > 0.)
+          {
+            const double ratio = std::sqrt(v2 / a2);
+            parallel_for(n_, sphere_grain, [&](std::size_t b, std::size_t e) {
+              for (std::size_t i = b; i < e; ++i)
+                v_[i] = (1. - alpha_) * v_[i] - alpha_ * ratio * g_.segment<3>(3 * i) / mass_[i];
+            });
+            v_box_ = (1. - alpha_) * v_box_ + alpha_ * ratio * f_box / box_mass_;
+          }
+      }
+
+      /// Moves the spheres and the box by the velocities, the step shortened so that nothing
+      /// moves farther than the largest move.
+      void move()
+      {
+        double largest = std::abs(dt_ * v_box_) * 0.5 * pack_.box_side / std::max(1., pack_.box_side / (2. * r_mean_));
+        for (unsigned int i = 0; i < n_; ++i) largest = std::max(largest, dt_ * v_[i].norm());
+        const double h = largest > max_move_ ? dt_ * max_move_ / largest : dt_;
+        const double strain = h * v_box_;
+        parallel_for(n_, sphere_grain, [&](std::size_t b, std::size_t e) {
+          for (std::size_t i = b; i < e; ++i) pack_.position[i] = pack_.position[i] * (1. + strain) + h * v_[i];
+        });
+        pack_.box_side *= 1. + strain;
+      }
+
+    private:
+      PackEnergy &energy_;
+      SpherePack &pack_;
+      const ContactMemoryMap &memory_;
+      const bool stress_;
+      const double p_c_;
+      const FireSettings &s_;
+      const unsigned int n_;
+      std::vector<Eigen::Vector3d> v_;
+      double v_box_ = 0., dt_, alpha_, box_mass_ = 1.;
+      unsigned int positive_ = 0;
+      std::vector<double> mass_;
+      Eigen::VectorXd g_;
+      const double max_move_, r_mean_;
+      double k_floor_ = 0.;
+    };
   }  // namespace
 
   FireReport fire_relax(PackEnergy &energy, SpherePack &pack, const ContactMemoryMap &memory, bool stress,
                         double p_c, double force_target, unsigned int max_iterations, const FireSettings &s)
   {
-    const unsigned int n = pack.size();
-    std::vector<Eigen::Vector3d> v(n, Eigen::Vector3d::Zero());
-    double v_box = 0., dt = s.dt_start, alpha = s.alpha_start, box_mass = 1.;
-    unsigned int positive = 0;
-    std::vector<double> mass;
-    Eigen::VectorXd g;
+    FireRelaxation fire(energy, pack, memory, stress, p_c, s);
     FireReport report;
-    // No sphere moves farther than this per iteration, nor the box by as much per grain.
-    const double max_move = s.max_move * pack.min_radius(), r_mean = pack.mean_radius();
-    double k_floor = 0.;
     for (unsigned int it = 0;; ++it)
       {
-        energy.update(pack, memory);
-        energy.evaluate(pack, false);
-        energy.gradient(pack, stress, p_c, g);
-        // The generalised force on eps = ln L: -(sum x_i . g_i + L dH/dL at fixed x).
-        double f_box = 0.;
-        if (stress)
-          {
-            for (unsigned int i = 0; i < n; ++i) f_box -= pack.position[i].dot(g.segment<3>(3 * i));
-            f_box -= pack.box_side * g[3 * n];
-          }
+        const double f_box = fire.evaluate_forces();
         report.iterations = it;
-        report.max_unbalanced_force = max_sphere_force(g, n);
-        report.box_force_residual = stress ? std::abs(g[3 * n]) : 0.;
+        fire.report_forces(report);
         if (report.max_unbalanced_force <= force_target && report.box_force_residual <= force_target)
           {
             report.converged = true;
             return report;
           }
         if (it >= max_iterations) return report;
-        // The floor of the masses follows the stiffest sphere seen, so that a sphere (or a
-        // pack) whose contacts all opened does not get a vanishing mass.
-        energy.sphere_stiffness(mass);
-        for (double k : mass) k_floor = std::max(k_floor, s.mass_floor * k);
-        if (k_floor == 0.)  // no contact yet: a contact of radius r_mean / 1000 sets the scale
-          k_floor = energy.candidates().empty() ? 1. : 1e-3 * energy.candidates().front().E_star * r_mean;
-        update_masses(energy, pack, stress, p_c, k_floor, r_mean, mass, box_mass);
-
-        // Power of the forces on the current velocities: uphill means overshoot.
-        double power = stress ? f_box * v_box : 0.;
-        for (unsigned int i = 0; i < n; ++i) power -= g.segment<3>(3 * i).dot(v[i]);
-        if (power > 0.)
-          {
-            if (++positive > s.delay)
-              {
-                dt = std::min(dt * s.dt_grow, s.dt_max);
-                alpha *= s.alpha_shrink;
-              }
-          }
-        else
-          {
-            // FIRE 2.0: step half back, stop, and restart cautiously.
-            positive = 0;
-            if (it > s.delay) dt = std::max(dt * s.dt_shrink, s.dt_min);
-            alpha = s.alpha_start;
-            const double back = -0.5 * dt * v_box;
-            for (unsigned int i = 0; i < n; ++i) pack.position[i] = pack.position[i] * (1. + back) - 0.5 * dt * v[i];
-            pack.box_side *= 1. + back;
-            std::fill(v.begin(), v.end(), Eigen::Vector3d::Zero());
-            v_box = 0.;
-          }
-        // Semi-implicit Euler in mass-scaled coordinates, then the FIRE mixing of the
-        // velocity towards the force direction.
-        double v2 = 0., a2 = 0.;
-        for (unsigned int i = 0; i < n; ++i)
-          {
-            v[i] -= dt * g.segment<3>(3 * i) / mass[i];
-            v2 += mass[i] * v[i].squaredNorm();
-            a2 += g.segment<3>(3 * i).squaredNorm() / mass[i];
-          }
-        if (stress)
-          {
-            v_box += dt * f_box / box_mass;
-            v2 += box_mass * v_box * v_box;
-            a2 += f_box * f_box / box_mass;
-          }
-        if (power > 0. && a2 > 0.)
-          {
-            const double ratio = std::sqrt(v2 / a2);
-            parallel_for(n, sphere_grain, [&](std::size_t b, std::size_t e) {
-              for (std::size_t i = b; i < e; ++i)
-                v[i] = (1. - alpha) * v[i] - alpha * ratio * g.segment<3>(3 * i) / mass[i];
-            });
-            v_box = (1. - alpha) * v_box + alpha * ratio * f_box / box_mass;
-          }
-        double largest = std::abs(dt * v_box) * 0.5 * pack.box_side / std::max(1., pack.box_side / (2. * r_mean));
-        for (unsigned int i = 0; i < n; ++i) largest = std::max(largest, dt * v[i].norm());
-        const double h = largest > max_move ? dt * max_move / largest : dt;
-        const double strain = h * v_box;
-        parallel_for(n, sphere_grain, [&](std::size_t b, std::size_t e) {
-          for (std::size_t i = b; i < e; ++i) pack.position[i] = pack.position[i] * (1. + strain) + h * v[i];
-        });
-        pack.box_side *= 1. + strain;
+        fire.update_masses();
+        const double power = fire.power(f_box);
+        fire.adapt_time_step(power, it);
+        fire.accelerate(power, f_box);
+        fire.move();
       }
   }
 }  // namespace pscreep

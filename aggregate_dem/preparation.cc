@@ -13,44 +13,30 @@
 
 namespace pscreep
 {
-  void PreparationSettings::declare_parameters(dealii::ParameterHandler &prm)
+  void PreparationSettings::add_parameters(dealii::ParameterHandler &prm)
   {
     using dealii::Patterns::Double;
     using dealii::Patterns::Integer;
     prm.enter_subsection("Preparation");
-    declare_entry(prm, "Jamming strain increment", 0.005, Double(), "-",
-                  "Affine box strain per increment while the loose cloud is compressed to jamming.");
-    declare_entry(prm, "Jamming pressure", 1e5, Double(), "Pa",
-                  "The pack counts as jammed when the equilibrium wall pressure exceeds this.");
-    declare_entry(prm, "Jamming force tolerance", 1e-4, Double(), "N",
-                  "Equilibrium tolerance of the increments before jamming (loose states).");
-    declare_entry(prm, "Jamming iterations per increment", "5000", Integer(1, 10000000), "-",
-                  "FIRE iterations an increment of the loose cloud may relax before the next one.");
-    declare_entry(prm, "Maximum pressure", 120e6, Double(), "Pa", "p_max of the compress/unload cycles (Hertz contacts).");
-    declare_entry(prm, "Unload pressure", 1e6, Double(), "Pa",
-                  "'About zero': the cycles unload to this pressure; its contact radii become a0.");
-    declare_entry(prm, "Number of cycles", "2", Integer(1), "-", "Compress/unload cycles.");
-    declare_entry(prm, "Pressure increments", "6", Integer(1), "-",
-                  "Equal pressure increments per loading or unloading branch (stress control).");
-    declare_entry(prm, "New contact flat radius", 0.2e-6, Double(), "m",
-                  "a0 of a contact that first forms after the preparation (spec: 0.2 um).");
+    add_parameter(prm, "Jamming strain increment", jamming_strain_increment, "-",
+                  "Affine box strain per increment while the loose cloud is compressed to jamming.", Double());
+    add_parameter(prm, "Jamming pressure", jamming_pressure, "Pa",
+                  "The pack counts as jammed when the equilibrium wall pressure exceeds this.", Double());
+    add_parameter(prm, "Jamming force tolerance", jamming_force_tolerance, "N",
+                  "Equilibrium tolerance of the increments before jamming (loose states).", Double());
+    add_parameter(prm, "Jamming iterations per increment", jamming_iterations, "-",
+                  "FIRE iterations an increment of the loose cloud may relax before the next one.",
+                  Integer(1, 10000000));
+    add_parameter(prm, "Maximum pressure", max_pressure, "Pa",
+                  "p_max of the compress/unload cycles (Hertz contacts).", Double());
+    add_parameter(prm, "Unload pressure", unload_pressure, "Pa",
+                  "'About zero': the cycles unload to this pressure; its contact radii become a0.", Double());
+    add_parameter(prm, "Number of cycles", cycles, "-", "Compress/unload cycles.", Integer(1));
+    add_parameter(prm, "Pressure increments", pressure_increments, "-",
+                  "Equal pressure increments per loading or unloading branch (stress control).", Integer(1));
+    add_parameter(prm, "New contact flat radius", new_contact_flat_radius, "m",
+                  "a0 of a contact that first forms after the preparation (spec: 0.2 um).", Double());
     prm.leave_subsection();
-  }
-
-  void PreparationSettings::parse_parameters(dealii::ParameterHandler &prm)
-  {
-    prm.enter_subsection("Preparation");
-    jamming_strain_increment = prm.get_double("Jamming strain increment");
-    jamming_pressure = prm.get_double("Jamming pressure");
-    jamming_force_tolerance = prm.get_double("Jamming force tolerance");
-    jamming_iterations = prm.get_integer("Jamming iterations per increment");
-    max_pressure = prm.get_double("Maximum pressure");
-    unload_pressure = prm.get_double("Unload pressure");
-    cycles = prm.get_integer("Number of cycles");
-    pressure_increments = prm.get_integer("Pressure increments");
-    new_contact_flat_radius = prm.get_double("New contact flat radius");
-    prm.leave_subsection();
-    validate();
   }
 
   void PreparationSettings::validate() const

@@ -33,8 +33,7 @@ namespace pscreep
     unsigned int pressure_increments = 6;      // per loading or unloading branch
     double new_contact_flat_radius = 0.2e-6;   // a0 of contacts formed after preparation, m
 
-    static void declare_parameters(dealii::ParameterHandler &prm);
-    void parse_parameters(dealii::ParameterHandler &prm);
+    void add_parameters(dealii::ParameterHandler &prm);
     void validate() const;
   };
 

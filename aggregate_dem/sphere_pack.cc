@@ -44,42 +44,28 @@ namespace pscreep
     box_side *= s;
   }
 
-  void PackSettings::declare_parameters(dealii::ParameterHandler &prm)
+  void PackSettings::add_parameters(dealii::ParameterHandler &prm)
   {
     using dealii::Patterns::Double;
     using dealii::Patterns::Integer;
     prm.enter_subsection("Pack");
-    declare_entry(prm, "Number of spheres", "240", Integer(), "-", "Spheres in the pack (n > 0).");
-    declare_entry(prm, "Mean radius", 40e-6, Double(), "m", "Mean of the uniform radius distribution.");
-    declare_entry(prm, "Radius standard deviation", 2.7e-6, Double(), "m",
-                  "Standard deviation of the uniform radius distribution (< mean/sqrt(3), so every radius is > 0).");
-    declare_entry(prm, "Seed", "1", Integer(0), "-", "Seed of the random placement: same seed, same pack.");
-    declare_entry(prm, "Initial porosity", 0.8, Double(), "-",
+    add_parameter(prm, "Number of spheres", n_spheres, "-", "Spheres in the pack (n > 0).", Integer());
+    add_parameter(prm, "Mean radius", mean_radius, "m", "Mean of the uniform radius distribution.", Double());
+    add_parameter(prm, "Radius standard deviation", radius_std, "m",
+                  "Standard deviation of the uniform radius distribution (< mean/sqrt(3), so every radius is > 0).",
+                  Double());
+    add_parameter(prm, "Seed", seed, "-", "Seed of the random placement: same seed, same pack.", Integer(0));
+    add_parameter(prm, "Initial porosity", initial_porosity, "-",
                   "Porosity 1 - V_spheres/L^3 of the loose random cloud the preparation starts from "
-                  "(random sequential addition cannot go below about 0.65).");
-    declare_entry(prm, "Maximum placement attempts", "20000", Integer(1), "-",
-                  "Random trials per sphere before the initial porosity is declared unreachable.");
+                  "(random sequential addition cannot go below about 0.65).", Double());
+    add_parameter(prm, "Maximum placement attempts", max_attempts, "-",
+                  "Random trials per sphere before the initial porosity is declared unreachable.", Integer(1));
     prm.leave_subsection();
-  }
-
-  void PackSettings::parse_parameters(dealii::ParameterHandler &prm)
-  {
-    prm.enter_subsection("Pack");
-    const long n = prm.get_integer("Number of spheres");
-    if (n <= 0) throw_out_of_range("Pack/Number of spheres", n, "> 0");
-    n_spheres = n;
-    mean_radius = prm.get_double("Mean radius");
-    radius_std = prm.get_double("Radius standard deviation");
-    seed = prm.get_integer("Seed");
-    initial_porosity = prm.get_double("Initial porosity");
-    max_attempts = prm.get_integer("Maximum placement attempts");
-    prm.leave_subsection();
-    validate();
   }
 
   void PackSettings::validate() const
   {
-    if (n_spheres == 0) throw_out_of_range("Pack/Number of spheres", 0, "> 0");
+    if (n_spheres <= 0) throw_out_of_range("Pack/Number of spheres", n_spheres, "> 0");
     require_positive("Pack/Mean radius", mean_radius, "m");
     if (!(radius_std >= 0.) || !(radius_std * std::sqrt(3.) < mean_radius))
       throw_out_of_range("Pack/Radius standard deviation", radius_std,
@@ -104,7 +90,7 @@ namespace pscreep
 
     SpherePack pack;
     const double half_width = std::sqrt(3.) * s.radius_std;
-    for (unsigned int i = 0; i < s.n_spheres; ++i)
+    for (unsigned int i = 0; i < static_cast<unsigned int>(s.n_spheres); ++i)
       pack.radius.push_back(s.mean_radius - half_width + 2. * half_width * uniform());
     const double L = std::cbrt(pack.sphere_volume() / (1. - s.initial_porosity));
     pack.box_side = L;
@@ -119,7 +105,7 @@ namespace pscreep
     const double cell = L / m;
     std::vector<std::vector<unsigned int>> cells(m * m * m);
     auto cell_of = [&](double x) { return std::clamp(static_cast<int>(x / cell), 0, m - 1); };
-    for (unsigned int i = 0; i < s.n_spheres; ++i)
+    for (unsigned int i = 0; i < static_cast<unsigned int>(s.n_spheres); ++i)
       {
         const double r = pack.radius[i];
         bool placed = false;

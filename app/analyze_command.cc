@@ -19,29 +19,6 @@ namespace pscreep
     using dealii::Patterns::Double;
     using dealii::Patterns::Integer;
 
-    StudyAnalysisSettings parse_settings(ParameterHandler &prm)
-    {
-      StudyAnalysisSettings s;
-      prm.enter_subsection("Analysis");
-      s.strain_levels = parse_double_list("Analysis/Strain levels", prm.get("Strain levels"));
-      s.smoothing.half_width_decades = prm.get_double("Smoothing half-width");
-      s.smoothing.minimum_points = prm.get_integer("Smoothing minimum points");
-      const auto early = parse_double_list("Analysis/Early window strains", prm.get("Early window strains"));
-      s.windows.late_decades = prm.get_double("Late window decades");
-      s.classic_law.from_strain = prm.get_double("Classic law from strain");
-      prm.leave_subsection();
-      for (double e : s.strain_levels)
-        if (!(e > 0. && e < 1.)) throw_out_of_range("Analysis/Strain levels", e, "0 < strain < 1");
-      if (early.size() != 2 || !(early[0] > 0. && early[1] > early[0] && early[1] < 1.))
-        throw InputError("Analysis/Early window strains must be two strains 0 < begin < end < 1");
-      s.windows.early_strain_begin = early[0];
-      s.windows.early_strain_end = early[1];
-      require_positive("Analysis/Smoothing half-width", s.smoothing.half_width_decades, "decades");
-      require_positive("Analysis/Late window decades", s.windows.late_decades, "decades");
-      require_positive("Analysis/Classic law from strain", s.classic_law.from_strain, "");
-      return s;
-    }
-
     /// PNG figures and analysis.html by scripts/plot_analysis.py (installed with the
     /// executable); the tables are complete without them.
     void plot(const std::string &directory)
@@ -67,50 +44,68 @@ namespace pscreep
       bool takes_run_directory() const override { return true; }
       bool reads_run_parameters() const override { return false; }
 
-      void declare_parameters(ParameterHandler &prm) const override { declare_analysis_parameters(prm); }
+      void declare_parameters(ParameterHandler &prm) override { in_.add_parameters(prm); }
 
-      int run(ParameterHandler &prm, const CommandOptions &options) const override
+      int run(ParameterHandler &prm, const CommandOptions &options) override
       {
-        analyze_study(prm, options.run_directory, options.output_directory);
+        analyze_study(prm, in_, options.run_directory, options.output_directory);
         return 0;
       }
+
+    private:
+      AnalysisInput in_;
     };
   }  // namespace
 
-  void declare_analysis_parameters(ParameterHandler &prm)
+  void AnalysisInput::add_parameters(ParameterHandler &prm)
   {
-    const StudyAnalysisSettings d;
     prm.enter_subsection("Analysis");
-    declare_entry(prm, "Strain levels", "0.005, 0.01, 0.02, 0.05, 0.1, 0.14", dealii::Patterns::Anything(), "-",
-                  "Strains at which n, H and m are fitted across runs.");
-    declare_entry(prm, "Smoothing half-width", d.smoothing.half_width_decades, Double(0.), "decades",
-                  "Half-width in log10 t of the local quadratic fits of ln eps(ln t) (at least this).");
-    declare_entry(prm, "Smoothing minimum points", std::to_string(d.smoothing.minimum_points), Integer(3), "-",
-                  "The window is widened until it holds this many recorded states.");
-    declare_entry(prm, "Early window strains", "0.001, 0.01", dealii::Patterns::Anything(), "-",
-                  "The early power-law window runs from the time of the first strain to that of the second.");
-    declare_entry(prm, "Late window decades", d.windows.late_decades, Double(0.), "decades",
-                  "The late power-law window is the last this many decades of time of each run.");
-    declare_entry(prm, "Classic law from strain", d.classic_law.from_strain, Double(0.), "-",
-                  "The eq. 9 / 1-over-rate fits use each run from this strain to its end.");
-    declare_entry(prm, "Figures", "true", dealii::Patterns::Bool(), "-",
+    add_parameter(prm, "Strain levels", strain_levels, "-", "Strains at which n, H and m are fitted across runs.",
+                  dealii::Patterns::Anything());
+    add_parameter(prm, "Smoothing half-width", settings.smoothing.half_width_decades, "decades",
+                  "Half-width in log10 t of the local quadratic fits of ln eps(ln t) (at least this).", Double(0.));
+    add_parameter(prm, "Smoothing minimum points", settings.smoothing.minimum_points, "-",
+                  "The window is widened until it holds this many recorded states.", Integer(3));
+    add_parameter(prm, "Early window strains", early_window, "-",
+                  "The early power-law window runs from the time of the first strain to that of the second.",
+                  dealii::Patterns::Anything());
+    add_parameter(prm, "Late window decades", settings.windows.late_decades, "decades",
+                  "The late power-law window is the last this many decades of time of each run.", Double(0.));
+    add_parameter(prm, "Classic law from strain", settings.classic_law.from_strain, "-",
+                  "The eq. 9 / 1-over-rate fits use each run from this strain to its end.", Double(0.));
+    add_parameter(prm, "Figures", figures, "-",
                   "PNG figures and analysis.html (python3 with matplotlib; scripts/plot_analysis.py).");
     prm.leave_subsection();
   }
 
-  void check_analysis_parameters(ParameterHandler &prm) { parse_settings(prm); }
-
-  void analyze_study(ParameterHandler &prm, const std::string &study_directory, const std::string &output_directory)
+  StudyAnalysisSettings AnalysisInput::validated() const
   {
-    const StudyAnalysisSettings settings = parse_settings(prm);
+    StudyAnalysisSettings s = settings;
+    strain_levels.check("Analysis/Strain levels");
+    s.strain_levels = strain_levels.values;
+    early_window.check("Analysis/Early window strains");
+    const std::vector<double> &early = early_window.values;
+    for (double e : s.strain_levels)
+      if (!(e > 0. && e < 1.)) throw_out_of_range("Analysis/Strain levels", e, "0 < strain < 1");
+    if (early.size() != 2 || !(early[0] > 0. && early[1] > early[0] && early[1] < 1.))
+      throw InputError("Analysis/Early window strains must be two strains 0 < begin < end < 1");
+    s.windows.early_strain_begin = early[0];
+    s.windows.early_strain_end = early[1];
+    require_positive("Analysis/Smoothing half-width", s.smoothing.half_width_decades, "decades");
+    require_positive("Analysis/Late window decades", s.windows.late_decades, "decades");
+    require_positive("Analysis/Classic law from strain", s.classic_law.from_strain, "");
+    return s;
+  }
+
+  void analyze_study(const ParameterHandler &prm, const AnalysisInput &in, const std::string &study_directory,
+                     const std::string &output_directory)
+  {
+    const StudyAnalysisSettings settings = in.validated();
     const StudyAnalysis analysis(study_directory, output_directory, settings);
     RunDirectory out(output_directory, "analyze");
     out.write_parameters(prm);
     write_analysis_tables(analysis, out.directory());
-    prm.enter_subsection("Analysis");
-    const bool figures = prm.get_bool("Figures");
-    prm.leave_subsection();
-    if (figures) plot(out.directory());
+    if (in.figures) plot(out.directory());
     for (const auto &[run, why] : analysis.skipped())
       std::cerr << "pscreep analyze: warning: skipped " << run << ": " << why << "\n";
     out.write_summary({{"study_directory", study_directory},

@@ -42,28 +42,27 @@ namespace pscreep
       }
       bool runs_in_parallel() const override { return true; }
 
-      void declare_parameters(ParameterHandler &prm) const override
+      void declare_parameters(ParameterHandler &prm) override
       {
         planner_.declare_parameters(prm);
         prm.enter_subsection("Study");
-        declare_entry(prm, "Analyze", "true", dealii::Patterns::Bool(), "-",
+        add_parameter(prm, "Analyze", analyze_, "-",
                       "At the end, `pscreep analyze` of the study directory (into <study>/analyze/).");
         prm.leave_subsection();
-        declare_analysis_parameters(prm);
+        analysis_.add_parameters(prm);
+        rate_law_.add_parameters(prm);  // the runs' own law, for the log and summary.json
       }
 
-      int run(ParameterHandler &prm, const CommandOptions &options) const override
+      int run(ParameterHandler &prm, const CommandOptions &options) override
       {
         const auto t0 = std::chrono::steady_clock::now();
         const MPI_Comm comm = MPI_COMM_WORLD;
         const bool root = dealii::Utilities::MPI::this_mpi_process(comm) == 0;
         const std::string dir = options.output_directory;
         // 1. Every run planned and validated by its command; nothing is written before.
-        check_analysis_parameters(prm);
-        prm.enter_subsection("Study");
-        const bool analyze = prm.get_bool("Analyze");
-        prm.leave_subsection();
-        const std::string rate_law = create_rate_law(prm)->description();
+        analysis_.validated();
+        const bool analyze = analyze_;
+        const std::string rate_law = create_rate_law(rate_law_)->description();
         const std::vector<PlannedRun> runs = planner_.plan(prm, dir);
         if (root)
           {
@@ -86,7 +85,7 @@ namespace pscreep
           {
             try
               {
-                analyze_study(prm, dir, (std::filesystem::path(dir) / "analyze").string());
+                analyze_study(prm, analysis_, dir, (std::filesystem::path(dir) / "analyze").string());
                 keep_run_directory_changes();
                 summary["analysis_directory"] = "analyze";
               }
@@ -121,6 +120,9 @@ namespace pscreep
 
     private:
       StudyPlanner planner_;
+      bool analyze_ = true;
+      AnalysisInput analysis_;
+      RateLawParameters rate_law_;
     };
   }  // namespace
 

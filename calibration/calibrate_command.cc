@@ -48,13 +48,13 @@ namespace pscreep
         return "fit eq. 7 to contact-FEM convergence trajectories; calibrated law file and error report (MPI parallel)";
       }
       bool runs_in_parallel() const override { return true; }
-      void declare_parameters(dealii::ParameterHandler &prm) const override { declare_calibration_parameters(prm); }
+      void declare_parameters(dealii::ParameterHandler &prm) override { in_.add_parameters(prm); }
 
-      int run(dealii::ParameterHandler &prm, const CommandOptions &options) const override
+      int run(dealii::ParameterHandler &prm, const CommandOptions &options) override
       {
-        const CalibrationSettings s = parse_calibration_parameters(prm);
+        const CalibrationSettings s = in_.settings();
         const std::vector<CalibrationCase> all = s.all_cases();
-        const CaseRunner runner = make_fem_case_runner(prm, all);
+        const CaseRunner runner = make_fem_case_runner(prm, in_.fem, all);
         const bool root = dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0;
         const std::string dir = options.output_directory;
         std::unique_ptr<RunDirectory> out;
@@ -107,6 +107,9 @@ namespace pscreep
                   << law_file << "\n";
         return 0;
       }
+
+    private:
+      CalibrationInput in_;
     };
 
     class ReportCommand : public Command
@@ -118,11 +121,11 @@ namespace pscreep
         return "eq. 7 error report from a calibration directory (cached cases; no FEM re-run)";
       }
       bool takes_run_directory() const override { return true; }
-      void declare_parameters(dealii::ParameterHandler &prm) const override { declare_calibration_parameters(prm); }
+      void declare_parameters(dealii::ParameterHandler &prm) override { in_.add_parameters(prm); }
 
-      int run(dealii::ParameterHandler &prm, const CommandOptions &options) const override
+      int run(dealii::ParameterHandler &, const CommandOptions &options) override
       {
-        const CalibrationSettings s = parse_calibration_parameters(prm);
+        const CalibrationSettings s = in_.settings();
         const std::string dir = options.run_directory;
         const std::string law_file = (fs::path(dir) / "calibrated_law.json").string();
         if (!fs::exists(law_file))
@@ -132,6 +135,9 @@ namespace pscreep
         write_error_report(options.output_directory, s, series, calibrated);
         return 0;
       }
+
+    private:
+      CalibrationInput in_;
     };
   }  // namespace
 

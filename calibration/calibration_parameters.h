@@ -8,6 +8,10 @@
 #include "eq7_fit.h"
 
 #include "../common/material.h"
+#include "../common/parameters.h"
+#include "../contact_fem/contact_evolution.h"
+#include "../common/parameters.h"
+#include "../contact_fem/contact_evolution.h"
 
 #include <deal.II/base/parameter_handler.h>
 
@@ -29,9 +33,32 @@ namespace pscreep
     std::vector<CalibrationCase> all_cases() const;
   };
 
-  void declare_calibration_parameters(dealii::ParameterHandler &prm);
-  /// Reads and validates (InputError for empty or non-physical lists).
-  CalibrationSettings parse_calibration_parameters(dealii::ParameterHandler &prm);
+  /// The lists of one case matrix as the input file gives them (section Calibration, or
+  /// Validation, where an empty list takes Calibration's).
+  struct CaseMatrixLists
+  {
+    std::string families;
+    NumberList radii, forces, flats, temperatures, retardations;
+  };
+
+  /// Everything `pscreep calibrate` and `pscreep report` read, bound to the entries
+  /// (common/parameters.h).
+  struct CalibrationInput
+  {
+    CaseMatrixLists calibration{"grain-grain", "40e-6", "0.5", "0", "873", "1, 1e-3"};
+    CaseMatrixLists validation;
+    unsigned int samples_per_case = 40;
+    Eq7FitSettings::Objective objective = Eq7FitSettings::Objective::convergence_time;
+    std::string level_spacing = "linear";
+    bool fit_transition_exponent = false;
+    NumberList report_levels{"0.01, 0.02, 0.05"};
+    contact_fem::EvolutionParameters fem;  // the contact-FEM settings of every case, Material included
+
+    void add_parameters(dealii::ParameterHandler &prm);
+    /// The case matrices, the fit and the report settings, validated (InputError for empty
+    /// or non-physical lists).
+    CalibrationSettings settings() const;
+  };
   /// Every parameter that changes what a case computes (all but the Calibration, Validation
   /// and Report sections), as text: cached cases computed with other settings are computed again.
   std::string fem_key(const dealii::ParameterHandler &prm);

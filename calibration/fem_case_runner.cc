@@ -44,8 +44,8 @@ namespace pscreep
       p.normal_force = k.force;
       p.temperature = k.temperature;
       p.retardation_fr = k.film_retardation;
-      p.profile_times.clear();
-      p.profile_delta_u.clear();
+      p.profile_times = {};
+      p.profile_delta_u = {};
       try
         {
           p.geometry.validate();
@@ -59,20 +59,22 @@ namespace pscreep
     }
   }  // namespace
 
-  void declare_fem_case_parameters(dealii::ParameterHandler &prm)
+  void add_fem_case_parameters(dealii::ParameterHandler &prm, EvolutionParameters &base)
   {
-    contact_fem::ContactGeometry::declare_parameters(prm);
-    contact_fem::MeshParameters::declare_parameters(prm);
-    contact_fem::declare_contact_solver_parameters(prm);
-    EvolutionParameters::declare_parameters(prm);
-    Material::declare_parameters(prm);
+    base.geometry.add_parameters(prm);
+    base.mesh.add_parameters(prm);
+    contact_fem::add_contact_solver_parameters(prm, base.contact_solver);
+    base.add_parameters(prm);
+    base.material.add_parameters(prm);
   }
 
-  CaseRunner make_fem_case_runner(dealii::ParameterHandler &prm, const std::vector<CalibrationCase> &cases)
+  CaseRunner make_fem_case_runner(dealii::ParameterHandler &prm, const EvolutionParameters &base,
+                                  const std::vector<CalibrationCase> &cases)
   {
     {
+      EvolutionParameters default_base;
       dealii::ParameterHandler defaults;
-      declare_fem_case_parameters(defaults);
+      add_fem_case_parameters(defaults, default_base);
       for (const auto &[section, name, instead] : case_entries)
         {
           prm.enter_subsection(section);
@@ -85,12 +87,6 @@ namespace pscreep
                              " is set by the calibration matrix for every case: use '" + instead + "' instead");
         }
     }
-    EvolutionParameters base;
-    base.geometry.parse_parameters(prm);
-    base.mesh.parse_parameters(prm);
-    base.contact_solver = contact_fem::parse_contact_solver_parameters(prm);
-    base.material.parse_parameters(prm);
-    base.parse_parameters(prm);
     base.validate();
     const std::string description = describe(base);
     for (const CalibrationCase &c : cases) case_parameters(base, c);  // every case valid before any runs

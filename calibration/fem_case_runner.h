@@ -5,13 +5,16 @@
 
 #include "calibration_case.h"
 
+#include "../contact_fem/contact_evolution.h"
+
 #include <deal.II/base/parameter_handler.h>
 
 namespace pscreep
 {
-  /// Declares the contact-FEM sections (and Material) used by every case.
-  void declare_fem_case_parameters(dealii::ParameterHandler &prm);
-  /// Reads and validates them, and the parameters of each case; the returned runner runs one
-  /// FEM evolution per case.
-  CaseRunner make_fem_case_runner(dealii::ParameterHandler &prm, const std::vector<CalibrationCase> &cases);
+  /// The contact-FEM sections (and Material) used by every case, bound to `base`.
+  void add_fem_case_parameters(dealii::ParameterHandler &prm, contact_fem::EvolutionParameters &base);
+  /// Validates `base` (read through `prm`, which must leave the entries each case sets at their
+  /// defaults) and the parameters of each case; the returned runner runs one FEM evolution per case.
+  CaseRunner make_fem_case_runner(dealii::ParameterHandler &prm, const contact_fem::EvolutionParameters &base,
+                                  const std::vector<CalibrationCase> &cases);
 }  // namespace pscreep

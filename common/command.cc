@@ -109,11 +109,112 @@ namespace pscreep
                        std::to_string(longest_size) + " bytes)");
     }
 
-    const Command *find_command(const std::string &name, const std::vector<std::unique_ptr<Command>> &commands)
+    Command *find_command(const std::string &name, const std::vector<std::unique_ptr<Command>> &commands)
     {
       for (const auto &c : commands)
         if (c->name() == name) return c.get();
       return nullptr;
+    }
+
+    // The options after the command name; `help` is set by --help.
+    CommandOptions parse_options(const std::vector<std::string> &args, const Command &command, bool &help)
+    {
+      CommandOptions options;
+      help = false;
+      for (std::size_t i = 1; i < args.size(); ++i)
+        {
+          const std::string &a = args[i];
+          auto value = [&](const std::string &flag) {
+            if (i + 1 >= args.size()) throw InputError(flag + " needs a value");
+            return args[++i];
+          };
+          if (a == "--help" || a == "-h") help = true;
+          else if (a == "--set") options.overrides.push_back(value(a));
+          else if (a == "--output" || a == "-o")
+            {
+              options.output_directory = value(a);
+              if (options.output_directory.empty()) throw InputError(a + " needs a directory name (got \"\")");
+            }
+          else if (a == "--resume" && command.supports_resume()) options.resume_directory = value(a);
+          else if (!a.empty() && a[0] == '-') throw InputError("unknown option '" + a + "'");
+          else if (options.input_file.empty()) options.input_file = a;
+          else throw InputError("more than one input file given ('" + options.input_file + "', '" + a + "')");
+        }
+      return options;
+    }
+
+    // Under mpirun with several ranks only the parallel commands may run.
+    void require_parallel_command(const Command &command, const std::vector<std::unique_ptr<Command>> &commands)
+    {
+      if (!dealii::Utilities::MPI::job_supports_mpi() || dealii::Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD) <= 1 ||
+          command.runs_in_parallel())
+        return;
+      std::string parallel;
+      for (const auto &c : commands)
+        if (c->runs_in_parallel()) parallel += (parallel.empty() ? "'" : ", '") + c->name() + "'";
+      throw InputError("'pscreep " + command.name() + "' runs on one MPI rank only (in parallel: " + parallel + ")");
+    }
+
+    void print_command_help(const Command &command, const dealii::ParameterHandler &prm)
+    {
+      std::cout << "pscreep " << command.name() << ": " << command.summary() << "\n"
+                << "Each parameter: Section/Name = default, then [unit] documentation and the allowed values.\n"
+                << "Set them in a .prm file (subsection Section / set Name = value / end) or with --set \"Section/Name=value\".\n\n";
+      print_help(std::cout, prm);
+    }
+
+    // Where the parameters come from and where the outputs go: the run directory a command
+    // reads, the resumed directory, or output-<input name>.
+    void resolve_files(CommandOptions &options, const Command &command)
+    {
+      if (command.takes_run_directory())
+        {
+          if (options.input_file.empty() || !std::filesystem::is_directory(options.input_file))
+            throw InputError("'pscreep " + command.name() + "' takes a run directory, e.g. 'pscreep " +
+                             command.name() + " output-calibration_quartz' ('" + options.input_file +
+                             "' is not a directory)");
+          options.run_directory = options.input_file;
+          options.input_file = command.reads_run_parameters()
+                                 ? (std::filesystem::path(options.run_directory) / "parameters.prm").string()
+                                 : "";
+          if (options.output_directory.empty())
+            options.output_directory = (std::filesystem::path(options.run_directory) / command.name()).string();
+        }
+      if (options.input_file.empty() && options.resume_directory.empty() && options.run_directory.empty())
+        throw InputError("no input file given (run 'pscreep " + command.name() + " --help' for the parameters)");
+      if (!options.resume_directory.empty() && options.input_file.empty())
+        options.input_file = (std::filesystem::path(options.resume_directory) / "parameters.prm").string();
+    }
+
+    void choose_output_directory(CommandOptions &options)
+    {
+      if (options.output_directory.empty())
+        options.output_directory = !options.resume_directory.empty()
+                                     ? options.resume_directory
+                                     : "output-" + std::filesystem::path(options.input_file).stem().string();
+    }
+
+    // Declares, reads and runs: the steps of one command line after the command's name.
+    int parse_and_run(Command &command, const std::vector<std::string> &args,
+                      const std::vector<std::unique_ptr<Command>> &commands)
+    {
+      bool help = false;
+      CommandOptions options = parse_options(args, command, help);
+      require_parallel_command(command, commands);
+      dealii::ParameterHandler prm;
+      command.declare_parameters(prm);
+      if (help)
+        {
+          print_command_help(command, prm);
+          return 0;
+        }
+      resolve_files(options, command);
+      read_parameters(prm, options.input_file, options.overrides);
+      check_parameters_size(prm, command.name());
+      choose_output_directory(options);
+      const int status = command.run(prm, options);
+      keep_run_directory_changes();
+      return status;
     }
   }  // namespace
 
@@ -136,12 +237,11 @@ namespace pscreep
         usage(args.empty() ? std::cerr : std::cout, commands);
         return args.empty() ? 2 : 0;
       }
-    const Command *command = nullptr;
+    Command *command = find_command(args[0], commands);
     auto fail = [&](int status, const std::string &message) {
       std::cerr << "pscreep " << command->name() << ": error: " << one_printable_line(message) << "\n";
       return status;
     };
-    command = find_command(args[0], commands);
     if (!command)
       {
         std::cerr << "pscreep: error: unknown command '" << one_printable_line(args[0]) << "'\n";
@@ -151,73 +251,7 @@ namespace pscreep
 
     try
       {
-        CommandOptions options;
-        bool help = false;
-        for (std::size_t i = 1; i < args.size(); ++i)
-          {
-            const std::string &a = args[i];
-            auto value = [&](const std::string &flag) {
-              if (i + 1 >= args.size()) throw InputError(flag + " needs a value");
-              return args[++i];
-            };
-            if (a == "--help" || a == "-h") help = true;
-            else if (a == "--set") options.overrides.push_back(value(a));
-            else if (a == "--output" || a == "-o")
-              {
-                options.output_directory = value(a);
-                if (options.output_directory.empty()) throw InputError(a + " needs a directory name (got \"\")");
-              }
-            else if (a == "--resume" && command->supports_resume()) options.resume_directory = value(a);
-            else if (!a.empty() && a[0] == '-') throw InputError("unknown option '" + a + "'");
-            else if (options.input_file.empty()) options.input_file = a;
-            else throw InputError("more than one input file given ('" + options.input_file + "', '" + a + "')");
-          }
-
-        if (dealii::Utilities::MPI::job_supports_mpi() &&
-            dealii::Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD) > 1 && !command->runs_in_parallel())
-          {
-            std::string parallel;
-            for (const auto &c : commands)
-              if (c->runs_in_parallel()) parallel += (parallel.empty() ? "'" : ", '") + c->name() + "'";
-            throw InputError("'pscreep " + command->name() + "' runs on one MPI rank only (in parallel: " + parallel + ")");
-          }
-        dealii::ParameterHandler prm;
-        command->declare_parameters(prm);
-        if (help)
-          {
-            std::cout << "pscreep " << command->name() << ": " << command->summary() << "\n"
-                      << "Each parameter: Section/Name = default, then [unit] documentation and the allowed values.\n"
-                      << "Set them in a .prm file (subsection Section / set Name = value / end) or with --set \"Section/Name=value\".\n\n";
-            print_help(std::cout, prm);
-            return 0;
-          }
-        if (command->takes_run_directory() && !help)
-          {
-            if (options.input_file.empty() || !std::filesystem::is_directory(options.input_file))
-              throw InputError("'pscreep " + command->name() + "' takes a run directory, e.g. 'pscreep " +
-                               command->name() + " output-calibration_quartz' ('" + options.input_file +
-                               "' is not a directory)");
-            options.run_directory = options.input_file;
-            options.input_file = command->reads_run_parameters()
-                                   ? (std::filesystem::path(options.run_directory) / "parameters.prm").string()
-                                   : "";
-            if (options.output_directory.empty())
-              options.output_directory = (std::filesystem::path(options.run_directory) / command->name()).string();
-          }
-        if (options.input_file.empty() && options.resume_directory.empty() && options.run_directory.empty())
-          throw InputError("no input file given (run 'pscreep " + command->name() +
-                           " --help' for the parameters)");
-        if (!options.resume_directory.empty() && options.input_file.empty())
-          options.input_file = (std::filesystem::path(options.resume_directory) / "parameters.prm").string();
-        read_parameters(prm, options.input_file, options.overrides);
-        check_parameters_size(prm, command->name());
-        if (options.output_directory.empty())
-          options.output_directory = !options.resume_directory.empty()
-                                       ? options.resume_directory
-                                       : "output-" + std::filesystem::path(options.input_file).stem().string();
-        const int status = command->run(prm, options);
-        keep_run_directory_changes();
-        return status;
+        return parse_and_run(*command, args, commands);
       }
     catch (const InputError &e)
       {

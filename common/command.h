@@ -27,10 +27,13 @@ namespace pscreep
     virtual ~Command() = default;
     virtual std::string name() const = 0;
     virtual std::string summary() const = 0;
-    virtual void declare_parameters(dealii::ParameterHandler &prm) const = 0;
-    /// Reads the parameters from `prm` (already filled), validates them, runs, writes outputs.
-    /// Returns the process exit status.
-    virtual int run(dealii::ParameterHandler &prm, const CommandOptions &options) const = 0;
+    /// Declares the command's parameters in `prm`, each bound to a member of this object
+    /// (common/parameters.h), so one command object serves one parameter set: `prm` fills
+    /// the members as it reads the input file and the --set overrides.
+    virtual void declare_parameters(dealii::ParameterHandler &prm) = 0;
+    /// Validates the parameters read into the members (`prm`: the same, already filled, for
+    /// parameters.prm), runs, writes outputs. Returns the process exit status.
+    virtual int run(dealii::ParameterHandler &prm, const CommandOptions &options) = 0;
     virtual bool supports_resume() const { return false; }
     /// Under mpirun with more than one rank, only commands that return true here may run.
     virtual bool runs_in_parallel() const { return false; }

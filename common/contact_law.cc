@@ -2,22 +2,18 @@
 
 namespace pscreep
 {
-  void declare_contact_law_parameters(dealii::ParameterHandler &prm)
+  std::unique_ptr<NormalContactLaw> create_contact_law(const ContactLawParameters &parameters)
   {
-    ContactLawRegistry::instance().declare_parameters(prm, "Contact law", "digby");
-  }
-
-  std::unique_ptr<NormalContactLaw> create_contact_law(dealii::ParameterHandler &prm)
-  {
-    return ContactLawRegistry::instance().create(prm, "Contact law");
+    return parameters.law.create();
   }
 
   const NormalContactLaw &default_contact_law()
   {
     static const std::unique_ptr<NormalContactLaw> law = [] {
+      ContactLawParameters parameters;
       dealii::ParameterHandler prm;
-      declare_contact_law_parameters(prm);
-      return create_contact_law(prm);
+      parameters.add_parameters(prm);
+      return create_contact_law(parameters);
     }();
     return *law;
   }

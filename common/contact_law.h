@@ -44,10 +44,14 @@ namespace pscreep
 
   using ContactLawRegistry = PluginRegistry<NormalContactLaw>;
 
-  /// Section "Contact law": Model and the parameters of every registered law.
-  void declare_contact_law_parameters(dealii::ParameterHandler &prm);
+  /// Section "Contact law": Model (default digby) and the parameters of every registered law.
+  struct ContactLawParameters
+  {
+    LawChoice<NormalContactLaw> law{"digby"};
+    void add_parameters(dealii::ParameterHandler &prm) { law.add_parameters(prm, "Contact law"); }
+  };
   /// Builds the law that `Contact law/Model` names.
-  std::unique_ptr<NormalContactLaw> create_contact_law(dealii::ParameterHandler &prm);
+  std::unique_ptr<NormalContactLaw> create_contact_law(const ContactLawParameters &parameters);
   /// The default law with its default parameters (Digby), for code without an input file.
   const NormalContactLaw &default_contact_law();
 }  // namespace pscreep

@@ -52,11 +52,64 @@ namespace pscreep
     rejected_ = rejected;
   }
 
+  namespace
+  {
+    /// The stages k2, k3 and the 3rd-order solution y3 (with k4 = f(y3), first same as last)
+    /// of the Bogacki-Shampine 3(2) pair from (y, k1 = f) with step h.
+    template <class Eval>
+    void bogacki_shampine_stages(const Eval &eval, const std::vector<double> &y, const std::vector<double> &f,
+                                 double h, std::vector<double> &k2, std::vector<double> &k3, std::vector<double> &k4,
+                                 std::vector<double> &ytmp, std::vector<double> &y3)
+    {
+      const std::size_t n = y.size();
+      for (std::size_t i = 0; i < n; ++i) ytmp[i] = y[i] + 0.5 * h * f[i];
+      eval(ytmp, k2);
+      for (std::size_t i = 0; i < n; ++i) ytmp[i] = y[i] + 0.75 * h * k2[i];
+      eval(ytmp, k3);
+      for (std::size_t i = 0; i < n; ++i) y3[i] = y[i] + h * (2. / 9. * f[i] + 1. / 3. * k2[i] + 4. / 9. * k3[i]);
+      eval(y3, k4);
+    }
+
+    /// The scaled local error y3 - y2 in the chosen norm, with the embedded 2nd-order solution
+    /// y2 = y + h (7/24 k1 + 1/4 k2 + 1/3 k3 + 1/8 k4).
+    double scaled_error(const CreepIntegrator::Settings &s, double h, const std::vector<double> &y,
+                        const std::vector<double> &f, const std::vector<double> &k2, const std::vector<double> &k3,
+                        const std::vector<double> &k4, const std::vector<double> &y3)
+    {
+      const std::size_t n = y.size();
+      double err = 0.;
+      for (std::size_t i = 0; i < n; ++i)
+        {
+          const double e = h * (-5. / 72. * f[i] + 1. / 12. * k2[i] + 1. / 9. * k3[i] - 1. / 8. * k4[i]);
+          const double scale = s.absolute_tolerance + s.relative_tolerance * std::max(std::abs(y[i]), std::abs(y3[i]));
+          const double r = std::abs(e) / scale;
+          err = s.error_norm == CreepIntegrator::Settings::Norm::max ? std::max(err, r) : err + r * r;
+        }
+      if (s.error_norm == CreepIntegrator::Settings::Norm::rms && n > 0) err = std::sqrt(err / n);
+      return err;
+    }
+
+    /// The factor of a rejected step. Two error rejections in a row tell how the error really
+    /// scales with h: near an event (the pack rearranges, a contact opens) it falls far more
+    /// slowly than h^3, and the h^3 model would reject again and again.
+    double rejection_factor(double factor, double err, double h, double rejected_err, double rejected_h)
+    {
+      double shrink = factor;
+      if (rejected_h > h && err < rejected_err)
+        {
+          const double order = std::clamp(std::log(rejected_err / err) / std::log(rejected_h / h), 0.5, 3.);
+          shrink = 0.9 * std::pow(err, -1. / order);
+        }
+      return std::clamp(shrink, 0.1, 0.9);
+    }
+  }  // namespace
+
   void CreepIntegrator::step(double t_limit)
   {
     const std::size_t n = y_.size();
     std::vector<double> k2(n), k3(n), k4(n), ytmp(n), y3(n);
     double rejected_err = 0., rejected_h = 0.;  // the last error rejection of this step
+    const auto eval = [this](const std::vector<double> &y, std::vector<double> &dydt) { this->eval(y, dydt); };
     for (unsigned int attempt = 0;; ++attempt)
       {
         if (attempt >= s_.max_rejections_in_a_row)
@@ -71,13 +124,7 @@ namespace pscreep
           throw ConvergenceError("creep time step underflow at t = " + std::to_string(t_) + " s");
         try
           {
-            for (std::size_t i = 0; i < n; ++i) ytmp[i] = y_[i] + 0.5 * h * f_[i];
-            eval(ytmp, k2);
-            for (std::size_t i = 0; i < n; ++i) ytmp[i] = y_[i] + 0.75 * h * k2[i];
-            eval(ytmp, k3);
-            for (std::size_t i = 0; i < n; ++i)
-              y3[i] = y_[i] + h * (2. / 9. * f_[i] + 1. / 3. * k2[i] + 4. / 9. * k3[i]);
-            eval(y3, k4);
+            bogacki_shampine_stages(eval, y_, f_, h, k2, k3, k4, ytmp, y3);
           }
         catch (const ConvergenceError &)
           {
@@ -87,17 +134,7 @@ namespace pscreep
             h_ = 0.25 * h;
             continue;
           }
-        // Embedded 2nd-order solution: y2 = y + h (7/24 k1 + 1/4 k2 + 1/3 k3 + 1/8 k4).
-        double err = 0.;
-        for (std::size_t i = 0; i < n; ++i)
-          {
-            const double e = h * (-5. / 72. * f_[i] + 1. / 12. * k2[i] + 1. / 9. * k3[i] - 1. / 8. * k4[i]);
-            const double scale =
-              s_.absolute_tolerance + s_.relative_tolerance * std::max(std::abs(y_[i]), std::abs(y3[i]));
-            const double r = std::abs(e) / scale;
-            err = s_.error_norm == Settings::Norm::max ? std::max(err, r) : err + r * r;
-          }
-        if (s_.error_norm == Settings::Norm::rms && n > 0) err = std::sqrt(err / n);
+        const double err = scaled_error(s_, h, y_, f_, k2, k3, k4, y3);
         const double factor = err > 0. ? 0.9 * std::pow(err, -1. / 3.) : 5.;
         if (err <= 1.)
           {
@@ -116,18 +153,9 @@ namespace pscreep
             return;
           }
         ++rejected_;
-        // Two error rejections in a row tell how the error really scales with h: near an event
-        // (the pack rearranges, a contact opens) it falls far more slowly than h^3, and the
-        // h^3 model would reject again and again.
-        double shrink = factor;
-        if (rejected_h > h && err < rejected_err)
-          {
-            const double order = std::clamp(std::log(rejected_err / err) / std::log(rejected_h / h), 0.5, 3.);
-            shrink = 0.9 * std::pow(err, -1. / order);
-          }
+        h_ = h * rejection_factor(factor, err, h, rejected_err, rejected_h);
         rejected_err = err;
         rejected_h = h;
-        h_ = h * std::clamp(shrink, 0.1, 0.9);
       }
   }
 

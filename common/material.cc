@@ -56,57 +56,34 @@ namespace pscreep
     return k;
   }
 
-  void Material::declare_parameters(dealii::ParameterHandler &prm)
+  void Material::add_parameters(dealii::ParameterHandler &prm)
   {
     using dealii::Patterns::Double;
-    const Material q;  // quartz defaults
     prm.enter_subsection("Material");
-    declare_entry(prm, "Ks prefactor", q.Ks_prefactor, Double(0.), "m/s",
-                  "K_s(T) = prefactor * 10^-(a + b T + c/T): prefactor (Rimstidt-Barnes rate times molar volume).");
-    declare_entry(prm, "Ks a", q.Ks_a, Double(), "-", "K_s(T): constant a of the exponent.");
-    declare_entry(prm, "Ks b", q.Ks_b, Double(), "1/K", "K_s(T): coefficient b of T in the exponent.");
-    declare_entry(prm, "Ks c", q.Ks_c, Double(), "K", "K_s(T): coefficient c of 1/T in the exponent.");
-    declare_entry(prm, "c0 prefactor", q.c0_prefactor, Double(0.), "-",
-                  "c0(T) = prefactor * 10^-(a + b/T): equilibrium solute mass fraction.");
-    declare_entry(prm, "c0 a", q.c0_a, Double(), "-", "c0(T): constant a of the exponent.");
-    declare_entry(prm, "c0 b", q.c0_b, Double(), "K", "c0(T): coefficient b of 1/T in the exponent.");
-    declare_entry(prm, "Dm prefactor", q.Dm_prefactor, Double(0.), "m^2/s",
-                  "D_m(T) = prefactor * exp(-E/(R T)): molecular diffusivity in the pore fluid.");
-    declare_entry(prm, "Dm activation energy", q.Dm_activation_energy, Double(0.), "J/mol",
-                  "D_m(T): activation energy E.");
-    declare_entry(prm, "Gas constant", q.gas_constant, Double(0.), "J/(mol K)",
-                  "R in the D_m law (8.31036 for the quartz D_m law).");
-    declare_entry(prm, "Film thickness", q.film_thickness, Double(0.), "m", "w, thickness of the fluid film in the contact.");
-    declare_entry(prm, "Solid density", q.solid_density, Double(0.), "kg/m^3", "rho_s.");
-    declare_entry(prm, "Fluid density", q.fluid_density, Double(0.), "kg/m^3", "rho_f.");
-    declare_entry(prm, "Molecular volume", q.molecular_volume, Double(0.), "m^3",
-                  "Omega_s = M/(rho_s N_A) of the solid.");
-    declare_entry(prm, "Youngs modulus", q.youngs_modulus, Double(0.), "Pa", "E_Y of the grains.");
-    declare_entry(prm, "Poisson ratio", q.poisson_ratio, Double(-1., 0.5), "-", "nu of the grains.");
+    add_parameter(prm, "Ks prefactor", Ks_prefactor, "m/s",
+                  "K_s(T) = prefactor * 10^-(a + b T + c/T): prefactor (Rimstidt-Barnes rate times molar volume).",
+                  Double(0.));
+    add_parameter(prm, "Ks a", Ks_a, "-", "K_s(T): constant a of the exponent.", Double());
+    add_parameter(prm, "Ks b", Ks_b, "1/K", "K_s(T): coefficient b of T in the exponent.", Double());
+    add_parameter(prm, "Ks c", Ks_c, "K", "K_s(T): coefficient c of 1/T in the exponent.", Double());
+    add_parameter(prm, "c0 prefactor", c0_prefactor, "-",
+                  "c0(T) = prefactor * 10^-(a + b/T): equilibrium solute mass fraction.", Double(0.));
+    add_parameter(prm, "c0 a", c0_a, "-", "c0(T): constant a of the exponent.", Double());
+    add_parameter(prm, "c0 b", c0_b, "K", "c0(T): coefficient b of 1/T in the exponent.", Double());
+    add_parameter(prm, "Dm prefactor", Dm_prefactor, "m^2/s",
+                  "D_m(T) = prefactor * exp(-E/(R T)): molecular diffusivity in the pore fluid.", Double(0.));
+    add_parameter(prm, "Dm activation energy", Dm_activation_energy, "J/mol", "D_m(T): activation energy E.",
+                  Double(0.));
+    add_parameter(prm, "Gas constant", gas_constant, "J/(mol K)", "R in the D_m law (8.31036 for the quartz D_m law).",
+                  Double(0.));
+    add_parameter(prm, "Film thickness", film_thickness, "m", "w, thickness of the fluid film in the contact.",
+                  Double(0.));
+    add_parameter(prm, "Solid density", solid_density, "kg/m^3", "rho_s.", Double(0.));
+    add_parameter(prm, "Fluid density", fluid_density, "kg/m^3", "rho_f.", Double(0.));
+    add_parameter(prm, "Molecular volume", molecular_volume, "m^3", "Omega_s = M/(rho_s N_A) of the solid.", Double(0.));
+    add_parameter(prm, "Youngs modulus", youngs_modulus, "Pa", "E_Y of the grains.", Double(0.));
+    add_parameter(prm, "Poisson ratio", poisson_ratio, "-", "nu of the grains.", Double(-1., 0.5));
     prm.leave_subsection();
-  }
-
-  void Material::parse_parameters(dealii::ParameterHandler &prm)
-  {
-    prm.enter_subsection("Material");
-    Ks_prefactor = prm.get_double("Ks prefactor");
-    Ks_a = prm.get_double("Ks a");
-    Ks_b = prm.get_double("Ks b");
-    Ks_c = prm.get_double("Ks c");
-    c0_prefactor = prm.get_double("c0 prefactor");
-    c0_a = prm.get_double("c0 a");
-    c0_b = prm.get_double("c0 b");
-    Dm_prefactor = prm.get_double("Dm prefactor");
-    Dm_activation_energy = prm.get_double("Dm activation energy");
-    gas_constant = prm.get_double("Gas constant");
-    film_thickness = prm.get_double("Film thickness");
-    solid_density = prm.get_double("Solid density");
-    fluid_density = prm.get_double("Fluid density");
-    molecular_volume = prm.get_double("Molecular volume");
-    youngs_modulus = prm.get_double("Youngs modulus");
-    poisson_ratio = prm.get_double("Poisson ratio");
-    prm.leave_subsection();
-    validate();
   }
 
   void Material::validate() const

@@ -69,10 +69,9 @@ namespace pscreep
 
     ContactKinetics kinetics(double T, double retardation_fr) const;
 
-    /// Section "Material" of an input file.
-    static void declare_parameters(dealii::ParameterHandler &prm);
-    void parse_parameters(dealii::ParameterHandler &prm);
-    /// Throws InputError for non-physical values (called by parse_parameters).
+    /// Section "Material" of an input file, bound to the members (common/parameters.h).
+    void add_parameters(dealii::ParameterHandler &prm);
+    /// Throws InputError for non-physical values.
     void validate() const;
   };
 }  // namespace pscreep

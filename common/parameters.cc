@@ -44,25 +44,123 @@ namespace pscreep
     }
   }  // namespace
 
-  void declare_entry(dealii::ParameterHandler &prm, const std::string &name, double default_value,
-                     const dealii::Patterns::PatternBase &pattern, const std::string &unit,
-                     const std::string &documentation)
+  namespace
   {
-    std::ostringstream v;
-    v.precision(17);
-    v << default_value;
-    // Print defaults like 1e-06 or 40e-6 compactly but exactly.
-    std::ostringstream shortv;
-    shortv << default_value;
-    const std::string text = std::stod(shortv.str()) == default_value ? shortv.str() : v.str();
-    prm.declare_entry(name, text, pattern, doc_with_unit(unit, documentation));
+    // A default as the input file would say it: 1e-06 or 0.074 (short), exact to the last bit.
+    std::string default_text(double value)
+    {
+      std::ostringstream shortv;
+      shortv << value;
+      if (std::stod(shortv.str()) == value) return shortv.str();
+      std::ostringstream v;
+      v.precision(17);
+      v << value;
+      return v.str();
+    }
+
+    void declare(dealii::ParameterHandler &prm, const std::string &name, const std::string &default_value,
+                 const dealii::Patterns::PatternBase &pattern, const std::string &unit,
+                 const std::string &documentation)
+    {
+      prm.declare_entry(name, default_value, pattern, doc_with_unit(unit, documentation));
+    }
+  }  // namespace
+
+  // The actions below run after deal.II has matched the value against the pattern. They never
+  // throw: the values a pattern lets through but a run cannot use are reported with the
+  // entry's full name once reading ends, by read_parameters (subnormal numbers, bad items of
+  // a List of Double) or by the section's validate() (NumberList::check of a free-text list).
+  void add_parameter(dealii::ParameterHandler &prm, const std::string &name, double &member,
+                     const std::string &unit, const std::string &documentation,
+                     const dealii::Patterns::PatternBase &pattern)
+  {
+    declare(prm, name, default_text(member), pattern, unit, documentation);
+    prm.add_action(name, [&member](const std::string &value) { member = std::strtod(value.c_str(), nullptr); });
   }
 
-  void declare_entry(dealii::ParameterHandler &prm, const std::string &name,
-                     const std::string &default_value, const dealii::Patterns::PatternBase &pattern,
+  void add_parameter(dealii::ParameterHandler &prm, const std::string &name, long &member,
+                     const std::string &unit, const std::string &documentation,
+                     const dealii::Patterns::PatternBase &pattern)
+  {
+    add_integer_parameter(prm, name, member, [&member](long v) { member = v; }, unit, documentation, pattern);
+  }
+
+  void add_integer_parameter(dealii::ParameterHandler &prm, const std::string &name, long default_value,
+                             std::function<void(long)> assign, const std::string &unit,
+                             const std::string &documentation, const dealii::Patterns::PatternBase &pattern)
+  {
+    declare(prm, name, std::to_string(default_value), pattern, unit, documentation);
+    prm.add_action(name, [assign](const std::string &value) { assign(std::strtol(value.c_str(), nullptr, 10)); });
+  }
+
+  void add_parameter(dealii::ParameterHandler &prm, const std::string &name, bool &member,
                      const std::string &unit, const std::string &documentation)
   {
-    prm.declare_entry(name, default_value, pattern, doc_with_unit(unit, documentation));
+    declare(prm, name, member ? "true" : "false", dealii::Patterns::Bool(), unit, documentation);
+    prm.add_action(name, [&member](const std::string &value) { member = value == "true" || value == "yes"; });
+  }
+
+  void add_parameter(dealii::ParameterHandler &prm, const std::string &name, std::string &member,
+                     const std::string &unit, const std::string &documentation,
+                     const dealii::Patterns::PatternBase &pattern)
+  {
+    declare(prm, name, member, pattern, unit, documentation);
+    prm.add_action(name, [&member](const std::string &value) { member = value; });
+  }
+
+  namespace
+  {
+    // The numbers of a list as far as they read (the errors are check()'s).
+    std::vector<double> lenient_list(const std::string &text)
+    {
+      try
+        {
+          return parse_double_list("", text);
+        }
+      catch (const InputError &)
+        {
+          return {};
+        }
+    }
+  }  // namespace
+
+  NumberList::NumberList(const char *text_) : text(text_), values(lenient_list(text)) {}
+
+  NumberList::NumberList(const std::vector<double> &v) { *this = v; }
+
+  NumberList &NumberList::operator=(const std::vector<double> &v)
+  {
+    text.clear();
+    for (const double x : v) text += (text.empty() ? "" : ", ") + default_text(x);
+    values = v;
+    return *this;
+  }
+
+  void NumberList::check(const std::string &name) const { parse_double_list(name, text); }
+
+  void add_parameter(dealii::ParameterHandler &prm, const std::string &name, NumberList &member,
+                     const std::string &unit, const std::string &documentation,
+                     const dealii::Patterns::PatternBase &pattern)
+  {
+    declare(prm, name, member.text, pattern, unit, documentation);
+    prm.add_action(name, [&member](const std::string &value) {
+      member.text = value;
+      member.values = lenient_list(value);
+    });
+  }
+
+  void add_selection_parameter(dealii::ParameterHandler &prm, const std::string &name,
+                               const std::vector<std::string> &names, std::size_t default_index,
+                               std::function<void(std::size_t)> assign, const std::string &unit,
+                               const std::string &documentation)
+  {
+    std::string choices;
+    for (const std::string &n : names) choices += (choices.empty() ? "" : "|") + n;
+    declare(prm, name, names.at(default_index), dealii::Patterns::Selection(choices), unit, documentation);
+    prm.add_action(name, [names, assign](const std::string &value) {
+      for (std::size_t i = 0; i < names.size(); ++i)
+        if (names[i] == value) assign(i);
+    });
   }
 
   std::string read_text_file(const std::string &path)
@@ -189,7 +287,7 @@ namespace pscreep
     }
 
     // Every Double and list-of-Double entry of the tree is checked after reading: deal.II's
-    // patterns accept underflowing and subnormal values that later fail inside get_double().
+    // patterns accept underflowing and subnormal values that a bound member would take silently.
     void check_values(const nlohmann::json &node, const std::string &path)
     {
       for (auto it = node.begin(); it != node.end(); ++it)

@@ -2,13 +2,15 @@
 // or LAMMPS styles). A law registers itself with one line at the end of its .cc file,
 //   PSCREEP_REGISTER_RATE_LAW(MyLaw, "my law", "one-line description")
 // (or PSCREEP_REGISTER_CONTACT_LAW); the class provides
-//   static void declare_parameters(dealii::ParameterHandler &prm);   // inside its section
-//   static std::unique_ptr<Base> create(dealii::ParameterHandler &prm);
-// The section's `Model` entry chooses the law. Laws in laws/ are linked whole (CMake), so a
-// new law is one .h/.cc pair there and no other file changes.
+//   struct Parameters : LawParameters { double c = 1.; void add_parameters(prm) override; };
+//   static std::unique_ptr<Base> create(const Parameters &parameters);
+// (a law without parameters: `using Parameters = LawParameters;`). A section's `Model` entry
+// chooses the law (LawChoice). Laws in laws/ are linked whole (CMake), so a new law is one
+// .h/.cc pair there and no other file changes.
 #pragma once
 
 #include "input_error.h"
+#include "parameters.h"
 
 #include <deal.II/base/parameter_handler.h>
 
@@ -18,16 +20,24 @@
 
 namespace pscreep
 {
+  /// The parameters of one law, each member bound to an entry of the law's section (see
+  /// common/parameters.h); a law without parameters uses this base as it is.
+  struct LawParameters
+  {
+    virtual ~LawParameters() = default;
+    virtual void add_parameters(dealii::ParameterHandler &) {}
+  };
+
   template <class Base>
   class PluginRegistry
   {
   public:
-    using Declare = void (*)(dealii::ParameterHandler &);
-    using Create = std::unique_ptr<Base> (*)(dealii::ParameterHandler &);
+    using MakeParameters = std::unique_ptr<LawParameters> (*)();
+    using Create = std::unique_ptr<Base> (*)(const LawParameters &);
     struct Entry
     {
       std::string description;
-      Declare declare;
+      MakeParameters make_parameters;
       Create create;
     };
 
@@ -39,57 +49,63 @@ namespace pscreep
       return registry;
     }
 
-    bool add(const std::string &name, const std::string &description, Declare declare, Create create)
+    bool add(const std::string &name, const std::string &description, MakeParameters make_parameters, Create create)
     {
-      entries_[name] = Entry{description, declare, create};
+      entries_[name] = Entry{description, make_parameters, create};
       return true;
     }
 
-    /// Declares `Model` (default `default_name`) and every law's parameters in `section`.
-    void declare_parameters(dealii::ParameterHandler &prm, const std::string &section,
-                            const std::string &default_name) const
+    const std::map<std::string, Entry> &entries() const { return entries_; }
+    bool has(const std::string &name) const { return entries_.count(name) > 0; }
+
+  private:
+    std::map<std::string, Entry> entries_;
+  };
+
+  /// The law a section chooses (`Model`) and the parameters of every registered law, bound
+  /// to the section's entries: the object must outlive the reading of the ParameterHandler.
+  template <class Base>
+  class LawChoice
+  {
+  public:
+    explicit LawChoice(const std::string &default_model) : model(default_model) {}
+
+    /// Declares `Model` and every law's parameters inside `section` (entered here).
+    void add_parameters(dealii::ParameterHandler &prm, const std::string &section)
     {
+      section_ = section;
       std::string names, doc;
-      for (const auto &[name, e] : entries_)
+      for (const auto &[name, e] : PluginRegistry<Base>::instance().entries())
         {
           names += (names.empty() ? "" : "|") + name;
           doc += " " + name + ": " + e.description + ".";
         }
       prm.enter_subsection(section);
-      prm.declare_entry("Model", default_name, dealii::Patterns::Selection(names), "[-] The law." + doc);
-      for (const auto &entry : entries_) entry.second.declare(prm);
+      add_parameter(prm, "Model", model, "-", "The law." + doc, dealii::Patterns::Selection(names));
+      for (const auto &[name, e] : PluginRegistry<Base>::instance().entries())
+        {
+          auto &p = parameters_[name] = e.make_parameters();
+          p->add_parameters(prm);
+        }
       prm.leave_subsection();
     }
 
-    /// The law that `section/Model` names, built from its parameters.
-    std::unique_ptr<Base> create(dealii::ParameterHandler &prm, const std::string &section) const
+    /// The law that `Model` names, built from its parameters.
+    std::unique_ptr<Base> create() const
     {
-      prm.enter_subsection(section);
-      const std::string name = prm.get("Model");
-      const auto it = entries_.find(name);
-      if (it == entries_.end())
-        {
-          prm.leave_subsection();
-          throw InputError("parameter '" + section + "/Model' = '" + name + "': no such law");
-        }
-      std::unique_ptr<Base> law;
-      try
-        {
-          law = it->second.create(prm);
-        }
-      catch (...)
-        {
-          prm.leave_subsection();
-          throw;
-        }
-      prm.leave_subsection();
-      return law;
+      const auto &entries = PluginRegistry<Base>::instance().entries();
+      const auto it = entries.find(model);
+      const auto p = parameters_.find(model);
+      if (it == entries.end() || p == parameters_.end())
+        throw InputError("parameter '" + section_ + "/Model' = '" + model + "': no such law");
+      return it->second.create(*p->second);
     }
 
-    bool has(const std::string &name) const { return entries_.count(name) > 0; }
+    std::string model;
 
   private:
-    std::map<std::string, Entry> entries_;
+    std::string section_;
+    std::map<std::string, std::unique_ptr<LawParameters>> parameters_;
   };
 }  // namespace pscreep
 
@@ -100,6 +116,11 @@ namespace pscreep
     namespace                                                                                        \
     {                                                                                                \
       [[maybe_unused]] const bool registered_##Class =                                               \
-        PluginRegistry<Base>::instance().add(name, description, &Class::declare_parameters, &Class::create); \
+        PluginRegistry<Base>::instance().add(                                                        \
+          name, description,                                                                         \
+          []() -> std::unique_ptr<LawParameters> { return std::make_unique<Class::Parameters>(); },   \
+          [](const LawParameters &p) -> std::unique_ptr<Base> {                                      \
+            return Class::create(static_cast<const Class::Parameters &>(p));                         \
+          });                                                                                        \
     }                                                                                                \
   }

@@ -54,24 +54,23 @@ namespace pscreep
     return v;
   }
 
-  void declare_rate_law_parameters(dealii::ParameterHandler &prm)
+  void RateLawParameters::add_parameters(dealii::ParameterHandler &prm)
   {
-    RateLawRegistry::instance().declare_parameters(prm, "Rate law", "eq7");
+    law.add_parameters(prm, "Rate law");
     prm.enter_subsection("Rate law");
-    declare_entry(prm, "Validity check", "warn", dealii::Patterns::Selection("warn|refuse"), "-",
+    add_parameter(prm, "Validity check", validity_check, "-",
                   "When the run's temperature, f_r or grain radius lie outside the validity ranges "
                   "of a calibrated coefficients file: warn (a warning, recorded in summary.json) or "
                   "refuse (an error before the run starts). Contacts whose a or mean stress leave the "
-                  "ranges during a run are always counted and reported, never stopped.");
+                  "ranges during a run are always counted and reported, never stopped.",
+                  dealii::Patterns::Selection("warn|refuse"));
     prm.leave_subsection();
   }
 
-  std::unique_ptr<RateLaw> create_rate_law(dealii::ParameterHandler &prm)
+  std::unique_ptr<RateLaw> create_rate_law(const RateLawParameters &parameters)
   {
-    std::unique_ptr<RateLaw> law = RateLawRegistry::instance().create(prm, "Rate law");
-    prm.enter_subsection("Rate law");
-    law->validity_policy = prm.get("Validity check");
-    prm.leave_subsection();
+    std::unique_ptr<RateLaw> law = parameters.law.create();
+    law->validity_policy = parameters.validity_check;
     return law;
   }
 }  // namespace pscreep

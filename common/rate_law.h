@@ -59,10 +59,16 @@ namespace pscreep
   std::vector<std::string> check_rate_law_validity(const RateLaw &law, double T, double fr,
                                                    double grain_radius);
 
-  /// Section "Rate law": Model, Validity check and the parameters of every registered law.
-  void declare_rate_law_parameters(dealii::ParameterHandler &prm);
+  /// Section "Rate law": Model (default eq7), Validity check and the parameters of every
+  /// registered law, bound to the members.
+  struct RateLawParameters
+  {
+    LawChoice<RateLaw> law{"eq7"};
+    std::string validity_check = "warn";
+    void add_parameters(dealii::ParameterHandler &prm);
+  };
   /// Builds the law that `Rate law/Model` names.
-  std::unique_ptr<RateLaw> create_rate_law(dealii::ParameterHandler &prm);
+  std::unique_ptr<RateLaw> create_rate_law(const RateLawParameters &parameters);
 }  // namespace pscreep
 
 #define PSCREEP_REGISTER_RATE_LAW(Class, name, description) \

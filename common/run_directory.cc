@@ -12,7 +12,6 @@
 #include <ctime>
 #include <filesystem>
 #include <fstream>
-#include <regex>
 #include <sstream>
 #include <stdexcept>
 
@@ -138,10 +137,7 @@ namespace pscreep
     std::ostringstream s;
     s << "# Parameters of pscreep " << command << ", " << code_version() << ", " << utc_timestamp() << "\n";
     prm.print_parameters(s, dealii::ParameterHandler::OutputStyle::PRM);
-    // Testing aids are never saved: a plain --resume of a run that killed itself must not
-    // kill itself again.
-    static const std::regex kill("(set Kill after steps *= *)[0-9]+");
-    return std::regex_replace(s.str(), kill, "$010");
+    return s.str();
   }
 
   RunDirectory::RunDirectory(const std::string &directory, const std::string &command)

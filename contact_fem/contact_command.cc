@@ -22,93 +22,94 @@ namespace pscreep
   {
     using namespace contact_fem;
     using dealii::ParameterHandler;
-    using dealii::Patterns::Bool;
     using dealii::Patterns::Selection;
 
+    /// Section "Elastic": the load table of Mode = elastic.
     struct ElasticSettings
     {
-      bool force_control = true;
-      std::vector<double> loads;
-      bool write_vtu = true;
+      std::string control = "force";
+      NumberList loads{"0.01, 0.05, 0.1, 0.5, 1"};
+
+      bool force_control() const { return control == "force"; }
+
+      void add_parameters(ParameterHandler &prm)
+      {
+        prm.enter_subsection("Elastic");
+        add_parameter(prm, "Control", control, "-",
+                      "force: each load is a normal force N (N); approach: each load is Delta h (m) "
+                      "of the contact family.",
+                      Selection("force|approach"));
+        add_parameter(prm, "Loads", loads, "N or m", "Comma-separated list of loads; one solve (and one mesh) per load.",
+                      dealii::Patterns::List(dealii::Patterns::Double()));
+        prm.leave_subsection();
+      }
+
+      /// Each load must give a contact radius within small-strain contact theory.
+      void validate(const ContactGeometry &geometry, const Material &material) const
+      {
+        loads.check("Elastic/Loads");
+        if (loads.empty()) throw InputError("Elastic/Loads: give at least one load");
+        for (const double l : loads) require_positive("Elastic/Loads", l, force_control() ? "N" : "m");
+        for (const double load : loads)
+          {
+            const double a = (force_control() ? digby_from_force(geometry, material, load)
+                                              : digby_from_approach(geometry, material, load)).radius;
+            if (!(a <= 0.5 * geometry.grain_radius))
+              throw_out_of_range("Elastic/Loads", load,
+                                 "smaller: it gives a contact radius " + std::to_string(a) +
+                                   " m > 0.5 R, outside small-strain contact theory");
+          }
+      }
     };
 
-    void declare_elastic_parameters(ParameterHandler &prm)
+    /// Everything `pscreep contact` reads, bound to its entries.
+    struct ContactInput
     {
-      prm.enter_subsection("Elastic");
-      declare_entry(prm, "Control", "force", Selection("force|approach"), "-",
-                    "force: each load is a normal force N (N); approach: each load is Delta h (m) "
-                    "of the contact family.");
-      declare_entry(prm, "Loads", "0.01, 0.05, 0.1, 0.5, 1", dealii::Patterns::List(dealii::Patterns::Double()),
-                    "N or m", "Comma-separated list of loads; one solve (and one mesh) per load.");
-      prm.leave_subsection();
-    }
+      std::string mode = "elastic";
+      EvolutionParameters evolution;  // its geometry, mesh, contact solver and material serve both modes
+      ElasticSettings elastic;
+      bool write_vtu = true;
 
-    ElasticSettings parse_elastic_parameters(ParameterHandler &prm)
+      void add_parameters(ParameterHandler &prm)
+      {
+        add_parameter(prm, "Mode", mode, "-",
+                      "elastic: load table (section Elastic); evolution: pressure-solution creep of the contact.",
+                      Selection("elastic|evolution"));
+        evolution.geometry.add_parameters(prm);
+        evolution.mesh.add_parameters(prm);
+        add_contact_solver_parameters(prm, evolution.contact_solver);
+        elastic.add_parameters(prm);
+        prm.enter_subsection("Output");
+        add_parameter(prm, "Write VTU", write_vtu, "-",
+                      "Write displacement and stress fields of the grain (VTU, for ParaView).");
+        prm.leave_subsection();
+        evolution.add_parameters(prm);
+        evolution.material.add_parameters(prm);
+      }
+    };
+
+    std::vector<ElasticLoadResult> solve_loads(const ElasticSettings &settings, ElasticContact &contact,
+                                               const RunDirectory &out, bool write_vtu)
     {
-      ElasticSettings s;
-      prm.enter_subsection("Elastic");
-      s.force_control = prm.get("Control") == "force";
-      s.loads = parse_double_list("Elastic/Loads", prm.get("Loads"));
-      prm.leave_subsection();
-      if (s.loads.empty()) throw InputError("Elastic/Loads: give at least one load");
-      for (const double l : s.loads)
-        require_positive("Elastic/Loads", l, s.force_control ? "N" : "m");
-      return s;
-    }
-
-    void declare_output_parameters(ParameterHandler &prm)
-    {
-      prm.enter_subsection("Output");
-      declare_entry(prm, "Write VTU", "true", Bool(), "-",
-                    "Write displacement and stress fields of the grain (VTU, for ParaView).");
-      prm.leave_subsection();
-    }
-
-    bool parse_write_vtu(ParameterHandler &prm)
-    {
-      prm.enter_subsection("Output");
-      const bool v = prm.get_bool("Write VTU");
-      prm.leave_subsection();
-      return v;
-    }
-
-    int run_elastic(ParameterHandler &prm, const CommandOptions &options, const ContactGeometry &geometry,
-                    const Material &material, const MeshParameters &mesh, const ContactSolverSettings &solver)
-    {
-      ElasticSettings settings = parse_elastic_parameters(prm);
-      settings.write_vtu = parse_write_vtu(prm);
-      geometry.validate();
-      material.validate();
-      for (const double load : settings.loads)
-        {
-          const double a = (settings.force_control ? digby_from_force(geometry, material, load)
-                                                   : digby_from_approach(geometry, material, load)).radius;
-          if (!(a <= 0.5 * geometry.grain_radius))
-            throw_out_of_range("Elastic/Loads", load,
-                               "smaller: it gives a contact radius " + std::to_string(a) +
-                                 " m > 0.5 R, outside small-strain contact theory");
-        }
-
-      RunDirectory out(options.output_directory, "contact");
-      out.write_parameters(prm);
-      std::cerr << "pscreep contact (elastic): " << geometry.family_name() << ", R = " << geometry.grain_radius
-                << " m, a0 = " << geometry.initial_flat_radius << " m, " << settings.loads.size() << " load(s)\n";
-
-      ElasticContact contact(geometry, material, mesh, solver);
       std::vector<ElasticLoadResult> results;
       for (std::size_t k = 0; k < settings.loads.size(); ++k)
         {
           const double load = settings.loads[k];
-          results.push_back(settings.force_control ? contact.solve_force(load) : contact.solve_approach(load));
+          results.push_back(settings.force_control() ? contact.solve_force(load) : contact.solve_approach(load));
           const ElasticLoadResult &r = results.back();
           std::cerr << std::setprecision(5) << "  N = " << r.force << " N: a = " << r.contact_radius
                     << " m (Digby " << r.digby.radius << "), Delta h = " << r.approach << " m (Digby "
                     << r.digby.approach << "), max stress " << r.max_stress << " Pa; " << r.active_set_iterations
                     << " active-set iterations, " << r.n_cells << " cells, " << r.setup_seconds + r.solve_seconds
                     << " s\n";
-          if (settings.write_vtu) contact.output_results(out.file("elastic_load_" + std::to_string(k) + ".vtu"));
+          if (write_vtu) contact.output_results(out.file("elastic_load_" + std::to_string(k) + ".vtu"));
         }
+      return results;
+    }
 
+    void write_elastic_results(const RunDirectory &out, const std::vector<ElasticLoadResult> &results,
+                               const ContactGeometry &geometry)
+    {
       auto column = [&](auto member) {
         std::vector<double> v;
         for (const auto &r : results) v.push_back(member(r));
@@ -136,7 +137,10 @@ namespace pscreep
           }
         h5.write_attribute("/", "contact_family", geometry.family_name());
       });
+    }
 
+    nlohmann::json elastic_summary(const std::vector<ElasticLoadResult> &results, const ContactGeometry &geometry)
+    {
       nlohmann::json table = nlohmann::json::array();
       for (const auto &r : results)
         table.push_back({{"N", r.force}, {"a", r.contact_radius}, {"approach", r.approach},
@@ -153,15 +157,31 @@ namespace pscreep
       summary["loads"] = table;
       summary["units"] = {{"N", "N"}, {"a", "m"}, {"approach", "m"}, {"max_stress", "Pa"}, {"mean_stress", "Pa"},
                           {"pressure_integral", "N"}, {"wall_seconds", "s"}};
-      out.write_summary(summary);
+      return summary;
+    }
+
+    int run_elastic(ParameterHandler &prm, const CommandOptions &options, const ContactInput &in)
+    {
+      const ContactGeometry &geometry = in.evolution.geometry;
+      const Material &material = in.evolution.material;
+      in.elastic.validate(geometry, material);
+
+      RunDirectory out(options.output_directory, "contact");
+      out.write_parameters(prm);
+      std::cerr << "pscreep contact (elastic): " << geometry.family_name() << ", R = " << geometry.grain_radius
+                << " m, a0 = " << geometry.initial_flat_radius << " m, " << in.elastic.loads.size() << " load(s)\n";
+      ElasticContact contact(geometry, material, in.evolution.mesh, in.evolution.contact_solver);
+      const std::vector<ElasticLoadResult> results = solve_loads(in.elastic, contact, out, in.write_vtu);
+      write_elastic_results(out, results, geometry);
+      out.write_summary(elastic_summary(results, geometry));
       std::cerr << "pscreep contact: results in " << out.directory() << "/\n";
       return 0;
     }
 
-    int run_evolution(ParameterHandler &prm, const CommandOptions &options, EvolutionParameters &p)
+    int run_evolution(ParameterHandler &prm, const CommandOptions &options, const EvolutionParameters &p,
+                      bool write_vtu)
     {
-      p.parse_parameters(prm);
-      const bool write_vtu = parse_write_vtu(prm);
+      p.validate();
       const std::string from = (std::filesystem::path(options.resume_directory) / "checkpoint.h5").string();
       if (!options.resume_directory.empty())
         {
@@ -230,42 +250,24 @@ namespace pscreep
       }
       bool supports_resume() const override { return true; }
 
-      void declare_parameters(ParameterHandler &prm) const override
-      {
-        declare_entry(prm, "Mode", "elastic", Selection("elastic|evolution"), "-",
-                      "elastic: load table (section Elastic); evolution: pressure-solution creep of the contact.");
-        ContactGeometry::declare_parameters(prm);
-        MeshParameters::declare_parameters(prm);
-        declare_contact_solver_parameters(prm);
-        declare_elastic_parameters(prm);
-        declare_output_parameters(prm);
-        EvolutionParameters::declare_parameters(prm);
-        Material::declare_parameters(prm);
-      }
+      void declare_parameters(ParameterHandler &prm) override { in_.add_parameters(prm); }
 
-      int run(ParameterHandler &prm, const CommandOptions &options) const override
+      int run(ParameterHandler &prm, const CommandOptions &options) override
       {
-        // Read and validate everything before the output directory is touched.
-        ContactGeometry geometry;
-        geometry.parse_parameters(prm);
-        MeshParameters mesh;
-        mesh.parse_parameters(prm);
-        const ContactSolverSettings solver = parse_contact_solver_parameters(prm);
-        Material material;
-        material.parse_parameters(prm);
-        if (prm.get("Mode") == "elastic")
+        // Validate everything before the output directory is touched.
+        in_.evolution.geometry.validate();
+        in_.evolution.material.validate();
+        if (in_.mode == "elastic")
           {
             if (!options.resume_directory.empty())
               throw InputError("--resume applies to Mode = evolution only");
-            return run_elastic(prm, options, geometry, material, mesh, solver);
+            return run_elastic(prm, options, in_);
           }
-        EvolutionParameters p;
-        p.geometry = geometry;
-        p.material = material;
-        p.mesh = mesh;
-        p.contact_solver = solver;
-        return run_evolution(prm, options, p);
+        return run_evolution(prm, options, in_.evolution, in_.write_vtu);
       }
+
+    private:
+      ContactInput in_;
     };
   }  // namespace
 

@@ -15,6 +15,8 @@
 #include "contact_setup.h"
 #include "film_diffusion.h"
 
+#include "../common/parameters.h"
+
 #include <functional>
 #include <string>
 #include <vector>
@@ -50,13 +52,12 @@ namespace pscreep
       double fixed_point_tolerance = 1e-8;  // change of w between iterations / (a^2/R)
       double remesh_fraction = 0.7;  // re-mesh when a > this fraction of the refined zone
       unsigned int checkpoint_interval = 25;  // accepted steps between checkpoints
-      std::vector<double> profile_times;      // s
-      std::vector<double> profile_delta_u;    // Delta u / R
+      NumberList profile_times;                            // s
+      NumberList profile_delta_u{"0, 0.01, 0.03, 0.1"};    // Delta u / R
 
-      static void declare_parameters(dealii::ParameterHandler &prm);
-      /// Reads "Evolution", "Film transport", "Time stepping" and "Output" (the other
-      /// sections are parsed by their own structs). Throws InputError.
-      void parse_parameters(dealii::ParameterHandler &prm);
+      /// Binds "Evolution", "Film transport", "Time stepping" and "Output" (the other sections
+      /// are bound by their own structs).
+      void add_parameters(dealii::ParameterHandler &prm);
       void validate() const;
     };
 

@@ -13,30 +13,19 @@ namespace pscreep
   {
     using dealii::Patterns::Double;
     using dealii::Patterns::Integer;
-    using dealii::Patterns::Selection;
 
-    void ContactGeometry::declare_parameters(dealii::ParameterHandler &prm)
+    void ContactGeometry::add_parameters(dealii::ParameterHandler &prm)
     {
-      const ContactGeometry d;
       prm.enter_subsection("Contact geometry");
-      declare_entry(prm, "Grain radius", d.grain_radius, Double(0.), "m",
-                    "Radius R of the modelled grain (for two unequal grains: their equivalent radius r_ij).");
-      declare_entry(prm, "Contact family", "grain-grain", Selection("grain-grain|grain-wall"), "-",
+      add_parameter(prm, "Grain radius", grain_radius, "m",
+                    "Radius R of the modelled grain (for two unequal grains: their equivalent radius r_ij).", Double(0.));
+      add_parameter(prm, "Contact family", family,
+                    {{"grain-grain", ContactFamily::grain_grain}, {"grain-wall", ContactFamily::grain_wall}}, "-",
                     "grain-grain: two identical grains, the plane is their symmetry plane (Delta h = 2 d, "
                     "each grain dissolves half); grain-wall: a grain on a rigid insoluble wall (Delta h = d).");
-      declare_entry(prm, "Initial flat radius", d.initial_flat_radius, Double(0.), "m",
-                    "Radius a0 of the flat truncating the sphere at zero load (0: Hertz).");
+      add_parameter(prm, "Initial flat radius", initial_flat_radius, "m",
+                    "Radius a0 of the flat truncating the sphere at zero load (0: Hertz).", Double(0.));
       prm.leave_subsection();
-    }
-
-    void ContactGeometry::parse_parameters(dealii::ParameterHandler &prm)
-    {
-      prm.enter_subsection("Contact geometry");
-      grain_radius = prm.get_double("Grain radius");
-      family = parse_family("Contact geometry/Contact family", prm.get("Contact family"));
-      initial_flat_radius = prm.get_double("Initial flat radius");
-      prm.leave_subsection();
-      validate();
     }
 
     void ContactGeometry::validate() const
@@ -58,50 +47,31 @@ namespace pscreep
       return m;
     }
 
-    void MeshParameters::declare_parameters(dealii::ParameterHandler &prm)
+    void MeshParameters::add_parameters(dealii::ParameterHandler &prm)
     {
-      const MeshParameters d;
       prm.enter_subsection("Mesh");
-      declare_entry(prm, "Global refinements", std::to_string(d.global_refinements), Integer(0, 6), "-",
-                    "Uniform refinements of the coarse quarter-disc mesh of the half grain.");
-      declare_entry(prm, "Elements per contact radius", d.elements_per_contact_radius, Double(4.), "-",
-                    "Surface element size h = a / this number in the contact zone (a: expected contact radius).");
-      declare_entry(prm, "Zone radius factor", d.zone_radius_factor, Double(1.1, 4.), "-",
-                    "The refined zone of candidate contact nodes is r <= this factor times a.");
-      declare_entry(prm, "Grading", d.grading, Double(0.05, 2.), "-",
-                    "Element size grows as h + grading * distance from the contact zone.");
-      declare_entry(prm, "Body radius factor", d.body_radius_factor, Double(1., 1000.), "-",
+      add_parameter(prm, "Global refinements", global_refinements, "-",
+                    "Uniform refinements of the coarse quarter-disc mesh of the half grain.", Integer(0, 6));
+      add_parameter(prm, "Elements per contact radius", elements_per_contact_radius, "-",
+                    "Surface element size h = a / this number in the contact zone (a: expected contact radius).",
+                    Double(4.));
+      add_parameter(prm, "Zone radius factor", zone_radius_factor, "-",
+                    "The refined zone of candidate contact nodes is r <= this factor times a.", Double(1.1, 4.));
+      add_parameter(prm, "Grading", grading, "-", "Element size grows as h + grading * distance from the contact zone.",
+                    Double(0.05, 2.));
+      add_parameter(prm, "Body radius factor", body_radius_factor, "-",
                     "Radius of the elastic body / R: 1 = the grain (default); >> 1 approximates the "
-                    "half-space of Hertz theory (verification), the profile stays the sphere R.");
+                    "half-space of Hertz theory (verification), the profile stays the sphere R.",
+                    Double(1., 1000.));
       prm.leave_subsection();
     }
 
-    void MeshParameters::parse_parameters(dealii::ParameterHandler &prm)
-    {
-      prm.enter_subsection("Mesh");
-      global_refinements = prm.get_integer("Global refinements");
-      elements_per_contact_radius = prm.get_double("Elements per contact radius");
-      zone_radius_factor = prm.get_double("Zone radius factor");
-      grading = prm.get_double("Grading");
-      body_radius_factor = prm.get_double("Body radius factor");
-      prm.leave_subsection();
-    }
-
-    void declare_contact_solver_parameters(dealii::ParameterHandler &prm)
+    void add_contact_solver_parameters(dealii::ParameterHandler &prm, ContactSolverSettings &s)
     {
       prm.enter_subsection("Contact solver");
-      declare_entry(prm, "Maximum active-set iterations", "60", Integer(1, 10000), "-",
-                    "Primal-dual active-set iterations allowed per contact solve.");
+      add_parameter(prm, "Maximum active-set iterations", s.max_iterations, "-",
+                    "Primal-dual active-set iterations allowed per contact solve.", Integer(1, 10000));
       prm.leave_subsection();
-    }
-
-    ContactSolverSettings parse_contact_solver_parameters(dealii::ParameterHandler &prm)
-    {
-      ContactSolverSettings s;
-      prm.enter_subsection("Contact solver");
-      s.max_iterations = prm.get_integer("Maximum active-set iterations");
-      prm.leave_subsection();
-      return s;
     }
 
     ContactState digby_from_force(const ContactGeometry &g, const Material &m, double N, const NormalContactLaw &law)

@@ -38,8 +38,8 @@ namespace pscreep
       double contact_modulus(const Material &m) const { return contact().contact_modulus(m); }  // E*, Pa
       std::string family_name() const { return pscreep::family_name(family); }
 
-      static void declare_parameters(dealii::ParameterHandler &prm);
-      void parse_parameters(dealii::ParameterHandler &prm);
+      /// Section "Contact geometry", bound to the members (common/parameters.h).
+      void add_parameters(dealii::ParameterHandler &prm);
       void validate() const;
     };
 
@@ -54,12 +54,12 @@ namespace pscreep
 
       MeshSettings for_contact_radius(double grain_radius, double contact_radius) const;
 
-      static void declare_parameters(dealii::ParameterHandler &prm);
-      void parse_parameters(dealii::ParameterHandler &prm);
+      /// Section "Mesh".
+      void add_parameters(dealii::ParameterHandler &prm);
     };
 
-    void declare_contact_solver_parameters(dealii::ParameterHandler &prm);
-    ContactSolverSettings parse_contact_solver_parameters(dealii::ParameterHandler &prm);
+    /// Section "Contact solver", bound to `settings`.
+    void add_contact_solver_parameters(dealii::ParameterHandler &prm, ContactSolverSettings &settings);
 
     /// The analytic contact law's prediction (Digby, eqs. 5-6, by default) for the contact
     /// family at force N, or at approach Delta h.

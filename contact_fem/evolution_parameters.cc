@@ -14,89 +14,61 @@ namespace pscreep
     using dealii::Patterns::Integer;
     using dealii::Patterns::List;
 
-    void EvolutionParameters::declare_parameters(dealii::ParameterHandler &prm)
+    void EvolutionParameters::add_parameters(dealii::ParameterHandler &prm)
     {
-      const EvolutionParameters d;
       prm.enter_subsection("Evolution");
-      declare_entry(prm, "Normal force", d.normal_force, Double(0.), "N", "Constant normal force N on the contact.");
-      declare_entry(prm, "Temperature", d.temperature, Double(0.), "K", "Temperature T (sets K_s, c0, D_m).");
-      declare_entry(prm, "Film retardation f_r", d.retardation_fr, Double(0.), "-",
-                    "D = f_r D_m in the film (1: fast diffusion, 1e-3: slow).");
+      add_parameter(prm, "Normal force", normal_force, "N", "Constant normal force N on the contact.", Double(0.));
+      add_parameter(prm, "Temperature", temperature, "K", "Temperature T (sets K_s, c0, D_m).", Double(0.));
+      add_parameter(prm, "Film retardation f_r", retardation_fr, "-",
+                    "D = f_r D_m in the film (1: fast diffusion, 1e-3: slow).", Double(0.));
       prm.leave_subsection();
 
       prm.enter_subsection("Film transport");
-      declare_entry(prm, "Newton tolerance", d.film.newton_tolerance, Double(0.), "-",
-                    "Relative residual of eq. 4 at which Newton stops.");
-      declare_entry(prm, "Maximum Newton iterations", std::to_string(d.film.max_newton_iterations), Integer(1), "-",
-                    "Damped Newton iterations allowed per film solve.");
+      add_parameter(prm, "Newton tolerance", film.newton_tolerance, "-",
+                    "Relative residual of eq. 4 at which Newton stops.", Double(0.));
+      add_parameter(prm, "Maximum Newton iterations", film.max_newton_iterations, "-",
+                    "Damped Newton iterations allowed per film solve.", Integer(1));
       prm.leave_subsection();
 
       prm.enter_subsection("Time stepping");
-      declare_entry(prm, "Maximum increment", d.max_increment, Double(0.), "-",
-                    "Largest local dissolved increment per step, as a fraction of a^2/R.");
-      declare_entry(prm, "Error tolerance", d.error_tolerance, Double(0.), "-",
+      add_parameter(prm, "Maximum increment", max_increment, "-",
+                    "Largest local dissolved increment per step, as a fraction of a^2/R.", Double(0.));
+      add_parameter(prm, "Error tolerance", error_tolerance, "-",
                     "Local error of backward Euler per step (dt/2 times the change of the local "
-                    "dissolution rate), as a fraction of a^2/R.");
-      declare_entry(prm, "Initial time step", d.initial_time_step, Double(0.), "s",
-                    "First time step (0: chosen from the increment bound).");
-      declare_entry(prm, "Stop Delta u", d.stop_delta_u, Double(0.), "-",
-                    "The run stops when the dissolved convergence Delta u reaches this fraction of R.");
-      declare_entry(prm, "Final time", d.final_time, Double(0.), "s", "The run stops at this time otherwise.");
-      declare_entry(prm, "Maximum number of steps", std::to_string(d.max_steps), Integer(1), "-",
-                    "Accepted steps before the run stops (with a checkpoint; continue with --resume).");
-      declare_entry(prm, "Maximum fixed-point iterations", std::to_string(d.max_fixed_point_iterations), Integer(1), "-",
-                    "Elasticity-film coupling iterations per step before the step is retried smaller.");
-      declare_entry(prm, "Fixed-point tolerance", d.fixed_point_tolerance, Double(0.), "-",
-                    "Change of the dissolved thickness between coupling iterations, fraction of a^2/R.");
-      declare_entry(prm, "Remesh fraction", d.remesh_fraction, Double(0.3, 0.9), "-",
+                    "dissolution rate), as a fraction of a^2/R.", Double(0.));
+      add_parameter(prm, "Initial time step", initial_time_step, "s",
+                    "First time step (0: chosen from the increment bound).", Double(0.));
+      add_parameter(prm, "Stop Delta u", stop_delta_u, "-",
+                    "The run stops when the dissolved convergence Delta u reaches this fraction of R.", Double(0.));
+      add_parameter(prm, "Final time", final_time, "s", "The run stops at this time otherwise.", Double(0.));
+      add_parameter(prm, "Maximum number of steps", max_steps, "-",
+                    "Accepted steps before the run stops (with a checkpoint; continue with --resume).", Integer(1));
+      add_parameter(prm, "Maximum fixed-point iterations", max_fixed_point_iterations, "-",
+                    "Elasticity-film coupling iterations per step before the step is retried smaller.", Integer(1));
+      add_parameter(prm, "Fixed-point tolerance", fixed_point_tolerance, "-",
+                    "Change of the dissolved thickness between coupling iterations, fraction of a^2/R.", Double(0.));
+      add_parameter(prm, "Remesh fraction", remesh_fraction, "-",
                     "The grain is re-meshed (refined zone around the new rim) when a exceeds this "
-                    "fraction of the refined zone radius.");
-      declare_entry(prm, "Checkpoint interval", std::to_string(d.checkpoint_interval), Integer(1), "-",
-                    "Accepted steps between checkpoints (checkpoint.h5 in the output directory).");
+                    "fraction of the refined zone radius.", Double(0.3, 0.9));
+      add_parameter(prm, "Checkpoint interval", checkpoint_interval, "-",
+                    "Accepted steps between checkpoints (checkpoint.h5 in the output directory).", Integer(1));
       prm.leave_subsection();
 
       prm.enter_subsection("Output");
-      declare_entry(prm, "Profile times", "", List(Double(0.)), "s",
-                    "Times at which the profiles sigma_n, c, J and the surface are written (HDF5 + VTU).");
-      declare_entry(prm, "Profile Delta u", "0, 0.01, 0.03, 0.1", List(Double(0.)), "-",
-                    "Delta u / R at which profiles are written (first step reaching it).");
+      add_parameter(prm, "Profile times", profile_times, "s",
+                    "Times at which the profiles sigma_n, c, J and the surface are written (HDF5 + VTU).",
+                    List(Double(0.)));
+      add_parameter(prm, "Profile Delta u", profile_delta_u, "-",
+                    "Delta u / R at which profiles are written (first step reaching it).", List(Double(0.)));
       prm.leave_subsection();
-    }
-
-    void EvolutionParameters::parse_parameters(dealii::ParameterHandler &prm)
-    {
-      prm.enter_subsection("Evolution");
-      normal_force = prm.get_double("Normal force");
-      temperature = prm.get_double("Temperature");
-      retardation_fr = prm.get_double("Film retardation f_r");
-      prm.leave_subsection();
-      prm.enter_subsection("Film transport");
-      film.newton_tolerance = prm.get_double("Newton tolerance");
-      film.max_newton_iterations = prm.get_integer("Maximum Newton iterations");
-      prm.leave_subsection();
-      prm.enter_subsection("Time stepping");
-      max_increment = prm.get_double("Maximum increment");
-      error_tolerance = prm.get_double("Error tolerance");
-      initial_time_step = prm.get_double("Initial time step");
-      stop_delta_u = prm.get_double("Stop Delta u");
-      final_time = prm.get_double("Final time");
-      max_steps = prm.get_integer("Maximum number of steps");
-      max_fixed_point_iterations = prm.get_integer("Maximum fixed-point iterations");
-      fixed_point_tolerance = prm.get_double("Fixed-point tolerance");
-      remesh_fraction = prm.get_double("Remesh fraction");
-      checkpoint_interval = prm.get_integer("Checkpoint interval");
-      prm.leave_subsection();
-      prm.enter_subsection("Output");
-      profile_times = parse_double_list("Output/Profile times", prm.get("Profile times"));
-      profile_delta_u = parse_double_list("Output/Profile Delta u", prm.get("Profile Delta u"));
-      prm.leave_subsection();
-      validate();
     }
 
     void EvolutionParameters::validate() const
     {
       geometry.validate();
       material.validate();
+      profile_times.check("Output/Profile times");
+      profile_delta_u.check("Output/Profile Delta u");
       require_positive("Evolution/Normal force", normal_force, "N");
       require_temperature("Evolution/Temperature", temperature);
       require_retardation("Evolution/Film retardation f_r", retardation_fr);

@@ -133,6 +133,48 @@ namespace pscreep
         std::vector<unsigned int> node_of_dof;
         unsigned int rim_dof;
       };
+
+      /// One damped Newton update of theta along `step`: at most 2 units of theta (e^theta),
+      /// then halved until the residual norm drops (Armijo).
+      Vector<double> damped_update(FilmSystem &sys, const Vector<double> &theta, const Vector<double> &step,
+                                   double norm, Vector<double> &trial_residual, double &source)
+      {
+        const double max_step = step.linfty_norm();
+        double lambda = std::min(1., 2. / std::max(max_step, 1e-300));
+        Vector<double> trial(theta.size());
+        for (unsigned int k = 0; k < 40; ++k, lambda *= 0.5)
+          {
+            trial = theta;
+            trial.add(lambda, step);
+            sys.assemble(trial, trial_residual, source, false);
+            if (sys.free_norm(trial_residual) < (1. - 1e-4 * lambda) * norm || lambda < 1e-10) break;
+          }
+        return trial;
+      }
+
+      /// c, J and the dissolution rates of the converged theta; scaled quantities times
+      /// rho_f Z 2 pi give kg/s.
+      void fill_solution(FilmSolution &sol, const FilmSystem &sys, const Vector<double> &theta,
+                         const Vector<double> &residual, double source, const std::vector<double> &r,
+                         const std::vector<double> &X, const ContactKinetics &kinetics, bool linearised)
+      {
+        const double rho_s = kinetics.solid_density, rho_f = kinetics.fluid_density;
+        sol.r = r;
+        sol.theta.resize(r.size());
+        for (unsigned int i = 0; i < theta.size(); ++i) sol.theta[sys.node_of_dof[i]] = theta(i);
+        const double c0 = kinetics.c0, Ks = kinetics.dissolution_rate_Ks;
+        for (std::size_t i = 0; i < r.size(); ++i)
+          {
+            sol.c.push_back(linearised ? c0 * (1. + sol.theta[i]) : c0 * std::exp(sol.theta[i]));
+            sol.J.push_back(rho_s * Ks * (X[i] - sol.theta[i]));
+          }
+        const double to_mass = 2. * M_PI * rho_f * kinetics.interface_diffusivity_Z;
+        sol.dissolution_rate = to_mass * source;
+        sol.rim_flux = -to_mass * residual(sys.rim_dof);
+        const std::size_t m = r.size() - 1;
+        const double slope = (sol.theta[m] - sol.theta[m - 1]) / (r[m] - r[m - 1]);
+        sol.rim_flux_gradient = -to_mass * r[m] * sys.diffusivity(0.) * slope;
+      }
     }  // namespace
 
     FilmSolution FilmDiffusion::solve(const std::vector<double> &r, const std::vector<double> &X,
@@ -167,18 +209,7 @@ namespace pscreep
           rhs(sys.rim_dof) = 0.;
           lu.initialize(sys.jacobian);
           lu.vmult(step, rhs);
-          // Damping: at most 2 units of theta per step (e^theta), then halve until the residual drops.
-          const double max_step = step.linfty_norm();
-          double lambda = std::min(1., 2. / std::max(max_step, 1e-300));
-          Vector<double> trial(n);
-          for (unsigned int k = 0; k < 40; ++k, lambda *= 0.5)
-            {
-              trial = theta;
-              trial.add(lambda, step);
-              sys.assemble(trial, trial_residual, source, false);
-              if (sys.free_norm(trial_residual) < (1. - 1e-4 * lambda) * norm || lambda < 1e-10) break;
-            }
-          theta = trial;
+          theta = damped_update(sys, theta, step, norm, trial_residual, source);
           sys.assemble(theta, residual, source, true);
           norm = sys.free_norm(residual);
         }
@@ -191,22 +222,7 @@ namespace pscreep
           throw ConvergenceError(msg.str());
         }
 
-      sol.r = r;
-      sol.theta.resize(r.size());
-      for (unsigned int i = 0; i < n; ++i) sol.theta[sys.node_of_dof[i]] = theta(i);
-      const double c0 = kinetics.c0, Ks = kinetics.dissolution_rate_Ks;
-      for (std::size_t i = 0; i < r.size(); ++i)
-        {
-          sol.c.push_back(settings.linearised ? c0 * (1. + sol.theta[i]) : c0 * std::exp(sol.theta[i]));
-          sol.J.push_back(rho_s * Ks * (X[i] - sol.theta[i]));
-        }
-      // Scaled quantities times rho_f Z 2 pi give kg/s.
-      const double to_mass = 2. * M_PI * rho_f * kinetics.interface_diffusivity_Z;
-      sol.dissolution_rate = to_mass * source;
-      sol.rim_flux = -to_mass * residual(sys.rim_dof);
-      const std::size_t m = r.size() - 1;
-      const double slope = (sol.theta[m] - sol.theta[m - 1]) / (r[m] - r[m - 1]);
-      sol.rim_flux_gradient = -to_mass * r[m] * sys.diffusivity(0.) * slope;
+      fill_solution(sol, sys, theta, residual, source, r, X, kinetics, settings.linearised);
       sol.newton_iterations = it;
       sol.residual = norm / scale;
       return sol;

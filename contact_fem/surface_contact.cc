@@ -39,6 +39,77 @@ namespace pscreep
       return solve(profile, false, approach, guess);
     }
 
+    namespace
+    {
+      /// The guess's active set, or the lowest nodes; never empty.
+      std::vector<char> initial_active_set(const std::vector<double> &z, double z_min, const SurfaceContactState *guess)
+      {
+        const unsigned int n = z.size();
+        std::vector<char> active(n, 0);
+        if (guess && guess->active.size() == n) active = guess->active;
+        else
+          for (unsigned int i = 0; i < n; ++i) active[i] = z[i] <= z_min;
+        if (std::find(active.begin(), active.end(), 1) == active.end())
+          active[std::min_element(z.begin(), z.end()) - z.begin()] = 1;
+        return active;
+      }
+
+      /// Nodal forces with the gap closed on the active set A: C_AA f_A = d 1 - z_A (force
+      /// control adds sum f_A = N and gives d); zero elsewhere.
+      Eigen::VectorXd closed_gap_forces(const Eigen::MatrixXd &C, const std::vector<double> &z,
+                                        const std::vector<char> &active, bool force_control, double value, double &d)
+      {
+        const unsigned int n = z.size();
+        std::vector<unsigned int> A;
+        for (unsigned int i = 0; i < n; ++i)
+          if (active[i]) A.push_back(i);
+        const unsigned int m = A.size();
+        Eigen::MatrixXd CAA(m, m);
+        Eigen::VectorXd zA(m);
+        for (unsigned int a = 0; a < m; ++a)
+          {
+            zA(a) = z[A[a]];
+            for (unsigned int b = 0; b < m; ++b) CAA(a, b) = C(A[a], A[b]);
+          }
+        const Eigen::LLT<Eigen::MatrixXd> llt(CAA);
+        const Eigen::VectorXd y1 = llt.solve(Eigen::VectorXd::Ones(m)), y2 = llt.solve(zA);
+        d = force_control ? (value + y2.sum()) / y1.sum() : value;
+        const Eigen::VectorXd fA = d * y1 - y2;
+        Eigen::VectorXd f = Eigen::VectorXd::Zero(n);
+        for (unsigned int a = 0; a < m; ++a) f(A[a]) = fA(a);
+        return f;
+      }
+
+      /// The primal-dual update: an active node stays with a compressive force, an inactive one
+      /// enters where it penetrates. Records forces, gaps and the complementarity violation in s.
+      std::vector<char> next_active_set(const std::vector<double> &z, const std::vector<char> &active,
+                                        const Eigen::VectorXd &f, const Eigen::VectorXd &Cf, double d, double d_scale,
+                                        SurfaceContactState &s)
+      {
+        const unsigned int n = z.size();
+        double violation = 0.;
+        std::vector<char> next(n, 0);
+        const double f_scale = std::max(std::abs(s.force), 1e-300);
+        for (unsigned int i = 0; i < n; ++i)
+          {
+            s.nodal_force[i] = f(i);
+            s.gap[i] = active[i] ? 0. : z[i] - d + Cf(i);
+            if (active[i])
+              {
+                next[i] = f(i) > 0.;
+                violation = std::max(violation, -f(i) / f_scale);
+              }
+            else
+              {
+                next[i] = s.gap[i] < -1e-13 * d_scale;
+                violation = std::max(violation, -s.gap[i] / std::max(std::abs(d), 1e-300));
+              }
+          }
+        s.complementarity_residual = violation;
+        return next;
+      }
+    }  // namespace
+
     SurfaceContactState SurfaceContact::solve(const std::vector<double> &z, bool force_control,
                                               double value, const SurfaceContactState *guess) const
     {
@@ -49,61 +120,20 @@ namespace pscreep
       if (!(z_min >= -1e-12 * elastic_grain.grain_radius()))
         throw InputError("contact profile below the plane: z_s must be >= 0 (height above the lowest point)");
 
-      std::vector<char> active(n, 0);
-      if (guess && guess->active.size() == n) active = guess->active;
-      else
-        for (unsigned int i = 0; i < n; ++i) active[i] = z[i] <= z_min;
-      if (std::find(active.begin(), active.end(), 1) == active.end())
-        active[std::min_element(z.begin(), z.end()) - z.begin()] = 1;
-
+      std::vector<char> active = initial_active_set(z, z_min, guess);
       SurfaceContactState s;
       s.nodal_force.assign(n, 0.);
       s.gap.assign(n, 0.);
       const double d_scale = std::max(1e-30, *std::max_element(z.begin(), z.end()));
       for (unsigned int it = 1; it <= settings.max_iterations; ++it)
         {
-          std::vector<unsigned int> A;
-          for (unsigned int i = 0; i < n; ++i)
-            if (active[i]) A.push_back(i);
-          const unsigned int m = A.size();
-          Eigen::MatrixXd CAA(m, m);
-          Eigen::VectorXd zA(m);
-          for (unsigned int a = 0; a < m; ++a)
-            {
-              zA(a) = z[A[a]];
-              for (unsigned int b = 0; b < m; ++b) CAA(a, b) = C(A[a], A[b]);
-            }
-          // Gap closed on A: C_AA f_A = d 1 - z_A; force control adds sum f_A = N.
-          const Eigen::LLT<Eigen::MatrixXd> llt(CAA);
-          const Eigen::VectorXd y1 = llt.solve(Eigen::VectorXd::Ones(m)), y2 = llt.solve(zA);
-          const double d = force_control ? (value + y2.sum()) / y1.sum() : value;
-          const Eigen::VectorXd fA = d * y1 - y2;
-          Eigen::VectorXd f = Eigen::VectorXd::Zero(n);
-          for (unsigned int a = 0; a < m; ++a) f(A[a]) = fA(a);
+          double d = 0.;
+          const Eigen::VectorXd f = closed_gap_forces(C, z, active, force_control, value, d);
           const Eigen::VectorXd Cf = C * f;
-
           s.approach = d;
           s.force = f.sum();
           s.iterations = it;
-          double violation = 0.;
-          std::vector<char> next(n, 0);
-          const double f_scale = std::max(std::abs(s.force), 1e-300);
-          for (unsigned int i = 0; i < n; ++i)
-            {
-              s.nodal_force[i] = f(i);
-              s.gap[i] = active[i] ? 0. : z[i] - d + Cf(i);
-              if (active[i])
-                {
-                  next[i] = f(i) > 0.;
-                  violation = std::max(violation, -f(i) / f_scale);
-                }
-              else
-                {
-                  next[i] = s.gap[i] < -1e-13 * d_scale;
-                  violation = std::max(violation, -s.gap[i] / std::max(std::abs(d), 1e-300));
-                }
-            }
-          s.complementarity_residual = violation;
+          std::vector<char> next = next_active_set(z, active, f, Cf, d, d_scale, s);
           s.force_residual = force_control ? std::abs(s.force - value) / value : 0.;
           if (next == active)
             {

@@ -24,8 +24,8 @@ namespace pscreep
       return digby::elastic_energy(E_star, r_ij, a0, approach);
     }
 
-    static void declare_parameters(dealii::ParameterHandler &) {}
-    static std::unique_ptr<NormalContactLaw> create(dealii::ParameterHandler &)
+    using Parameters = LawParameters;
+    static std::unique_ptr<NormalContactLaw> create(const Parameters &)
     {
       return std::make_unique<DigbyContactLaw>();
     }

@@ -75,30 +75,28 @@ namespace pscreep
     return law;
   }
 
-  void Eq7RateLaw::declare_parameters(dealii::ParameterHandler &prm)
+  void Eq7RateLaw::Parameters::add_parameters(dealii::ParameterHandler &prm)
   {
     using dealii::Patterns::Double;
-    declare_entry(prm, "Alpha", default_alpha, Double(0.), "-",
-                  "eq7: coefficient of the dissolution resistance alpha/K_s.");
-    declare_entry(prm, "Beta", default_beta, Double(0.), "-",
-                  "eq7: coefficient of the diffusion resistance beta rho_s a^2/(rho_f Z).");
-    declare_entry(prm, "Rate multiplier F", default_multiplier_F, Double(0.), "-", "eq7: plain multiplier F.");
-    declare_entry(prm, "Transition exponent", default_transition_exponent, Double(0.), "-",
-                  "eq7: optional shape parameter q: resistances combine as (R_d^q + R_f^q)^(1/q); 1 = eq. 7.");
-    declare_entry(prm, "Coefficients file", "", dealii::Patterns::Anything(), "path",
+    add_parameter(prm, "Alpha", alpha, "-", "eq7: coefficient of the dissolution resistance alpha/K_s.", Double(0.));
+    add_parameter(prm, "Beta", beta, "-", "eq7: coefficient of the diffusion resistance beta rho_s a^2/(rho_f Z).",
+                  Double(0.));
+    add_parameter(prm, "Rate multiplier F", multiplier_F, "-", "eq7: plain multiplier F.", Double(0.));
+    add_parameter(prm, "Transition exponent", transition_exponent, "-",
+                  "eq7: optional shape parameter q: resistances combine as (R_d^q + R_f^q)^(1/q); 1 = eq. 7.", Double(0.));
+    add_parameter(prm, "Coefficients file", coefficients_file, "path",
                   "eq7: a calibrated law file written by `pscreep calibrate` (JSON). When set, its "
                   "alpha, beta and q replace Alpha, Beta and Transition exponent, and its validity "
-                  "ranges are checked. Empty: use Alpha and Beta.");
+                  "ranges are checked. Empty: use Alpha and Beta.",
+                  dealii::Patterns::Anything());
   }
 
-  std::unique_ptr<RateLaw> Eq7RateLaw::create(dealii::ParameterHandler &prm)
+  std::unique_ptr<RateLaw> Eq7RateLaw::create(const Parameters &p)
   {
-    const double F = prm.get_double("Rate multiplier F");
-    const std::string file = prm.get("Coefficients file");
-    if (!file.empty())
-      return std::make_unique<Eq7RateLaw>(from_calibrated_file(file, "Rate law/Coefficients file", F));
-    auto law = std::make_unique<Eq7RateLaw>(prm.get_double("Alpha"), prm.get_double("Beta"), F,
-                                            prm.get_double("Transition exponent"));
+    if (!p.coefficients_file.empty())
+      return std::make_unique<Eq7RateLaw>(
+        from_calibrated_file(p.coefficients_file, "Rate law/Coefficients file", p.multiplier_F));
+    auto law = std::make_unique<Eq7RateLaw>(p.alpha, p.beta, p.multiplier_F, p.transition_exponent);
     if (!law->has_default_coefficients()) law->source = "coefficients from the input file";
     return law;
   }

@@ -36,11 +36,18 @@ namespace pscreep
     static Eq7RateLaw from_calibrated_file(const std::string &path, const std::string &parameter,
                                            double multiplier_F = default_multiplier_F);
 
-    /// Alpha, Beta, Rate multiplier F, Transition exponent, Coefficients file (section "Rate law").
-    static void declare_parameters(dealii::ParameterHandler &prm);
+    /// Alpha, Beta, Rate multiplier F, Transition exponent, Coefficients file (section "Rate
+    /// law"), bound to the members.
+    struct Parameters : LawParameters
+    {
+      double alpha = default_alpha, beta = default_beta, multiplier_F = default_multiplier_F,
+             transition_exponent = default_transition_exponent;
+      std::string coefficients_file;
+      void add_parameters(dealii::ParameterHandler &prm) override;
+    };
     /// A coefficients file (laws/eq7_calibrated_file.h) overrides Alpha, Beta and q and sets
     /// the validity ranges.
-    static std::unique_ptr<RateLaw> create(dealii::ParameterHandler &prm);
+    static std::unique_ptr<RateLaw> create(const Parameters &parameters);
 
     double alpha, beta, multiplier_F, transition_exponent;
   };

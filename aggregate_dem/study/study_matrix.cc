@@ -13,15 +13,15 @@ namespace pscreep
   {
     using dealii::ParameterHandler;
 
-    std::vector<double> distinct_list(ParameterHandler &prm, const std::string &entry, const std::string &name)
+    void require_distinct(const NumberList &list, const std::string &entry, const std::string &name)
     {
-      const auto v = parse_double_list("Study/" + entry, prm.get(entry));
+      list.check("Study/" + entry);
+      const std::vector<double> &v = list.values;
       for (std::size_t i = 0; i < v.size(); ++i)
         for (std::size_t k = 0; k < i; ++k)
           if (format_number(v[i]) == format_number(v[k]))
             throw InputError("Study/" + entry + ": the " + name + " " + format_number(v[i]) +
                              " is listed twice (values equal to 6 significant digits are one run)");
-      return v;
     }
   }  // namespace
 
@@ -33,48 +33,51 @@ namespace pscreep
     return s.str();
   }
 
-  void StudyMatrixSettings::declare_parameters(ParameterHandler &prm)
+  void StudyMatrixSettings::add_parameters(ParameterHandler &prm)
   {
+    using dealii::Patterns::Anything;
     prm.enter_subsection("Study");
-    declare_entry(prm, "Geometries", "3d, 1d_isostatic, 1d_oedometric",
-                  dealii::Patterns::MultipleSelection("3d|1d_isostatic|1d_oedometric"), "-",
-                  "3d: `pscreep aggregate` creep of the prepared pack; 1d_*: `pscreep chain` in that loading mode.");
-    declare_entry(prm, "Reference temperature", 873., dealii::Patterns::Double(0.), "K",
-                  "T of the pressure and grain-size series (and of the reference run).");
-    declare_entry(prm, "Reference pressure", 80e6, dealii::Patterns::Double(0.), "Pa",
-                  "p of the temperature and grain-size series: p_c (3d, 1d_isostatic) or p_x (1d_oedometric).");
-    declare_entry(prm, "Temperatures", "773, 873, 973", dealii::Patterns::Anything(), "K",
-                  "Temperature series at the reference pressure (may be empty).");
-    declare_entry(prm, "Pressures", "40e6, 80e6, 120e6", dealii::Patterns::Anything(), "Pa",
-                  "Pressure series at the reference temperature (may be empty).");
-    declare_entry(prm, "Film retardations", "1, 1e-3", dealii::Patterns::Anything(), "-",
-                  "Every series is run at each f_r.");
-    declare_entry(prm, "Mean radii", "20e-6, 40e-6, 80e-6", dealii::Patterns::Anything(), "m",
+    add_parameter(prm, "Geometries", geometry_list, "-",
+                  "3d: `pscreep aggregate` creep of the prepared pack; 1d_*: `pscreep chain` in that loading mode.",
+                  dealii::Patterns::MultipleSelection("3d|1d_isostatic|1d_oedometric"));
+    add_parameter(prm, "Reference temperature", reference_temperature, "K",
+                  "T of the pressure and grain-size series (and of the reference run).", dealii::Patterns::Double(0.));
+    add_parameter(prm, "Reference pressure", reference_pressure, "Pa",
+                  "p of the temperature and grain-size series: p_c (3d, 1d_isostatic) or p_x (1d_oedometric).",
+                  dealii::Patterns::Double(0.));
+    add_parameter(prm, "Temperatures", temperatures, "K", "Temperature series at the reference pressure (may be empty).",
+                  Anything());
+    add_parameter(prm, "Pressures", pressures, "Pa", "Pressure series at the reference temperature (may be empty).",
+                  Anything());
+    add_parameter(prm, "Film retardations", retardations, "-", "Every series is run at each f_r.", Anything());
+    add_parameter(prm, "Mean radii", radii, "m",
                   "Grain-size series at the reference T and p (may be empty). 3d: Pack/Grain size scaling = "
-                  "radius / Pack/Mean radius; chains: Chain/Grain radius = radius, flats scaled alike.");
+                  "radius / Pack/Mean radius; chains: Chain/Grain radius = radius, flats scaled alike.",
+                  Anything());
     prm.leave_subsection();
   }
 
-  void StudyMatrixSettings::parse_parameters(ParameterHandler &prm)
+  std::vector<std::string> StudyMatrixSettings::geometries() const
   {
-    prm.enter_subsection("Study");
-    geometries.clear();
-    std::istringstream in(prm.get("Geometries"));
+    std::vector<std::string> names;
+    std::istringstream in(geometry_list);
     for (std::string g; std::getline(in, g, ',');)
       {
         g.erase(0, g.find_first_not_of(' '));
         g.erase(g.find_last_not_of(' ') + 1);
-        if (!g.empty() && std::find(geometries.begin(), geometries.end(), g) == geometries.end())
-          geometries.push_back(g);
+        if (!g.empty() && std::find(names.begin(), names.end(), g) == names.end()) names.push_back(g);
       }
-    reference_temperature = prm.get_double("Reference temperature");
-    reference_pressure = prm.get_double("Reference pressure");
-    temperatures = distinct_list(prm, "Temperatures", "temperature");
-    pressures = distinct_list(prm, "Pressures", "pressure");
-    retardations = distinct_list(prm, "Film retardations", "film retardation");
-    radii = distinct_list(prm, "Mean radii", "radius");
-    prm.leave_subsection();
-    if (geometries.empty()) throw InputError("Study/Geometries is empty: name at least one of 3d, 1d_isostatic, 1d_oedometric");
+    return names;
+  }
+
+  void StudyMatrixSettings::validate() const
+  {
+    require_distinct(temperatures, "Temperatures", "temperature");
+    require_distinct(pressures, "Pressures", "pressure");
+    require_distinct(retardations, "Film retardations", "film retardation");
+    require_distinct(radii, "Mean radii", "radius");
+    if (geometries().empty())
+      throw InputError("Study/Geometries is empty: name at least one of 3d, 1d_isostatic, 1d_oedometric");
     if (retardations.empty()) throw InputError("Study/Film retardations is empty: give at least one f_r");
     require_temperature("Study/Reference temperature", reference_temperature);
     require_pressure("Study/Reference pressure", reference_pressure);
@@ -94,7 +97,7 @@ namespace pscreep
         if (other.name() == run.name()) return;
       runs.push_back(run);
     };
-    for (const std::string &g : s.geometries)
+    for (const std::string &g : s.geometries())
       for (const double fr : s.retardations)
         {
           const double r0 = g == "3d" ? reference_radius_3d : reference_radius_chain;

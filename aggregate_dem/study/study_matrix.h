@@ -5,6 +5,8 @@
 // significant digits are one run (the reference run belongs to all three series).
 #pragma once
 
+#include "../../common/parameters.h"
+
 #include <deal.II/base/parameter_handler.h>
 
 #include <string>
@@ -24,20 +26,20 @@ namespace pscreep
 
   struct StudyMatrixSettings
   {
-    std::vector<std::string> geometries{"3d", "1d_isostatic", "1d_oedometric"};
+    std::string geometry_list = "3d, 1d_isostatic, 1d_oedometric";
     double reference_temperature = 873., reference_pressure = 80e6;  // K, Pa
-    std::vector<double> temperatures{773., 873., 973.};   // K, at the reference pressure
-    std::vector<double> pressures{40e6, 80e6, 120e6};     // Pa, at the reference temperature
-    std::vector<double> retardations{1., 1e-3};
-    std::vector<double> radii{20e-6, 40e-6, 80e-6};       // m, at the reference T and p
+    NumberList temperatures{"773, 873, 973"};    // K, at the reference pressure
+    NumberList pressures{"40e6, 80e6, 120e6"};   // Pa, at the reference temperature
+    NumberList retardations{"1, 1e-3"};
+    NumberList radii{"20e-6, 40e-6, 80e-6"};     // m, at the reference T and p
 
-    static void declare_parameters(dealii::ParameterHandler &prm);
-    /// Reads and validates (physical ranges, no duplicates); throws InputError.
-    void parse_parameters(dealii::ParameterHandler &prm);
+    /// Section "Study" (the matrix), bound to the members.
+    void add_parameters(dealii::ParameterHandler &prm);
+    void validate() const;
+    /// The distinct names of geometry_list, in order.
+    std::vector<std::string> geometries() const;
   };
 
-  /// The runs of the matrix, in matrix order (geometry, f_r, reference, T, p, radius);
-  /// `reference_radius_3d` is Pack/Mean radius, `reference_radius_chain` Chain/Grain radius.
   std::vector<StudyRun> study_matrix(const StudyMatrixSettings &s, double reference_radius_3d,
                                      double reference_radius_chain);
 }  // namespace pscreep

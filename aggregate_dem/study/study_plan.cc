@@ -114,45 +114,78 @@ std::string saved_settings(const std::string &text)
 
   StudyPlanner::StudyPlanner() : aggregate_(make_aggregate_command()), chain_(make_chain_command()) {}
 
-  void StudyPlanner::declare_parameters(ParameterHandler &prm) const
+  void StudyPlanner::declare_parameters(ParameterHandler &prm)
   {
     aggregate_->declare_parameters(prm);
     chain_->declare_parameters(prm);
-    StudyMatrixSettings::declare_parameters(prm);
+    matrix_.add_parameters(prm);
   }
 
-  std::vector<PlannedRun> StudyPlanner::plan(ParameterHandler &study, const std::string &study_directory) const
+  namespace
   {
+    /// The study file must leave the entries the matrix sets at their defaults.
+    void require_matrix_entries_unset(ParameterHandler &study)
     {
       ParameterHandler defaults;
-      declare_parameters(defaults);
+      StudyPlanner default_planner;
+      default_planner.declare_parameters(defaults);
       for (const auto &[entry, owner] : matrix_entries)
         if (get(study, entry) != get(defaults, entry))
-          throw InputError("'" + entry + "' is set by the study matrix (" + owner +
-                           "); remove it from the study file");
+          throw InputError("'" + entry + "' is set by the study matrix (" + owner + "); remove it from the study file");
     }
-    StudyMatrixSettings matrix;
-    matrix.parse_parameters(study);
-    const double r3d = std::stod(get(study, "Pack/Mean radius")), r1d = std::stod(get(study, "Chain/Grain radius"));
-    const double n_spheres = std::stod(get(study, "Pack/Number of spheres"));
-    const double n_grains = std::stod(get(study, "Chain/Number of grains"));
-    const std::vector<StudyRun> matrix_runs = study_matrix(matrix, r3d, r1d);
-    const fs::path dir = fs::absolute(study_directory).lexically_normal();
-    const std::string pack_file = (dir / "pack" / "prepared_pack.h5").string();
 
-    auto new_run = [&](const Command &command, const std::string &name) {
+    /// A run of `command` with every entry of the study file.
+    PlannedRun new_run(std::unique_ptr<Command> command, const std::string &name, ParameterHandler &study,
+                       const std::string &study_directory)
+    {
       PlannedRun p;
       p.name = name;
       p.directory = (fs::path(study_directory) / name).string();
-      p.command = &command;
+      p.command = std::move(command);
       p.prm = std::make_unique<ParameterHandler>();
-      command.declare_parameters(*p.prm);
+      p.command->declare_parameters(*p.prm);
       copy_entries(study, *p.prm);
       return p;
-    };
-    // Validates a run by its command before anything is written (its messages are dropped:
-    // they come again in the run's log); a 3-D run is checked on a generated pack.
-    auto validate = [&](const PlannedRun &p) {
+    }
+
+    /// The 3-D runs' pressures, ascending, after 0 (the stress-free prepared pack).
+    std::vector<double> pressures_3d(const std::vector<StudyRun> &matrix_runs)
+    {
+      std::vector<double> pressures{0.};
+      for (const StudyRun &r : matrix_runs)
+        if (r.is_3d() && std::find(pressures.begin(), pressures.end(), r.pressure) == pressures.end())
+          pressures.push_back(r.pressure);
+      std::sort(pressures.begin(), pressures.end());
+      return pressures;
+    }
+
+    /// The matrix's conditions of one run written into its parameters.
+    void set_conditions(ParameterHandler &q, const StudyRun &r, double r3d, double r1d, const std::string &pack_file)
+    {
+      if (r.is_3d())
+        {
+          set(q, "Aggregate/Task", "creep");
+          set(q, "Pack/Prepared pack file", pack_file);
+          set(q, "Pack/Grain size scaling", exact(r.radius / r3d));
+          set(q, "Creep/Temperature", exact(r.temperature));
+          set(q, "Creep/Confining pressure", exact(r.pressure));
+          set(q, "Creep/Film retardation f_r", exact(r.retardation));
+          return;
+        }
+      const double s = r.radius / r1d;
+      set(q, "Chain/Loading mode", r.geometry.substr(3));
+      set(q, "Chain/Grain radius", exact(r.radius));
+      for (const char *flat : {"Chain/Initial grain-grain flat radius", "Chain/Initial grain-wall flat radius"})
+        set(q, flat, exact(s * std::stod(get(q, flat))));
+      set(q, "Conditions/Temperature", exact(r.temperature));
+      set(q, "Conditions/Pressure", exact(r.pressure));
+      set(q, "Conditions/Film retardation f_r", exact(r.retardation));
+    }
+
+    /// Validates a run by its command before anything is written (its messages are dropped:
+    /// they come again in the run's log); a 3-D run is checked on a generated pack.
+    void validate_run(const PlannedRun &p, const std::string &pack_file)
+    {
       std::ostringstream sink;
       std::streambuf *saved = std::cerr.rdbuf(sink.rdbuf());
       CommandOptions o;
@@ -170,57 +203,46 @@ std::string saved_settings(const std::string &text)
           throw InputError("run " + p.name + ": " + e.what());
         }
       std::cerr.rdbuf(saved);
-    };
+    }
+  }  // namespace
+
+  std::vector<PlannedRun> StudyPlanner::plan(ParameterHandler &study, const std::string &study_directory) const
+  {
+    require_matrix_entries_unset(study);
+    matrix_.validate();
+    const double r3d = std::stod(get(study, "Pack/Mean radius")), r1d = std::stod(get(study, "Chain/Grain radius"));
+    const double n_spheres = std::stod(get(study, "Pack/Number of spheres"));
+    const double n_grains = std::stod(get(study, "Chain/Number of grains"));
+    const std::vector<StudyRun> matrix_runs = study_matrix(matrix_, r3d, r1d);
+    const fs::path dir = fs::absolute(study_directory).lexically_normal();
+    const std::string pack_file = (dir / "pack" / "prepared_pack.h5").string();
 
     std::vector<PlannedRun> runs;
-    std::vector<double> pressures_3d{0.};
-    for (const StudyRun &r : matrix_runs)
-      if (r.is_3d() && std::find(pressures_3d.begin(), pressures_3d.end(), r.pressure) == pressures_3d.end())
-        pressures_3d.push_back(r.pressure);
-    std::sort(pressures_3d.begin(), pressures_3d.end());
-    if (pressures_3d.size() > 1)
+    const std::vector<double> pressures = pressures_3d(matrix_runs);
+    if (pressures.size() > 1)
       {
-        PlannedRun p = new_run(*aggregate_, "pack");
+        PlannedRun p = new_run(make_aggregate_command(), "pack", study, study_directory);
         p.is_pack = true;
         set(*p.prm, "Aggregate/Task", "prepare");
         std::string list;
-        for (double x : pressures_3d) list += (list.empty() ? "" : ", ") + exact(x);
+        for (double x : pressures) list += (list.empty() ? "" : ", ") + exact(x);
         set(*p.prm, "Compaction/Pressures", list);
         p.cost = preparation_cost(n_spheres);
         runs.push_back(std::move(p));
       }
     for (const StudyRun &r : matrix_runs)
       {
-        PlannedRun p = new_run(r.is_3d() ? *aggregate_ : *chain_, r.name());
+        PlannedRun p = new_run(r.is_3d() ? make_aggregate_command() : make_chain_command(), r.name(), study,
+                               study_directory);
         p.run = r;
         p.cost = expected_cost(r, n_spheres, n_grains);
-        ParameterHandler &q = *p.prm;
-        if (r.is_3d())
-          {
-            p.needs_pack = true;
-            set(q, "Aggregate/Task", "creep");
-            set(q, "Pack/Prepared pack file", pack_file);
-            set(q, "Pack/Grain size scaling", exact(r.radius / r3d));
-            set(q, "Creep/Temperature", exact(r.temperature));
-            set(q, "Creep/Confining pressure", exact(r.pressure));
-            set(q, "Creep/Film retardation f_r", exact(r.retardation));
-          }
-        else
-          {
-            const double s = r.radius / r1d;
-            set(q, "Chain/Loading mode", r.geometry.substr(3));
-            set(q, "Chain/Grain radius", exact(r.radius));
-            for (const char *flat : {"Chain/Initial grain-grain flat radius", "Chain/Initial grain-wall flat radius"})
-              set(q, flat, exact(s * std::stod(get(q, flat))));
-            set(q, "Conditions/Temperature", exact(r.temperature));
-            set(q, "Conditions/Pressure", exact(r.pressure));
-            set(q, "Conditions/Film retardation f_r", exact(r.retardation));
-          }
+        p.needs_pack = r.is_3d();
+        set_conditions(*p.prm, r, r3d, r1d, pack_file);
         runs.push_back(std::move(p));
       }
     for (PlannedRun &p : runs)
       {
-        validate(p);
+        validate_run(p, pack_file);
         p.settings = saved_settings(parameters_text(*p.prm, p.command->name()));
       }
     return runs;

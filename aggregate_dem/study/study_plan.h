@@ -17,7 +17,7 @@ namespace pscreep
   struct PlannedRun
   {
     std::string name, directory;
-    const Command *command = nullptr;
+    std::unique_ptr<Command> command;  // bound to prm: one command object per run
     std::unique_ptr<dealii::ParameterHandler> prm;
     std::string settings;     // parameters.prm without its comment lines
     bool is_pack = false;     // the pack preparation (`pscreep aggregate`, Task = prepare)
@@ -32,7 +32,8 @@ namespace pscreep
     /// The commands whose parameters a study file holds (their sections are declared at the
     /// top level of the study file, shared sections such as Rate law and Material once).
     StudyPlanner();
-    void declare_parameters(dealii::ParameterHandler &prm) const;
+    /// Binds the sections of the study file to this planner's commands and matrix.
+    void declare_parameters(dealii::ParameterHandler &prm);
 
     /// The pack preparation (if any run is 3-D) followed by every run of the matrix, each
     /// validated by its command (InputError before anything is written). Throws InputError if
@@ -41,6 +42,7 @@ namespace pscreep
 
   private:
     std::unique_ptr<Command> aggregate_, chain_;
+    StudyMatrixSettings matrix_;
   };
 
   /// A parameters.prm text without its comments and blank lines: what the cache compares.

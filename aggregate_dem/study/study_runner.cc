@@ -154,85 +154,119 @@ namespace pscreep
       }
   }
 
+  namespace
+  {
+    std::vector<RunState> survey_all(const std::vector<PlannedRun> &runs)
+    {
+      std::vector<RunState> states;
+      for (const PlannedRun &p : runs)
+        {
+          try
+            {
+              states.push_back(survey(p));
+            }
+          catch (const std::exception &)  // an unreadable directory: run it again
+            {
+              states.push_back(RunState::stale);
+            }
+        }
+      return states;
+    }
+
+    /// This rank's share of the work: the complete runs are cached (reported by rank 0), the
+    /// pack preparation (run 0, if pending) is rank 0's, the others are balanced over the ranks
+    /// by expected cost, those that do not need the pack first (no rank idles while rank 0
+    /// prepares it).
+    struct RankWork
+    {
+      std::vector<StudyRecord> records;
+      bool pack_pending = false;
+      std::vector<unsigned int> order;
+    };
+
+    RankWork assign_runs(const std::vector<PlannedRun> &runs, const std::vector<RunState> &states, int rank,
+                         int size, std::ostream &log, const std::string &who)
+    {
+      RankWork w;
+      w.records.resize(runs.size());
+      std::vector<unsigned int> pending;
+      std::vector<double> costs;
+      for (unsigned int i = 0; i < runs.size(); ++i)
+        if (states[i] == RunState::complete)
+          {
+            w.records[i] = {RunStatus::cached, 0., -1};
+            if (rank == 0) log << who << "cached " << runs[i].name << std::endl;
+          }
+        else if (runs[i].is_pack)
+          w.pack_pending = true;
+        else
+          pending.push_back(i), costs.push_back(runs[i].cost);
+      std::vector<double> initial(size, 0.);
+      if (w.pack_pending) initial[0] = runs[0].cost;
+      const auto plan = longest_first_assignment(costs, size, initial);
+      for (unsigned int k : plan[rank]) w.order.push_back(pending[k]);
+      std::stable_partition(w.order.begin(), w.order.end(), [&](unsigned int i) { return !runs[i].needs_pack; });
+      return w;
+    }
+
+    /// Runs this rank's share; a run that needs the pack waits for rank 0 to have written it.
+    void execute_assigned(const std::vector<PlannedRun> &runs, const std::vector<RunState> &states, RankWork &w,
+                          MPI_Comm comm, int rank, std::ostream &log, const std::string &who)
+    {
+      MPI_Request pack_ready = MPI_REQUEST_NULL;
+      bool pack_ok = true;
+      if (w.pack_pending && rank == 0)
+        {
+          w.records[0] = execute(runs[0], states[0], rank, log, who);
+          pack_ok = w.records[0].status != RunStatus::failed;
+        }
+      if (w.pack_pending) MPI_Ibarrier(comm, &pack_ready);  // rank 0 posts it once the pack is written
+      bool waited = !w.pack_pending || rank == 0;
+      for (unsigned int i : w.order)
+        {
+          if (runs[i].needs_pack && !waited)
+            {
+              MPI_Wait(&pack_ready, MPI_STATUS_IGNORE);
+              waited = true;
+              pack_ok = survey(runs[0]) == RunState::complete;
+            }
+          if (runs[i].needs_pack && !pack_ok)
+            {
+              w.records[i] = {RunStatus::failed, 0., rank};
+              log << who << "FAILED " << runs[i].name << ": the pack preparation failed (log: " << runs[0].directory
+                  << "/run.log)" << std::endl;
+              continue;
+            }
+          w.records[i] = execute(runs[i], states[i], rank, log, who);
+        }
+      if (pack_ready != MPI_REQUEST_NULL) MPI_Wait(&pack_ready, MPI_STATUS_IGNORE);
+    }
+
+    /// Every rank learns every record (each run has one owner; the others hold zeros).
+    std::vector<StudyRecord> gather_records(const std::vector<StudyRecord> &mine, MPI_Comm comm)
+    {
+      std::vector<int> status(mine.size()), owner(mine.size());
+      std::vector<double> seconds(mine.size());
+      for (std::size_t i = 0; i < mine.size(); ++i)
+        status[i] = static_cast<int>(mine[i].status), owner[i] = mine[i].rank, seconds[i] = mine[i].seconds;
+      MPI_Allreduce(MPI_IN_PLACE, status.data(), status.size(), MPI_INT, MPI_MAX, comm);
+      MPI_Allreduce(MPI_IN_PLACE, owner.data(), owner.size(), MPI_INT, MPI_MAX, comm);
+      MPI_Allreduce(MPI_IN_PLACE, seconds.data(), seconds.size(), MPI_DOUBLE, MPI_SUM, comm);
+      std::vector<StudyRecord> all(mine.size());
+      for (std::size_t i = 0; i < mine.size(); ++i) all[i] = {static_cast<RunStatus>(status[i]), seconds[i], owner[i]};
+      return all;
+    }
+  }  // namespace
+
   std::vector<StudyRecord> run_study(const std::vector<PlannedRun> &runs, MPI_Comm comm, std::ostream &log)
   {
     const int rank = dealii::Utilities::MPI::this_mpi_process(comm);
     const int size = dealii::Utilities::MPI::n_mpi_processes(comm);
     const std::string who = "pscreep study" + (size > 1 ? " [rank " + std::to_string(rank) + "]" : std::string()) + ": ";
-    std::vector<RunState> states;
-    for (const PlannedRun &p : runs)
-      {
-        try
-          {
-            states.push_back(survey(p));
-          }
-        catch (const std::exception &)  // an unreadable directory: run it again
-          {
-            states.push_back(RunState::stale);
-          }
-      }
+    const std::vector<RunState> states = survey_all(runs);
     MPI_Barrier(comm);  // every rank has seen the directories as they were before any run
-
-    std::vector<StudyRecord> mine(runs.size());
-    std::vector<unsigned int> pending;
-    std::vector<double> costs;
-    bool pack_pending = false;
-    for (unsigned int i = 0; i < runs.size(); ++i)
-      if (states[i] == RunState::complete)
-        {
-          mine[i] = {RunStatus::cached, 0., -1};
-          if (rank == 0) log << who << "cached " << runs[i].name << std::endl;
-        }
-      else if (runs[i].is_pack)
-        pack_pending = true;
-      else
-        pending.push_back(i), costs.push_back(runs[i].cost);
-    std::vector<double> initial(size, 0.);
-    if (pack_pending) initial[0] = runs[0].cost;
-    std::vector<unsigned int> order;
-    const auto plan = longest_first_assignment(costs, size, initial);
-    for (unsigned int k : plan[rank]) order.push_back(pending[k]);
-    // Runs that do not need the pack first, so that no rank idles while rank 0 prepares it.
-    std::stable_partition(order.begin(), order.end(), [&](unsigned int i) { return !runs[i].needs_pack; });
-
-    MPI_Request pack_ready = MPI_REQUEST_NULL;
-    bool pack_ok = true;
-    if (pack_pending && rank == 0)
-      {
-        mine[0] = execute(runs[0], states[0], rank, log, who);
-        pack_ok = mine[0].status != RunStatus::failed;
-      }
-    if (pack_pending) MPI_Ibarrier(comm, &pack_ready);  // rank 0 posts it once the pack is written
-    bool waited = !pack_pending || rank == 0;
-    for (unsigned int i : order)
-      {
-        if (runs[i].needs_pack && !waited)
-          {
-            MPI_Wait(&pack_ready, MPI_STATUS_IGNORE);
-            waited = true;
-            pack_ok = survey(runs[0]) == RunState::complete;
-          }
-        if (runs[i].needs_pack && !pack_ok)
-          {
-            mine[i] = {RunStatus::failed, 0., rank};
-            log << who << "FAILED " << runs[i].name << ": the pack preparation failed (log: " << runs[0].directory
-                << "/run.log)" << std::endl;
-            continue;
-          }
-        mine[i] = execute(runs[i], states[i], rank, log, who);
-      }
-    if (pack_ready != MPI_REQUEST_NULL) MPI_Wait(&pack_ready, MPI_STATUS_IGNORE);
-
-    // Every rank learns every record (each run has one owner; the others hold zeros).
-    std::vector<int> status(runs.size()), owner(runs.size());
-    std::vector<double> seconds(runs.size());
-    for (std::size_t i = 0; i < runs.size(); ++i)
-      status[i] = static_cast<int>(mine[i].status), owner[i] = mine[i].rank, seconds[i] = mine[i].seconds;
-    MPI_Allreduce(MPI_IN_PLACE, status.data(), status.size(), MPI_INT, MPI_MAX, comm);
-    MPI_Allreduce(MPI_IN_PLACE, owner.data(), owner.size(), MPI_INT, MPI_MAX, comm);
-    MPI_Allreduce(MPI_IN_PLACE, seconds.data(), seconds.size(), MPI_DOUBLE, MPI_SUM, comm);
-    std::vector<StudyRecord> all(runs.size());
-    for (std::size_t i = 0; i < runs.size(); ++i) all[i] = {static_cast<RunStatus>(status[i]), seconds[i], owner[i]};
-    return all;
+    RankWork work = assign_runs(runs, states, rank, size, log, who);
+    execute_assigned(runs, states, work, comm, rank, log, who);
+    return gather_records(work.records, comm);
   }
 }  // namespace pscreep

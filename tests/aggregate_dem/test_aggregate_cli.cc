@@ -18,10 +18,11 @@ namespace fs = std::filesystem;
 namespace
 {
   // `pscreep aggregate <args>`; its stderr in <log>.
-  int run_pscreep(const std::string &args, const std::string &log = "cli.log")
+  // `environment`: variables set for the run, e.g. the test hook PSCREEP_TEST_KILL_AFTER_STEPS.
+  int run_pscreep(const std::string &args, const std::string &log = "cli.log", const std::string &environment = "")
   {
     const auto tag = log.substr(0, log.rfind('.'));
-    const auto r = pscreep_test::run_pscreep("aggregate " + args, "", tag);
+    const auto r = pscreep_test::run_pscreep("aggregate " + args, environment.empty() ? "" : environment + " ", tag);
     std::ofstream(log) << r.err;
     return r.status;
   }
@@ -89,11 +90,11 @@ TEST(AggregateCli, KilledCreepResumesToTheSameAnswer)
   fs::remove_all("cli_creep_full");
   fs::remove_all("cli_creep_killed");
   ASSERT_EQ(run_pscreep(creep + " --output cli_creep_full"), 0) << text("cli.log");
-  const int killed = run_pscreep(creep + " --output cli_creep_killed --set 'Creep/Kill after steps=12'", "killed.log");
+  const int killed = run_pscreep(creep + " --output cli_creep_killed", "killed.log", "PSCREEP_TEST_KILL_AFTER_STEPS=12");
   EXPECT_NE(killed, 0);  // killed by the signal: no normal exit
   ASSERT_TRUE(fs::exists("cli_creep_killed/checkpoint.h5"));
   EXPECT_FALSE(fs::exists("cli_creep_killed/summary.json"));
-  ASSERT_EQ(run_pscreep("--resume cli_creep_killed --set 'Creep/Kill after steps=0'", "resume.log"), 0) << text("resume.log");
+  ASSERT_EQ(run_pscreep("--resume cli_creep_killed", "resume.log"), 0) << text("resume.log");
   EXPECT_NE(text("resume.log").find("resuming"), std::string::npos);
 
   const pscreep::HDF5File a("cli_creep_full/results.h5", pscreep::HDF5File::Mode::read_only);

@@ -125,8 +125,8 @@ TEST(StudyCli, KilledStudyResumesToTheSameResults)
   const fs::path dir = "study_killed";
   fs::remove_all(dir);
   // The first 3-D run kills the whole study after its 12th step (checkpoint at step 10).
-  const auto killed = run_pscreep("study " + study + " --output " + dir.string() + " --set 'Creep/Kill after steps=12'",
-                                  "", "study_killed");
+  const auto killed = run_pscreep("study " + study + " --output " + dir.string(), "PSCREEP_TEST_KILL_AFTER_STEPS=12 ",
+                                  "study_killed");
   ASSERT_EQ(killed.status, 128 + 9) << killed.err;
   EXPECT_FALSE(fs::exists(dir / "analyze"));
   const auto resumed = run_pscreep("study " + study + " --output " + dir.string(), "", "study_resumed");

@@ -135,10 +135,11 @@ TEST(CalibrationParameters, ValidationListsFromTheCommandLine)
   // fitted is an error.
   std::ofstream("validation_test.prm") << "subsection Calibration\n  set Film retardations = 1, 1e-3\nend\n";
   auto parse = [](const std::vector<std::string> &overrides) {
+    CalibrationInput in;
     dealii::ParameterHandler prm;
-    declare_calibration_parameters(prm);
+    in.add_parameters(prm);
     read_parameters(prm, "validation_test.prm", overrides);
-    return parse_calibration_parameters(prm);
+    return in.settings();
   };
   EXPECT_TRUE(parse({}).validation_cases.empty());
   const CalibrationSettings s = parse({"Validation/Forces=0.2, 1", "Validation/Contact families=grain-wall"});

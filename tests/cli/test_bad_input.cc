@@ -13,6 +13,7 @@
 #include "../../common/hdf5_checksum.h"
 #include "../../common/hdf5_file.h"
 #include "../../common/parameters.h"
+#include "../aggregate_dem/synthetic_creep_runs.h"
 #include "../calibration/eq7_stand_in.h"
 #include "../cli_helpers.h"
 
@@ -291,6 +292,56 @@ TEST_F(BadInput, StudyMatrixRunsAndAnalysis)
   for (const Case &c : cases) check(c);
 }
 
+// The study file itself: an unknown entry, a geometry that is not one, a missing law file, a
+// missing input file (default set: the first two).
+TEST_F(BadInput, StudyFileAndSetMisuse)
+{
+  const std::string study = pscreep_test::example("study_small.prm");
+  const std::vector<Case> cases = {
+    {"study", write("fuzz_study.prm", example_text("study_small.prm") + "subsection Study\n  set Nonsense = 1\nend\n"),
+     "Nonsense"},
+    {"study", study + " --set 'Study/Geometries=4d'", "Study/Geometries"},
+    {"study", study + " --set 'Rate law/Coefficients file=fuzz_no_such_law.json'", "fuzz_no_such_law.json"},
+    {"study", "fuzz_no_such_study.prm", "fuzz_no_such_study.prm"},
+    {"study", study + " --set 'Study/Reference pressure=-1'", "Study/Reference pressure"},
+  };
+  for (const Case &c : pick(cases, {0, 1})) check(c);
+}
+
+// `pscreep analyze DIR`: its settings (defaults and --set: it reads no parameter file), a
+// missing, empty or not-a-directory DIR, and run directories whose results.h5 is corrupt or
+// missing. Each is an error before the output directory is touched.
+TEST_F(BadInput, AnalyzeSettingsAndRunDirectories)
+{
+  fs::remove_all("fuzz_analyze");
+  synthetic::Run run;
+  synthetic::sample(run, [](double s) { return 0.01 * std::pow(s, 0.35); }, 1e-3, 1e-2, 0.05);
+  synthetic::write_run("fuzz_analyze/good/runs/run_0", run);
+  fs::create_directories("fuzz_analyze/empty");
+  synthetic::write_run("fuzz_analyze/corrupt/runs/run_0", run);
+  write("fuzz_analyze/corrupt/runs/run_0/results.h5", "garbage, not HDF5");
+  synthetic::write_run("fuzz_analyze/missing/runs/run_0", run);
+  fs::remove("fuzz_analyze/missing/runs/run_0/results.h5");
+  const std::string good = "fuzz_analyze/good";
+  const std::vector<Case> cases = {
+    {"analyze", good + " --set 'Analysis/Strain levels=0.01,,0.02'", "Analysis/Strain levels"},
+    {"analyze", "fuzz_analyze/corrupt", "results.h5"},
+    {"analyze", good + " --set 'Analysis/Nonsense=1'", "Analysis/Nonsense"},
+    {"analyze", "fuzz_analyze/no_such_study", "fuzz_analyze/no_such_study"},
+    {"analyze", good + " --set 'Analysis/Smoothing half-width=nan'", "Analysis/Smoothing half-width"},
+    {"analyze", good + " --set 'Analysis/Early window strains=0.01'", "Analysis/Early window strains"},
+    {"analyze", good + " --set 'Analysis/Strain levels=0.01, 2'", "Analysis/Strain levels"},
+    {"analyze", good + " --set 'Analysis/Figures=maybe'", "Figures"},
+    {"analyze", good + " --set 'Analysis/Smoothing minimum points=1'", "Smoothing minimum points"},
+    {"analyze", "fuzz_analyze/empty", "fuzz_analyze/empty"},
+    {"analyze", "fuzz_analyze/missing", "results.h5"},
+    {"analyze", pscreep_test::example("study_small.prm"), "study_small.prm"},
+  };
+  // Default set: an empty list item, a corrupt results.h5, an unknown entry and a missing
+  // directory.
+  for (const Case &c : pick(cases, {0, 1, 2, 3})) check(c);
+}
+
 // Counts that set the work of a loop, at the largest int, and sizes beyond the machine: each
 // fails at once (the sizes with the memory they would need).
 TEST_F(BadInput, HugeCountsAndSizesFailAtOnce)
@@ -379,10 +430,11 @@ protected:
     const std::string prm_text = "subsection Calibration\n  set Contact families = grain-grain\n  set Temperatures = 873\n"
                                  "  set Film retardations = 1\nend\nsubsection Report\n  set Convergence levels = 0.01\nend\n";
     write(dir + "/parameters.prm", prm_text);
+    CalibrationInput in;
     dealii::ParameterHandler prm;
-    declare_calibration_parameters(prm);
+    in.add_parameters(prm);
     read_parameters(prm, dir + "/parameters.prm", {});
-    const CalibrationSettings s = parse_calibration_parameters(prm);
+    const CalibrationSettings s = in.settings();
     for (const CalibrationCase &c : s.cases)
       {
         const std::string file = dir + "/cases/" + c.id() + ".h5";

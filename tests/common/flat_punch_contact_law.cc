@@ -30,8 +30,8 @@ namespace pscreep
       return approach > 0. ? 0.5 * E_star * a0 * approach * approach : 0.;
     }
 
-    static void declare_parameters(dealii::ParameterHandler &) {}
-    static std::unique_ptr<NormalContactLaw> create(dealii::ParameterHandler &)
+    using Parameters = LawParameters;
+    static std::unique_ptr<NormalContactLaw> create(const Parameters &)
     {
       return std::make_unique<FlatPunchContactLaw>();
     }

@@ -15,18 +15,19 @@ namespace pscreep
     }
     std::string description() const override { return "linear stress, C = " + format_number(coefficient); }
 
-    static void declare_parameters(dealii::ParameterHandler &prm)
+    struct Parameters : LawParameters
     {
-      prm.enter_subsection("Linear stress");
-      declare_entry(prm, "Coefficient", 1., dealii::Patterns::Double(0.), "-", "C.");
-      prm.leave_subsection();
-    }
-    static std::unique_ptr<RateLaw> create(dealii::ParameterHandler &prm)
+      double coefficient = 1.;
+      void add_parameters(dealii::ParameterHandler &prm) override
+      {
+        prm.enter_subsection("Linear stress");
+        add_parameter(prm, "Coefficient", coefficient, "-", "C.", dealii::Patterns::Double(0.));
+        prm.leave_subsection();
+      }
+    };
+    static std::unique_ptr<RateLaw> create(const Parameters &p)
     {
-      prm.enter_subsection("Linear stress");
-      const double c = prm.get_double("Coefficient");
-      prm.leave_subsection();
-      return std::make_unique<LinearStressRateLaw>(c);
+      return std::make_unique<LinearStressRateLaw>(p.coefficient);
     }
 
     double coefficient;

@@ -17,24 +17,32 @@ using namespace pscreep;
 
 namespace
 {
+  // Both law sections, bound.
+  struct Laws
+  {
+    RateLawParameters rate;
+    ContactLawParameters contact;
+  };
+
   // A parameter file that selects the two test laws.
-  void read_test_laws(dealii::ParameterHandler &prm)
+  void read_test_laws(dealii::ParameterHandler &prm, Laws &laws)
   {
     const std::string file = "test_laws.prm";
     std::ofstream(file) << "subsection Rate law\n  set Model = linear stress\n"
                            "  subsection Linear stress\n    set Coefficient = 2.5\n  end\nend\n"
                            "subsection Contact law\n  set Model = flat punch\nend\n";
-    declare_rate_law_parameters(prm);
-    declare_contact_law_parameters(prm);
+    laws.rate.add_parameters(prm);
+    laws.contact.add_parameters(prm);
     read_parameters(prm, file, {});
   }
 }  // namespace
 
 TEST(LawPlugins, RateLawChosenByName)
 {
+  Laws laws;
   dealii::ParameterHandler prm;
-  read_test_laws(prm);
-  const auto law = create_rate_law(prm);
+  read_test_laws(prm, laws);
+  const auto law = create_rate_law(laws.rate);
   EXPECT_EQ(law->description(), "linear stress, C = 2.5");
   const ContactKinetics k = Material().kinetics(873., 1.);
   const double N = 0.5, a = 10e-6;
@@ -48,9 +56,10 @@ TEST(LawPlugins, RateLawChosenByName)
 
 TEST(LawPlugins, ContactLawChosenByName)
 {
+  Laws laws;
   dealii::ParameterHandler prm;
-  read_test_laws(prm);
-  const auto law = create_contact_law(prm);
+  read_test_laws(prm, laws);
+  const auto law = create_contact_law(laws.contact);
   EXPECT_EQ(law->description(), "flat punch");
   const double E = 1e11, a0 = 5e-6;
   const ContactState s = law->state_from_force(E, 40e-6, a0, 0.2);
@@ -61,10 +70,11 @@ TEST(LawPlugins, ContactLawChosenByName)
 
 TEST(LawPlugins, ChainUsesTheChosenLaws)
 {
+  Laws laws;
   dealii::ParameterHandler prm;
-  read_test_laws(prm);
-  const auto rate_law = create_rate_law(prm);
-  const auto contact_law = create_contact_law(prm);
+  read_test_laws(prm, laws);
+  const auto rate_law = create_rate_law(laws.rate);
+  const auto contact_law = create_contact_law(laws.contact);
   const Material q;
   ChainSetup setup;
   setup.n_grains = 3;
@@ -94,7 +104,8 @@ TEST(LawPlugins, ChainUsesTheChosenLaws)
 
 TEST(LawPlugins, UnknownModelIsAnInputError)
 {
+  ContactLawParameters contact;
   dealii::ParameterHandler prm;
-  declare_contact_law_parameters(prm);
+  contact.add_parameters(prm);
   EXPECT_THROW(read_parameters(prm, "", {"Contact law/Model=hertzz"}), InputError);
 }

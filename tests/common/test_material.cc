@@ -52,12 +52,12 @@ TEST(Material, KineticsBundle)
 
 TEST(Material, EveryValueIsAParameter)
 {
+  Material m;
   dealii::ParameterHandler prm;
-  Material::declare_parameters(prm);
+  m.add_parameters(prm);
   read_parameters(prm, "", {"Material/Youngs modulus=70e9", "Material/Ks prefactor=1",
                             "Material/Film thickness=2e-8"});
-  Material m;
-  m.parse_parameters(prm);
+  m.validate();
   EXPECT_EQ(m.youngs_modulus, 70e9);
   EXPECT_EQ(m.Ks_prefactor, 1.);
   EXPECT_NEAR(m.interface_diffusivity_Z(873., 1.), 2. * Material().interface_diffusivity_Z(873., 1.), 1e-30);
@@ -65,13 +65,13 @@ TEST(Material, EveryValueIsAParameter)
 
 TEST(Material, RejectsNonPhysicalValues)
 {
-  dealii::ParameterHandler prm;
-  Material::declare_parameters(prm);
-  read_parameters(prm, "", {"Material/Poisson ratio=0.5"});
   Material m;
+  dealii::ParameterHandler prm;
+  m.add_parameters(prm);
+  read_parameters(prm, "", {"Material/Poisson ratio=0.5"});
   try
     {
-      m.parse_parameters(prm);
+      m.validate();
       FAIL() << "nu = 0.5 accepted";
     }
   catch (const InputError &e)

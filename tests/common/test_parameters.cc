@@ -7,23 +7,30 @@
 
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 using namespace pscreep;
 
 namespace
 {
+  // The member the entry of the tests below is bound to (each declare() binds it anew).
+  double bound_radius = 0.;
+
   void declare(dealii::ParameterHandler &prm)
   {
+    bound_radius = 40e-6;
     prm.enter_subsection("Chain");
-    declare_entry(prm, "Grain radius", 40e-6, dealii::Patterns::Double(0.), "m", "radius");
+    add_parameter(prm, "Grain radius", bound_radius, "m", "radius", dealii::Patterns::Double(0.));
     prm.leave_subsection();
   }
 
+  // The value as the ParameterHandler holds it; the bound member must agree.
   double grain_radius(dealii::ParameterHandler &prm)
   {
     prm.enter_subsection("Chain");
     const double r = prm.get_double("Grain radius");
     prm.leave_subsection();
+    EXPECT_EQ(bound_radius, r);
     return r;
   }
 
@@ -152,4 +159,87 @@ TEST(Parameters, ControlBytesAreRejectedWithoutEcho)
   const std::string m = message_of(prm, write("binary.prm", std::string("subsection Chain\n set Grain radius = \x01\x02\nend\n")), {});
   EXPECT_NE(m.find("binary.prm"), std::string::npos) << m;
   EXPECT_EQ(m.find('\x01'), std::string::npos);
+}
+
+namespace
+{
+  enum class Mode { slow, fast };
+
+  // One member of each kind the idiom binds.
+  struct Section
+  {
+    double length = 40e-6;
+    unsigned int count = 3;
+    bool flag = true;
+    std::string name = "a";
+    Mode mode = Mode::fast;
+    NumberList levels{"0, 40e6, 1e-3"};
+
+    void add_parameters(dealii::ParameterHandler &prm)
+    {
+      prm.enter_subsection("S");
+      add_parameter(prm, "Length", length, "m", "a length", dealii::Patterns::Double(0.));
+      add_parameter(prm, "Count", count, "-", "a count", dealii::Patterns::Integer(1));
+      add_parameter(prm, "Flag", flag, "-", "a flag");
+      add_parameter(prm, "Name", name, "-", "a name", dealii::Patterns::Selection("a|b"));
+      add_parameter(prm, "Mode", mode, {{"slow", Mode::slow}, {"fast", Mode::fast}}, "-", "a mode");
+      add_parameter(prm, "Levels", levels, "Pa", "a list", dealii::Patterns::Anything());
+      prm.leave_subsection();
+    }
+  };
+
+  std::string get(dealii::ParameterHandler &prm, const std::string &name)
+  {
+    prm.enter_subsection("S");
+    const std::string v = prm.get(name);
+    prm.leave_subsection();
+    return v;
+  }
+}  // namespace
+
+TEST(Parameters, BoundMembersKeepTheirDefaultsAsTextAndFollowFileAndSet)
+{
+  Section s;
+  dealii::ParameterHandler prm;
+  s.add_parameters(prm);
+  // The declared defaults are the members' initialisers, written as an input file would.
+  EXPECT_EQ(get(prm, "Length"), "4e-05");
+  EXPECT_EQ(get(prm, "Count"), "3");
+  EXPECT_EQ(get(prm, "Flag"), "true");
+  EXPECT_EQ(get(prm, "Mode"), "fast");
+  EXPECT_EQ(get(prm, "Levels"), "0, 40e6, 1e-3");
+  EXPECT_EQ(s.levels.values, (std::vector<double>{0., 40e6, 1e-3}));
+  std::ostringstream doc;
+  prm.print_parameters(doc, dealii::ParameterHandler::OutputStyle::JSON);
+  EXPECT_NE(doc.str().find("[m] a length"), std::string::npos) << doc.str();
+
+  read_parameters(prm, write("bound.prm", "subsection S\n set Length = 2.5e-6\n set Mode = slow\nend\n"),
+                  {"S/Count=7", "S/Flag=false", "S/Name=b", "S/Levels=1, 2.5", "S/Length=0.125"});
+  EXPECT_EQ(s.length, 0.125);  // the last --set wins over the file
+  EXPECT_EQ(s.count, 7u);
+  EXPECT_FALSE(s.flag);
+  EXPECT_EQ(s.name, "b");
+  EXPECT_EQ(s.mode, Mode::slow);
+  EXPECT_EQ(s.levels.values, (std::vector<double>{1., 2.5}));
+  EXPECT_EQ(s.levels.text, "1, 2.5");
+}
+
+TEST(Parameters, BadListItemsAreNamedByCheck)
+{
+  Section s;
+  dealii::ParameterHandler prm;
+  s.add_parameters(prm);
+  read_parameters(prm, "", {"S/Levels=1,,2"});
+  try
+    {
+      s.levels.check("S/Levels");
+      ADD_FAILURE() << "an empty item must be an error";
+    }
+  catch (const InputError &e)
+    {
+      EXPECT_NE(std::string(e.what()).find("'S/Levels': empty item"), std::string::npos) << e.what();
+    }
+  EXPECT_THROW(read_parameters(prm, "", {"S/Count=0"}), InputError);   // below the pattern's bound
+  EXPECT_THROW(read_parameters(prm, "", {"S/Mode=medium"}), InputError);  // not a name of the selection
+  EXPECT_EQ(s.mode, Mode::fast);
 }

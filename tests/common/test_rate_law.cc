@@ -75,10 +75,11 @@ TEST(Eq7, CoefficientsFile)
     std::ofstream out(file);
     out << R"({"format": "pscreep calibrated eq. 7 law", "format_version": 1, "coefficients": {"alpha": 1.7, "beta": 0.09}, "standard_errors": {}})";
   }
+  RateLawParameters parameters;
   dealii::ParameterHandler prm;
-  declare_rate_law_parameters(prm);
+  parameters.add_parameters(prm);
   read_parameters(prm, "", {"Rate law/Coefficients file=" + file, "Rate law/Rate multiplier F=3"});
-  const auto created = create_rate_law(prm);
+  const auto created = create_rate_law(parameters);
   const auto *law = dynamic_cast<const Eq7RateLaw *>(created.get());
   ASSERT_NE(law, nullptr) << "the default Rate law/Model is eq7";
   EXPECT_EQ(law->alpha, 1.7);
@@ -88,9 +89,9 @@ TEST(Eq7, CoefficientsFile)
   EXPECT_NE(law->description().find(file), std::string::npos);
 
   { std::ofstream out(file); out << "{\"alpha\": 1}"; }
-  EXPECT_THROW(create_rate_law(prm), InputError);
+  EXPECT_THROW(create_rate_law(parameters), InputError);
   std::remove(file.c_str());
-  EXPECT_THROW(create_rate_law(prm), InputError);  // missing file
+  EXPECT_THROW(create_rate_law(parameters), InputError);  // missing file
   EXPECT_THROW(Eq7RateLaw(-1., 0.1, 1.), InputError);
 }
 
@@ -113,10 +114,11 @@ TEST(Eq7, ValidityRangesWarnOrRefuse)
                  "mean_stress": [1e7, 5e9]}})";
   for (const std::string policy : {"warn", "refuse"})
     {
+      RateLawParameters parameters;
       dealii::ParameterHandler prm;
-      declare_rate_law_parameters(prm);
+      parameters.add_parameters(prm);
       read_parameters(prm, "", {"Rate law/Coefficients file=" + file, "Rate law/Validity check=" + policy});
-      const auto law = create_rate_law(prm);
+      const auto law = create_rate_law(parameters);
       ASSERT_TRUE(law->validity.known);
       EXPECT_TRUE(check_rate_law_validity(*law, 823., 0.01, 4e-5).empty());
       EXPECT_FALSE(law->validity.contact_outside(0.5, 10e-6));
@@ -136,10 +138,11 @@ TEST(Eq7, ValidityRangesWarnOrRefuse)
 
 TEST(RateLawRegistry, DefaultsAndUnknownModel)
 {
+  RateLawParameters parameters;
   dealii::ParameterHandler prm;
-  declare_rate_law_parameters(prm);
+  parameters.add_parameters(prm);
   read_parameters(prm, "", {});
-  const auto law = create_rate_law(prm);
+  const auto law = create_rate_law(parameters);
   const auto *eq7 = dynamic_cast<const Eq7RateLaw *>(law.get());
   ASSERT_NE(eq7, nullptr);
   EXPECT_TRUE(eq7->has_default_coefficients());

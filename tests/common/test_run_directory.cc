@@ -2,12 +2,14 @@
 #include "../../common/hdf5_checksum.h"
 #include "../../common/input_error.h"
 #include "../../common/run_directory.h"
+#include "../../common/test_hooks.h"
 
 #include <deal.II/base/parameter_handler.h>
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -97,7 +99,7 @@ TEST(RunDirectory, UndoAfterBadInputRestoresTheDirectory)
   EXPECT_NE(nlohmann::json::parse(std::ifstream("rd_undo/summary.json"))["x"], nullptr);
 }
 
-TEST(RunDirectory, NonFiniteResultsAreErrorsAndKillAfterStepsIsNotSaved)
+TEST(RunDirectory, NonFiniteResultsAreErrors)
 {
   fs::remove_all("rd_nan");
   RunDirectory out("rd_nan", "test");
@@ -106,15 +108,18 @@ TEST(RunDirectory, NonFiniteResultsAreErrorsAndKillAfterStepsIsNotSaved)
   EXPECT_FALSE(fs::exists("rd_nan/summary.json"));
   out.write_summary({{"not_reached", nullptr}});  // an explicit null is a documented "none"
   keep_run_directory_changes();
+}
 
-  dealii::ParameterHandler prm;
-  prm.enter_subsection("Creep");
-  prm.declare_entry("Kill after steps", "0", dealii::Patterns::Integer(0));
-  prm.leave_subsection();
-  prm.enter_subsection("Creep");
-  prm.set("Kill after steps", "12");
-  prm.leave_subsection();
-  EXPECT_NE(parameters_text(prm, "test").find("set Kill after steps = 0"), std::string::npos);
+// The kill hook of the restart tests comes from the environment only, never from a parameter.
+TEST(TestHooks, KillAfterStepsIsAnEnvironmentVariable)
+{
+  unsetenv("PSCREEP_TEST_KILL_AFTER_STEPS");
+  EXPECT_EQ(test_kill_after_steps(), 0u);
+  setenv("PSCREEP_TEST_KILL_AFTER_STEPS", "12", 1);
+  EXPECT_EQ(test_kill_after_steps(), 12u);
+  setenv("PSCREEP_TEST_KILL_AFTER_STEPS", "12x", 1);
+  EXPECT_THROW(test_kill_after_steps(), InputError);
+  unsetenv("PSCREEP_TEST_KILL_AFTER_STEPS");
 }
 
 // Files read back carry a checksum of their content: one flipped bit is found.
