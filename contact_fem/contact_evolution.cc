@@ -1,5 +1,6 @@
 #include "contact_evolution.h"
 
+#include "step_controller.h"
 #include "surface_profile.h"
 
 #include "../common/hdf5_checksum.h"
@@ -40,12 +41,25 @@ namespace pscreep
       double lowest_point = 0.;     // m = min(sphere + w), m
     };
 
+    /// One attempted backward-Euler step: the dissolved thickness it reached, the evaluation
+    /// there, and what the step controller needs to know about it.
+    struct StepAttempt
+    {
+      double step = 0.;
+      bool hits_time_target = false;  // shortened to end at an output time
+      std::vector<double> w;
+      Evaluation next;
+      unsigned int iterations = 0;
+      StepMeasurement measurement;
+      std::string failure;  // why the fixed point failed, if it did
+    };
+
     class ContactEvolution::Implementation
     {
     public:
       Implementation(const EvolutionParameters &p_, ContactEvolution &owner_)
         : p(p_), owner(owner_), kinetics(p.material.kinetics(p.temperature, p.retardation_fr)),
-          film(kinetics, p.film)
+          film(kinetics, p.film), du_targets(sorted(p.profile_delta_u)), time_targets(sorted(p.profile_times))
       {}
 
       EvolutionResult run();
@@ -56,18 +70,42 @@ namespace pscreep
       const ContactKinetics kinetics;
       const FilmDiffusion film;
       const Eq7RateLaw eq7;  // default coefficients: the raw material of the calibration
+      const std::vector<double> du_targets, time_targets;  // profile outputs, sorted
 
       std::unique_ptr<ElasticGrain> grain;
       std::unique_ptr<SurfaceContact> contact;
       double zone_radius = 0., element_size = 0.;
       std::vector<double> w;  // dissolved thickness of the modelled grain at the nodes, m
       double t = 0., dt = 0., m0 = 0., approach0 = 0.;
-      unsigned int next_time_target = 0, next_du_target = 0;
+      unsigned int next_time_target = 0, next_du_target = 0, consecutive_rejections = 0;
+      StepController controller;
       EvolutionResult result;
+
+      static std::vector<double> sorted(std::vector<double> v)
+      {
+        std::sort(v.begin(), v.end());
+        return v;
+      }
+
+      // The steps of run().
+      Evaluation start_from_initial_contact();
+      Evaluation start_from_checkpoint();
+      void write_due_delta_u_profiles(const Evaluation &current);
+      bool stop_criterion_reached();
+      void write_checkpoint_if_due() const;
+      StepAttempt plan_step(const Evaluation &current);
+      void solve_backward_euler(const Evaluation &current, StepAttempt &attempt) const;
+      void iterate_fixed_point(const Evaluation &current, StepAttempt &attempt) const;
+      void measure_step(const Evaluation &current, StepAttempt &attempt) const;
+      void reject(const StepAttempt &attempt);
+      void accept(Evaluation &current, StepAttempt &attempt);
+      void report_progress() const;
+      void remesh_if_needed(Evaluation &current);
 
       void build_grain(double zone, double h);
       void remesh_for(double a);
       Evaluation evaluate(const std::vector<double> &w, const Evaluation *guess) const;
+      std::vector<double> backward_euler_update(double step, const std::vector<double> &J) const;
       double scale(const Evaluation &e) const  // a^2/R, m
       {
         return e.contact.radius * e.contact.radius / p.geometry.grain_radius;
@@ -208,10 +246,12 @@ namespace pscreep
       const std::string tmp = owner.checkpoint_file + ".tmp";
       {
         HDF5File h5(tmp, HDF5File::Mode::create);
-        h5.write("/state/scalars",
-                 {t, dt, m0, approach0, zone_radius, element_size, double(result.steps), double(result.rejected_steps),
-                  double(result.remeshes), double(next_time_target), double(next_du_target)},
-                 "mixed: t s, dt s, m0 m, approach0 m, zone m, h m, counters");
+        std::vector<double> scalars = {t, dt, m0, approach0, zone_radius, element_size, double(result.steps),
+                                       double(result.rejected_steps), double(result.remeshes),
+                                       double(next_time_target), double(next_du_target)};
+        for (const double x : controller.state()) scalars.push_back(x);
+        h5.write("/state/scalars", scalars,
+                 "mixed: t s, dt s, m0 m, approach0 m, zone m, h m, counters, step controller history");
         h5.write("/state/r", grain->node_radii(), "m");
         h5.write("/state/dissolved", w, "m");
         write_evolution_datasets(h5, const_cast<EvolutionResult &>(result));
@@ -243,7 +283,8 @@ namespace pscreep
     {
       HDF5File h5(file, HDF5File::Mode::read_only);
       const std::vector<double> s = h5.read("/state/scalars");
-      if (s.size() != 11) throw InputError(what + " is not a contact evolution checkpoint");
+      if (s.size() != 11 + StepController::state_size)
+        throw InputError(what + " is not a contact evolution checkpoint of this version");
       for (const double x : s)
         if (!std::isfinite(x)) throw InputError(what + " holds a non-finite time, step or counter");
       if (!(s[0] >= 0. && s[1] > 0. && s[4] > 0. && s[5] > 0.) || s[6] < 0. || s[7] < 0. || s[8] < 0. ||
@@ -253,6 +294,7 @@ namespace pscreep
       build_grain(s[4], s[5]);
       result.steps = s[6], result.rejected_steps = s[7], result.remeshes = s[8];
       next_time_target = s[9], next_du_target = s[10];
+      controller.set_state(std::vector<double>(s.begin() + 11, s.end()));
       w = h5.read("/state/dissolved");
       if (w.size() != grain->node_radii().size() ||
           max_abs_difference(h5.read("/state/r"), grain->node_radii()) > 1e-12 * p.geometry.grain_radius)
@@ -292,142 +334,222 @@ namespace pscreep
       throw ConvergenceError(msg.str());
     }
 
+    // The algorithm: from the initial contact (or a checkpoint), backward-Euler steps of the
+    // dissolved thickness, each accepted or retried by the step controller, until Delta u,
+    // the final time or the step count is reached.
     EvolutionResult ContactEvolution::Implementation::run()
     {
       dealii::Timer timer;
-      const double R = p.geometry.grain_radius, share = p.geometry.dissolution_share(), rho_s = kinetics.solid_density;
-      std::vector<double> du_targets = p.profile_delta_u, time_targets = p.profile_times;
-      std::sort(du_targets.begin(), du_targets.end());
-      std::sort(time_targets.begin(), time_targets.end());
-
-      Evaluation current;
-      if (owner.resume_file.empty())
-        {
-          const ContactState initial = digby_from_force(p.geometry, p.material, p.normal_force);
-          if (initial.radius > 0.5 * R)
-            throw InputError("Evolution/Normal force " + std::to_string(p.normal_force) +
-                             " N gives an initial contact radius > 0.5 R: outside small-strain contact theory");
-          remesh_for(initial.radius);
-          result.remeshes = 0;
-          // The initial flat a0: the sphere truncated at the height of the flat.
-          const double z0 = sphere_cap_height(R, p.geometry.initial_flat_radius);
-          for (std::size_t i = 0; i < w.size(); ++i)
-            w[i] = std::max(0., z0 - sphere_cap_height(R, grain->node_radii()[i]));
-          current = evaluate(w, nullptr);
-          m0 = current.lowest_point;
-          approach0 = p.geometry.approach_factor() * current.contact.approach;
-          record(current, 0., 0);
-        }
-      else
-        {
-          read_checkpoint(owner.resume_file);
-          current = evaluate(w, nullptr);
-        }
-
-      unsigned int consecutive_rejections = 0;
+      Evaluation current = owner.resume_file.empty() ? start_from_initial_contact() : start_from_checkpoint();
       while (true)
         {
-          const double du = result.series.delta_u.back();
-          while (next_du_target < du_targets.size() && du >= du_targets[next_du_target] * R - 1e-15 * R)
-            {
-              snapshot(current);
-              ++next_du_target;
-            }
-          if (du >= p.stop_delta_u * R) { result.stop_reason = "stop Delta u"; break; }
-          if (t >= p.final_time * (1. - 1e-14)) { result.stop_reason = "final time"; break; }
-          if (result.steps >= p.max_steps) { result.stop_reason = "maximum number of steps"; break; }
-          if (result.steps > 0 && result.steps % p.checkpoint_interval == 0 && consecutive_rejections == 0)
-            write_checkpoint();
+          write_due_delta_u_profiles(current);
+          if (stop_criterion_reached()) break;
+          write_checkpoint_if_due();
 
-          // The step: explicit predictor, then fixed-point iterations of backward Euler.
-          const double sc = scale(current);
-          double J_max = 0.;
-          for (const double j : current.J) J_max = std::max(J_max, j);
-          if (!(J_max > 0.)) fail("the contact stopped dissolving (max J <= 0)");
-          if (dt <= 0.)
-            dt = p.initial_time_step > 0. ? p.initial_time_step : 0.5 * p.max_increment * sc * rho_s / (share * J_max);
-          double step = std::min(dt, p.final_time - t);
-          bool hits_time_target = false;
-          if (next_time_target < time_targets.size() && t + step >= time_targets[next_time_target])
+          StepAttempt attempt = plan_step(current);
+          solve_backward_euler(current, attempt);
+          measure_step(current, attempt);
+          if (!StepController::acceptable(attempt.measurement))
             {
-              step = time_targets[next_time_target] - t;
-              hits_time_target = true;
-            }
-
-          std::vector<double> w_new(w.size());
-          for (std::size_t i = 0; i < w.size(); ++i) w_new[i] = w[i] + step * share * current.J[i] / rho_s;
-          Evaluation next;
-          bool converged = false;
-          unsigned int it = 0;
-          std::string failure;
-          try
-            {
-              const Evaluation *guess = &current;
-              for (it = 1; it <= p.max_fixed_point_iterations; ++it)
-                {
-                  next = evaluate(w_new, guess);
-                  guess = &next;
-                  std::vector<double> w_next(w.size());
-                  for (std::size_t i = 0; i < w.size(); ++i) w_next[i] = w[i] + step * share * next.J[i] / rho_s;
-                  const double change = max_abs_difference(w_next, w_new);
-                  w_new.swap(w_next);
-                  if (change <= p.fixed_point_tolerance * sc) { converged = true; break; }
-                }
-              if (!converged) failure = "the elasticity-film coupling (fixed point) did not converge";
-            }
-          catch (const ConvergenceError &e)
-            {
-              failure = e.what();
-            }
-          catch (const InputError &e)
-            {
-              failure = e.what();  // e.g. the contact no longer resolved by the mesh
-            }
-
-          double increment = 0., error = 0.;
-          if (converged)
-            {
-              increment = max_abs_difference(w_new, w);
-              for (std::size_t i = 0; i < w.size(); ++i)
-                error = std::max(error, 0.5 * step * share * std::abs(next.J[i] - current.J[i]) / rho_s);
-            }
-          const double inc_ratio = increment / (p.max_increment * sc), err_ratio = error / (p.error_tolerance * sc);
-          if (!converged || inc_ratio > 1.5 || err_ratio > 1.)
-            {
-              ++result.rejected_steps;
-              if (++consecutive_rejections > 15)
-                fail("15 consecutive time steps rejected (" + (failure.empty() ? std::string("error control") : failure) +
-                     "); reduce 'Time stepping/Maximum increment' or increase 'Mesh/Elements per contact radius'");
-              dt = step * (converged ? std::clamp(0.9 / std::max(inc_ratio, std::sqrt(err_ratio)), 0.2, 0.5) : 0.25);
+              reject(attempt);
               continue;
             }
-          consecutive_rejections = 0;
-          ++result.steps;
-          t += step;
-          w = w_new;
-          // A fresh evaluation at the accepted state (no guesses): the continuation depends on
-          // (w, t, dt) only, so that --resume reproduces an uninterrupted run exactly.
-          current = evaluate(w, nullptr);
-          record(current, step, it);
-          if (hits_time_target)
-            {
-              snapshot(current);
-              ++next_time_target;
-            }
-          const double grow = 0.9 / std::max({inc_ratio, std::sqrt(err_ratio), 0.45});
-          dt = (hits_time_target ? std::max(dt, step) : step) * std::min(grow, 2.);
-          if (owner.progress)
-            owner.progress->update(t, result.series.delta_u.back() / R,
-                                   std::min(1., result.series.delta_u.back() / (p.stop_delta_u * R)));
-          if (current.contact.radius > p.remesh_fraction * zone_radius)
-            {
-              remesh_for(current.contact.radius);
-              current = evaluate(w, nullptr);
-            }
+          accept(current, attempt);
+          report_progress();
+          remesh_if_needed(current);
         }
       write_checkpoint();
       result.wall_seconds = timer.wall_time();
       return result;
+    }
+
+    Evaluation ContactEvolution::Implementation::start_from_initial_contact()
+    {
+      const double R = p.geometry.grain_radius;
+      const ContactState initial = digby_from_force(p.geometry, p.material, p.normal_force);
+      if (initial.radius > 0.5 * R)
+        throw InputError("Evolution/Normal force " + std::to_string(p.normal_force) +
+                         " N gives an initial contact radius > 0.5 R: outside small-strain contact theory");
+      remesh_for(initial.radius);
+      result.remeshes = 0;
+      // The initial flat a0: the sphere truncated at the height of the flat.
+      const double z0 = sphere_cap_height(R, p.geometry.initial_flat_radius);
+      for (std::size_t i = 0; i < w.size(); ++i) w[i] = std::max(0., z0 - sphere_cap_height(R, grain->node_radii()[i]));
+      const Evaluation e = evaluate(w, nullptr);
+      m0 = e.lowest_point;
+      approach0 = p.geometry.approach_factor() * e.contact.approach;
+      record(e, 0., 0);
+      return e;
+    }
+
+    Evaluation ContactEvolution::Implementation::start_from_checkpoint()
+    {
+      read_checkpoint(owner.resume_file);
+      return evaluate(w, nullptr);
+    }
+
+    void ContactEvolution::Implementation::write_due_delta_u_profiles(const Evaluation &current)
+    {
+      const double du = result.series.delta_u.back(), R = p.geometry.grain_radius;
+      while (next_du_target < du_targets.size() && du >= du_targets[next_du_target] * R - 1e-15 * R)
+        {
+          snapshot(current);
+          ++next_du_target;
+        }
+    }
+
+    bool ContactEvolution::Implementation::stop_criterion_reached()
+    {
+      if (result.series.delta_u.back() >= p.stop_delta_u * p.geometry.grain_radius)
+        result.stop_reason = "stop Delta u";
+      else if (t >= p.final_time * (1. - 1e-14))
+        result.stop_reason = "final time";
+      else if (result.steps >= p.max_steps)
+        result.stop_reason = "maximum number of steps";
+      return !result.stop_reason.empty();
+    }
+
+    void ContactEvolution::Implementation::write_checkpoint_if_due() const
+    {
+      if (result.steps > 0 && result.steps % p.checkpoint_interval == 0 && consecutive_rejections == 0)
+        write_checkpoint();
+    }
+
+    // The step size: the controller's dt (the first one from the increment bound with the
+    // explicit rate), shortened to end at the final time or at the next output time.
+    StepAttempt ContactEvolution::Implementation::plan_step(const Evaluation &current)
+    {
+      const double J_max = *std::max_element(current.J.begin(), current.J.end());
+      if (!(J_max > 0.)) fail("the contact stopped dissolving (max J <= 0)");
+      if (dt <= 0.)
+        dt = p.initial_time_step > 0.
+               ? p.initial_time_step
+               : 0.5 * p.max_increment * scale(current) * kinetics.solid_density / (p.geometry.dissolution_share() * J_max);
+      StepAttempt attempt;
+      attempt.step = std::min(dt, p.final_time - t);
+      if (next_time_target < time_targets.size() && t + attempt.step >= time_targets[next_time_target])
+        {
+          attempt.step = time_targets[next_time_target] - t;
+          attempt.hits_time_target = true;
+        }
+      return attempt;
+    }
+
+    std::vector<double> ContactEvolution::Implementation::backward_euler_update(double step,
+                                                                               const std::vector<double> &J) const
+    {
+      const double f = step * p.geometry.dissolution_share() / kinetics.solid_density;
+      std::vector<double> w_new(w.size());
+      for (std::size_t i = 0; i < w.size(); ++i) w_new[i] = w[i] + f * J[i];
+      return w_new;
+    }
+
+    // Explicit predictor, then the fixed point of backward Euler; a solver failure (or the
+    // contact leaving the mesh) makes the attempt unconverged, to be retried smaller.
+    void ContactEvolution::Implementation::solve_backward_euler(const Evaluation &current, StepAttempt &attempt) const
+    {
+      attempt.w = backward_euler_update(attempt.step, current.J);
+      try
+        {
+          iterate_fixed_point(current, attempt);
+        }
+      catch (const ConvergenceError &e)
+        {
+          attempt.failure = e.what();
+        }
+      catch (const InputError &e)
+        {
+          attempt.failure = e.what();  // e.g. the contact no longer resolved by the mesh
+        }
+    }
+
+    // w <- w^n + dt s J(w) / rho_s until the change is below the tolerance. The contraction
+    // factor is the geometric mean of the ratios of successive changes; the iteration stops
+    // early when the changes have grown three times in a row (it diverges: the step is too long).
+    void ContactEvolution::Implementation::iterate_fixed_point(const Evaluation &current, StepAttempt &a) const
+    {
+      StepMeasurement &m = a.measurement;
+      const double tolerance = p.fixed_point_tolerance * scale(current);
+      const Evaluation *guess = &current;
+      std::vector<double> changes;
+      for (a.iterations = 1; a.iterations <= p.max_fixed_point_iterations; ++a.iterations)
+        {
+          a.next = evaluate(a.w, guess);
+          guess = &a.next;
+          std::vector<double> w_next = backward_euler_update(a.step, a.next.J);
+          changes.push_back(max_abs_difference(w_next, a.w));
+          a.w.swap(w_next);
+          if (changes.size() > 1 && changes.front() > 0.)
+            m.contraction = std::pow(changes.back() / changes.front(), 1. / (changes.size() - 1));
+          if (changes.back() <= tolerance)
+            {
+              m.converged = true;
+              return;
+            }
+          const std::size_t n = changes.size();
+          if (n >= 4 && changes[n - 1] > changes[n - 2] && changes[n - 2] > changes[n - 3] && changes[n - 3] > changes[n - 4])
+            {
+              m.diverging = true;
+              break;
+            }
+        }
+      a.failure = m.diverging ? "the elasticity-film coupling (fixed point) diverged"
+                              : "the elasticity-film coupling (fixed point) did not converge";
+    }
+
+    // The increment and the local error of backward Euler, dt/2 |J^{n+1} - J^n| s / rho_s,
+    // as ratios to their bounds.
+    void ContactEvolution::Implementation::measure_step(const Evaluation &current, StepAttempt &a) const
+    {
+      StepMeasurement &m = a.measurement;
+      if (!m.converged) return;
+      const double sc = scale(current), f = 0.5 * a.step * p.geometry.dissolution_share() / kinetics.solid_density;
+      double error = 0.;
+      for (std::size_t i = 0; i < w.size(); ++i) error = std::max(error, f * std::abs(a.next.J[i] - current.J[i]));
+      m.increment_ratio = max_abs_difference(a.w, w) / (p.max_increment * sc);
+      m.error_ratio = error / (p.error_tolerance * sc);
+    }
+
+    void ContactEvolution::Implementation::reject(const StepAttempt &a)
+    {
+      ++result.rejected_steps;
+      if (++consecutive_rejections > 15)
+        fail("15 consecutive time steps rejected (" + (a.failure.empty() ? std::string("error control") : a.failure) +
+             "); reduce 'Time stepping/Maximum increment' or increase 'Mesh/Elements per contact radius'");
+      dt = controller.after_reject(a.step, a.measurement);
+    }
+
+    void ContactEvolution::Implementation::accept(Evaluation &current, StepAttempt &a)
+    {
+      consecutive_rejections = 0;
+      ++result.steps;
+      t += a.step;
+      w.swap(a.w);
+      // A fresh evaluation at the accepted state (no guesses): the continuation depends on
+      // (w, t, dt, controller history) only, so that --resume reproduces an uninterrupted run exactly.
+      current = evaluate(w, nullptr);
+      record(current, a.step, a.iterations);
+      if (a.hits_time_target)
+        {
+          snapshot(current);
+          ++next_time_target;
+        }
+      dt = controller.after_accept(a.step, a.hits_time_target ? std::max(dt, a.step) : a.step, a.measurement);
+    }
+
+    void ContactEvolution::Implementation::report_progress() const
+    {
+      if (!owner.progress) return;
+      const double du = result.series.delta_u.back() / p.geometry.grain_radius;
+      owner.progress->update(t, du, std::min(1., du / p.stop_delta_u));
+    }
+
+    void ContactEvolution::Implementation::remesh_if_needed(Evaluation &current)
+    {
+      if (current.contact.radius <= p.remesh_fraction * zone_radius) return;
+      remesh_for(current.contact.radius);
+      current = evaluate(w, nullptr);
     }
 
     void write_evolution_datasets(HDF5File &h5, EvolutionResult &r)

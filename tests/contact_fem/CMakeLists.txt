@@ -16,3 +16,5 @@ pscreep_add_test(NAME test_contact_evolution SOURCES test_contact_evolution.cc
                  LIBS pscreep_contact_fem LABELS validation TIMEOUT 600)
 pscreep_add_test(NAME bench_contact_evolution SOURCES bench_contact_evolution.cc
                  LIBS pscreep_contact_fem LABELS bench TIMEOUT 1800)
+pscreep_add_test(NAME test_contact_evolution_convergence SOURCES test_contact_evolution_convergence.cc
+                 LIBS pscreep_contact_fem LABELS heavy TIMEOUT 3600)
