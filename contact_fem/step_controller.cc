@@ -37,14 +37,19 @@ namespace pscreep
 
     double StepController::after_accept(double step, double growth_base, const StepMeasurement &m)
     {
-      const double r = std::max(m.error_ratio, tiny_ratio);
+      remember_stiffness(step, m);
+      // A step shortened to hit an output time is measured as if it had been the planned one.
+      const double s = growth_base / step;
+      StepMeasurement planned = m;
+      planned.increment_ratio *= s;
+      planned.error_ratio *= s * s;
+      const double r = std::max(planned.error_ratio, tiny_ratio);
       const double r_previous = previous_error_ratio > 0. ? previous_error_ratio : r;
       const double f_error = std::pow(safety / r, k_integral) * std::pow(r_previous / r, k_proportional);
-      const double largest = growth_base * (rejected_last ? 1. : max_growth);
+      const double f = std::min({linear_bounds_factor(growth_base, planned), f_error, rejected_last ? 1. : max_growth});
       previous_error_ratio = r;
       rejected_last = false;
-      remember_stiffness(step, m);
-      return std::min(step * std::min(linear_bounds_factor(step, m), f_error), largest);
+      return growth_base * f;
     }
 
     double StepController::after_reject(double step, const StepMeasurement &m)

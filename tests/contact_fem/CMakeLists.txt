@@ -12,6 +12,8 @@ pscreep_add_test(NAME test_contact_cli SOURCES test_contact_cli.cc LIBS pscreep_
 add_dependencies(test_contact_cli pscreep)
 pscreep_add_test(NAME test_film_diffusion SOURCES test_film_diffusion.cc
                  LIBS pscreep_contact_fem GSL::gsl LABELS validation TIMEOUT 300)
+pscreep_add_test(NAME test_step_controller SOURCES test_step_controller.cc
+                 LIBS pscreep_contact_fem LABELS unit TIMEOUT 60)
 pscreep_add_test(NAME test_contact_evolution SOURCES test_contact_evolution.cc
                  LIBS pscreep_contact_fem LABELS validation TIMEOUT 600)
 pscreep_add_test(NAME bench_contact_evolution SOURCES bench_contact_evolution.cc

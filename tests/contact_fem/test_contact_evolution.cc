@@ -1,6 +1,7 @@
 // Part 2 evolution (fast variants): a short run from a Hertz contact; tightening the time
 // step and the mesh changes Delta u at the end by < 1%; --resume from a checkpoint gives the
-// same result as an uninterrupted run; bad input is refused.
+// same result as an uninterrupted run, bitwise, with rejected steps before the checkpoint; bad
+// input is refused.
 #include "../../contact_fem/contact_evolution.h"
 #include "../../common/input_error.h"
 
@@ -86,7 +87,9 @@ TEST(ContactEvolution, ResumeGivesTheUninterruptedResult)
 {
   EvolutionParameters p = short_run(1.);
   p.checkpoint_interval = 5;
-  const EvolutionResult full = run_contact_evolution(p);
+  p.initial_time_step = 20.;  // too long: rejected steps fill the step controller's history
+  EvolutionResult full = run_contact_evolution(p);
+  EXPECT_GT(full.rejected_steps, 0u);
 
   std::filesystem::remove("evolution_checkpoint.h5");
   EvolutionParameters first = p;
@@ -98,14 +101,16 @@ TEST(ContactEvolution, ResumeGivesTheUninterruptedResult)
 
   ContactEvolution resumed(p);
   resumed.resume_from("evolution_checkpoint.h5");
-  const EvolutionResult rest = resumed.run();
+  EvolutionResult rest = resumed.run();
   print("uninterrupted", full);
   print("resumed", rest);
   ASSERT_EQ(rest.series.size(), full.series.size());
   EXPECT_EQ(rest.steps, full.steps);
-  EXPECT_DOUBLE_EQ(rest.series.time.back(), full.series.time.back());
-  EXPECT_DOUBLE_EQ(rest.series.delta_u.back(), full.series.delta_u.back());
-  EXPECT_DOUBLE_EQ(rest.series.contact_radius.back(), full.series.contact_radius.back());
+  EXPECT_EQ(rest.rejected_steps, full.rejected_steps);
+  // Bitwise: every series, every value (time steps included).
+  const auto full_columns = full.series.columns(), rest_columns = rest.series.columns();
+  for (std::size_t k = 0; k < full_columns.size(); ++k)
+    EXPECT_EQ(*rest_columns[k].second, *full_columns[k].second) << full_columns[k].first;
   EXPECT_EQ(rest.profiles.size(), full.profiles.size());
 }
 

@@ -34,40 +34,43 @@ namespace
     std::printf("\n");
   }
 
-  /// Runs the three settings (default first, finest last) and checks the study's criteria.
-  void study(const char *what, const std::vector<std::pair<const char *, EvolutionParameters>> &settings)
+  /// Checks the study's criteria on three runs (default first, finest last).
+  void check(const char *what, const std::vector<const StudyRun *> &runs)
   {
-    std::vector<StudyRun> runs;
-    for (const auto &[label, p] : settings)
-      {
-        runs.push_back(run(p));
-        print(std::string(what) + ", " + label, runs.back());
-        ASSERT_EQ(runs.back().result.stop_reason, "stop Delta u");
-        for (const double t : runs.back().level_times) ASSERT_GT(t, 0.);
-      }
-    for (const StudyRun &r : runs) print_changes(what, r, runs.back());
-    EXPECT_LT(max_relative_change(runs[runs.size() - 2], runs.back()), 0.01) << what << ": two finest settings";
-    EXPECT_LT(max_relative_change(runs.front(), runs.back()), 0.02) << what << ": default against the finest";
+    for (const StudyRun *r : runs) print_changes(what, *r, *runs.back());
+    EXPECT_LT(max_relative_change(*runs[1], *runs[2]), 0.01) << what << ": two finest settings";
+    EXPECT_LT(max_relative_change(*runs[0], *runs[2]), 0.02) << what << ": default against the finest";
   }
 
-  void time_step_and_mesh_study(const char *label, const EvolutionParameters &p)
+  StudyRun run_setting(const std::string &label, const EvolutionParameters &p)
   {
-    std::vector<std::pair<const char *, EvolutionParameters>> time_steps = {{"default", p}}, meshes = {{"default", p}};
+    StudyRun r = run(p);
+    print(label, r);
+    std::fflush(stdout);
+    EXPECT_EQ(r.result.stop_reason, "stop Delta u") << label;
+    for (const double t : r.level_times) EXPECT_GT(t, 0.) << label;
+    return r;
+  }
+
+  void time_step_and_mesh_study(const std::string &label, const EvolutionParameters &p)
+  {
+    const StudyRun base = run_setting(label + ", default", p);
+    std::vector<StudyRun> time_steps, meshes;
     for (const double f : {2., 4.})
       {
         EvolutionParameters q = p;
         q.max_increment /= f;
         q.error_tolerance /= f;
-        time_steps.emplace_back(f == 2. ? "tolerances / 2" : "tolerances / 4", q);
+        time_steps.push_back(run_setting(label + (f == 2. ? ", tolerances / 2" : ", tolerances / 4"), q));
       }
     for (const double f : {1.5, 2.})
       {
         EvolutionParameters q = p;
         q.mesh.elements_per_contact_radius *= f;
-        meshes.emplace_back(f == 1.5 ? "elements x 1.5" : "elements x 2", q);
+        meshes.push_back(run_setting(label + (f == 1.5 ? ", elements x 1.5" : ", elements x 2"), q));
       }
-    study((std::string(label) + ", time step").c_str(), time_steps);
-    study((std::string(label) + ", mesh").c_str(), meshes);
+    check((label + ", time step").c_str(), {&base, &time_steps[0], &time_steps[1]});
+    check((label + ", mesh").c_str(), {&base, &meshes[0], &meshes[1]});
   }
 }  // namespace
 
