@@ -1,5 +1,6 @@
 // `pscreep contact` end to end: the examples run and write the output contract; bad input
-// gives one clear error line and a non-zero exit status before anything is written.
+// gives one clear error line and a non-zero exit status before anything is written; a run
+// killed with SIGKILL resumes to the uninterrupted answer, bitwise.
 #include "../../common/digby.h"
 #include "../../common/hdf5_file.h"
 #include "../../common/material.h"
@@ -10,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -89,4 +91,36 @@ TEST(ContactCli, EvolutionExampleAndResume)
   for (std::size_t i = 0; i < ratio.size(); ++i) EXPECT_NEAR(ratio[i], fem[i] / eq7[i], 1e-12 * ratio[i]);
   EXPECT_TRUE(h5.exists("/profiles/1/sigma_n") && h5.exists("/profiles/1/c") && h5.exists("/profiles/1/J"));
   EXPECT_TRUE(fs::exists("cli_contact_evo/evolution_profile_1.vtu"));
+}
+
+// An evolution killed with SIGKILL after its first checkpoint and continued with --resume
+// gives every time series of an uninterrupted run, bitwise (the checkpoint holds the state and
+// the step controller's history; it is written to a temporary file and renamed, so a kill
+// never leaves a partial one).
+TEST(ContactCli, KilledEvolutionResumesToTheSameAnswer)
+{
+  const std::string run = "contact " + example("contact_evolution_873K_slow.prm") +
+                          " --set \"Time stepping/Stop Delta u=0.004\" --set \"Time stepping/Checkpoint interval=5\""
+                          " --set \"Output/Write VTU=false\" --output ";
+  fs::remove_all("cli_contact_full");
+  fs::remove_all("cli_contact_killed");
+  ASSERT_EQ(run_pscreep(run + "cli_contact_full").status, 0);
+  const std::string kill_after_first_checkpoint =
+    "(" + std::string(PSCREEP_BINARY) + " " + run + "cli_contact_killed > contact_killed.log 2>&1 & pid=$!; "
+    "while [ ! -f cli_contact_killed/checkpoint.h5 ] && kill -0 $pid 2>/dev/null; do sleep 0.01; done; "
+    "kill -9 $pid; wait $pid)";
+  EXPECT_NE(std::system(kill_after_first_checkpoint.c_str()), 0);
+  ASSERT_TRUE(fs::exists("cli_contact_killed/checkpoint.h5"));
+  ASSERT_FALSE(fs::exists("cli_contact_killed/summary.json")) << "the run ended before it was killed";
+  const Result r = run_pscreep("contact --resume cli_contact_killed");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const pscreep::HDF5File a("cli_contact_full/results.h5", pscreep::HDF5File::Mode::read_only);
+  const pscreep::HDF5File b("cli_contact_killed/results.h5", pscreep::HDF5File::Mode::read_only);
+  for (const char *name : {"time", "time_step", "delta_u", "convergence", "contact_radius", "fem_rate",
+                           "fixed_point_iterations"})
+    EXPECT_EQ(a.read(std::string("/time_series/") + name), b.read(std::string("/time_series/") + name)) << name;
+  const auto s1 = nlohmann::json::parse(std::ifstream("cli_contact_full/summary.json"));
+  const auto s2 = nlohmann::json::parse(std::ifstream("cli_contact_killed/summary.json"));
+  EXPECT_EQ(s1["steps"], s2["steps"]);
+  EXPECT_EQ(s1["rejected_steps"], s2["rejected_steps"]);
 }
