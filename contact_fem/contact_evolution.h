@@ -8,8 +8,9 @@
 //   4. w^{n+1} = w^n + dt * share * J(w^{n+1}) / rho_s (share 1/2 between two grains, 1 on a wall).
 // Delta u (dissolved) = approach_factor * (m - m(0)): the reduction of the unloaded centre
 // distance h0 (docs/physics.md); flat radius a0 = sqrt(2 R m - m^2) (cap geometry). The time
-// step is adaptive: the largest local increment is bounded by a fraction of a^2/R, and the
-// local error of backward Euler (dt/2 times the change of the rate over the step) by a tolerance.
+// step is adaptive (StepController): the largest local increment is bounded by a fraction of
+// a^2/R, the local error of backward Euler (dt/2 times the change of the rate over the step) by
+// a tolerance, and the contraction factor of the fixed point by 0.4.
 #pragma once
 
 #include "contact_setup.h"
