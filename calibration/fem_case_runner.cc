@@ -16,12 +16,12 @@ namespace pscreep
     // The entries each case sets from the matrix: a value other than the default in the file
     // would be silently ignored, so it is an error that points to the Calibration section.
     const std::vector<std::array<std::string, 3>> case_entries = {
-      {"Contact geometry", "Grain radius", "Calibration/Grain radii"},
-      {"Contact geometry", "Contact family", "Calibration/Contact families"},
-      {"Contact geometry", "Initial flat radius", "Calibration/Initial flat radii"},
-      {"Evolution", "Normal force", "Calibration/Forces"},
-      {"Evolution", "Temperature", "Calibration/Temperatures"},
-      {"Evolution", "Film retardation f_r", "Calibration/Film retardations"}};
+      {{"Contact geometry", "Grain radius", "Calibration/Grain radii"}},
+      {{"Contact geometry", "Contact family", "Calibration/Contact families"}},
+      {{"Contact geometry", "Initial flat radius", "Calibration/Initial flat radii"}},
+      {{"Evolution", "Normal force", "Calibration/Forces"}},
+      {{"Evolution", "Temperature", "Calibration/Temperatures"}},
+      {{"Evolution", "Film retardation f_r", "Calibration/Film retardations"}}};
 
     std::string describe(const EvolutionParameters &p)
     {

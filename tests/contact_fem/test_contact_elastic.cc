@@ -83,8 +83,14 @@ TEST(ContactElastic, DigbyFlat)
               EXPECT_LT(std::abs(e.pressure_integral), 0.01);
               // The grain's centre approach carries the finite-sphere term (as for Hertz):
               // 2.3% at a/R = 0.075, 10% at 0.2 (docs/contact_fem.md).
-              if (body > 1.) EXPECT_LT(std::abs(e.force_at_approach), 0.02);
-              else if (ratio * a0R <= 0.1) EXPECT_LT(std::abs(e.force_at_approach), 0.05);
+              if (body > 1.)
+                {
+                  EXPECT_LT(std::abs(e.force_at_approach), 0.02);
+                }
+              else if (ratio * a0R <= 0.1)
+                {
+                  EXPECT_LT(std::abs(e.force_at_approach), 0.05);
+                }
             }
         }
 }

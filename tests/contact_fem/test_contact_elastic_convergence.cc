@@ -27,7 +27,10 @@ TEST(ContactElasticConvergence, MeshConvergenceTowardHertz)
           // The stress error decreases with refinement (the approach error too, down to the
           // finite-sphere floor of the grain).
           EXPECT_LT(e.stress, previous_sigma * 1.05);
-          if (body > 1.) EXPECT_LT(std::abs(e.force_at_approach), std::max(previous_N * 1.05, 2e-3));
+          if (body > 1.)
+            {
+              EXPECT_LT(std::abs(e.force_at_approach), std::max(previous_N * 1.05, 2e-3));
+            }
           previous_sigma = e.stress;
           previous_N = std::abs(e.force_at_approach);
         }
@@ -46,8 +49,14 @@ TEST(ContactElasticConvergence, FiniteSphereDifference)
       const ElasticLoadResult r = c.solve_force(force_for_radius(g, q, aR * g.grain_radius));
       const Errors e = errors(r);
       print("grain vs Hertz", aR, r, e);
-      if (aR <= 0.1) EXPECT_LT(std::abs(e.radius), 0.01);
-      if (aR <= 0.05) EXPECT_LT(std::abs(e.force_at_approach), 0.02);
+      if (aR <= 0.1)
+        {
+          EXPECT_LT(std::abs(e.radius), 0.01);
+        }
+      if (aR <= 0.05)
+        {
+          EXPECT_LT(std::abs(e.force_at_approach), 0.02);
+        }
       // Hertz is the a/R -> 0 limit: the difference grows monotonically with a/R.
       EXPECT_GT(e.force_at_approach, previous - 2e-3);
       previous = e.force_at_approach;
