@@ -43,25 +43,24 @@ namespace pscreep
 
     LeastSquaresProblem problem;
     problem.n_residuals = n;
-    problem.residuals = [&](const std::vector<double> &x, std::vector<double> &f) {
+    // The model at every sample: ln rate and its derivatives, handed to `use(i, ln_rate, d)`.
+    auto for_each_sample = [&](const std::vector<double> &x, auto use) {
       const double q = p == 3 ? std::exp(x[2]) : 1.;
       double d[3];
       for (std::size_t i = 0; i < n; ++i)
         {
           double ln_rate;
           model(samples[i], x[0], x[1], q, ln_rate, d);
-          f[i] = ln_rate - std::log(samples[i].rate);
+          use(i, ln_rate, d);
         }
     };
+    problem.residuals = [&](const std::vector<double> &x, std::vector<double> &f) {
+      for_each_sample(x, [&](std::size_t i, double ln_rate, const double *) { f[i] = ln_rate - std::log(samples[i].rate); });
+    };
     problem.jacobian = [&](const std::vector<double> &x, std::vector<double> &J) {
-      const double q = p == 3 ? std::exp(x[2]) : 1.;
-      double d[3];
-      for (std::size_t i = 0; i < n; ++i)
-        {
-          double ln_rate;
-          model(samples[i], x[0], x[1], q, ln_rate, d);
-          for (std::size_t j = 0; j < p; ++j) J[i * p + j] = d[j];
-        }
+      for_each_sample(x, [&](std::size_t i, double, const double *d) {
+        for (std::size_t j = 0; j < p; ++j) J[i * p + j] = d[j];
+      });
     };
     const LeastSquaresResult solution =
       solve_least_squares(problem, eq7_fit_start(settings), settings.max_iterations,
