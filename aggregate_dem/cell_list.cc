@@ -1,5 +1,7 @@
 #include "cell_list.h"
 
+#include "parallel.h"
+
 #include <algorithm>
 
 namespace pscreep
@@ -29,30 +31,43 @@ namespace pscreep
     return std::clamp(static_cast<int>(x / cell_), 0, m_ - 1);
   }
 
+  void CellList::partners(unsigned int i, std::vector<unsigned int> &partners) const
+  {
+    partners.clear();
+    const auto &x = pack_.position[i];
+    const int cx = cell_of(x[0]), cy = cell_of(x[1]), cz = cell_of(x[2]);
+    for (int a = std::max(0, cx - 1); a <= std::min(m_ - 1, cx + 1); ++a)
+      for (int b = std::max(0, cy - 1); b <= std::min(m_ - 1, cy + 1); ++b)
+        for (int c = std::max(0, cz - 1); c <= std::min(m_ - 1, cz + 1); ++c)
+          {
+            const int k = (a * m_ + b) * m_ + c;
+            for (unsigned int s = cell_start_[k]; s < cell_start_[k + 1]; ++s)
+              {
+                const unsigned int j = sphere_in_cell_[s];
+                if (j <= i) continue;
+                const double cutoff = pack_.radius[i] + pack_.radius[j] + skin_;
+                if ((pack_.position[j] - x).squaredNorm() < cutoff * cutoff) partners.push_back(j);
+              }
+          }
+    std::sort(partners.begin(), partners.end());
+  }
+
   std::vector<std::pair<unsigned int, unsigned int>> CellList::close_pairs() const
   {
-    std::vector<std::pair<unsigned int, unsigned int>> pairs;
+    // Each chunk of spheres lists its pairs (i ascending, then j), in parallel; the chunks are
+    // joined in order, so the list is sorted by (i, j) for any number of threads.
     const std::size_t n = pack_.size();
-    for (std::size_t i = 0; i < n; ++i)
-      {
-        const auto &x = pack_.position[i];
-        const int cx = cell_of(x[0]), cy = cell_of(x[1]), cz = cell_of(x[2]);
-        for (int a = std::max(0, cx - 1); a <= std::min(m_ - 1, cx + 1); ++a)
-          for (int b = std::max(0, cy - 1); b <= std::min(m_ - 1, cy + 1); ++b)
-            for (int c = std::max(0, cz - 1); c <= std::min(m_ - 1, cz + 1); ++c)
-              {
-                const int k = (a * m_ + b) * m_ + c;
-                for (unsigned int s = cell_start_[k]; s < cell_start_[k + 1]; ++s)
-                  {
-                    const unsigned int j = sphere_in_cell_[s];
-                    if (j <= i) continue;
-                    const double cutoff = pack_.radius[i] + pack_.radius[j] + skin_;
-                    if ((pack_.position[j] - x).squaredNorm() < cutoff * cutoff)
-                      pairs.emplace_back(i, j);
-                  }
-              }
-      }
-    std::sort(pairs.begin(), pairs.end());
+    std::vector<std::vector<std::pair<unsigned int, unsigned int>>> chunk(chunk_count(n, sphere_grain));
+    parallel_chunks(n, sphere_grain, [&](std::size_t c, std::size_t begin, std::size_t end) {
+      std::vector<unsigned int> j;
+      for (std::size_t i = begin; i < end; ++i)
+        {
+          partners(i, j);
+          for (unsigned int p : j) chunk[c].emplace_back(i, p);
+        }
+    });
+    std::vector<std::pair<unsigned int, unsigned int>> pairs;
+    for (const auto &c : chunk) pairs.insert(pairs.end(), c.begin(), c.end());
     return pairs;
   }
 }  // namespace pscreep

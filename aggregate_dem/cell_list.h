@@ -17,6 +17,8 @@ namespace pscreep
     /// Every pair (i < j) with |x_i - x_j| < r_i + r_j + skin, sorted by (i, j): a
     /// deterministic order for bitwise reproducible assembly.
     std::vector<std::pair<unsigned int, unsigned int>> close_pairs() const;
+    /// The partners j > i of sphere i among the close pairs, ascending, into `j` (thread-safe).
+    void partners(unsigned int i, std::vector<unsigned int> &j) const;
 
   private:
     const SpherePack &pack_;

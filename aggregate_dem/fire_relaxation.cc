@@ -10,24 +10,36 @@ namespace pscreep
   namespace
   {
 
+    /// The largest |g_i|: the root of the largest square, the same number as the largest root.
     double max_sphere_force(const Eigen::VectorXd &g, unsigned int n)
     {
-      double m = 0.;
-      for (unsigned int i = 0; i < n; ++i) m = std::max(m, g.segment<3>(3 * i).norm());
-      return m;
+      return std::sqrt(parallel_max(n, sphere_grain, [&](std::size_t i) { return g.segment<3>(3 * i).squaredNorm(); }));
+    }
+
+    /// terms[i] = term(i) for i < n, in parallel (the sums over them are then taken in order).
+    template <typename Term>
+    void form_terms(std::size_t n, std::size_t grain, std::vector<double> &terms, const Term &term)
+    {
+      terms.resize(n);
+      parallel_for(n, grain, [&](std::size_t b, std::size_t e) {
+        for (std::size_t i = b; i < e; ++i) terms[i] = term(i);
+      });
     }
 
     /// Masses: the contact stiffness of each sphere, floored (spheres without contacts) by
     /// `k_floor`; for the box log-strain the stiffness of the affine mode, sum of k d^2, plus
     /// the curvature 9 p_c L^3 of the p_c L^3 term.
     void update_masses(const PackEnergy &energy, const SpherePack &pack, bool stress, double p_c, double k_floor,
-                       double r_mean, std::vector<double> &mass, double &box_mass)
+                       double r_mean, std::vector<double> &mass, double &box_mass, std::vector<double> &terms)
     {
-      for (double &m : mass) m = std::max(m, k_floor);
+      parallel_for(mass.size(), sphere_grain, [&](std::size_t b, std::size_t e) {
+        for (std::size_t i = b; i < e; ++i) mass[i] = std::max(mass[i], k_floor);
+      });
       if (!stress) return;
-      double affine = 0.;
       const auto &e = energy.evaluations();
-      for (std::size_t k = 0; k < e.size(); ++k) affine += e[k].stiffness * e[k].distance * e[k].distance;
+      form_terms(e.size(), contact_grain, terms,
+                 [&](std::size_t k) { return e[k].stiffness * e[k].distance * e[k].distance; });
+      const double affine = ordered_sum(0., terms);
       box_mass = std::max(affine + 9. * p_c * std::pow(pack.box_side, 3),
                           k_floor * pack.size() * r_mean * r_mean);
     }
@@ -52,13 +64,9 @@ namespace pscreep
         energy_.update(pack_, memory_);
         energy_.evaluate(pack_, false);
         energy_.gradient(pack_, stress_, p_c_, g_);
-        double f_box = 0.;
-        if (stress_)
-          {
-            for (unsigned int i = 0; i < n_; ++i) f_box -= pack_.position[i].dot(g_.segment<3>(3 * i));
-            f_box -= pack_.box_side * g_[3 * n_];
-          }
-        return f_box;
+        if (!stress_) return 0.;
+        form_terms(n_, sphere_grain, terms_, [&](std::size_t i) { return -pack_.position[i].dot(g_.segment<3>(3 * i)); });
+        return ordered_sum(0., terms_) - pack_.box_side * g_[3 * n_];
       }
 
       void report_forces(FireReport &report) const
@@ -72,18 +80,17 @@ namespace pscreep
       void update_masses()
       {
         energy_.sphere_stiffness(mass_);
-        for (double k : mass_) k_floor_ = std::max(k_floor_, s_.mass_floor * k);
+        k_floor_ = std::max(k_floor_, parallel_max(n_, sphere_grain, [&](std::size_t i) { return s_.mass_floor * mass_[i]; }));
         if (k_floor_ == 0.)  // no contact yet: a contact of radius r_mean / 1000 sets the scale
           k_floor_ = energy_.candidates().empty() ? 1. : 1e-3 * energy_.candidates().front().E_star * r_mean_;
-        pscreep::update_masses(energy_, pack_, stress_, p_c_, k_floor_, r_mean_, mass_, box_mass_);
+        pscreep::update_masses(energy_, pack_, stress_, p_c_, k_floor_, r_mean_, mass_, box_mass_, terms_);
       }
 
       /// Power of the forces on the current velocities: uphill means overshoot.
-      double power(double f_box) const
+      double power(double f_box)
       {
-        double power = stress_ ? f_box * v_box_ : 0.;
-        for (unsigned int i = 0; i < n_; ++i) power -= g_.segment<3>(3 * i).dot(v_[i]);
-        return power;
+        form_terms(n_, sphere_grain, terms_, [&](std::size_t i) { return -g_.segment<3>(3 * i).dot(v_[i]); });
+        return ordered_sum(stress_ ? f_box * v_box_ : 0., terms_);
       }
 
       /// Downhill long enough: longer steps, less mixing. Uphill (FIRE 2.0): step half back,
@@ -103,7 +110,9 @@ namespace pscreep
         if (it > s_.delay) dt_ = std::max(dt_ * s_.dt_shrink, s_.dt_min);
         alpha_ = s_.alpha_start;
         const double back = -0.5 * dt_ * v_box_;
-        for (unsigned int i = 0; i < n_; ++i) pack_.position[i] = pack_.position[i] * (1. + back) - 0.5 * dt_ * v_[i];
+        parallel_for(n_, sphere_grain, [&](std::size_t b, std::size_t e) {
+          for (std::size_t i = b; i < e; ++i) pack_.position[i] = pack_.position[i] * (1. + back) - 0.5 * dt_ * v_[i];
+        });
         pack_.box_side *= 1. + back;
         std::fill(v_.begin(), v_.end(), Eigen::Vector3d::Zero());
         v_box_ = 0.;
@@ -113,13 +122,17 @@ namespace pscreep
       /// towards the force direction.
       void accelerate(double power, double f_box)
       {
-        double v2 = 0., a2 = 0.;
-        for (unsigned int i = 0; i < n_; ++i)
-          {
-            v_[i] -= dt_ * g_.segment<3>(3 * i) / mass_[i];
-            v2 += mass_[i] * v_[i].squaredNorm();
-            a2 += g_.segment<3>(3 * i).squaredNorm() / mass_[i];
-          }
+        terms_.resize(n_);
+        a2_terms_.resize(n_);
+        parallel_for(n_, sphere_grain, [&](std::size_t b, std::size_t e) {
+          for (std::size_t i = b; i < e; ++i)
+            {
+              v_[i] -= dt_ * g_.segment<3>(3 * i) / mass_[i];
+              terms_[i] = mass_[i] * v_[i].squaredNorm();
+              a2_terms_[i] = g_.segment<3>(3 * i).squaredNorm() / mass_[i];
+            }
+        });
+        double v2 = ordered_sum(0., terms_), a2 = ordered_sum(0., a2_terms_);
         if (stress_)
           {
             v_box_ += dt_ * f_box / box_mass_;
@@ -142,7 +155,8 @@ namespace pscreep
       void move()
       {
         double largest = std::abs(dt_ * v_box_) * 0.5 * pack_.box_side / std::max(1., pack_.box_side / (2. * r_mean_));
-        for (unsigned int i = 0; i < n_; ++i) largest = std::max(largest, dt_ * v_[i].norm());
+        // The root of the largest square: the same number as the largest root.
+        largest = std::max(largest, dt_ * std::sqrt(parallel_max(n_, sphere_grain, [&](std::size_t i) { return v_[i].squaredNorm(); })));
         const double h = largest > max_move_ ? dt_ * max_move_ / largest : dt_;
         const double strain = h * v_box_;
         parallel_for(n_, sphere_grain, [&](std::size_t b, std::size_t e) {
@@ -163,6 +177,7 @@ namespace pscreep
       double v_box_ = 0., dt_, alpha_, box_mass_ = 1.;
       unsigned int positive_ = 0;
       std::vector<double> mass_;
+      std::vector<double> terms_, a2_terms_;  // per-item terms of the sums, formed in parallel
       Eigen::VectorXd g_;
       const double max_move_, r_mean_;
       double k_floor_ = 0.;

@@ -20,27 +20,25 @@ namespace pscreep
   {
     const unsigned int n = pack.size();
     const double skin = skin_ * pack.mean_radius();
-    std::vector<std::vector<unsigned int>> partners(n);
-    for (const auto &p : CellList(pack, skin).close_pairs()) partners[p.first].push_back(p.second);
-    std::vector<std::uint64_t> keys;
+    const CellList cells(pack, skin);
+    // The candidates of each chunk of spheres (partners j > i ascending, then the walls), in
+    // parallel; joined in chunk order they are in sphere order for any number of threads.
+    std::vector<std::vector<Candidate>> chunk(chunk_count(n, sphere_grain));
+    parallel_chunks(n, sphere_grain, [&](std::size_t c, std::size_t begin, std::size_t end) {
+      std::vector<unsigned int> partners;
+      for (std::size_t i = begin; i < end; ++i)
+        {
+          cells.partners(i, partners);
+          for (unsigned int j : partners) chunk[c].push_back(new_candidate(pack, memory, i, j));
+          for (unsigned int w = 0; w < n_walls; ++w)
+            if (wall_distance(pack, i, w, nullptr) < pack.radius[i] + skin)
+              chunk[c].push_back(new_candidate(pack, memory, i, n + w));
+        }
+    });
     candidates_.clear();
-    auto add = [&](unsigned int i, unsigned int j) {
-      Candidate c;
-      c.i = i;
-      c.j = j;
-      c.wall = j >= n;
-      c.E_star = law_.modulus(c.wall);
-      c.r_ij = equivalent_radius(pack, i, j, c.wall);
-      c.memory = memory.find_or_new(pack, i, j, law_);
-      candidates_.push_back(c);
-      keys.push_back(ContactMemoryMap::key(i, j));
-    };
-    for (unsigned int i = 0; i < n; ++i)
-      {
-        for (unsigned int j : partners[i]) add(i, j);
-        for (unsigned int w = 0; w < n_walls; ++w)
-          if (wall_distance(pack, i, w, nullptr) < pack.radius[i] + skin) add(i, n + w);
-      }
+    for (const auto &c : chunk) candidates_.insert(candidates_.end(), c.begin(), c.end());
+    std::vector<std::uint64_t> keys(candidates_.size());
+    for (std::size_t k = 0; k < candidates_.size(); ++k) keys[k] = ContactMemoryMap::key(candidates_[k].i, candidates_[k].j);
     if (keys != keys_ || hessian_.rows() == 0) ++pattern_version_;
     keys_.swap(keys);
     evaluations_.assign(candidates_.size(), Evaluation());
@@ -49,6 +47,19 @@ namespace pscreep
     built_box_ = pack.box_side;
     built_half_skin_ = 0.5 * skin;
     build_incidence(n);
+  }
+
+  PackEnergy::Candidate PackEnergy::new_candidate(const SpherePack &pack, const ContactMemoryMap &memory,
+                                                  unsigned int i, unsigned int j) const
+  {
+    Candidate c;
+    c.i = i;
+    c.j = j;
+    c.wall = j >= pack.size();
+    c.E_star = law_.modulus(c.wall);
+    c.r_ij = equivalent_radius(pack, i, j, c.wall);
+    c.memory = memory.find_or_new(pack, i, j, law_);
+    return c;
   }
 
   void PackEnergy::build_incidence(unsigned int n)
@@ -70,6 +81,9 @@ namespace pscreep
         incident_[next[c.i]++] = {k, 1.};
         if (!c.wall) incident_[next[c.j]++] = {k, -1.};
       }
+    upper_walls_.clear();
+    for (unsigned int k = 0; k < candidates_.size(); ++k)
+      if (candidates_[k].wall && (candidates_[k].j - n) % 2 == 1) upper_walls_.push_back(k);
   }
 
   void PackEnergy::adopt_list(const PackEnergy &source, const ContactMemoryMap &memory, const SpherePack &pack)
@@ -85,15 +99,19 @@ namespace pscreep
     built_half_skin_ = source.built_half_skin_;
     incident_begin_ = source.incident_begin_;
     incident_ = source.incident_;
+    upper_walls_ = source.upper_walls_;
   }
 
   bool PackEnergy::stale(const SpherePack &pack) const
   {
     if (built_at_.size() != pack.size()) return true;
     const double box_move = std::abs(pack.box_side - built_box_);
-    for (std::size_t i = 0; i < pack.size(); ++i)
-      if ((pack.position[i] - built_at_[i]).norm() + box_move > built_half_skin_) return true;
-    return false;
+    // Some sphere's move + box_move > half the skin iff the largest one's is; the root of the
+    // largest square is the largest root.
+    const double largest = std::sqrt(parallel_max(pack.size(), sphere_grain, [&](std::size_t i) {
+      return (pack.position[i] - built_at_[i]).squaredNorm();
+    }));
+    return largest + box_move > built_half_skin_;
   }
 
   void PackEnergy::update(const SpherePack &pack, const ContactMemoryMap &memory)
@@ -161,8 +179,7 @@ namespace pscreep
     });
     if (!stress) return;
     g[L_dof] = 0.;
-    for (std::size_t k = 0; k < candidates_.size(); ++k)
-      if (candidates_[k].wall && (candidates_[k].j - n) % 2 == 1) g[L_dof] -= evaluations_[k].force;
+    for (unsigned int k : upper_walls_) g[L_dof] -= evaluations_[k].force;
     g[L_dof] += 3. * p_c * pack.box_side * pack.box_side;
   }
 

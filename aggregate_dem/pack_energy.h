@@ -82,6 +82,8 @@ namespace pscreep
 
   private:
     double incipient_stiffness(const Candidate &c) const;
+    Candidate new_candidate(const SpherePack &pack, const ContactMemoryMap &memory, unsigned int i,
+                            unsigned int j) const;
     ContactLaw law_;
     double skin_;
     std::vector<Candidate> candidates_;
@@ -98,6 +100,7 @@ namespace pscreep
     std::vector<Eigen::Vector3d> force_vectors_;  // N n per candidate, from the last evaluation
     std::vector<unsigned int> incident_begin_;
     std::vector<Incidence> incident_;
+    std::vector<unsigned int> upper_walls_;  // the candidates on an upper wall, in order: dH/dL
     void build_incidence(unsigned int n);
     unsigned long pattern_version_ = 0;
 

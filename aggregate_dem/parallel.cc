@@ -38,4 +38,19 @@ namespace pscreep
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, grain),
                       [&](const tbb::blocked_range<std::size_t> &r) { f(r.begin(), r.end()); });
   }
+
+  void parallel_chunks(std::size_t n, std::size_t grain,
+                       const std::function<void(std::size_t, std::size_t, std::size_t)> &f)
+  {
+    const std::size_t chunks = chunk_count(n, grain);
+    auto run = [&](std::size_t c) { f(c, c * grain, std::min(n, (c + 1) * grain)); };
+    if (chunks < 2 || thread_count() == 1)
+      {
+        for (std::size_t c = 0; c < chunks; ++c) run(c);
+        return;
+      }
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, chunks, 1), [&](const tbb::blocked_range<std::size_t> &r) {
+      for (std::size_t c = r.begin(); c < r.end(); ++c) run(c);
+    });
+  }
 }  // namespace pscreep

@@ -3,8 +3,10 @@
 // afterwards in item order, so results are bitwise identical for any number of threads.
 #pragma once
 
+#include <algorithm>
 #include <cstddef>
 #include <functional>
+#include <vector>
 
 namespace pscreep
 {
@@ -22,4 +24,37 @@ namespace pscreep
   /// Short loops (n < 2 grain or one thread) run inline: threads only pay off on large packs.
   void parallel_for(std::size_t n, std::size_t grain,
                     const std::function<void(std::size_t begin, std::size_t end)> &f);
+
+  /// The fixed chunks of [0, n): chunk c is [c grain, min(n, (c + 1) grain)), whatever the threads.
+  inline std::size_t chunk_count(std::size_t n, std::size_t grain) { return (n + grain - 1) / grain; }
+
+  /// Calls f(c, begin, end) on every fixed chunk c of [0, n), possibly in parallel (inline, in
+  /// chunk order, for one chunk or one thread). What each chunk writes to slot c, taken in chunk
+  /// order afterwards, does not depend on the number of threads.
+  void parallel_chunks(std::size_t n, std::size_t grain,
+                       const std::function<void(std::size_t c, std::size_t begin, std::size_t end)> &f);
+
+  /// max(0, term(0), ..., term(n - 1)), the terms formed in parallel. A maximum does not depend
+  /// on the order it is taken in, so this is bitwise the serial loop's.
+  template <typename Term>
+  double parallel_max(std::size_t n, std::size_t grain, const Term &term)
+  {
+    std::vector<double> chunk_max(chunk_count(n, grain), 0.);
+    parallel_chunks(n, grain, [&](std::size_t c, std::size_t begin, std::size_t end) {
+      double m = 0.;
+      for (std::size_t i = begin; i < end; ++i) m = std::max(m, term(i));
+      chunk_max[c] = m;
+    });
+    double m = 0.;
+    for (double c : chunk_max) m = std::max(m, c);
+    return m;
+  }
+
+  /// Adds `terms` to `sum` in item order on one thread: with terms formed in parallel, bitwise
+  /// the serial loop `for i: sum += term(i)` (the additions are what cannot be split).
+  inline double ordered_sum(double sum, const std::vector<double> &terms)
+  {
+    for (double t : terms) sum += t;
+    return sum;
+  }
 }  // namespace pscreep

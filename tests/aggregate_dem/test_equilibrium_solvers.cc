@@ -1,6 +1,7 @@
 // The equilibrium solver's interchangeable parts on a prepared random pack:
 //  - every linear solver (cholmod, ldlt, pcg) reaches the same equilibrium;
-//  - 1 and 2 threads give bitwise the same preparation (FIRE and Newton);
+//  - 1 and 2 threads give bitwise the same preparation (FIRE and Newton), also for a pack
+//    large enough for CHOLMOD;
 //  - the creep predictor (reference factorisation + chord steps) reaches the equilibrium a
 //    fresh Newton solve finds, without refactorising for a small dissolution increment.
 #include "../../aggregate_dem/compaction.h"
@@ -120,6 +121,39 @@ TEST(EquilibriumSolvers, OneAndTwoThreadsAreBitwiseIdentical)
   set_thread_count(0);
   EXPECT_EQ(fire[0], fire[1]);
   EXPECT_GT(fire[0], 0u);
+  EXPECT_EQ(packs[0].box_side, packs[1].box_side);
+  EXPECT_EQ(0, std::memcmp(packs[0].position.data(), packs[1].position.data(),
+                           packs[0].size() * sizeof(Eigen::Vector3d)));
+}
+
+TEST(EquilibriumSolvers, OneAndTwoThreadsAreBitwiseIdenticalWithCholmod)
+{
+  // 1000 spheres: 3001 unknowns, above the ldlt/cholmod switch, so Newton factorises with
+  // CHOLMOD, and every sphere loop has 4 chunks. Jamming, then one stress-controlled
+  // equilibrium (FIRE, then Newton).
+  SpherePack packs[2];
+  EquilibriumReport reports[2];
+  for (unsigned int t : {1u, 2u})
+    {
+      set_thread_count(t);
+      PackSettings s;
+      s.n_spheres = 1000;
+      s.seed = 5;
+      SpherePack pack = generate_random_pack(s);
+      const EquilibriumSettings es;
+      PreparationResult jammed;
+      PackPreparation(PreparationSettings(), quartz_law(0.), es).jam(pack, jammed);
+      QuasiStaticEquilibrium eq(quartz_law(0.), es);
+      EXPECT_EQ(eq.linear_solver_name(PackEnergy::n_dofs(pack, true)), "cholmod");
+      reports[t - 1] = eq.solve_stress_controlled(pack, ContactMemoryMap(pack.size()), 5e6);
+      packs[t - 1] = pack;
+    }
+  set_thread_count(0);
+  std::cout << "1 thread:  " << reports[0].describe() << "\n2 threads: " << reports[1].describe() << "\n";
+  EXPECT_GT(reports[0].iterations, 0u);  // Newton ran: the factorisations are in the comparison
+  EXPECT_GT(reports[0].relaxation_iterations, 0u);
+  EXPECT_EQ(reports[0].iterations, reports[1].iterations);
+  EXPECT_EQ(reports[0].relaxation_iterations, reports[1].relaxation_iterations);
   EXPECT_EQ(packs[0].box_side, packs[1].box_side);
   EXPECT_EQ(0, std::memcmp(packs[0].position.data(), packs[1].position.data(),
                            packs[0].size() * sizeof(Eigen::Vector3d)));
