@@ -128,9 +128,10 @@ TEST(EquilibriumSolvers, OneAndTwoThreadsAreBitwiseIdentical)
 
 TEST(EquilibriumSolvers, OneAndTwoThreadsAreBitwiseIdenticalWithCholmod)
 {
-  // 1000 spheres: 3001 unknowns, above the ldlt/cholmod switch, so Newton factorises with
-  // CHOLMOD, and every sphere loop has 4 chunks. Jamming, then one stress-controlled
-  // equilibrium (FIRE, then Newton).
+  // 1000 spheres: 3000 unknowns, at the ldlt/cholmod switch, so Newton factorises with
+  // CHOLMOD, and every sphere loop has 4 chunks. A short jamming (few FIRE iterations per
+  // increment: any dense state will do), an affine strain of 1 %, and the equilibrium in that
+  // box: Newton first (four CHOLMOD factorisations whatever happens), then FIRE and Newton.
   SpherePack packs[2];
   EquilibriumReport reports[2];
   for (unsigned int t : {1u, 2u})
@@ -140,12 +141,17 @@ TEST(EquilibriumSolvers, OneAndTwoThreadsAreBitwiseIdenticalWithCholmod)
       s.n_spheres = 1000;
       s.seed = 5;
       SpherePack pack = generate_random_pack(s);
-      const EquilibriumSettings es;
+      EquilibriumSettings es;
+      es.newton_budget = 4;
+      PreparationSettings ps;
+      ps.jamming_iterations = 300;
       PreparationResult jammed;
-      PackPreparation(PreparationSettings(), quartz_law(0.), es).jam(pack, jammed);
+      PackPreparation(ps, quartz_law(0.), es).jam(pack, jammed);
+      pack.box_side *= 0.99;
+      for (Eigen::Vector3d &x : pack.position) x *= 0.99;
       QuasiStaticEquilibrium eq(quartz_law(0.), es);
-      EXPECT_EQ(eq.linear_solver_name(PackEnergy::n_dofs(pack, true)), "cholmod");
-      reports[t - 1] = eq.solve_stress_controlled(pack, ContactMemoryMap(pack.size()), 5e6);
+      EXPECT_EQ(eq.linear_solver_name(PackEnergy::n_dofs(pack, false)), "cholmod");
+      reports[t - 1] = eq.solve_strain_controlled(pack, ContactMemoryMap(pack.size()));
       packs[t - 1] = pack;
     }
   set_thread_count(0);
