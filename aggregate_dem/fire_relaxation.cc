@@ -13,7 +13,8 @@ namespace pscreep
     /// The largest |g_i|: the root of the largest square, the same number as the largest root.
     double max_sphere_force(const Eigen::VectorXd &g, unsigned int n)
     {
-      return std::sqrt(parallel_max(n, sphere_grain, [&](std::size_t i) { return g.segment<3>(3 * i).squaredNorm(); }));
+      return std::sqrt(
+        parallel_max(n, sphere_grain, [&](std::size_t i) { return g.segment<3>(3 * i).squaredNorm(); }));
     }
 
     /// terms[i] = term(i) for i < n, in parallel (the sums over them are then taken in order).
@@ -65,7 +66,8 @@ namespace pscreep
         energy_.evaluate(pack_, false);
         energy_.gradient(pack_, stress_, p_c_, g_);
         if (!stress_) return 0.;
-        form_terms(n_, sphere_grain, terms_, [&](std::size_t i) { return -pack_.position[i].dot(g_.segment<3>(3 * i)); });
+        form_terms(n_, sphere_grain, terms_,
+                   [&](std::size_t i) { return -pack_.position[i].dot(g_.segment<3>(3 * i)); });
         return ordered_sum(0., terms_) - pack_.box_side * g_[3 * n_];
       }
 
@@ -80,7 +82,8 @@ namespace pscreep
       void update_masses()
       {
         energy_.sphere_stiffness(mass_);
-        k_floor_ = std::max(k_floor_, parallel_max(n_, sphere_grain, [&](std::size_t i) { return s_.mass_floor * mass_[i]; }));
+        const double k_max = parallel_max(n_, sphere_grain, [&](std::size_t i) { return mass_[i]; });
+        k_floor_ = std::max(k_floor_, s_.mass_floor * k_max);
         if (k_floor_ == 0.)  // no contact yet: a contact of radius r_mean / 1000 sets the scale
           k_floor_ = energy_.candidates().empty() ? 1. : 1e-3 * energy_.candidates().front().E_star * r_mean_;
         pscreep::update_masses(energy_, pack_, stress_, p_c_, k_floor_, r_mean_, mass_, box_mass_, terms_);
@@ -156,7 +159,8 @@ namespace pscreep
       {
         double largest = std::abs(dt_ * v_box_) * 0.5 * pack_.box_side / std::max(1., pack_.box_side / (2. * r_mean_));
         // The root of the largest square: the same number as the largest root.
-        largest = std::max(largest, dt_ * std::sqrt(parallel_max(n_, sphere_grain, [&](std::size_t i) { return v_[i].squaredNorm(); })));
+        const double v2_max = parallel_max(n_, sphere_grain, [&](std::size_t i) { return v_[i].squaredNorm(); });
+        largest = std::max(largest, dt_ * std::sqrt(v2_max));
         const double h = largest > max_move_ ? dt_ * max_move_ / largest : dt_;
         const double strain = h * v_box_;
         parallel_for(n_, sphere_grain, [&](std::size_t b, std::size_t e) {

@@ -38,7 +38,8 @@ namespace pscreep
     candidates_.clear();
     for (const auto &c : chunk) candidates_.insert(candidates_.end(), c.begin(), c.end());
     std::vector<std::uint64_t> keys(candidates_.size());
-    for (std::size_t k = 0; k < candidates_.size(); ++k) keys[k] = ContactMemoryMap::key(candidates_[k].i, candidates_[k].j);
+    for (std::size_t k = 0; k < candidates_.size(); ++k)
+      keys[k] = ContactMemoryMap::key(candidates_[k].i, candidates_[k].j);
     if (keys != keys_ || hessian_.rows() == 0) ++pattern_version_;
     keys_.swap(keys);
     evaluations_.assign(candidates_.size(), Evaluation());
