@@ -39,6 +39,14 @@ namespace pscreep
               {"parameters", nlohmann::json::parse(fem_key(prm))}};
     }
 
+    /// The aggregate check (if enabled) into <report directory>/aggregate/; null otherwise.
+    nlohmann::json aggregate_check(dealii::ParameterHandler &prm, const AggregateCheckParameters &check,
+                                   const std::string &law_file, const std::string &report_directory)
+    {
+      if (!check.enabled) return nullptr;
+      return run_aggregate_check(check, prm, law_file, (fs::path(report_directory) / "aggregate").string());
+    }
+
     class CalibrateCommand : public Command
     {
     public:
@@ -82,7 +90,8 @@ namespace pscreep
         out->write_results([&](HDF5File &h5) { write_fit_data(s, calibration, h5); });
 
         const Eq7RateLaw calibrated = Eq7RateLaw::from_calibrated_file(law_file, "calibrated law file");
-        const nlohmann::json report = write_error_report(out->file("report"), s, sweep.series, calibrated);
+        const nlohmann::json aggregate = aggregate_check(prm, in_.aggregate_check, law_file, out->file("report"));
+        const nlohmann::json report = write_error_report(out->file("report"), s, sweep.series, calibrated, aggregate);
 
         nlohmann::json summary;
         summary["calibrated_law_file"] = law_file;
@@ -100,6 +109,7 @@ namespace pscreep
         summary["cases_cached"] = sweep.reused;
         summary["report"] = report["matrix"];
         if (report.contains("validation")) summary["validation"] = report["validation"];
+        if (!aggregate.is_null()) summary["aggregate_check"] = aggregate;
         summary["report_directory"] = out->file("report");
         out->write_summary(summary);
         std::cerr << "pscreep calibrate: alpha = " << fit.alpha << " +- " << fit.alpha_error << ", beta = " << fit.beta
@@ -123,7 +133,7 @@ namespace pscreep
       bool takes_run_directory() const override { return true; }
       void declare_parameters(dealii::ParameterHandler &prm) override { in_.add_parameters(prm); }
 
-      int run(dealii::ParameterHandler &, const CommandOptions &options) override
+      int run(dealii::ParameterHandler &prm, const CommandOptions &options) override
       {
         const CalibrationSettings s = in_.settings();
         const std::string dir = options.run_directory;
@@ -132,7 +142,9 @@ namespace pscreep
           throw InputError("'" + dir + "' holds no calibrated_law.json: run 'pscreep calibrate' to the end first");
         const Eq7RateLaw calibrated = Eq7RateLaw::from_calibrated_file(law_file, "calibrated law file");
         const auto series = read_cached_cases(s.all_cases(), (fs::path(dir) / "cases").string());
-        write_error_report(options.output_directory, s, series, calibrated);
+        const nlohmann::json aggregate =
+          aggregate_check(prm, in_.aggregate_check, fs::absolute(law_file).string(), options.output_directory);
+        write_error_report(options.output_directory, s, series, calibrated, aggregate);
         return 0;
       }
 

@@ -190,6 +190,7 @@ namespace pscreep
                   "them, FEM and laws.",
                   List(Double(0.)));
     prm.leave_subsection();
+    aggregate_check.add_parameters(prm);
     add_fem_case_parameters(prm, fem);
   }
 
@@ -211,6 +212,7 @@ namespace pscreep
       if (!(f > 0. && f < 1.)) throw_out_of_range("Report/Convergence levels", f, "in (0, 1)");
     fem.material.validate();
     s.material = fem.material;
+    aggregate_check.validate();
     // Samples, their Jacobian rows and the report: about 200 bytes per sample.
     require_count("Calibration/Samples per case", s.samples_per_case, 100000);
     require_memory("Calibration/Samples per case", s.samples_per_case, 200. * s.samples_per_case * s.cases.size());
@@ -225,6 +227,7 @@ namespace pscreep
     j.erase("Calibration");
     j.erase("Validation");
     j.erase("Report");
+    j.erase("Aggregate check");
     return j.dump();
   }
 }  // namespace pscreep

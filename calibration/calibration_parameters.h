@@ -4,6 +4,7 @@
 // fit, the report levels, and the contact-FEM settings every case runs with.
 #pragma once
 
+#include "aggregate_check.h"
 #include "calibration_case.h"
 #include "eq7_fit.h"
 
@@ -53,13 +54,14 @@ namespace pscreep
     bool fit_transition_exponent = false;
     NumberList report_levels{"0.01, 0.02, 0.05"};
     contact_fem::EvolutionParameters fem;  // the contact-FEM settings of every case, Material included
+    AggregateCheckParameters aggregate_check;
 
     void add_parameters(dealii::ParameterHandler &prm);
     /// The case matrices, the fit and the report settings, validated (InputError for empty
     /// or non-physical lists).
     CalibrationSettings settings() const;
   };
-  /// Every parameter that changes what a case computes (all but the Calibration, Validation
-  /// and Report sections), as text: cached cases computed with other settings are computed again.
+  /// Every parameter that changes what a case computes (all but the Calibration, Validation,
+  /// Report and Aggregate check sections), as text: cached cases computed with other settings are computed again.
   std::string fem_key(const dealii::ParameterHandler &prm);
 }  // namespace pscreep

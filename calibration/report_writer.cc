@@ -1,5 +1,6 @@
 #include "report_writer.h"
 
+#include "aggregate_check.h"
 #include "error_report.h"
 
 #include "../common/input_error.h"
@@ -13,7 +14,8 @@
 namespace pscreep
 {
   nlohmann::json write_error_report(const std::string &directory, const CalibrationSettings &settings,
-                                    const std::vector<ContactRunSeries> &series, const Eq7RateLaw &calibrated_law)
+                                    const std::vector<ContactRunSeries> &series, const Eq7RateLaw &calibrated_law,
+                                    const nlohmann::json &aggregate_check)
   {
     const Eq7RateLaw default_law;
     const std::size_t n = settings.cases.size();
@@ -28,9 +30,11 @@ namespace pscreep
     nlohmann::json summary = error_report_summary(report);
     summary["default_law"] = default_law.description();
     summary["calibrated_law"] = calibrated_law.description();
+    if (!aggregate_check.is_null()) summary["aggregate_check"] = aggregate_check;
     out.write_summary(summary);
     atomic_write_text(out.file("report.md"),
-                      error_report_markdown(report, summary, default_law.description(), calibrated_law.description()));
+                      error_report_markdown(report, summary, default_law.description(), calibrated_law.description()) +
+                        (aggregate_check.is_null() ? "" : "\n" + aggregate_check_markdown(aggregate_check)));
 
     // Debian's python3 has the h5py and matplotlib that scripts/install_dependencies.sh
     // installs; a python3 earlier on PATH (pyenv, conda) may not.

@@ -14,7 +14,10 @@
 
 namespace pscreep
 {
-  /// `series`: those of settings.all_cases() (calibration, then validation). Returns the report's summary (also written to directory/summary.json).
+  /// `series`: those of settings.all_cases() (calibration, then validation); `aggregate_check`:
+  /// the table of run_aggregate_check, or null. Returns the report's summary (also written to
+  /// directory/summary.json).
   nlohmann::json write_error_report(const std::string &directory, const CalibrationSettings &settings,
-                                    const std::vector<ContactRunSeries> &series, const Eq7RateLaw &calibrated_law);
+                                    const std::vector<ContactRunSeries> &series, const Eq7RateLaw &calibrated_law,
+                                    const nlohmann::json &aggregate_check = nullptr);
 }  // namespace pscreep

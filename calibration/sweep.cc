@@ -7,6 +7,8 @@
 
 #include <deal.II/base/mpi.h>
 
+#include <nlohmann/json.hpp>
+
 #include <chrono>
 #include <filesystem>
 #include <sstream>
@@ -25,6 +27,20 @@ namespace pscreep
     return (c.conditions.family == ContactFamily::grain_wall ? 2. : 1.) * (c.conditions.film_retardation < 0.1 ? 2. : 1.);
   }
 
+  bool fem_keys_match(const std::string &stored, const std::string &current)
+  {
+    if (stored == current) return true;
+    auto without_limits = [](const std::string &key) {
+      nlohmann::json j = nlohmann::json::parse(key, nullptr, false);
+      if (j.is_discarded() || !j.contains("Time stepping")) return j;
+      j["Time stepping"].erase("Maximum number of steps");
+      j["Time stepping"].erase("Checkpoint interval");
+      return j;
+    };
+    const nlohmann::json a = without_limits(stored);
+    return !a.is_discarded() && a == without_limits(current);
+  }
+
   namespace
   {
     bool cached(const std::string &file, const std::string &fem_key)
@@ -34,7 +50,7 @@ namespace pscreep
         {
           verify_hdf5_content_checksum(file, file);
           HDF5File h5(file, HDF5File::Mode::read_only);
-          return h5.read_attribute("/", "fem_key") == fem_key && h5.exists("/series/time");
+          return fem_keys_match(h5.read_attribute("/", "fem_key"), fem_key) && h5.exists("/series/time");
         }
       catch (const std::exception &)
         {

@@ -28,6 +28,12 @@ namespace pscreep
                         const std::string &cache_directory, const std::string &fem_key,
                         MPI_Comm comm, std::ostream &log);
 
+  /// Whether a case cached under `stored` holds what `current` would compute: equal keys but
+  /// for the limits that do not change a finished case (Time stepping/Maximum number of steps,
+  /// Checkpoint interval; only finished cases are cached), so raising a step limit for the
+  /// cases that hit it keeps the others.
+  bool fem_keys_match(const std::string &stored, const std::string &current);
+
   /// Reads every case of the matrix from the cache (throws InputError naming the first missing one).
   std::vector<ContactRunSeries> read_cached_cases(const std::vector<CalibrationCase> &cases,
                                                   const std::string &cache_directory);

@@ -11,6 +11,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iomanip>
 #include <limits>
 #include <regex>
 #include <sstream>
@@ -384,6 +385,44 @@ namespace pscreep
         for (; entered > 0; --entered) prm.leave_subsection();
       }
     check_parameter_values(prm);
+  }
+
+  namespace
+  {
+    std::vector<std::string> split_path(const std::string &path)
+    {
+      std::vector<std::string> parts;
+      std::istringstream in(path);
+      for (std::string p; std::getline(in, p, '/');) parts.push_back(p);
+      return parts;
+    }
+  }  // namespace
+
+  std::string get_entry(dealii::ParameterHandler &prm, const std::string &path)
+  {
+    const auto parts = split_path(path);
+    for (std::size_t i = 0; i + 1 < parts.size(); ++i) prm.enter_subsection(parts[i]);
+    const std::string v = prm.get(parts.back());
+    for (std::size_t i = 0; i + 1 < parts.size(); ++i) prm.leave_subsection();
+    return v;
+  }
+
+  void set_entry(dealii::ParameterHandler &prm, const std::string &path, const std::string &value)
+  {
+    const auto parts = split_path(path);
+    for (std::size_t i = 0; i + 1 < parts.size(); ++i) prm.enter_subsection(parts[i]);
+    prm.set(parts.back(), value);
+    for (std::size_t i = 0; i + 1 < parts.size(); ++i) prm.leave_subsection();
+  }
+
+  std::string exact_text(double x)
+  {
+    for (int digits = 15;; ++digits)
+      {
+        std::ostringstream s;
+        s << std::setprecision(digits) << x;
+        if (std::stod(s.str()) == x || digits == 17) return s.str();
+      }
   }
 
   std::vector<double> parse_double_list(const std::string &name, const std::string &text)

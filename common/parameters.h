@@ -107,6 +107,14 @@ namespace pscreep
   void read_parameters(dealii::ParameterHandler &prm, const std::string &input_file,
                        const std::vector<std::string> &overrides);
 
+  /// The value of the entry at `path` ("Section/Subsection/Name"), for code that sets up the
+  /// parameters of another command (a study's runs, the calibration's aggregate check).
+  std::string get_entry(dealii::ParameterHandler &prm, const std::string &path);
+  /// Sets the entry at `path` (its pattern checks the value; deal.II throws if it does not fit).
+  void set_entry(dealii::ParameterHandler &prm, const std::string &path, const std::string &value);
+  /// x as the shortest text that reads back as x (20e-6 -> "2e-05", not 2.0000000000000002e-05).
+  std::string exact_text(double x);
+
   /// A comma-separated list of doubles, e.g. "0.01, 0.05"; throws InputError naming `name`.
   std::vector<double> parse_double_list(const std::string &name, const std::string &text);
 

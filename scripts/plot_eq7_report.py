@@ -112,6 +112,25 @@ def case_table(cases, levels):
     return f"<table><tr><th>case</th>{head}</tr>{''.join(rows)}</table>"
 
 
+def aggregate_table(check):
+    """What the calibration changes for the aggregate: times of the 3-D creep with each law."""
+    c, runs = check["conditions"], check["runs"]
+    strains, porosities = list(runs[0]["time_at_strain"]), list(runs[0]["time_at_porosity"])
+    head = "".join(f"<th>t at strain {e} [s]</th>" for e in strains) + "".join(f"<th>t at porosity {p} [s]</th>" for p in porosities)
+    rows = []
+    for r in runs:
+        times = [r["time_at_strain"][e] for e in strains] + [r["time_at_porosity"][p] for p in porosities]
+        cells = "".join(f"<td>{'n/a' if t is None else f'{t:.4g}'}</td>" for t in times)
+        v = r.get("rate_law_validity", {})
+        outside = f"{v['contacts_outside_at_start']} / {v['contacts_outside_at_end']} of {r['contacts_at_end']}" \
+            if "contacts_outside_at_start" in v else "-"
+        rows.append(f"<tr><td>{html.escape(r['law'])}</td><td>{r['film_retardation']:g}</td>{cells}<td>{outside}</td></tr>")
+    return (f"<h2>What the calibration changes for the aggregate</h2><p>3-D creep of one prepared pack ({c['spheres']} spheres, "
+            f"seed {c['seed']}) at {c['temperature']:g} K and {c['confining_pressure'] / 1e6:g} MPa with each law. Contacts "
+            f"outside: those whose a or mean stress lie outside the calibrated ranges, at the start / the end.</p>"
+            f"<table><tr><th>law</th><th>f_r</th>{head}<th>contacts outside</th></tr>{''.join(rows)}</table>")
+
+
 def main(report_dir):
     summary = json.load(open(os.path.join(report_dir, "summary.json")))
     with h5py.File(os.path.join(report_dir, "report.h5"), "r") as f:
@@ -131,6 +150,7 @@ Calibrated law: {html.escape(summary.get('calibrated_law', ''))}.</p>
 <h2>Summary over the fitted matrix</h2>{summary_table(summary['matrix'])}
 <h2>Fitted cases: time to reach each level of total centre convergence</h2>{case_table(summary['cases'], levels)}
 {validation}
+{aggregate_table(summary['aggregate_check']) if 'aggregate_check' in summary else ''}
 <h2>Figures</h2>
 <img src="time_error_vs_convergence.png" width="100%"><img src="rate_error_vs_a.png" width="100%">
 <img src="rate_error_vs_delta_u.png" width="100%">

@@ -4,6 +4,7 @@
 #include "../chain_command.h"
 
 #include "../../common/input_error.h"
+#include "../../common/parameters.h"
 #include "../../common/run_directory.h"
 
 #include <nlohmann/json.hpp>
@@ -12,7 +13,6 @@
 #include <cmath>
 #include <filesystem>
 #include <functional>
-#include <iomanip>
 #include <iostream>
 #include <sstream>
 
@@ -33,42 +33,6 @@ namespace pscreep
       {"Conditions/Pressure", "Study/Pressures"}, {"Conditions/Film retardation f_r", "Study/Film retardations"},
       {"Chain/Loading mode", "Study/Geometries"}};
 
-    std::vector<std::string> split_path(const std::string &path)
-    {
-      std::vector<std::string> parts;
-      std::istringstream in(path);
-      for (std::string p; std::getline(in, p, '/');) parts.push_back(p);
-      return parts;
-    }
-
-    std::string get(ParameterHandler &prm, const std::string &path)
-    {
-      const auto parts = split_path(path);
-      for (std::size_t i = 0; i + 1 < parts.size(); ++i) prm.enter_subsection(parts[i]);
-      const std::string v = prm.get(parts.back());
-      for (std::size_t i = 0; i + 1 < parts.size(); ++i) prm.leave_subsection();
-      return v;
-    }
-
-    void set(ParameterHandler &prm, const std::string &path, const std::string &value)
-    {
-      const auto parts = split_path(path);
-      for (std::size_t i = 0; i + 1 < parts.size(); ++i) prm.enter_subsection(parts[i]);
-      prm.set(parts.back(), value);
-      for (std::size_t i = 0; i + 1 < parts.size(); ++i) prm.leave_subsection();
-    }
-
-    /// x as the shortest text that reads back as x (20e-6 -> "2e-05", not 2.0000000000000002e-05).
-    std::string exact(double x)
-    {
-      for (int digits = 15;; ++digits)
-        {
-          std::ostringstream s;
-          s << std::setprecision(digits) << x;
-          if (std::stod(s.str()) == x || digits == 17) return s.str();
-        }
-    }
-
     /// Every entry `to` declares gets the value `from` holds (from declares them all).
     void copy_entries(ParameterHandler &from, ParameterHandler &to)
     {
@@ -80,7 +44,7 @@ namespace pscreep
           {
             const std::string name = path.empty() ? it.key() : path + "/" + it.key();
             if (it.value().is_object()) walk(it.value(), name);
-            else set(to, name, get(from, name));
+            else set_entry(to, name, get_entry(from, name));
           }
       };
       walk(nlohmann::json::parse(json.str()), "");
@@ -130,7 +94,7 @@ std::string saved_settings(const std::string &text)
       StudyPlanner default_planner;
       default_planner.declare_parameters(defaults);
       for (const auto &[entry, owner] : matrix_entries)
-        if (get(study, entry) != get(defaults, entry))
+        if (get_entry(study, entry) != get_entry(defaults, entry))
           throw InputError("'" + entry + "' is set by the study matrix (" + owner + "); remove it from the study file");
     }
 
@@ -164,22 +128,22 @@ std::string saved_settings(const std::string &text)
     {
       if (r.is_3d())
         {
-          set(q, "Aggregate/Task", "creep");
-          set(q, "Pack/Prepared pack file", pack_file);
-          set(q, "Pack/Grain size scaling", exact(r.radius / r3d));
-          set(q, "Creep/Temperature", exact(r.temperature));
-          set(q, "Creep/Confining pressure", exact(r.pressure));
-          set(q, "Creep/Film retardation f_r", exact(r.retardation));
+          set_entry(q, "Aggregate/Task", "creep");
+          set_entry(q, "Pack/Prepared pack file", pack_file);
+          set_entry(q, "Pack/Grain size scaling", exact_text(r.radius / r3d));
+          set_entry(q, "Creep/Temperature", exact_text(r.temperature));
+          set_entry(q, "Creep/Confining pressure", exact_text(r.pressure));
+          set_entry(q, "Creep/Film retardation f_r", exact_text(r.retardation));
           return;
         }
       const double s = r.radius / r1d;
-      set(q, "Chain/Loading mode", r.geometry.substr(3));
-      set(q, "Chain/Grain radius", exact(r.radius));
+      set_entry(q, "Chain/Loading mode", r.geometry.substr(3));
+      set_entry(q, "Chain/Grain radius", exact_text(r.radius));
       for (const char *flat : {"Chain/Initial grain-grain flat radius", "Chain/Initial grain-wall flat radius"})
-        set(q, flat, exact(s * std::stod(get(q, flat))));
-      set(q, "Conditions/Temperature", exact(r.temperature));
-      set(q, "Conditions/Pressure", exact(r.pressure));
-      set(q, "Conditions/Film retardation f_r", exact(r.retardation));
+        set_entry(q, flat, exact_text(s * std::stod(get_entry(q, flat))));
+      set_entry(q, "Conditions/Temperature", exact_text(r.temperature));
+      set_entry(q, "Conditions/Pressure", exact_text(r.pressure));
+      set_entry(q, "Conditions/Film retardation f_r", exact_text(r.retardation));
     }
 
     /// Validates a run by its command before anything is written (its messages are dropped:
@@ -193,9 +157,9 @@ std::string saved_settings(const std::string &text)
       o.output_directory = p.directory;
       try
         {
-          if (p.needs_pack) set(*p.prm, "Pack/Prepared pack file", "");
+          if (p.needs_pack) set_entry(*p.prm, "Pack/Prepared pack file", "");
           p.command->run(*p.prm, o);
-          if (p.needs_pack) set(*p.prm, "Pack/Prepared pack file", pack_file);
+          if (p.needs_pack) set_entry(*p.prm, "Pack/Prepared pack file", pack_file);
         }
       catch (const std::exception &e)
         {
@@ -210,9 +174,9 @@ std::string saved_settings(const std::string &text)
   {
     require_matrix_entries_unset(study);
     matrix_.validate();
-    const double r3d = std::stod(get(study, "Pack/Mean radius")), r1d = std::stod(get(study, "Chain/Grain radius"));
-    const double n_spheres = std::stod(get(study, "Pack/Number of spheres"));
-    const double n_grains = std::stod(get(study, "Chain/Number of grains"));
+    const double r3d = std::stod(get_entry(study, "Pack/Mean radius")), r1d = std::stod(get_entry(study, "Chain/Grain radius"));
+    const double n_spheres = std::stod(get_entry(study, "Pack/Number of spheres"));
+    const double n_grains = std::stod(get_entry(study, "Chain/Number of grains"));
     const std::vector<StudyRun> matrix_runs = study_matrix(matrix_, r3d, r1d);
     const fs::path dir = fs::absolute(study_directory).lexically_normal();
     const std::string pack_file = (dir / "pack" / "prepared_pack.h5").string();
@@ -223,10 +187,10 @@ std::string saved_settings(const std::string &text)
       {
         PlannedRun p = new_run(make_aggregate_command(), "pack", study, study_directory);
         p.is_pack = true;
-        set(*p.prm, "Aggregate/Task", "prepare");
+        set_entry(*p.prm, "Aggregate/Task", "prepare");
         std::string list;
-        for (double x : pressures) list += (list.empty() ? "" : ", ") + exact(x);
-        set(*p.prm, "Compaction/Pressures", list);
+        for (double x : pressures) list += (list.empty() ? "" : ", ") + exact_text(x);
+        set_entry(*p.prm, "Compaction/Pressures", list);
         p.cost = preparation_cost(n_spheres);
         runs.push_back(std::move(p));
       }

@@ -10,6 +10,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 
 namespace fs = std::filesystem;
@@ -111,6 +112,53 @@ TEST(CalibrateCli, TinyMatrixLawReportAndUse)
   EXPECT_FALSE(fs::exists("cal_creep2"));
 }
 
+// The aggregate check: a pack prepared once, its creep with the default and the calibrated law.
+// The default run must be the very run `pscreep aggregate` makes of the same pack; the tiny
+// calibration's law (both coefficients below the defaults) converges every contact faster, so
+// it reaches every strain sooner; the check's settings are not part of the FEM cache key.
+TEST(CalibrateCli, AggregateCheck)
+{
+  fs::remove_all("cal_agg");
+  const std::string check = " --set 'Aggregate check/Enable=true' --set 'Aggregate check/Number of spheres=30'"
+                            " --set 'Aggregate check/Film retardations=1' --set 'Aggregate check/Stop porosity=0.36'"
+                            " --set 'Aggregate check/Report strains=0.002, 0.005'";
+  Result r = run("", "calibrate " + tiny + check + " --output cal_agg");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto law = json_of("cal_agg/calibrated_law.json")["coefficients"];
+  ASSERT_LT(law["alpha"].get<double>(), 1.);
+  ASSERT_LT(law["beta"].get<double>(), 0.125);
+  const auto agg = json_of("cal_agg/report/summary.json")["aggregate_check"];
+  ASSERT_EQ(agg["runs"].size(), 2u);
+  const auto &def = agg["runs"][0], &cal = agg["runs"][1];
+  EXPECT_EQ(def["law"], "eq7_default");
+  EXPECT_EQ(cal["law"], "eq7_calibrated");
+  for (const char *e : {"0.002", "0.005"})
+    {
+      ASSERT_TRUE(def["time_at_strain"][e].is_number()) << agg.dump();
+      EXPECT_LT(cal["time_at_strain"][e].get<double>(), def["time_at_strain"][e].get<double>()) << e;
+    }
+  EXPECT_TRUE(cal["rate_law_validity"]["ranges_known"].get<bool>());
+  EXPECT_EQ(json_of("cal_agg/summary.json")["aggregate_check"], agg);
+  std::ifstream md("cal_agg/report/report.md");
+  const std::string text((std::istreambuf_iterator<char>(md)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("What the calibration changes for the aggregate"), std::string::npos);
+
+  // the same creep of the same pack by `pscreep aggregate` directly, default law
+  fs::remove_all("cal_agg_direct");
+  std::ofstream("cal_agg_creep.prm") << "subsection Aggregate\n  set Task = creep\nend\n";
+  r = run("", "aggregate cal_agg_creep.prm --set 'Pack/Number of spheres=30'"
+              " --set 'Pack/Prepared pack file=cal_agg/report/aggregate/pack/prepared_pack.h5'"
+              " --set 'Creep/Stop porosity=0.36' --set 'Creep/Report strains=0.002, 0.005'"
+              " --set 'Creep/Report porosities=0.36' --set 'Output/Write VTP=false' --output cal_agg_direct");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(json_of("cal_agg_direct/summary.json")["time_at_strain"], def["time_at_strain"]);
+
+  // another pack for the check: the FEM cases still come from the cache
+  r = run("", "calibrate " + tiny + check + " --set 'Aggregate check/Seed=2' --output cal_agg");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(json_of("cal_agg/summary.json")["cases_cached"], 2);
+}
+
 TEST(CalibrateCli, BadInput)
 {
   Result r = run("", "calibrate " + tiny + " --set 'Calibration/Forces=0' --output cal_bad");
@@ -135,5 +183,7 @@ TEST(CalibrateCli, MpirunTwoRanks)
   const auto law = json_of("cal_mpi/calibrated_law.json");
   // same cases, same fit, on 1 or 2 ranks (and the held-out case of cal_tiny changed nothing)
   if (fs::exists("cal_tiny/calibrated_law.json"))
-    EXPECT_EQ(law["coefficients"], json_of("cal_tiny/calibrated_law.json")["coefficients"]);
+    {
+      EXPECT_EQ(law["coefficients"], json_of("cal_tiny/calibrated_law.json")["coefficients"]);
+    }
 }

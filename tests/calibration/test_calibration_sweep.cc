@@ -130,6 +130,25 @@ TEST(CalibrationSweep, LongestFirstHandOut)
   EXPECT_EQ(plan[1], (std::vector<unsigned int>{1, 2}));
 }
 
+TEST(CalibrationSweep, CacheKeyIgnoresOnlyStepLimits)
+{
+  // A case that finished under one step limit is what any limit it fits in computes; a
+  // tolerance or a material constant is not.
+  const std::string key = R"({"Mesh":{"Global refinements":"2"},"Time stepping":{"Error tolerance":"0.0002",)"
+                          R"("Maximum number of steps":"20000","Checkpoint interval":"25"}})";
+  const std::string more_steps = R"({"Mesh":{"Global refinements":"2"},"Time stepping":{"Error tolerance":"0.0002",)"
+                                 R"("Maximum number of steps":"100000","Checkpoint interval":"100"}})";
+  const std::string tighter = R"({"Mesh":{"Global refinements":"2"},"Time stepping":{"Error tolerance":"0.0001",)"
+                              R"("Maximum number of steps":"20000","Checkpoint interval":"25"}})";
+  const std::string finer = R"({"Mesh":{"Global refinements":"3"},"Time stepping":{"Error tolerance":"0.0002",)"
+                            R"("Maximum number of steps":"20000","Checkpoint interval":"25"}})";
+  EXPECT_TRUE(fem_keys_match(key, key));
+  EXPECT_TRUE(fem_keys_match(key, more_steps));
+  EXPECT_FALSE(fem_keys_match(key, tighter));
+  EXPECT_FALSE(fem_keys_match(key, finer));
+  EXPECT_FALSE(fem_keys_match("not json", key));
+}
+
 int main(int argc, char **argv)
 {
   dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
