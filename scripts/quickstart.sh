@@ -1,31 +1,52 @@
 #!/usr/bin/env bash
-# Set-up and the main job: installs the Debian packages, builds, and runs the workflow end to
-# end on a small default (a few minutes on 2 cores):
-#   1. calibration of eq. 7 against the contact FEM (4 evolutions to Delta u = 0.02 R),
-#   2. a 1-D chain creep run with the calibrated law,
-#   3. the eq. 7 error report.
+# Set-up and the main job: installs the Debian packages, builds pscreep, and runs a miniature of
+# the whole workflow (a few minutes on 2 cores after the build):
+#   1. calibrate: eq. 7 against the contact FEM on a small matrix (2 evolutions to
+#      Delta u = 0.02 R), and its eq. 7 error report;
+#   2. study: prepare the default 240-sphere pack, creep it (3-D) and 10-grain chains at two
+#      temperatures and two pressures with the shipped calibrated quartz law
+#      (examples/calibrated/quartz_eq7.json, fitted by examples/calibration_quartz_wide.prm),
+#      kept inside that law's calibrated range; then the constitutive analysis (n, H, xi).
+# The small calibration of step 1 shows the calibration and its report; it covers too little
+# (one radius, one force, Delta u <= 0.02 R) to drive the creep runs, which is why step 2 uses
+# the shipped law.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install_dependencies.sh
-bash scripts/build.sh
+bash scripts/build.sh pscreep
 P=./build/bin/pscreep
-echo "== 1. pscreep calibrate (small matrix)"
-$P calibrate examples/calibration_quartz.prm --output output-quickstart/calibration \
+out=output-quickstart
+law=examples/calibrated/quartz_eq7.json
+echo "== 1. pscreep calibrate (small matrix) and the eq. 7 error report"
+$P calibrate examples/calibration_quartz.prm --output $out/calibration \
    --set "Calibration/Contact families=grain-grain" --set "Calibration/Temperatures=873" \
    --set "Time stepping/Stop Delta u=0.02" --set "Report/Convergence levels=0.005, 0.01, 0.02"
-echo "== 2. pscreep chain with the calibrated law"
-$P chain examples/chain_oedometric.prm --output output-quickstart/chain_calibrated \
-   --set "Rate law/Coefficients file=output-quickstart/calibration/calibrated_law.json"
-$P chain examples/chain_oedometric.prm --output output-quickstart/chain_default
-echo "== 3. the eq. 7 error report"
-$P report output-quickstart/calibration --output output-quickstart/report
-/usr/bin/env python3 - <<'PY'
-import json
-law = json.load(open("output-quickstart/calibration/calibrated_law.json"))
+$P report $out/calibration --output $out/report
+echo "== 2. pscreep study with the shipped calibrated law ($law)"
+$P study examples/study_quickstart.prm --output $out/study --set "Rate law/Coefficients file=$law" \
+   --set "Rate law/Validity check=refuse"
+/usr/bin/env python3 - "$out" "$law" <<'PY'
+import json, os, sys
+out, law_file = sys.argv[1], sys.argv[2]
+law = json.load(open(f"{out}/calibration/calibrated_law.json"))
 c, e = law["coefficients"], law["standard_errors"]
-print(f"calibrated eq. 7: alpha = {c['alpha']:.4g} +- {e['alpha']:.2g}, beta = {c['beta']:.4g} +- {e['beta']:.2g}")
-for name in ("chain_default", "chain_calibrated"):
-    s = json.load(open(f"output-quickstart/{name}/summary.json"))
-    print(f"{name}: time to 14% strain = {s['time_at_strain']['0.14']:.4g} s")
-print("eq. 7 error report: output-quickstart/report/report.html (tables also in report.md)")
+print(f"small calibration: alpha = {c['alpha']:.4g} +- {e['alpha']:.2g}, beta = {c['beta']:.4g} +- {e['beta']:.2g}")
+shipped = json.load(open(law_file))["coefficients"]
+print(f"shipped law ({law_file}): alpha = {shipped['alpha']:.4g}, beta = {shipped['beta']:.4g}")
+for run in sorted(os.listdir(f"{out}/study")):
+    summary = f"{out}/study/{run}/summary.json"
+    if run in ("pack", "analyze") or not os.path.isfile(summary):
+        continue
+    s = json.load(open(summary))
+    times = ", ".join(f"{float(k):.0%}: {v:.3g} s" for k, v in sorted(s.get("time_at_strain", {}).items()) if v is not None)
+    v = s.get("rate_law_validity", {})
+    if "contacts_outside_at_start" in v:  # 3-D: contacts at the start / the end of the creep
+        outside = f"; contacts outside the law's a/stress ranges at start/end: {v['contacts_outside_at_start']}/{v['contacts_outside_at_end']}"
+    elif "recorded_contact_states_outside" in v:  # chains: recorded contact states
+        outside = f"; recorded contact states outside the law's a/stress ranges: {v['recorded_contact_states_outside']}"
+    else:
+        outside = ""
+    print(f"{run}: time to strain {times}{outside}")
+print(f"eq. 7 error report: {out}/report/report.html")
+print(f"study analysis (Table 2, n, H, xi, figures): {out}/study/analyze/analysis.html")
 PY
