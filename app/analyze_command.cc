@@ -107,7 +107,7 @@ namespace pscreep
     write_analysis_tables(analysis, out.directory());
     if (in.figures) plot(out.directory());
     for (const auto &[run, why] : analysis.skipped())
-      std::cerr << "pscreep analyze: warning: skipped " << run << ": " << why << "\n";
+      if (!analysis.is_preparation(run)) std::cerr << "pscreep analyze: warning: skipped " << run << ": " << why << "\n";
     out.write_summary({{"study_directory", study_directory},
                        {"runs", analysis.runs().size()},
                        {"skipped_runs", analysis.skipped().size()},

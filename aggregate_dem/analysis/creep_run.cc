@@ -52,7 +52,7 @@ namespace pscreep
     {
       const auto task = p.find("Aggregate/Task");
       if (task == p.end() || task->second != "creep")
-        throw InputError("run " + dir + ": an aggregate run that is not a creep run (Aggregate/Task != creep)");
+        throw NotACreepRun("run " + dir + ": an aggregate run that is not a creep run (Aggregate/Task != creep)");
       CreepConditions c;
       c.geometry = "3d";
       c.temperature = number(p, "Creep/Temperature", dir);

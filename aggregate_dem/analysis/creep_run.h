@@ -4,6 +4,8 @@
 // Works for `pscreep aggregate` (Task = creep) and `pscreep chain` run directories.
 #pragma once
 
+#include "../../common/input_error.h"
+
 #include <map>
 #include <string>
 #include <vector>
@@ -32,6 +34,13 @@ namespace pscreep
 
   /// The entries of a deal.II parameter file as "Section/Sub/Name" -> value (comments dropped).
   std::map<std::string, std::string> read_parameter_entries(const std::string &path);
+
+  /// A run directory that is an aggregate run of another task (a study's pack preparation):
+  /// skipped by the analysis like an unreadable run, but expected, so not warned about.
+  struct NotACreepRun : InputError
+  {
+    using InputError::InputError;
+  };
 
   /// Reads a run directory; throws InputError with one line naming the directory and what is
   /// missing (no summary.json, not a creep run, a missing dataset, too short a series, ...).

@@ -82,6 +82,11 @@ namespace pscreep
     assemble_table2();
   }
 
+  bool StudyAnalysis::is_preparation(const std::string &run) const
+  {
+    return std::find(preparations_.begin(), preparations_.end(), run) != preparations_.end();
+  }
+
   void StudyAnalysis::read_runs(const std::string &study_directory, const std::string &excluded)
   {
     const auto directories = find_run_directories(study_directory, excluded);
@@ -93,6 +98,11 @@ namespace pscreep
             CreepRun run = read_creep_run(d, name);
             SmoothCreepCurve curve(run.time, run.strain, run.porosity, settings_.smoothing);
             runs_.push_back({std::move(run), std::move(curve)});
+          }
+        catch (const NotACreepRun &e)
+          {
+            skipped_.emplace_back(name, e.what());
+            preparations_.push_back(name);
           }
         catch (const InputError &e)
           {

@@ -59,6 +59,8 @@ namespace pscreep
     const std::vector<Table2Record> &table2() const { return table2_; }
     /// (run directory, reason) of every run that could not be analysed.
     const std::vector<std::pair<std::string, std::string>> &skipped() const { return skipped_; }
+    /// Whether a skipped run is an aggregate run of another task (a pack preparation).
+    bool is_preparation(const std::string &run) const;
 
     nlohmann::json to_json() const;
 
@@ -70,6 +72,7 @@ namespace pscreep
     std::vector<ApparentFamily> families_;
     std::vector<Table2Record> table2_;
     std::vector<std::pair<std::string, std::string>> skipped_;
+    std::vector<std::string> preparations_;
 
     void read_runs(const std::string &study_directory, const std::string &excluded);
     void assemble_table2();

@@ -39,6 +39,8 @@ namespace
         fs::remove_all(dir);
         const auto r = run_pscreep("study " + study + " --output " + dir.string(), "", "study_one");
         EXPECT_EQ(r.status, 0) << r.err;
+        // the study's own pack preparation is skipped by the analysis without a warning
+        EXPECT_EQ(r.err.find("warning: skipped"), std::string::npos) << r.err;
         made = true;
       }
     return dir;
