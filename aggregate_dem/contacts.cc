@@ -139,12 +139,13 @@ namespace pscreep
                                           const ContactLaw &law)
   {
     const unsigned int n = pack.size();
-    std::vector<std::vector<unsigned int>> partners(n);
-    for (const auto &p : CellList(pack, 0.).close_pairs()) partners[p.first].push_back(p.second);
+    const CellList cells(pack, 0.);
+    std::vector<unsigned int> partners;
     std::vector<ContactForce> contacts;
     for (unsigned int i = 0; i < n; ++i)
       {
-        for (unsigned int j : partners[i])  // ascending j
+        cells.partners(i, partners);
+        for (unsigned int j : partners)  // ascending j
           {
             ContactForce c = evaluate_contact(pack, memory, law, i, j);
             if (c.active()) contacts.push_back(c);

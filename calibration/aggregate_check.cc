@@ -42,13 +42,6 @@ namespace pscreep
       std::ifstream in(fs::path(directory) / "summary.json");
       return nlohmann::json::parse(in);
     }
-
-    std::string list_text(const NumberList &list)
-    {
-      std::string text;
-      for (double x : list) text += (text.empty() ? "" : ", ") + exact_text(x);
-      return text;
-    }
   }  // namespace
 
   void AggregateCheckParameters::add_parameters(ParameterHandler &prm)
@@ -88,7 +81,7 @@ namespace pscreep
                                      const std::string &law_file, const std::string &directory)
   {
     fs::remove_all(directory);
-    const std::string pack_dir = (fs::path(directory) / "pack").string();
+    const std::string pack_dir = (fs::absolute(directory) / "pack").string(), law = fs::absolute(law_file).string();
     const std::vector<std::pair<std::string, std::string>> pack = {
       {"Pack/Number of spheres", std::to_string(check.spheres)}, {"Pack/Seed", std::to_string(check.seed)}};
     auto prepare = pack;
@@ -100,9 +93,9 @@ namespace pscreep
 
     nlohmann::json runs = nlohmann::json::array();
     for (const double fr : check.film_retardations)
-      for (const std::string law : {"eq7_default", "eq7_calibrated"})
+      for (const std::string which : {"eq7_default", "eq7_calibrated"})
         {
-          const std::string name = law + "_fr" + exact_text(fr);
+          const std::string name = which + "_fr" + exact_text(fr);
           const std::string run_dir = (fs::path(directory) / name).string();
           auto creep = pack;
           creep.insert(creep.end(), {{"Aggregate/Task", "creep"},
@@ -111,13 +104,13 @@ namespace pscreep
                                      {"Creep/Confining pressure", exact_text(check.pressure)},
                                      {"Creep/Film retardation f_r", exact_text(fr)},
                                      {"Creep/Stop porosity", exact_text(check.stop_porosity)},
-                                     {"Creep/Report strains", list_text(check.report_strains)},
+                                     {"Creep/Report strains", exact_list_text(check.report_strains)},
                                      {"Creep/Report porosities", exact_text(check.stop_porosity)},
                                      {"Output/Write VTP", "false"}});
-          if (law == "eq7_calibrated") creep.push_back({"Rate law/Coefficients file", law_file});
-          std::cerr << "pscreep calibrate: aggregate check: creep with " << law << ", f_r = " << fr << "\n";
+          if (which == "eq7_calibrated") creep.push_back({"Rate law/Coefficients file", law});
+          std::cerr << "pscreep calibrate: aggregate check: creep with " << which << ", f_r = " << fr << "\n";
           const nlohmann::json s = run_aggregate(calibration, creep, run_dir);
-          runs.push_back({{"law", law}, {"film_retardation", fr}, {"time_at_strain", s["time_at_strain"]},
+          runs.push_back({{"law", which}, {"film_retardation", fr}, {"time_at_strain", s["time_at_strain"]},
                           {"time_at_porosity", s["time_at_porosity"]}, {"rate_law_validity", s["rate_law_validity"]},
                           {"contacts_at_end", s["final"]["contacts"]}, {"directory", name}});
         }

@@ -142,8 +142,7 @@ namespace pscreep
           throw InputError("'" + dir + "' holds no calibrated_law.json: run 'pscreep calibrate' to the end first");
         const Eq7RateLaw calibrated = Eq7RateLaw::from_calibrated_file(law_file, "calibrated law file");
         const auto series = read_cached_cases(s.all_cases(), (fs::path(dir) / "cases").string());
-        const nlohmann::json aggregate =
-          aggregate_check(prm, in_.aggregate_check, fs::absolute(law_file).string(), options.output_directory);
+        const nlohmann::json aggregate = aggregate_check(prm, in_.aggregate_check, law_file, options.output_directory);
         write_error_report(options.output_directory, s, series, calibrated, aggregate);
         return 0;
       }

@@ -425,6 +425,13 @@ namespace pscreep
       }
   }
 
+  std::string exact_list_text(const std::vector<double> &values)
+  {
+    std::string text;
+    for (double x : values) text += (text.empty() ? "" : ", ") + exact_text(x);
+    return text;
+  }
+
   std::vector<double> parse_double_list(const std::string &name, const std::string &text)
   {
     std::vector<double> values;

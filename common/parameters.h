@@ -114,6 +114,8 @@ namespace pscreep
   void set_entry(dealii::ParameterHandler &prm, const std::string &path, const std::string &value);
   /// x as the shortest text that reads back as x (20e-6 -> "2e-05", not 2.0000000000000002e-05).
   std::string exact_text(double x);
+  /// A list as the text of a list entry, each number by exact_text: "0, 4e+07, 8e+07".
+  std::string exact_list_text(const std::vector<double> &values);
 
   /// A comma-separated list of doubles, e.g. "0.01, 0.05"; throws InputError naming `name`.
   std::vector<double> parse_double_list(const std::string &name, const std::string &text);

@@ -188,9 +188,7 @@ std::string saved_settings(const std::string &text)
         PlannedRun p = new_run(make_aggregate_command(), "pack", study, study_directory);
         p.is_pack = true;
         set_entry(*p.prm, "Aggregate/Task", "prepare");
-        std::string list;
-        for (double x : pressures) list += (list.empty() ? "" : ", ") + exact_text(x);
-        set_entry(*p.prm, "Compaction/Pressures", list);
+        set_entry(*p.prm, "Compaction/Pressures", exact_list_text(pressures));
         p.cost = preparation_cost(n_spheres);
         runs.push_back(std::move(p));
       }
