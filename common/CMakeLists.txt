@@ -19,4 +19,5 @@ add_custom_target(pscreep_version
   BYPRODUCTS ${_version_cc}
   COMMENT "pscreep version of the source tree")
 target_sources(pscreep_common PRIVATE ${_version_cc})
+set_source_files_properties(${_version_cc} PROPERTIES SKIP_PRECOMPILE_HEADERS ON)  # one string
 add_dependencies(pscreep_common pscreep_version)
