@@ -2,6 +2,7 @@
 
 #include "aggregate_creep.h"
 #include "compaction.h"
+#include "mirror_tiling.h"
 #include "pack_io.h"
 #include "parallel.h"
 #include "preparation.h"
@@ -10,6 +11,7 @@
 #include "../common/material.h"
 #include "../common/rate_law.h"
 #include "../common/parameters.h"
+#include "../common/physical_ranges.h"
 #include "../common/progress.h"
 #include "../common/run_directory.h"
 
@@ -39,6 +41,7 @@ namespace pscreep
       PackSettings pack;
       std::string pack_file;
       double grain_size_scaling = 1.;
+      long mirror_copies = 1;
       EquilibriumSettings equilibrium;
       PreparationSettings preparation;
       CompactionSettings compaction;
@@ -63,6 +66,10 @@ namespace pscreep
         add_parameter(prm, "Grain size scaling", grain_size_scaling, "-",
                       "s: every length of the prepared pack (radii, positions, box, flats) is multiplied by s.",
                       dealii::Patterns::Double());
+        add_parameter(prm, "Mirror copies per axis", mirror_copies, "-",
+                      "k: the prepared pack is reflected across its walls into k x k x k copies (k^3 n "
+                      "spheres, box k L, the same state; docs/aggregate_dem.md); 1: the pack itself.",
+                      dealii::Patterns::Integer());
         prm.leave_subsection();
         equilibrium.add_parameters(prm);
         preparation.add_parameters(prm);
@@ -80,6 +87,10 @@ namespace pscreep
       {
         pack.validate();
         require_positive("Pack/Grain size scaling", grain_size_scaling, "");
+        require_count("Pack/Mirror copies per axis", mirror_copies, 1000);
+        if (mirror_copies > 1 && pack_file.empty())
+          throw InputError("Pack/Mirror copies per axis = " + std::to_string(mirror_copies) +
+                           " needs 'Pack/Prepared pack file' (it tiles a prepared pack)");
         equilibrium.validate();
         preparation.validate();
         compaction.validate();
@@ -125,6 +136,15 @@ namespace pscreep
       if (vtp) write_vtp(out, name, pack, contacts);
     }
 
+    /// prepared_pack.h5 of the run directory.
+    void save_prepared_pack(const SpherePack &pack, const ContactMemoryMap &memory, const RunDirectory &out)
+    {
+      out.write_results([&](HDF5File &h5) {
+        h5.write_attribute("/", "format", prepared_pack_format());
+        write_pack(h5, "/pack", pack, memory);
+      }, "prepared_pack.h5");
+    }
+
     /// Generates the pack's preparation path (docs/aggregate_dem.md) and saves the prepared
     /// pack as prepared_pack.h5; returns the preparation's summary.
     nlohmann::json prepare_and_save(const AggregateInput &in, const ContactLaw &law, SpherePack &pack,
@@ -133,11 +153,24 @@ namespace pscreep
       std::cerr << "pscreep aggregate: preparing " << pack.size() << " spheres (seed " << in.pack.seed << ")\n";
       PackPreparation prep(in.preparation, law, in.equilibrium);
       const nlohmann::json summary = prep.run(pack, memory, true).to_json();
-      out.write_results([&](HDF5File &h5) {
-        h5.write_attribute("/", "format", prepared_pack_format());
-        write_pack(h5, "/pack", pack, memory);
-      }, "prepared_pack.h5");
+      save_prepared_pack(pack, memory, out);
       return summary;
+    }
+
+    /// The k x k x k mirror tiling of the loaded pack, in place (k = 1: the pack itself).
+    void tile_pack(long k, SpherePack &pack, ContactMemoryMap &memory)
+    {
+      if (k == 1) return;
+      const double n_tiled = double(k) * k * k * pack.size();
+      require_memory("Pack/Mirror copies per axis", k, 2e4 * n_tiled);  // as for 'Pack/Number of spheres'
+      SpherePack tiled;
+      ContactMemoryMap tiled_memory;
+      const MirrorTilingReport r = mirror_tiling(pack, memory, k, tiled, tiled_memory);
+      std::cerr << "pscreep aggregate: mirror tiling " << k << "^3 of " << pack.size() << " spheres: "
+                << tiled.size() << " spheres, " << r.interior_wall_memories
+                << " wall contacts became mirror-pair contacts\n";
+      pack = std::move(tiled);
+      memory = std::move(tiled_memory);
     }
 
     void scale_pack(double s, SpherePack &pack, ContactMemoryMap &memory)
@@ -227,7 +260,11 @@ namespace pscreep
         ContactMemoryMap memory;
         if (checkpoint.empty())
           {
-            if (!in_.pack_file.empty()) read_prepared_pack(in_.pack_file, pack, memory);
+            if (!in_.pack_file.empty())
+              {
+                read_prepared_pack(in_.pack_file, pack, memory);
+                tile_pack(in_.mirror_copies, pack, memory);
+              }
             else pack = generate_random_pack(in_.pack);
           }
 
@@ -344,6 +381,12 @@ namespace pscreep
             summary["preparation"]["seconds"] = seconds_since(t0);
             summary["prepared_pack_file"] = out.file("prepared_pack.h5");
           }
+        else if (in_.mirror_copies > 1)  // the tiled pack, loadable by later runs
+          {
+            save_prepared_pack(pack, memory, out);
+            summary["prepared_pack_file"] = out.file("prepared_pack.h5");
+            summary["mirror_tiling"] = {{"source", in_.pack_file}, {"copies_per_axis", in_.mirror_copies}};
+          }
         else
           summary["prepared_pack_file"] = in_.pack_file;
         scale_pack(in_.grain_size_scaling, pack, memory);
@@ -369,6 +412,10 @@ namespace pscreep
         summary["grain_size_scaling"] = in_.grain_size_scaling;
         summary["seconds"] = {{"preparation", prepared_seconds}, {"compaction", compaction_seconds}};
         summary["equilibrium_iterations_compaction"] = eq.total_iterations();
+        unsigned long fire = 0;
+        for (const auto &r : records) fire += r.equilibrium.relaxation_iterations;
+        summary["relaxation_iterations_compaction"] = fire;
+        summary["linear_solver"] = eq.linear_solver_name(PackEnergy::n_dofs(pack, true));
         summary["units"] = {{"pressure", "Pa"}, {"box_side", "m"}, {"a", "m"}, {"N", "N"},
                             {"porosity", "1"}, {"seconds", "s (wall time)"}};
         out.write_summary(summary);

@@ -16,6 +16,10 @@ namespace pscreep
                   "Confining pressures of the dry isostatic compaction, ascending, >= 0 "
                   "(0: the stress-free prepared pack).",
                   dealii::Patterns::Anything());
+    add_parameter(prm, "Initial strain", initial_strain, "-",
+                  "eps: before the first pressure the pack is contracted affinely by eps (centres and box "
+                  "times 1 - eps; the wall pressure this causes is printed); 0: none.",
+                  dealii::Patterns::Double());
     prm.leave_subsection();
   }
 
@@ -28,6 +32,11 @@ namespace pscreep
         if (k > 0 && !(pressures[k] > pressures[k - 1]))
           throw_out_of_range("Compaction/Pressures", pressures[k], "ascending (each larger than the one before)");
       }
+    if (!(initial_strain >= 0. && initial_strain < 0.01))
+      throw_out_of_range("Compaction/Initial strain", initial_strain, "in [0, 0.01)");
+    if (initial_strain > 0. && !(pressures.size() > 0 && pressures[0] > 0.))
+      throw_out_of_range("Compaction/Initial strain", initial_strain,
+                         "0 unless the first of 'Compaction/Pressures' is > 0 (p = 0 records the stress-free pack)");
   }
 
   nlohmann::json CompactionRecord::to_json() const
@@ -35,6 +44,7 @@ namespace pscreep
     nlohmann::json j = statistics.to_json();
     j["target_pressure"] = target_pressure;
     j["equilibrium_iterations"] = equilibrium.iterations;
+    j["relaxation_iterations"] = equilibrium.relaxation_iterations;
     j["max_unbalanced_force"] = equilibrium.max_unbalanced_force;
     j["pressure_error"] = equilibrium.pressure_error;
     return j;
@@ -46,6 +56,16 @@ namespace pscreep
   {
     settings.validate();
     std::vector<CompactionRecord> records;
+    if (settings.initial_strain > 0.)
+      {
+        const double f = 1. - settings.initial_strain;
+        for (auto &x : pack.position) x *= f;
+        pack.box_side *= f;
+        if (verbose)
+          std::cerr << "pscreep aggregate: initial strain " << settings.initial_strain << ": wall pressure "
+                    << pack_statistics(pack, memory, find_contacts(pack, memory, equilibrium.law())).pressure
+                    << " Pa\n";
+      }
     for (double p : settings.pressures)
       {
         CompactionRecord r;

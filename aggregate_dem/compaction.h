@@ -1,6 +1,8 @@
 // Dry isostatic compaction of a prepared (stress-free) pack: stress-controlled equilibrium at
 // each pressure of a list, in order, each from the previous state. Pressure 0 records the
 // stress-free pack itself (under p_c = 0 the box side is not determined by equilibrium).
+// 'Initial strain' eps > 0 contracts the pack affinely by eps (centres and box times 1 - eps)
+// before the first equilibrium: every flat is then loaded, the start of a Newton solve.
 #pragma once
 
 #include "equilibrium.h"
@@ -18,6 +20,7 @@ namespace pscreep
   struct CompactionSettings
   {
     NumberList pressures{"0, 40e6, 80e6, 120e6"};  // Pa, ascending, >= 0
+    double initial_strain = 0.;  // affine isotropic contraction before the first equilibrium
     void add_parameters(dealii::ParameterHandler &prm);
     void validate() const;
   };

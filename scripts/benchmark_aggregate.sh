@@ -5,13 +5,18 @@
 # /usr/bin/time), the equilibrium iterations from summary.json, and the ratio of the best CPU
 # time to the target. The machine is shared: compare CPU times, and repeat.
 #
-#   bash scripts/benchmark_aggregate.sh [-r REPEAT] [-t THREADS] [-b BINARY] [CASE ...]
+#   bash scripts/benchmark_aggregate.sh [-r REPEAT] [-t THREADS] [-b BINARY] [-l SOLVER] [CASE ...]
 # cases (default: the fast ones, prep240 creep240_fast compact4000):
 #   prep240        240 spheres: preparation + dry compaction to 120 MPa (examples/pack_240.prm)   target 0.5 s
 #   creep240_fast  240 spheres: 3-D creep to phi = 0.15, 873 K, 80 MPa, f_r = 1, saved pack       target 10 s
 #   creep240_slow  the same with f_r = 1e-3                                                        target 20 s
 #   compact4000    4000 spheres: loose cloud to dry compaction at 80 MPa                          target 15 s
 #   prep10k        1e4 spheres: preparation + compaction to 120 MPa                                target 60 s
+#   equilibrium1e5 108000 spheres: the 3^3 mirror tiling of a prepared 4000-sphere pack, one
+#                  stress-controlled equilibrium at the pressure of a 1e-4 isotropic strain       target 60 s
+#   equilibrium32k the same with the 2^3 tiling (32000 spheres), for scaling                      no target
+#                  (both load PSCREEP_PACK4000, a prepared_pack.h5 of examples/pack_240.prm with
+#                  4000 spheres, or prepare it first, ~300 s; -l SOLVER sets 'Equilibrium/Linear solver')
 #   scaling        preparation + compaction at n = 240, 1000, 4000, 10000 (and more with -n LIST), then
 #                  the scaling table (Markdown) and the fitted exponent of CPU time against n
 #                  (scripts/scaling_table.py WORK/runs.txt reprints it from an earlier work directory)
@@ -21,10 +26,11 @@ repeat=1
 threads=1
 binary=build/bin/pscreep
 sizes="240 1000 4000 10000"
-while getopts "r:t:b:n:" o; do
+solver=auto
+while getopts "r:t:b:n:l:" o; do
   case $o in
-    r) repeat=$OPTARG ;; t) threads=$OPTARG ;; b) binary=$OPTARG ;; n) sizes=$OPTARG ;;
-    *) sed -n 2,18p "$0"; exit 2 ;;
+    r) repeat=$OPTARG ;; t) threads=$OPTARG ;; b) binary=$OPTARG ;; n) sizes=$OPTARG ;; l) solver=$OPTARG ;;
+    *) sed -n 2,23p "$0"; exit 2 ;;
   esac
 done
 shift $((OPTIND - 1))
@@ -44,7 +50,7 @@ run() {
     local out=$work/$name.$k
     rm -rf "$out"
     /usr/bin/time -f "%U %S %e %M" -o "$work/$name.time" \
-      "$binary" aggregate "$@" --set "Equilibrium/Threads=$threads" --set "Output/Write VTP=false" \
+      "$binary" aggregate "$@" --set "Equilibrium/Threads=$threads" --set "Equilibrium/Linear solver=$solver" --set "Output/Write VTP=false" \
       --output "$out" > "$work/$name.log" 2>&1 || { echo "$name: FAILED (see $work/$name.log)"; tail -3 "$work/$name.log"; return; }
     read -r user sys wall rss < "$work/$name.time"
     local cpu
@@ -61,7 +67,8 @@ def g(*keys):
     return d
 parts = []
 for label, keys in (("Newton prep", ("preparation", "equilibrium_iterations")), ("FIRE prep", ("preparation", "relaxation_iterations")),
-                    ("Newton compaction", ("equilibrium_iterations_compaction",)), ("steps", ("steps",)),
+                    ("Newton compaction", ("equilibrium_iterations_compaction",)),
+                    ("FIRE compaction", ("relaxation_iterations_compaction",)), ("solver", ("linear_solver",)), ("steps", ("steps",)),
                     ("rejected", ("rejected_steps",)), ("Newton creep", ("equilibrium_iterations",))):
     v = g(*keys)
     if v is not None: parts.append(f"{label} {v}")
@@ -86,6 +93,18 @@ prepared() {  # the saved default pack for the creep cases
   echo "$work/pack240/prepared_pack.h5"
 }
 
+pack4000() {  # the prepared 4000-sphere pack that the mirror tilings copy
+  if [ -n "${PSCREEP_PACK4000:-}" ]; then echo "$PSCREEP_PACK4000"; return; fi
+  if [ ! -f "$work/pack4000/prepared_pack.h5" ]; then
+    "$binary" aggregate examples/pack_240.prm --set "Pack/Number of spheres=4000" --set "Compaction/Pressures=0" \
+      --set "Output/Write VTP=false" --output "$work/pack4000" > /dev/null 2>&1
+  fi
+  echo "$work/pack4000/prepared_pack.h5"
+}
+# The pressure at which the prepared 4000-sphere pack (and so each of its mirror tilings) is
+# strained isotropically by 1e-4 (docs/performance.md).
+tile_pressure=1e6
+
 for c in $cases; do
   case $c in
     prep240) run prep240 0.5 examples/pack_240.prm ;;
@@ -93,6 +112,10 @@ for c in $cases; do
     creep240_slow) run creep240_slow 20 examples/creep_3d_873K_80MPa_slow.prm --set "Pack/Prepared pack file=$(prepared)" --set "Creep/Checkpoint interval=0" ;;
     compact4000) run compact4000 15 examples/pack_240.prm --set "Pack/Number of spheres=4000" --set "Compaction/Pressures=0, 80e6" ;;
     prep10k) run prep10k 60 examples/pack_240.prm --set "Pack/Number of spheres=10000" ;;
+    equilibrium1e5|equilibrium32k)
+      k=3; target=60; [ "$c" = equilibrium32k ] && { k=2; target=-; }
+      run "$c" "$target" examples/pack_240.prm --set "Pack/Prepared pack file=$(pack4000)" \
+        --set "Pack/Mirror copies per axis=$k" --set "Compaction/Pressures=$tile_pressure" ;;
     scaling)
       for n in $sizes; do run "scaling_$n" - examples/pack_240.prm --set "Pack/Number of spheres=$n"; done
       python3 scripts/scaling_table.py "$work/runs.txt" ;;

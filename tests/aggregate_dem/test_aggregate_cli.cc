@@ -66,7 +66,8 @@ TEST(AggregateCli, BadInputNothingOverwritten)
   std::ofstream("cli_bad/summary.json") << "keep me";
   for (const std::string set : {"Pack/Number of spheres=0", "Pack/Radius standard deviation=40e-6",
                                 "Pack/Initial porosity=0.3", "Compaction/Pressures=0, -40e6",
-                                "Preparation/Maximum pressure=-1", "Pack/Prepared pack file=cli_bad/summary.json"})
+                                "Preparation/Maximum pressure=-1", "Pack/Prepared pack file=cli_bad/summary.json",
+                                "Compaction/Initial strain=0.5", "Compaction/Initial strain=1e-4"})
     {
       EXPECT_EQ(run_pscreep(example + small + " --output cli_bad --set '" + set + "'", "bad.log"), 2) << set;
       const std::string log = text("bad.log");
@@ -114,4 +115,31 @@ TEST(AggregateCli, KilledCreepResumesToTheSameAnswer)
                         "stages_converged_by_chord_steps", "stages_finished_by_newton"})
     EXPECT_EQ(s1[k], s2[k]) << k;
   EXPECT_GT(s1["factorizations"].get<long>(), 0);
+}
+
+// The 2^3 mirror tiling of the saved 40-sphere pack (docs/aggregate_dem.md): 320 spheres, saved
+// as a prepared pack, compacted to 40 MPa at the original's porosity (the same equilibrium);
+// copies per axis < 1, without a prepared pack, or too many for the memory: exit status 2.
+TEST(AggregateCli, MirrorTilingOfTheSavedPack)
+{
+  ASSERT_TRUE(fs::exists("cli_prepare/prepared_pack.h5"));  // from PrepareCompactAndReload
+  const auto s = nlohmann::json::parse(text("cli_prepare/summary.json"));
+  const std::string tiled = example + " --set 'Pack/Prepared pack file=cli_prepare/prepared_pack.h5'"
+                                      " --set 'Compaction/Pressures=0, 40e6' --set 'Output/Write VTP=false'";
+  fs::remove_all("cli_tiled");
+  ASSERT_EQ(run_pscreep(tiled + " --set 'Pack/Mirror copies per axis=2' --output cli_tiled"), 0) << text("cli.log");
+  const auto t = nlohmann::json::parse(text("cli_tiled/summary.json"));
+  EXPECT_EQ(t["n_spheres"].get<long>(), 8 * s["n_spheres"].get<long>());
+  EXPECT_TRUE(fs::equivalent(t["prepared_pack_file"].get<std::string>(), "cli_tiled/prepared_pack.h5"));
+  EXPECT_EQ(t["dry_compaction"][0]["porosity"], s["dry_compaction"][0]["porosity"]);
+  EXPECT_NEAR(t["dry_compaction"][1]["porosity"].get<double>(), s["dry_compaction"][1]["porosity"].get<double>(), 1e-6);
+  for (const std::string bad : {tiled + " --set 'Pack/Mirror copies per axis=0'",
+                                example + small + " --set 'Pack/Mirror copies per axis=2'",
+                                tiled + " --set 'Pack/Mirror copies per axis=1000'"})
+    {
+      EXPECT_EQ(run_pscreep(bad + " --output cli_tiled_bad", "bad.log"), 2) << bad;
+      const std::string log = text("bad.log");
+      EXPECT_NE(log.find("Mirror copies per axis"), std::string::npos) << log;
+      EXPECT_FALSE(fs::exists("cli_tiled_bad"));
+    }
 }

@@ -2,8 +2,8 @@
 // tolerance (4x tighter changes it by < 1 %), porosity and strain increase monotonically,
 // contacts dissolve by the same rate law as the chain, and new contacts join the state.
 #include "../../aggregate_dem/aggregate_creep.h"
-#include "../../aggregate_dem/preparation.h"
 #include "../../common/material.h"
+#include "prepared_test_pack.h"
 
 #include <gtest/gtest.h>
 
@@ -13,29 +13,9 @@ using namespace pscreep;
 
 namespace
 {
-  struct SmallPack
+  const pscreep_test::PreparedTestPack &small()
   {
-    SpherePack pack;
-    ContactMemoryMap memory;
-    ContactLaw law;
-    SmallPack()
-    {
-      PackSettings s;
-      s.n_spheres = 30;
-      s.seed = 5;
-      pack = generate_random_pack(s);
-      const Material q;
-      PreparationSettings ps;
-      ps.cycles = 1;
-      PackPreparation prep(ps, {q.contact_modulus_grain_grain(), q.contact_modulus_grain_wall(), 0.},
-                           EquilibriumSettings());
-      prep.run(pack, memory);
-      law = prep.law_after_preparation();
-    }
-  };
-  const SmallPack &small()
-  {
-    static const SmallPack p;
+    static const pscreep_test::PreparedTestPack p(30, 5);
     return p;
   }
 

@@ -1,0 +1,113 @@
+#include "mirror_tiling.h"
+
+#include "../common/input_error.h"
+
+#include <algorithm>
+#include <array>
+#include <cstdint>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace pscreep
+{
+  namespace
+  {
+    using Copy = std::array<unsigned int, 3>;  // (m_x, m_y, m_z)
+
+    /// The face of the tiling (0..k along the wall's axis) on which wall w of copy m lies:
+    /// a mirrored copy has its lower and upper walls swapped.
+    unsigned int face_of_wall(const Copy &m, unsigned int w)
+    {
+      const unsigned int axis = w / 2;
+      const bool upper = w % 2 == 1, mirrored = m[axis] % 2 == 1;
+      return m[axis] + (upper != mirrored ? 1 : 0);
+    }
+
+    /// The copies of the tiling, x fastest (the order of mirror_tiling_index).
+    std::vector<Copy> copies(unsigned int k)
+    {
+      std::vector<Copy> c;
+      for (unsigned int mz = 0; mz < k; ++mz)
+        for (unsigned int my = 0; my < k; ++my)
+          for (unsigned int mx = 0; mx < k; ++mx) c.push_back({mx, my, mz});
+      return c;
+    }
+
+    void place_spheres(const SpherePack &pack, unsigned int k, SpherePack &tiled)
+    {
+      const unsigned int n = pack.size();
+      const double L = pack.box_side;
+      tiled = SpherePack();
+      tiled.box_side = k * L;
+      tiled.radius.resize(std::size_t(k) * k * k * n);
+      tiled.position.resize(tiled.radius.size());
+      for (const Copy &m : copies(k))
+        for (unsigned int i = 0; i < n; ++i)
+          {
+            const unsigned int t = mirror_tiling_index(n, k, m[0], m[1], m[2], i);
+            tiled.radius[t] = pack.radius[i];
+            for (unsigned int a = 0; a < 3; ++a)
+              {
+                const double x = pack.position[i][a];
+                tiled.position[t][a] = m[a] * L + (m[a] % 2 == 1 ? L - x : x);
+              }
+          }
+    }
+  }  // namespace
+
+  MirrorTilingReport mirror_tiling(const SpherePack &pack, const ContactMemoryMap &memory, unsigned int k,
+                                   SpherePack &tiled, ContactMemoryMap &tiled_memory)
+  {
+    const unsigned int n = pack.size();
+    if (k < 1) throw InputError("mirror tiling: the copies per axis must be >= 1 (got " + std::to_string(k) + ")");
+    if (double(k) * k * k * n + n_walls > double(UINT32_MAX))
+      throw InputError("mirror tiling: " + std::to_string(k) + "^3 copies of " + std::to_string(n) +
+                       " spheres do not fit the 32-bit sphere indices of the contact keys");
+    if (memory.size() == 0)
+      throw InputError("mirror tiling: the pack has no contact memories (not a prepared pack)");
+    place_spheres(pack, k, tiled);
+    const unsigned int N = tiled.size();
+    tiled_memory = ContactMemoryMap(N);
+    MirrorTilingReport report;
+    report.copies_per_axis = k;
+    std::vector<std::pair<std::uint64_t, double>> dissolved;  // Delta u by key
+    auto remember = [&](unsigned int a, unsigned int b, const ContactMemory &m, double distance_factor) {
+      tiled_memory.remember(tiled, a, b, m.a0_reference, distance_factor * m.h0_reference);
+      dissolved.emplace_back(ContactMemoryMap::key(a, b), distance_factor * m.dissolved);
+    };
+    for (const Copy &m : copies(k))
+      for (const auto &[key, mem] : memory.entries())
+        {
+          const unsigned int i = ContactMemoryMap::first(key), j = ContactMemoryMap::second(key);
+          const unsigned int a = mirror_tiling_index(n, k, m[0], m[1], m[2], i);
+          if (!memory.is_wall(j))
+            {
+              remember(a, mirror_tiling_index(n, k, m[0], m[1], m[2], j), mem, 1.);
+              continue;
+            }
+          const unsigned int w = j - n, axis = w / 2, f = face_of_wall(m, w);
+          if (f == 0 || f == k)  // an outer face: still a wall contact
+            {
+              remember(a, N + 2 * axis + (f == k ? 1 : 0), mem, 1.);
+              continue;
+            }
+          // An interior face: the contact of sphere i with its mirror image in the next copy,
+          // at twice the centre-to-wall distance (h0 and Delta u of the pair: both grains).
+          Copy p = m;
+          p[axis] = f == m[axis] ? m[axis] - 1 : m[axis] + 1;
+          const unsigned int b = mirror_tiling_index(n, k, p[0], p[1], p[2], i);
+          if (a < b)  // once per pair
+            {
+              remember(a, b, mem, 2.);
+              ++report.interior_wall_memories;
+            }
+        }
+    std::sort(dissolved.begin(), dissolved.end());
+    std::vector<double> delta_u;
+    delta_u.reserve(dissolved.size());
+    for (const auto &d : dissolved) delta_u.push_back(d.second);
+    tiled_memory.set_dissolved(tiled, delta_u);
+    return report;
+  }
+}  // namespace pscreep
