@@ -30,8 +30,15 @@ namespace pscreep
       std::vector<Copy> c;
       for (unsigned int mz = 0; mz < k; ++mz)
         for (unsigned int my = 0; my < k; ++my)
-          for (unsigned int mx = 0; mx < k; ++mx) c.push_back({mx, my, mz});
+          for (unsigned int mx = 0; mx < k; ++mx) c.push_back(Copy{{mx, my, mz}});
       return c;
+    }
+
+    /// Centre distance of (i, j), or centre-to-wall distance for j >= n (as evaluate_contact).
+    double contact_distance(const SpherePack &pack, unsigned int i, unsigned int j)
+    {
+      const unsigned int n = pack.size();
+      return j >= n ? wall_distance(pack, i, j - n, nullptr) : (pack.position[j] - pack.position[i]).norm();
     }
 
     void place_spheres(const SpherePack &pack, unsigned int k, SpherePack &tiled)
@@ -72,9 +79,15 @@ namespace pscreep
     MirrorTilingReport report;
     report.copies_per_axis = k;
     std::vector<std::pair<std::uint64_t, double>> dissolved;  // Delta u by key
-    auto remember = [&](unsigned int a, unsigned int b, const ContactMemory &m, double distance_factor) {
-      tiled_memory.remember(tiled, a, b, m.a0_reference, distance_factor * m.h0_reference);
-      dissolved.emplace_back(ContactMemoryMap::key(a, b), distance_factor * m.dissolved);
+    // (a, b) of the tiling takes the memory of (i, j), lengths along the normal times f (1, or 2
+    // for a mirror pair). h0 is set from the tiled distance and the original gap h0 - distance,
+    // so that the approach is exactly f times the original's: the rounding of the shifted
+    // centres (~1e-19 m) does not load a contact that touched at zero force.
+    auto remember = [&](unsigned int a, unsigned int b, unsigned int i, unsigned int j, const ContactMemory &m,
+                        double f) {
+      const double h0 = contact_distance(tiled, a, b) + f * (m.h0_reference - contact_distance(pack, i, j));
+      tiled_memory.remember(tiled, a, b, m.a0_reference, h0);
+      dissolved.emplace_back(ContactMemoryMap::key(a, b), f * m.dissolved);
     };
     for (const Copy &m : copies(k))
       for (const auto &[key, mem] : memory.entries())
@@ -83,13 +96,13 @@ namespace pscreep
           const unsigned int a = mirror_tiling_index(n, k, m[0], m[1], m[2], i);
           if (!memory.is_wall(j))
             {
-              remember(a, mirror_tiling_index(n, k, m[0], m[1], m[2], j), mem, 1.);
+              remember(a, mirror_tiling_index(n, k, m[0], m[1], m[2], j), i, j, mem, 1.);
               continue;
             }
           const unsigned int w = j - n, axis = w / 2, f = face_of_wall(m, w);
           if (f == 0 || f == k)  // an outer face: still a wall contact
             {
-              remember(a, N + 2 * axis + (f == k ? 1 : 0), mem, 1.);
+              remember(a, N + 2 * axis + (f == k ? 1 : 0), i, j, mem, 1.);
               continue;
             }
           // An interior face: the contact of sphere i with its mirror image in the next copy,
@@ -99,7 +112,7 @@ namespace pscreep
           const unsigned int b = mirror_tiling_index(n, k, p[0], p[1], p[2], i);
           if (a < b)  // once per pair
             {
-              remember(a, b, mem, 2.);
+              remember(a, b, i, j, mem, 2.);
               ++report.interior_wall_memories;
             }
         }

@@ -12,8 +12,8 @@
 #   creep240_slow  the same with f_r = 1e-3                                                        target 20 s
 #   compact4000    4000 spheres: loose cloud to dry compaction at 80 MPa                          target 15 s
 #   prep10k        1e4 spheres: preparation + compaction to 120 MPa                                target 60 s
-#   equilibrium1e5 108000 spheres: the 3^3 mirror tiling of a prepared 4000-sphere pack, one
-#                  stress-controlled equilibrium at the pressure of a 1e-4 isotropic strain       target 60 s
+#   equilibrium1e5 108000 spheres: the 3^3 mirror tiling of a prepared 4000-sphere pack, contracted
+#                  affinely by 1e-4, then one stress-controlled equilibrium at its wall pressure  target 60 s
 #   equilibrium32k the same with the 2^3 tiling (32000 spheres), for scaling                      no target
 #                  (both load PSCREEP_PACK4000, a prepared_pack.h5 of examples/pack_240.prm with
 #                  4000 spheres, or prepare it first, ~300 s; -l SOLVER sets 'Equilibrium/Linear solver')
@@ -101,9 +101,9 @@ pack4000() {  # the prepared 4000-sphere pack that the mirror tilings copy
   fi
   echo "$work/pack4000/prepared_pack.h5"
 }
-# The pressure at which the prepared 4000-sphere pack (and so each of its mirror tilings) is
-# strained isotropically by 1e-4 (docs/performance.md).
-tile_pressure=1e6
+# The wall pressure of the prepared 4000-sphere pack (seed 1), and so of each of its mirror
+# tilings, right after an affine isotropic contraction by 1e-4 (printed by the run).
+tile_pressure=124140
 
 for c in $cases; do
   case $c in
@@ -115,7 +115,7 @@ for c in $cases; do
     equilibrium1e5|equilibrium32k)
       k=3; target=60; [ "$c" = equilibrium32k ] && { k=2; target=-; }
       run "$c" "$target" examples/pack_240.prm --set "Pack/Prepared pack file=$(pack4000)" \
-        --set "Pack/Mirror copies per axis=$k" --set "Compaction/Pressures=$tile_pressure" ;;
+        --set "Pack/Mirror copies per axis=$k" --set "Compaction/Initial strain=1e-4" --set "Compaction/Pressures=$tile_pressure" ;;
     scaling)
       for n in $sizes; do run "scaling_$n" - examples/pack_240.prm --set "Pack/Number of spheres=$n"; done
       python3 scripts/scaling_table.py "$work/runs.txt" ;;

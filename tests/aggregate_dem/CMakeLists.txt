@@ -20,3 +20,9 @@ add_dependencies(aggregate_analyze_cli pscreep)
 # `pscreep study` end to end: layout, cache, kill and resume, two MPI ranks, a failed run.
 pscreep_add_test(NAME aggregate_study_cli SOURCES test_study_cli.cc LIBS pscreep_common LABELS cli TIMEOUT 300)
 add_dependencies(aggregate_study_cli pscreep)
+# One stress-controlled equilibrium of the 2^3 and 3^3 mirror tilings of a prepared 4000-sphere
+# pack (32000 and 108000 spheres) through the benchmark script; prepares the pack first
+# (~300 s CPU) unless PSCREEP_PACK4000 names one.
+add_test(NAME aggregate_bench_equilibrium1e5
+         COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/benchmark_aggregate.sh -b $<TARGET_FILE:pscreep> equilibrium32k equilibrium1e5)
+set_tests_properties(aggregate_bench_equilibrium1e5 PROPERTIES LABELS "bench" TIMEOUT 3600)

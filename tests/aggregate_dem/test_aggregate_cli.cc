@@ -117,23 +117,25 @@ TEST(AggregateCli, KilledCreepResumesToTheSameAnswer)
   EXPECT_GT(s1["factorizations"].get<long>(), 0);
 }
 
-// The 2^3 mirror tiling of the saved 40-sphere pack (docs/aggregate_dem.md): 320 spheres, saved
-// as a prepared pack, compacted to 40 MPa at the original's porosity (the same equilibrium);
-// copies per axis < 1, without a prepared pack, or too many for the memory: exit status 2.
+// The 2^3 mirror tiling of the saved 40-sphere pack (docs/aggregate_dem.md): 320 spheres at the
+// original's porosity, saved as a prepared pack; copies per axis < 1, without a prepared pack,
+// or too many for the memory: exit status 2. (A solve from the tiled pack that rearranges need
+// not stay mirror-symmetric: compacted to 40 MPa, this tiling ends 0.065 denser than the
+// 40-sphere original, so the equilibrium itself is checked in aggregate_mirror_tiling.)
 TEST(AggregateCli, MirrorTilingOfTheSavedPack)
 {
   ASSERT_TRUE(fs::exists("cli_prepare/prepared_pack.h5"));  // from PrepareCompactAndReload
   const auto s = nlohmann::json::parse(text("cli_prepare/summary.json"));
   const std::string tiled = example + " --set 'Pack/Prepared pack file=cli_prepare/prepared_pack.h5'"
-                                      " --set 'Compaction/Pressures=0, 40e6' --set 'Output/Write VTP=false'";
+                                      " --set 'Compaction/Pressures=0' --set 'Output/Write VTP=false'";
   fs::remove_all("cli_tiled");
   ASSERT_EQ(run_pscreep(tiled + " --set 'Pack/Mirror copies per axis=2' --output cli_tiled"), 0) << text("cli.log");
   const auto t = nlohmann::json::parse(text("cli_tiled/summary.json"));
   EXPECT_EQ(t["n_spheres"].get<long>(), 8 * s["n_spheres"].get<long>());
   EXPECT_TRUE(fs::equivalent(t["prepared_pack_file"].get<std::string>(), "cli_tiled/prepared_pack.h5"));
-  EXPECT_EQ(t["dry_compaction"][0]["porosity"], s["dry_compaction"][0]["porosity"]);
-  EXPECT_NEAR(t["dry_compaction"][1]["porosity"].get<double>(), s["dry_compaction"][1]["porosity"].get<double>(), 1e-6);
-  for (const std::string bad : {tiled + " --set 'Pack/Mirror copies per axis=0'",
+  EXPECT_NEAR(t["dry_compaction"][0]["porosity"].get<double>(), s["dry_compaction"][0]["porosity"].get<double>(), 1e-12);
+  EXPECT_EQ(t["dry_compaction"][0]["contacts"], 0);  // exactly stress-free, as the original
+  for (const std::string &bad : {tiled + " --set 'Pack/Mirror copies per axis=0'",
                                 example + small + " --set 'Pack/Mirror copies per axis=2'",
                                 tiled + " --set 'Pack/Mirror copies per axis=1000'"})
     {
