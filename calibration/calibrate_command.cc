@@ -40,6 +40,13 @@ namespace pscreep
     }
 
     /// The aggregate check (if enabled) into <report directory>/aggregate/; null otherwise.
+    // The settings with the flat geometry fitted with the law, if the law file has one.
+    CalibrationSettings with_fitted_geometry(CalibrationSettings s, const std::string &law_file)
+    {
+      if (auto fitted = fitted_flat_geometry(law_file)) s.geometry = fitted;
+      return s;
+    }
+
     nlohmann::json aggregate_check(dealii::ParameterHandler &prm, const AggregateCheckParameters &check,
                                    const std::string &law_file, const std::string &report_directory)
     {
@@ -91,7 +98,8 @@ namespace pscreep
 
         const Eq7RateLaw calibrated = Eq7RateLaw::from_calibrated_file(law_file, "calibrated law file");
         const nlohmann::json aggregate = aggregate_check(prm, in_.aggregate_check, law_file, out->file("report"));
-        const nlohmann::json report = write_error_report(out->file("report"), s, sweep.series, calibrated, aggregate);
+        const nlohmann::json report =
+          write_error_report(out->file("report"), with_fitted_geometry(s, law_file), sweep.series, calibrated, aggregate);
 
         nlohmann::json summary;
         summary["calibrated_law_file"] = law_file;
@@ -99,6 +107,9 @@ namespace pscreep
         summary["standard_errors"] = {{"alpha", fit.alpha_error}, {"beta", fit.beta_error},
                                       {"transition_exponent", fit.transition_exponent_error}};
         summary["objective"] = objective_name(s.fit);
+        summary["flat_geometry"] = with_fitted_geometry(s, law_file).flat_geometry().description();
+        if (fit.flat_fraction > 0.)
+          summary["flat_fraction"] = {{"value", fit.flat_fraction}, {"standard_error", fit.flat_fraction_error}};
         summary["residuals"] = {{"quantity", fit.residual_quantity}, {"rms", fit.rms_residual},
                                 {"median_abs", fit.median_abs_residual}, {"max_abs", fit.max_abs_residual},
                                 {"n_samples", fit.residuals.size()}};
@@ -113,8 +124,10 @@ namespace pscreep
         summary["report_directory"] = out->file("report");
         out->write_summary(summary);
         std::cerr << "pscreep calibrate: alpha = " << fit.alpha << " +- " << fit.alpha_error << ", beta = " << fit.beta
-                  << " +- " << fit.beta_error << " (rms residual of " << fit.residual_quantity << " " << fit.rms_residual << "); law in "
-                  << law_file << "\n";
+                  << " +- " << fit.beta_error;
+        if (fit.flat_fraction > 0.) std::cerr << ", flat fraction = " << fit.flat_fraction << " +- " << fit.flat_fraction_error;
+        std::cerr << " (rms residual of " << fit.residual_quantity << " " << fit.rms_residual << "); law in " << law_file
+                  << "\n";
         return 0;
       }
 
@@ -143,7 +156,7 @@ namespace pscreep
         const Eq7RateLaw calibrated = Eq7RateLaw::from_calibrated_file(law_file, "calibrated law file");
         const auto series = read_cached_cases(s.all_cases(), (fs::path(dir) / "cases").string());
         const nlohmann::json aggregate = aggregate_check(prm, in_.aggregate_check, law_file, options.output_directory);
-        write_error_report(options.output_directory, s, series, calibrated, aggregate);
+        write_error_report(options.output_directory, with_fitted_geometry(s, law_file), series, calibrated, aggregate);
         return 0;
       }
 

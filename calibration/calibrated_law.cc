@@ -1,6 +1,8 @@
 #include "calibrated_law.h"
 
 #include "../common/input_error.h"
+#include "../common/parameters.h"
+#include "../laws/effective_flat_geometry.h"
 
 #include <algorithm>
 #include <cmath>
@@ -77,7 +79,24 @@ namespace pscreep
     law.statistics["log_parameter_covariance"] = fit.log_covariance;
     law.statistics["residuals"] = {{"quantity", fit.residual_quantity}, {"n_samples", fit.residuals.size()}, {"rms", fit.rms_residual},
                                            {"median_abs", fit.median_abs_residual}, {"max_abs", fit.max_abs_residual}};
+    if (fit.flat_fraction > 0.)
+      law.statistics["flat_geometry"] = {{"model", "effective flat"}, {"flat_fraction", fit.flat_fraction},
+                                         {"flat_fraction_error", fit.flat_fraction_error}};
     law.provenance = provenance;
     return calibrated_law_file_json(law);
+  }
+
+  std::shared_ptr<const FlatGeometry> fitted_flat_geometry(const std::string &law_file)
+  {
+    const nlohmann::json j = nlohmann::json::parse(read_text_file(law_file), nullptr, false);
+    if (j.is_discarded() || !j.contains("flat_geometry")) return nullptr;
+    try
+      {
+        return std::make_shared<EffectiveFlatGeometry>(j["flat_geometry"].at("flat_fraction").get<double>());
+      }
+    catch (const nlohmann::json::exception &e)
+      {
+        throw InputError("calibrated law file '" + law_file + "': unreadable flat_geometry (" + e.what() + ")");
+      }
   }
 }  // namespace pscreep

@@ -11,6 +11,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include <memory>
+#include <string>
 #include <vector>
 
 namespace pscreep
@@ -28,4 +30,8 @@ namespace pscreep
   /// The calibrated law file (format documented in docs/calibration.md) of a fit.
   nlohmann::json calibrated_law_json(const Eq7FitResult &fit, const ValidityRanges &validity,
                                      const nlohmann::json &provenance);
+
+  /// The flat geometry whose coefficient was fitted with the law of a calibrated law file (its
+  /// "flat_geometry" entry: the effective flat and its phi), or null if none was fitted.
+  std::shared_ptr<const FlatGeometry> fitted_flat_geometry(const std::string &law_file);
 }  // namespace pscreep

@@ -3,6 +3,7 @@
 #include "fem_case_runner.h"
 
 #include "../common/input_error.h"
+#include "../laws/effective_flat_geometry.h"
 #include "../common/physical_ranges.h"
 #include "../common/parameters.h"
 
@@ -180,6 +181,9 @@ namespace pscreep
                   dealii::Patterns::Selection("linear|logarithmic"));
     add_parameter(prm, "Fit transition exponent", fit_transition_exponent, "-",
                   "Also fit the shape parameter q of the resistance combination (R_d^q + R_f^q)^(1/q).");
+    add_parameter(prm, "Fit flat fraction", fit_flat_fraction, "-",
+                  "Objective convergence time with Flat geometry/Model = effective flat: also fit its Flat fraction "
+                  "phi (from the value of that section), with alpha and beta.");
     prm.leave_subsection();
     prm.enter_subsection("Validation");
     add_matrix_lists(prm, validation, true);
@@ -191,6 +195,7 @@ namespace pscreep
                   List(Double(0.)));
     prm.leave_subsection();
     aggregate_check.add_parameters(prm);
+    geometry.add_parameters(prm);
     add_fem_case_parameters(prm, fem);
   }
 
@@ -212,6 +217,16 @@ namespace pscreep
       if (!(f > 0. && f < 1.)) throw_out_of_range("Report/Convergence levels", f, "in (0, 1)");
     fem.material.validate();
     s.material = fem.material;
+    s.geometry = create_flat_geometry(geometry);
+    if (fit_flat_fraction)
+      {
+        const auto *effective = dynamic_cast<const EffectiveFlatGeometry *>(s.geometry.get());
+        if (!effective || s.fit.objective != Eq7FitSettings::Objective::convergence_time)
+          throw InputError("parameter 'Calibration/Fit flat fraction' = true needs 'Flat geometry/Model' = 'effective "
+                           "flat' and 'Calibration/Fit objective' = 'convergence time'");
+        s.fit.fit_flat_fraction = true;
+        s.fit.flat_fraction_start = effective->flat_fraction;
+      }
     aggregate_check.validate();
     // Samples, their Jacobian rows and the report: about 200 bytes per sample.
     require_count("Calibration/Samples per case", s.samples_per_case, 100000);
@@ -228,6 +243,7 @@ namespace pscreep
     j.erase("Validation");
     j.erase("Report");
     j.erase("Aggregate check");
+    j.erase("Flat geometry");  // the one-contact model only
     return j.dump();
   }
 }  // namespace pscreep

@@ -9,13 +9,13 @@
 #include "eq7_fit.h"
 
 #include "../common/material.h"
-#include "../common/parameters.h"
-#include "../contact_fem/contact_evolution.h"
+#include "../common/flat_geometry.h"
 #include "../common/parameters.h"
 #include "../contact_fem/contact_evolution.h"
 
 #include <deal.II/base/parameter_handler.h>
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -29,7 +29,10 @@ namespace pscreep
     Eq7FitSettings fit;
     std::vector<double> report_convergence_fractions{0.01, 0.02, 0.05};  // centre convergence / R
     Material material;
+    /// The geometry of the one-contact model (section Flat geometry; null: the default, cap).
+    std::shared_ptr<const FlatGeometry> geometry;
 
+    const FlatGeometry &flat_geometry() const { return geometry ? *geometry : default_flat_geometry(); }
     /// The calibration cases, then the validation cases (the order of the sweep's series).
     std::vector<CalibrationCase> all_cases() const;
   };
@@ -52,9 +55,11 @@ namespace pscreep
     Eq7FitSettings::Objective objective = Eq7FitSettings::Objective::convergence_time;
     std::string level_spacing = "linear";
     bool fit_transition_exponent = false;
+    bool fit_flat_fraction = false;
     NumberList report_levels{"0.01, 0.02, 0.05"};
     contact_fem::EvolutionParameters fem;  // the contact-FEM settings of every case, Material included
     AggregateCheckParameters aggregate_check;
+    FlatGeometryParameters geometry;  // of the one-contact model; the FEM does not use it
 
     void add_parameters(dealii::ParameterHandler &prm);
     /// The case matrices, the fit and the report settings, validated (InputError for empty
@@ -62,6 +67,6 @@ namespace pscreep
     CalibrationSettings settings() const;
   };
   /// Every parameter that changes what a case computes (all but the Calibration, Validation,
-  /// Report and Aggregate check sections), as text: cached cases computed with other settings are computed again.
+  /// Report, Aggregate check and Flat geometry sections), as text: cached cases computed with other settings are computed again.
   std::string fem_key(const dealii::ParameterHandler &prm);
 }  // namespace pscreep

@@ -9,11 +9,12 @@
 namespace pscreep
 {
   ConvergencePath::ConvergencePath(const Eq7TrajectoryCase &c, const Material &material, double convergence_end,
-                                   const NormalContactLaw &contact_law, unsigned int nodes)
+                                   const NormalContactLaw &contact_law, const FlatGeometry &geometry,
+                                   unsigned int nodes)
     : kinetics_(material.kinetics(c.temperature, c.film_retardation)), force_(c.force)
   {
     require_positive("convergence end", convergence_end, "m");
-    const ContactAtConstantForce contact(c, material, contact_law);
+    const ContactAtConstantForce contact(c, material, contact_law, geometry);
 
     // The approach falls as the flat grows, so Delta u >= convergence: search upwards.
     double du_end = convergence_end;

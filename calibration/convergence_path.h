@@ -1,8 +1,8 @@
 // The one-contact model of the aggregate at constant force, as a path through its states.
-// The contact law (Digby) and the cap geometry of the family fix the flat a0, the stressed
-// radius a and the elastic approach Delta h as functions of the dissolved thickness Delta u
-// alone; the rate law only sets how fast the contact moves along that path. So the time to
-// reach Delta u under any rate law is the quadrature
+// The contact law (Digby) and the flat geometry (common/flat_geometry.h: the cap of the
+// family by default) fix the flat a0, the stressed radius a and the elastic approach Delta h
+// as functions of the dissolved thickness Delta u alone; the rate law only sets how fast the
+// contact moves along that path. So the time to reach Delta u under any rate law is the quadrature
 //   t(Delta u) = integral_0^Delta u ds / rate(N, a(s)),
 // and the centre convergence Delta u + Delta h(Delta u) - Delta h(0) does not depend on the
 // law. This is the same model as integrate_eq7_trajectory (the ODE the DEM and the chain
@@ -22,7 +22,8 @@ namespace pscreep
     /// `convergence_end` (m); `nodes` quadrature nodes uniform in ln Delta u over 8 decades.
     /// Throws InputError if the grain dissolves away before that convergence.
     ConvergencePath(const Eq7TrajectoryCase &c, const Material &material, double convergence_end,
-                    const NormalContactLaw &contact_law = default_contact_law(), unsigned int nodes = 4000);
+                    const NormalContactLaw &contact_law = default_contact_law(),
+                    const FlatGeometry &geometry = default_flat_geometry(), unsigned int nodes = 4000);
 
     /// Times (s) at which the contact reaches the centre convergences `levels` (m) under `law`;
     /// -1 for levels beyond the path's end.

@@ -2,18 +2,52 @@
 
 #include "../common/input_error.h"
 
+#include "../laws/effective_flat_geometry.h"
+
 #include <cmath>
+#include <memory>
 
 namespace pscreep
 {
+  namespace
+  {
+    double logistic(double x) { return 1. / (1. + std::exp(-x)); }
+
+    // The cases' paths under the effective flat geometry, built again only when phi changes
+    // (the forward-difference Jacobian varies one unknown at a time).
+    class FlatFractionPaths
+    {
+    public:
+      explicit FlatFractionPaths(const std::vector<ConvergenceTimes> &data) : data_(data) {}
+      void set(double phi)
+      {
+        if (phi == phi_) return;
+        phi_ = phi;
+        geometry_ = std::make_unique<EffectiveFlatGeometry>(phi);
+        paths_.clear();
+        for (const ConvergenceTimes &d : data_)
+          paths_.emplace_back(d.conditions, d.material, d.convergence_end, default_contact_law(), *geometry_);
+      }
+      const ConvergencePath &path(std::size_t k) const { return paths_[k]; }
+
+    private:
+      const std::vector<ConvergenceTimes> &data_;
+      double phi_ = -1.;
+      std::unique_ptr<EffectiveFlatGeometry> geometry_;
+      std::vector<ConvergencePath> paths_;
+    };
+  }  // namespace
+
   ConvergenceTimes convergence_times(const CalibrationCase &c, const ContactRunSeries &fem, const Material &material,
-                                     unsigned int n_levels, bool logarithmic, const NormalContactLaw &contact_law)
+                                     unsigned int n_levels, bool logarithmic, const NormalContactLaw &contact_law,
+                                     const FlatGeometry &geometry)
   {
     const std::vector<double> conv = fem.convergence();
     const double end = conv.back();
     if (!(end > 0.) || n_levels < 2)
       throw InputError("case " + c.id() + ": the FEM's centre convergence does not grow; nothing to fit");
-    ConvergenceTimes d{ConvergencePath(c.conditions, material, end, contact_law), {}, {}};
+    ConvergenceTimes d{ConvergencePath(c.conditions, material, end, contact_law, geometry), {}, {}, c.conditions, end,
+                       material};
     for (unsigned int j = 0; j < n_levels; ++j)
       {
         const double x = j / (n_levels - 1.);
@@ -29,30 +63,54 @@ namespace pscreep
   Eq7FitResult fit_eq7_to_convergence_times(const std::vector<ConvergenceTimes> &data,
                                             const Eq7FitSettings &settings)
   {
-    const bool with_q = settings.fit_transition_exponent;
+    const bool with_q = settings.fit_transition_exponent, with_phi = settings.fit_flat_fraction;
     std::size_t n = 0;
     for (const ConvergenceTimes &d : data) n += d.levels.size();
-    const std::size_t p = with_q ? 3 : 2;
+    const std::size_t p = (with_q ? 3 : 2) + (with_phi ? 1 : 0);
     if (n <= p)
       throw InputError("eq. 7 trajectory fit: " + std::to_string(n) + " convergence levels for " +
                        std::to_string(p) + " coefficients; add cases or samples per case");
 
     LeastSquaresProblem problem;
     problem.n_residuals = n;
+    FlatFractionPaths paths(data);
     problem.residuals = [&](const std::vector<double> &x, std::vector<double> &f) {
       const Eq7RateLaw law(std::exp(x[0]), std::exp(x[1]), Eq7RateLaw::default_multiplier_F,
                            with_q ? std::exp(x[2]) : 1.);
+      if (with_phi) paths.set(logistic(x.back()));
       std::size_t i = 0;
-      for (const ConvergenceTimes &d : data)
+      for (std::size_t k = 0; k < data.size(); ++k)
         {
-          const std::vector<double> t = d.path.times_to_convergence(law, d.levels);
+          const ConvergenceTimes &d = data[k];
+          const std::vector<double> t = (with_phi ? paths.path(k) : d.path).times_to_convergence(law, d.levels);
           for (std::size_t j = 0; j < t.size(); ++j) f[i++] = std::log(t[j] / d.fem_times[j]);
         }
     };
-    LeastSquaresResult solution = solve_least_squares(problem, eq7_fit_start(settings), settings.max_iterations,
+    std::vector<double> x0 = eq7_fit_start(settings);
+    if (with_phi)
+      {
+        const double phi0 = std::min(settings.flat_fraction_start, 0.999);
+        x0.push_back(std::log(phi0 / (1. - phi0)));
+      }
+    LeastSquaresResult solution = solve_least_squares(problem, x0, settings.max_iterations,
                                                       "eq. 7 least squares on the convergence times");
-    Eq7FitResult r = eq7_fit_result(solution);
+    if (!with_phi)
+      {
+        Eq7FitResult r = eq7_fit_result(solution);
+        r.residual_quantity = "ln time to convergence level";
+        return r;
+      }
+    // phi is the last unknown: report the eq. 7 part as without it, phi by the delta method.
+    const double phi = logistic(solution.x.back()), var = solution.covariance.back();
+    LeastSquaresResult eq7_part = solution;
+    eq7_part.x.pop_back();
+    eq7_part.covariance.clear();
+    for (std::size_t a = 0; a + 1 < p; ++a)
+      for (std::size_t b = 0; b + 1 < p; ++b) eq7_part.covariance.push_back(solution.covariance[a * p + b]);
+    Eq7FitResult r = eq7_fit_result(eq7_part);
     r.residual_quantity = "ln time to convergence level";
+    r.flat_fraction = phi;
+    r.flat_fraction_error = phi * (1. - phi) * std::sqrt(var);
     return r;
   }
 }  // namespace pscreep

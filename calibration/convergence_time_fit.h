@@ -1,8 +1,8 @@
 // The calibration's objective: what the aggregate feels at a contact is its total centre
 // convergence (dissolution plus the change of the elastic approach) against time. For every
 // case, the FEM's time to reach each of a grid of convergence levels is compared with the time
-// the aggregate's one-contact model (the rate law along Digby and the cap geometry of the
-// family, calibration/convergence_path.h) takes from the same initial state at the same N.
+// the aggregate's one-contact model (the rate law along Digby and the flat geometry, the cap
+// of the family by default, calibration/convergence_path.h) takes from the same initial state at the same N.
 // Residuals r = ln t_model - ln t_FEM, GSL least squares in (ln alpha, ln beta[, ln q]) with
 // forward-difference Jacobian (the quadrature is smooth in the coefficients).
 #pragma once
@@ -21,15 +21,22 @@ namespace pscreep
     ConvergencePath path;
     std::vector<double> levels;     // centre convergence, m
     std::vector<double> fem_times;  // s
+    Eq7TrajectoryCase conditions;   // to build the path again with another flat geometry
+    double convergence_end = 0.;    // m
+    Material material;
   };
 
   /// `n_levels` levels between 1 % of the FEM's final convergence and the final one, uniform in
   /// ln c (`logarithmic`: every case and every factor of growth weigh the same) or in c.
   ConvergenceTimes convergence_times(const CalibrationCase &c, const ContactRunSeries &fem, const Material &material,
                                      unsigned int n_levels, bool logarithmic = false,
-                                     const NormalContactLaw &contact_law = default_contact_law());
+                                     const NormalContactLaw &contact_law = default_contact_law(),
+                                     const FlatGeometry &geometry = default_flat_geometry());
 
-  /// Throws InputError for too few levels and ConvergenceError if the iteration fails.
+  /// Unknowns (ln alpha, ln beta[, ln q][, logit phi]): with settings.fit_flat_fraction the paths
+  /// are built again with the effective flat geometry at every new phi (the data's own paths
+  /// are then not used). Throws InputError for too few levels and ConvergenceError if the
+  /// iteration fails.
   Eq7FitResult fit_eq7_to_convergence_times(const std::vector<ConvergenceTimes> &data,
                                             const Eq7FitSettings &settings);
 }  // namespace pscreep

@@ -37,6 +37,10 @@ namespace pscreep
     /// ln c (every factor of growth weighs the same) or in c (the mature contact dominates).
     bool logarithmic_levels = false;
     bool fit_transition_exponent = false;
+    /// Objective convergence time only: also fit the flat fraction phi of the effective flat
+    /// geometry (laws/effective_flat_geometry.h), from flat_fraction_start.
+    bool fit_flat_fraction = false;
+    double flat_fraction_start = 1.;
     // The fit starts from the default coefficients.
     double alpha_start = Eq7RateLaw::default_alpha, beta_start = Eq7RateLaw::default_beta,
            transition_exponent_start = Eq7RateLaw::default_transition_exponent;
@@ -57,6 +61,8 @@ namespace pscreep
     double rms_residual = 0., max_abs_residual = 0., median_abs_residual = 0.;
     unsigned int iterations = 0;
     std::string stop_criterion;
+    /// The fitted flat fraction phi of the effective flat and its standard error (0: not fitted).
+    double flat_fraction = 0., flat_fraction_error = 0.;
   };
 
   /// Throws InputError for unusable data (fewer samples than parameters, rates <= 0) and

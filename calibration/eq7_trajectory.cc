@@ -8,24 +8,25 @@
 namespace pscreep
 {
   ContactAtConstantForce::ContactAtConstantForce(const Eq7TrajectoryCase &c, const Material &material,
-                                                 const NormalContactLaw &contact_law)
-    : law_(contact_law), contact_(FamilyContact::identical_grains(c.family, c.grain_radius)), force_(c.force)
+                                                 const NormalContactLaw &contact_law, const FlatGeometry &geometry)
+    : law_(contact_law), geometry_(geometry), contact_(FamilyContact::identical_grains(c.family, c.grain_radius)), force_(c.force)
   {
     require_positive("grain radius", c.grain_radius, "m");
     require_positive("force", c.force, "N");
     E_star_ = contact_.contact_modulus(material);
     r_ij_ = contact_.equivalent_radius();
-    h0_initial_ = contact_.centre_distance(c.initial_flat_radius);
+    h0_initial_ = geometry_.centre_distance(contact_, c.initial_flat_radius);
     approach0_ = 0.;
     approach0_ = state(0.).approach;
   }
 
   Eq7Trajectory integrate_eq7_trajectory(const Eq7TrajectoryCase &c, const Material &material,
                                          const RateLaw &law, double delta_u_end,
-                                         double relative_tolerance, const NormalContactLaw &contact_law)
+                                         double relative_tolerance, const NormalContactLaw &contact_law,
+                                         const FlatGeometry &geometry)
   {
     require_positive("Delta u end", delta_u_end, "m");
-    const ContactAtConstantForce contact(c, material, contact_law);
+    const ContactAtConstantForce contact(c, material, contact_law, geometry);
     const ContactKinetics kinetics = material.kinetics(c.temperature, c.film_retardation);
     auto radius = [&](double du) { return contact.state(du).radius; };
 

@@ -1,9 +1,11 @@
 // One contact evolved by eq. 7 alone, at constant force: d(Delta u)/dt = rate(N, a), where a
-// follows from the contact law (Digby) with the flat a0 of the dissolved caps. This is what the aggregate
-// model does at every contact; the error report compares it with the contact FEM.
+// follows from the contact law (Digby) with the flat a0 of the flat geometry (the dissolved
+// caps by default). This is what the aggregate model does at every contact; the error report
+// compares it with the contact FEM.
 #pragma once
 
 #include "../common/contact_family.h"
+#include "../common/flat_geometry.h"
 #include "../common/contact_law.h"
 #include "../common/material.h"
 #include "../common/rate_law.h"
@@ -23,12 +25,13 @@ namespace pscreep
   };
 
   /// The contact of a case at its constant force, as a function of the dissolved thickness
-  /// Delta u: the flat of the truncated caps, the contact law's state and the centre convergence.
+  /// Delta u: the flat of the flat geometry, the contact law's state and the centre convergence.
   class ContactAtConstantForce
   {
   public:
-    ContactAtConstantForce(const Eq7TrajectoryCase &c, const Material &material, const NormalContactLaw &contact_law);
-    double flat_radius(double delta_u) const { return contact_.flat_radius(h0_initial_ - delta_u); }
+    ContactAtConstantForce(const Eq7TrajectoryCase &c, const Material &material, const NormalContactLaw &contact_law,
+                           const FlatGeometry &geometry = default_flat_geometry());
+    double flat_radius(double delta_u) const { return geometry_.flat_radius(contact_, h0_initial_ - delta_u); }
     ContactState state(double delta_u) const
     {
       return law_.state_from_force(E_star_, r_ij_, flat_radius(delta_u), force_);
@@ -41,6 +44,7 @@ namespace pscreep
 
   private:
     const NormalContactLaw &law_;
+    const FlatGeometry &geometry_;
     FamilyContact contact_;
     double force_, E_star_, r_ij_, h0_initial_, approach0_;
   };
@@ -58,7 +62,8 @@ namespace pscreep
   Eq7Trajectory integrate_eq7_trajectory(const Eq7TrajectoryCase &c, const Material &material,
                                          const RateLaw &law, double delta_u_end,
                                          double relative_tolerance = 1e-6,
-                                         const NormalContactLaw &contact_law = default_contact_law());
+                                         const NormalContactLaw &contact_law = default_contact_law(),
+                                         const FlatGeometry &geometry = default_flat_geometry());
 
   /// Time at which a monotone series `values(time)` reaches `target`, by linear interpolation
   /// in (ln t, value) between samples (the series grow geometrically in time); -1 if never.

@@ -1,6 +1,7 @@
 #include "error_report.h"
 
 #include "convergence_path.h"
+#include "effective_flat.h"
 
 #include "../common/hdf5_file.h"
 
@@ -54,7 +55,7 @@ namespace pscreep
     std::vector<CaseReport> case_reports(const std::vector<CalibrationCase> &cases,
                                          const std::vector<ContactRunSeries> &series, const Material &material,
                                          const Eq7RateLaw &default_law, const Eq7RateLaw &calibrated_law,
-                                         const std::vector<double> &fractions)
+                                         const std::vector<double> &fractions, const FlatGeometry &geometry)
     {
       std::vector<CaseReport> out;
       for (std::size_t i = 0; i < cases.size(); ++i)
@@ -67,7 +68,8 @@ namespace pscreep
           for (double f : fractions) levels.push_back(f * cases[i].conditions.grain_radius);
           for (double l : levels)
             c.fem_time_to_convergence.push_back(l <= conv.back() ? time_to_reach(c.fem.time, conv, l) : -1.);
-          const ConvergencePath path(c.c.conditions, material, conv.back());
+          c.effective_flat_radius = effective_flat_series(c.c, c.fem, material);
+          const ConvergencePath path(c.c.conditions, material, conv.back(), default_contact_law(), geometry);
           c.default_law = compare(c.c, c.fem, path, material, default_law, levels, c.fem_time_to_convergence);
           c.calibrated_law = compare(c.c, c.fem, path, material, calibrated_law, levels, c.fem_time_to_convergence);
           out.push_back(std::move(c));
@@ -156,6 +158,7 @@ namespace pscreep
           const std::string g = root + "/" + c.c.id();
           c.fem.write(h5, g + "/fem");
           h5.write(g + "/fem/convergence", c.fem.convergence(), "m");
+          h5.write(g + "/fem/effective_flat_radius", c.effective_flat_radius, "m");
           h5.write(g + "/fem_time_to_convergence", c.fem_time_to_convergence, "s");
           for (const auto &[name, member] : laws)
             {
@@ -204,7 +207,7 @@ namespace pscreep
     void case_tables(std::ostringstream &s, const std::vector<CaseReport> &cases, const std::vector<double> &fractions)
     {
       s << "Time to reach each level of total centre convergence: t_FEM, and the error of the one-contact model "
-           "(eq. 7 + Digby + cap geometry) with the default and the calibrated law.\n\n| case |";
+           "(eq. 7 + Digby + the flat geometry) with the default and the calibrated law.\n\n| case |";
       for (double f : fractions) s << " t_FEM at " << f << " R [s] | default at " << f << " R | calibrated at " << f << " R |";
       s << "\n| --- |";
       for (std::size_t l = 0; l < 3 * fractions.size(); ++l) s << " --- |";
@@ -235,12 +238,13 @@ namespace pscreep
                                 const std::vector<CalibrationCase> &validation_cases,
                                 const std::vector<ContactRunSeries> &validation_series, const Material &material,
                                 const Eq7RateLaw &default_law, const Eq7RateLaw &calibrated_law,
-                                const std::vector<double> &fractions)
+                                const std::vector<double> &fractions, const FlatGeometry &geometry)
   {
     ErrorReport r;
     r.convergence_fractions = fractions;
-    r.cases = case_reports(cases, series, material, default_law, calibrated_law, fractions);
-    r.validation = case_reports(validation_cases, validation_series, material, default_law, calibrated_law, fractions);
+    r.cases = case_reports(cases, series, material, default_law, calibrated_law, fractions, geometry);
+    r.validation =
+      case_reports(validation_cases, validation_series, material, default_law, calibrated_law, fractions, geometry);
     return r;
   }
 
@@ -267,14 +271,16 @@ namespace pscreep
   }
 
   std::string error_report_markdown(const ErrorReport &r, const nlohmann::json &summary,
-                                    const std::string &default_law, const std::string &calibrated_law)
+                                    const std::string &default_law, const std::string &calibrated_law,
+                                    const std::string &geometry)
   {
     std::ostringstream s;
     s << "# Eq. 7 error report\n\n"
-      << "How far the aggregate's one-contact model (eq. 7 + Digby + cap geometry) is from the finite-element "
+      << "How far the aggregate's one-contact model (eq. 7 + Digby + the flat geometry) is from the finite-element "
          "contact. Errors are relative: model / FEM - 1 (a positive time error: the model is late). How to read "
          "this report: docs/calibration.md.\n\n"
-      << "- default law: " << default_law << "\n- calibrated law: " << calibrated_law << "\n\n"
+      << "- default law: " << default_law << "\n- calibrated law: " << calibrated_law
+      << "\n- flat geometry: " << geometry << "\n\n"
       << "## Summary over the fitted matrix (" << r.cases.size() << " cases)\n\n";
     summary_table(s, summary["matrix"]);
     if (!r.validation.empty())

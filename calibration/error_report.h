@@ -1,7 +1,7 @@
 // The eq. 7 error report: how far eq. 7 (default and calibrated coefficients) is from the
 // contact FEM, case by case, over the fitted matrix and over the held-out validation cases.
-//   time error   the aggregate's one-contact model (eq. 7 + Digby + cap geometry at the same
-//                N, from the same state) against the FEM: the time to reach given levels of
+//   time error   the aggregate's one-contact model (eq. 7 + Digby + the flat geometry, the
+//                cap by default, at the same N, from the same state) against the FEM: the time to reach given levels of
 //                total centre convergence (what the fit minimises);
 //   rate error   eq. 7 at the FEM's own a and N vs the FEM's d(Delta u)/dt (a diagnostic: where
 //                in the evolution the form of eq. 7 errs).
@@ -36,6 +36,7 @@ namespace pscreep
     CalibrationCase c;
     ContactRunSeries fem;
     std::vector<double> fem_time_to_convergence;  // s (-1: beyond the FEM run)
+    std::vector<double> effective_flat_radius;    // per FEM step, m (calibration/effective_flat.h)
     LawComparison default_law, calibrated_law;
   };
 
@@ -51,7 +52,8 @@ namespace pscreep
                                 const std::vector<CalibrationCase> &validation_cases,
                                 const std::vector<ContactRunSeries> &validation_series, const Material &material,
                                 const Eq7RateLaw &default_law, const Eq7RateLaw &calibrated_law,
-                                const std::vector<double> &convergence_fractions);
+                                const std::vector<double> &convergence_fractions,
+                                const FlatGeometry &geometry = default_flat_geometry());
 
   void write_error_report_h5(const ErrorReport &r, HDF5File &h5);
   /// Machine-readable summary: `matrix` and `validation` (per law: max / median / worst case),
@@ -59,5 +61,6 @@ namespace pscreep
   nlohmann::json error_report_summary(const ErrorReport &r);
   /// A Markdown page with the tables (the plots are added by scripts/plot_eq7_report.py).
   std::string error_report_markdown(const ErrorReport &r, const nlohmann::json &summary,
-                                    const std::string &default_law, const std::string &calibrated_law);
+                                    const std::string &default_law, const std::string &calibrated_law,
+                                    const std::string &geometry = "cap (truncated spheres)");
 }  // namespace pscreep

@@ -24,16 +24,19 @@ namespace pscreep
                        std::to_string(n + settings.validation_cases.size()) + " cases");
     const ErrorReport report = make_error_report(
       settings.cases, {series.begin(), series.begin() + n}, settings.validation_cases, {series.begin() + n, series.end()},
-      settings.material, default_law, calibrated_law, settings.report_convergence_fractions);
+      settings.material, default_law, calibrated_law, settings.report_convergence_fractions,
+      settings.flat_geometry());
     RunDirectory out(directory, "report");
     out.write_results([&](HDF5File &h5) { write_error_report_h5(report, h5); }, "report.h5");
     nlohmann::json summary = error_report_summary(report);
     summary["default_law"] = default_law.description();
     summary["calibrated_law"] = calibrated_law.description();
+    summary["flat_geometry"] = settings.flat_geometry().description();
     if (!aggregate_check.is_null()) summary["aggregate_check"] = aggregate_check;
     out.write_summary(summary);
     atomic_write_text(out.file("report.md"),
-                      error_report_markdown(report, summary, default_law.description(), calibrated_law.description()) +
+                      error_report_markdown(report, summary, default_law.description(), calibrated_law.description(),
+                                            settings.flat_geometry().description()) +
                         (aggregate_check.is_null() ? "" : "\n" + aggregate_check_markdown(aggregate_check)));
 
     // Debian's python3 has the h5py and matplotlib that scripts/install_dependencies.sh

@@ -5,3 +5,4 @@ pscreep_add_test(NAME test_error_report SOURCES test_error_report.cc LIBS pscree
 pscreep_add_test(NAME test_calibrate_cli SOURCES test_calibrate_cli.cc LIBS pscreep_common LABELS cli TIMEOUT 900)
 add_dependencies(test_calibrate_cli pscreep)
 pscreep_add_test(NAME test_convergence_time_fit SOURCES test_convergence_time_fit.cc LIBS pscreep_calibration LABELS unit validation)
+pscreep_add_test(NAME test_flat_geometry SOURCES test_flat_geometry.cc LIBS pscreep_calibration LABELS unit validation)

@@ -1,5 +1,5 @@
 // A stand-in for the contact FEM in the calibration tests: eq. 7 with known coefficients
-// integrated along the Digby/cap geometry (with Digby's elastic approach, so that its centre
+// integrated along Digby and a flat geometry (the cap by default) (with Digby's elastic approach, so that its centre
 // convergence is the model's), so that fits and reports have a known answer.
 #pragma once
 
@@ -13,10 +13,12 @@ namespace pscreep_test
   /// tolerance `tolerance` of the integration).
   inline pscreep::ContactRunSeries eq7_stand_in(const pscreep::CalibrationCase &c, const pscreep::Material &material,
                                                 const pscreep::Eq7RateLaw &law, double delta_u_end_fraction,
-                                                double tolerance)
+                                                double tolerance,
+                                                const pscreep::FlatGeometry &geometry = pscreep::default_flat_geometry())
   {
-    const pscreep::Eq7Trajectory t = pscreep::integrate_eq7_trajectory(
-      c.conditions, material, law, delta_u_end_fraction * c.conditions.grain_radius, tolerance);
+    const pscreep::Eq7Trajectory t =
+      pscreep::integrate_eq7_trajectory(c.conditions, material, law, delta_u_end_fraction * c.conditions.grain_radius,
+                                        tolerance, pscreep::default_contact_law(), geometry);
     pscreep::ContactRunSeries s;
     s.time = t.time;
     s.delta_u = t.delta_u;

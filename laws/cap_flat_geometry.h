@@ -1,0 +1,23 @@
+// The cap geometry (common/cap_geometry.h): each dissolved grain is a sphere truncated by a
+// plane, the flat a0 is the circle in which the undissolved spheres intersect at centre
+// distance h0. The default geometry, `Flat geometry/Model = cap`.
+#pragma once
+
+#include "../common/flat_geometry.h"
+
+namespace pscreep
+{
+  class CapFlatGeometry final : public FlatGeometry
+  {
+  public:
+    std::string description() const override { return "cap (truncated spheres)"; }
+    double flat_radius(const FamilyContact &contact, double h0) const override { return contact.flat_radius(h0); }
+    double centre_distance(const FamilyContact &contact, double a0) const override
+    {
+      return contact.centre_distance(a0);
+    }
+
+    using Parameters = LawParameters;
+    static std::unique_ptr<FlatGeometry> create(const Parameters &) { return std::make_unique<CapFlatGeometry>(); }
+  };
+}  // namespace pscreep

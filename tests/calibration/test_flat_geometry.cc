@@ -1,0 +1,169 @@
+// The flat geometries of the one-contact model (common/flat_geometry.h): the effective flat
+// against the cap it generalises, its first-order convergence (analytic), the continuity of its
+// convergence path, the inversion of Digby behind the measurement, and the joint fit of its
+// flat fraction with alpha and beta.
+#include "../../calibration/convergence_path.h"
+#include "../../calibration/convergence_time_fit.h"
+#include "../../calibration/effective_flat.h"
+#include "../../common/input_error.h"
+#include "../../laws/cap_flat_geometry.h"
+#include "../../laws/effective_flat_geometry.h"
+#include "eq7_stand_in.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace pscreep;
+
+namespace
+{
+  const Material quartz;
+  const CapFlatGeometry cap;
+
+  std::vector<FamilyContact> contacts()
+  {
+    return {{ContactFamily::grain_grain, 40e-6, 40e-6}, {ContactFamily::grain_grain, 30e-6, 50e-6},
+            {ContactFamily::grain_wall, 40e-6, 0.}};
+  }
+
+  Eq7TrajectoryCase hertz_case(ContactFamily family)
+  {
+    Eq7TrajectoryCase c;
+    c.family = family;
+    return c;  // R = 40 um, N = 0.5 N, 873 K, f_r = 1, a0 = 0
+  }
+}  // namespace
+
+TEST(FlatGeometry, CapIsTheDefaultAndTheEffectiveFlatIsChosenByName)
+{
+  EXPECT_EQ(default_flat_geometry().description(), cap.description());
+  FlatGeometryParameters p;
+  dealii::ParameterHandler prm;
+  p.add_parameters(prm);
+  prm.parse_input_from_string("subsection Flat geometry\n set Model = effective flat\n set Flat fraction = 0.6\nend\n");
+  const auto g = create_flat_geometry(p);
+  const auto *e = dynamic_cast<const EffectiveFlatGeometry *>(g.get());
+  ASSERT_NE(e, nullptr);
+  EXPECT_EQ(e->flat_fraction, 0.6);
+}
+
+TEST(FlatGeometry, EffectiveFlatWithFractionOneIsTheCapExactly)
+{
+  const EffectiveFlatGeometry one(1.);
+  for (const FamilyContact &c : contacts())
+    for (double dh : {0., 1e-9, 1e-7, 2e-6, 8e-6})
+      {
+        const double h0 = (c.on_wall() ? c.r_i : c.r_i + c.r_j) - dh;
+        EXPECT_EQ(one.flat_radius(c, h0), cap.flat_radius(c, h0));
+      }
+  for (const FamilyContact &c : contacts())
+    EXPECT_EQ(one.centre_distance(c, 3e-6), cap.centre_distance(c, 3e-6));
+  // and so is the whole one-contact path
+  for (ContactFamily f : {ContactFamily::grain_grain, ContactFamily::grain_wall})
+    {
+      const ConvergencePath a(hertz_case(f), quartz, 2e-6), b(hertz_case(f), quartz, 2e-6, default_contact_law(), one);
+      EXPECT_EQ(a.convergence(), b.convergence());
+    }
+}
+
+TEST(FlatGeometry, EffectiveFlatIsAFixedFractionOfTheCapNeverAboveIt)
+{
+  const EffectiveFlatGeometry g(0.7);
+  for (const FamilyContact &c : contacts())
+    for (double dh : {1e-9, 1e-7, 2e-6, 8e-6})
+      {
+        const double h0 = (c.on_wall() ? c.r_i : c.r_i + c.r_j) - dh;
+        const double a0 = g.flat_radius(c, h0), a0_cap = cap.flat_radius(c, h0);
+        EXPECT_NEAR(a0 / a0_cap, 0.7, 1e-15);
+        EXPECT_LE(a0, a0_cap);
+        EXPECT_NEAR(g.centre_distance(c, a0) / h0, 1., 1e-12);  // the inverse
+      }
+  EXPECT_THROW(EffectiveFlatGeometry(0.), InputError);
+  EXPECT_THROW(EffectiveFlatGeometry(1.2), InputError);
+  EXPECT_THROW(g.centre_distance(contacts()[0], 0.75 * 40e-6), InputError);  // needs a cap wider than the grain
+}
+
+TEST(FlatGeometry, EarlyConvergenceIsOneMinusPhiSquaredOfTheDissolution)
+{
+  // At fixed N Digby's approach falls with the flat as dDelta h/d(a0^2) = -1/r_ij at a0 = 0, and
+  // the cap has a0^2 = r_ij Delta u to first order (both families): so c = (1 - phi^2) Delta u
+  // for a young Hertz contact (the cap, phi = 1: no first-order convergence at all).
+  for (ContactFamily f : {ContactFamily::grain_grain, ContactFamily::grain_wall})
+    for (double phi : {1., 0.9, 0.7, 0.4})
+      {
+        const EffectiveFlatGeometry g(phi);
+        const ContactAtConstantForce contact(hertz_case(f), quartz, default_contact_law(), g);
+        const double du = 1e-6 * 40e-6;
+        EXPECT_NEAR(contact.convergence(du) / du, 1. - phi * phi, 2e-3) << family_name(f) << " phi " << phi;
+      }
+}
+
+TEST(FlatGeometry, ConvergencePathIsContinuousAndMatchesTheOde)
+{
+  // Along the path the convergence grows, never faster than the dissolution (the approach falls
+  // as the flat grows), and the quadrature agrees with the ODE integration of the same model.
+  const EffectiveFlatGeometry g(0.7);
+  const Eq7RateLaw law(0.8, 0.05);
+  for (ContactFamily f : {ContactFamily::grain_grain, ContactFamily::grain_wall})
+    {
+      Eq7TrajectoryCase c = hertz_case(f);
+      c.film_retardation = 1e-3;
+      const Eq7Trajectory ode = integrate_eq7_trajectory(c, quartz, law, 2e-6, 1e-10, default_contact_law(), g);
+      const ConvergencePath path(c, quartz, ode.convergence.back(), default_contact_law(), g);
+      const Eq7Trajectory p = path.trajectory(law);
+      EXPECT_EQ(p.convergence.front(), 0.);
+      for (std::size_t k = 1; k < p.convergence.size(); ++k)
+        {
+          ASSERT_GT(p.convergence[k], p.convergence[k - 1]) << k;
+          ASSERT_LE(p.convergence[k] - p.convergence[k - 1], (1. + 1e-9) * (p.delta_u[k] - p.delta_u[k - 1])) << k;
+        }
+      const std::size_t n = ode.time.size();
+      for (std::size_t k : {n / 3, n - 1})
+        EXPECT_NEAR(path.times_to_convergence(law, {ode.convergence[k]})[0] / ode.time[k], 1., 3e-5);
+    }
+}
+
+TEST(EffectiveFlat, InvertsDigbyAtTheForce)
+{
+  const double E = quartz.contact_modulus_grain_grain(), r = 40e-6, N = 0.5;
+  const NormalContactLaw &law = default_contact_law();
+  for (double a0 : {1e-7, 1e-6, 5e-6, 12e-6})
+    {
+      const double dh = law.state_from_force(E, r, a0, N).approach;
+      EXPECT_NEAR(effective_flat_radius(law, E, r, N, dh) / a0, 1., 1e-9);
+    }
+  EXPECT_EQ(effective_flat_radius(law, E, r, N, 1.01 * law.state_from_force(E, r, 0., N).approach), 0.);
+}
+
+TEST(FlatFractionFit, RecoversAlphaBetaAndThePhiOfAStandIn)
+{
+  // "FEM" = eq. 7 (alpha 1.4, beta 0.09) along Digby and the effective flat with phi = 0.7, as an
+  // ODE to Delta u = 0.05 R, 4 cases in both regimes; the fit starts from the cap's neighbourhood
+  // (phi 0.95) and the default coefficients.
+  const Eq7RateLaw truth(1.4, 0.09);
+  const EffectiveFlatGeometry stand_in_geometry(0.7);
+  std::vector<ConvergenceTimes> data;
+  for (const CalibrationCase &c :
+       case_matrix({ContactFamily::grain_grain, ContactFamily::grain_wall}, {40e-6}, {0.5}, {0.}, {873.}, {1., 1e-3}))
+    {
+      data.push_back(convergence_times(c, pscreep_test::eq7_stand_in(c, quartz, truth, 0.05, 1e-9, stand_in_geometry),
+                                       quartz, 12));
+      // At the first level (1 % of the final convergence) the stand-in's ODE output, interpolated
+      // between its first few steps, errs by up to 1.2 % in time: not a property of the fit.
+      data.back().levels.erase(data.back().levels.begin());
+      data.back().fem_times.erase(data.back().fem_times.begin());
+    }
+  Eq7FitSettings s;
+  s.fit_flat_fraction = true;
+  s.flat_fraction_start = 0.95;
+  const Eq7FitResult r = fit_eq7_to_convergence_times(data, s);
+  EXPECT_NEAR(r.flat_fraction, 0.7, 1e-3);
+  EXPECT_GT(r.flat_fraction_error, 0.);
+  EXPECT_NEAR(r.alpha / 1.4, 1., 2e-3);
+  EXPECT_NEAR(r.beta / 0.09, 1., 2e-3);
+  EXPECT_EQ(r.n_parameters, 2u);
+  // on the cap, the same data are not fitted by alpha and beta alone
+  s.fit_flat_fraction = false;
+  EXPECT_GT(fit_eq7_to_convergence_times(data, s).max_abs_residual, 0.1);
+}
