@@ -1,10 +1,13 @@
-// The effective flat of a dissolved contact (docs/calibration.md, "The effective flat"): the
+// The effective flat of a dissolved contact (docs/calibration.md, "The flat geometry"): the
 // contact FEM dissolves a rounded bowl, deepest at the centre of the stressed disc, not a flat
 // cap. Elastically such a profile acts like a flat smaller than the cap's at the same lowest
-// point: measured on the 40 FEM cases of the shipped calibration, the flat a0_eff for which
-// Digby's approach equals the FEM's is 0.67-0.87 of the cap's (0.69-0.70 at the start, in every
-// case). The law a0 = phi a0_cap(h0) keeps that ratio constant; `Flat fraction` phi = 1 is the cap
-// geometry exactly. `Flat geometry/Model = effective flat`.
+// point: on the 40 FEM cases of the shipped calibration, the flat a0_eff for which Digby's
+// approach equals the FEM's is 0.68-0.72 of the cap's at the start in every case, 0.67-0.85 by
+// Delta u = 0.1 R. The law: the elastic flat is a0 = phi a0_cap(h0) (a young contact converges
+// by (1 - phi^2) Delta u, the cap's by nothing to first order), while the stressed radius that
+// the rate law sees stays Digby's with the cap's flat (the bowl spans the cap's disc: the FEM's
+// stressed radius is 1.0-1.16 x that, against up to 1.5 x Digby's with phi a0_cap).
+// `Flat fraction` phi = 1 is the cap geometry exactly. `Flat geometry/Model = effective flat`.
 #pragma once
 
 #include "../common/flat_geometry.h"
@@ -14,7 +17,7 @@ namespace pscreep
   class EffectiveFlatGeometry final : public FlatGeometry
   {
   public:
-    static constexpr double default_flat_fraction = 0.72;
+    static constexpr double default_flat_fraction = 0.69;  // measured: docs/calibration.md
     /// phi in (0, 1]; throws InputError otherwise.
     explicit EffectiveFlatGeometry(double flat_fraction = default_flat_fraction);
 
@@ -25,6 +28,11 @@ namespace pscreep
     }
     /// Throws InputError if a0 / phi is not below the smaller grain radius.
     double centre_distance(const FamilyContact &contact, double a0) const override;
+    /// The profile spans the cap's disc: the stressed radius is Digby's with the cap's flat.
+    double stressed_flat_radius(const FamilyContact &contact, double h0) const override
+    {
+      return contact.flat_radius(h0);
+    }
 
     struct Parameters : LawParameters
     {

@@ -268,6 +268,7 @@ TEST_F(BadInput, NonsenseValuesAndLateChecksWriteNothing)
     {"calibrate", calibrate + " --set 'Calibration/Temperatures=1e-300'", "Temperatures"},
     {"calibrate", calibrate + " --set 'Calibration/Initial flat radii=30e-6'", "Initial flat radius"},
     {"calibrate", calibrate + " --set 'Calibration/Contact families=grain-grain, grain-grain'", "Contact families"},
+    {"calibrate", calibrate + " --set 'Calibration/Fit flat fraction=true'", "Fit flat fraction"},  // with the cap
   };
   // Default set: NaN results, the HDF5 attribute limit, a late check of the contact, an
   // aggregate temperature outside physics, and calibrate's late HDF5 error (empty list items:
