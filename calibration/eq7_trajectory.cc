@@ -20,6 +20,15 @@ namespace pscreep
     approach0_ = state(0.).approach;
   }
 
+  ContactState ContactAtConstantForce::state(double delta_u) const
+  {
+    const double h0 = h0_initial_ - delta_u, a0 = geometry_.flat_radius(contact_, h0);
+    ContactState s = law_.state_from_force(E_star_, r_ij_, a0, force_);
+    const double a0_stressed = geometry_.stressed_flat_radius(contact_, h0);
+    if (a0_stressed != a0) s.radius = law_.state_from_force(E_star_, r_ij_, a0_stressed, force_).radius;
+    return s;
+  }
+
   Eq7Trajectory integrate_eq7_trajectory(const Eq7TrajectoryCase &c, const Material &material,
                                          const RateLaw &law, double delta_u_end,
                                          double relative_tolerance, const NormalContactLaw &contact_law,

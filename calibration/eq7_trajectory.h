@@ -32,10 +32,9 @@ namespace pscreep
     ContactAtConstantForce(const Eq7TrajectoryCase &c, const Material &material, const NormalContactLaw &contact_law,
                            const FlatGeometry &geometry = default_flat_geometry());
     double flat_radius(double delta_u) const { return geometry_.flat_radius(contact_, h0_initial_ - delta_u); }
-    ContactState state(double delta_u) const
-    {
-      return law_.state_from_force(E_star_, r_ij_, flat_radius(delta_u), force_);
-    }
+    /// The contact law's state at the geometry's flat; its radius is that of the geometry's
+    /// stressed flat (the same flat for the cap).
+    ContactState state(double delta_u) const;
     /// Delta u + Delta h(Delta u) - Delta h(0), m.
     double convergence(double delta_u) const { return delta_u + state(delta_u).approach - approach0_; }
     double approach0() const { return approach0_; }

@@ -26,6 +26,13 @@ namespace pscreep
     virtual double flat_radius(const FamilyContact &contact, double h0) const = 0;
     /// Inverse of flat_radius: the h0 at which the flat radius is a0 (< the grain radius), m.
     virtual double centre_distance(const FamilyContact &contact, double a0) const = 0;
+    /// The flat whose contact-law radius at the force is the stressed radius a that the rate
+    /// law sees, m: flat_radius() itself, but for a profile whose elastic flat is smaller than
+    /// the disc it spans (the effective flat).
+    virtual double stressed_flat_radius(const FamilyContact &contact, double h0) const
+    {
+      return flat_radius(contact, h0);
+    }
   };
 
   using FlatGeometryRegistry = PluginRegistry<FlatGeometry>;
