@@ -15,7 +15,7 @@ namespace pscreep
   {
     std::ostringstream s;
     s.precision(6);
-    s << "effective flat: a0 = " << flat_fraction << " x the cap's";
+    s << "effective flat: elastic flat a0 = " << flat_fraction << " x the cap's, stressed radius with the cap's flat";
     return s.str();
   }
 
