@@ -58,9 +58,7 @@ namespace pscreep
     std::vector<CompactionRecord> records;
     if (settings.initial_strain > 0.)
       {
-        const double f = 1. - settings.initial_strain;
-        for (auto &x : pack.position) x *= f;
-        pack.box_side *= f;
+        pack.strain_affinely(1. - settings.initial_strain);
         if (verbose)
           std::cerr << "pscreep aggregate: initial strain " << settings.initial_strain << ": wall pressure "
                     << pack_statistics(pack, memory, find_contacts(pack, memory, equilibrium.law())).pressure

@@ -123,8 +123,7 @@ namespace pscreep
         if (1. - pack.sphere_volume() / std::pow(pack.box_side, 3) < 0.2)
           throw ConvergenceError("preparation: the pack did not jam before porosity 0.2; "
                                  "check 'Preparation/Jamming pressure'");
-        for (auto &x : pack.position) x *= factor;  // affine: the walls carry the spheres along
-        pack.box_side *= factor;
+        pack.strain_affinely(factor);
         // Loose states need not be exact: near jamming the relaxation of an increment is a
         // long rearrangement, and the cycles that follow are exact equilibria anyway. So an
         // increment relaxes (FIRE) for at most 'Jamming iterations per increment'.

@@ -44,6 +44,12 @@ namespace pscreep
     box_side *= s;
   }
 
+  void SpherePack::strain_affinely(double f)
+  {
+    for (auto &x : position) x *= f;
+    box_side *= f;
+  }
+
   void PackSettings::add_parameters(dealii::ParameterHandler &prm)
   {
     using dealii::Patterns::Double;

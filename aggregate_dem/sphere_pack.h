@@ -25,6 +25,9 @@ namespace pscreep
     double min_radius() const;
     /// Multiplies every length (radii, positions, box) by s.
     void scale(double s);
+    /// Affine isotropic strain: centres and box side times f, radii unchanged (the walls carry
+    /// the spheres along).
+    void strain_affinely(double f);
   };
 
   /// Section "Pack": how the loose cloud is generated.

@@ -26,7 +26,7 @@ namespace pscreep
         geometry_ = std::make_unique<EffectiveFlatGeometry>(phi);
         paths_.clear();
         for (const ConvergenceTimes &d : data_)
-          paths_.emplace_back(d.conditions, d.material, d.convergence_end, default_contact_law(), *geometry_);
+          paths_.emplace_back(d.conditions, d.material, d.convergence_end, *d.contact_law, *geometry_);
       }
       const ConvergencePath &path(std::size_t k) const { return paths_[k]; }
 
@@ -47,7 +47,7 @@ namespace pscreep
     if (!(end > 0.) || n_levels < 2)
       throw InputError("case " + c.id() + ": the FEM's centre convergence does not grow; nothing to fit");
     ConvergenceTimes d{ConvergencePath(c.conditions, material, end, contact_law, geometry), {}, {}, c.conditions, end,
-                       material};
+                       material, &contact_law};
     for (unsigned int j = 0; j < n_levels; ++j)
       {
         const double x = j / (n_levels - 1.);

@@ -24,6 +24,7 @@ namespace pscreep
     Eq7TrajectoryCase conditions;   // to build the path again with another flat geometry
     double convergence_end = 0.;    // m
     Material material;
+    const NormalContactLaw *contact_law = nullptr;  // the path's contact law (outlives the data)
   };
 
   /// `n_levels` levels between 1 % of the FEM's final convergence and the final one, uniform in
