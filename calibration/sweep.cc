@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <sstream>
 
@@ -24,7 +25,11 @@ namespace pscreep
 
   double expected_case_cost(const CalibrationCase &c)
   {
-    return (c.conditions.family == ContactFamily::grain_wall ? 2. : 1.) * (c.conditions.film_retardation < 0.1 ? 2. : 1.);
+    // Steps at the increment limit (a fixed fraction of a^2/R) to a fixed Delta u / R scale as
+    // R^2 / a^2, and the Hertz radius a goes as (N R)^(1/3).
+    const Eq7TrajectoryCase &k = c.conditions;
+    const double steps = std::pow(k.grain_radius / 40e-6, 4. / 3.) * std::pow(k.force / 0.5, -2. / 3.);
+    return (k.family == ContactFamily::grain_wall ? 2.5 : 1.) * (k.film_retardation < 0.1 ? 2. : 1.) * steps;
   }
 
   bool fem_keys_match(const std::string &stored, const std::string &current)

@@ -41,9 +41,10 @@ namespace pscreep
   std::string case_file(const std::string &cache_directory, const CalibrationCase &c);
 
   /// Expected wall time of a case's FEM evolution, relative to a grain-grain case with a fast
-  /// film: x2 for a grain-wall contact, x2 for a slow film (f_r < 0.1). Measured to Delta u =
-  /// 0.1 R at R = 40 um, N = 0.5 N, 823/873 K on one core: grain-grain 51-55 s (f_r = 1) and
-  /// 86-89 s (1e-3), grain-wall 83-100 s and 188-224 s. R, N and T are not modelled.
+  /// film at R = 40 um, N = 0.5 N: (R / 40 um)^(4/3) (N / 0.5 N)^(-2/3) (the steps at the
+  /// increment limit), x2.5 for a grain-wall contact, x2 for a slow film (f_r < 0.1); fitted to
+  /// the 40 cases of examples/calibration_quartz_wide.prm (docs/calibration.md). T and the
+  /// initial flat are not modelled.
   double expected_case_cost(const CalibrationCase &c);
 
 }  // namespace pscreep

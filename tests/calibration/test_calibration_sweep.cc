@@ -11,6 +11,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include <filesystem>
 #include <sstream>
 
@@ -117,17 +119,28 @@ TEST(CalibrationSweep, RateOfChange)
 
 TEST(CalibrationSweep, LongestFirstHandOut)
 {
-  // Grain-grain and grain-wall, fast and slow film, on 2 ranks: costs 1, 2, 2, 4; longest
-  // first gives rank 0 the cases {3, 0} (load 5) and rank 1 {1, 2} (load 4); round-robin would
-  // give 3 and 6.
+  // Grain-grain and grain-wall, fast and slow film, on 2 ranks: costs 1, 2, 2.5, 5; longest
+  // first gives rank 0 the case {3} (load 5) and rank 1 {2, 1, 0} (load 5.5); round-robin
+  // would give 3.5 and 7.
   const auto cases = case_matrix({ContactFamily::grain_grain, ContactFamily::grain_wall}, {40e-6}, {0.5}, {0.}, {873.},
                                  {1., 1e-3});
   std::vector<double> costs;
   for (const auto &c : cases) costs.push_back(expected_case_cost(c));
-  EXPECT_EQ(costs, (std::vector<double>{1., 2., 2., 4.}));
+  EXPECT_EQ(costs, (std::vector<double>{1., 2., 2.5, 5.}));
   const auto plan = longest_first_assignment(costs, 2);
-  EXPECT_EQ(plan[0], (std::vector<unsigned int>{3, 0}));
-  EXPECT_EQ(plan[1], (std::vector<unsigned int>{1, 2}));
+  EXPECT_EQ(plan[0], (std::vector<unsigned int>{3}));
+  EXPECT_EQ(plan[1], (std::vector<unsigned int>{2, 1, 0}));
+}
+
+TEST(CalibrationSweep, CostGrowsWithTheStepsToTheStopLevel)
+{
+  // The steps at the increment limit go as R^2 / a^2 with the Hertz radius a ~ (N R)^(1/3).
+  const auto one = [](double R, double N) {
+    return expected_case_cost(case_matrix({ContactFamily::grain_grain}, {R}, {N}, {0.}, {873.}, {1.}).front());
+  };
+  EXPECT_NEAR(one(80e-6, 0.5), std::pow(2., 4. / 3.), 1e-12);
+  EXPECT_NEAR(one(40e-6, 0.0625), 4., 1e-12);
+  EXPECT_NEAR(one(20e-6, 2.), std::pow(2., -4. / 3.) * std::pow(4., -2. / 3.), 1e-12);
 }
 
 TEST(CalibrationSweep, CacheKeyIgnoresOnlyStepLimits)
