@@ -31,4 +31,7 @@ if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
 echo "install_dependencies: installing ${missing[*]}"
 export DEBIAN_FRONTEND=noninteractive
 $SUDO apt-get update -q
-$SUDO apt-get install -y -q --no-install-recommends "${missing[@]}"
+# dpkg without an fsync per file (as Debian's container images do): the unpacking of the ~590
+# packages of a fresh machine takes about a quarter less time; the risk is only to this
+# transaction, on a crash while it runs.
+$SUDO apt-get install -y -q --no-install-recommends -o Dpkg::Options::=--force-unsafe-io "${missing[@]}"
