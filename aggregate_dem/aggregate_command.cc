@@ -48,6 +48,7 @@ namespace pscreep
       CreepSettings creep;
       bool write_vtp = true;
       RateLawParameters rate_law;
+      FlatGeometryParameters flat_geometry;
       Material material;
 
       void add_parameters(ParameterHandler &prm)
@@ -80,6 +81,7 @@ namespace pscreep
                       "ParaView files of the spheres and the contact network at the main states.");
         prm.leave_subsection();
         rate_law.add_parameters(prm);
+        flat_geometry.add_parameters(prm);
         material.add_parameters(prm);
       }
 
@@ -255,6 +257,7 @@ namespace pscreep
         set_thread_count(in_.equilibrium.threads);
         const ContactLaw law = in_.law();
         const auto rate_law = create_rate_law(in_.rate_law);
+        geometry_ = run_flat_geometry(in_.flat_geometry, rate_law->flat_geometry, rate_law->source);
         const std::string checkpoint = checkpoint_file(options);
         SpherePack pack;
         ContactMemoryMap memory;
@@ -284,6 +287,7 @@ namespace pscreep
 
     private:
       AggregateInput in_;
+      std::shared_ptr<const FlatGeometry> geometry_;  // of the creep's contacts
 
       /// The checkpoint a --resume continues from (empty: a new run).
       std::string checkpoint_file(const CommandOptions &options) const
@@ -341,11 +345,13 @@ namespace pscreep
         if (checkpoint.empty()) scale_pack(in_.grain_size_scaling, pack, memory);
         const ContactLaw law = scaled(law_unscaled, in_.grain_size_scaling);
         const ContactKinetics kinetics = in_.material.kinetics(in_.creep.temperature, in_.creep.retardation);
+        memory.set_flat_geometry(pack, *geometry_);
         AggregateCreep creep(pack, memory, law, in_.equilibrium, rate_law, kinetics, in_.creep);
         start_creep(creep, checkpoint);
         std::cerr << "pscreep aggregate: creep of " << creep.pack().size() << " spheres at p_c = "
                   << in_.creep.confining_pressure << " Pa, T = " << in_.creep.temperature << " K, f_r = "
-                  << in_.creep.retardation << "; " << rate_law.description() << "\n";
+                  << in_.creep.retardation << "; " << rate_law.description() << "; flat geometry "
+                  << geometry_->description() << "\n";
         const std::size_t outside_initial = contacts_outside(rate_law, creep.contacts());
         const auto t1 = std::chrono::steady_clock::now();
         ProgressReporter progress("aggregate creep");
@@ -358,6 +364,7 @@ namespace pscreep
         summary["n_spheres"] = creep.pack().size();
         summary["threads"] = thread_count();
         summary["grain_size_scaling"] = in_.grain_size_scaling;
+        summary["flat_geometry"] = geometry_->description();
         summary["seconds"] = {{"total", seconds_since(t0)}, {"creep", creep_seconds}};
         summary["rate_law_validity"] = creep_validity_json(rate_law, conditions_outside, outside_initial,
                                                            contacts_outside(rate_law, creep.contacts()));

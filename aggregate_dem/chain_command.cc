@@ -43,6 +43,7 @@ namespace pscreep
       ChainRunSettings run;
       RateLawParameters rate_law;
       ContactLawParameters contact_law;
+      FlatGeometryParameters flat_geometry;
       Material material;
 
       void add_parameters(ParameterHandler &prm)
@@ -86,6 +87,7 @@ namespace pscreep
 
         rate_law.add_parameters(prm);
         contact_law.add_parameters(prm);
+        flat_geometry.add_parameters(prm);
         material.add_parameters(prm);
       }
 
@@ -179,9 +181,10 @@ namespace pscreep
         in_.validate();
         const auto law = create_rate_law(in_.rate_law);
         const auto contact_law = create_contact_law(in_.contact_law);
+        const auto geometry = run_flat_geometry(in_.flat_geometry, law->flat_geometry, law->source);
         in_.material.validate();
         const ChainSetup &setup = in_.setup;
-        const GrainChain chain(setup, in_.material, *contact_law);
+        const GrainChain chain(setup, in_.material, *contact_law, *geometry);
         const ContactKinetics kinetics = in_.material.kinetics(in_.temperature, in_.retardation);
         const auto conditions_outside = check_rate_law_validity(*law, in_.temperature, in_.retardation, setup.radius);
 
@@ -192,7 +195,7 @@ namespace pscreep
         std::cerr << "pscreep chain: " << setup.n_grains << " grains, "
                   << (setup.loading == ChainLoading::isostatic ? "isostatic" : "oedometric")
                   << ", T = " << in_.temperature << " K, p = " << setup.pressure << " Pa, f_r = " << in_.retardation
-                  << "; " << law->description() << "\n";
+                  << "; " << law->description() << "; flat geometry " << geometry->description() << "\n";
         ProgressReporter progress("chain");
         const ChainResult r = run_chain_creep(chain, kinetics, *law, in_.run, &progress);
         if (r.stop_reason != "stop strain")
@@ -201,7 +204,9 @@ namespace pscreep
 
         // 3. Outputs.
         write_results(out, setup, r, *law, *contact_law);
-        out.write_summary(summary_json(in_, chain, r, *law, *contact_law, conditions_outside));
+        nlohmann::json summary = summary_json(in_, chain, r, *law, *contact_law, conditions_outside);
+        summary["flat_geometry"] = geometry->description();
+        out.write_summary(summary);
         std::cerr << "pscreep chain: " << r.steps << " steps (" << r.rejected_steps
                   << " rejected), final strain " << r.strain.back() << " at t = " << r.time.back()
                   << " s; results in " << out.directory() << "/\n";

@@ -15,20 +15,33 @@ namespace pscreep
     return it == entries_.end() ? nullptr : &it->second;
   }
 
-  void ContactMemoryMap::update_geometry(ContactMemory &m, double r_i, double r_j, bool wall)
+  void ContactMemoryMap::update_geometry(ContactMemory &m, double r_i, double r_j, bool wall) const
   {
     m.h0 = m.h0_reference - m.dissolved;
     const double h = m.h_cap - m.dissolved;
     try
       {
-        m.a0 = wall ? cap_geometry::flat_radius_grain_wall(r_i, h)
-                    : cap_geometry::flat_radius_grain_grain(r_i, r_j, h);
+        m.a0_cap = wall ? cap_geometry::flat_radius_grain_wall(r_i, h)
+                        : cap_geometry::flat_radius_grain_grain(r_i, r_j, h);
       }
     catch (const std::domain_error &e)
       {
         throw ConvergenceError(std::string("a contact has dissolved through a grain (") + e.what() +
                                "); stop the creep earlier (Stop porosity / Stop strain)");
       }
+    m.a0 = geometry_->elastic_flat_radius(m.a0_cap, m.a0_reference, m.dissolved);
+  }
+
+  void ContactMemoryMap::update_geometry(std::uint64_t k, ContactMemory &m, const SpherePack &pack) const
+  {
+    const unsigned int i = first(k), j = second(k);
+    update_geometry(m, pack.radius[i], is_wall(j) ? 0. : pack.radius[j], is_wall(j));
+  }
+
+  void ContactMemoryMap::set_flat_geometry(const SpherePack &pack, const FlatGeometry &geometry)
+  {
+    geometry_ = &geometry;
+    for (auto &e : entries_) update_geometry(e.first, e.second, pack);
   }
 
   void ContactMemoryMap::remember(const SpherePack &pack, unsigned int i, unsigned int j, double a0,
@@ -51,7 +64,7 @@ namespace pscreep
     ContactMemory m;
     const double a0 = law.new_contact_flat_radius, r_i = pack.radius[i];
     const bool wall = is_wall(j);
-    m.a0_reference = m.a0 = a0;
+    m.a0_reference = m.a0 = m.a0_cap = a0;
     m.h_cap = wall ? cap_geometry::centre_distance_grain_wall(r_i, a0)
                    : cap_geometry::centre_distance_grain_grain(r_i, pack.radius[j], a0);
     m.h0_reference = m.h0 = m.h_cap;  // consistent truncated spheres, unstressed when touching
@@ -74,8 +87,7 @@ namespace pscreep
     for (auto &e : entries_)
       {
         e.second.dissolved = delta_u[k++];
-        const unsigned int i = first(e.first), j = second(e.first);
-        update_geometry(e.second, pack.radius[i], is_wall(j) ? 0. : pack.radius[j], is_wall(j));
+        update_geometry(e.first, e.second, pack);
       }
   }
 
@@ -89,6 +101,7 @@ namespace pscreep
         m.h_cap *= s;
         m.dissolved *= s;
         m.a0 *= s;
+        m.a0_cap *= s;
         m.h0 *= s;
       }
   }
@@ -132,6 +145,9 @@ namespace pscreep
     c.a0 = m->a0;
     c.h0 = m->h0;
     c.state = digby::state_from_approach(c.E_star, c.r_ij, c.a0, c.h0 - c.distance);
+    const double a0_stressed = memory.flat_geometry().stressed_flat_radius(m->a0_cap, m->a0_reference);
+    if (c.active() && a0_stressed != c.a0)
+      c.state.radius = digby::state_from_force(c.E_star, c.r_ij, a0_stressed, c.state.force).radius;
     return c;
   }
 

@@ -5,11 +5,15 @@
 // (a0 and h0 when it was set, plus the thickness Delta u dissolved since); a pair without
 // memory is a "new" contact and gets the new-contact a0 (0 = Hertz, during preparation).
 // The memory survives when a contact opens: if it closes again it has the same flats.
+// The flats follow Delta u through the flat geometry of the map (common/flat_geometry.h;
+// the cap by default): the cap's flat of the dissolved spheres, the elastic flat Digby sees
+// and the flat of the stressed radius the rate law sees.
 #pragma once
 
 #include "sphere_pack.h"
 
 #include "../common/digby.h"
+#include "../common/flat_geometry.h"
 
 #include <cstdint>
 #include <map>
@@ -25,9 +29,10 @@ namespace pscreep
     double h0_reference = 0.;  // unloaded centre(-to-wall) distance h0 then, m
     double h_cap = 0.;         // distance at which the full spheres intersect in a0_reference, m
     double dissolved = 0.;     // Delta u since then (both grains together), m
-    // Current geometry: h0 = h0_reference - Delta u; a0 = intersection radius of the spheres
-    // (exact cap geometry) at h_cap - Delta u, so a0 is continuous at Delta u = 0.
-    double a0 = 0., h0 = 0.;
+    // Current geometry: h0 = h0_reference - Delta u; a0_cap = intersection radius of the
+    // spheres (exact cap geometry) at h_cap - Delta u, continuous at Delta u = 0; a0 = the
+    // flat geometry's elastic flat of a0_cap and a0_reference (a0 = a0_cap for the cap).
+    double a0 = 0., h0 = 0., a0_cap = 0.;
   };
 
   /// The elastic law of every contact.
@@ -48,7 +53,11 @@ namespace pscreep
   class ContactMemoryMap
   {
   public:
-    explicit ContactMemoryMap(unsigned int n_spheres = 0) : n_(n_spheres) {}
+    explicit ContactMemoryMap(unsigned int n_spheres = 0, const FlatGeometry &geometry = default_flat_geometry())
+      : n_(n_spheres), geometry_(&geometry) {}
+    /// The flat geometry of every contact; `geometry` must outlive the map. Updates the flats.
+    void set_flat_geometry(const SpherePack &pack, const FlatGeometry &geometry);
+    const FlatGeometry &flat_geometry() const { return *geometry_; }
     static std::uint64_t key(unsigned int i, unsigned int j) { return (std::uint64_t(i) << 32) | j; }
     static unsigned int first(std::uint64_t k) { return k >> 32; }
     static unsigned int second(std::uint64_t k) { return k & 0xffffffffu; }
@@ -78,8 +87,10 @@ namespace pscreep
 
   private:
     unsigned int n_;
+    const FlatGeometry *geometry_;
     std::map<std::uint64_t, ContactMemory> entries_;
-    static void update_geometry(ContactMemory &m, double r_i, double r_j, bool wall);
+    void update_geometry(ContactMemory &m, double r_i, double r_j, bool wall) const;
+    void update_geometry(std::uint64_t key, ContactMemory &m, const SpherePack &pack) const;
   };
 
   /// One evaluated contact.
@@ -88,9 +99,11 @@ namespace pscreep
     unsigned int i = 0, j = 0;
     Eigen::Vector3d normal = Eigen::Vector3d::Zero();  // unit vector from i towards j / the wall
     double distance = 0.;  // centre distance (grain) or centre-to-wall distance, m
-    double r_ij = 0., E_star = 0., a0 = 0., h0 = 0.;
+    double r_ij = 0., E_star = 0., a0 = 0., h0 = 0.;  // a0: the elastic flat
     bool remembered = false;
-    digby::ContactState state;  // force N, radius a, approach h0 - distance, stiffness E* a
+    // force N, approach h0 - distance and stiffness of Digby at a0; radius: the stressed radius
+    // the rate law sees (Digby's at a0, or at the geometry's stressed flat at the same N).
+    digby::ContactState state;
     bool active() const { return state.approach > 0.; }
   };
 

@@ -19,13 +19,14 @@ namespace pscreep
     require_positive("Conditions/Pressure", pressure, "Pa");
   }
 
-  GrainChain::GrainChain(const ChainSetup &setup, const Material &material, const NormalContactLaw &contact_law)
-    : setup_(setup), contact_law_(contact_law)
+  GrainChain::GrainChain(const ChainSetup &setup, const Material &material, const NormalContactLaw &contact_law,
+                         const FlatGeometry &geometry)
+    : setup_(setup), contact_law_(contact_law), geometry_(geometry)
   {
     setup_.validate();
     auto make = [&](ContactFamily f, double a0) {
       const FamilyContact c = FamilyContact::identical_grains(f, setup_.radius);
-      return Family{c, c.contact_modulus(material), c.equivalent_radius(), c.centre_distance(a0)};
+      return Family{c, c.contact_modulus(material), c.equivalent_radius(), a0, c.centre_distance(a0)};
     };
     grains_ = make(ContactFamily::grain_grain, setup_.initial_flat_grain_grain);
     wall_ = make(ContactFamily::grain_wall, setup_.initial_flat_grain_wall);
@@ -41,6 +42,7 @@ namespace pscreep
     if (out)
       {
         out->flat_radius.resize(n_contacts());
+        out->cap_flat_radius.resize(n_contacts());
         out->contacts.resize(n_contacts());
       }
     for (std::size_t i = 0; i < n_contacts(); ++i)
@@ -49,12 +51,13 @@ namespace pscreep
         const double h0 = f.h0 - delta_u[i];
         if (!(h0 > 0.))
           throw ConvergenceError("contact " + std::to_string(i) + " has dissolved through the grain");
-        const double a0 = f.contact.flat_radius(h0);
+        const double a0_cap = f.contact.flat_radius(h0), a0 = geometry_.elastic_flat_radius(a0_cap, f.a0_start, delta_u[i]);
         const ContactState c = contact_law_.state_from_force(f.E_star, f.r_ij, a0, force);
         L += h0 - c.approach;
         if (out)
           {
             out->flat_radius[i] = a0;
+            out->cap_flat_radius[i] = a0_cap;
             out->contacts[i] = c;
           }
       }
@@ -93,7 +96,19 @@ namespace pscreep
     s.force = N;
     s.wall_distance = wall_distance(delta_u, N, &s);
     s.strain = 1. - s.wall_distance / L0_;
+    set_stressed_radii(s);
     return s;
+  }
+
+  void GrainChain::set_stressed_radii(ChainState &s) const
+  {
+    for (std::size_t i = 0; i < n_contacts(); ++i)
+      {
+        const Family &f = family(i);
+        const double a0_stressed = geometry_.stressed_flat_radius(s.cap_flat_radius[i], f.a0_start);
+        if (a0_stressed != s.flat_radius[i])
+          s.contacts[i].radius = contact_law_.state_from_force(f.E_star, f.r_ij, a0_stressed, s.force).radius;
+      }
   }
 
   void GrainChain::convergence_rates(const ChainState &state, const ContactKinetics &kinetics,

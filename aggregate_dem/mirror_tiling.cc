@@ -75,7 +75,7 @@ namespace pscreep
       throw InputError("mirror tiling: the pack has no contact memories (not a prepared pack)");
     place_spheres(pack, k, tiled);
     const unsigned int N = tiled.size();
-    tiled_memory = ContactMemoryMap(N);
+    tiled_memory = ContactMemoryMap(N, memory.flat_geometry());
     MirrorTilingReport report;
     report.copies_per_axis = k;
     std::vector<std::pair<std::uint64_t, double>> dissolved;  // Delta u by key

@@ -88,7 +88,7 @@ namespace pscreep
         const std::size_t m = i.size();
         if (j.size() != m || a0.size() != m || h0.size() != m || du.size() != m)
           bad("the contact memory arrays differ in length");
-        memory = ContactMemoryMap(n);
+        memory = ContactMemoryMap(n, memory.flat_geometry());  // keeps the flat geometry
         for (std::size_t k = 0; k < m; ++k)
           {
             if (i[k] < 0 || i[k] >= (long long)n || j[k] <= i[k] || j[k] >= (long long)(n + n_walls))

@@ -26,10 +26,11 @@ namespace pscreep
         const ContactMemory &m = e.second;
         if (m.dissolved == 0.) continue;
         const unsigned int i = ContactMemoryMap::first(e.first), j = ContactMemoryMap::second(e.first);
-        v -= cap_geometry::cap_volume(pack.radius[i], m.a0) -
+        // the dissolved caps: the cap's flat, whatever the elastic flat (the flat geometry)
+        v -= cap_geometry::cap_volume(pack.radius[i], m.a0_cap) -
              cap_geometry::cap_volume(pack.radius[i], m.a0_reference);
         if (!memory.is_wall(j))
-          v -= cap_geometry::cap_volume(pack.radius[j], m.a0) -
+          v -= cap_geometry::cap_volume(pack.radius[j], m.a0_cap) -
                cap_geometry::cap_volume(pack.radius[j], m.a0_reference);
       }
     return v;

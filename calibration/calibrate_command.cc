@@ -93,7 +93,7 @@ namespace pscreep
         const std::vector<ContactRunSeries> fitted(sweep.series.begin(), sweep.series.begin() + s.cases.size());
         const ValidityRanges validity = covered_ranges(s.cases, fitted);
         const std::string law_file = out->file("calibrated_law.json");
-        atomic_write_text(law_file, calibrated_law_json(fit, validity, provenance(prm, s, sweep.series)).dump(2) + "\n");
+        atomic_write_text(law_file, calibrated_law_json(fit, validity, provenance(prm, s, sweep.series), s.flat_geometry()).dump(2) + "\n");
         out->write_results([&](HDF5File &h5) { write_fit_data(s, calibration, h5); });
 
         const Eq7RateLaw calibrated = Eq7RateLaw::from_calibrated_file(law_file, "calibrated law file");

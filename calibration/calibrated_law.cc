@@ -2,7 +2,6 @@
 
 #include "../common/input_error.h"
 #include "../common/parameters.h"
-#include "../laws/effective_flat_geometry.h"
 
 #include <algorithm>
 #include <cmath>
@@ -66,7 +65,7 @@ namespace pscreep
   }
 
   nlohmann::json calibrated_law_json(const Eq7FitResult &fit, const ValidityRanges &v,
-                                     const nlohmann::json &provenance)
+                                     const nlohmann::json &provenance, const FlatGeometry &geometry)
   {
     CalibratedEq7Law law;
     law.alpha = fit.alpha;
@@ -80,23 +79,21 @@ namespace pscreep
     law.statistics["residuals"] = {{"quantity", fit.residual_quantity}, {"n_samples", fit.residuals.size()}, {"rms", fit.rms_residual},
                                            {"median_abs", fit.median_abs_residual}, {"max_abs", fit.max_abs_residual}};
     if (fit.flat_fraction > 0.)
-      law.statistics["flat_geometry"] = {{"model", "effective flat"}, {"flat_fraction", fit.flat_fraction},
-                                         {"flat_fraction_error", fit.flat_fraction_error}};
+      law.flat_geometry = {{"model", "effective flat"}, {"flat_fraction", fit.flat_fraction},
+                           {"flat_fraction_error", fit.flat_fraction_error}, {"fitted", true}};
+    else
+      {
+        law.flat_geometry = flat_geometry_json(geometry);
+        law.flat_geometry["fitted"] = false;
+      }
     law.provenance = provenance;
     return calibrated_law_file_json(law);
   }
 
   std::shared_ptr<const FlatGeometry> fitted_flat_geometry(const std::string &law_file)
   {
-    const nlohmann::json j = nlohmann::json::parse(read_text_file(law_file), nullptr, false);
-    if (j.is_discarded() || !j.contains("flat_geometry")) return nullptr;
-    try
-      {
-        return std::make_shared<EffectiveFlatGeometry>(j["flat_geometry"].at("flat_fraction").get<double>());
-      }
-    catch (const nlohmann::json::exception &e)
-      {
-        throw InputError("calibrated law file '" + law_file + "': unreadable flat_geometry (" + e.what() + ")");
-      }
+    const CalibratedEq7Law law = read_calibrated_law_file(law_file, "calibrated law file");
+    if (law.flat_geometry.is_null()) return nullptr;
+    return flat_geometry_from_json(law.flat_geometry, "calibrated law file '" + law_file + "'");
   }
 }  // namespace pscreep

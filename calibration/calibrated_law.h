@@ -27,11 +27,14 @@ namespace pscreep
   ValidityRanges covered_ranges(const std::vector<CalibrationCase> &cases,
                                 const std::vector<ContactRunSeries> &series);
 
-  /// The calibrated law file (format documented in docs/calibration.md) of a fit.
+  /// The calibrated law file (format documented in docs/calibration.md) of a fit made with the
+  /// flat geometry `geometry` (the effective flat of the fitted phi if the fit has one); it
+  /// records that geometry ("flat_geometry"), which the chain and the aggregate then use.
   nlohmann::json calibrated_law_json(const Eq7FitResult &fit, const ValidityRanges &validity,
-                                     const nlohmann::json &provenance);
+                                     const nlohmann::json &provenance,
+                                     const FlatGeometry &geometry = default_flat_geometry());
 
-  /// The flat geometry whose coefficient was fitted with the law of a calibrated law file (its
-  /// "flat_geometry" entry: the effective flat and its phi), or null if none was fitted.
+  /// The flat geometry a calibrated law file records (its "flat_geometry" entry), or null if it
+  /// records none (a file written before the entry).
   std::shared_ptr<const FlatGeometry> fitted_flat_geometry(const std::string &law_file);
 }  // namespace pscreep

@@ -15,16 +15,20 @@ namespace pscreep
     require_positive("force", c.force, "N");
     E_star_ = contact_.contact_modulus(material);
     r_ij_ = contact_.equivalent_radius();
-    h0_initial_ = geometry_.centre_distance(contact_, c.initial_flat_radius);
+    // The initial flat is the cap's and the elastic one at once (as a prepared contact of the
+    // DEM and the chain): the geometry changes only what dissolution adds to it.
+    a0_start_ = c.initial_flat_radius;
+    h0_initial_ = contact_.centre_distance(a0_start_);
     approach0_ = 0.;
     approach0_ = state(0.).approach;
   }
 
   ContactState ContactAtConstantForce::state(double delta_u) const
   {
-    const double h0 = h0_initial_ - delta_u, a0 = geometry_.flat_radius(contact_, h0);
+    const double a0_cap = contact_.flat_radius(h0_initial_ - delta_u);
+    const double a0 = geometry_.elastic_flat_radius(a0_cap, a0_start_, delta_u);
     ContactState s = law_.state_from_force(E_star_, r_ij_, a0, force_);
-    const double a0_stressed = geometry_.stressed_flat_radius(contact_, h0);
+    const double a0_stressed = geometry_.stressed_flat_radius(a0_cap, a0_start_);
     if (a0_stressed != a0) s.radius = law_.state_from_force(E_star_, r_ij_, a0_stressed, force_).radius;
     return s;
   }

@@ -31,7 +31,11 @@ namespace pscreep
   public:
     ContactAtConstantForce(const Eq7TrajectoryCase &c, const Material &material, const NormalContactLaw &contact_law,
                            const FlatGeometry &geometry = default_flat_geometry());
-    double flat_radius(double delta_u) const { return geometry_.flat_radius(contact_, h0_initial_ - delta_u); }
+    /// The elastic flat of the geometry: from the cap's flat at h0(0) - Delta u and the initial flat.
+    double flat_radius(double delta_u) const
+    {
+      return geometry_.elastic_flat_radius(contact_.flat_radius(h0_initial_ - delta_u), a0_start_, delta_u);
+    }
     /// The contact law's state at the geometry's flat; its radius is that of the geometry's
     /// stressed flat (the same flat for the cap).
     ContactState state(double delta_u) const;
@@ -45,7 +49,7 @@ namespace pscreep
     const NormalContactLaw &law_;
     const FlatGeometry &geometry_;
     FamilyContact contact_;
-    double force_, E_star_, r_ij_, h0_initial_, approach0_;
+    double force_, E_star_, r_ij_, a0_start_, h0_initial_, approach0_;
   };
 
   struct Eq7Trajectory

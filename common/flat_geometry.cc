@@ -1,5 +1,7 @@
 #include "flat_geometry.h"
 
+#include "input_error.h"
+
 namespace pscreep
 {
   std::unique_ptr<FlatGeometry> create_flat_geometry(const FlatGeometryParameters &parameters)
@@ -16,5 +18,19 @@ namespace pscreep
       return create_flat_geometry(parameters);
     }();
     return *geometry;
+  }
+
+  std::shared_ptr<const FlatGeometry> run_flat_geometry(const FlatGeometryParameters &parameters,
+                                                        const std::shared_ptr<const FlatGeometry> &law_geometry,
+                                                        const std::string &law_source)
+  {
+    std::shared_ptr<const FlatGeometry> input = create_flat_geometry(parameters);
+    if (!law_geometry) return input;
+    if (parameters.is_default()) return law_geometry;
+    if (input->description() != law_geometry->description())
+      throw InputError("'Flat geometry' (" + input->description() + ") contradicts the geometry the rate law of " +
+                       law_source + " was fitted with (" + law_geometry->description() +
+                       "); leave 'Flat geometry/Model' at its default to use the law's");
+    return input;
   }
 }  // namespace pscreep

@@ -2,9 +2,11 @@
 // radius a0 that the contact law (Digby) sees when the unloaded centre(-to-wall) distance is
 // h0, i.e. after a dissolved thickness Delta u = h0(0) - h0. Geometries are plugins
 // (common/plugin_registry.h) chosen by `Flat geometry/Model`: `cap` (the default, the
-// truncated spheres of common/cap_geometry.h) or another law of laws/. A geometry is a function
-// of h0 alone (no per-contact state): the chain and the DEM can call it wherever they call the
-// cap geometry now.
+// truncated spheres of common/cap_geometry.h) or another law of laws/. A geometry maps the
+// cap's flat (the dissolved shape) and the flat the contact started with to the elastic flat
+// of the contact law and the flat of its stressed radius: no per-contact state beyond what the
+// chain and the DEM already keep. The one-contact model of the calibration, the chain and the
+// DEM call it the same way.
 #pragma once
 
 #include "contact_family.h"
@@ -21,17 +23,35 @@ namespace pscreep
     virtual ~FlatGeometry() = default;
     /// Registered name and one line with its coefficients (written to the outputs).
     virtual std::string description() const = 0;
-    /// Flat radius a0 of `contact` at unloaded centre(-to-wall) distance h0 (0 if the
-    /// undissolved spheres do not touch), m.
-    virtual double flat_radius(const FamilyContact &contact, double h0) const = 0;
-    /// Inverse of flat_radius: the h0 at which the flat radius is a0 (< the grain radius), m.
-    virtual double centre_distance(const FamilyContact &contact, double a0) const = 0;
-    /// The flat whose contact-law radius at the force is the stressed radius a that the rate
-    /// law sees, m: flat_radius() itself, but for a profile whose elastic flat is smaller than
-    /// the disc it spans (the effective flat).
-    virtual double stressed_flat_radius(const FamilyContact &contact, double h0) const
+    /// The elastic flat a0 that the contact law sees, m, of a contact whose cap (the undissolved
+    /// spheres cut at its geometric centre(-to-wall) distance) has the flat a0_cap and which had
+    /// the flat a0_start when its dissolution began (Delta u = 0, where a0_cap = a0_start; 0 for
+    /// a Hertz contact, > 0 for a prepared flat, which is elastic by construction).
+    virtual double elastic_flat_radius(double a0_cap, double a0_start) const = 0;
+    /// The flat whose contact-law radius at the contact's force is the stressed radius a that
+    /// the rate law sees, m: the elastic flat itself, but for a profile whose elastic flat is
+    /// smaller than the disc it spans (the effective flat: the cap's flat).
+    virtual double stressed_flat_radius(double a0_cap, double a0_start) const
     {
-      return flat_radius(contact, h0);
+      return elastic_flat_radius(a0_cap, a0_start);
+    }
+
+    /// elastic_flat_radius(), but the cap's flat itself before any dissolution (Delta u = 0,
+    /// where a0_cap is a0_start up to rounding): an undissolved contact is exactly as it was set.
+    double elastic_flat_radius(double a0_cap, double a0_start, double delta_u) const
+    {
+      return delta_u == 0. ? a0_cap : elastic_flat_radius(a0_cap, a0_start);
+    }
+
+    /// For a contact that started as Hertz (a0_start = 0), at unloaded centre(-to-wall)
+    /// distance h0: the elastic and the stressed flat (0 if the undissolved spheres do not touch).
+    double flat_radius(const FamilyContact &contact, double h0) const
+    {
+      return elastic_flat_radius(contact.flat_radius(h0), 0.);
+    }
+    double stressed_flat_radius(const FamilyContact &contact, double h0) const
+    {
+      return stressed_flat_radius(contact.flat_radius(h0), 0.);
     }
   };
 
@@ -42,11 +62,20 @@ namespace pscreep
   {
     LawChoice<FlatGeometry> geometry{"cap"};
     void add_parameters(dealii::ParameterHandler &prm) { geometry.add_parameters(prm, "Flat geometry"); }
+    /// Whether `Model` is the default (cap): the input asks for no particular geometry.
+    bool is_default() const { return geometry.model == "cap"; }
   };
   /// Builds the geometry that `Flat geometry/Model` names.
   std::unique_ptr<FlatGeometry> create_flat_geometry(const FlatGeometryParameters &parameters);
   /// The default geometry with its default parameters (the cap), for code without an input file.
   const FlatGeometry &default_flat_geometry();
+  /// The geometry of a run (chain, aggregate) whose rate law was fitted with `law_geometry`
+  /// (null: not fitted with one, e.g. coefficients from the input): the input's if it chooses
+  /// one (`Model` not the default), which must then be the law's (else an InputError naming
+  /// `law_source`); the law's if the input leaves the default; the input's if the law has none.
+  std::shared_ptr<const FlatGeometry> run_flat_geometry(const FlatGeometryParameters &parameters,
+                                                        const std::shared_ptr<const FlatGeometry> &law_geometry,
+                                                        const std::string &law_source);
 }  // namespace pscreep
 
 #define PSCREEP_REGISTER_FLAT_GEOMETRY(Class, name, description) \

@@ -5,6 +5,7 @@
 // (default eq7, laws/eq7_rate_law.h).
 #pragma once
 
+#include "flat_geometry.h"
 #include "material.h"
 #include "plugin_registry.h"
 
@@ -49,6 +50,9 @@ namespace pscreep
     std::string validity_policy = "warn";
     /// Where the law's coefficients come from (for messages and outputs).
     std::string source = "default coefficients";
+    /// The flat geometry a calibrated law was fitted with (null: none, e.g. coefficients from
+    /// the input): a run must use it (run_flat_geometry, common/flat_geometry.h).
+    std::shared_ptr<const FlatGeometry> flat_geometry;
   };
 
   using RateLawRegistry = PluginRegistry<RateLaw>;

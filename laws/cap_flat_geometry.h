@@ -11,11 +11,8 @@ namespace pscreep
   {
   public:
     std::string description() const override { return "cap (truncated spheres)"; }
-    double flat_radius(const FamilyContact &contact, double h0) const override { return contact.flat_radius(h0); }
-    double centre_distance(const FamilyContact &contact, double a0) const override
-    {
-      return contact.centre_distance(a0);
-    }
+    double elastic_flat_radius(double a0_cap, double) const override { return a0_cap; }
+    using FlatGeometry::elastic_flat_radius;
 
     using Parameters = LawParameters;
     static std::unique_ptr<FlatGeometry> create(const Parameters &) { return std::make_unique<CapFlatGeometry>(); }

@@ -2,6 +2,7 @@
 
 #include "../common/input_error.h"
 
+#include <cmath>
 #include <sstream>
 
 namespace pscreep
@@ -19,18 +20,14 @@ namespace pscreep
     return s.str();
   }
 
-  double EffectiveFlatGeometry::centre_distance(const FamilyContact &contact, double a0) const
+  double EffectiveFlatGeometry::elastic_flat_radius(double a0_cap, double a0_start) const
   {
-    const double a0_cap = a0 / flat_fraction;
-    const double r_min = contact.on_wall() ? contact.r_i : std::min(contact.r_i, contact.r_j);
-    if (!(a0_cap < r_min))
-      {
-        std::ostringstream m;
-        m << "effective flat geometry: a flat of " << a0 << " m needs a cap of " << a0_cap
-          << " m, not below the grain radius " << r_min << " m";
-        throw InputError(m.str());
-      }
-    return contact.centre_distance(a0_cap);
+    // Written so that a Hertz start gives phi a0_cap and phi = 1 the cap's a0_cap bitwise, and
+    // an undissolved contact (a0_cap <= a0_start) keeps its flat exactly.
+    if (a0_start == 0.) return flat_fraction * a0_cap;
+    if (!(a0_cap > a0_start)) return a0_cap;
+    const double q = a0_start / a0_cap;
+    return flat_fraction * a0_cap * std::sqrt(1. + (1. / (flat_fraction * flat_fraction) - 1.) * q * q);
   }
 
   void EffectiveFlatGeometry::Parameters::add_parameters(dealii::ParameterHandler &prm)

@@ -7,6 +7,9 @@
 // by (1 - phi^2) Delta u, the cap's by nothing to first order), while the stressed radius that
 // the rate law sees stays Digby's with the cap's flat (the bowl spans the cap's disc: the FEM's
 // stressed radius is 1.0-1.16 x that, against up to 1.5 x Digby's with phi a0_cap).
+// A contact that starts from a flat a0_start (prepared: elastic by construction) keeps it at
+// Delta u = 0 and phi applies to the dissolved part of the flat's area:
+// a0^2 = a0_start^2 + phi^2 (a0_cap^2 - a0_start^2) (docs/physics.md, "Flat geometry").
 // `Flat fraction` phi = 1 is the cap geometry exactly. `Flat geometry/Model = effective flat`.
 #pragma once
 
@@ -22,17 +25,13 @@ namespace pscreep
     explicit EffectiveFlatGeometry(double flat_fraction = default_flat_fraction);
 
     std::string description() const override;
-    double flat_radius(const FamilyContact &contact, double h0) const override
-    {
-      return flat_fraction * contact.flat_radius(h0);
-    }
-    /// Throws InputError if a0 / phi is not below the smaller grain radius.
-    double centre_distance(const FamilyContact &contact, double a0) const override;
+    /// a0 = phi a0_cap from a Hertz start; from a flat a0_start (prepared, elastic) phi applies
+    /// to the dissolved area only: a0^2 = a0_start^2 + phi^2 (a0_cap^2 - a0_start^2).
+    double elastic_flat_radius(double a0_cap, double a0_start) const override;
+    using FlatGeometry::elastic_flat_radius;
     /// The profile spans the cap's disc: the stressed radius is Digby's with the cap's flat.
-    double stressed_flat_radius(const FamilyContact &contact, double h0) const override
-    {
-      return contact.flat_radius(h0);
-    }
+    double stressed_flat_radius(double a0_cap, double) const override { return a0_cap; }
+    using FlatGeometry::stressed_flat_radius;
 
     struct Parameters : LawParameters
     {

@@ -5,6 +5,8 @@
 
 #include "eq7_rate_law.h"
 
+#include "../common/flat_geometry.h"
+
 #include <nlohmann/json.hpp>
 
 #include <string>
@@ -19,7 +21,16 @@ namespace pscreep
     /// Fit statistics written as they are (standard_errors, log_parameter_covariance, ...).
     nlohmann::json statistics = nlohmann::json::object();
     nlohmann::json provenance = nlohmann::json::object();
+    /// The flat geometry of the one-contact model the law was fitted with ("flat_geometry":
+    /// {"model": "cap"} or {"model": "effective flat", "flat_fraction": phi, ...}); null in a
+    /// file written before the geometry was recorded (fitted with the cap).
+    nlohmann::json flat_geometry;
   };
+
+  /// The "flat_geometry" entry of a geometry (the cap or the effective flat).
+  nlohmann::json flat_geometry_json(const FlatGeometry &geometry);
+  /// The geometry of a "flat_geometry" entry; the cap for null. Throws InputError naming `what`.
+  std::shared_ptr<const FlatGeometry> flat_geometry_from_json(const nlohmann::json &entry, const std::string &what);
 
   nlohmann::json calibrated_law_file_json(const CalibratedEq7Law &law);
   /// Throws InputError naming `parameter` if the file cannot be read or is not a calibrated law.

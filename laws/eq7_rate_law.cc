@@ -72,6 +72,7 @@ namespace pscreep
     Eq7RateLaw law(c.alpha, c.beta, multiplier_F, c.transition_exponent);
     law.source = "calibrated, from " + path;
     law.validity = c.validity;
+    law.flat_geometry = flat_geometry_from_json(c.flat_geometry, "parameter '" + parameter + "' = '" + path + "'");
     return law;
   }
 

@@ -26,3 +26,5 @@ add_dependencies(aggregate_study_cli pscreep)
 add_test(NAME aggregate_bench_equilibrium1e5
          COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/benchmark_aggregate.sh -b $<TARGET_FILE:pscreep> equilibrium32k equilibrium1e5)
 set_tests_properties(aggregate_bench_equilibrium1e5 PROPERTIES LABELS "bench" TIMEOUT 3600)
+# The flat geometry in the DEM and the chain against the cap and the calibration's one-contact model.
+pscreep_add_test(NAME aggregate_flat_geometry SOURCES test_flat_geometry_dem.cc LIBS pscreep_dem pscreep_calibration LABELS unit TIMEOUT 60)

@@ -56,9 +56,14 @@ TEST(FlatGeometry, EffectiveFlatWithFractionOneIsTheCapExactly)
       {
         const double h0 = (c.on_wall() ? c.r_i : c.r_i + c.r_j) - dh;
         EXPECT_EQ(one.flat_radius(c, h0), cap.flat_radius(c, h0));
+        EXPECT_EQ(one.stressed_flat_radius(c, h0), cap.flat_radius(c, h0));
       }
-  for (const FamilyContact &c : contacts())
-    EXPECT_EQ(one.centre_distance(c, 3e-6), cap.centre_distance(c, 3e-6));
+  for (double a0_cap : {0.2e-6, 3e-6, 9.7e-6})  // from prepared flats too
+    for (double a0_start : {0., 0.2e-6, 2.5e-6})
+      {
+        if (a0_cap < a0_start) continue;
+        EXPECT_EQ(one.elastic_flat_radius(a0_cap, a0_start), a0_cap);
+      }
   // and so is the whole one-contact path
   for (ContactFamily f : {ContactFamily::grain_grain, ContactFamily::grain_wall})
     {
@@ -77,11 +82,30 @@ TEST(FlatGeometry, EffectiveFlatIsAFixedFractionOfTheCapNeverAboveIt)
         const double a0 = g.flat_radius(c, h0), a0_cap = cap.flat_radius(c, h0);
         EXPECT_NEAR(a0 / a0_cap, 0.7, 1e-15);
         EXPECT_LE(a0, a0_cap);
-        EXPECT_NEAR(g.centre_distance(c, a0) / h0, 1., 1e-12);  // the inverse
+        EXPECT_EQ(g.stressed_flat_radius(c, h0), a0_cap);
       }
   EXPECT_THROW(EffectiveFlatGeometry(0.), InputError);
   EXPECT_THROW(EffectiveFlatGeometry(1.2), InputError);
-  EXPECT_THROW(g.centre_distance(contacts()[0], 0.75 * 40e-6), InputError);  // needs a cap wider than the grain
+}
+
+TEST(FlatGeometry, APreparedFlatIsKeptAndPhiActsOnTheDissolvedAreaOnly)
+{
+  // a0^2 = a0_start^2 + phi^2 (a0_cap^2 - a0_start^2): exactly a0_start before any dissolution,
+  // between phi a0_cap and a0_cap after, and phi a0_cap once the start is negligible.
+  const EffectiveFlatGeometry g(0.7);
+  for (double a0_start : {0.2e-6, 2.5e-6, 9.4e-6})
+    {
+      EXPECT_EQ(g.elastic_flat_radius(a0_start, a0_start), a0_start);
+      for (double grow : {1e-6, 1e-2, 0.5, 3.})
+        {
+          const double a0_cap = a0_start * (1. + grow), a0 = g.elastic_flat_radius(a0_cap, a0_start);
+          EXPECT_NEAR((a0 * a0 - a0_start * a0_start) / (a0_cap * a0_cap - a0_start * a0_start), 0.49, 1e-9);
+          EXPECT_LE(a0, a0_cap);
+          EXPECT_GE(a0, 0.7 * a0_cap);
+          EXPECT_EQ(g.stressed_flat_radius(a0_cap, a0_start), a0_cap);
+        }
+      EXPECT_NEAR(g.elastic_flat_radius(1e4 * a0_start, a0_start) / (0.7e4 * a0_start), 1., 1e-7);
+    }
 }
 
 TEST(FlatGeometry, EarlyConvergenceIsOneMinusPhiSquaredOfTheDissolution)

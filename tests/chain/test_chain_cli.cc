@@ -117,3 +117,31 @@ TEST(ChainCli, BadInputIsOneClearLineAndKeepsResults)
   EXPECT_EQ(slurp("cli_keep/summary.json"), good_summary);
   EXPECT_EQ(slurp("cli_keep/results.h5"), good_h5);
 }
+
+TEST(ChainCli, ALawFileRunsWithItsFlatGeometryAndRefusesAnother)
+{
+  // The law fitted with the effective flat: the default input takes its geometry.
+  const std::string eff = " --set 'Rate law/Coefficients file=" + example("calibrated/quartz_eq7_effective_flat.json") + "'";
+  fs::remove_all("cli_eff");
+  Result r = run_pscreep("chain " + example("chain_oedometric.prm") + eff + " --output cli_eff");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(std::ifstream("cli_eff/summary.json"));
+  EXPECT_NE(j["flat_geometry"].get<std::string>().find("effective flat: elastic flat a0 = 0.69 x"), std::string::npos)
+    << j["flat_geometry"];
+  // An input geometry that contradicts the law's is one error line (exit status 2), in the chain
+  // and in the aggregate (before any pack is made); so is the cap law under the effective flat.
+  const std::string other = " --set 'Flat geometry/Model=effective flat' --set 'Flat geometry/Flat fraction=0.5'";
+  const std::string cap_law = " --set 'Rate law/Coefficients file=" + example("calibrated/quartz_eq7.json") + "'";
+  for (const std::string &cmd : {"chain " + example("chain_oedometric.prm") + eff + other,
+                                 "aggregate " + example("creep_3d_873K_80MPa_fast.prm") + eff + other,
+                                 "chain " + example("chain_oedometric.prm") + cap_law +
+                                   " --set 'Flat geometry/Model=effective flat'"})
+    {
+      fs::remove_all("cli_eff_refused");
+      r = run_pscreep(cmd + " --output cli_eff_refused");
+      EXPECT_EQ(r.status, 2) << cmd << ": " << r.err;
+      EXPECT_NE(r.err.find("contradicts the geometry the rate law of"), std::string::npos) << r.err;
+      EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+      EXPECT_FALSE(fs::exists("cli_eff_refused")) << cmd;
+    }
+}
