@@ -120,6 +120,12 @@ TEST(FlatGeometry, EarlyConvergenceIsOneMinusPhiSquaredOfTheDissolution)
         const ContactAtConstantForce contact(hertz_case(f), quartz, default_contact_law(), g);
         const double du = 1e-6 * 40e-6;
         EXPECT_NEAR(contact.convergence(du) / du, 1. - phi * phi, 2e-3) << family_name(f) << " phi " << phi;
+        // So does one with a small prepared flat (0.2 um, a new contact's), since phi acts on
+        // the dissolved area: the form in the radius would give 1 - phi instead.
+        Eq7TrajectoryCase prepared = hertz_case(f);
+        prepared.initial_flat_radius = 0.2e-6;
+        const ContactAtConstantForce flat(prepared, quartz, default_contact_law(), g);
+        EXPECT_NEAR(flat.convergence(du) / du, 1. - phi * phi, 2e-3) << family_name(f) << " phi " << phi;
       }
 }
 
