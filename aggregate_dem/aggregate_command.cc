@@ -342,10 +342,11 @@ namespace pscreep
         nlohmann::json summary;
         if (checkpoint.empty() && in_.pack_file.empty())
           summary["preparation"] = prepare_and_save(in_, law_unscaled, pack, memory, out);
+        // The geometry before the scaling: the scaled flats are then those of the cap run bitwise.
+        memory.set_flat_geometry(pack, *geometry_);
         if (checkpoint.empty()) scale_pack(in_.grain_size_scaling, pack, memory);
         const ContactLaw law = scaled(law_unscaled, in_.grain_size_scaling);
         const ContactKinetics kinetics = in_.material.kinetics(in_.creep.temperature, in_.creep.retardation);
-        memory.set_flat_geometry(pack, *geometry_);
         AggregateCreep creep(pack, memory, law, in_.equilibrium, rate_law, kinetics, in_.creep);
         start_creep(creep, checkpoint);
         std::cerr << "pscreep aggregate: creep of " << creep.pack().size() << " spheres at p_c = "
