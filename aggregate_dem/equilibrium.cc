@@ -97,6 +97,7 @@ namespace pscreep
     SpherePack pack;
     PackEnergy energy;
     std::unique_ptr<NewtonLinearSolver> solver;
+    unsigned long analyzed_pattern = ~0ul;  // energy.pattern_version() of the solver's symbolic analysis
     double p_c = 0.;
     bool valid = false;
   };
@@ -365,15 +366,24 @@ namespace pscreep
     if (settings_.chord_steps == 0) return;
     ref.energy.rebuild(pack, memory);
     ref.energy.evaluate(pack, false);
-    // Contacts about to touch (within 1e-4 r_mean) enter the reference Hessian with their
+    // Contacts about to touch (within 1e-2 r_mean) enter the reference Hessian with their
     // first-touch stiffness: a rattler resting on a wall or a neighbour would otherwise be a
-    // free mode of H0, and the first small force on it would give it a huge chord step.
-    const Eigen::SparseMatrix<double> &H = ref.energy.hessian(pack, true, p_c, true, 1e-4 * pack.mean_radius());
-    ref.solver = create_linear_solver(settings_.linear_solver, H.rows());
+    // free mode of H0, and the first small force on it would give it a huge chord step. The
+    // gap is what neighbours approach in a creep step at 1e4 spheres (0.1 % strain, ~150 new
+    // contacts a step); E* a0 is ~2 % of a loaded contact's stiffness, so the extra springs of
+    // pairs that do not close slow the chord steps little (docs/performance.md, 1e4 creep).
+    const Eigen::SparseMatrix<double> &H = ref.energy.hessian(pack, true, p_c, true, 1e-2 * pack.mean_radius());
+    // The symbolic analysis (ordering, elimination tree, supernodes) depends only on the
+    // pattern, so it is kept while the reference's neighbour list has the same pairs: the
+    // factorisation is then bitwise the one a fresh solver gives (restarts stay bitwise).
+    const bool new_pattern = !ref.solver || ref.analyzed_pattern != ref.energy.pattern_version() ||
+                             ref.solver->name() != linear_solver_name(H.rows());
+    if (new_pattern) ref.solver = create_linear_solver(settings_.linear_solver, H.rows());
+    ref.analyzed_pattern = ref.energy.pattern_version();
     unsigned int factorizations = 0;
     try
       {
-        factorize_shifted(*ref.solver, H, ref.energy.stiffness_scale(), true, 0., factorizations);
+        factorize_shifted(*ref.solver, H, ref.energy.stiffness_scale(), new_pattern, 0., factorizations);
         ref.valid = true;
       }
     catch (const ConvergenceError &)

@@ -12,6 +12,9 @@
 #   creep240_slow  the same with f_r = 1e-3                                                        target 20 s
 #   compact4000    4000 spheres: loose cloud to dry compaction at 80 MPa                          target 15 s
 #   prep10k        1e4 spheres: preparation + compaction to 120 MPa                                target 60 s
+#   creep10k       1e4 spheres: 3-D creep to phi = 0.15, 873 K, 80 MPa, f_r = 1, from the prepared
+#                  pack PSCREEP_PACK10K (a prepared_pack.h5 of prep10k; prepared first if unset,
+#                  ~30 min CPU)                                                                    target 600 s
 #   equilibrium1e5 108000 spheres: the 3^3 mirror tiling of a prepared 4000-sphere pack, contracted
 #                  affinely by 1e-4, then one stress-controlled equilibrium at its wall pressure  target 60 s
 #   equilibrium32k the same with the 2^3 tiling (32000 spheres), for scaling                      no target
@@ -30,7 +33,7 @@ solver=auto
 while getopts "r:t:b:n:l:" o; do
   case $o in
     r) repeat=$OPTARG ;; t) threads=$OPTARG ;; b) binary=$OPTARG ;; n) sizes=$OPTARG ;; l) solver=$OPTARG ;;
-    *) sed -n 2,23p "$0"; exit 2 ;;
+    *) sed -n 2,26p "$0"; exit 2 ;;
   esac
 done
 shift $((OPTIND - 1))
@@ -101,6 +104,14 @@ pack4000() {  # the prepared 4000-sphere pack that the mirror tilings copy
   fi
   echo "$work/pack4000/prepared_pack.h5"
 }
+pack10k() {  # the prepared 1e4-sphere pack (dry compacted, seed 1) for creep10k
+  if [ -n "${PSCREEP_PACK10K:-}" ]; then echo "$PSCREEP_PACK10K"; return; fi
+  if [ ! -f "$work/pack10k/prepared_pack.h5" ]; then
+    "$binary" aggregate examples/pack_240.prm --set "Pack/Number of spheres=10000" --set "Compaction/Pressures=0" \
+      --set "Output/Write VTP=false" --output "$work/pack10k" > /dev/null 2>&1
+  fi
+  echo "$work/pack10k/prepared_pack.h5"
+}
 # The wall pressure of the prepared 4000-sphere pack (seed 1), and so of each of its mirror
 # tilings, right after an affine isotropic contraction by 1e-4 (printed by the run).
 tile_pressure=124140
@@ -112,6 +123,8 @@ for c in $cases; do
     creep240_slow) run creep240_slow 20 examples/creep_3d_873K_80MPa_slow.prm --set "Pack/Prepared pack file=$(prepared)" --set "Creep/Checkpoint interval=0" ;;
     compact4000) run compact4000 15 examples/pack_240.prm --set "Pack/Number of spheres=4000" --set "Compaction/Pressures=0, 80e6" ;;
     prep10k) run prep10k 60 examples/pack_240.prm --set "Pack/Number of spheres=10000" ;;
+    creep10k) run creep10k 600 examples/creep_3d_873K_80MPa_fast.prm --set "Pack/Prepared pack file=$(pack10k)" \
+      --set "Creep/Checkpoint interval=0" ;;
     equilibrium1e5|equilibrium32k)
       k=3; target=60; [ "$c" = equilibrium32k ] && { k=2; target=-; }
       run "$c" "$target" examples/pack_240.prm --set "Pack/Prepared pack file=$(pack4000)" \

@@ -194,7 +194,10 @@ TEST(EquilibriumSolvers, CreepPredictorReachesTheNewtonEquilibrium)
   const EquilibriumReport rn = fresh.solve_stress_controlled(newton, memory, p_c);
   std::cout << "Newton:    " << rn.describe() << "\n";
   EXPECT_LT(max_distance(predicted, newton), 1e-9);
-  EXPECT_NEAR(predicted.box_side, newton.box_side, 1e-10 * newton.box_side);  // ~5e-14 m, as above
+  // Both are equilibria to 1e-6 N: the box residual alone allows ~5e-14 m (as above), and the
+  // sphere residuals on the ~40 upper-wall spheres (each up to 1e-6 N, the predictor stops
+  // at 5e-7 N) up to ~40 x 1e-6 N / 2e7 N/m = 2e-12 m; measured 9e-14 m.
+  EXPECT_NEAR(predicted.box_side, newton.box_side, 1e-9 * newton.box_side);  // 4e-13 m
   EXPECT_LT(predicted.box_side, loaded.box_side);  // dissolution compacts
 }
 
