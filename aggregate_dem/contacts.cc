@@ -145,9 +145,12 @@ namespace pscreep
     c.a0 = m->a0;
     c.h0 = m->h0;
     c.state = digby::state_from_approach(c.E_star, c.r_ij, c.a0, c.h0 - c.distance);
-    const double a0_stressed = memory.flat_geometry().stressed_flat_radius(m->a0_cap, m->a0_reference);
-    if (c.active() && a0_stressed != c.a0)
-      c.state.radius = digby::state_from_force(c.E_star, c.r_ij, a0_stressed, c.state.force).radius;
+    if (c.active())
+      c.state.radius = memory.flat_geometry().stressed_radius(m->a0_cap, m->a0_reference, c.a0, c.state.radius,
+                                                              [&](double flat) {
+                                                                return digby::state_from_force(c.E_star, c.r_ij, flat,
+                                                                                               c.state.force).radius;
+                                                              });
     return c;
   }
 

@@ -105,9 +105,9 @@ namespace pscreep
     for (std::size_t i = 0; i < n_contacts(); ++i)
       {
         const Family &f = family(i);
-        const double a0_stressed = geometry_.stressed_flat_radius(s.cap_flat_radius[i], f.a0_start);
-        if (a0_stressed != s.flat_radius[i])
-          s.contacts[i].radius = contact_law_.state_from_force(f.E_star, f.r_ij, a0_stressed, s.force).radius;
+        s.contacts[i].radius =
+          geometry_.stressed_radius(s.cap_flat_radius[i], f.a0_start, s.flat_radius[i], s.contacts[i].radius,
+                                    [&](double flat) { return contact_law_.state_from_force(f.E_star, f.r_ij, flat, s.force).radius; });
       }
   }
 

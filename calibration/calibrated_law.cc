@@ -2,6 +2,7 @@
 
 #include "../common/input_error.h"
 #include "../common/parameters.h"
+#include "../laws/effective_flat_geometry.h"
 
 #include <algorithm>
 #include <cmath>
@@ -78,14 +79,10 @@ namespace pscreep
     law.statistics["log_parameter_covariance"] = fit.log_covariance;
     law.statistics["residuals"] = {{"quantity", fit.residual_quantity}, {"n_samples", fit.residuals.size()}, {"rms", fit.rms_residual},
                                            {"median_abs", fit.median_abs_residual}, {"max_abs", fit.max_abs_residual}};
-    if (fit.flat_fraction > 0.)
-      law.flat_geometry = {{"model", "effective flat"}, {"flat_fraction", fit.flat_fraction},
-                           {"flat_fraction_error", fit.flat_fraction_error}, {"fitted", true}};
-    else
-      {
-        law.flat_geometry = flat_geometry_json(geometry);
-        law.flat_geometry["fitted"] = false;
-      }
+    const bool fitted = fit.flat_fraction > 0.;
+    law.flat_geometry = fitted ? flat_geometry_json(EffectiveFlatGeometry(fit.flat_fraction)) : flat_geometry_json(geometry);
+    law.flat_geometry["fitted"] = fitted;
+    if (fitted) law.flat_geometry["flat_fraction_error"] = fit.flat_fraction_error;
     law.provenance = provenance;
     return calibrated_law_file_json(law);
   }

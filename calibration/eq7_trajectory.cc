@@ -28,8 +28,9 @@ namespace pscreep
     const double a0_cap = contact_.flat_radius(h0_initial_ - delta_u);
     const double a0 = geometry_.elastic_flat_radius(a0_cap, a0_start_, delta_u);
     ContactState s = law_.state_from_force(E_star_, r_ij_, a0, force_);
-    const double a0_stressed = geometry_.stressed_flat_radius(a0_cap, a0_start_);
-    if (a0_stressed != a0) s.radius = law_.state_from_force(E_star_, r_ij_, a0_stressed, force_).radius;
+    s.radius = geometry_.stressed_radius(a0_cap, a0_start_, a0, s.radius, [&](double flat) {
+      return law_.state_from_force(E_star_, r_ij_, flat, force_).radius;
+    });
     return s;
   }
 

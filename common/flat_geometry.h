@@ -53,6 +53,18 @@ namespace pscreep
     {
       return stressed_flat_radius(contact.flat_radius(h0), 0.);
     }
+
+    /// The stressed radius the rate law sees, for a contact whose elastic flat is a0 and whose
+    /// contact-law radius there is `elastic_radius`: that radius, unless the stressed flat differs
+    /// from a0; then `radius_at_flat(stressed flat)`, the contact law's radius at that flat and
+    /// the same force. One rule for the DEM, the chain and the calibration's one-contact model.
+    template <typename RadiusAtFlat>
+    double stressed_radius(double a0_cap, double a0_start, double a0, double elastic_radius,
+                           const RadiusAtFlat &radius_at_flat) const
+    {
+      const double flat = stressed_flat_radius(a0_cap, a0_start);
+      return flat == a0 ? elastic_radius : radius_at_flat(flat);
+    }
   };
 
   using FlatGeometryRegistry = PluginRegistry<FlatGeometry>;
