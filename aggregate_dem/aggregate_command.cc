@@ -6,6 +6,7 @@
 #include "pack_io.h"
 #include "parallel.h"
 #include "preparation.h"
+#include "distributed/distributed_equilibrium.h"
 
 #include "../common/input_error.h"
 #include "../common/material.h"
@@ -15,14 +16,23 @@
 #include "../common/progress.h"
 #include "../common/run_directory.h"
 
+#include <deal.II/base/mpi.h>
+
 #include <chrono>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 
 namespace pscreep
 {
   namespace
   {
+    /// Ranks of MPI_COMM_WORLD (1 if MPI was not started).
+    unsigned int mpi_ranks()
+    {
+      return dealii::Utilities::MPI::job_supports_mpi() ? dealii::Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD) : 1;
+    }
+
     /// Contacts whose stressed radius or mean stress leave the law's calibrated ranges.
     std::size_t contacts_outside(const RateLaw &law, const std::vector<ContactForce> &contacts)
     {
@@ -241,11 +251,15 @@ namespace pscreep
     class AggregateCommand : public Command
     {
     public:
+      explicit AggregateCommand(bool over_the_ranks) : over_the_ranks_(over_the_ranks) {}
       std::string name() const override { return "aggregate"; }
       std::string summary() const override
       {
         return "sphere packs: preparation, dry isostatic compaction, pressure-solution creep";
       }
+      /// Under mpirun: the dry compaction of a prepared pack over the ranks.
+      bool runs_in_parallel() const override { return true; }
+      bool starts_mpi() const override { return false; }
       bool supports_resume() const override { return true; }
 
       void declare_parameters(ParameterHandler &prm) override { in_.add_parameters(prm); }
@@ -278,7 +292,24 @@ namespace pscreep
           in_.task == "creep" ? check_rate_law_validity(*rate_law, in_.creep.temperature, in_.creep.retardation, mean_radius)
                               : std::vector<std::string>();
 
+        const unsigned int ranks = over_the_ranks_ ? mpi_ranks() : 1;
+        if (ranks > 1 && (in_.task != "prepare" || in_.pack_file.empty()))
+          throw InputError("under mpirun with " + std::to_string(ranks) +
+                           " ranks, 'pscreep aggregate' runs the dry compaction of a prepared pack "
+                           "('Task = prepare' with 'Pack/Prepared pack file' set); preparation and creep "
+                           "run on one rank (without mpirun, or mpirun -np 1)");
         if (options.check_only) return 0;
+        if (ranks > 1)
+          {
+            const bool writer = dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0;
+            std::optional<RunDirectory> out;
+            if (writer)
+              {
+                out.emplace(options.output_directory, name());
+                out->write_parameters(prm);
+              }
+            return compact_distributed(law, pack, memory, writer ? &*out : nullptr);
+          }
         RunDirectory out(options.output_directory, name());
         if (checkpoint.empty()) out.write_parameters(prm);
         if (in_.task == "prepare") return prepare(law, pack, memory, out);
@@ -286,6 +317,7 @@ namespace pscreep
       }
 
     private:
+      const bool over_the_ranks_;
       AggregateInput in_;
       std::shared_ptr<const FlatGeometry> geometry_;  // of the creep's contacts
 
@@ -378,61 +410,117 @@ namespace pscreep
         return 0;
       }
 
-      int prepare(const ContactLaw &law_unscaled, SpherePack &pack, ContactMemoryMap &memory,
-                  const RunDirectory &out) const
+      /// The prepared pack of a dry compaction: generated and prepared (then saved), tiled
+      /// (then saved) or as loaded; returns the summary's preparation entries.
+      nlohmann::json ready_prepared_pack(const ContactLaw &law_unscaled, SpherePack &pack, ContactMemoryMap &memory,
+                                         const RunDirectory *out) const
       {
         nlohmann::json summary;
         const auto t0 = std::chrono::steady_clock::now();
         if (in_.pack_file.empty())
           {
-            summary["preparation"] = prepare_and_save(in_, law_unscaled, pack, memory, out);
+            summary["preparation"] = prepare_and_save(in_, law_unscaled, pack, memory, *out);
             summary["preparation"]["seconds"] = seconds_since(t0);
-            summary["prepared_pack_file"] = out.file("prepared_pack.h5");
+            summary["prepared_pack_file"] = out->file("prepared_pack.h5");
           }
         else if (in_.mirror_copies > 1)  // the tiled pack, loadable by later runs
           {
-            save_prepared_pack(pack, memory, out);
-            summary["prepared_pack_file"] = out.file("prepared_pack.h5");
+            if (out)
+              {
+                save_prepared_pack(pack, memory, *out);
+                summary["prepared_pack_file"] = out->file("prepared_pack.h5");
+              }
             summary["mirror_tiling"] = {{"source", in_.pack_file}, {"copies_per_axis", in_.mirror_copies}};
           }
         else
           summary["prepared_pack_file"] = in_.pack_file;
-        scale_pack(in_.grain_size_scaling, pack, memory);
-        const ContactLaw law = scaled(law_unscaled, in_.grain_size_scaling);
-        const double prepared_seconds = seconds_since(t0);
-        SpherePack prepared = pack;
+        return summary;
+      }
 
-        QuasiStaticEquilibrium eq(law, in_.equilibrium);
-        const auto t1 = std::chrono::steady_clock::now();
-        const auto records = dry_compaction(pack, memory, eq, in_.compaction, true);
-        const double compaction_seconds = seconds_since(t1);
-
+      /// results.h5 (the compaction table, the prepared and compacted packs) and summary.json.
+      void write_compaction(const RunDirectory &out, nlohmann::json &summary, const std::vector<CompactionRecord> &records,
+                            const SpherePack &prepared, const SpherePack &pack, const ContactMemoryMap &memory,
+                            const ContactLaw &law, double prepared_seconds, double compaction_seconds) const
+      {
         out.write_results([&](HDF5File &h5) {
           write_compaction_table(h5, records);
           write_snapshot(out, h5, "prepared", prepared, memory, law, in_.write_vtp);
           write_snapshot(out, h5, "compacted", pack, memory, law, in_.write_vtp);
         });
         nlohmann::json table = nlohmann::json::array();
-        for (const auto &r : records) table.push_back(r.to_json());
+        unsigned long fire = 0;
+        for (const auto &r : records)
+          {
+            table.push_back(r.to_json());
+            fire += r.equilibrium.relaxation_iterations;
+          }
         summary["dry_compaction"] = table;
         summary["n_spheres"] = pack.size();
         summary["threads"] = thread_count();
         summary["grain_size_scaling"] = in_.grain_size_scaling;
         summary["seconds"] = {{"preparation", prepared_seconds}, {"compaction", compaction_seconds}};
-        summary["equilibrium_iterations_compaction"] = eq.total_iterations();
-        unsigned long fire = 0;
-        for (const auto &r : records) fire += r.equilibrium.relaxation_iterations;
         summary["relaxation_iterations_compaction"] = fire;
-        summary["linear_solver"] = eq.linear_solver_name(PackEnergy::n_dofs(pack, true));
         summary["units"] = {{"pressure", "Pa"}, {"box_side", "m"}, {"a", "m"}, {"N", "N"},
                             {"porosity", "1"}, {"seconds", "s (wall time)"}};
         out.write_summary(summary);
         std::cerr << "pscreep aggregate: prepared in " << prepared_seconds << " s, compacted in "
                   << compaction_seconds << " s; results in " << out.directory() << "/\n";
+      }
+
+      int prepare(const ContactLaw &law_unscaled, SpherePack &pack, ContactMemoryMap &memory,
+                  const RunDirectory &out) const
+      {
+        const auto t0 = std::chrono::steady_clock::now();
+        nlohmann::json summary = ready_prepared_pack(law_unscaled, pack, memory, &out);
+        scale_pack(in_.grain_size_scaling, pack, memory);
+        const ContactLaw law = scaled(law_unscaled, in_.grain_size_scaling);
+        const double prepared_seconds = seconds_since(t0);
+        const SpherePack prepared = pack;
+
+        QuasiStaticEquilibrium eq(law, in_.equilibrium);
+        const auto t1 = std::chrono::steady_clock::now();
+        const auto records = dry_compaction(pack, memory, eq, in_.compaction, true);
+        const double compaction_seconds = seconds_since(t1);
+        summary["equilibrium_iterations_compaction"] = eq.total_iterations();
+        summary["linear_solver"] = eq.linear_solver_name(PackEnergy::n_dofs(pack, true));
+        write_compaction(out, summary, records, prepared, pack, memory, law, prepared_seconds, compaction_seconds);
+        return 0;
+      }
+
+      /// The dry compaction of a prepared pack over the MPI ranks (docs/distributed.md): every
+      /// rank loads the pack, each solves its slab, rank 0 writes the outputs (`out` elsewhere null).
+      int compact_distributed(const ContactLaw &law_unscaled, SpherePack &pack, ContactMemoryMap &memory,
+                              const RunDirectory *out) const
+      {
+        const auto t0 = std::chrono::steady_clock::now();
+        nlohmann::json summary = ready_prepared_pack(law_unscaled, pack, memory, out);
+        scale_pack(in_.grain_size_scaling, pack, memory);
+        const ContactLaw law = scaled(law_unscaled, in_.grain_size_scaling);
+        const double prepared_seconds = seconds_since(t0);
+        const SpherePack prepared = pack;
+
+        DistributedEquilibrium eq(MPI_COMM_WORLD, law, in_.equilibrium);
+        const auto t1 = std::chrono::steady_clock::now();
+        const auto records = dry_compaction(
+          pack, memory, law,
+          [&](SpherePack &p, const ContactMemoryMap &m, double p_c) { return eq.solve_stress_controlled(p, m, p_c); },
+          in_.compaction, out != nullptr);
+        const double compaction_seconds = seconds_since(t1);
+        if (!out) return 0;
+        const auto &c = eq.counters();
+        summary["mpi_ranks"] = dealii::Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD);
+        summary["equilibrium_iterations_compaction"] = c.newton_iterations;
+        summary["linear_solver"] = "distributed CG + algebraic multigrid (Trilinos ML)";
+        summary["krylov_iterations_compaction"] = c.krylov_iterations;
+        summary["preconditioner_setups_compaction"] = c.preconditioners;
+        write_compaction(*out, summary, records, prepared, pack, memory, law, prepared_seconds, compaction_seconds);
         return 0;
       }
     };
   }  // namespace
 
-  std::unique_ptr<Command> make_aggregate_command() { return std::make_unique<AggregateCommand>(); }
+  std::unique_ptr<Command> make_aggregate_command(bool over_the_ranks)
+  {
+    return std::make_unique<AggregateCommand>(over_the_ranks);
+  }
 }  // namespace pscreep

@@ -9,5 +9,7 @@
 
 namespace pscreep
 {
-  std::unique_ptr<Command> make_aggregate_command();
+  /// `over_the_ranks`: under mpirun the command spreads one pack over all ranks (the
+  /// top-level command); false for a run that is one of many on one rank (a study's runs).
+  std::unique_ptr<Command> make_aggregate_command(bool over_the_ranks = true);
 }

@@ -54,6 +54,16 @@ namespace pscreep
                                                QuasiStaticEquilibrium &equilibrium,
                                                const CompactionSettings &settings, bool verbose)
   {
+    return dry_compaction(
+      pack, memory, equilibrium.law(),
+      [&](SpherePack &p, const ContactMemoryMap &m, double p_c) { return equilibrium.solve_stress_controlled(p, m, p_c); },
+      settings, verbose);
+  }
+
+  std::vector<CompactionRecord> dry_compaction(SpherePack &pack, const ContactMemoryMap &memory, const ContactLaw &law,
+                                               const StressControlledSolve &solve,
+                                               const CompactionSettings &settings, bool verbose)
+  {
     settings.validate();
     std::vector<CompactionRecord> records;
     if (settings.initial_strain > 0.)
@@ -61,7 +71,7 @@ namespace pscreep
         pack.strain_affinely(1. - settings.initial_strain);
         if (verbose)
           std::cerr << "pscreep aggregate: initial strain " << settings.initial_strain << ": wall pressure "
-                    << pack_statistics(pack, memory, find_contacts(pack, memory, equilibrium.law())).pressure
+                    << pack_statistics(pack, memory, find_contacts(pack, memory, law)).pressure
                     << " Pa\n";
       }
     for (double p : settings.pressures)
@@ -69,10 +79,10 @@ namespace pscreep
         CompactionRecord r;
         r.target_pressure = p;
         if (p > 0.)
-          r.equilibrium = equilibrium.solve_stress_controlled(pack, memory, p);
+          r.equilibrium = solve(pack, memory, p);
         else
           r.equilibrium.box_side = pack.box_side;
-        r.statistics = pack_statistics(pack, memory, find_contacts(pack, memory, equilibrium.law()));
+        r.statistics = pack_statistics(pack, memory, find_contacts(pack, memory, law));
         if (verbose)
           std::cerr << "pscreep aggregate: dry compaction p_c = " << p << " Pa: porosity "
                     << r.statistics.porosity << ", Z = " << r.statistics.coordination << ", "

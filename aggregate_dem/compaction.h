@@ -10,6 +10,7 @@
 
 #include "../common/parameters.h"
 
+#include <functional>
 #include <vector>
 
 namespace dealii { class ParameterHandler; }
@@ -33,8 +34,16 @@ namespace pscreep
     nlohmann::json to_json() const;
   };
 
+  /// A stress-controlled equilibrium solve of (pack, memory) at p_c (serial or distributed).
+  using StressControlledSolve =
+    std::function<EquilibriumReport(SpherePack &pack, const ContactMemoryMap &memory, double p_c)>;
+
   /// Compacts `pack` in place (it ends at the last pressure).
   std::vector<CompactionRecord> dry_compaction(SpherePack &pack, const ContactMemoryMap &memory,
                                                QuasiStaticEquilibrium &equilibrium,
+                                               const CompactionSettings &settings, bool verbose = false);
+  /// The same with any solver of the contact law `law`.
+  std::vector<CompactionRecord> dry_compaction(SpherePack &pack, const ContactMemoryMap &memory, const ContactLaw &law,
+                                               const StressControlledSolve &solve,
                                                const CompactionSettings &settings, bool verbose = false);
 }  // namespace pscreep

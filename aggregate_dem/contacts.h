@@ -67,6 +67,9 @@ namespace pscreep
     const ContactMemory *find(unsigned int i, unsigned int j) const;
     /// Sets the memory of (i, j) from a flat radius a0 and unloaded distance h0 (Delta u = 0).
     void remember(const SpherePack &pack, unsigned int i, unsigned int j, double a0, double h0);
+    /// Stores a memory computed elsewhere as it is (the flats are not recomputed): a copy of
+    /// another map's memory for the same two spheres under other indices.
+    void insert(unsigned int i, unsigned int j, const ContactMemory &m) { entries_[key(i, j)] = m; }
     /// The memory a contact without one would get under `law` (new-contact a0, cap geometry h0).
     ContactMemory new_contact(const SpherePack &pack, unsigned int i, unsigned int j,
                               const ContactLaw &law) const;

@@ -91,6 +91,18 @@ namespace pscreep
     return s.str();
   }
 
+  std::string EquilibriumReport::not_converged_message(const std::string &solver, unsigned int n,
+                                                       double tolerance) const
+  {
+    std::ostringstream m;
+    m << solver << " (" << (stress_controlled ? "stress" : "strain") << " control) not reached in " << n
+      << " Newton iterations: max unbalanced force " << max_unbalanced_force << " N, box force residual "
+      << box_force_residual << " N > tolerance " << tolerance
+      << " N; raise 'Equilibrium/Maximum iterations', loosen 'Equilibrium/Force tolerance' "
+         "or use smaller load increments";
+    return m.str();
+  }
+
   struct QuasiStaticEquilibrium::Reference
   {
     explicit Reference(const ContactLaw &law, double skin) : energy(law, skin) {}
@@ -229,14 +241,8 @@ namespace pscreep
         if (it >= settings_.max_iterations)
           {
             total_iterations_ += report.iterations;
-            std::ostringstream m;
-            m << "equilibrium (" << (stress ? "stress" : "strain") << " control) not reached in " << it
-              << " Newton iterations: max unbalanced force " << report.max_unbalanced_force
-              << " N, box force residual " << report.box_force_residual << " N > tolerance "
-              << settings_.force_tolerance
-              << " N; raise 'Equilibrium/Maximum iterations', loosen 'Equilibrium/Force tolerance' "
-                 "or use smaller load increments";
-            throw ConvergenceError(m.str());
+            report.stress_controlled = stress;
+            throw ConvergenceError(report.not_converged_message("equilibrium", it, settings_.force_tolerance));
           }
         ++report.iterations;
         newton_direction(pack, stress, p_c, g, step, report);

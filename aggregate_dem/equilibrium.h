@@ -60,6 +60,8 @@ namespace pscreep
     double pressure = 0.;                 // (p_x + p_y + p_z)/3 from the wall forces, Pa
     double pressure_error = 0.;           // |pressure - p_c| / p_c (stress control)
     std::string describe() const;
+    /// The ConvergenceError text of a Newton solve that spent its `iterations` (says what to change).
+    std::string not_converged_message(const std::string &solver, unsigned int iterations, double tolerance) const;
   };
 
   class QuasiStaticEquilibrium

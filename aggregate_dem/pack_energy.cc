@@ -261,9 +261,7 @@ namespace pscreep
               }
             continue;
           }
-        const Eigen::Matrix3d nn = e.normal * e.normal.transpose();
-        Eigen::Matrix3d K = stiffness * nn;
-        if (full && e.force > 0.) K -= (e.force / e.distance) * (Eigen::Matrix3d::Identity() - nn);
+        const Eigen::Matrix3d K = pair_block(e, stiffness, full);
         for (int b = 0; b < 3; ++b)
           for (int a = 0; a < 3; ++a)
             {

@@ -68,6 +68,15 @@ namespace pscreep
     /// (it would take a huge step from the first small force).
     const Eigen::SparseMatrix<double> &hessian(const SpherePack &pack, bool stress, double p_c, bool full,
                                                double incipient_gap = 0.);
+    /// The 3x3 Hessian block of a pair at evaluation `e` with normal stiffness `stiffness`:
+    /// k n n^T, minus (N/d)(I - n n^T) if `full` and the pair carries force.
+    static Eigen::Matrix3d pair_block(const Evaluation &e, double stiffness, bool full)
+    {
+      const Eigen::Matrix3d nn = e.normal * e.normal.transpose();
+      Eigen::Matrix3d K = stiffness * nn;
+      if (full && e.force > 0.) K -= (e.force / e.distance) * (Eigen::Matrix3d::Identity() - nn);
+      return K;
+    }
     /// Largest diagonal stiffness of the last Hessian (N/m): the scale of shifts.
     double stiffness_scale() const { return stiffness_scale_; }
 

@@ -224,7 +224,7 @@ namespace pscreep
     for (const char *v : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "PMIX_RANK", "MPI_LOCALNRANKS", "PMI_RANK"})
       if (std::getenv(v)) return true;
     const Command *command = argc < 2 ? nullptr : find_command(argv[1], commands);
-    return command && command->runs_in_parallel();
+    return command && command->starts_mpi();
   }
 
   int pscreep_main(int argc, char **argv, const std::vector<std::unique_ptr<Command>> &commands)

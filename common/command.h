@@ -37,6 +37,9 @@ namespace pscreep
     virtual bool supports_resume() const { return false; }
     /// Under mpirun with more than one rank, only commands that return true here may run.
     virtual bool runs_in_parallel() const { return false; }
+    /// Whether the command starts MPI on one rank without a launcher (it distributes work
+    /// itself); false for a command that only uses the ranks a launcher gave it.
+    virtual bool starts_mpi() const { return runs_in_parallel(); }
     /// The positional argument is an earlier run's directory (its parameters.prm is read, and
     /// the output goes to DIR/<command> unless --output says otherwise).
     virtual bool takes_run_directory() const { return false; }

@@ -9,7 +9,8 @@
 include(GoogleTest)
 
 # pscreep_add_test(NAME <name> SOURCES <files...> LIBS <libs...> LABELS <labels...> [TIMEOUT s]
-#                  [OWN_MAIN])   OWN_MAIN: the test defines main() (e.g. to initialise MPI)
+#                  [OWN_MAIN] [MPI_RANKS n])   OWN_MAIN: the test defines main() (e.g. to initialise MPI);
+#                  MPI_RANKS: run it under mpirun with n ranks; [ARGS ...]: its arguments
 # pscreep_add_test_run(NAME <name> EXECUTABLE <test> LABELS <labels...> [TIMEOUT s] ARGS <args...>)
 #                  a second ctest entry of an existing test executable, with arguments
 function(pscreep_add_test_run)
@@ -20,7 +21,7 @@ function(pscreep_add_test_run)
 endfunction()
 
 function(pscreep_add_test)
-  cmake_parse_arguments(T "OWN_MAIN" "NAME;TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
+  cmake_parse_arguments(T "OWN_MAIN" "NAME;TIMEOUT;MPI_RANKS" "SOURCES;LIBS;LABELS;ARGS" ${ARGN})
   add_executable(${T_NAME} ${T_SOURCES})
   target_link_libraries(${T_NAME} PRIVATE ${T_LIBS} GTest::gtest)
   if(NOT T_OWN_MAIN)
@@ -32,7 +33,15 @@ function(pscreep_add_test)
   if(NOT T_TIMEOUT)
     set(T_TIMEOUT 600)
   endif()
-  add_test(NAME ${T_NAME} COMMAND ${T_NAME})
+  if(T_MPI_RANKS)
+    find_program(PSCREEP_MPIRUN NAMES mpirun mpiexec REQUIRED)
+    add_test(NAME ${T_NAME} COMMAND ${PSCREEP_MPIRUN} --oversubscribe -np ${T_MPI_RANKS} $<TARGET_FILE:${T_NAME}> ${T_ARGS})
+    # Open MPI refuses root without these (CI containers run as root); one thread per rank.
+    set_tests_properties(${T_NAME} PROPERTIES PROCESSORS ${T_MPI_RANKS}
+      ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMP_NUM_THREADS=1")
+  else()
+    add_test(NAME ${T_NAME} COMMAND ${T_NAME} ${T_ARGS})
+  endif()
   set_tests_properties(${T_NAME} PROPERTIES LABELS "${T_LABELS}" TIMEOUT ${T_TIMEOUT}
                        WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 endfunction()

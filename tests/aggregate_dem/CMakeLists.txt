@@ -28,3 +28,11 @@ add_test(NAME aggregate_bench_equilibrium1e5
 set_tests_properties(aggregate_bench_equilibrium1e5 PROPERTIES LABELS "bench" TIMEOUT 3600)
 # The flat geometry in the DEM and the chain against the cap and the calibration's one-contact model.
 pscreep_add_test(NAME aggregate_flat_geometry SOURCES test_flat_geometry_dem.cc LIBS pscreep_dem pscreep_calibration LABELS unit TIMEOUT 60)
+# One pack over two MPI ranks against one rank and the serial solver (label mpi); the 2000-sphere
+# case (about 130 s on the loaded 2-core machine) under heavy.
+pscreep_add_test(NAME aggregate_distributed_equilibrium SOURCES test_distributed_equilibrium.cc LIBS pscreep_dem
+                 LABELS mpi TIMEOUT 300 OWN_MAIN MPI_RANKS 2 ARGS "--gtest_filter=-*TwoThousand*")
+add_test(NAME aggregate_distributed_equilibrium_2000
+         COMMAND ${PSCREEP_MPIRUN} --oversubscribe -np 2 $<TARGET_FILE:aggregate_distributed_equilibrium> "--gtest_filter=*TwoThousand*")
+set_tests_properties(aggregate_distributed_equilibrium_2000 PROPERTIES LABELS "mpi;heavy" TIMEOUT 1200 PROCESSORS 2
+  ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMP_NUM_THREADS=1")

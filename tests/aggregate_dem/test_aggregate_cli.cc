@@ -145,3 +145,37 @@ TEST(AggregateCli, MirrorTilingOfTheSavedPack)
       EXPECT_FALSE(fs::exists("cli_tiled_bad"));
     }
 }
+
+// Under mpirun with two ranks: the dry compaction of a prepared pack over both ranks gives the
+// serial table (every rank the same pack, rank 0 writes); preparation and creep are refused.
+TEST(AggregateCli, TwoRanksCompactAPreparedPackAsOneRankDoes)
+{
+  if (std::system("command -v mpirun > /dev/null 2>&1") != 0) GTEST_SKIP() << "no mpirun";
+  const std::string mpirun = "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun --oversubscribe -np 2";
+  fs::remove_all("cli_mpi_pack");
+  ASSERT_EQ(run_pscreep(example + " --output cli_mpi_pack --set 'Pack/Number of spheres=120'"
+                                  " --set 'Preparation/Number of cycles=1'"), 0)
+    << text("cli.log");
+  const auto serial = nlohmann::json::parse(text("cli_mpi_pack/summary.json"));
+  fs::remove_all("cli_mpi_two");
+  ASSERT_EQ(run_pscreep(example + " --output cli_mpi_two --set 'Pack/Prepared pack file=cli_mpi_pack/prepared_pack.h5'",
+                        "cli_mpi.log", mpirun), 0)
+    << text("cli_mpi.log");
+  const auto two = nlohmann::json::parse(text("cli_mpi_two/summary.json"));
+  EXPECT_EQ(two["mpi_ranks"], 2);
+  EXPECT_GT(two["krylov_iterations_compaction"].get<int>(), 0);
+  ASSERT_EQ(two["dry_compaction"].size(), 4u);
+  for (int k = 1; k < 4; ++k)
+    {
+      const auto &a = two["dry_compaction"][k], &b = serial["dry_compaction"][k];
+      EXPECT_NEAR(a["porosity"].get<double>(), b["porosity"].get<double>(), 1e-8 * b["porosity"].get<double>());
+      EXPECT_EQ(a["contacts"], b["contacts"]);
+      EXPECT_NEAR(a["pressure"].get<double>(), b["pressure"].get<double>(), 1e-6 * b["pressure"].get<double>());
+    }
+  // A preparation (no prepared pack) is refused in one line, before anything is written.
+  fs::remove_all("cli_mpi_refused");
+  EXPECT_EQ(run_pscreep(example + " --output cli_mpi_refused", "cli_mpi_refused.log", mpirun), 2);
+  EXPECT_NE(text("cli_mpi_refused.log").find("runs the dry compaction of a prepared pack"), std::string::npos)
+    << text("cli_mpi_refused.log");
+  EXPECT_FALSE(fs::exists("cli_mpi_refused"));
+}

@@ -1,0 +1,243 @@
+#include "distributed_energy.h"
+
+#include <deal.II/lac/dynamic_sparsity_pattern.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace pscreep
+{
+  DistributedEnergy::DistributedEnergy(DistributedPack &pack, const ContactLaw &law, double skin)
+    : pack_(pack), law_(law), skin_(skin * pack.mean_radius())
+  {
+    rebuild();
+  }
+
+  void DistributedEnergy::rebuild()
+  {
+    pack_.select_ghosts();
+    const SpherePack &local = pack_.local();
+    // PackEnergy takes its skin in mean radii of the pack it is given: the local one's differ.
+    const double local_mean = local.size() > 0 ? local.mean_radius() : pack_.mean_radius();
+    std::vector<std::uint64_t> after;
+    energy_ = std::make_unique<PackEnergy>(law_, skin_ / local_mean);
+    energy_->rebuild(local, pack_.memory());
+    for (const auto &c : energy_->candidates())  // in global indices (walls after the spheres)
+      after.push_back(ContactMemoryMap::key(pack_.global_index(c.i), c.wall ? pack_.n_global() + (c.j - local.size())
+                                                                            : pack_.global_index(c.j)));
+    if (pack_.max(after != keys_ ? 1. : 0.) > 0.) ++pattern_version_;
+    keys_.swap(after);
+    classify_candidates();
+  }
+
+  void DistributedEnergy::classify_candidates()
+  {
+    const auto &candidates = energy_->candidates();
+    const unsigned int n_owned = pack_.n_owned(), n_local = pack_.local().size();
+    counted_.resize(candidates.size());
+    std::vector<std::vector<Incidence>> per_sphere(n_owned);
+    for (unsigned int k = 0; k < candidates.size(); ++k)
+      {
+        const auto &c = candidates[k];
+        unsigned int first = c.i;
+        if (!c.wall && pack_.global_index(c.j) < pack_.global_index(c.i)) first = c.j;
+        counted_[k] = pack_.owned(first);
+        if (c.wall)
+          {
+            if (pack_.owned(c.i)) per_sphere[c.i].push_back({pack_.n_global() + (c.j - n_local), k, 1., true});
+            continue;
+          }
+        if (pack_.owned(c.i)) per_sphere[c.i].push_back({pack_.global_index(c.j), k, 1., first == c.i});
+        if (pack_.owned(c.j)) per_sphere[c.j].push_back({pack_.global_index(c.i), k, -1., first == c.j});
+      }
+    incident_begin_.assign(1, 0);
+    incident_.clear();
+    for (auto &list : per_sphere)
+      {
+        std::sort(list.begin(), list.end(), [](const Incidence &a, const Incidence &b) { return a.partner < b.partner; });
+        incident_.insert(incident_.end(), list.begin(), list.end());
+        incident_begin_.push_back(incident_.size());
+      }
+  }
+
+  template <typename Term>
+  std::vector<double> DistributedEnergy::counted_terms(const Term &term) const
+  {
+    std::vector<double> terms(pack_.n_owned(), 0.);
+    for (unsigned int i = 0; i < pack_.n_owned(); ++i)
+      for (unsigned int m = incident_begin_[i]; m < incident_begin_[i + 1]; ++m)
+        if (incident_[m].counter) terms[i] += term(incident_[m].candidate);
+    return terms;
+  }
+
+  void DistributedEnergy::update()
+  {
+    pack_.update_ghosts();
+    if (pack_.max(energy_->stale(pack_.local()) ? 1. : 0.) > 0.) rebuild();
+  }
+
+  void DistributedEnergy::evaluate(bool with_energy) { energy_->evaluate(pack_.local(), with_energy); }
+
+  double DistributedEnergy::energy(bool stress, double p_c) const
+  {
+    const auto &e = energy_->evaluations();
+    double u = counted_sum([&](unsigned int k) { return e[k].energy; });
+    if (stress) u += p_c * std::pow(pack_.local().box_side, 3);
+    return u;
+  }
+
+  void DistributedEnergy::gradient(bool stress, double p_c, Eigen::VectorXd &g) const
+  {
+    // Each owned sphere adds its contacts' forces in the order of the partner's global index.
+    const auto &candidates = energy_->candidates();
+    const auto &e = energy_->evaluations();
+    const unsigned int n = pack_.n_owned(), n_local = pack_.local().size();
+    g.resize(3 * n + (stress ? 1 : 0));
+    for (unsigned int i = 0; i < n; ++i)
+      {
+        Eigen::Vector3d f = Eigen::Vector3d::Zero();
+        for (unsigned int m = incident_begin_[i]; m < incident_begin_[i + 1]; ++m)
+          {
+            const Incidence &r = incident_[m];
+            const auto &ek = e[r.candidate];
+            const Eigen::Vector3d force = ek.force > 0. ? Eigen::Vector3d(ek.force * ek.normal) : Eigen::Vector3d::Zero();
+            if (r.sign > 0.) f += force;
+            else f -= force;
+          }
+        g.segment<3>(3 * i) = f;
+      }
+    if (!stress) return;
+    const double upper = counted_sum([&](unsigned int k) {
+      return candidates[k].wall && (candidates[k].j - n_local) % 2 == 1 ? e[k].force : 0.;
+    });
+    const double L = pack_.local().box_side;
+    g[3 * n] = -upper + 3. * p_c * L * L;
+  }
+
+  double DistributedEnergy::max_sphere_force(const Eigen::VectorXd &g) const
+  {
+    double m = 0.;
+    for (unsigned int i = 0; i < pack_.n_owned(); ++i) m = std::max(m, g.segment<3>(3 * i).squaredNorm());
+    return std::sqrt(pack_.max(m));
+  }
+
+  std::array<double, n_walls> DistributedEnergy::wall_forces() const
+  {
+    std::array<double, n_walls> f{};
+    const auto &candidates = energy_->candidates();
+    const auto &e = energy_->evaluations();
+    const unsigned int n_local = pack_.local().size();
+    for (unsigned int w = 0; w < n_walls; ++w)
+      f[w] = counted_sum([&](unsigned int k) { return candidates[k].wall && candidates[k].j - n_local == w ? e[k].force : 0.; });
+    return f;
+  }
+
+  double DistributedEnergy::wall_pressure() const
+  {
+    double sum = 0.;
+    for (double f : wall_forces()) sum += f;
+    const double L = pack_.local().box_side;
+    return sum / (6. * L * L);
+  }
+
+  void DistributedEnergy::build_pattern(dealii::TrilinosWrappers::SparseMatrix &H) const
+  {
+    const unsigned int n_dofs = 3 * pack_.n_global(), n_local = pack_.local().size();
+    dealii::DynamicSparsityPattern dsp(n_dofs, n_dofs, pack_.owned_dofs());
+    auto block = [&](unsigned int row_sphere, unsigned int col_sphere) {
+      for (unsigned int a = 0; a < 3; ++a)
+        for (unsigned int b = 0; b < 3; ++b) dsp.add(3 * row_sphere + a, 3 * col_sphere + b);
+    };
+    for (unsigned int i = 0; i < pack_.n_owned(); ++i) block(pack_.global_index(i), pack_.global_index(i));
+    for (const auto &c : energy_->candidates())
+      {
+        if (c.wall || c.j >= n_local) continue;
+        const unsigned int gi = pack_.global_index(c.i), gj = pack_.global_index(c.j);
+        if (pack_.owned(c.i)) block(gi, gj);
+        if (pack_.owned(c.j)) block(gj, gi);
+      }
+    H.reinit(pack_.owned_dofs(), pack_.owned_dofs(), dsp, pack_.communicator());
+  }
+
+  void DistributedEnergy::hessian(bool stress, double p_c, bool full, double shift,
+                                  dealii::TrilinosWrappers::SparseMatrix &H,
+                                  dealii::TrilinosWrappers::MPI::Vector &box_column, double &box_diagonal)
+  {
+    if (hessian_pattern_ != pattern_version_ || H.m() != 3 * pack_.n_global())
+      {
+        build_pattern(H);
+        hessian_pattern_ = pattern_version_;
+      }
+    H = 0.;
+    const auto &candidates = energy_->candidates();
+    const auto &e = energy_->evaluations();
+    const unsigned int n_owned = pack_.n_owned(), n_local = pack_.local().size();
+    std::vector<Eigen::Matrix3d> diagonal(n_owned, Eigen::Matrix3d::Zero());
+    std::vector<double> box(3 * n_owned, 0.);
+    double k_LL = 0.;
+    auto add_block = [&](unsigned int row_sphere, unsigned int col_sphere, const Eigen::Matrix3d &K) {
+      for (unsigned int a = 0; a < 3; ++a)
+        {
+          dealii::types::global_dof_index cols[3] = {3 * col_sphere, 3 * col_sphere + 1, 3 * col_sphere + 2};
+          const double values[3] = {K(a, 0), K(a, 1), K(a, 2)};
+          H.add(3 * row_sphere + a, 3, cols, values);
+        }
+    };
+    for (std::size_t k = 0; k < candidates.size(); ++k)
+      {
+        const auto &c = candidates[k];
+        if (e[k].stiffness == 0. && e[k].force == 0.) continue;
+        if (c.wall)
+          {
+            if (!pack_.owned(c.i)) continue;
+            const unsigned int w = c.j - n_local, axis = w / 2;
+            diagonal[c.i](axis, axis) += e[k].stiffness;
+            if (stress && w % 2 == 1)
+              {
+                box[3 * c.i + axis] -= e[k].stiffness;
+                if (counted_[k]) k_LL += e[k].stiffness;
+              }
+            continue;
+          }
+        const Eigen::Matrix3d K = PackEnergy::pair_block(e[k], e[k].stiffness, full);
+        if (pack_.owned(c.i))
+          {
+            diagonal[c.i] += K;
+            add_block(pack_.global_index(c.i), pack_.global_index(c.j), -K);
+          }
+        if (pack_.owned(c.j))
+          {
+            diagonal[c.j] += K;
+            add_block(pack_.global_index(c.j), pack_.global_index(c.i), -K);
+          }
+      }
+    double k_max = 0.;
+    for (const auto &d : diagonal) k_max = std::max(k_max, d.diagonal().maxCoeff());
+    stiffness_scale_ = std::max(pack_.max(k_max), 1e-30);
+    // As in the serial Hessian: 1e-9 of the largest stiffness keeps rattlers regular.
+    const double regular = std::max(1e-9 * stiffness_scale_, 1e-30) + shift;
+    for (unsigned int i = 0; i < n_owned; ++i)
+      add_block(pack_.global_index(i), pack_.global_index(i),
+                diagonal[i] + regular * Eigen::Matrix3d::Identity());
+    H.compress(dealii::VectorOperation::add);
+    if (!stress) return;
+    box_column.reinit(pack_.owned_dofs(), pack_.communicator());
+    for (unsigned int r = 0; r < 3 * n_owned; ++r) box_column[3 * pack_.first_owned() + r] = box[r];
+    box_column.compress(dealii::VectorOperation::insert);
+    box_diagonal = pack_.sum(k_LL) + 6. * p_c * pack_.local().box_side + regular;
+  }
+
+  void DistributedEnergy::sphere_stiffness(std::vector<double> &k) const
+  {
+    const auto &e = energy_->evaluations();
+    k.assign(pack_.n_owned(), 0.);
+    for (unsigned int i = 0; i < pack_.n_owned(); ++i)
+      for (unsigned int m = incident_begin_[i]; m < incident_begin_[i + 1]; ++m) k[i] += e[incident_[m].candidate].stiffness;
+  }
+
+  double DistributedEnergy::affine_stiffness() const
+  {
+    const auto &e = energy_->evaluations();
+    return counted_sum([&](unsigned int k) { return e[k].stiffness * e[k].distance * e[k].distance; });
+  }
+}  // namespace pscreep

@@ -1,0 +1,103 @@
+// The elastic energy of a DistributedPack and its derivatives (docs/distributed.md). Each rank
+// evaluates PackEnergy on its local pack (owned spheres and ghosts): every contact of an owned
+// sphere is there, so the gradient and the Hessian rows of the owned spheres are complete
+// without any communication, and the ghost rows are never used. A contact across two ranks is
+// evaluated on both; it is counted (energy, wall forces, box terms) by the rank that owns its
+// sphere of lower global index, so every global sum has each contact once.
+// Every per-sphere sum runs over the sphere's contacts ordered by the partner's global index
+// (walls last), and every global sum is DistributedPack::sum_over_spheres: the gradient, the
+// energy and the FIRE trajectory are bitwise the same for any number of ranks.
+#pragma once
+
+#include "distributed_pack.h"
+
+#include "../pack_energy.h"
+
+#include <deal.II/lac/trilinos_sparse_matrix.h>
+#include <deal.II/lac/trilinos_vector.h>
+
+#include <array>
+#include <memory>
+
+namespace pscreep
+{
+  class DistributedEnergy
+  {
+  public:
+    /// `skin` in mean radii of the whole pack.
+    DistributedEnergy(DistributedPack &pack, const ContactLaw &law, double skin);
+
+    /// Ghosts to their owners' positions; if any rank's list is stale, new ghosts and a new
+    /// neighbour list on every rank (collective).
+    void update();
+    /// New ghosts and a new neighbour list (collective).
+    void rebuild();
+    /// Evaluates the local candidates at the local positions.
+    void evaluate(bool with_energy);
+
+    /// U (+ p_c L^3), the global sum (collective).
+    double energy(bool stress, double p_c) const;
+    /// dU/dx of the owned spheres (3 each) and, under stress control, the global
+    /// d(U + p_c L^3)/dL as the last entry (collective).
+    void gradient(bool stress, double p_c, Eigen::VectorXd &g) const;
+    /// Max over all spheres of |g_i| (collective).
+    double max_sphere_force(const Eigen::VectorXd &g) const;
+    /// Total force on each wall (collective).
+    std::array<double, n_walls> wall_forces() const;
+    /// The wall pressure (p_x + p_y + p_z)/3 (collective).
+    double wall_pressure() const;
+
+    /// The Hessian rows of the owned spheres (pairs: k n n^T, minus (N/d)(I - n n^T) if
+    /// `full`; walls), plus `shift` on the diagonal, into `H` (pattern rebuilt when the list
+    /// changed). Under stress control also the box column restricted to the owned rows,
+    /// `box_column` = d^2 U / dx dL, and the global d^2(U + p_c L^3)/dL^2 (collective).
+    void hessian(bool stress, double p_c, bool full, double shift, dealii::TrilinosWrappers::SparseMatrix &H,
+                 dealii::TrilinosWrappers::MPI::Vector &box_column, double &box_diagonal);
+    /// Largest diagonal stiffness of the owned rows over all ranks (N/m), of the last hessian().
+    double stiffness_scale() const { return stiffness_scale_; }
+
+    /// Contact stiffness sum of each owned sphere (N/m).
+    void sphere_stiffness(std::vector<double> &k) const;
+    /// Sum over the counted contacts of k d^2: the stiffness of the affine (box) mode (collective).
+    double affine_stiffness() const;
+
+    DistributedPack &pack() { return pack_; }
+    const DistributedPack &pack() const { return pack_; }
+    const PackEnergy &local() const { return *energy_; }
+    /// Counts rebuilds on which any rank's pairs changed.
+    unsigned long pattern_version() const { return pattern_version_; }
+
+  private:
+    DistributedPack &pack_;
+    ContactLaw law_;
+    double skin_;  // m
+    std::unique_ptr<PackEnergy> energy_;
+    std::vector<char> counted_;  // per local candidate
+    std::vector<std::uint64_t> keys_;  // the local candidates in global indices
+    unsigned long pattern_version_ = 0, hessian_pattern_ = ~0ul;
+    double stiffness_scale_ = 1.;
+    void classify_candidates();
+    // Per owned sphere, its candidates in the order of the partner's global index (walls after
+    // the spheres, by wall): CSR.
+    struct Incidence
+    {
+      std::uint64_t partner;
+      unsigned int candidate;
+      double sign;   // +1: the sphere is i of the candidate (or on the wall), -1: it is j
+      bool counter;  // this sphere counts the candidate in the global sums
+    };
+    std::vector<unsigned int> incident_begin_;
+    std::vector<Incidence> incident_;
+    /// terms[i] = sum over the candidates that owned sphere i counts of term(k), in order.
+    template <typename Term>
+    std::vector<double> counted_terms(const Term &term) const;
+    /// sum_over_spheres of counted_terms(term).
+    template <typename Term>
+    double counted_sum(const Term &term) const
+    {
+      return pack_.sum_over_spheres(counted_terms(term));
+    }
+    /// The sparsity pattern of the owned rows.
+    void build_pattern(dealii::TrilinosWrappers::SparseMatrix &H) const;
+  };
+}  // namespace pscreep

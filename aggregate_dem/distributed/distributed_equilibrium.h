@@ -1,0 +1,67 @@
+// Quasi-static equilibrium of one pack spread over the ranks of an MPI communicator
+// (docs/distributed.md): the algorithm of QuasiStaticEquilibrium (FIRE to the handover force,
+// then Newton with a capped step and a backtracking line search, FIRE again if Newton does not
+// converge within its budget) on a DistributedPack. Newton's linear solve is distributed CG
+// with algebraic multigrid (AmgConjugateGradient) on the sphere block of the Hessian; under
+// stress control the box side L is eliminated by its Schur complement (two solves with one
+// preconditioner), which keeps the one dense-ish row of L out of the multigrid.
+//
+// The pack goes in and comes out whole on every rank (every rank passes the same pack); during
+// the solve each rank holds only its slab and ghosts.
+#pragma once
+
+#include "distributed_energy.h"
+#include "krylov_solver.h"
+
+#include "../equilibrium.h"
+
+namespace pscreep
+{
+  class DistributedEquilibrium
+  {
+  public:
+    DistributedEquilibrium(MPI_Comm comm, const ContactLaw &law, const EquilibriumSettings &settings);
+
+    EquilibriumReport solve_strain_controlled(SpherePack &pack, const ContactMemoryMap &memory);
+    EquilibriumReport solve_stress_controlled(SpherePack &pack, const ContactMemoryMap &memory,
+                                              double confining_pressure);
+
+    const ContactLaw &law() const { return law_; }
+    /// Work since construction.
+    struct Counters
+    {
+      unsigned long newton_iterations = 0, relaxation_iterations = 0;
+      unsigned long preconditioners = 0;  // multigrid set-ups (one per Newton iteration and shift)
+      unsigned long krylov_iterations = 0;  // CG iterations, all solves
+      unsigned long ghost_selections = 0;
+    };
+    const Counters &counters() const { return counters_; }
+
+  private:
+    MPI_Comm comm_;
+    ContactLaw law_;
+    EquilibriumSettings settings_;
+    Counters counters_;
+    AmgConjugateGradient krylov_;
+    double last_shift_ = 0.;
+
+    EquilibriumReport solve(SpherePack &pack, const ContactMemoryMap &memory, bool stress, double p_c);
+    void relax_then_newton(DistributedEnergy &energy, bool stress, double p_c, EquilibriumReport &report);
+    /// Newton to convergence (true); with a `budget` > 0 false once it is spent or the line
+    /// search fails, without one those throw ConvergenceError.
+    bool newton(DistributedEnergy &energy, bool stress, double p_c, EquilibriumReport &report, unsigned int budget);
+    bool converged(const DistributedEnergy &energy, const Eigen::VectorXd &g, bool stress,
+                   EquilibriumReport &report) const;
+    /// -(H + mu I)^-1 g, mu grown from 0 (or the last shift) until CG meets no negative curvature
+    /// and the step is a descent direction.
+    void newton_direction(DistributedEnergy &energy, bool stress, double p_c, const Eigen::VectorXd &g,
+                          Eigen::VectorXd &step, EquilibriumReport &report);
+    /// The step of (H + mu I) for gradient g; false if indefinite.
+    bool shifted_step(DistributedEnergy &energy, bool stress, double p_c, double mu, const Eigen::VectorXd &g,
+                      Eigen::VectorXd &step);
+    void limit_step(const DistributedPack &pack, bool stress, Eigen::VectorXd &step) const;
+    bool line_search(DistributedEnergy &energy, bool stress, double p_c, const Eigen::VectorXd &g,
+                     const Eigen::VectorXd &step, double energy_value);
+    double handover_force(const DistributedEnergy &energy, bool stress, double p_c) const;
+  };
+}  // namespace pscreep

@@ -1,0 +1,174 @@
+// The pack spread over MPI ranks (aggregate_dem/distributed) against the serial path, run with
+// two ranks: at the same positions the distributed energy, gradient and wall forces are the
+// serial ones; FIRE's path on 2 ranks is the 1-rank one, and the equilibria agree to the force
+// tolerance and their dry-compaction statistics to 1e-8 relative, on a prepared 250-sphere pack
+// and on its 2 x 2 x 2 mirror tiling (2000 spheres) loaded to 40 MPa; a small strain that does
+// not rearrange gives the serial solver's equilibrium as well.
+#include "prepared_test_pack.h"
+
+#include "../../aggregate_dem/distributed/distributed_equilibrium.h"
+#include "../../aggregate_dem/mirror_tiling.h"
+#include "../../aggregate_dem/pack_statistics.h"
+
+#include <deal.II/base/mpi.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace
+{
+  using namespace pscreep;
+
+  const pscreep_test::PreparedTestPack &prepared()
+  {
+    static const pscreep_test::PreparedTestPack p(250, 3);
+    return p;
+  }
+
+  /// The 2 x 2 x 2 mirror tiling of prepared(): 2000 spheres, the memories copied.
+  struct Tiled
+  {
+    SpherePack pack;
+    ContactMemoryMap memory;
+  };
+  const Tiled &tiled()
+  {
+    static const Tiled t = [] {
+      Tiled t;
+      mirror_tiling(prepared().pack, prepared().memory, 2, t.pack, t.memory);
+      return t;
+    }();
+    return t;
+  }
+
+  EquilibriumSettings tight_settings()
+  {
+    EquilibriumSettings s;
+    s.force_tolerance = 1e-9;  // N: tight, so that the statistics can be compared to 1e-8
+    return s;
+  }
+
+  double relative(double a, double b) { return std::abs(a - b) / std::max(std::abs(b), 1e-300); }
+
+  /// The statistics a dry compaction reports, of two equilibria of the same pack.
+  void expect_same_statistics(const SpherePack &a, const SpherePack &b, const ContactMemoryMap &memory,
+                              const ContactLaw &law, double tolerance)
+  {
+    const PackStatistics sa = pack_statistics(a, memory, find_contacts(a, memory, law));
+    const PackStatistics sb = pack_statistics(b, memory, find_contacts(b, memory, law));
+    EXPECT_LT(relative(sa.porosity, sb.porosity), tolerance);
+    EXPECT_LT(relative(sa.box_side, sb.box_side), tolerance);
+    EXPECT_EQ(sa.n_contacts, sb.n_contacts);
+    EXPECT_LT(relative(sa.coordination_without_rattlers, sb.coordination_without_rattlers), tolerance);
+    EXPECT_LT(relative(sa.N_all.mean, sb.N_all.mean), tolerance);
+    EXPECT_LT(relative(sa.pressure, sb.pressure), tolerance);
+    // Rattlers carry no load: any position of theirs is an equilibrium.
+    const std::vector<bool> rattler = find_rattlers(a.size(), find_contacts(a, memory, law));
+    double largest = 0.;
+    for (std::size_t i = 0; i < a.size(); ++i)
+      if (!rattler[i]) largest = std::max(largest, (a.position[i] - b.position[i]).norm());
+    EXPECT_LT(largest, 1e-7 * a.mean_radius());
+  }
+}  // namespace
+
+TEST(DistributedPack, EnergyGradientAndWallForcesAreTheSerialOnes)
+{
+  const auto &p = prepared();
+  SpherePack pack = p.pack;
+  pack.strain_affinely(1. - 2e-3);  // forces in every contact
+  PackEnergy serial(p.law, 0.1);
+  serial.rebuild(pack, p.memory);
+  serial.evaluate(pack, true);
+  Eigen::VectorXd g_serial;
+  serial.gradient(pack, true, 1e7, g_serial);
+
+  DistributedPack slab(MPI_COMM_WORLD, pack, p.memory, 0.1 * pack.mean_radius());
+  DistributedEnergy energy(slab, p.law, 0.1);
+  ASSERT_EQ(slab.n_ranks(), 2u) << "run with mpirun -np 2";
+  EXPECT_GT(slab.n_ghosts(), 0u);
+  energy.update();
+  energy.evaluate(true);
+  Eigen::VectorXd g;
+  energy.gradient(true, 1e7, g);
+
+  const double scale = g_serial.head(3 * pack.size()).cwiseAbs().maxCoeff();
+  EXPECT_LT(relative(energy.energy(true, 1e7), serial.energy(pack, true, 1e7)), 1e-12);
+  EXPECT_LT(std::abs(g[g.size() - 1] - g_serial[3 * pack.size()]), 1e-9 * std::abs(g_serial[3 * pack.size()]) + 1e-12);
+  // The owned spheres' rows: compared through the whole pack gathered on every rank.
+  SpherePack gathered = pack;
+  slab.gather(gathered);
+  double gradient_error = 0.;
+  std::vector<double> mine(3 * pack.size(), 0.);
+  for (unsigned int i = 0; i < slab.n_owned(); ++i)
+    {
+      // Find sphere i of the slab in the pack by position (positions are unchanged here).
+      unsigned int k = 0;
+      while ((pack.position[k] - slab.local().position[i]).norm() > 0.) ++k;
+      gradient_error = std::max(gradient_error, (g.segment<3>(3 * i) - g_serial.segment<3>(3 * k)).norm());
+    }
+  EXPECT_LT(slab.max(gradient_error), 1e-12 * scale);
+  const auto f = energy.wall_forces(), f_serial = serial.wall_forces();
+  for (unsigned int w = 0; w < n_walls; ++w) EXPECT_LT(relative(f[w], f_serial[w]), 1e-12) << "wall " << w;
+  for (std::size_t i = 0; i < pack.size(); ++i) EXPECT_EQ(gathered.position[i], pack.position[i]);
+}
+
+namespace
+{
+  /// The stress-controlled equilibrium of `start` at p_c on one rank and on all ranks.
+  void expect_stress_controlled_agreement(const SpherePack &start, const ContactMemoryMap &memory,
+                                          const ContactLaw &law, double p_c)
+  {
+    SpherePack one = start, two = start;
+    const EquilibriumReport r1 = DistributedEquilibrium(MPI_COMM_SELF, law, tight_settings()).solve_stress_controlled(one, memory, p_c);
+    const EquilibriumReport r2 = DistributedEquilibrium(MPI_COMM_WORLD, law, tight_settings()).solve_stress_controlled(two, memory, p_c);
+    for (const EquilibriumReport *r : {&r1, &r2})
+      {
+        EXPECT_LE(r->max_unbalanced_force, 1e-9);
+        EXPECT_LE(r->box_force_residual, 1e-9);
+        EXPECT_LT(r->pressure_error, 1e-6);
+      }
+    // FIRE's path is bitwise the same on any number of ranks: the same iterations.
+    EXPECT_EQ(r1.relaxation_iterations, r2.relaxation_iterations);
+    EXPECT_GT(r2.iterations, 0u);
+    expect_same_statistics(two, one, memory, law, 1e-8);
+  }
+}  // namespace
+
+TEST(DistributedEquilibrium, StressControlledOnTwoRanksIsTheOneRankEquilibrium)
+{
+  expect_stress_controlled_agreement(prepared().pack, prepared().memory, prepared().law, 40e6);
+}
+
+TEST(DistributedEquilibrium, TwoThousandSpheresOnTwoRanksAreTheOneRankEquilibrium)
+{
+  ASSERT_EQ(tiled().pack.size(), 2000u);
+  expect_stress_controlled_agreement(tiled().pack, tiled().memory, prepared().law, 40e6);
+}
+
+TEST(DistributedEquilibrium, StrainControlledAgreesWithOneRankAndTheSerialSolver)
+{
+  // A small contraction that loads the prepared flats without rearranging the pack: there
+  // the serial solver, whose sums run in another order, finds the same equilibrium too.
+  const auto &p = prepared();
+  SpherePack serial = p.pack, one = p.pack, two = p.pack;
+  for (SpherePack *pack : {&serial, &one, &two}) pack->strain_affinely(1. - 1e-4);
+  const EquilibriumReport rs = QuasiStaticEquilibrium(p.law, tight_settings()).solve_strain_controlled(serial, p.memory);
+  const EquilibriumReport r1 = DistributedEquilibrium(MPI_COMM_SELF, p.law, tight_settings()).solve_strain_controlled(one, p.memory);
+  const EquilibriumReport r2 = DistributedEquilibrium(MPI_COMM_WORLD, p.law, tight_settings()).solve_strain_controlled(two, p.memory);
+  for (const EquilibriumReport *r : {&rs, &r1, &r2}) EXPECT_LE(r->max_unbalanced_force, 1e-9);
+  EXPECT_GT(r2.pressure, 0.);
+  expect_same_statistics(two, one, p.memory, p.law, 1e-8);
+  expect_same_statistics(two, serial, p.memory, p.law, 1e-8);
+}
+
+int main(int argc, char **argv)
+{
+  dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
+  ::testing::InitGoogleTest(&argc, argv);
+  // Only rank 0 prints; every rank runs every test (they are collective).
+  if (dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) != 0)
+    delete ::testing::UnitTest::GetInstance()->listeners().Release(
+      ::testing::UnitTest::GetInstance()->listeners().default_result_printer());
+  return RUN_ALL_TESTS();
+}
