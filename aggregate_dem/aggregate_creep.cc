@@ -312,6 +312,8 @@ namespace pscreep
             {"factorizations", equilibrium_.counters().factorizations},
             {"stages_converged_by_chord_steps", equilibrium_.counters().chord_solves},
             {"stages_finished_by_newton", equilibrium_.counters().newton_fallbacks},
+            {"stages_converged_with_local_corrections", equilibrium_.counters().local_solves},
+            {"local_corrections", equilibrium_.counters().local_corrections},
             {"new_contacts", new_contacts_},
             {"first_time_step", series_.size() > 1 ? series_.columns.at("time_step")[1] : 0.},
             {"conditions", {{"confining_pressure", settings_.confining_pressure},
@@ -337,7 +339,8 @@ namespace pscreep
                          (long long)new_contacts_, (long long)equilibrium_iterations_});
       const auto &e = equilibrium_.counters();
       h5.write_integers("/equilibrium/counters", {(long long)e.factorizations, (long long)e.chord_solves,
-                                                  (long long)e.newton_fallbacks});
+                                                  (long long)e.newton_fallbacks, (long long)e.local_solves,
+                                                  (long long)e.local_corrections});
       h5.write("/creep/initial_box_side", {L0_}, "m");
       std::vector<double> ts, tt, ps, pt;
       for (const auto &e : time_at_strain_) ts.push_back(e.first), tt.push_back(e.second);
@@ -376,9 +379,11 @@ namespace pscreep
         new_contacts_ = c[2];
         equilibrium_iterations_ = c[3];
         const auto e = h5.read_integers("/equilibrium/counters");
-        if (e.size() != 3 || e[0] < 0 || e[1] < 0 || e[2] < 0)
+        // Three counters before the local corrections, five since.
+        if ((e.size() != 3 && e.size() != 5) || *std::min_element(e.begin(), e.end()) < 0)
           throw InputError(what + " is inconsistent (equilibrium counters)");
-        equilibrium_.restore_counters({(unsigned long)e[0], (unsigned long)e[1], (unsigned long)e[2]});
+        equilibrium_.restore_counters({(unsigned long)e[0], (unsigned long)e[1], (unsigned long)e[2],
+                                       e.size() > 3 ? (unsigned long)e[3] : 0ul, e.size() > 4 ? (unsigned long)e[4] : 0ul});
         L0_ = h5.read("/creep/initial_box_side").at(0);
         const auto ts = h5.read("/creep/time_at_strain/strain"), tt = h5.read("/creep/time_at_strain/time");
         const auto ps = h5.read("/creep/time_at_porosity/porosity"), pt = h5.read("/creep/time_at_porosity/time");

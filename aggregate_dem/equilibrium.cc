@@ -8,6 +8,8 @@
 #include <deal.II/base/parameter_handler.h>
 
 #include <algorithm>
+#include <cstdio>
+#include <cstdlib>
 #include <cmath>
 #include <sstream>
 
@@ -52,6 +54,14 @@ namespace pscreep
     add_parameter(prm, "Chord steps", chord_steps, "-",
                   "Creep stages: steps with the factorised Hessian of the last accepted state before "
                   "Newton refactorises.",
+                  Integer(0, 100));
+    add_parameter(prm, "Local corrections", local_corrections, "-",
+                  "Creep stages: when the chord steps stall, Newton on the neighbourhood of the largest "
+                  "unbalanced forces alone (the rest of the pack and the box held), then chord steps again; "
+                  "at most this many times per stage before Newton on the whole pack (0: none).",
+                  Integer(0, 100));
+    add_parameter(prm, "Local correction layers", local_layers, "-",
+                  "Neighbour layers (in the neighbour list) around the largest forces that a local correction moves.",
                   Integer(0, 100));
     add_parameter(prm, "Linear solver", linear_solver.method, "-",
                   "Newton's linear solve: supernodal Cholesky (cholmod), simplicial LDL^T (ldlt), "
@@ -251,26 +261,6 @@ namespace pscreep
       }
   }
 
-  namespace
-  {
-    double next_shift(double mu, double scale) { return mu == 0. ? 1e-8 * scale : 10. * mu; }
-
-    /// Factorises H + mu I from mu = `mu_start`, growing mu (0, then 1e-8 scale, tenfold) until
-    /// the factorisation is positive definite (Levenberg-Marquardt); returns the mu used.
-    double factorize_shifted(NewtonLinearSolver &solver, const Eigen::SparseMatrix<double> &H, double scale,
-                             bool new_pattern, double mu_start, unsigned int &factorizations, double hint = 0.)
-    {
-      for (double mu = mu_start; mu <= 1e3 * scale; mu = next_shift(mu, scale))
-        {
-          ++factorizations;
-          if (solver.factorize(H, mu, new_pattern)) return mu;
-          new_pattern = false;
-          if (mu == 0. && hint > 1e-8 * scale) mu = hint / 10.;  // next_shift makes it the hint
-        }
-      throw ConvergenceError("equilibrium: the shifted Hessian could not be factorised; "
-                             "the pack may have lost all contacts (check the pressures)");
-    }
-  }  // namespace
 
   void QuasiStaticEquilibrium::ensure_solver(unsigned int n_dofs)
   {
@@ -319,6 +309,30 @@ namespace pscreep
     const double box_cap = max_move * std::max(1., pack.box_side / (2. * pack.mean_radius()));
     if (std::abs(dL) > box_cap) scale = std::min(scale, box_cap / std::abs(dL));
     step *= scale;
+  }
+
+  void QuasiStaticEquilibrium::hold_free_spheres(const SpherePack &pack, Eigen::VectorXd &step) const
+  {
+    const unsigned int n = pack.size();
+    const double max_move = settings_.max_displacement * pack.min_radius();
+    const double box_cap = max_move * std::max(1., pack.box_side / (2. * pack.mean_radius()));
+    double &dL = step[3 * n];
+    if (std::abs(dL) > box_cap) dL = std::copysign(box_cap, dL);
+    unsigned int held = 0;
+    double largest = 0.;
+    for (unsigned int i = 0; i < n; ++i)
+      {
+        const Eigen::Vector3d affine = pack.position[i] * (dL / pack.box_side);
+        const double move = (step.segment<3>(3 * i) - affine).norm();
+        largest = std::max(largest, move);
+        if (move > max_move)
+          {
+            step.segment<3>(3 * i) = affine;
+            ++held;
+          }
+      }
+    if (std::getenv("PSCREEP_TRACE_LOCAL"))  // TEMPORARY TRACE
+      std::fprintf(stderr, "   held %u, largest move %.3g r_min\n", held, largest / pack.min_radius());
   }
 
   bool QuasiStaticEquilibrium::line_search(SpherePack &pack, const ContactMemoryMap &memory, bool stress,
@@ -394,7 +408,7 @@ namespace pscreep
   }
 
   bool QuasiStaticEquilibrium::chord(SpherePack &pack, const ContactMemoryMap &memory, EquilibriumReport &report,
-                                     double &initial, double &reached)
+                                     double &initial, double &reached, bool &corrected)
   {
     const unsigned int n = pack.size();
     Eigen::VectorXd g, step;
@@ -403,23 +417,71 @@ namespace pscreep
     if (converged(g, n, true, report)) return true;
     double residual = std::max(report.max_unbalanced_force, report.box_force_residual);
     initial = reached = residual;
-    for (unsigned int k = 0; k < settings_.chord_steps; ++k)
+    unsigned int corrections = 0;
+    for (unsigned int k = 0; settings_.chord_steps > 0;)
       {
         if (!reference_->solver->solve(-g, step)) return false;
         ++report.iterations;
-        limit_step(pack, true, step);
+        if (settings_.local_corrections > 0) hold_free_spheres(pack, step);
+        else limit_step(pack, true, step);
         for (unsigned int i = 0; i < n; ++i) pack.position[i] += step.segment<3>(3 * i);
         pack.box_side += step[3 * n];
         energy_.update(pack, memory);
         energy_.evaluate(pack, false);
         energy_.gradient(pack, true, reference_->p_c, g);
         if (converged(g, n, true, report)) return true;
-        const double next = std::max(report.max_unbalanced_force, report.box_force_residual);
+        double next = std::max(report.max_unbalanced_force, report.box_force_residual);
+        if (std::getenv("PSCREEP_TRACE_LOCAL"))  // TEMPORARY TRACE
+          std::fprintf(stderr, " chord %u: sph %.3g box %.3g\n", k, report.max_unbalanced_force, report.box_force_residual);
         reached = next;
-        if (!(next < 0.25 * residual)) return false;  // stalls: Newton takes over
+        if (next < 0.25 * residual && ++k < settings_.chord_steps)
+          {
+            residual = next;
+            continue;
+          }
+        // Stalled (or the chord steps spent): the residual sits where the contacts changed.
+        // Equilibrium there alone, then a fresh round of chord steps; Newton takes over when
+        // the rounds are spent or the residual has grown beyond the stage's first.
+        if (corrections >= settings_.local_corrections || !(next < initial)) return false;
+        ++corrections;
+        corrected = true;
+        if (report.max_unbalanced_force > settings_.force_tolerance)
+          {
+            local_correction(pack, memory, g, report);
+            next = std::max(report.max_unbalanced_force, report.box_force_residual);
+            reached = next;
+            if (report.max_unbalanced_force <= settings_.force_tolerance &&
+                report.box_force_residual <= settings_.force_tolerance)
+              return true;
+          }
         residual = next;
+        k = 0;
       }
     return false;
+  }
+
+  bool QuasiStaticEquilibrium::local_correction(SpherePack &pack, const ContactMemoryMap &memory,
+                                                Eigen::VectorXd &g, EquilibriumReport &report)
+  {
+    if (!local_)
+      {
+        LocalEquilibrium::Settings s;
+        s.layers = settings_.local_layers;
+        local_ = std::make_unique<LocalEquilibrium>(s);
+      }
+    const LocalEquilibrium::Result r = local_->solve(energy_, pack, memory, g, settings_.force_tolerance,
+                                                     settings_.max_displacement * pack.min_radius());
+    ++counters_.local_corrections;
+    if (std::getenv("PSCREEP_TRACE_LOCAL"))  // TEMPORARY TRACE
+      std::fprintf(stderr, "  local: %u spheres, %u it, %u fact, conv %d, largest %.3g (before: sph %.3g box %.3g)\n",
+                   r.spheres, r.iterations, r.factorizations, int(r.converged), r.largest_force,
+                   report.max_unbalanced_force, report.box_force_residual);
+    report.iterations += r.iterations;
+    report.local_factorizations += r.factorizations;
+    energy_.evaluate(pack, false);
+    energy_.gradient(pack, true, reference_->p_c, g);
+    converged(g, pack.size(), true, report);
+    return r.converged;
   }
 
   EquilibriumReport QuasiStaticEquilibrium::solve_from_reference(SpherePack &pack, const ContactMemoryMap &memory)
@@ -434,8 +496,9 @@ namespace pscreep
     // The reference's list at the reference's positions: as a rebuild, without the search.
     energy_.adopt_list(reference_->energy, memory, pack);
     double initial = 0., reached = 0.;
-    if (chord(pack, memory, report, initial, reached))
-      ++counters_.chord_solves;
+    bool corrected = false;
+    if (chord(pack, memory, report, initial, reached, corrected))
+      ++(corrected ? counters_.local_solves : counters_.chord_solves);
     else
       {
         ++counters_.newton_fallbacks;
@@ -448,6 +511,8 @@ namespace pscreep
           }
         newton(pack, memory, true, p_c, report);
       }
+    if (std::getenv("PSCREEP_TRACE_LOCAL"))  // TEMPORARY TRACE
+      std::fprintf(stderr, "stage: %u it, %u fact, %u local fact\n", report.iterations, report.factorizations, report.local_factorizations);
     finish(pack, true, p_c, report);
     return report;
   }

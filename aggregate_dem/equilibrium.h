@@ -9,11 +9,14 @@
 //      backtracking line search on the energy.
 // For creep stages, a reference state keeps its factorised Hessian: the stage starts with the
 // first-order predictor dx = -H0^-1 g (g: the force imbalance the dissolution caused) and chord
-// steps with the same factorisation; Newton takes over only if they stall.
+// steps with the same factorisation; when they stall (a contact opened or closed, a sphere
+// buckled), Newton on the neighbourhood of the largest forces alone (LocalEquilibrium), then
+// chord steps again; Newton on the whole pack takes over only if that fails too.
 #pragma once
 
 #include "fire_relaxation.h"
 #include "linear_solver.h"
+#include "local_equilibrium.h"
 #include "pack_energy.h"
 
 #include <memory>
@@ -37,6 +40,8 @@ namespace pscreep
     unsigned int max_relaxation_iterations = 200000;
     double relaxation_time_step = 0.7;  // FIRE's largest time step (FireSettings::dt_max)
     unsigned int chord_steps = 4;    // chord steps with the reference factorisation (creep)
+    unsigned int local_corrections = 20; // local equilibria when chord steps stall (creep)
+    unsigned int local_layers = 2;   // neighbour layers around the largest forces
     LinearSolverSettings linear_solver;
     unsigned int threads = 0;        // for set_thread_count (0: all cores)
 
@@ -51,6 +56,7 @@ namespace pscreep
     unsigned int iterations = 0;          // Newton and chord iterations (linear solves)
     unsigned int relaxation_iterations = 0;  // FIRE iterations
     unsigned int factorizations = 0;
+    unsigned int local_factorizations = 0;  // of the small Hessians of local corrections
     unsigned int shifted_steps = 0;       // steps where the Hessian was indefinite and shifted
     unsigned int relaxation_restarts = 0;  // FIRE resumed because Newton did not converge after it
     double max_unbalanced_force = 0.;     // N, max over spheres of |sum of contact forces|
@@ -94,6 +100,8 @@ namespace pscreep
       unsigned long factorizations = 0;    // of Newton and of the reference states
       unsigned long chord_solves = 0;      // stages converged by predictor + chord steps alone
       unsigned long newton_fallbacks = 0;  // stages where Newton had to finish
+      unsigned long local_solves = 0;      // stages converged by chord steps with local corrections
+      unsigned long local_corrections = 0; // local equilibria solved (each a few small factorisations)
     };
     const Counters &counters() const { return counters_; }
     /// Continues the counts of an interrupted run (from its checkpoint).
@@ -112,6 +120,7 @@ namespace pscreep
 
     struct Reference;
     std::unique_ptr<Reference> reference_;
+    std::unique_ptr<LocalEquilibrium> local_;
 
     EquilibriumReport solve(SpherePack &pack, const ContactMemoryMap &memory, bool stress, double p_c);
     /// FIRE to the handover force, then Newton; FIRE again to a tenth of that force whenever
@@ -122,10 +131,16 @@ namespace pscreep
     /// spent or the line search fails; without one, those throw ConvergenceError.
     bool newton(SpherePack &pack, const ContactMemoryMap &memory, bool stress, double p_c, EquilibriumReport &report,
                 unsigned int budget = 0);
-    /// Predictor and chord steps with the reference factorisation; true when converged.
-    /// `initial`, `reached`: the residual (N) before and after.
+    /// Predictor and chord steps with the reference factorisation; when they stall, a local
+    /// equilibrium around the largest forces and chord steps again (up to 'Local corrections'
+    /// times). True when converged; `initial`, `reached`: the residual (N) before and after;
+    /// `corrected`: local equilibria were solved.
     bool chord(SpherePack &pack, const ContactMemoryMap &memory, EquilibriumReport &report, double &initial,
-               double &reached);
+               double &reached, bool &corrected);
+    /// Equilibrium of the neighbourhood of the largest forces of `g` (LocalEquilibrium), then
+    /// `g` and the residuals in `report` of the whole pack; true when the neighbourhood converged.
+    bool local_correction(SpherePack &pack, const ContactMemoryMap &memory, Eigen::VectorXd &g,
+                          EquilibriumReport &report);
     /// Residuals of the last evaluation into `report`; true when converged.
     bool converged(const Eigen::VectorXd &g, unsigned int n, bool stress, EquilibriumReport &report) const;
     /// The Newton step -(H + mu I)^-1 g, mu grown tenfold from 0 until the factorisation is
@@ -135,6 +150,11 @@ namespace pscreep
     /// Shortens `step` so that no sphere moves farther than the maximum displacement relative
     /// to the affine motion of the box, and L by as much per grain across the box.
     void limit_step(const SpherePack &pack, bool stress, Eigen::VectorXd &step) const;
+    /// The limit of a chord step with local corrections: a sphere that would move farther than
+    /// the maximum displacement (relative to the box's affine motion) is a free mode of the
+    /// reference Hessian, not a prediction: it moves with the box and is left to the local
+    /// correction, while the rest of the step is taken whole (and L capped as in limit_step).
+    void hold_free_spheres(const SpherePack &pack, Eigen::VectorXd &step) const;
     /// Backtracking Armijo search along `step` from `pack`; false if the energy never decreased.
     bool line_search(SpherePack &pack, const ContactMemoryMap &memory, bool stress, double p_c,
                      const Eigen::VectorXd &g, const Eigen::VectorXd &step, double energy);

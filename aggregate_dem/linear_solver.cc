@@ -134,6 +134,22 @@ namespace pscreep
     };
   }  // namespace
 
+  double next_shift(double mu, double scale) { return mu == 0. ? 1e-8 * scale : 10. * mu; }
+
+  double factorize_shifted(NewtonLinearSolver &solver, const Eigen::SparseMatrix<double> &H, double scale,
+                           bool new_pattern, double mu_start, unsigned int &factorizations, double hint)
+  {
+    for (double mu = mu_start; mu <= 1e3 * scale; mu = next_shift(mu, scale))
+      {
+        ++factorizations;
+        if (solver.factorize(H, mu, new_pattern)) return mu;
+        new_pattern = false;
+        if (mu == 0. && hint > 1e-8 * scale) mu = hint / 10.;  // next_shift makes it the hint
+      }
+    throw ConvergenceError("equilibrium: the shifted Hessian could not be factorised; "
+                           "the pack may have lost all contacts (check the pressures)");
+  }
+
   std::unique_ptr<NewtonLinearSolver> create_linear_solver(const LinearSolverSettings &s, unsigned int n_dofs)
   {
     std::string method = s.method;

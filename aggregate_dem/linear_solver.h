@@ -43,6 +43,15 @@ namespace pscreep
     unsigned int max_iterations = 5000;        // of pcg
   };
 
+  /// The next Levenberg-Marquardt shift after mu failed: 1e-8 `scale` after 0, else 10 mu.
+  double next_shift(double mu, double scale);
+  /// Factorises H + mu I from mu = `mu_start`, growing mu (0, then 1e-8 scale, tenfold) until
+  /// the factorisation is positive definite (Levenberg-Marquardt); returns the mu used. A
+  /// `hint` > 0 is the shift tried after the unshifted attempt. Throws ConvergenceError when no
+  /// shift up to 1e3 `scale` helps. Counts every attempt in `factorizations`.
+  double factorize_shifted(NewtonLinearSolver &solver, const Eigen::SparseMatrix<double> &H, double scale,
+                           bool new_pattern, double mu_start, unsigned int &factorizations, double hint = 0.);
+
   /// The solver of `settings.method` for a system of n_dofs unknowns.
   std::unique_ptr<NewtonLinearSolver> create_linear_solver(const LinearSolverSettings &settings,
                                                            unsigned int n_dofs);

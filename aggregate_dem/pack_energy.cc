@@ -120,34 +120,41 @@ namespace pscreep
     if (stale(pack)) rebuild(pack, memory);
   }
 
-  void PackEnergy::evaluate(const SpherePack &pack, bool with_energy)
+  void PackEnergy::evaluate_candidate(const SpherePack &pack, std::size_t k, bool with_energy)
   {
     const unsigned int n = pack.size();
+    const Candidate &c = candidates_[k];
+    Evaluation &e = evaluations_[k];
+    if (c.wall)
+      e.distance = wall_distance(pack, c.i, c.j - n, &e.normal);
+    else
+      {
+        const Eigen::Vector3d dx = pack.position[c.j] - pack.position[c.i];
+        e.distance = dx.norm();
+        e.normal = dx / e.distance;
+      }
+    const double approach = c.memory.h0 - e.distance;
+    e.force = e.stiffness = e.energy = 0.;
+    if (approach > 0.)
+      {
+        const digby::ContactState s = digby::state_from_approach(c.E_star, c.r_ij, c.memory.a0, approach);
+        e.force = s.force;
+        e.stiffness = s.stiffness;
+        if (with_energy) e.energy = digby::elastic_energy(c.E_star, c.r_ij, c.memory.a0, approach);
+      }
+    force_vectors_[k] = e.force > 0. ? Eigen::Vector3d(e.force * e.normal) : Eigen::Vector3d::Zero();
+  }
+
+  void PackEnergy::evaluate(const SpherePack &pack, bool with_energy)
+  {
     parallel_for(candidates_.size(), contact_grain, [&](std::size_t begin, std::size_t end) {
-      for (std::size_t k = begin; k < end; ++k)
-        {
-          const Candidate &c = candidates_[k];
-          Evaluation &e = evaluations_[k];
-          if (c.wall)
-            e.distance = wall_distance(pack, c.i, c.j - n, &e.normal);
-          else
-            {
-              const Eigen::Vector3d dx = pack.position[c.j] - pack.position[c.i];
-              e.distance = dx.norm();
-              e.normal = dx / e.distance;
-            }
-          const double approach = c.memory.h0 - e.distance;
-          e.force = e.stiffness = e.energy = 0.;
-          if (approach > 0.)
-            {
-              const digby::ContactState s = digby::state_from_approach(c.E_star, c.r_ij, c.memory.a0, approach);
-              e.force = s.force;
-              e.stiffness = s.stiffness;
-              if (with_energy) e.energy = digby::elastic_energy(c.E_star, c.r_ij, c.memory.a0, approach);
-            }
-          force_vectors_[k] = e.force > 0. ? Eigen::Vector3d(e.force * e.normal) : Eigen::Vector3d::Zero();
-        }
+      for (std::size_t k = begin; k < end; ++k) evaluate_candidate(pack, k, with_energy);
     });
+  }
+
+  void PackEnergy::evaluate(const SpherePack &pack, const std::vector<unsigned int> &which, bool with_energy)
+  {
+    for (unsigned int k : which) evaluate_candidate(pack, k, with_energy);
   }
 
   double PackEnergy::energy(const SpherePack &pack, bool stress, double p_c) const
@@ -158,6 +165,13 @@ namespace pscreep
     return u;
   }
 
+  double PackEnergy::energy_of(const std::vector<unsigned int> &which) const
+  {
+    double u = 0.;
+    for (unsigned int k : which) u += evaluations_[k].energy;
+    return u;
+  }
+
   void PackEnergy::gradient(const SpherePack &pack, bool stress, double p_c, Eigen::VectorXd &g) const
   {
     const unsigned int n = pack.size(), L_dof = 3 * n;
@@ -165,23 +179,39 @@ namespace pscreep
     // Each sphere gathers its own candidates (in parallel; candidate order within a sphere).
     parallel_for(n, sphere_grain, [&](std::size_t begin, std::size_t end) {
       for (std::size_t i = begin; i < end; ++i)
-        {
-          Eigen::Vector3d f = Eigen::Vector3d::Zero();
-          // Open candidates add +0, which leaves f bitwise unchanged; a wall's normal
-          // is +-1 on its axis, so its term is the wall force on that coordinate alone.
-          for (unsigned int m = incident_begin_[i]; m < incident_begin_[i + 1]; ++m)
-            {
-              const Incidence &r = incident_[m];
-              if (r.sign > 0.) f += force_vectors_[r.candidate];
-              else f -= force_vectors_[r.candidate];
-            }
-          g.segment<3>(3 * i) = f;
-        }
+        g.segment<3>(3 * i) = sphere_gradient(i);
     });
     if (!stress) return;
     g[L_dof] = 0.;
     for (unsigned int k : upper_walls_) g[L_dof] -= evaluations_[k].force;
     g[L_dof] += 3. * p_c * pack.box_side * pack.box_side;
+  }
+
+  Eigen::Vector3d PackEnergy::sphere_gradient(unsigned int i) const
+  {
+    Eigen::Vector3d f = Eigen::Vector3d::Zero();
+    // Open candidates add +0, which leaves f bitwise unchanged; a wall's normal
+    // is +-1 on its axis, so its term is the wall force on that coordinate alone.
+    for (unsigned int m = incident_begin_[i]; m < incident_begin_[i + 1]; ++m)
+      {
+        const Incidence &r = incident_[m];
+        if (r.sign > 0.) f += force_vectors_[r.candidate];
+        else f -= force_vectors_[r.candidate];
+      }
+    return f;
+  }
+
+  void PackEnergy::incident_candidates(unsigned int i, std::vector<unsigned int> &out) const
+  {
+    for (unsigned int m = incident_begin_[i]; m < incident_begin_[i + 1]; ++m) out.push_back(incident_[m].candidate);
+  }
+
+  Eigen::Matrix3d PackEnergy::pair_block(const Evaluation &e, double stiffness, bool full)
+  {
+    const Eigen::Matrix3d nn = e.normal * e.normal.transpose();
+    Eigen::Matrix3d K = stiffness * nn;
+    if (full && e.force > 0.) K -= (e.force / e.distance) * (Eigen::Matrix3d::Identity() - nn);
+    return K;
   }
 
   void PackEnergy::build_pattern(const SpherePack &pack, bool stress)
@@ -261,9 +291,7 @@ namespace pscreep
               }
             continue;
           }
-        const Eigen::Matrix3d nn = e.normal * e.normal.transpose();
-        Eigen::Matrix3d K = stiffness * nn;
-        if (full && e.force > 0.) K -= (e.force / e.distance) * (Eigen::Matrix3d::Identity() - nn);
+        const Eigen::Matrix3d K = pair_block(e, stiffness, full);
         for (int b = 0; b < 3; ++b)
           for (int a = 0; a < 3; ++a)
             {

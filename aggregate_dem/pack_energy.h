@@ -55,10 +55,21 @@ namespace pscreep
 
     /// Evaluates every candidate at the positions of `pack` (in parallel).
     void evaluate(const SpherePack &pack, bool with_energy);
+    /// Evaluates only the candidates `which` (serially; the others keep their evaluation):
+    /// the same numbers as evaluate() gives them.
+    void evaluate(const SpherePack &pack, const std::vector<unsigned int> &which, bool with_energy);
     /// U, plus p_c L^3 under stress control.
     double energy(const SpherePack &pack, bool stress, double p_c) const;
+    /// The energy of the candidates `which`, added in that order.
+    double energy_of(const std::vector<unsigned int> &which) const;
     /// dU/dx (3 per sphere) and, under stress control, d(U + p_c L^3)/dL as the last entry.
     void gradient(const SpherePack &pack, bool stress, double p_c, Eigen::VectorXd &g) const;
+    /// dU/dx_i of one sphere (bitwise the entry of gradient()).
+    Eigen::Vector3d sphere_gradient(unsigned int i) const;
+    /// Appends the candidates sphere i belongs to (candidate order) to `out`.
+    void incident_candidates(unsigned int i, std::vector<unsigned int> &out) const;
+    /// The 3x3 stiffness of a pair contact, k n n^T - (N/d)(I - n n^T) (the second term only if `full`).
+    static Eigen::Matrix3d pair_block(const Evaluation &e, double stiffness, bool full);
     /// Lower triangle of the Hessian: pair blocks k_n n n^T - (N/d)(I - n n^T) (without the
     /// second, destabilising term unless `full`), wall terms, p_c terms, and a regularising
     /// shift of 1e-9 of the largest stiffness on every unknown (rattlers stay regular).
@@ -82,6 +93,7 @@ namespace pscreep
 
   private:
     double incipient_stiffness(const Candidate &c) const;
+    void evaluate_candidate(const SpherePack &pack, std::size_t k, bool with_energy);
     Candidate new_candidate(const SpherePack &pack, const ContactMemoryMap &memory, unsigned int i,
                             unsigned int j) const;
     ContactLaw law_;

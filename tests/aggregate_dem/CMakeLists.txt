@@ -8,6 +8,7 @@ add_dependencies(aggregate_cli pscreep)
 pscreep_add_test(NAME aggregate_creep SOURCES test_creep.cc LIBS pscreep_dem LABELS validation TIMEOUT 300)
 pscreep_add_test(NAME aggregate_bench SOURCES bench_aggregate.cc LIBS pscreep_dem LABELS bench TIMEOUT 1800)
 pscreep_add_test(NAME aggregate_equilibrium_solvers SOURCES test_equilibrium_solvers.cc LIBS pscreep_dem LABELS validation TIMEOUT 300)
+pscreep_add_test(NAME aggregate_local_equilibrium SOURCES test_local_equilibrium.cc LIBS pscreep_dem LABELS unit TIMEOUT 60)
 # The loose cloud of generate_random_pack as CSV, for scripts/yade_compare.sh (not a test).
 add_executable(pscreep_export_cloud export_loose_cloud.cc)
 target_link_libraries(pscreep_export_cloud PRIVATE pscreep_dem)

@@ -112,7 +112,8 @@ TEST(AggregateCli, KilledCreepResumesToTheSameAnswer)
   EXPECT_EQ(s1["time_at_porosity"], s2["time_at_porosity"]);
   // The work counters continue across the resume (the checkpoint holds them).
   for (const char *k : {"steps", "rejected_steps", "equilibrium_iterations", "new_contacts", "factorizations",
-                        "stages_converged_by_chord_steps", "stages_finished_by_newton"})
+                        "stages_converged_by_chord_steps", "stages_finished_by_newton",
+                        "stages_converged_with_local_corrections", "local_corrections"})
     EXPECT_EQ(s1[k], s2[k]) << k;
   EXPECT_GT(s1["factorizations"].get<long>(), 0);
 }
