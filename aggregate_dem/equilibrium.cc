@@ -8,8 +8,6 @@
 #include <deal.II/base/parameter_handler.h>
 
 #include <algorithm>
-#include <cstdio>
-#include <cstdlib>
 #include <cmath>
 #include <sstream>
 
@@ -91,6 +89,7 @@ namespace pscreep
     s << (stress_controlled ? "stress control" : "strain control") << ": " << iterations << " iterations ("
       << relaxation_iterations << " FIRE, " << factorizations << " factorisations), max unbalanced force "
       << max_unbalanced_force << " N";
+    if (local_factorizations > 0) s << ", " << local_factorizations << " factorisations of local corrections";
     if (relaxation_restarts > 0) s << ", " << relaxation_restarts << " FIRE restarts after Newton";
     if (stress_controlled)
       s << ", box force residual " << box_force_residual << " N, p = " << pressure << " Pa (target "
@@ -318,21 +317,11 @@ namespace pscreep
     const double box_cap = max_move * std::max(1., pack.box_side / (2. * pack.mean_radius()));
     double &dL = step[3 * n];
     if (std::abs(dL) > box_cap) dL = std::copysign(box_cap, dL);
-    unsigned int held = 0;
-    double largest = 0.;
     for (unsigned int i = 0; i < n; ++i)
       {
         const Eigen::Vector3d affine = pack.position[i] * (dL / pack.box_side);
-        const double move = (step.segment<3>(3 * i) - affine).norm();
-        largest = std::max(largest, move);
-        if (move > max_move)
-          {
-            step.segment<3>(3 * i) = affine;
-            ++held;
-          }
+        if ((step.segment<3>(3 * i) - affine).norm() > max_move) step.segment<3>(3 * i) = affine;
       }
-    if (std::getenv("PSCREEP_TRACE_LOCAL"))  // TEMPORARY TRACE
-      std::fprintf(stderr, "   held %u, largest move %.3g r_min\n", held, largest / pack.min_radius());
   }
 
   bool QuasiStaticEquilibrium::line_search(SpherePack &pack, const ContactMemoryMap &memory, bool stress,
@@ -431,8 +420,6 @@ namespace pscreep
         energy_.gradient(pack, true, reference_->p_c, g);
         if (converged(g, n, true, report)) return true;
         double next = std::max(report.max_unbalanced_force, report.box_force_residual);
-        if (std::getenv("PSCREEP_TRACE_LOCAL"))  // TEMPORARY TRACE
-          std::fprintf(stderr, " chord %u: sph %.3g box %.3g\n", k, report.max_unbalanced_force, report.box_force_residual);
         reached = next;
         if (next < 0.25 * residual && ++k < settings_.chord_steps)
           {
@@ -472,14 +459,9 @@ namespace pscreep
     const LocalEquilibrium::Result r = local_->solve(energy_, pack, memory, g, settings_.force_tolerance,
                                                      settings_.max_displacement * pack.min_radius());
     ++counters_.local_corrections;
-    if (std::getenv("PSCREEP_TRACE_LOCAL"))  // TEMPORARY TRACE
-      std::fprintf(stderr, "  local: %u spheres, %u it, %u fact, conv %d, largest %.3g (before: sph %.3g box %.3g)\n",
-                   r.spheres, r.iterations, r.factorizations, int(r.converged), r.largest_force,
-                   report.max_unbalanced_force, report.box_force_residual);
     report.iterations += r.iterations;
     report.local_factorizations += r.factorizations;
-    energy_.evaluate(pack, false);
-    energy_.gradient(pack, true, reference_->p_c, g);
+    energy_.gradient(pack, true, reference_->p_c, g);  // the evaluations are the corrected pack's
     converged(g, pack.size(), true, report);
     return r.converged;
   }
@@ -511,8 +493,6 @@ namespace pscreep
           }
         newton(pack, memory, true, p_c, report);
       }
-    if (std::getenv("PSCREEP_TRACE_LOCAL"))  // TEMPORARY TRACE
-      std::fprintf(stderr, "stage: %u it, %u fact, %u local fact\n", report.iterations, report.factorizations, report.local_factorizations);
     finish(pack, true, p_c, report);
     return report;
   }

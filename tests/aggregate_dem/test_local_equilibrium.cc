@@ -144,7 +144,7 @@ TEST(LocalEquilibrium, CreepStageWithOneStrongContactChangeNeedsNoFullFactorisat
 
   SpherePack stage;
   const EquilibriumReport rs = eq.solve_from_reference(stage, memory);
-  std::cout << "chord + local: " << rs.describe() << ", " << rs.local_factorizations << " local factorisations\n";
+  std::cout << "chord + local: " << rs.describe() << "\n";
   EXPECT_LE(rs.max_unbalanced_force, 1e-6);
   EXPECT_LE(rs.box_force_residual, 1e-6);
   EXPECT_EQ(rs.factorizations, 0u);  // no full factorisation
