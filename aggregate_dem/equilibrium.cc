@@ -87,9 +87,9 @@ namespace pscreep
     std::ostringstream s;
     s.precision(4);
     s << (stress_controlled ? "stress control" : "strain control") << ": " << iterations << " iterations ("
-      << relaxation_iterations << " FIRE, " << factorizations << " factorisations), max unbalanced force "
-      << max_unbalanced_force << " N";
-    if (local_factorizations > 0) s << ", " << local_factorizations << " factorisations of local corrections";
+      << relaxation_iterations << " FIRE, " << factorizations << " factorisations";
+    if (local_factorizations > 0) s << ", " << local_factorizations << " of local corrections";
+    s << "), max unbalanced force " << max_unbalanced_force << " N";
     if (relaxation_restarts > 0) s << ", " << relaxation_restarts << " FIRE restarts after Newton";
     if (stress_controlled)
       s << ", box force residual " << box_force_residual << " N, p = " << pressure << " Pa (target "

@@ -79,7 +79,9 @@ namespace pscreep
   {
     // The rows and columns of the moved spheres of the full Hessian (lower triangle), with its
     // regularisation (1e-9 of the largest stiffness on the diagonal).
+    const int m = static_cast<int>(3 * spheres_.size());
     std::vector<Eigen::Triplet<double>> t;
+    for (int d = 0; d < m; ++d) t.emplace_back(d, d, 0.);  // every diagonal entry exists
     auto add_diagonal = [&](int l, const Eigen::Matrix3d &K) {
       for (int b = 0; b < 3; ++b)
         for (int a = b; a < 3; ++a) t.emplace_back(3 * l + a, 3 * l + b, K(a, b));
@@ -107,18 +109,16 @@ namespace pscreep
               for (int a = 0; a < 3; ++a) t.emplace_back(3 * row + a, 3 * col + b, -K(a, b));
           }
       }
-    const int m = static_cast<int>(3 * spheres_.size());
     Eigen::SparseMatrix<double> H(m, m);
     H.setFromTriplets(t.begin(), t.end());
-    double k_max = 0.;
-    for (int d = 0; d < m; ++d) k_max = std::max(k_max, H.coeff(d, d));
-    scale = std::max(k_max, 1e-30);
-    t.clear();
-    for (int d = 0; d < m; ++d) t.emplace_back(d, d, std::max(1e-9 * k_max, 1e-30));
-    Eigen::SparseMatrix<double> shift(m, m);
-    shift.setFromTriplets(t.begin(), t.end());
-    H += shift;
     H.makeCompressed();
+    // Lower triangle, rows ascending: the first entry of each column is its diagonal.
+    double *v = H.valuePtr();
+    const int *first = H.outerIndexPtr();
+    double k_max = 0.;
+    for (int d = 0; d < m; ++d) k_max = std::max(k_max, v[first[d]]);
+    scale = std::max(k_max, 1e-30);
+    for (int d = 0; d < m; ++d) v[first[d]] += std::max(1e-9 * k_max, 1e-30);
     return H;
   }
 

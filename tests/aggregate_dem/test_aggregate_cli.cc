@@ -116,6 +116,7 @@ TEST(AggregateCli, KilledCreepResumesToTheSameAnswer)
                         "stages_converged_with_local_corrections", "local_corrections"})
     EXPECT_EQ(s1[k], s2[k]) << k;
   EXPECT_GT(s1["factorizations"].get<long>(), 0);
+  EXPECT_GT(s1["local_corrections"].get<long>(), 0);  // the resumed stages include local corrections
 }
 
 // The 2^3 mirror tiling of the saved 40-sphere pack (docs/aggregate_dem.md): 320 spheres at the
