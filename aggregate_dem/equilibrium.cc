@@ -53,6 +53,14 @@ namespace pscreep
                   "Creep stages: steps with the factorised Hessian of the last accepted state before "
                   "Newton refactorises.",
                   Integer(0, 100));
+    add_parameter(prm, "Local corrections", local_corrections, "-",
+                  "Creep stages: when the chord steps stall, Newton on the neighbourhood of the largest "
+                  "unbalanced forces alone (the rest of the pack and the box held), then chord steps again; "
+                  "at most this many times per stage before Newton on the whole pack (0: none).",
+                  Integer(0, 100));
+    add_parameter(prm, "Local correction layers", local_layers, "-",
+                  "Neighbour layers (in the neighbour list) around the largest forces that a local correction moves.",
+                  Integer(0, 100));
     add_parameter(prm, "Linear solver", linear_solver.method, "-",
                   "Newton's linear solve: supernodal Cholesky (cholmod), simplicial LDL^T (ldlt), "
                   "incomplete-Cholesky CG (pcg), or auto (ldlt below 3000 unknowns, pcg above 'Iterative solver threshold', cholmod between).",
@@ -79,8 +87,9 @@ namespace pscreep
     std::ostringstream s;
     s.precision(4);
     s << (stress_controlled ? "stress control" : "strain control") << ": " << iterations << " iterations ("
-      << relaxation_iterations << " FIRE, " << factorizations << " factorisations), max unbalanced force "
-      << max_unbalanced_force << " N";
+      << relaxation_iterations << " FIRE, " << factorizations << " factorisations";
+    if (local_factorizations > 0) s << ", " << local_factorizations << " of local corrections";
+    s << "), max unbalanced force " << max_unbalanced_force << " N";
     if (relaxation_restarts > 0) s << ", " << relaxation_restarts << " FIRE restarts after Newton";
     if (stress_controlled)
       s << ", box force residual " << box_force_residual << " N, p = " << pressure << " Pa (target "
@@ -257,26 +266,6 @@ namespace pscreep
       }
   }
 
-  namespace
-  {
-    double next_shift(double mu, double scale) { return mu == 0. ? 1e-8 * scale : 10. * mu; }
-
-    /// Factorises H + mu I from mu = `mu_start`, growing mu (0, then 1e-8 scale, tenfold) until
-    /// the factorisation is positive definite (Levenberg-Marquardt); returns the mu used.
-    double factorize_shifted(NewtonLinearSolver &solver, const Eigen::SparseMatrix<double> &H, double scale,
-                             bool new_pattern, double mu_start, unsigned int &factorizations, double hint = 0.)
-    {
-      for (double mu = mu_start; mu <= 1e3 * scale; mu = next_shift(mu, scale))
-        {
-          ++factorizations;
-          if (solver.factorize(H, mu, new_pattern)) return mu;
-          new_pattern = false;
-          if (mu == 0. && hint > 1e-8 * scale) mu = hint / 10.;  // next_shift makes it the hint
-        }
-      throw ConvergenceError("equilibrium: the shifted Hessian could not be factorised; "
-                             "the pack may have lost all contacts (check the pressures)");
-    }
-  }  // namespace
 
   void QuasiStaticEquilibrium::ensure_solver(unsigned int n_dofs)
   {
@@ -325,6 +314,20 @@ namespace pscreep
     const double box_cap = max_move * std::max(1., pack.box_side / (2. * pack.mean_radius()));
     if (std::abs(dL) > box_cap) scale = std::min(scale, box_cap / std::abs(dL));
     step *= scale;
+  }
+
+  void QuasiStaticEquilibrium::hold_free_spheres(const SpherePack &pack, Eigen::VectorXd &step) const
+  {
+    const unsigned int n = pack.size();
+    const double max_move = settings_.max_displacement * pack.min_radius();
+    const double box_cap = max_move * std::max(1., pack.box_side / (2. * pack.mean_radius()));
+    double &dL = step[3 * n];
+    if (std::abs(dL) > box_cap) dL = std::copysign(box_cap, dL);
+    for (unsigned int i = 0; i < n; ++i)
+      {
+        const Eigen::Vector3d affine = pack.position[i] * (dL / pack.box_side);
+        if ((step.segment<3>(3 * i) - affine).norm() > max_move) step.segment<3>(3 * i) = affine;
+      }
   }
 
   bool QuasiStaticEquilibrium::line_search(SpherePack &pack, const ContactMemoryMap &memory, bool stress,
@@ -400,7 +403,7 @@ namespace pscreep
   }
 
   bool QuasiStaticEquilibrium::chord(SpherePack &pack, const ContactMemoryMap &memory, EquilibriumReport &report,
-                                     double &initial, double &reached)
+                                     double &initial, double &reached, bool &corrected)
   {
     const unsigned int n = pack.size();
     Eigen::VectorXd g, step;
@@ -409,23 +412,64 @@ namespace pscreep
     if (converged(g, n, true, report)) return true;
     double residual = std::max(report.max_unbalanced_force, report.box_force_residual);
     initial = reached = residual;
-    for (unsigned int k = 0; k < settings_.chord_steps; ++k)
+    unsigned int corrections = 0;
+    for (unsigned int k = 0; settings_.chord_steps > 0;)
       {
         if (!reference_->solver->solve(-g, step)) return false;
         ++report.iterations;
-        limit_step(pack, true, step);
+        if (settings_.local_corrections > 0) hold_free_spheres(pack, step);
+        else limit_step(pack, true, step);
         for (unsigned int i = 0; i < n; ++i) pack.position[i] += step.segment<3>(3 * i);
         pack.box_side += step[3 * n];
         energy_.update(pack, memory);
         energy_.evaluate(pack, false);
         energy_.gradient(pack, true, reference_->p_c, g);
         if (converged(g, n, true, report)) return true;
-        const double next = std::max(report.max_unbalanced_force, report.box_force_residual);
+        double next = std::max(report.max_unbalanced_force, report.box_force_residual);
         reached = next;
-        if (!(next < 0.25 * residual)) return false;  // stalls: Newton takes over
+        if (next < 0.25 * residual && ++k < settings_.chord_steps)
+          {
+            residual = next;
+            continue;
+          }
+        // Stalled (or the chord steps spent): the residual sits where the contacts changed.
+        // Equilibrium there alone, then a fresh round of chord steps; Newton takes over when
+        // the rounds are spent or the residual has grown beyond the stage's first.
+        if (corrections >= settings_.local_corrections || !(next < initial)) return false;
+        ++corrections;
+        corrected = true;
+        if (report.max_unbalanced_force > settings_.force_tolerance)
+          {
+            local_correction(pack, memory, g, report);
+            next = std::max(report.max_unbalanced_force, report.box_force_residual);
+            reached = next;
+            if (report.max_unbalanced_force <= settings_.force_tolerance &&
+                report.box_force_residual <= settings_.force_tolerance)
+              return true;
+          }
         residual = next;
+        k = 0;
       }
     return false;
+  }
+
+  bool QuasiStaticEquilibrium::local_correction(SpherePack &pack, const ContactMemoryMap &memory,
+                                                Eigen::VectorXd &g, EquilibriumReport &report)
+  {
+    if (!local_)
+      {
+        LocalEquilibrium::Settings s;
+        s.layers = settings_.local_layers;
+        local_ = std::make_unique<LocalEquilibrium>(s);
+      }
+    const LocalEquilibrium::Result r = local_->solve(energy_, pack, memory, g, settings_.force_tolerance,
+                                                     settings_.max_displacement * pack.min_radius());
+    ++counters_.local_corrections;
+    report.iterations += r.iterations;
+    report.local_factorizations += r.factorizations;
+    energy_.gradient(pack, true, reference_->p_c, g);  // the evaluations are the corrected pack's
+    converged(g, pack.size(), true, report);
+    return r.converged;
   }
 
   EquilibriumReport QuasiStaticEquilibrium::solve_from_reference(SpherePack &pack, const ContactMemoryMap &memory)
@@ -440,8 +484,9 @@ namespace pscreep
     // The reference's list at the reference's positions: as a rebuild, without the search.
     energy_.adopt_list(reference_->energy, memory, pack);
     double initial = 0., reached = 0.;
-    if (chord(pack, memory, report, initial, reached))
-      ++counters_.chord_solves;
+    bool corrected = false;
+    if (chord(pack, memory, report, initial, reached, corrected))
+      ++(corrected ? counters_.local_solves : counters_.chord_solves);
     else
       {
         ++counters_.newton_fallbacks;

@@ -50,8 +50,6 @@ namespace pscreep
       const double p_c_;
     };
 
-    double next_shift(double mu, double scale) { return mu == 0. ? 1e-8 * scale : 10. * mu; }
-
     void to_trilinos(const DistributedPack &pack, const Eigen::VectorXd &v, dealii::TrilinosWrappers::MPI::Vector &t)
     {
       t.reinit(pack.owned_dofs(), pack.communicator());
