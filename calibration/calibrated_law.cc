@@ -1,8 +1,9 @@
 #include "calibrated_law.h"
 
+#include "convergence_time_fit.h"
+
 #include "../common/input_error.h"
 #include "../common/parameters.h"
-#include "../laws/effective_flat_geometry.h"
 
 #include <algorithm>
 #include <cmath>
@@ -80,7 +81,7 @@ namespace pscreep
     law.statistics["residuals"] = {{"quantity", fit.residual_quantity}, {"n_samples", fit.residuals.size()}, {"rms", fit.rms_residual},
                                            {"median_abs", fit.median_abs_residual}, {"max_abs", fit.max_abs_residual}};
     const bool fitted = fit.flat_fraction > 0.;
-    law.flat_geometry = fitted ? flat_geometry_json(EffectiveFlatGeometry(fit.flat_fraction)) : flat_geometry_json(geometry);
+    law.flat_geometry = flat_geometry_json(fitted ? *flat_fraction_geometry(geometry, fit.flat_fraction) : geometry);
     law.flat_geometry["fitted"] = fitted;
     if (fitted) law.flat_geometry["flat_fraction_error"] = fit.flat_fraction_error;
     law.provenance = provenance;

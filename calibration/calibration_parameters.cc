@@ -3,13 +3,13 @@
 #include "fem_case_runner.h"
 
 #include "../common/input_error.h"
-#include "../laws/effective_flat_geometry.h"
 #include "../common/physical_ranges.h"
 #include "../common/parameters.h"
 
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <sstream>
 
 namespace pscreep
@@ -220,12 +220,12 @@ namespace pscreep
     s.geometry = create_flat_geometry(geometry);
     if (fit_flat_fraction)
       {
-        const auto *effective = dynamic_cast<const EffectiveFlatGeometry *>(s.geometry.get());
-        if (!effective || s.fit.objective != Eq7FitSettings::Objective::convergence_time)
-          throw InputError("parameter 'Calibration/Fit flat fraction' = true needs 'Flat geometry/Model' = 'effective "
-                           "flat' and 'Calibration/Fit objective' = 'convergence time'");
+        const double phi = flat_geometry_parameter(*s.geometry, "Flat fraction");
+        if (std::isnan(phi) || s.fit.objective != Eq7FitSettings::Objective::convergence_time)
+          throw InputError("parameter 'Calibration/Fit flat fraction' = true needs a 'Flat geometry/Model' with a "
+                           "Flat fraction (effective flat) and 'Calibration/Fit objective' = 'convergence time'");
         s.fit.fit_flat_fraction = true;
-        s.fit.flat_fraction_start = effective->flat_fraction;
+        s.fit.flat_fraction_start = phi;
       }
     aggregate_check.validate();
     // Samples, their Jacobian rows and the report: about 200 bytes per sample.

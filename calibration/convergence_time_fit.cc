@@ -2,8 +2,6 @@
 
 #include "../common/input_error.h"
 
-#include "../laws/effective_flat_geometry.h"
-
 #include <cmath>
 #include <memory>
 
@@ -13,7 +11,8 @@ namespace pscreep
   {
     double logistic(double x) { return 1. / (1. + std::exp(-x)); }
 
-    // The cases' paths under the effective flat geometry, built again only when phi changes
+    // The cases' paths under their geometry with Flat fraction phi (the effective flat if theirs has
+    // none), built again only when phi changes
     // (the forward-difference Jacobian varies one unknown at a time).
     class FlatFractionPaths
     {
@@ -23,7 +22,7 @@ namespace pscreep
       {
         if (phi == phi_) return;
         phi_ = phi;
-        geometry_ = std::make_unique<EffectiveFlatGeometry>(phi);
+        geometry_ = flat_fraction_geometry(*data_.front().geometry, phi);
         paths_.clear();
         for (const ConvergenceTimes &d : data_)
           paths_.emplace_back(d.conditions, d.material, d.convergence_end, *d.contact_law, *geometry_);
@@ -33,10 +32,17 @@ namespace pscreep
     private:
       const std::vector<ConvergenceTimes> &data_;
       double phi_ = -1.;
-      std::unique_ptr<EffectiveFlatGeometry> geometry_;
+      std::shared_ptr<const FlatGeometry> geometry_;
       std::vector<ConvergencePath> paths_;
     };
   }  // namespace
+
+  std::shared_ptr<const FlatGeometry> flat_fraction_geometry(const FlatGeometry &geometry, double phi)
+  {
+    if (std::isnan(flat_geometry_parameter(geometry, "Flat fraction")))
+      return flat_geometry_from_json({{"model", "effective flat"}, {"flat_fraction", phi}}, "flat fraction fit");
+    return flat_geometry_with(geometry, "Flat fraction", phi);
+  }
 
   ConvergenceTimes convergence_times(const CalibrationCase &c, const ContactRunSeries &fem, const Material &material,
                                      unsigned int n_levels, bool logarithmic, const NormalContactLaw &contact_law,
@@ -47,7 +53,7 @@ namespace pscreep
     if (!(end > 0.) || n_levels < 2)
       throw InputError("case " + c.id() + ": the FEM's centre convergence does not grow; nothing to fit");
     ConvergenceTimes d{ConvergencePath(c.conditions, material, end, contact_law, geometry), {}, {}, c.conditions, end,
-                       material, &contact_law};
+                       material, &contact_law, &geometry};
     for (unsigned int j = 0; j < n_levels; ++j)
       {
         const double x = j / (n_levels - 1.);

@@ -25,6 +25,7 @@ namespace pscreep
     double convergence_end = 0.;    // m
     Material material;
     const NormalContactLaw *contact_law = nullptr;  // the path's contact law (outlives the data)
+    const FlatGeometry *geometry = nullptr;          // the path's flat geometry (outlives the data)
   };
 
   /// `n_levels` levels between 1 % of the FEM's final convergence and the final one, uniform in
@@ -34,9 +35,12 @@ namespace pscreep
                                      const NormalContactLaw &contact_law = default_contact_law(),
                                      const FlatGeometry &geometry = default_flat_geometry());
 
+  /// `geometry` with Flat fraction phi; the effective flat with phi if it has no Flat fraction.
+  std::shared_ptr<const FlatGeometry> flat_fraction_geometry(const FlatGeometry &geometry, double phi);
+
   /// Unknowns (ln alpha, ln beta[, ln q][, logit phi]): with settings.fit_flat_fraction the paths
-  /// are built again with the effective flat geometry at every new phi (the data's own paths
-  /// are then not used). Throws InputError for too few levels and ConvergenceError if the
+  /// are built again with the data's geometry at every new Flat fraction phi (the data's own
+  /// paths are then not used). Throws InputError for too few levels and ConvergenceError if the
   /// iteration fails.
   Eq7FitResult fit_eq7_to_convergence_times(const std::vector<ConvergenceTimes> &data,
                                             const Eq7FitSettings &settings);

@@ -1,8 +1,10 @@
 // The unloaded geometry of a dissolved contact (docs/physics.md, "Flat geometry"): the flat
 // radius a0 that the contact law (Digby) sees when the unloaded centre(-to-wall) distance is
 // h0, i.e. after a dissolved thickness Delta u = h0(0) - h0. Geometries are plugins
-// (common/plugin_registry.h) chosen by `Flat geometry/Model`: `cap` (the default, the
-// truncated spheres of common/cap_geometry.h) or another law of laws/. A geometry maps the
+// (common/plugin_registry.h) chosen by `Flat geometry/Model`: `cap` (the truncated spheres of
+// common/cap_geometry.h; the default `auto` is the cap unless the run's law file names another)
+// or another law of laws/. Each writes its name and parameters to JSON and is built from them
+// by name (flat_geometry_json, flat_geometry_from_json). A geometry maps the
 // cap's flat (the dissolved shape) and the flat the contact started with to the elastic flat
 // of the contact law and the flat of its stressed radius: no per-contact state beyond what the
 // chain and the DEM already keep. The one-contact model of the calibration, the chain and the
@@ -10,6 +12,7 @@
 #pragma once
 
 #include "contact_family.h"
+#include "plugin_json.h"
 #include "plugin_registry.h"
 
 #include <memory>
@@ -23,6 +26,11 @@ namespace pscreep
     virtual ~FlatGeometry() = default;
     /// Registered name and one line with its coefficients (written to the outputs).
     virtual std::string description() const = 0;
+    /// The name it is registered under (`Flat geometry/Model`).
+    virtual std::string name() const = 0;
+    /// Its parameters as (entry of section "Flat geometry", value): with name(), what builds it
+    /// again (flat_geometry_json, flat_geometry_from_json).
+    virtual PluginParameterValues parameters() const { return {}; }
     /// The elastic flat a0 that the contact law sees, m, of a contact whose cap (the undissolved
     /// spheres cut at its geometric centre(-to-wall) distance) has the flat a0_cap and which had
     /// the flat a0_start when its dissolution began (Delta u = 0, where a0_cap = a0_start; 0 for
@@ -69,14 +77,25 @@ namespace pscreep
 
   using FlatGeometryRegistry = PluginRegistry<FlatGeometry>;
 
-  /// Section "Flat geometry": Model (default cap) and the parameters of every registered geometry.
+  /// Section "Flat geometry": Model and the parameters of every registered geometry. The
+  /// default Model, `auto`, is the geometry of the rate law's coefficients file if it has one,
+  /// else the cap: an explicit `Model = cap` is a choice a law file may contradict.
   struct FlatGeometryParameters
   {
-    LawChoice<FlatGeometry> geometry{"cap"};
+    LawChoice<FlatGeometry> geometry{"auto", "cap", "the geometry of the rate law's coefficients file, else cap"};
     void add_parameters(dealii::ParameterHandler &prm) { geometry.add_parameters(prm, "Flat geometry"); }
-    /// Whether `Model` is the default (cap): the input asks for no particular geometry.
-    bool is_default() const { return geometry.model == "cap"; }
+    /// Whether `Model` is the default (auto): the input asks for no particular geometry.
+    bool is_default() const { return geometry.is_automatic(); }
   };
+  /// A geometry as a JSON object, {"model": name, <parameter key>: value, ...} (common/plugin_json.h).
+  nlohmann::json flat_geometry_json(const FlatGeometry &geometry);
+  /// The geometry of such an object (the cap for null); InputError naming `what`.
+  std::shared_ptr<const FlatGeometry> flat_geometry_from_json(const nlohmann::json &entry, const std::string &what);
+  /// The value of the geometry's parameter `entry` ("Flat fraction"); NaN if it has none.
+  double flat_geometry_parameter(const FlatGeometry &geometry, const std::string &entry);
+  /// The same geometry with its parameter `entry` set to `value` (through the JSON round trip).
+  std::shared_ptr<const FlatGeometry> flat_geometry_with(const FlatGeometry &geometry, const std::string &entry,
+                                                         double value);
   /// Builds the geometry that `Flat geometry/Model` names.
   std::unique_ptr<FlatGeometry> create_flat_geometry(const FlatGeometryParameters &parameters);
   /// The default geometry with its default parameters (the cap), for code without an input file.

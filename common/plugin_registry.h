@@ -69,12 +69,18 @@ namespace pscreep
   {
   public:
     explicit LawChoice(const std::string &default_model) : model(default_model) {}
+    /// A default `automatic` that is no law: it lets code tell "left at the default" from an
+    /// explicit choice of any law; create() builds `fallback` for it (doc: what it means).
+    LawChoice(const std::string &automatic, const std::string &fallback, const std::string &doc)
+      : model(automatic), automatic_(automatic), fallback_(fallback), automatic_doc_(doc) {}
+    /// Whether `Model` is the automatic default.
+    bool is_automatic() const { return !automatic_.empty() && model == automatic_; }
 
     /// Declares `Model` and every law's parameters inside `section` (entered here).
     void add_parameters(dealii::ParameterHandler &prm, const std::string &section)
     {
       section_ = section;
-      std::string names, doc;
+      std::string names = automatic_, doc = automatic_.empty() ? "" : " " + automatic_ + " (default): " + automatic_doc_ + ".";
       for (const auto &[name, e] : PluginRegistry<Base>::instance().entries())
         {
           names += (names.empty() ? "" : "|") + name;
@@ -94,8 +100,9 @@ namespace pscreep
     std::unique_ptr<Base> create() const
     {
       const auto &entries = PluginRegistry<Base>::instance().entries();
-      const auto it = entries.find(model);
-      const auto p = parameters_.find(model);
+      const std::string name = is_automatic() ? fallback_ : model;
+      const auto it = entries.find(name);
+      const auto p = parameters_.find(name);
       if (it == entries.end() || p == parameters_.end())
         throw InputError("parameter '" + section_ + "/Model' = '" + model + "': no such law");
       return it->second.create(*p->second);
@@ -104,6 +111,7 @@ namespace pscreep
     std::string model;
 
   private:
+    std::string automatic_, fallback_, automatic_doc_;
     std::string section_;
     std::map<std::string, std::unique_ptr<LawParameters>> parameters_;
   };

@@ -10,7 +10,9 @@ namespace pscreep
   class CapFlatGeometry final : public FlatGeometry
   {
   public:
+    static constexpr const char *registered_name = "cap";
     std::string description() const override { return "cap (truncated spheres)"; }
+    std::string name() const override { return registered_name; }
     double elastic_flat_radius(double a0_cap, double) const override { return a0_cap; }
     using FlatGeometry::elastic_flat_radius;
 

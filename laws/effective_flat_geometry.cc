@@ -39,6 +39,6 @@ namespace pscreep
   }
 }  // namespace pscreep
 
-PSCREEP_REGISTER_FLAT_GEOMETRY(EffectiveFlatGeometry, "effective flat",
+PSCREEP_REGISTER_FLAT_GEOMETRY(EffectiveFlatGeometry, EffectiveFlatGeometry::registered_name,
                                   "a0 = Flat fraction x the cap's a0 (the elastic flat of a rounded dissolved "
                                   "profile; 1: the cap)")

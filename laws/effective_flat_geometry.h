@@ -24,7 +24,10 @@ namespace pscreep
     /// phi in (0, 1]; throws InputError otherwise.
     explicit EffectiveFlatGeometry(double flat_fraction = default_flat_fraction);
 
+    static constexpr const char *registered_name = "effective flat";
     std::string description() const override;
+    std::string name() const override { return registered_name; }
+    PluginParameterValues parameters() const override { return {{"Flat fraction", flat_fraction}}; }
     /// a0 = phi a0_cap from a Hertz start; from a flat a0_start (prepared, elastic) phi applies
     /// to the dissolved area only: a0^2 = a0_start^2 + phi^2 (a0_cap^2 - a0_start^2).
     double elastic_flat_radius(double a0_cap, double a0_start) const override;

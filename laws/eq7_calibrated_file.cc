@@ -1,8 +1,5 @@
 #include "eq7_calibrated_file.h"
 
-#include "cap_flat_geometry.h"
-#include "effective_flat_geometry.h"
-
 #include "../common/input_error.h"
 #include "../common/parameters.h"
 
@@ -65,31 +62,6 @@ namespace pscreep
     j["provenance"] = law.provenance;
     if (!law.flat_geometry.is_null()) j["flat_geometry"] = law.flat_geometry;
     return j;
-  }
-
-  nlohmann::json flat_geometry_json(const FlatGeometry &geometry)
-  {
-    if (const auto *e = dynamic_cast<const EffectiveFlatGeometry *>(&geometry))
-      return {{"model", "effective flat"}, {"flat_fraction", e->flat_fraction}};
-    if (dynamic_cast<const CapFlatGeometry *>(&geometry)) return {{"model", "cap"}};
-    throw InputError("the calibrated law file cannot record the flat geometry '" + geometry.description() + "'");
-  }
-
-  std::shared_ptr<const FlatGeometry> flat_geometry_from_json(const nlohmann::json &entry, const std::string &what)
-  {
-    if (entry.is_null()) return std::make_shared<CapFlatGeometry>();
-    try
-      {
-        const std::string model = entry.at("model").get<std::string>();
-        if (model == "cap") return std::make_shared<CapFlatGeometry>();
-        if (model == "effective flat")
-          return std::make_shared<EffectiveFlatGeometry>(entry.at("flat_fraction").get<double>());
-        throw InputError(what + ": flat_geometry model '" + model + "' is not cap or effective flat");
-      }
-    catch (const nlohmann::json::exception &e)
-      {
-        throw InputError(what + ": unreadable flat_geometry (" + e.what() + ")");
-      }
   }
 
   CalibratedEq7Law read_calibrated_law_file(const std::string &path, const std::string &parameter)

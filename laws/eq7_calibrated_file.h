@@ -22,15 +22,12 @@ namespace pscreep
     nlohmann::json statistics = nlohmann::json::object();
     nlohmann::json provenance = nlohmann::json::object();
     /// The flat geometry of the one-contact model the law was fitted with ("flat_geometry":
-    /// {"model": "cap"} or {"model": "effective flat", "flat_fraction": phi, ...}); null in a
+    /// {"model": <registered name>, <its parameters>, "fitted": ...}); null in a
     /// file written before the geometry was recorded (fitted with the cap).
     nlohmann::json flat_geometry;
   };
 
-  /// The "flat_geometry" entry of a geometry (the cap or the effective flat).
-  nlohmann::json flat_geometry_json(const FlatGeometry &geometry);
-  /// The geometry of a "flat_geometry" entry; the cap for null. Throws InputError naming `what`.
-  std::shared_ptr<const FlatGeometry> flat_geometry_from_json(const nlohmann::json &entry, const std::string &what);
+  // The "flat_geometry" entry: flat_geometry_json and flat_geometry_from_json (common/flat_geometry.h).
 
   nlohmann::json calibrated_law_file_json(const CalibratedEq7Law &law);
   /// Throws InputError naming `parameter` if the file cannot be read or is not a calibrated law.

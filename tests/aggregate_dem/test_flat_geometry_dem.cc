@@ -209,6 +209,13 @@ TEST(FlatGeometryInTheAggregate, ARunUsesTheGeometryOfItsLawFileAndRefusesAnothe
                InputError);
   EXPECT_THROW(run_flat_geometry(*input(" set Model = effective flat\n"), shipped.flat_geometry, shipped.source),
                InputError);
+  // An explicit cap is a choice, told from the default (auto): refused under the effective-flat law,
+  // accepted under the cap law; `auto` written out is the default.
+  EXPECT_THROW(run_flat_geometry(*input(" set Model = cap\n"), effective.flat_geometry, effective.source), InputError);
+  EXPECT_EQ(run_flat_geometry(*input(" set Model = cap\n"), shipped.flat_geometry, shipped.source)->description(),
+            CapFlatGeometry().description());
+  EXPECT_EQ(run_flat_geometry(*input(" set Model = auto\n"), effective.flat_geometry, effective.source)->description(),
+            phi_measured.description());
   // Coefficients from the input: no law geometry, the input's is used.
   EXPECT_EQ(run_flat_geometry(*input(" set Model = effective flat\n set Flat fraction = 0.5\n"), nullptr, "")
               ->description(),

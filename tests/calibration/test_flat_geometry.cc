@@ -48,6 +48,44 @@ TEST(FlatGeometry, CapIsTheDefaultAndTheEffectiveFlatIsChosenByName)
   EXPECT_EQ(e->flat_fraction, 0.6);
 }
 
+TEST(FlatGeometry, EveryRegisteredGeometryRoundTripsThroughJsonByItsName)
+{
+  // Each geometry writes its registered name and parameters; the registry builds it again from them.
+  for (const auto &[name, entry] : FlatGeometryRegistry::instance().entries())
+    {
+      const auto g = plugin_from_json<FlatGeometry>({{"model", name}}, "Flat geometry", "test");
+      EXPECT_EQ(g->name(), name);
+      const auto back = flat_geometry_from_json(flat_geometry_json(*g), "test");
+      EXPECT_EQ(back->description(), g->description()) << name;
+      EXPECT_EQ(flat_geometry_json(*back), flat_geometry_json(*g)) << name;
+    }
+  // The law files' format: {"model": ..., "flat_fraction": ...}; "fitted" and *_error are metadata.
+  const EffectiveFlatGeometry e(0.69);
+  EXPECT_EQ(flat_geometry_json(e), nlohmann::json({{"model", "effective flat"}, {"flat_fraction", 0.69}}));
+  const auto read = flat_geometry_from_json(
+    {{"model", "effective flat"}, {"flat_fraction", 0.6}, {"fitted", true}, {"flat_fraction_error", 0.01}}, "test");
+  EXPECT_EQ(flat_geometry_parameter(*read, "Flat fraction"), 0.6);
+  EXPECT_EQ(flat_geometry_with(*read, "Flat fraction", 0.5)->description(), EffectiveFlatGeometry(0.5).description());
+  EXPECT_EQ(flat_geometry_from_json(nullptr, "test")->description(), cap.description());
+  // Unknown model, a parameter of another geometry, a value out of range: one-line InputErrors.
+  EXPECT_THROW(flat_geometry_from_json({{"model", "bowl"}}, "test"), InputError);
+  EXPECT_THROW(flat_geometry_from_json({{"model", "cap"}, {"flat_fraction", 0.5}}, "test"), InputError);
+  EXPECT_THROW(flat_geometry_from_json({{"model", "effective flat"}, {"flat_fraction", 1.5}}, "test"), InputError);
+  EXPECT_THROW(flat_geometry_from_json({{"flat_fraction", 0.5}}, "test"), InputError);
+}
+
+TEST(FlatGeometry, TheDefaultModelIsAutomaticAndBuildsTheCap)
+{
+  FlatGeometryParameters p;
+  dealii::ParameterHandler prm;
+  p.add_parameters(prm);
+  EXPECT_TRUE(p.is_default());
+  EXPECT_EQ(create_flat_geometry(p)->description(), cap.description());
+  prm.parse_input_from_string("subsection Flat geometry\n set Model = cap\nend\n");
+  EXPECT_FALSE(p.is_default());  // an explicit cap is a choice
+  EXPECT_EQ(create_flat_geometry(p)->description(), cap.description());
+}
+
 TEST(FlatGeometry, EffectiveFlatWithFractionOneIsTheCapExactly)
 {
   const EffectiveFlatGeometry one(1.);

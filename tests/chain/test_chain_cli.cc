@@ -129,13 +129,18 @@ TEST(ChainCli, ALawFileRunsWithItsFlatGeometryAndRefusesAnother)
   EXPECT_NE(j["flat_geometry"].get<std::string>().find("effective flat: elastic flat a0 = 0.69 x"), std::string::npos)
     << j["flat_geometry"];
   // An input geometry that contradicts the law's is one error line (exit status 2), in the chain
-  // and in the aggregate (before any pack is made); so is the cap law under the effective flat.
+  // and in the aggregate (before any pack is made); so is the cap law under the effective flat,
+  // and an explicit `Model = cap` under the effective-flat law.
   const std::string other = " --set 'Flat geometry/Model=effective flat' --set 'Flat geometry/Flat fraction=0.5'";
   const std::string cap_law = " --set 'Rate law/Coefficients file=" + example("calibrated/quartz_eq7.json") + "'";
   for (const std::string &cmd : {"chain " + example("chain_oedometric.prm") + eff + other,
                                  "aggregate " + example("creep_3d_873K_80MPa_fast.prm") + eff + other,
                                  "chain " + example("chain_oedometric.prm") + cap_law +
-                                   " --set 'Flat geometry/Model=effective flat'"})
+                                   " --set 'Flat geometry/Model=effective flat'",
+                                 // an explicit cap is told from the default (auto) and refused too
+                                 "chain " + example("chain_oedometric.prm") + eff + " --set 'Flat geometry/Model=cap'",
+                                 "aggregate " + example("creep_3d_873K_80MPa_fast.prm") + eff +
+                                   " --set 'Flat geometry/Model=cap'"})
     {
       fs::remove_all("cli_eff_refused");
       r = run_pscreep(cmd + " --output cli_eff_refused");
