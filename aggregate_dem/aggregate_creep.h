@@ -1,6 +1,6 @@
 // Pressure-solution creep of a prepared pack at constant confining pressure and temperature
 // (docs/physics.md, section 6). The state is the dissolved thickness Delta u of every remembered contact;
-// d(Delta u)/dt = RateLaw::convergence_rate(N, a) (eq. 7, the same code path as the chain)
+// d(Delta u)/dt = RateLaw::convergence_rate_at_flat(N, a, a0) (eq. 7, the same code path as the chain)
 // with (N, a) from a stress-controlled equilibrium solved at every stage of the embedded
 // Bogacki-Shampine pair (CreepIntegrator), always from the last accepted state so that a
 // stage result depends only on its inputs (bitwise restarts). h0 and a0 follow Delta u by the

@@ -1,5 +1,7 @@
 #include "aggregate_check.h"
 
+#include "../laws/eq7_calibrated_file.h"
+
 #include "../aggregate_dem/aggregate_command.h"
 #include "../common/input_error.h"
 #include "../common/physical_ranges.h"
@@ -107,7 +109,11 @@ namespace pscreep
                                      {"Creep/Report strains", exact_list_text(check.report_strains)},
                                      {"Creep/Report porosities", exact_text(check.stop_porosity)},
                                      {"Output/Write VTP", "false"}});
-          if (which == "eq7_calibrated") creep.push_back({"Rate law/Coefficients file", law});
+          if (which == "eq7_calibrated")
+            {
+              creep.push_back({"Rate law/Model", read_calibrated_law_file(law, "calibrated law file").model()});
+              creep.push_back({"Rate law/Coefficients file", law});
+            }
           std::cerr << "pscreep calibrate: aggregate check: creep with " << which << ", f_r = " << fr << "\n";
           const nlohmann::json s = run_aggregate(calibration, creep, run_dir);
           runs.push_back({{"law", which}, {"film_retardation", fr}, {"time_at_strain", s["time_at_strain"]},

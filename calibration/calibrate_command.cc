@@ -96,16 +96,19 @@ namespace pscreep
         atomic_write_text(law_file, calibrated_law_json(fit, validity, provenance(prm, s, sweep.series), s.flat_geometry()).dump(2) + "\n");
         out->write_results([&](HDF5File &h5) { write_fit_data(s, calibration, h5); });
 
-        const Eq7RateLaw calibrated = Eq7RateLaw::from_calibrated_file(law_file, "calibrated law file");
+        const std::unique_ptr<RateLaw> calibrated = read_fitted_law(law_file);
         const nlohmann::json aggregate = aggregate_check(prm, in_.aggregate_check, law_file, out->file("report"));
         const nlohmann::json report =
-          write_error_report(out->file("report"), with_fitted_geometry(s, law_file), sweep.series, calibrated, aggregate);
+          write_error_report(out->file("report"), with_fitted_geometry(s, law_file), sweep.series, *calibrated, aggregate);
 
         nlohmann::json summary;
         summary["calibrated_law_file"] = law_file;
         summary["coefficients"] = {{"alpha", fit.alpha}, {"beta", fit.beta}, {"transition_exponent", fit.transition_exponent}};
         summary["standard_errors"] = {{"alpha", fit.alpha_error}, {"beta", fit.beta_error},
                                       {"transition_exponent", fit.transition_exponent_error}};
+        for (const auto &[entry, value] : fit.coefficients) summary["coefficients"][plugin_json_key(entry)] = value;
+        for (const auto &[entry, error] : fit.coefficient_errors) summary["standard_errors"][plugin_json_key(entry)] = error;
+        summary["rate_law"] = calibrated->description();
         summary["objective"] = objective_name(s.fit);
         summary["flat_geometry"] = with_fitted_geometry(s, law_file).flat_geometry().description();
         if (fit.flat_fraction > 0.)
@@ -125,6 +128,8 @@ namespace pscreep
         out->write_summary(summary);
         std::cerr << "pscreep calibrate: alpha = " << fit.alpha << " +- " << fit.alpha_error << ", beta = " << fit.beta
                   << " +- " << fit.beta_error;
+        for (const auto &[entry, value] : fit.coefficients)
+          if (entry != "Alpha" && entry != "Beta") std::cerr << ", " << entry << " = " << value;
         if (fit.flat_fraction > 0.) std::cerr << ", flat fraction = " << fit.flat_fraction << " +- " << fit.flat_fraction_error;
         std::cerr << " (rms residual of " << fit.residual_quantity << " " << fit.rms_residual << "); law in " << law_file
                   << "\n";
@@ -153,10 +158,10 @@ namespace pscreep
         const std::string law_file = (fs::path(dir) / "calibrated_law.json").string();
         if (!fs::exists(law_file))
           throw InputError("'" + dir + "' holds no calibrated_law.json: run 'pscreep calibrate' to the end first");
-        const Eq7RateLaw calibrated = Eq7RateLaw::from_calibrated_file(law_file, "calibrated law file");
+        const std::unique_ptr<RateLaw> calibrated = read_fitted_law(law_file);
         const auto series = read_cached_cases(s.all_cases(), (fs::path(dir) / "cases").string());
         const nlohmann::json aggregate = aggregate_check(prm, in_.aggregate_check, law_file, options.output_directory);
-        write_error_report(options.output_directory, with_fitted_geometry(s, law_file), series, calibrated, aggregate);
+        write_error_report(options.output_directory, with_fitted_geometry(s, law_file), series, *calibrated, aggregate);
         return 0;
       }
 

@@ -81,11 +81,25 @@ namespace pscreep
     law.statistics["residuals"] = {{"quantity", fit.residual_quantity}, {"n_samples", fit.residuals.size()}, {"rms", fit.rms_residual},
                                            {"median_abs", fit.median_abs_residual}, {"max_abs", fit.max_abs_residual}};
     const bool fitted = fit.flat_fraction > 0.;
+    if (fit.law && fit.law->name() != Eq7RateLaw::registered_name)
+      {
+        law.rate_law = rate_law_json(*fit.law);
+        law.rate_law.erase(plugin_json_key("Rate multiplier F"));  // the run's input
+        for (const auto &[entry, error] : fit.coefficient_errors)
+          law.statistics["standard_errors"][plugin_json_key(entry)] = error;
+      }
     law.flat_geometry = flat_geometry_json(fitted ? *flat_fraction_geometry(geometry, fit.flat_fraction) : geometry);
     law.flat_geometry["fitted"] = fitted;
     if (fitted) law.flat_geometry["flat_fraction_error"] = fit.flat_fraction_error;
     law.provenance = provenance;
     return calibrated_law_file_json(law);
+  }
+
+  std::unique_ptr<RateLaw> read_fitted_law(const std::string &law_file)
+  {
+    return read_calibrated_rate_law(law_file, "calibrated law file",
+                                    read_calibrated_law_file(law_file, "calibrated law file").model(),
+                                    Eq7RateLaw::default_multiplier_F);
   }
 
   std::shared_ptr<const FlatGeometry> fitted_flat_geometry(const std::string &law_file)

@@ -34,6 +34,9 @@ namespace pscreep
                                      const nlohmann::json &provenance,
                                      const FlatGeometry &geometry = default_flat_geometry());
 
+  /// The law of a calibrated law file, of the form it records (eq7 or another Rate law/Model).
+  std::unique_ptr<RateLaw> read_fitted_law(const std::string &law_file);
+
   /// The flat geometry a calibrated law file records (its "flat_geometry" entry), or null if it
   /// records none (a file written before the entry).
   std::shared_ptr<const FlatGeometry> fitted_flat_geometry(const std::string &law_file);

@@ -181,6 +181,12 @@ namespace pscreep
                   dealii::Patterns::Selection("linear|logarithmic"));
     add_parameter(prm, "Fit transition exponent", fit_transition_exponent, "-",
                   "Also fit the shape parameter q of the resistance combination (R_d^q + R_f^q)^(1/q).");
+    std::string laws;
+    for (const auto &entry : RateLawRegistry::instance().entries()) laws += (laws.empty() ? "" : "|") + entry.first;
+    add_parameter(prm, "Rate law", rate_law, "-",
+                  "Objective convergence time: the form fitted (a Rate law/Model), from its default coefficients: "
+                  "eq7 (Alpha, Beta) or eq7 stress shape (Alpha, Beta, Hertz shape factor).",
+                  dealii::Patterns::Selection(laws));
     add_parameter(prm, "Fit flat fraction", fit_flat_fraction, "-",
                   "Objective convergence time with Flat geometry/Model = effective flat: also fit its Flat fraction "
                   "phi (from the value of that section), with alpha and beta.");
@@ -218,6 +224,13 @@ namespace pscreep
     fem.material.validate();
     s.material = fem.material;
     s.geometry = create_flat_geometry(geometry);
+    if (rate_law != Eq7RateLaw::registered_name)
+      {
+        if (s.fit.objective != Eq7FitSettings::Objective::convergence_time)
+          throw InputError("parameter 'Calibration/Rate law' = '" + rate_law +
+                           "' needs 'Calibration/Fit objective' = 'convergence time'");
+        s.fit.law = rate_law_from_json({{"model", rate_law}}, "parameter 'Calibration/Rate law'");
+      }
     if (fit_flat_fraction)
       {
         const double phi = flat_geometry_parameter(*s.geometry, "Flat fraction");

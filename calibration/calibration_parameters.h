@@ -56,6 +56,7 @@ namespace pscreep
     std::string level_spacing = "linear";
     bool fit_transition_exponent = false;
     bool fit_flat_fraction = false;
+    std::string rate_law = "eq7";  // the form fitted (a registered rate law)
     NumberList report_levels{"0.01, 0.02, 0.05"};
     contact_fem::EvolutionParameters fem;  // the contact-FEM settings of every case, Material included
     AggregateCheckParameters aggregate_check;

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <memory>
+#include <tuple>
 
 namespace pscreep
 {
@@ -70,53 +71,85 @@ namespace pscreep
                                             const Eq7FitSettings &settings)
   {
     const bool with_q = settings.fit_transition_exponent, with_phi = settings.fit_flat_fraction;
+    const std::shared_ptr<const RateLaw> start =
+      settings.law ? settings.law
+                   : std::make_shared<Eq7RateLaw>(settings.alpha_start, settings.beta_start,
+                                                  Eq7RateLaw::default_multiplier_F,
+                                                  with_q ? settings.transition_exponent_start : 1.);
+    // The unknowns: ln of each coefficient of the form (ln alpha, ln beta[, ...][, ln q]), then logit phi.
+    PluginParameterValues unknowns = start->coefficients();
+    if (with_q) unknowns.emplace_back("Transition exponent", rate_law_parameter(*start, "Transition exponent"));
     std::size_t n = 0;
     for (const ConvergenceTimes &d : data) n += d.levels.size();
-    const std::size_t p = (with_q ? 3 : 2) + (with_phi ? 1 : 0);
+    const std::size_t m = unknowns.size(), p = m + (with_phi ? 1 : 0);
+    if (m == 0) throw InputError("trajectory fit: the rate law '" + start->description() + "' has no coefficients to fit");
     if (n <= p)
       throw InputError("eq. 7 trajectory fit: " + std::to_string(n) + " convergence levels for " +
                        std::to_string(p) + " coefficients; add cases or samples per case");
+    auto law_at = [&](const std::vector<double> &x) {
+      PluginParameterValues v = unknowns;
+      for (std::size_t i = 0; i < m; ++i) v[i].second = std::exp(x[i]);
+      return rate_law_with(*start, v);
+    };
 
     LeastSquaresProblem problem;
     problem.n_residuals = n;
     FlatFractionPaths paths(data);
     problem.residuals = [&](const std::vector<double> &x, std::vector<double> &f) {
-      const Eq7RateLaw law(std::exp(x[0]), std::exp(x[1]), Eq7RateLaw::default_multiplier_F,
-                           with_q ? std::exp(x[2]) : 1.);
+      const std::unique_ptr<RateLaw> law = law_at(x);
       if (with_phi) paths.set(logistic(x.back()));
       std::size_t i = 0;
       for (std::size_t k = 0; k < data.size(); ++k)
         {
           const ConvergenceTimes &d = data[k];
-          const std::vector<double> t = (with_phi ? paths.path(k) : d.path).times_to_convergence(law, d.levels);
+          const std::vector<double> t = (with_phi ? paths.path(k) : d.path).times_to_convergence(*law, d.levels);
           for (std::size_t j = 0; j < t.size(); ++j) f[i++] = std::log(t[j] / d.fem_times[j]);
         }
     };
-    std::vector<double> x0 = eq7_fit_start(settings);
+    std::vector<double> x0;
+    for (const auto &u : unknowns) x0.push_back(std::log(u.second));
     if (with_phi)
       {
         const double phi0 = std::min(settings.flat_fraction_start, 0.999);
         x0.push_back(std::log(phi0 / (1. - phi0)));
       }
-    LeastSquaresResult solution = solve_least_squares(problem, x0, settings.max_iterations,
-                                                      "eq. 7 least squares on the convergence times");
-    if (!with_phi)
-      {
-        Eq7FitResult r = eq7_fit_result(solution);
-        r.residual_quantity = "ln time to convergence level";
-        return r;
-      }
-    // phi is the last unknown: report the eq. 7 part as without it, phi by the delta method.
-    const double phi = logistic(solution.x.back()), var = solution.covariance.back();
-    LeastSquaresResult eq7_part = solution;
-    eq7_part.x.pop_back();
-    eq7_part.covariance.clear();
-    for (std::size_t a = 0; a + 1 < p; ++a)
-      for (std::size_t b = 0; b + 1 < p; ++b) eq7_part.covariance.push_back(solution.covariance[a * p + b]);
-    Eq7FitResult r = eq7_fit_result(eq7_part);
+    const LeastSquaresResult solution = solve_least_squares(problem, x0, settings.max_iterations,
+                                                            "least squares on the convergence times");
+    return convergence_time_fit_result(solution, unknowns, law_at(solution.x), with_phi);
+  }
+
+  Eq7FitResult convergence_time_fit_result(const LeastSquaresResult &solution, const PluginParameterValues &unknowns,
+                                           std::shared_ptr<const RateLaw> law, bool with_phi)
+  {
+    // The law's part: the first m unknowns (their covariance block), each by the delta method.
+    const std::size_t m = unknowns.size(), p = solution.x.size();
+    Eq7FitResult r;
+    r.n_parameters = m;
+    r.iterations = solution.iterations;
+    r.stop_criterion = solution.stop_criterion;
+    r.residuals = solution.residuals;
     r.residual_quantity = "ln time to convergence level";
-    r.flat_fraction = phi;
-    r.flat_fraction_error = phi * (1. - phi) * std::sqrt(var);
+    r.rms_residual = solution.rms_residual;
+    r.max_abs_residual = solution.max_abs_residual;
+    r.median_abs_residual = solution.median_abs_residual;
+    for (std::size_t a = 0; a < m; ++a)
+      for (std::size_t b = 0; b < m; ++b) r.log_covariance.push_back(solution.covariance[a * p + b]);
+    for (std::size_t i = 0; i < m; ++i)
+      {
+        const double c = std::exp(solution.x[i]), e = c * std::sqrt(solution.covariance[i * p + i]);
+        r.coefficients.emplace_back(unknowns[i].first, c);
+        r.coefficient_errors.emplace_back(unknowns[i].first, e);
+        if (unknowns[i].first == "Alpha") std::tie(r.alpha, r.alpha_error) = std::make_pair(c, e);
+        if (unknowns[i].first == "Beta") std::tie(r.beta, r.beta_error) = std::make_pair(c, e);
+        if (unknowns[i].first == "Transition exponent")
+          std::tie(r.transition_exponent, r.transition_exponent_error) = std::make_pair(c, e);
+      }
+    r.law = std::move(law);
+    if (with_phi)
+      {
+        r.flat_fraction = logistic(solution.x.back());
+        r.flat_fraction_error = r.flat_fraction * (1. - r.flat_fraction) * std::sqrt(solution.covariance.back());
+      }
     return r;
   }
 }  // namespace pscreep

@@ -3,8 +3,9 @@
 // case, the FEM's time to reach each of a grid of convergence levels is compared with the time
 // the aggregate's one-contact model (the rate law along Digby and the flat geometry, the cap
 // of the family by default, calibration/convergence_path.h) takes from the same initial state at the same N.
-// Residuals r = ln t_model - ln t_FEM, GSL least squares in (ln alpha, ln beta[, ln q]) with
-// forward-difference Jacobian (the quadrature is smooth in the coefficients).
+// Residuals r = ln t_model - ln t_FEM, GSL least squares in the ln of the rate law's
+// coefficients (RateLaw::coefficients(): ln alpha, ln beta for eq. 7, and ln s_H for the stress
+// shape law; [ln q]) with forward-difference Jacobian (the quadrature is smooth in them).
 #pragma once
 
 #include "calibration_case.h"
@@ -44,4 +45,8 @@ namespace pscreep
   /// iteration fails.
   Eq7FitResult fit_eq7_to_convergence_times(const std::vector<ConvergenceTimes> &data,
                                             const Eq7FitSettings &settings);
+  /// The result of such a fit: `unknowns` (entry, start) name its first unknowns (ln of each),
+  /// `law` is the fitted law, logit phi the last unknown if `with_phi`.
+  Eq7FitResult convergence_time_fit_result(const LeastSquaresResult &solution, const PluginParameterValues &unknowns,
+                                           std::shared_ptr<const RateLaw> law, bool with_phi);
 }  // namespace pscreep

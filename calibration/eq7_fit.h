@@ -14,6 +14,7 @@
 #include "../common/material.h"
 #include "../laws/eq7_rate_law.h"
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -44,6 +45,10 @@ namespace pscreep
     // The fit starts from the default coefficients.
     double alpha_start = Eq7RateLaw::default_alpha, beta_start = Eq7RateLaw::default_beta,
            transition_exponent_start = Eq7RateLaw::default_transition_exponent;
+    /// Objective convergence time: the form fitted, its coefficients() the unknowns (from their
+    /// values here), with Transition exponent if fit_transition_exponent; null: eq. 7 from
+    /// alpha_start, beta_start (and transition_exponent_start).
+    std::shared_ptr<const RateLaw> law;
     unsigned int max_iterations = 500;
   };
 
@@ -63,6 +68,11 @@ namespace pscreep
     std::string stop_criterion;
     /// The fitted flat fraction phi of the effective flat and its standard error (0: not fitted).
     double flat_fraction = 0., flat_fraction_error = 0.;
+    /// Objective convergence time: the fitted coefficients (entry, value) and their standard
+    /// errors in the order of the unknowns, and the fitted law (alpha, beta, q above are its
+    /// Alpha, Beta and Transition exponent).
+    PluginParameterValues coefficients, coefficient_errors;
+    std::shared_ptr<const RateLaw> law;
   };
 
   /// Throws InputError for unusable data (fewer samples than parameters, rates <= 0) and

@@ -22,15 +22,18 @@ namespace pscreep
     }
 
     LawComparison compare(const CalibrationCase &c, const ContactRunSeries &fem, const ConvergencePath &path,
-                          const Material &material, const Eq7RateLaw &law, const std::vector<double> &levels,
-                          const std::vector<double> &fem_times)
+                          const Material &material, const RateLaw &law, const std::vector<double> &levels,
+                          const std::vector<double> &fem_times, const FlatGeometry &geometry)
     {
       LawComparison out;
+      // the rate law's flat at the FEM's Delta u: the one-contact model's stressed flat there
+      const ContactAtConstantForce model(c.conditions, material, default_contact_law(), geometry);
       const ContactKinetics k = material.kinetics(c.conditions.temperature, c.conditions.film_retardation);
       double worst = -1.;
       for (std::size_t j = 0; j < fem.time.size(); ++j)
         {
-          const double r = law.convergence_rate(k, fem.force, fem.contact_radius[j]);
+          const double r =
+            law.convergence_rate_at_flat(k, fem.force, fem.contact_radius[j], model.stressed_flat_radius(fem.delta_u[j]));
           out.rate.push_back(r);
           out.relative_error.push_back(r / fem.dissolution_rate[j] - 1.);
           if (std::abs(out.relative_error.back()) > worst)
@@ -54,7 +57,7 @@ namespace pscreep
 
     std::vector<CaseReport> case_reports(const std::vector<CalibrationCase> &cases,
                                          const std::vector<ContactRunSeries> &series, const Material &material,
-                                         const Eq7RateLaw &default_law, const Eq7RateLaw &calibrated_law,
+                                         const RateLaw &default_law, const RateLaw &calibrated_law,
                                          const std::vector<double> &fractions, const FlatGeometry &geometry)
     {
       std::vector<CaseReport> out;
@@ -70,8 +73,8 @@ namespace pscreep
             c.fem_time_to_convergence.push_back(l <= conv.back() ? time_to_reach(c.fem.time, conv, l) : -1.);
           c.effective_flat_radius = effective_flat_series(c.c, c.fem, material);
           const ConvergencePath path(c.c.conditions, material, conv.back(), default_contact_law(), geometry);
-          c.default_law = compare(c.c, c.fem, path, material, default_law, levels, c.fem_time_to_convergence);
-          c.calibrated_law = compare(c.c, c.fem, path, material, calibrated_law, levels, c.fem_time_to_convergence);
+          c.default_law = compare(c.c, c.fem, path, material, default_law, levels, c.fem_time_to_convergence, geometry);
+          c.calibrated_law = compare(c.c, c.fem, path, material, calibrated_law, levels, c.fem_time_to_convergence, geometry);
           out.push_back(std::move(c));
         }
       return out;
@@ -237,7 +240,7 @@ namespace pscreep
   ErrorReport make_error_report(const std::vector<CalibrationCase> &cases, const std::vector<ContactRunSeries> &series,
                                 const std::vector<CalibrationCase> &validation_cases,
                                 const std::vector<ContactRunSeries> &validation_series, const Material &material,
-                                const Eq7RateLaw &default_law, const Eq7RateLaw &calibrated_law,
+                                const RateLaw &default_law, const RateLaw &calibrated_law,
                                 const std::vector<double> &fractions, const FlatGeometry &geometry)
   {
     ErrorReport r;

@@ -51,7 +51,7 @@ namespace pscreep
   ErrorReport make_error_report(const std::vector<CalibrationCase> &cases, const std::vector<ContactRunSeries> &series,
                                 const std::vector<CalibrationCase> &validation_cases,
                                 const std::vector<ContactRunSeries> &validation_series, const Material &material,
-                                const Eq7RateLaw &default_law, const Eq7RateLaw &calibrated_law,
+                                const RateLaw &default_law, const RateLaw &calibrated_law,
                                 const std::vector<double> &convergence_fractions,
                                 const FlatGeometry &geometry = default_flat_geometry());
 

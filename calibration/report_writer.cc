@@ -14,7 +14,7 @@
 namespace pscreep
 {
   nlohmann::json write_error_report(const std::string &directory, const CalibrationSettings &settings,
-                                    const std::vector<ContactRunSeries> &series, const Eq7RateLaw &calibrated_law,
+                                    const std::vector<ContactRunSeries> &series, const RateLaw &calibrated_law,
                                     const nlohmann::json &aggregate_check)
   {
     const Eq7RateLaw default_law;

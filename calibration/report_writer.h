@@ -18,6 +18,6 @@ namespace pscreep
   /// the table of run_aggregate_check, or null. Returns the report's summary (also written to
   /// directory/summary.json).
   nlohmann::json write_error_report(const std::string &directory, const CalibrationSettings &settings,
-                                    const std::vector<ContactRunSeries> &series, const Eq7RateLaw &calibrated_law,
+                                    const std::vector<ContactRunSeries> &series, const RateLaw &calibrated_law,
                                     const nlohmann::json &aggregate_check = nullptr);
 }  // namespace pscreep

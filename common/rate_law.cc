@@ -67,6 +67,31 @@ namespace pscreep
     prm.leave_subsection();
   }
 
+  nlohmann::json rate_law_json(const RateLaw &law)
+  {
+    if (law.name().empty()) throw InputError("rate law '" + law.description() + "' is not a registered law");
+    return plugin_json(law.name(), law.parameters());
+  }
+
+  std::unique_ptr<RateLaw> rate_law_from_json(const nlohmann::json &entry, const std::string &what)
+  {
+    return plugin_from_json<RateLaw>(entry, "Rate law", what);
+  }
+
+  double rate_law_parameter(const RateLaw &law, const std::string &entry)
+  {
+    for (const auto &[name, value] : law.parameters())
+      if (name == entry) return value;
+    throw InputError("rate law '" + law.description() + "' has no parameter '" + entry + "'");
+  }
+
+  std::unique_ptr<RateLaw> rate_law_with(const RateLaw &law, const PluginParameterValues &values)
+  {
+    nlohmann::json j = rate_law_json(law);
+    for (const auto &[entry, value] : values) j[plugin_json_key(entry)] = value;
+    return rate_law_from_json(j, "rate law '" + law.name() + "'");
+  }
+
   std::unique_ptr<RateLaw> create_rate_law(const RateLawParameters &parameters)
   {
     std::unique_ptr<RateLaw> law = parameters.law.create();

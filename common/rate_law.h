@@ -41,8 +41,24 @@ namespace pscreep
     /// stressed radius a (m), with the kinetics of its temperature and film.
     virtual double convergence_rate(const ContactKinetics &kinetics, double force,
                                     double radius) const = 0;
+    /// The same for a contact whose stressed radius a is Digby's with the flat a0 = `flat_radius`
+    /// (m; the flat geometry's stressed flat, common/flat_geometry.h). The DEM, the chain and the
+    /// calibration call this one; a law that does not depend on a0 (eq. 7) keeps the default.
+    virtual double convergence_rate_at_flat(const ContactKinetics &kinetics, double force, double radius,
+                                            double flat_radius) const
+    {
+      (void)flat_radius;
+      return convergence_rate(kinetics, force, radius);
+    }
     /// One line describing the law and its coefficients (written to the outputs).
     virtual std::string description() const = 0;
+    /// The name it is registered under (`Rate law/Model`); empty: not a registered law.
+    virtual std::string name() const { return ""; }
+    /// Its numeric parameters as (entry of section "Rate law", value): with name(), what builds
+    /// it again (rate_law_json, rate_law_from_json).
+    virtual PluginParameterValues parameters() const { return {}; }
+    /// The subset of parameters() a calibration fits (each > 0, fitted in ln).
+    virtual PluginParameterValues coefficients() const { return {}; }
 
     /// Where the law holds (set by a law read from a calibrated file; unknown otherwise).
     ValidityRanges validity;
@@ -73,6 +89,13 @@ namespace pscreep
   };
   /// Builds the law that `Rate law/Model` names.
   std::unique_ptr<RateLaw> create_rate_law(const RateLawParameters &parameters);
+  /// A law as {"model": name, <parameter key>: value, ...} (common/plugin_json.h), and back.
+  nlohmann::json rate_law_json(const RateLaw &law);
+  std::unique_ptr<RateLaw> rate_law_from_json(const nlohmann::json &entry, const std::string &what);
+  /// The value of the law's parameter `entry`; InputError if it has none.
+  double rate_law_parameter(const RateLaw &law, const std::string &entry);
+  /// The same law with the parameters `values` (entry, value) changed, through that round trip.
+  std::unique_ptr<RateLaw> rate_law_with(const RateLaw &law, const PluginParameterValues &values);
 }  // namespace pscreep
 
 #define PSCREEP_REGISTER_RATE_LAW(Class, name, description) \

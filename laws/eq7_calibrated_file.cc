@@ -61,7 +61,41 @@ namespace pscreep
                   {"alpha", "1"}, {"beta", "1"}, {"film_retardation", "1"}};
     j["provenance"] = law.provenance;
     if (!law.flat_geometry.is_null()) j["flat_geometry"] = law.flat_geometry;
+    if (!law.rate_law.is_null())
+      {
+        j["rate_law"] = law.rate_law;
+        for (auto it = law.rate_law.begin(); it != law.rate_law.end(); ++it)
+          if (it.key() != "model" && !j["coefficients"].contains(it.key())) j["coefficients"][it.key()] = it.value();
+      }
     return j;
+  }
+
+  std::string CalibratedEq7Law::model() const
+  {
+    return rate_law.is_null() ? Eq7RateLaw::registered_name : rate_law.at("model").get<std::string>();
+  }
+
+  std::unique_ptr<RateLaw> read_calibrated_rate_law(const std::string &path, const std::string &parameter,
+                                                    const std::string &model, double multiplier_F)
+  {
+    const CalibratedEq7Law c = read_calibrated_law_file(path, parameter);
+    const std::string what = "parameter '" + parameter + "' = '" + path + "'";
+    if (c.model() != model)
+      throw InputError(what + ": the file holds a law of the form '" + c.model() + "'; set 'Rate law/Model' = '" +
+                       c.model() + "' (the run's is '" + model + "')");
+    std::unique_ptr<RateLaw> law;
+    if (c.rate_law.is_null())
+      law = std::make_unique<Eq7RateLaw>(c.alpha, c.beta, multiplier_F, c.transition_exponent);
+    else
+      {
+        nlohmann::json form = c.rate_law;
+        form[plugin_json_key("Rate multiplier F")] = multiplier_F;
+        law = rate_law_from_json(form, what + ": rate_law");
+      }
+    law->source = "calibrated, from " + path;
+    law->validity = c.validity;
+    law->flat_geometry = flat_geometry_from_json(c.flat_geometry, what);
+    return law;
   }
 
   CalibratedEq7Law read_calibrated_law_file(const std::string &path, const std::string &parameter)
@@ -83,6 +117,12 @@ namespace pscreep
           }
         law.provenance = j.value("provenance", nlohmann::json::object());
         if (j.contains("flat_geometry")) law.flat_geometry = j["flat_geometry"];
+        if (j.contains("rate_law"))
+          {
+            law.rate_law = j["rate_law"];
+            if (!law.rate_law.is_object() || !law.rate_law.contains("model") || !law.rate_law["model"].is_string())
+              throw InputError("parameter '" + parameter + "' = '" + path + "': rate_law has no \"model\" name");
+          }
       }
     catch (const nlohmann::json::exception &e)
       {

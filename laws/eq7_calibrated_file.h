@@ -25,6 +25,12 @@ namespace pscreep
     /// {"model": <registered name>, <its parameters>, "fitted": ...}); null in a
     /// file written before the geometry was recorded (fitted with the cap).
     nlohmann::json flat_geometry;
+    /// The law's form when it is not plain eq. 7 ("rate_law": {"model": <registered name>, <its
+    /// parameters>}, common/plugin_json.h; "coefficients" then holds its fitted coefficients
+    /// too); null for eq. 7 (every file written before the entry).
+    nlohmann::json rate_law;
+    /// "eq7" or the model of rate_law.
+    std::string model() const;
   };
 
   // The "flat_geometry" entry: flat_geometry_json and flat_geometry_from_json (common/flat_geometry.h).
@@ -32,4 +38,9 @@ namespace pscreep
   nlohmann::json calibrated_law_file_json(const CalibratedEq7Law &law);
   /// Throws InputError naming `parameter` if the file cannot be read or is not a calibrated law.
   CalibratedEq7Law read_calibrated_law_file(const std::string &path, const std::string &parameter);
+  /// The law of a calibrated law file, which must be of the form `model` (else InputError: the
+  /// run names another Model), with the input's rate multiplier F, its validity ranges, its flat
+  /// geometry and source "calibrated, from <path>".
+  std::unique_ptr<RateLaw> read_calibrated_rate_law(const std::string &path, const std::string &parameter,
+                                                    const std::string &model, double multiplier_F);
 }  // namespace pscreep

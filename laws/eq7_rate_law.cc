@@ -68,12 +68,14 @@ namespace pscreep
   Eq7RateLaw Eq7RateLaw::from_calibrated_file(const std::string &path, const std::string &parameter,
                                               double multiplier_F)
   {
-    const CalibratedEq7Law c = read_calibrated_law_file(path, parameter);
-    Eq7RateLaw law(c.alpha, c.beta, multiplier_F, c.transition_exponent);
-    law.source = "calibrated, from " + path;
-    law.validity = c.validity;
-    law.flat_geometry = flat_geometry_from_json(c.flat_geometry, "parameter '" + parameter + "' = '" + path + "'");
-    return law;
+    const auto law = read_calibrated_rate_law(path, parameter, registered_name, multiplier_F);
+    return static_cast<const Eq7RateLaw &>(*law);
+  }
+
+  PluginParameterValues Eq7RateLaw::parameters() const
+  {
+    return {{"Alpha", alpha}, {"Beta", beta}, {"Rate multiplier F", multiplier_F},
+            {"Transition exponent", transition_exponent}};
   }
 
   void Eq7RateLaw::Parameters::add_parameters(dealii::ParameterHandler &prm)
@@ -103,6 +105,6 @@ namespace pscreep
   }
 }  // namespace pscreep
 
-PSCREEP_REGISTER_RATE_LAW(Eq7RateLaw, "eq7",
+PSCREEP_REGISTER_RATE_LAW(Eq7RateLaw, Eq7RateLaw::registered_name,
                           "eq. 7, dissolution and film-diffusion resistances in series (Alpha, Beta, "
                           "Rate multiplier F, Transition exponent, Coefficients file)")

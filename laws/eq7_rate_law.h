@@ -21,9 +21,15 @@ namespace pscreep
     Eq7RateLaw(double alpha = default_alpha, double beta = default_beta,
                double multiplier_F = default_multiplier_F,
                double transition_exponent = default_transition_exponent);
+    static constexpr const char *registered_name = "eq7";
     double convergence_rate(const ContactKinetics &kinetics, double force,
                             double radius) const override;
     std::string description() const override;
+    std::string name() const override { return registered_name; }
+    /// Alpha, Beta, Rate multiplier F, Transition exponent.
+    PluginParameterValues parameters() const override;
+    /// Alpha, Beta (a calibration may add Transition exponent).
+    PluginParameterValues coefficients() const override { return {{"Alpha", alpha}, {"Beta", beta}}; }
 
     /// Dissolution-controlled limit F K_s X / alpha (Z -> infinity), m/s.
     double dissolution_controlled_rate(const ContactKinetics &k, double force, double radius) const;

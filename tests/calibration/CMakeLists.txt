@@ -6,3 +6,4 @@ pscreep_add_test(NAME test_calibrate_cli SOURCES test_calibrate_cli.cc LIBS pscr
 add_dependencies(test_calibrate_cli pscreep)
 pscreep_add_test(NAME test_convergence_time_fit SOURCES test_convergence_time_fit.cc LIBS pscreep_calibration LABELS unit validation)
 pscreep_add_test(NAME test_flat_geometry SOURCES test_flat_geometry.cc LIBS pscreep_calibration LABELS unit validation)
+pscreep_add_test(NAME test_stress_shape_law SOURCES test_stress_shape_law.cc LIBS pscreep_calibration LABELS unit validation)

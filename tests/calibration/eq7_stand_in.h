@@ -12,7 +12,7 @@ namespace pscreep_test
   /// The series of case `c` under `law` up to Delta u = delta_u_end_fraction R (relative
   /// tolerance `tolerance` of the integration).
   inline pscreep::ContactRunSeries eq7_stand_in(const pscreep::CalibrationCase &c, const pscreep::Material &material,
-                                                const pscreep::Eq7RateLaw &law, double delta_u_end_fraction,
+                                                const pscreep::RateLaw &law, double delta_u_end_fraction,
                                                 double tolerance,
                                                 const pscreep::FlatGeometry &geometry = pscreep::default_flat_geometry())
   {

@@ -150,3 +150,27 @@ TEST(ChainCli, ALawFileRunsWithItsFlatGeometryAndRefusesAnother)
       EXPECT_FALSE(fs::exists("cli_eff_refused")) << cmd;
     }
 }
+
+TEST(ChainCli, AStressShapeLawFileRunsOnlyUnderItsModel)
+{
+  // The shipped effective-flat law with a shape factor: a law file of the form eq7 stress shape.
+  nlohmann::json law = nlohmann::json::parse(std::ifstream(example("calibrated/quartz_eq7_effective_flat.json")));
+  law["rate_law"] = {{"model", "eq7 stress shape"}, {"alpha", 1.1}, {"beta", 0.05}, {"transition_exponent", 1.},
+                     {"hertz_shape_factor", 1.5}, {"shape_exponent", 2.}};
+  std::ofstream("cli_shape_law.json") << law.dump(2);
+  const std::string file = " --set 'Rate law/Coefficients file=cli_shape_law.json'";
+  fs::remove_all("cli_shape");
+  Result r = run_pscreep("chain " + example("chain_oedometric.prm") + file +
+                         " --set 'Rate law/Model=eq7 stress shape' --output cli_shape");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(std::ifstream("cli_shape/summary.json"));
+  EXPECT_NE(j["rate_law"].get<std::string>().find("s_H = 1.5"), std::string::npos) << j["rate_law"];
+  EXPECT_NE(j["flat_geometry"].get<std::string>().find("effective flat"), std::string::npos) << j["flat_geometry"];
+  // eq7 (the default Model) must not read it as plain eq. 7: one error line, exit status 2
+  fs::remove_all("cli_shape_refused");
+  r = run_pscreep("chain " + example("chain_oedometric.prm") + file + " --output cli_shape_refused");
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_NE(r.err.find("holds a law of the form 'eq7 stress shape'"), std::string::npos) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_FALSE(fs::exists("cli_shape_refused"));
+}
