@@ -1,8 +1,5 @@
 #include "eq7_calibrated_file.h"
 
-#include "cap_flat_geometry.h"
-#include "effective_flat_geometry.h"
-
 #include "../common/input_error.h"
 #include "../common/parameters.h"
 
@@ -64,32 +61,41 @@ namespace pscreep
                   {"alpha", "1"}, {"beta", "1"}, {"film_retardation", "1"}};
     j["provenance"] = law.provenance;
     if (!law.flat_geometry.is_null()) j["flat_geometry"] = law.flat_geometry;
+    if (!law.rate_law.is_null())
+      {
+        j["rate_law"] = law.rate_law;
+        for (auto it = law.rate_law.begin(); it != law.rate_law.end(); ++it)
+          if (it.key() != "model" && !j["coefficients"].contains(it.key())) j["coefficients"][it.key()] = it.value();
+      }
     return j;
   }
 
-  nlohmann::json flat_geometry_json(const FlatGeometry &geometry)
+  std::string CalibratedEq7Law::model() const
   {
-    if (const auto *e = dynamic_cast<const EffectiveFlatGeometry *>(&geometry))
-      return {{"model", "effective flat"}, {"flat_fraction", e->flat_fraction}};
-    if (dynamic_cast<const CapFlatGeometry *>(&geometry)) return {{"model", "cap"}};
-    throw InputError("the calibrated law file cannot record the flat geometry '" + geometry.description() + "'");
+    return rate_law.is_null() ? Eq7RateLaw::registered_name : rate_law.at("model").get<std::string>();
   }
 
-  std::shared_ptr<const FlatGeometry> flat_geometry_from_json(const nlohmann::json &entry, const std::string &what)
+  std::unique_ptr<RateLaw> read_calibrated_rate_law(const std::string &path, const std::string &parameter,
+                                                    const std::string &model, double multiplier_F)
   {
-    if (entry.is_null()) return std::make_shared<CapFlatGeometry>();
-    try
+    const CalibratedEq7Law c = read_calibrated_law_file(path, parameter);
+    const std::string what = "parameter '" + parameter + "' = '" + path + "'";
+    if (c.model() != model)
+      throw InputError(what + ": the file holds a law of the form '" + c.model() + "'; set 'Rate law/Model' = '" +
+                       c.model() + "' (the run's is '" + model + "')");
+    std::unique_ptr<RateLaw> law;
+    if (c.rate_law.is_null())
+      law = std::make_unique<Eq7RateLaw>(c.alpha, c.beta, multiplier_F, c.transition_exponent);
+    else
       {
-        const std::string model = entry.at("model").get<std::string>();
-        if (model == "cap") return std::make_shared<CapFlatGeometry>();
-        if (model == "effective flat")
-          return std::make_shared<EffectiveFlatGeometry>(entry.at("flat_fraction").get<double>());
-        throw InputError(what + ": flat_geometry model '" + model + "' is not cap or effective flat");
+        nlohmann::json form = c.rate_law;
+        form[plugin_json_key("Rate multiplier F")] = multiplier_F;
+        law = rate_law_from_json(form, what + ": rate_law");
       }
-    catch (const nlohmann::json::exception &e)
-      {
-        throw InputError(what + ": unreadable flat_geometry (" + e.what() + ")");
-      }
+    law->source = "calibrated, from " + path;
+    law->validity = c.validity;
+    law->flat_geometry = flat_geometry_from_json(c.flat_geometry, what);
+    return law;
   }
 
   CalibratedEq7Law read_calibrated_law_file(const std::string &path, const std::string &parameter)
@@ -111,6 +117,12 @@ namespace pscreep
           }
         law.provenance = j.value("provenance", nlohmann::json::object());
         if (j.contains("flat_geometry")) law.flat_geometry = j["flat_geometry"];
+        if (j.contains("rate_law"))
+          {
+            law.rate_law = j["rate_law"];
+            if (!law.rate_law.is_object() || !law.rate_law.contains("model") || !law.rate_law["model"].is_string())
+              throw InputError("parameter '" + parameter + "' = '" + path + "': rate_law has no \"model\" name");
+          }
       }
     catch (const nlohmann::json::exception &e)
       {

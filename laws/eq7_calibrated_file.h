@@ -22,17 +22,25 @@ namespace pscreep
     nlohmann::json statistics = nlohmann::json::object();
     nlohmann::json provenance = nlohmann::json::object();
     /// The flat geometry of the one-contact model the law was fitted with ("flat_geometry":
-    /// {"model": "cap"} or {"model": "effective flat", "flat_fraction": phi, ...}); null in a
+    /// {"model": <registered name>, <its parameters>, "fitted": ...}); null in a
     /// file written before the geometry was recorded (fitted with the cap).
     nlohmann::json flat_geometry;
+    /// The law's form when it is not plain eq. 7 ("rate_law": {"model": <registered name>, <its
+    /// parameters>}, common/plugin_json.h; "coefficients" then holds its fitted coefficients
+    /// too); null for eq. 7 (every file written before the entry).
+    nlohmann::json rate_law;
+    /// "eq7" or the model of rate_law.
+    std::string model() const;
   };
 
-  /// The "flat_geometry" entry of a geometry (the cap or the effective flat).
-  nlohmann::json flat_geometry_json(const FlatGeometry &geometry);
-  /// The geometry of a "flat_geometry" entry; the cap for null. Throws InputError naming `what`.
-  std::shared_ptr<const FlatGeometry> flat_geometry_from_json(const nlohmann::json &entry, const std::string &what);
+  // The "flat_geometry" entry: flat_geometry_json and flat_geometry_from_json (common/flat_geometry.h).
 
   nlohmann::json calibrated_law_file_json(const CalibratedEq7Law &law);
   /// Throws InputError naming `parameter` if the file cannot be read or is not a calibrated law.
   CalibratedEq7Law read_calibrated_law_file(const std::string &path, const std::string &parameter);
+  /// The law of a calibrated law file, which must be of the form `model` (else InputError: the
+  /// run names another Model), with the input's rate multiplier F, its validity ranges, its flat
+  /// geometry and source "calibrated, from <path>".
+  std::unique_ptr<RateLaw> read_calibrated_rate_law(const std::string &path, const std::string &parameter,
+                                                    const std::string &model, double multiplier_F);
 }  // namespace pscreep
