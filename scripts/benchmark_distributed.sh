@@ -32,7 +32,7 @@ if [ ! -f "$pack" ]; then
     --set "Output/Write VTP=false" --output "$work/pack4000" > "$work/pack4000.log" 2>&1
 fi
 echo "benchmark_distributed: binary $binary, pack $pack, tiling $k^3, repeat $repeat, work $work"
-echo "machine: $(nproc) cores, load $(cut -d' ' -f1-3 /proc/loadavg)"
+echo "machine: $(nproc --all) cores, load $(cut -d' ' -f1-3 /proc/loadavg)"
 args=(aggregate examples/pack_240.prm --set "Pack/Prepared pack file=$pack" --set "Pack/Mirror copies per axis=$k"
       --set "Compaction/Initial strain=1e-4" --set "Compaction/Pressures=$pressure" --set "Output/Write VTP=false"
       --set "Equilibrium/Threads=1")

@@ -10,6 +10,7 @@ packages=(
   libsuitesparse-dev libtbb-dev   # CHOLMOD and threads of the DEM (also pulled in by deal.II)
   libgsl-dev                # nonlinear least squares of the calibration, Bessel functions
   libhdf5-openmpi-dev       # results.h5, checkpoints (the HDF5 deal.II is built with)
+  openmpi-bin               # mpirun: the mpi tests, and calibrate, study and aggregate over ranks
   libgtest-dev googletest   # unit tests
   libbenchmark-dev          # benchmark target
   nlohmann-json3-dev        # summary.json
