@@ -152,7 +152,7 @@ namespace pscreep
                                                                     double force_target, unsigned int max_iterations)
   {
     energy_.rebuild(pack, memory);
-    const FireReport fire = fire_relax(energy_, pack, memory, false, 0., force_target, max_iterations, fire_settings());
+    const FireReport fire = fire_relax(energy_, pack, memory, false, 0., force_target, max_iterations, settings_.fire());
     EquilibriumReport report;
     report.relaxation_iterations = fire.iterations;
     report.max_unbalanced_force = fire.max_unbalanced_force;
@@ -195,10 +195,10 @@ namespace pscreep
     return std::max(settings_.force_tolerance, settings_.handover * p * r * r);
   }
 
-  FireSettings QuasiStaticEquilibrium::fire_settings() const
+  FireSettings EquilibriumSettings::fire() const
   {
     FireSettings s;
-    s.dt_max = settings_.relaxation_time_step;
+    s.dt_max = relaxation_time_step;
     s.dt_start = std::min(s.dt_start, s.dt_max);
     return s;
   }
@@ -213,7 +213,7 @@ namespace pscreep
       {
         energy_.evaluate(pack, false);
         const FireReport fire = fire_relax(energy_, pack, memory, stress, p_c, target,
-                                           settings_.max_relaxation_iterations, fire_settings());
+                                           settings_.max_relaxation_iterations, settings_.fire());
         report.relaxation_iterations += fire.iterations;
         if (target <= settings_.force_tolerance || fire.iterations >= settings_.max_relaxation_iterations)
           {

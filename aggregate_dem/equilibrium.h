@@ -47,6 +47,8 @@ namespace pscreep
 
     void add_parameters(dealii::ParameterHandler &prm);
     void validate() const;
+    /// FIRE's settings: the largest time step from `relaxation_time_step`, the rest defaults.
+    FireSettings fire() const;
   };
 
   /// What every equilibrium solve reports.
@@ -162,7 +164,6 @@ namespace pscreep
                      const Eigen::VectorXd &g, const Eigen::VectorXd &step, double energy);
     void finish(const SpherePack &pack, bool stress, double p_c, EquilibriumReport &report);
     double handover_force(const SpherePack &pack, bool stress, double p_c) const;
-    FireSettings fire_settings() const;
     void ensure_solver(unsigned int n_dofs);
   };
 }  // namespace pscreep

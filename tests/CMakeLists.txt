@@ -11,11 +11,24 @@ include(GoogleTest)
 # pscreep_add_test(NAME <name> SOURCES <files...> LIBS <libs...> LABELS <labels...> [TIMEOUT s]
 #                  [OWN_MAIN] [MPI_RANKS n])   OWN_MAIN: the test defines main() (e.g. to initialise MPI);
 #                  MPI_RANKS: run it under mpirun with n ranks; [ARGS ...]: its arguments
-# pscreep_add_test_run(NAME <name> EXECUTABLE <test> LABELS <labels...> [TIMEOUT s] ARGS <args...>)
+# pscreep_add_test_run(NAME <name> EXECUTABLE <test> LABELS <labels...> [TIMEOUT s] [MPI_RANKS n] ARGS <args...>)
 #                  a second ctest entry of an existing test executable, with arguments
+# The ctest entry NAME of EXECUTABLE (a target) with ARGS, under mpirun with MPI_RANKS ranks if set.
+function(pscreep_register_test NAME EXECUTABLE MPI_RANKS)
+  if(MPI_RANKS)
+    find_program(PSCREEP_MPIRUN NAMES mpirun mpiexec REQUIRED)
+    add_test(NAME ${NAME} COMMAND ${PSCREEP_MPIRUN} --oversubscribe -np ${MPI_RANKS} $<TARGET_FILE:${EXECUTABLE}> ${ARGN})
+    # Open MPI refuses root without these (CI containers run as root); one thread per rank.
+    set_tests_properties(${NAME} PROPERTIES PROCESSORS ${MPI_RANKS}
+      ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMP_NUM_THREADS=1")
+  else()
+    add_test(NAME ${NAME} COMMAND ${EXECUTABLE} ${ARGN})
+  endif()
+endfunction()
+
 function(pscreep_add_test_run)
-  cmake_parse_arguments(T "" "NAME;EXECUTABLE;TIMEOUT" "LABELS;ARGS" ${ARGN})
-  add_test(NAME ${T_NAME} COMMAND ${T_EXECUTABLE} ${T_ARGS})
+  cmake_parse_arguments(T "" "NAME;EXECUTABLE;TIMEOUT;MPI_RANKS" "LABELS;ARGS" ${ARGN})
+  pscreep_register_test(${T_NAME} ${T_EXECUTABLE} "${T_MPI_RANKS}" ${T_ARGS})
   set_tests_properties(${T_NAME} PROPERTIES LABELS "${T_LABELS}" TIMEOUT ${T_TIMEOUT}
                        WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 endfunction()
@@ -33,15 +46,7 @@ function(pscreep_add_test)
   if(NOT T_TIMEOUT)
     set(T_TIMEOUT 600)
   endif()
-  if(T_MPI_RANKS)
-    find_program(PSCREEP_MPIRUN NAMES mpirun mpiexec REQUIRED)
-    add_test(NAME ${T_NAME} COMMAND ${PSCREEP_MPIRUN} --oversubscribe -np ${T_MPI_RANKS} $<TARGET_FILE:${T_NAME}> ${T_ARGS})
-    # Open MPI refuses root without these (CI containers run as root); one thread per rank.
-    set_tests_properties(${T_NAME} PROPERTIES PROCESSORS ${T_MPI_RANKS}
-      ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMP_NUM_THREADS=1")
-  else()
-    add_test(NAME ${T_NAME} COMMAND ${T_NAME} ${T_ARGS})
-  endif()
+  pscreep_register_test(${T_NAME} ${T_NAME} "${T_MPI_RANKS}" ${T_ARGS})
   set_tests_properties(${T_NAME} PROPERTIES LABELS "${T_LABELS}" TIMEOUT ${T_TIMEOUT}
                        WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 endfunction()

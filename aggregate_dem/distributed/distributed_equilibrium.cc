@@ -102,7 +102,6 @@ namespace pscreep
     counters_.newton_iterations += report.iterations;
     counters_.relaxation_iterations += report.relaxation_iterations;
     counters_.preconditioners += report.factorizations;
-    counters_.ghost_selections += energy.pattern_version();
     energy.update();
     energy.evaluate(false);
     report.pressure = energy.wall_pressure();
@@ -119,20 +118,12 @@ namespace pscreep
     return std::max(settings_.force_tolerance, settings_.handover * p * r * r);
   }
 
-  FireSettings distributed_fire_settings(const EquilibriumSettings &settings)
-  {
-    FireSettings s;
-    s.dt_max = settings.relaxation_time_step;
-    s.dt_start = std::min(s.dt_start, s.dt_max);
-    return s;
-  }
-
   void DistributedEquilibrium::relax_then_newton(DistributedEnergy &energy, bool stress, double p_c,
                                                  EquilibriumReport &report)
   {
     // As QuasiStaticEquilibrium::relax_then_newton: FIRE to the handover force, a few Newton
     // iterations, and FIRE to a tenth of the force whenever Newton has not converged by then.
-    const FireSettings fire_settings = distributed_fire_settings(settings_);
+    const FireSettings fire_settings = settings_.fire();
     for (double target = handover_force(energy, stress, p_c);; target = std::max(settings_.force_tolerance, 0.1 * target))
       {
         DistributedFireSystem system(energy, law_, stress, p_c);

@@ -33,7 +33,6 @@ namespace pscreep
       unsigned long newton_iterations = 0, relaxation_iterations = 0;
       unsigned long preconditioners = 0;  // multigrid set-ups (one per Newton iteration and shift)
       unsigned long krylov_iterations = 0;  // CG iterations, all solves
-      unsigned long ghost_selections = 0;
     };
     const Counters &counters() const { return counters_; }
 

@@ -33,7 +33,5 @@ pscreep_add_test(NAME aggregate_flat_geometry SOURCES test_flat_geometry_dem.cc 
 # case (about 130 s on the loaded 2-core machine) under heavy.
 pscreep_add_test(NAME aggregate_distributed_equilibrium SOURCES test_distributed_equilibrium.cc LIBS pscreep_dem
                  LABELS mpi TIMEOUT 300 OWN_MAIN MPI_RANKS 2 ARGS "--gtest_filter=-*TwoThousand*")
-add_test(NAME aggregate_distributed_equilibrium_2000
-         COMMAND ${PSCREEP_MPIRUN} --oversubscribe -np 2 $<TARGET_FILE:aggregate_distributed_equilibrium> "--gtest_filter=*TwoThousand*")
-set_tests_properties(aggregate_distributed_equilibrium_2000 PROPERTIES LABELS "mpi;heavy" TIMEOUT 1200 PROCESSORS 2
-  ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMP_NUM_THREADS=1")
+pscreep_add_test_run(NAME aggregate_distributed_equilibrium_2000 EXECUTABLE aggregate_distributed_equilibrium
+                     LABELS mpi heavy TIMEOUT 1200 MPI_RANKS 2 ARGS "--gtest_filter=*TwoThousand*")
