@@ -293,27 +293,25 @@ namespace pscreep
                               : std::vector<std::string>();
 
         const unsigned int ranks = over_the_ranks_ ? mpi_ranks() : 1;
-        if (ranks > 1 && (in_.task != "prepare" || in_.pack_file.empty()))
+        if (ranks > 1 && in_.pack_file.empty() && checkpoint.empty())
           throw InputError("under mpirun with " + std::to_string(ranks) +
-                           " ranks, 'pscreep aggregate' runs the dry compaction of a prepared pack "
-                           "('Task = prepare' with 'Pack/Prepared pack file' set); preparation and creep "
-                           "run on one rank (without mpirun, or mpirun -np 1)");
+                           " ranks, 'pscreep aggregate' runs the dry compaction or the creep of a prepared "
+                           "pack ('Pack/Prepared pack file' set, or --resume); the preparation of a new pack "
+                           "runs on one rank (without mpirun, or mpirun -np 1)");
         if (options.check_only) return 0;
-        if (ranks > 1)
+        // Under several ranks every rank runs the same algorithm on the same whole pack and only
+        // the equilibria are spread (docs/distributed.md); rank 0 alone writes.
+        const bool writer = ranks == 1 || dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0;
+        std::optional<RunDirectory> out;
+        if (writer)
           {
-            const bool writer = dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0;
-            std::optional<RunDirectory> out;
-            if (writer)
-              {
-                out.emplace(options.output_directory, name());
-                out->write_parameters(prm);
-              }
-            return compact_distributed(law, pack, memory, writer ? &*out : nullptr);
+            out.emplace(options.output_directory, name());
+            if (checkpoint.empty()) out->write_parameters(prm);
           }
-        RunDirectory out(options.output_directory, name());
-        if (checkpoint.empty()) out.write_parameters(prm);
-        if (in_.task == "prepare") return prepare(law, pack, memory, out);
-        return creep(law, *rate_law, pack, memory, checkpoint, conditions_outside, out);
+        RunDirectory *writer_out = writer ? &*out : nullptr;
+        if (in_.task == "prepare")
+          return ranks > 1 ? compact_distributed(law, pack, memory, writer_out) : prepare(law, pack, memory, *out);
+        return creep(law, *rate_law, pack, memory, checkpoint, conditions_outside, ranks, writer_out);
       }
 
     private:
@@ -332,7 +330,7 @@ namespace pscreep
       }
 
       /// A new creep starts from the prepared pack loaded to p_c; a resumed one from its checkpoint.
-      void start_creep(AggregateCreep &creep, const std::string &checkpoint) const
+      void start_creep(AggregateCreep &creep, const std::string &checkpoint, bool verbose) const
       {
         if (checkpoint.empty())
           {
@@ -340,8 +338,9 @@ namespace pscreep
             return;
           }
         creep.restore(checkpoint);
-        std::cerr << "pscreep aggregate: resuming from " << checkpoint << " at t = " << creep.series().last("time")
-                  << " s\n";
+        if (verbose)
+          std::cerr << "pscreep aggregate: resuming from " << checkpoint << " at t = " << creep.series().last("time")
+                    << " s\n";
       }
 
       /// snapshot_<name>.h5, and its VTP files at the initial and final states (or at every one).
@@ -366,32 +365,48 @@ namespace pscreep
         });
       }
 
+      /// The creep's equilibrium solver: one process, or the pack spread over the ranks.
+      std::unique_ptr<CreepEquilibrium> creep_equilibrium(const ContactLaw &law, unsigned int ranks) const
+      {
+        if (ranks > 1) return std::make_unique<DistributedEquilibrium>(MPI_COMM_WORLD, law, in_.equilibrium);
+        return std::make_unique<QuasiStaticEquilibrium>(law, in_.equilibrium);
+      }
+
+      /// The creep of the prepared pack (or of a checkpoint's state) on `ranks` ranks; `out`
+      /// is null on the ranks that do not write.
       int creep(const ContactLaw &law_unscaled, const RateLaw &rate_law, SpherePack &pack, ContactMemoryMap &memory,
                 const std::string &checkpoint, const std::vector<std::string> &conditions_outside,
-                const RunDirectory &out) const
+                unsigned int ranks, const RunDirectory *out) const
       {
         const auto t0 = std::chrono::steady_clock::now();
         nlohmann::json summary;
         if (checkpoint.empty() && in_.pack_file.empty())
-          summary["preparation"] = prepare_and_save(in_, law_unscaled, pack, memory, out);
+          summary["preparation"] = prepare_and_save(in_, law_unscaled, pack, memory, *out);
         // The geometry before the scaling: the scaled flats are then those of the cap run bitwise.
         memory.set_flat_geometry(pack, *geometry_);
         if (checkpoint.empty()) scale_pack(in_.grain_size_scaling, pack, memory);
         const ContactLaw law = scaled(law_unscaled, in_.grain_size_scaling);
         const ContactKinetics kinetics = in_.material.kinetics(in_.creep.temperature, in_.creep.retardation);
-        AggregateCreep creep(pack, memory, law, in_.equilibrium, rate_law, kinetics, in_.creep);
-        start_creep(creep, checkpoint);
-        std::cerr << "pscreep aggregate: creep of " << creep.pack().size() << " spheres at p_c = "
-                  << in_.creep.confining_pressure << " Pa, T = " << in_.creep.temperature << " K, f_r = "
-                  << in_.creep.retardation << "; " << rate_law.description() << "; flat geometry "
-                  << geometry_->description() << "\n";
+        AggregateCreep creep(pack, memory, law, creep_equilibrium(law, ranks), rate_law, kinetics, in_.creep);
+        start_creep(creep, checkpoint, out != nullptr);
+        if (out)
+          std::cerr << "pscreep aggregate: creep of " << creep.pack().size() << " spheres at p_c = "
+                    << in_.creep.confining_pressure << " Pa, T = " << in_.creep.temperature << " K, f_r = "
+                    << in_.creep.retardation << "; " << rate_law.description() << "; flat geometry "
+                    << geometry_->description() << (ranks > 1 ? "; on " + std::to_string(ranks) + " MPI ranks" : "")
+                    << "\n";
         const std::size_t outside_initial = contacts_outside(rate_law, creep.contacts());
         const auto t1 = std::chrono::steady_clock::now();
-        ProgressReporter progress("aggregate creep");
-        creep.run(out.file("checkpoint.h5"), &progress,
-                  [&](const std::string &name) { write_creep_snapshot(out, creep, name); });
+        std::optional<ProgressReporter> progress;
+        if (out) progress.emplace("aggregate creep");
+        creep.run(out ? out->file("checkpoint.h5") : "", progress ? &*progress : nullptr,
+                  [&](const std::string &name) {
+                    if (out) write_creep_snapshot(*out, creep, name);
+                  });
         const double creep_seconds = seconds_since(t1);
-        write_creep_results(out, creep, rate_law);
+        if (!out) return 0;
+        write_creep_results(*out, creep, rate_law);
+        if (ranks > 1) summary["mpi_ranks"] = ranks;
 
         summary.update(creep.summary());
         summary["n_spheres"] = creep.pack().size();
@@ -403,10 +418,10 @@ namespace pscreep
                                                            contacts_outside(rate_law, creep.contacts()));
         summary["units"] = {{"time", "s"}, {"pressure", "Pa"}, {"box_side", "m"}, {"a", "m"}, {"N", "N"},
                             {"porosity", "1"}, {"strain", "1"}, {"seconds", "s (wall time)"}};
-        out.write_summary(summary);
+        out->write_summary(summary);
         std::cerr << "pscreep aggregate: " << creep.summary()["steps"] << " steps, stopped by "
                   << creep.stop_reason() << " at t = " << creep.series().last("time") << " s, porosity "
-                  << creep.series().last("porosity") << "; results in " << out.directory() << "/\n";
+                  << creep.series().last("porosity") << "; results in " << out->directory() << "/\n";
         return 0;
       }
 

@@ -122,7 +122,14 @@ namespace pscreep
   AggregateCreep::AggregateCreep(const SpherePack &pack, const ContactMemoryMap &memory, const ContactLaw &law,
                                  const EquilibriumSettings &equilibrium, const RateLaw &rate_law,
                                  const ContactKinetics &kinetics, const CreepSettings &settings)
-    : pack_(pack), memory_(memory), law_(law), equilibrium_(law, equilibrium), rate_law_(rate_law),
+    : AggregateCreep(pack, memory, law, std::make_unique<QuasiStaticEquilibrium>(law, equilibrium), rate_law,
+                     kinetics, settings)
+  {}
+
+  AggregateCreep::AggregateCreep(const SpherePack &pack, const ContactMemoryMap &memory, const ContactLaw &law,
+                                 std::unique_ptr<CreepEquilibrium> equilibrium, const RateLaw &rate_law,
+                                 const ContactKinetics &kinetics, const CreepSettings &settings)
+    : pack_(pack), memory_(memory), law_(law), equilibrium_(std::move(equilibrium)), rate_law_(rate_law),
       kinetics_(kinetics), settings_(settings), kill_after_steps_(test_kill_after_steps()),
       integrator_([this](const std::vector<double> &y, std::vector<double> &f) { rates(y, f); },
                   settings.integrator)
@@ -139,7 +146,7 @@ namespace pscreep
   {
     memory_.set_dissolved(pack_, delta_u);
     SpherePack p;
-    const EquilibriumReport rep = equilibrium_.solve_from_reference(p, memory_);
+    const EquilibriumReport rep = equilibrium_->solve_from_reference(p, memory_);
     step_iterations_ += rep.iterations;
     equilibrium_iterations_ += rep.iterations;
     return p;
@@ -175,13 +182,13 @@ namespace pscreep
     for (unsigned int k = 1; k <= m; ++k)
       {
         const EquilibriumReport rep =
-          equilibrium_.solve_stress_controlled(pack_, memory_, settings_.confining_pressure * k / m);
+          equilibrium_->solve_stress_controlled(pack_, memory_, settings_.confining_pressure * k / m);
         equilibrium_iterations_ += rep.iterations;
       }
     // Contacts formed by the loading get their memory now: they are part of the initial state.
     remember_new_contacts(pack_, memory_, law_);
     L0_ = pack_.box_side;
-    equilibrium_.set_reference_state(pack_, memory_, settings_.confining_pressure);
+    equilibrium_->set_reference_state(pack_, memory_, settings_.confining_pressure);
     integrator_.initialize(0., memory_.dissolved());
     record(0., 0., pack_);
   }
@@ -218,7 +225,7 @@ namespace pscreep
         // Every stage of the step starts from the accepted state pack_ with its factorised
         // Hessian (predictor and chord steps). Set here, from exactly what a checkpoint holds,
         // so that a resumed run repeats the same arithmetic.
-        equilibrium_.set_reference_state(pack_, memory_, settings_.confining_pressure);
+        equilibrium_->set_reference_state(pack_, memory_, settings_.confining_pressure);
         integrator_.step(settings_.final_time);
         // The last evaluation (FSAL stage) is the accepted state.
         memory_.set_dissolved(pack_, integrator_.state());
@@ -300,7 +307,7 @@ namespace pscreep
     nlohmann::json final_state = pack_statistics(pack_, memory_, contacts()).to_json();
     final_state["time"] = series_.last("time");
     final_state["strain"] = series_.last("strain");
-    return {{"time_at_strain", times(settings_.report_strains.values, time_at_strain_)},
+    nlohmann::json s = {{"time_at_strain", times(settings_.report_strains.values, time_at_strain_)},
             {"time_at_porosity", times(settings_.report_porosities.values, time_at_porosity_)},
             {"initial_porosity", series_.columns.at("porosity").front()},
             {"initial_box_side", L0_},
@@ -309,17 +316,14 @@ namespace pscreep
             {"steps", integrator_.accepted_steps()},
             {"rejected_steps", integrator_.rejected_steps()},
             {"equilibrium_iterations", equilibrium_iterations_},
-            {"factorizations", equilibrium_.counters().factorizations},
-            {"stages_converged_by_chord_steps", equilibrium_.counters().chord_solves},
-            {"stages_finished_by_newton", equilibrium_.counters().newton_fallbacks},
-            {"stages_converged_with_local_corrections", equilibrium_.counters().local_solves},
-            {"local_corrections", equilibrium_.counters().local_corrections},
             {"new_contacts", new_contacts_},
             {"first_time_step", series_.size() > 1 ? series_.columns.at("time_step")[1] : 0.},
             {"conditions", {{"confining_pressure", settings_.confining_pressure},
                             {"temperature", settings_.temperature},
                             {"film_retardation", settings_.retardation}}},
             {"rate_law", rate_law_.description()}};
+    for (const auto &c : equilibrium_->work_counters()) s[c.first] = c.second;
+    return s;
   }
 
   void AggregateCreep::write_checkpoint(const std::string &path) const
@@ -337,10 +341,15 @@ namespace pscreep
       h5.write_integers("/integrator/counters",
                         {(long long)integrator_.accepted_steps(), (long long)integrator_.rejected_steps(),
                          (long long)new_contacts_, (long long)equilibrium_iterations_});
-      const auto &e = equilibrium_.counters();
-      h5.write_integers("/equilibrium/counters", {(long long)e.factorizations, (long long)e.chord_solves,
-                                                  (long long)e.newton_fallbacks, (long long)e.local_solves,
-                                                  (long long)e.local_corrections});
+      std::vector<long long> counts;
+      std::string names;
+      for (const auto &c : equilibrium_->work_counters())
+        {
+          counts.push_back((long long)c.second);
+          names += (names.empty() ? "" : ",") + c.first;
+        }
+      h5.write_integers("/equilibrium/counters", counts);
+      h5.write_attribute("/equilibrium/counters", "names", names);
       h5.write("/creep/initial_box_side", {L0_}, "m");
       std::vector<double> ts, tt, ps, pt;
       for (const auto &e : time_at_strain_) ts.push_back(e.first), tt.push_back(e.second);
@@ -378,12 +387,7 @@ namespace pscreep
         integrator_.restore(t, y, f, h, c[0], c[1]);
         new_contacts_ = c[2];
         equilibrium_iterations_ = c[3];
-        const auto e = h5.read_integers("/equilibrium/counters");
-        // Three counters before the local corrections, five since.
-        if ((e.size() != 3 && e.size() != 5) || *std::min_element(e.begin(), e.end()) < 0)
-          throw InputError(what + " is inconsistent (equilibrium counters)");
-        equilibrium_.restore_counters({(unsigned long)e[0], (unsigned long)e[1], (unsigned long)e[2],
-                                       e.size() > 3 ? (unsigned long)e[3] : 0ul, e.size() > 4 ? (unsigned long)e[4] : 0ul});
+        restore_work_counters(h5, what);
         L0_ = h5.read("/creep/initial_box_side").at(0);
         const auto ts = h5.read("/creep/time_at_strain/strain"), tt = h5.read("/creep/time_at_strain/time");
         const auto ps = h5.read("/creep/time_at_porosity/porosity"), pt = h5.read("/creep/time_at_porosity/time");
@@ -405,5 +409,36 @@ namespace pscreep
       {
         throw InputError(what + " cannot be read: " + e.what());
       }
+  }
+  void AggregateCreep::restore_work_counters(const HDF5File &h5, const std::string &what)
+  {
+    const auto values = h5.read_integers("/equilibrium/counters");
+    if (!values.empty() && *std::min_element(values.begin(), values.end()) < 0)
+      throw InputError(what + " is inconsistent (equilibrium counters)");
+    // Checkpoints without names are the one-process solver's: three counters before the
+    // local corrections, five since.
+    std::vector<std::string> names{"factorizations", "stages_converged_by_chord_steps", "stages_finished_by_newton",
+                                   "stages_converged_with_local_corrections", "local_corrections"};
+    if (h5.has_attribute("/equilibrium/counters", "names"))
+      {
+        names.clear();
+        std::stringstream list(h5.read_attribute("/equilibrium/counters", "names"));
+        for (std::string n; std::getline(list, n, ',');) names.push_back(n);
+      }
+    else if (values.size() != 3 && values.size() != 5)
+      throw InputError(what + " is inconsistent (equilibrium counters)");
+    if (names.size() < values.size()) throw InputError(what + " is inconsistent (equilibrium counter names)");
+    std::vector<unsigned long> restored;
+    bool any = false;
+    for (const auto &c : equilibrium_->work_counters())
+      {
+        const auto k = std::find(names.begin(), names.end(), c.first) - names.begin();
+        any |= std::size_t(k) < values.size();
+        restored.push_back(std::size_t(k) < values.size() ? (unsigned long)values[k] : 0ul);
+      }
+    if (!any && !values.empty())
+      std::cerr << "pscreep aggregate: " << what << " was written by another equilibrium solver (one process "
+                << "against several ranks): its work counters start again from 0\n";
+    equilibrium_->restore_work_counters(restored);
   }
 }  // namespace pscreep

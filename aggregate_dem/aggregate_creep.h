@@ -17,6 +17,7 @@
 #include "../common/rate_law.h"
 
 #include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -64,9 +65,15 @@ namespace pscreep
   class AggregateCreep
   {
   public:
-    /// `pack` and `memory`: the prepared, stress-free pack (possibly scaled).
+    /// `pack` and `memory`: the prepared, stress-free pack (possibly scaled); the equilibria
+    /// by QuasiStaticEquilibrium with `equilibrium`.
     AggregateCreep(const SpherePack &pack, const ContactMemoryMap &memory, const ContactLaw &law,
                    const EquilibriumSettings &equilibrium, const RateLaw &rate_law,
+                   const ContactKinetics &kinetics, const CreepSettings &settings);
+    /// The same with another equilibrium solver (e.g. DistributedEquilibrium: then every rank
+    /// runs the same AggregateCreep on the same whole pack, and only the solves are spread).
+    AggregateCreep(const SpherePack &pack, const ContactMemoryMap &memory, const ContactLaw &law,
+                   std::unique_ptr<CreepEquilibrium> equilibrium, const RateLaw &rate_law,
                    const ContactKinetics &kinetics, const CreepSettings &settings);
 
     /// Loads the pack to p_c and records t = 0.
@@ -91,7 +98,7 @@ namespace pscreep
     SpherePack pack_;           // the last accepted equilibrium (warm start of every stage)
     ContactMemoryMap memory_;
     ContactLaw law_;
-    QuasiStaticEquilibrium equilibrium_;
+    std::unique_ptr<CreepEquilibrium> equilibrium_;
     const RateLaw &rate_law_;
     ContactKinetics kinetics_;
     CreepSettings settings_;
@@ -116,5 +123,8 @@ namespace pscreep
     void record(double t, double dt, const SpherePack &p);
     void locate_reports(double e0, double phi0, double e1, double phi1);
     void write_checkpoint(const std::string &path) const;
+    /// The solver's work counters from a checkpoint, matched by name (a checkpoint of another
+    /// solver, e.g. written on one rank and resumed on several, shares none: they restart at 0).
+    void restore_work_counters(const HDF5File &h5, const std::string &what);
   };
 }  // namespace pscreep

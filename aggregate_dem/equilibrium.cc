@@ -502,4 +502,18 @@ namespace pscreep
     finish(pack, true, p_c, report);
     return report;
   }
+  CreepEquilibrium::WorkCounters QuasiStaticEquilibrium::work_counters() const
+  {
+    return {{"factorizations", counters_.factorizations},
+            {"stages_converged_by_chord_steps", counters_.chord_solves},
+            {"stages_finished_by_newton", counters_.newton_fallbacks},
+            {"stages_converged_with_local_corrections", counters_.local_solves},
+            {"local_corrections", counters_.local_corrections}};
+  }
+
+  void QuasiStaticEquilibrium::restore_work_counters(const std::vector<unsigned long> &v)
+  {
+    if (v.size() != 5) throw std::logic_error("QuasiStaticEquilibrium::restore_work_counters: 5 counters expected");
+    counters_ = {v[0], v[1], v[2], v[3], v[4]};
+  }
 }  // namespace pscreep

@@ -14,6 +14,7 @@
 // chord steps again; Newton on the whole pack takes over only if that fails too.
 #pragma once
 
+#include "creep_equilibrium.h"
 #include "fire_relaxation.h"
 #include "linear_solver.h"
 #include "local_equilibrium.h"
@@ -72,17 +73,17 @@ namespace pscreep
     std::string not_converged_message(const std::string &solver, unsigned int iterations, double tolerance) const;
   };
 
-  class QuasiStaticEquilibrium
+  class QuasiStaticEquilibrium : public CreepEquilibrium
   {
   public:
     QuasiStaticEquilibrium(const ContactLaw &law, const EquilibriumSettings &settings);
-    ~QuasiStaticEquilibrium();
+    ~QuasiStaticEquilibrium() override;
 
     /// Moves the spheres of `pack` to equilibrium in its box (L fixed).
     EquilibriumReport solve_strain_controlled(SpherePack &pack, const ContactMemoryMap &memory);
     /// Moves the spheres and the box side L to equilibrium under the confining pressure p_c.
     EquilibriumReport solve_stress_controlled(SpherePack &pack, const ContactMemoryMap &memory,
-                                              double confining_pressure);
+                                              double confining_pressure) override;
     /// FIRE alone, under strain control, to `force_target` within `max_iterations` (loose
     /// states that need not be exact equilibria). Returns the state reached.
     EquilibriumReport relax_strain_controlled(SpherePack &pack, const ContactMemoryMap &memory,
@@ -90,10 +91,10 @@ namespace pscreep
 
     /// Keeps the factorised Hessian of the equilibrium (`pack`, `memory`) at p_c as the
     /// reference of later stress-controlled solves that start from this pack.
-    void set_reference_state(const SpherePack &pack, const ContactMemoryMap &memory, double confining_pressure);
+    void set_reference_state(const SpherePack &pack, const ContactMemoryMap &memory, double confining_pressure) override;
     /// The equilibrium for `memory` (a changed dissolution state), starting from the
     /// reference pack with the predictor and chord steps, then Newton if needed.
-    EquilibriumReport solve_from_reference(SpherePack &pack, const ContactMemoryMap &memory);
+    EquilibriumReport solve_from_reference(SpherePack &pack, const ContactMemoryMap &memory) override;
 
     const ContactLaw &law() const { return law_; }
     const EquilibriumSettings &settings() const { return settings_; }
@@ -108,8 +109,9 @@ namespace pscreep
       unsigned long local_corrections = 0; // local equilibria solved (each a few small factorisations)
     };
     const Counters &counters() const { return counters_; }
-    /// Continues the counts of an interrupted run (from its checkpoint).
-    void restore_counters(const Counters &c) { counters_ = c; }
+    /// The Counters under the names of summary.json.
+    WorkCounters work_counters() const override;
+    void restore_work_counters(const std::vector<unsigned long> &values) override;
     std::string linear_solver_name(unsigned int n_dofs) const;
 
   private:

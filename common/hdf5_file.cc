@@ -159,6 +159,11 @@ namespace pscreep
     return data;
   }
 
+  bool HDF5File::has_attribute(const std::string &object, const std::string &name) const
+  {
+    return exists(object) && H5Aexists_by_name(file_, object.c_str(), name.c_str(), H5P_DEFAULT) > 0;
+  }
+
   std::string HDF5File::read_attribute(const std::string &object, const std::string &name) const
   {
     if (H5Aexists_by_name(file_, object.c_str(), name.c_str(), H5P_DEFAULT) <= 0)

@@ -35,6 +35,7 @@ namespace pscreep
                                     std::size_t &cols) const;
     std::vector<long long> read_integers(const std::string &dataset) const;
     std::string read_attribute(const std::string &object, const std::string &name) const;
+    bool has_attribute(const std::string &object, const std::string &name) const;
 
   private:
     hid_t file_ = -1;

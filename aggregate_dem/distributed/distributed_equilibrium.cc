@@ -73,41 +73,87 @@ namespace pscreep
 
   EquilibriumReport DistributedEquilibrium::solve_strain_controlled(SpherePack &pack, const ContactMemoryMap &memory)
   {
-    return solve(pack, memory, false, 0.);
+    return solve(pack, memory, false, 0., settings_.newton_budget);
   }
 
   EquilibriumReport DistributedEquilibrium::solve_stress_controlled(SpherePack &pack, const ContactMemoryMap &memory,
                                                                     double p_c)
   {
     require_positive("confining pressure of a stress-controlled equilibrium", p_c, "Pa");
-    return solve(pack, memory, true, p_c);
+    return solve(pack, memory, true, p_c, settings_.newton_budget);
+  }
+
+  void DistributedEquilibrium::set_reference_state(const SpherePack &pack, const ContactMemoryMap &, double p_c)
+  {
+    require_positive("confining pressure of a creep stage", p_c, "Pa");
+    reference_ = Reference{pack, p_c};
+  }
+
+  EquilibriumReport DistributedEquilibrium::solve_from_reference(SpherePack &pack, const ContactMemoryMap &memory)
+  {
+    if (!reference_) throw std::logic_error("DistributedEquilibrium::solve_from_reference without a reference");
+    pack = reference_->pack;
+    const EquilibriumReport report =
+      solve(pack, memory, true, reference_->p_c, std::max(1u, settings_.newton_budget_after_relaxation));
+    ++(report.relaxation_iterations == 0 ? counters_.stages_by_newton : counters_.stages_relaxed);
+    return report;
+  }
+
+  CreepEquilibrium::WorkCounters DistributedEquilibrium::work_counters() const
+  {
+    return {{"newton_iterations", counters_.newton_iterations},
+            {"relaxation_iterations", counters_.relaxation_iterations},
+            {"preconditioner_setups", counters_.preconditioners},
+            {"krylov_iterations", counters_.krylov_iterations},
+            {"stages_converged_by_newton", counters_.stages_by_newton},
+            {"stages_relaxed_by_fire", counters_.stages_relaxed}};
+  }
+
+  void DistributedEquilibrium::restore_work_counters(const std::vector<unsigned long> &v)
+  {
+    if (v.size() != 6) throw std::logic_error("DistributedEquilibrium::restore_work_counters: 6 counters expected");
+    counters_.newton_iterations = v[0];
+    counters_.relaxation_iterations = v[1];
+    counters_.preconditioners = v[2];
+    counters_.krylov_iterations = v[3];
+    counters_.stages_by_newton = v[4];
+    counters_.stages_relaxed = v[5];
   }
 
   EquilibriumReport DistributedEquilibrium::solve(SpherePack &pack, const ContactMemoryMap &memory, bool stress,
-                                                  double p_c)
+                                                  double p_c, unsigned int newton_first)
   {
     EquilibriumReport report;
     report.stress_controlled = stress;
     report.target_pressure = p_c;
     last_shift_ = 0.;
-    DistributedPack slab(comm_, pack, memory, settings_.skin * pack.mean_radius());
-    DistributedEnergy energy(slab, law_, settings_.skin);
-    const bool done = settings_.relaxation && settings_.newton_budget > 0 &&
-                      newton(energy, stress, p_c, report, settings_.newton_budget);
-    if (!done)
+    std::optional<DistributedPack> slab;
+    slab.emplace(comm_, pack, memory, settings_.skin * pack.mean_radius());
+    std::optional<DistributedEnergy> energy;
+    energy.emplace(*slab, law_, settings_.skin);
+    if (!settings_.relaxation) newton(*energy, stress, p_c, report, 0);
+    else if (newton_first == 0 || !newton(*energy, stress, p_c, report, newton_first))
       {
-        if (settings_.relaxation) relax_then_newton(energy, stress, p_c, report);
-        else newton(energy, stress, p_c, report, 0);
+        if (newton_first > 0)
+          {
+            // Newton's iterates depend on the partition (multigrid); FIRE starts from `pack`
+            // again, so that its path stays the same for any number of ranks.
+            energy.reset();
+            slab.emplace(comm_, pack, memory, settings_.skin * pack.mean_radius());
+            energy.emplace(*slab, law_, settings_.skin);
+            last_shift_ = 0.;
+          }
+        relax_then_newton(*energy, stress, p_c, report);
       }
     counters_.newton_iterations += report.iterations;
     counters_.relaxation_iterations += report.relaxation_iterations;
     counters_.preconditioners += report.factorizations;
-    energy.update();
-    energy.evaluate(false);
-    report.pressure = energy.wall_pressure();
-    report.box_side = slab.local().box_side;
+    energy->update();
+    energy->evaluate(false);
+    report.pressure = energy->wall_pressure();
+    report.box_side = slab->local().box_side;
     if (stress) report.pressure_error = std::abs(report.pressure - p_c) / p_c;
-    slab.gather(pack);
+    slab->gather(pack);
     return report;
   }
 

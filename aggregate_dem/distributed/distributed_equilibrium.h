@@ -8,23 +8,34 @@
 //
 // The pack goes in and comes out whole on every rank (every rank passes the same pack); during
 // the solve each rank holds only its slab and ghosts.
+//
+// Creep stages (CreepEquilibrium) start from the reference state with Newton (its first step is
+// the first-order predictor of the serial path); if Newton has not converged within 'Newton
+// iterations after relaxation', its iterates are dropped and the stage is solved from the
+// reference as a loading step (FIRE, then Newton).
 #pragma once
 
 #include "distributed_energy.h"
 #include "krylov_solver.h"
 
+#include "../creep_equilibrium.h"
 #include "../equilibrium.h"
+
+#include <optional>
 
 namespace pscreep
 {
-  class DistributedEquilibrium
+  class DistributedEquilibrium : public CreepEquilibrium
   {
   public:
     DistributedEquilibrium(MPI_Comm comm, const ContactLaw &law, const EquilibriumSettings &settings);
 
     EquilibriumReport solve_strain_controlled(SpherePack &pack, const ContactMemoryMap &memory);
     EquilibriumReport solve_stress_controlled(SpherePack &pack, const ContactMemoryMap &memory,
-                                              double confining_pressure);
+                                              double confining_pressure) override;
+    void set_reference_state(const SpherePack &pack, const ContactMemoryMap &memory,
+                             double confining_pressure) override;
+    EquilibriumReport solve_from_reference(SpherePack &pack, const ContactMemoryMap &memory) override;
 
     const ContactLaw &law() const { return law_; }
     /// Work since construction.
@@ -33,8 +44,12 @@ namespace pscreep
       unsigned long newton_iterations = 0, relaxation_iterations = 0;
       unsigned long preconditioners = 0;  // multigrid set-ups (one per Newton iteration and shift)
       unsigned long krylov_iterations = 0;  // CG iterations, all solves
+      unsigned long stages_by_newton = 0;   // creep stages converged by Newton from the reference
+      unsigned long stages_relaxed = 0;     // creep stages that needed FIRE
     };
     const Counters &counters() const { return counters_; }
+    WorkCounters work_counters() const override;
+    void restore_work_counters(const std::vector<unsigned long> &values) override;
 
   private:
     MPI_Comm comm_;
@@ -43,8 +58,17 @@ namespace pscreep
     Counters counters_;
     AmgConjugateGradient krylov_;
     double last_shift_ = 0.;
+    struct Reference
+    {
+      SpherePack pack;
+      double p_c = 0.;
+    };
+    std::optional<Reference> reference_;
 
-    EquilibriumReport solve(SpherePack &pack, const ContactMemoryMap &memory, bool stress, double p_c);
+    /// Newton first for up to `newton_first` iterations (0: FIRE first); if it does not
+    /// converge, from `pack` again by FIRE, then Newton.
+    EquilibriumReport solve(SpherePack &pack, const ContactMemoryMap &memory, bool stress, double p_c,
+                            unsigned int newton_first);
     void relax_then_newton(DistributedEnergy &energy, bool stress, double p_c, EquilibriumReport &report);
     /// Newton to convergence (true); with a `budget` > 0 false once it is spent or the line
     /// search fails, without one those throw ConvergenceError.

@@ -35,3 +35,7 @@ pscreep_add_test(NAME aggregate_distributed_equilibrium SOURCES test_distributed
                  LABELS mpi TIMEOUT 300 OWN_MAIN MPI_RANKS 2 ARGS "--gtest_filter=-*TwoThousand*")
 pscreep_add_test_run(NAME aggregate_distributed_equilibrium_2000 EXECUTABLE aggregate_distributed_equilibrium
                      LABELS mpi heavy TIMEOUT 1200 MPI_RANKS 2 ARGS "--gtest_filter=*TwoThousand*")
+# The creep with its equilibria over two MPI ranks against one rank and one process; checkpoints
+# moved between rank counts.
+pscreep_add_test(NAME aggregate_distributed_creep SOURCES test_distributed_creep.cc LIBS pscreep_dem
+                 LABELS mpi TIMEOUT 300 OWN_MAIN MPI_RANKS 2)

@@ -149,8 +149,9 @@ TEST(AggregateCli, MirrorTilingOfTheSavedPack)
 }
 
 // Under mpirun with two ranks: the dry compaction of a prepared pack over both ranks gives the
-// serial table (every rank the same pack, rank 0 writes); preparation and creep are refused.
-TEST(AggregateCli, TwoRanksCompactAPreparedPackAsOneRankDoes)
+// serial table (every rank the same pack, rank 0 writes), its creep the serial run, and its
+// checkpoint resumes on one rank; the preparation of a new pack is refused.
+TEST(AggregateCli, TwoRanksCompactAndCreepAPreparedPackAsOneRankDoes)
 {
   if (std::system("command -v mpirun > /dev/null 2>&1") != 0) GTEST_SKIP() << "no mpirun";
   const std::string mpirun = "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun --oversubscribe -np 2";
@@ -174,10 +175,34 @@ TEST(AggregateCli, TwoRanksCompactAPreparedPackAsOneRankDoes)
       EXPECT_EQ(a["contacts"], b["contacts"]);
       EXPECT_NEAR(a["pressure"].get<double>(), b["pressure"].get<double>(), 1e-6 * b["pressure"].get<double>());
     }
+  // The creep of the prepared pack on two ranks is the serial run's to the force tolerance, and
+  // its checkpoint resumes on one rank (docs/distributed.md).
+  const std::string creep = std::string(PSCREEP_SOURCE_DIR) + "/examples/creep_3d_873K_80MPa_fast.prm"
+                            " --set 'Pack/Prepared pack file=cli_mpi_pack/prepared_pack.h5' --set 'Output/Write VTP=false'"
+                            " --set 'Creep/Maximum number of steps=6' --set 'Creep/Checkpoint interval=3'";
+  fs::remove_all("cli_mpi_creep");
+  fs::remove_all("cli_serial_creep");
+  ASSERT_EQ(run_pscreep(creep + " --output cli_mpi_creep", "cli_mpi_creep.log", mpirun), 0) << text("cli_mpi_creep.log");
+  ASSERT_EQ(run_pscreep(creep + " --output cli_serial_creep", "cli_serial_creep.log"), 0) << text("cli_serial_creep.log");
+  const auto c2 = nlohmann::json::parse(text("cli_mpi_creep/summary.json"));
+  const auto c1 = nlohmann::json::parse(text("cli_serial_creep/summary.json"));
+  EXPECT_EQ(c2["mpi_ranks"], 2);
+  EXPECT_EQ(c2["steps"], 6);
+  EXPECT_EQ(c2["rejected_steps"], c1["rejected_steps"]);
+  EXPECT_GT(c2["stages_converged_by_newton"].get<long>(), 0);
+  // The stages agree to the force tolerance (1e-6 N), which the step-size control feels: seen
+  // 1e-6 in t and 2e-5 in the strain (2e-4 after 6 steps) between the two runs.
+  for (const auto &[k, tolerance] : {std::pair<const char *, double>{"time", 1e-5}, {"porosity", 1e-6}, {"strain", 1e-4}})
+    EXPECT_NEAR(c2["final"][k].get<double>(), c1["final"][k].get<double>(), tolerance * c1["final"][k].get<double>()) << k;
+  ASSERT_EQ(run_pscreep("--resume cli_mpi_creep --set 'Creep/Maximum number of steps=8'", "cli_mpi_resume.log"), 0)
+    << text("cli_mpi_resume.log");
+  EXPECT_NE(text("cli_mpi_resume.log").find("resuming"), std::string::npos);
+  EXPECT_EQ(nlohmann::json::parse(text("cli_mpi_creep/summary.json"))["steps"], 8);
+
   // A preparation (no prepared pack) is refused in one line, before anything is written.
   fs::remove_all("cli_mpi_refused");
   EXPECT_EQ(run_pscreep(example + " --output cli_mpi_refused", "cli_mpi_refused.log", mpirun), 2);
-  EXPECT_NE(text("cli_mpi_refused.log").find("runs the dry compaction of a prepared pack"), std::string::npos)
+  EXPECT_NE(text("cli_mpi_refused.log").find("the preparation of a new pack runs on one rank"), std::string::npos)
     << text("cli_mpi_refused.log");
   EXPECT_FALSE(fs::exists("cli_mpi_refused"));
 }

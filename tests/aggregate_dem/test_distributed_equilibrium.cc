@@ -162,13 +162,4 @@ TEST(DistributedEquilibrium, StrainControlledAgreesWithOneRankAndTheSerialSolver
   expect_same_statistics(two, serial, p.memory, p.law, 1e-8);
 }
 
-int main(int argc, char **argv)
-{
-  dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
-  ::testing::InitGoogleTest(&argc, argv);
-  // Only rank 0 prints; every rank runs every test (they are collective).
-  if (dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) != 0)
-    delete ::testing::UnitTest::GetInstance()->listeners().Release(
-      ::testing::UnitTest::GetInstance()->listeners().default_result_printer());
-  return RUN_ALL_TESTS();
-}
+#include "mpi_test_main.h"

@@ -1,0 +1,41 @@
+// What a creep run (AggregateCreep) asks of an equilibrium solver: stress-controlled solves
+// (the loading to p_c), and the solves of the integrator's stages, which all start from the
+// last accepted state (the "reference") so that a stage depends only on its inputs (bitwise
+// restarts). Two solvers implement it: QuasiStaticEquilibrium (one process; predictor, chord
+// steps, local corrections, Newton) and DistributedEquilibrium (one pack over MPI ranks;
+// Newton-Krylov from the reference, FIRE if that fails).
+#pragma once
+
+#include "contacts.h"
+
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace pscreep
+{
+  struct EquilibriumReport;
+
+  class CreepEquilibrium
+  {
+  public:
+    virtual ~CreepEquilibrium() = default;
+
+    /// Moves the spheres and the box side L to equilibrium under the confining pressure p_c.
+    virtual EquilibriumReport solve_stress_controlled(SpherePack &pack, const ContactMemoryMap &memory,
+                                                      double confining_pressure) = 0;
+    /// Keeps the equilibrium (`pack`, `memory`) at p_c as the start of later stage solves.
+    virtual void set_reference_state(const SpherePack &pack, const ContactMemoryMap &memory,
+                                     double confining_pressure) = 0;
+    /// The equilibrium for `memory` (a changed dissolution state) at the reference's p_c,
+    /// starting from the reference pack.
+    virtual EquilibriumReport solve_from_reference(SpherePack &pack, const ContactMemoryMap &memory) = 0;
+
+    /// The work done since construction, by name in a fixed order: summary.json reports
+    /// them, and a checkpoint keeps them so that a resumed run continues the counts.
+    using WorkCounters = std::vector<std::pair<std::string, unsigned long>>;
+    virtual WorkCounters work_counters() const = 0;
+    /// Continues the counts of an interrupted run: `values` in the order of work_counters().
+    virtual void restore_work_counters(const std::vector<unsigned long> &values) = 0;
+  };
+}  // namespace pscreep
