@@ -157,15 +157,28 @@ namespace pscreep
       }, "prepared_pack.h5");
     }
 
-    /// Generates the pack's preparation path (docs/aggregate_dem.md) and saves the prepared
-    /// pack as prepared_pack.h5; returns the preparation's summary.
-    nlohmann::json prepare_and_save(const AggregateInput &in, const ContactLaw &law, SpherePack &pack,
-                                    ContactMemoryMap &memory, const RunDirectory &out)
+    /// The solvers of a preparation or compaction on `ranks` ranks (one process for 1).
+    EquilibriumSolverFactory solver_factory(const EquilibriumSettings &settings, unsigned int ranks)
     {
-      std::cerr << "pscreep aggregate: preparing " << pack.size() << " spheres (seed " << in.pack.seed << ")\n";
-      PackPreparation prep(in.preparation, law, in.equilibrium);
-      const nlohmann::json summary = prep.run(pack, memory, true).to_json();
-      save_prepared_pack(pack, memory, out);
+      if (ranks > 1)
+        return [settings](const ContactLaw &law) {
+          return std::make_unique<DistributedEquilibrium>(MPI_COMM_WORLD, law, settings);
+        };
+      return [settings](const ContactLaw &law) { return std::make_unique<QuasiStaticEquilibrium>(law, settings); };
+    }
+
+    /// Generates the pack's preparation path (docs/aggregate_dem.md) on `ranks` ranks and saves
+    /// the prepared pack as prepared_pack.h5 (`out`: null on the ranks that do not write);
+    /// returns the preparation's summary.
+    nlohmann::json prepare_and_save(const AggregateInput &in, const ContactLaw &law, unsigned int ranks,
+                                    SpherePack &pack, ContactMemoryMap &memory, const RunDirectory *out)
+    {
+      if (out)
+        std::cerr << "pscreep aggregate: preparing " << pack.size() << " spheres (seed " << in.pack.seed << ")"
+                  << (ranks > 1 ? " on " + std::to_string(ranks) + " MPI ranks" : "") << "\n";
+      PackPreparation prep(in.preparation, law, in.equilibrium, solver_factory(in.equilibrium, ranks));
+      const nlohmann::json summary = prep.run(pack, memory, out != nullptr).to_json();
+      if (out) save_prepared_pack(pack, memory, *out);
       return summary;
     }
 
@@ -257,7 +270,7 @@ namespace pscreep
       {
         return "sphere packs: preparation, dry isostatic compaction, pressure-solution creep";
       }
-      /// Under mpirun: the dry compaction of a prepared pack over the ranks.
+      /// Under mpirun: the pack spread over the ranks (docs/distributed.md).
       bool runs_in_parallel() const override { return true; }
       bool starts_mpi() const override { return false; }
       bool supports_resume() const override { return true; }
@@ -293,11 +306,6 @@ namespace pscreep
                               : std::vector<std::string>();
 
         const unsigned int ranks = over_the_ranks_ ? mpi_ranks() : 1;
-        if (ranks > 1 && in_.pack_file.empty() && checkpoint.empty())
-          throw InputError("under mpirun with " + std::to_string(ranks) +
-                           " ranks, 'pscreep aggregate' runs the dry compaction or the creep of a prepared "
-                           "pack ('Pack/Prepared pack file' set, or --resume); the preparation of a new pack "
-                           "runs on one rank (without mpirun, or mpirun -np 1)");
         if (options.check_only) return 0;
         // Under several ranks every rank runs the same algorithm on the same whole pack and only
         // the equilibria are spread (docs/distributed.md); rank 0 alone writes.
@@ -381,7 +389,7 @@ namespace pscreep
         const auto t0 = std::chrono::steady_clock::now();
         nlohmann::json summary;
         if (checkpoint.empty() && in_.pack_file.empty())
-          summary["preparation"] = prepare_and_save(in_, law_unscaled, pack, memory, *out);
+          summary["preparation"] = prepare_and_save(in_, law_unscaled, ranks, pack, memory, out);
         // The geometry before the scaling: the scaled flats are then those of the cap run bitwise.
         memory.set_flat_geometry(pack, *geometry_);
         if (checkpoint.empty()) scale_pack(in_.grain_size_scaling, pack, memory);
@@ -427,16 +435,16 @@ namespace pscreep
 
       /// The prepared pack of a dry compaction: generated and prepared (then saved), tiled
       /// (then saved) or as loaded; returns the summary's preparation entries.
-      nlohmann::json ready_prepared_pack(const ContactLaw &law_unscaled, SpherePack &pack, ContactMemoryMap &memory,
-                                         const RunDirectory *out) const
+      nlohmann::json ready_prepared_pack(const ContactLaw &law_unscaled, unsigned int ranks, SpherePack &pack,
+                                         ContactMemoryMap &memory, const RunDirectory *out) const
       {
         nlohmann::json summary;
         const auto t0 = std::chrono::steady_clock::now();
         if (in_.pack_file.empty())
           {
-            summary["preparation"] = prepare_and_save(in_, law_unscaled, pack, memory, *out);
+            summary["preparation"] = prepare_and_save(in_, law_unscaled, ranks, pack, memory, out);
             summary["preparation"]["seconds"] = seconds_since(t0);
-            summary["prepared_pack_file"] = out->file("prepared_pack.h5");
+            if (out) summary["prepared_pack_file"] = out->file("prepared_pack.h5");
           }
         else if (in_.mirror_copies > 1)  // the tiled pack, loadable by later runs
           {
@@ -486,7 +494,7 @@ namespace pscreep
                   const RunDirectory &out) const
       {
         const auto t0 = std::chrono::steady_clock::now();
-        nlohmann::json summary = ready_prepared_pack(law_unscaled, pack, memory, &out);
+        nlohmann::json summary = ready_prepared_pack(law_unscaled, 1, pack, memory, &out);
         scale_pack(in_.grain_size_scaling, pack, memory);
         const ContactLaw law = scaled(law_unscaled, in_.grain_size_scaling);
         const double prepared_seconds = seconds_since(t0);
@@ -502,13 +510,15 @@ namespace pscreep
         return 0;
       }
 
-      /// The dry compaction of a prepared pack over the MPI ranks (docs/distributed.md): every
-      /// rank loads the pack, each solves its slab, rank 0 writes the outputs (`out` elsewhere null).
+      /// The preparation (unless a prepared pack is loaded) and the dry compaction over the MPI
+      /// ranks (docs/distributed.md): every rank holds the pack, each solves its slab, rank 0
+      /// writes the outputs (`out` elsewhere null).
       int compact_distributed(const ContactLaw &law_unscaled, SpherePack &pack, ContactMemoryMap &memory,
                               const RunDirectory *out) const
       {
         const auto t0 = std::chrono::steady_clock::now();
-        nlohmann::json summary = ready_prepared_pack(law_unscaled, pack, memory, out);
+        nlohmann::json summary = ready_prepared_pack(law_unscaled, dealii::Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD),
+                                                     pack, memory, out);
         scale_pack(in_.grain_size_scaling, pack, memory);
         const ContactLaw law = scaled(law_unscaled, in_.grain_size_scaling);
         const double prepared_seconds = seconds_since(t0);
@@ -527,6 +537,12 @@ namespace pscreep
         summary["equilibrium_iterations_compaction"] = c.newton_iterations;
         summary["linear_solver"] = "distributed CG + algebraic multigrid (Trilinos ML)";
         summary["krylov_iterations_compaction"] = c.krylov_iterations;
+        const auto &m = c.communication;
+        summary["communication_compaction"] = {
+          {"rank", 0}, {"ghost_updates", m.ghost_updates}, {"ghost_values", m.ghost_values},
+          {"reductions", m.reductions}, {"block_gathers", m.block_gathers}, {"block_values", m.block_values},
+          {"ghost_selections", m.ghost_selections}, {"ghosts_selected", m.ghosts_selected},
+          {"units", "counts; values are doubles received by rank 0"}};
         summary["preconditioner_setups_compaction"] = c.preconditioners;
         write_compaction(*out, summary, records, prepared, pack, memory, law, prepared_seconds, compaction_seconds);
         return 0;

@@ -6,7 +6,7 @@
 // Newton-Krylov from the reference, FIRE if that fails).
 #pragma once
 
-#include "contacts.h"
+#include "equilibrium_solver.h"
 
 #include <string>
 #include <utility>
@@ -14,16 +14,9 @@
 
 namespace pscreep
 {
-  struct EquilibriumReport;
-
-  class CreepEquilibrium
+  class CreepEquilibrium : public EquilibriumSolver
   {
   public:
-    virtual ~CreepEquilibrium() = default;
-
-    /// Moves the spheres and the box side L to equilibrium under the confining pressure p_c.
-    virtual EquilibriumReport solve_stress_controlled(SpherePack &pack, const ContactMemoryMap &memory,
-                                                      double confining_pressure) = 0;
     /// Keeps the equilibrium (`pack`, `memory`) at p_c as the start of later stage solves.
     virtual void set_reference_state(const SpherePack &pack, const ContactMemoryMap &memory,
                                      double confining_pressure) = 0;

@@ -87,7 +87,7 @@ namespace pscreep
     /// FIRE alone, under strain control, to `force_target` within `max_iterations` (loose
     /// states that need not be exact equilibria). Returns the state reached.
     EquilibriumReport relax_strain_controlled(SpherePack &pack, const ContactMemoryMap &memory,
-                                              double force_target, unsigned int max_iterations);
+                                              double force_target, unsigned int max_iterations) override;
 
     /// Keeps the factorised Hessian of the equilibrium (`pack`, `memory`) at p_c as the
     /// reference of later stress-controlled solves that start from this pack.

@@ -78,7 +78,14 @@ namespace pscreep
 
   PackPreparation::PackPreparation(const PreparationSettings &settings, const ContactLaw &law,
                                    const EquilibriumSettings &equilibrium)
-    : settings_(settings), hertz_(law), equilibrium_(equilibrium)
+    : PackPreparation(settings, law, equilibrium, [equilibrium](const ContactLaw &l) {
+        return std::make_unique<QuasiStaticEquilibrium>(l, equilibrium);
+      })
+  {}
+
+  PackPreparation::PackPreparation(const PreparationSettings &settings, const ContactLaw &law,
+                                   const EquilibriumSettings &equilibrium, EquilibriumSolverFactory solver)
+    : settings_(settings), hertz_(law), make_solver_(std::move(solver)), force_tolerance_(equilibrium.force_tolerance)
   {
     settings_.validate();
     hertz_.new_contact_flat_radius = 0.;
@@ -115,8 +122,8 @@ namespace pscreep
   void PackPreparation::jam(SpherePack &pack, PreparationResult &result)
   {
     const ContactMemoryMap none(pack.size());
-    QuasiStaticEquilibrium eq(hertz_, equilibrium_);
-    const double tolerance = std::max(equilibrium_.force_tolerance, settings_.jamming_force_tolerance);
+    const auto eq = make_solver_(hertz_);
+    const double tolerance = std::max(force_tolerance_, settings_.jamming_force_tolerance);
     const double factor = 1. - settings_.jamming_strain_increment;
     for (unsigned int k = 1;; ++k)
       {
@@ -128,7 +135,7 @@ namespace pscreep
         // long rearrangement, and the cycles that follow are exact equilibria anyway. So an
         // increment relaxes (FIRE) for at most 'Jamming iterations per increment'.
         const EquilibriumReport rep =
-          eq.relax_strain_controlled(pack, none, tolerance, settings_.jamming_iterations);
+          eq->relax_strain_controlled(pack, none, tolerance, settings_.jamming_iterations);
         result.relaxation_iterations += rep.relaxation_iterations;
         result.jamming_increments = k;
         if (rep.pressure > settings_.jamming_pressure)
@@ -143,18 +150,18 @@ namespace pscreep
   void PackPreparation::cycle(SpherePack &pack, unsigned int c, PreparationResult &result)
   {
     const ContactMemoryMap none(pack.size());
-    QuasiStaticEquilibrium eq(hertz_, equilibrium_);
+    const auto eq = make_solver_(hertz_);
     const unsigned int m = settings_.pressure_increments;
     const double p_lo = settings_.unload_pressure, p_hi = settings_.max_pressure;
     for (unsigned int k = 1; k <= m; ++k)
       {
         const double p = p_lo + (p_hi - p_lo) * k / m;
-        record("load " + std::to_string(c), pack, none, eq.solve_stress_controlled(pack, none, p), result);
+        record("load " + std::to_string(c), pack, none, eq->solve_stress_controlled(pack, none, p), result);
       }
     for (unsigned int k = 1; k <= m; ++k)
       {
         const double p = p_hi - (p_hi - p_lo) * k / m;
-        record("unload " + std::to_string(c), pack, none, eq.solve_stress_controlled(pack, none, p), result);
+        record("unload " + std::to_string(c), pack, none, eq->solve_stress_controlled(pack, none, p), result);
       }
   }
 

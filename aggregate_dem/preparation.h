@@ -60,8 +60,12 @@ namespace pscreep
   class PackPreparation
   {
   public:
+    /// The equilibria by QuasiStaticEquilibrium with `equilibrium`.
     PackPreparation(const PreparationSettings &settings, const ContactLaw &law,
                     const EquilibriumSettings &equilibrium);
+    /// The equilibria by the solvers `solver` makes (e.g. DistributedEquilibrium with `equilibrium`).
+    PackPreparation(const PreparationSettings &settings, const ContactLaw &law, const EquilibriumSettings &equilibrium,
+                    EquilibriumSolverFactory solver);
     /// Runs steps 1-3 on `pack` (a loose cloud); fills `memory` with the flats. Progress
     /// lines go to stderr when `verbose`.
     PreparationResult run(SpherePack &pack, ContactMemoryMap &memory, bool verbose = false);
@@ -77,7 +81,8 @@ namespace pscreep
   private:
     PreparationSettings settings_;
     ContactLaw hertz_;
-    EquilibriumSettings equilibrium_;
+    EquilibriumSolverFactory make_solver_;
+    double force_tolerance_;  // N, of the solvers
     bool verbose_ = false;
     void record(const std::string &label, const SpherePack &pack, const ContactMemoryMap &memory,
                 const EquilibriumReport &rep, PreparationResult &result) const;

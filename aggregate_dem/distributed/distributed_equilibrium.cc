@@ -83,6 +83,26 @@ namespace pscreep
     return solve(pack, memory, true, p_c, settings_.newton_budget);
   }
 
+  EquilibriumReport DistributedEquilibrium::relax_strain_controlled(SpherePack &pack, const ContactMemoryMap &memory,
+                                                                    double force_target, unsigned int max_iterations)
+  {
+    EquilibriumReport report;
+    DistributedPack slab(comm_, pack, memory, settings_.skin * pack.mean_radius());
+    DistributedEnergy energy(slab, law_, settings_.skin);
+    DistributedFireSystem system(energy, law_, false, 0.);
+    const FireReport fire = fire::relax(system, false, 0., force_target, max_iterations, settings_.fire());
+    report.relaxation_iterations = fire.iterations;
+    report.max_unbalanced_force = fire.max_unbalanced_force;
+    counters_.relaxation_iterations += fire.iterations;
+    energy.update();
+    energy.evaluate(false);
+    report.pressure = energy.wall_pressure();
+    report.box_side = slab.local().box_side;
+    slab.gather(pack);
+    counters_.communication += slab.communication();
+    return report;
+  }
+
   void DistributedEquilibrium::set_reference_state(const SpherePack &pack, const ContactMemoryMap &, double p_c)
   {
     require_positive("confining pressure of a creep stage", p_c, "Pa");
@@ -139,6 +159,7 @@ namespace pscreep
             // Newton's iterates depend on the partition (multigrid); FIRE starts from `pack`
             // again, so that its path stays the same for any number of ranks.
             energy.reset();
+            counters_.communication += slab->communication();
             slab.emplace(comm_, pack, memory, settings_.skin * pack.mean_radius());
             energy.emplace(*slab, law_, settings_.skin);
             last_shift_ = 0.;
@@ -154,6 +175,7 @@ namespace pscreep
     report.box_side = slab->local().box_side;
     if (stress) report.pressure_error = std::abs(report.pressure - p_c) / p_c;
     slab->gather(pack);
+    counters_.communication += slab->communication();
     return report;
   }
 

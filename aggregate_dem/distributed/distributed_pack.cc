@@ -95,6 +95,8 @@ namespace pscreep
     for (auto &[q, list] : dealii::Utilities::MPI::some_to_some(comm_, send))
       ghosts.insert(ghosts.end(), list.begin(), list.end());
     std::sort(ghosts.begin(), ghosts.end(), [](const Ghost &a, const Ghost &b) { return a.global < b.global; });
+    ++communication_.ghost_selections;
+    communication_.ghosts_selected += ghosts.size();
     build_local(ghosts);
     build_exchange();
   }
@@ -152,6 +154,8 @@ namespace pscreep
     for (unsigned int i = 0; i < n_owned_; ++i)
       for (unsigned int c = 0; c < 3; ++c) exchange_.local_element(3 * i + c) = local_.position[i][c];
     exchange_.update_ghost_values();
+    ++communication_.ghost_updates;
+    communication_.ghost_values += 3ul * (local_.size() - n_owned_);
     // Ghost entries follow the owned ones in the order of the ghost index set (global order).
     for (unsigned int i = n_owned_; i < local_.size(); ++i)
       for (unsigned int c = 0; c < 3; ++c) local_.position[i][c] = exchange_.local_element(3 * i + c);
@@ -160,6 +164,7 @@ namespace pscreep
   double DistributedPack::sum(double local) const
   {
     std::vector<double> all(n_ranks_);
+    ++communication_.reductions;
     MPI_Allgather(&local, 1, MPI_DOUBLE, all.data(), 1, MPI_DOUBLE, comm_);
     double s = 0.;
     for (double a : all) s += a;
@@ -173,11 +178,25 @@ namespace pscreep
     std::vector<double> mine((n_owned_ + block_ - 1) / block_, 0.);
     for (unsigned int i = 0; i < n_owned_; ++i) mine[i / block_] += terms[i];
     std::vector<double> all(block_offsets_.back() + block_counts_.back());
+    ++communication_.block_gathers;
+    communication_.block_values += all.size();
     MPI_Allgatherv(mine.data(), mine.size(), MPI_DOUBLE, all.data(), block_counts_.data(), block_offsets_.data(),
                    MPI_DOUBLE, comm_);
     double s = 0.;
     for (double b : all) s += b;
     return s;
+  }
+
+  DistributedPack::Communication &DistributedPack::Communication::operator+=(const Communication &o)
+  {
+    ghost_updates += o.ghost_updates;
+    ghost_values += o.ghost_values;
+    reductions += o.reductions;
+    block_gathers += o.block_gathers;
+    block_values += o.block_values;
+    ghost_selections += o.ghost_selections;
+    ghosts_selected += o.ghosts_selected;
+    return *this;
   }
 
   void DistributedPack::gather(SpherePack &pack) const

@@ -64,7 +64,25 @@ namespace pscreep
     /// the number of ranks: for counts and diagnostics.
     double sum(double local) const;
     /// Global maximum (collective).
-    double max(double local) const { return dealii::Utilities::MPI::max(local, comm_); }
+    double max(double local) const
+    {
+      ++communication_.reductions;
+      return dealii::Utilities::MPI::max(local, comm_);
+    }
+
+    /// What this rank sent and received since construction (docs/distributed.md, "Communication").
+    struct Communication
+    {
+      unsigned long ghost_updates = 0;     // ghost exchanges (one per energy evaluation)
+      unsigned long ghost_values = 0;      // doubles received by them
+      unsigned long reductions = 0;        // sums and maxima of one number per rank
+      unsigned long block_gathers = 0;     // sums over the spheres (MPI_Allgatherv of the block sums)
+      unsigned long block_values = 0;      // doubles received by them
+      unsigned long ghost_selections = 0;  // choices of the ghosts (some_to_some)
+      unsigned long ghosts_selected = 0;   // ghosts received by them
+      Communication &operator+=(const Communication &o);
+    };
+    const Communication &communication() const { return communication_; }
     /// Owned degrees of freedom (3 per sphere, global numbering 3 g + c).
     const dealii::IndexSet &owned_dofs() const { return owned_dofs_; }
     double min_radius() const { return r_min_; }
@@ -89,6 +107,7 @@ namespace pscreep
     std::vector<int> block_counts_, block_offsets_;  // blocks of each rank, and where they start
     dealii::IndexSet owned_dofs_;
     dealii::LinearAlgebra::distributed::Vector<double> exchange_;
+    mutable Communication communication_;
 
     struct Ghost
     {

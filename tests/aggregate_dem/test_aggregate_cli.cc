@@ -150,7 +150,7 @@ TEST(AggregateCli, MirrorTilingOfTheSavedPack)
 
 // Under mpirun with two ranks: the dry compaction of a prepared pack over both ranks gives the
 // serial table (every rank the same pack, rank 0 writes), its creep the serial run, and its
-// checkpoint resumes on one rank; the preparation of a new pack is refused.
+// checkpoint resumes on one rank; a new pack prepared on two ranks is saved as compacted.
 TEST(AggregateCli, TwoRanksCompactAndCreepAPreparedPackAsOneRankDoes)
 {
   if (std::system("command -v mpirun > /dev/null 2>&1") != 0) GTEST_SKIP() << "no mpirun";
@@ -199,10 +199,18 @@ TEST(AggregateCli, TwoRanksCompactAndCreepAPreparedPackAsOneRankDoes)
   EXPECT_NE(text("cli_mpi_resume.log").find("resuming"), std::string::npos);
   EXPECT_EQ(nlohmann::json::parse(text("cli_mpi_creep/summary.json"))["steps"], 8);
 
-  // A preparation (no prepared pack) is refused in one line, before anything is written.
-  fs::remove_all("cli_mpi_refused");
-  EXPECT_EQ(run_pscreep(example + " --output cli_mpi_refused", "cli_mpi_refused.log", mpirun), 2);
-  EXPECT_NE(text("cli_mpi_refused.log").find("the preparation of a new pack runs on one rank"), std::string::npos)
-    << text("cli_mpi_refused.log");
-  EXPECT_FALSE(fs::exists("cli_mpi_refused"));
+  // A new pack prepared on two ranks: the pack it saved is the one it compacted (exactly).
+  fs::remove_all("cli_mpi_prep");
+  ASSERT_EQ(run_pscreep(example + " --output cli_mpi_prep --set 'Pack/Number of spheres=120' --set 'Preparation/Number "
+                                  "of cycles=1' --set 'Output/Write VTP=false'", "cli_mpi_prep.log", mpirun), 0)
+    << text("cli_mpi_prep.log");
+  const auto p2 = nlohmann::json::parse(text("cli_mpi_prep/summary.json"));
+  EXPECT_EQ(p2["mpi_ranks"], 2);
+  EXPECT_GT(p2["preparation"]["flats_assigned"].get<long>(), 0);
+  fs::remove_all("cli_mpi_prep_reload");
+  ASSERT_EQ(run_pscreep(example + " --output cli_mpi_prep_reload --set 'Pack/Prepared pack file=cli_mpi_prep/prepared_pack.h5'"
+                                  " --set 'Compaction/Pressures=0' --set 'Output/Write VTP=false'"), 0)
+    << text("cli.log");
+  const auto reload = nlohmann::json::parse(text("cli_mpi_prep_reload/summary.json"));
+  EXPECT_EQ(reload["dry_compaction"][0]["porosity"], p2["dry_compaction"][0]["porosity"]);
 }

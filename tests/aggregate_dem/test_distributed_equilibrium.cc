@@ -9,6 +9,7 @@
 #include "../../aggregate_dem/distributed/distributed_equilibrium.h"
 #include "../../aggregate_dem/mirror_tiling.h"
 #include "../../aggregate_dem/pack_statistics.h"
+#include "../../common/material.h"
 
 #include <deal.II/base/mpi.h>
 
@@ -146,6 +147,26 @@ TEST(DistributedEquilibrium, TwoThousandSpheresOnTwoRanksAreTheOneRankEquilibriu
   expect_stress_controlled_agreement(tiled().pack, tiled().memory, prepared().law, 40e6);
 }
 
+TEST(DistributedEquilibrium, Tiling2000AfterASmallStrainOnTwoRanksIsTheOneRankEquilibrium)
+{
+  // The default set's 2000-sphere case: the tiling contracted by 1e-4 (strain control) does not
+  // rearrange, and takes ~500 FIRE iterations (the 40 MPa case of the heavy test: 1e4 and
+  // Newton with shifts, minutes under mpirun on the loaded 2-core machine).
+  ASSERT_EQ(tiled().pack.size(), 2000u);
+  SpherePack serial = tiled().pack, one = serial, two = serial;
+  for (SpherePack *pack : {&serial, &one, &two}) pack->strain_affinely(1. - 1e-4);
+  const auto &m = tiled().memory;
+  const auto &law = prepared().law;
+  const EquilibriumReport rs = QuasiStaticEquilibrium(law, tight_settings()).solve_strain_controlled(serial, m);
+  const EquilibriumReport r1 = DistributedEquilibrium(MPI_COMM_SELF, law, tight_settings()).solve_strain_controlled(one, m);
+  const EquilibriumReport r2 = DistributedEquilibrium(MPI_COMM_WORLD, law, tight_settings()).solve_strain_controlled(two, m);
+  for (const EquilibriumReport *r : {&rs, &r1, &r2}) EXPECT_LE(r->max_unbalanced_force, 1e-9);
+  EXPECT_EQ(r1.relaxation_iterations, r2.relaxation_iterations);
+  EXPECT_GT(r2.pressure, 1e4);
+  expect_same_statistics(two, one, m, law, 1e-8);
+  expect_same_statistics(two, serial, m, law, 1e-8);
+}
+
 TEST(DistributedEquilibrium, StrainControlledAgreesWithOneRankAndTheSerialSolver)
 {
   // A small contraction that loads the prepared flats without rearranging the pack: there
@@ -160,6 +181,48 @@ TEST(DistributedEquilibrium, StrainControlledAgreesWithOneRankAndTheSerialSolver
   EXPECT_GT(r2.pressure, 0.);
   expect_same_statistics(two, one, p.memory, p.law, 1e-8);
   expect_same_statistics(two, serial, p.memory, p.law, 1e-8);
+}
+
+namespace
+{
+  /// The preparation of a new 60-sphere pack (jamming, one cycle, flats) with the solvers on `comm`.
+  PreparationResult prepare_on(MPI_Comm comm, SpherePack &pack, ContactMemoryMap &memory, ContactLaw &law_after)
+  {
+    PackSettings s;
+    s.n_spheres = 60;
+    s.seed = 2;
+    pack = generate_random_pack(s);
+    PreparationSettings ps;
+    ps.cycles = 1;
+    const EquilibriumSettings es = tight_settings();
+    const Material q;
+    PackPreparation prep(ps, {q.contact_modulus_grain_grain(), q.contact_modulus_grain_wall(), 0.}, es,
+                         [&](const ContactLaw &law) { return std::make_unique<DistributedEquilibrium>(comm, law, es); });
+    const PreparationResult r = prep.run(pack, memory);
+    law_after = prep.law_after_preparation();
+    return r;
+  }
+}  // namespace
+
+TEST(DistributedPreparation, TwoRanksPrepareThePackOneRankPrepares)
+{
+  // FIRE's path is the same on any number of ranks; the Newton finish of each stage differs by
+  // round-off, which the next stage starts from.
+  SpherePack one, two;
+  ContactMemoryMap m1, m2;
+  ContactLaw law;
+  const PreparationResult r1 = prepare_on(MPI_COMM_SELF, one, m1, law), r2 = prepare_on(MPI_COMM_WORLD, two, m2, law);
+  ASSERT_EQ(r1.stages.size(), r2.stages.size());
+  EXPECT_EQ(r1.jamming_increments, r2.jamming_increments);
+  for (std::size_t k = 0; k < r1.stages.size(); ++k)
+    {
+      EXPECT_LT(relative(r2.stages[k].porosity, r1.stages[k].porosity), 1e-8) << r1.stages[k].label;
+      EXPECT_EQ(r2.stages[k].contacts, r1.stages[k].contacts) << r1.stages[k].label;
+    }
+  EXPECT_EQ(r2.flats_assigned, r1.flats_assigned);
+  EXPECT_GT(r2.flats_assigned, 0u);
+  EXPECT_EQ(m2.size(), m1.size());
+  expect_same_statistics(two, one, m1, law, 1e-8);
 }
 
 #include "mpi_test_main.h"

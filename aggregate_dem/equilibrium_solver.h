@@ -1,0 +1,31 @@
+// What the preparation and the dry compaction ask of an equilibrium solver. Two solvers
+// implement it: QuasiStaticEquilibrium (one process) and DistributedEquilibrium (one pack over
+// MPI ranks); CreepEquilibrium adds what a creep run needs.
+#pragma once
+
+#include "contacts.h"
+
+#include <functional>
+#include <memory>
+
+namespace pscreep
+{
+  struct EquilibriumReport;
+
+  class EquilibriumSolver
+  {
+  public:
+    virtual ~EquilibriumSolver() = default;
+
+    /// Moves the spheres and the box side L to equilibrium under the confining pressure p_c.
+    virtual EquilibriumReport solve_stress_controlled(SpherePack &pack, const ContactMemoryMap &memory,
+                                                      double confining_pressure) = 0;
+    /// FIRE alone, under strain control, to `force_target` within `max_iterations` (loose
+    /// states that need not be exact equilibria). Returns the state reached.
+    virtual EquilibriumReport relax_strain_controlled(SpherePack &pack, const ContactMemoryMap &memory,
+                                                      double force_target, unsigned int max_iterations) = 0;
+  };
+
+  /// Makes the solver of a contact law (the preparation changes its law between steps).
+  using EquilibriumSolverFactory = std::function<std::unique_ptr<EquilibriumSolver>(const ContactLaw &)>;
+}  // namespace pscreep
