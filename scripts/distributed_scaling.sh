@@ -33,14 +33,20 @@ if [ ! -f "$pack" ]; then
   "$binary" aggregate examples/pack_240.prm --set "Compaction/Pressures=0" --set "Output/Write VTP=false" \
     --output "$work/pack" > "$work/pack.log" 2>&1
 fi
-# The wall pressure after the contraction (the same for every tiling: a tiling keeps the state):
-# printed before the first solve, which one capped Newton iteration then ends.
-"$binary" aggregate examples/pack_240.prm --set "Pack/Prepared pack file=$pack" --set "Compaction/Initial strain=1e-4" \
-  --set "Compaction/Pressures=1" --set "Equilibrium/Relaxation=false" --set "Equilibrium/Maximum iterations=1" \
-  --set "Output/Write VTP=false" --output "$work/probe" > "$work/probe.log" 2>&1 || true
-pressure=$(sed -n 's/.*initial strain 0.0001: wall pressure \([0-9.e+-]*\) Pa.*/\1/p' "$work/probe.log")
-[ -n "$pressure" ] || { echo "distributed_scaling: no wall pressure in $work/probe.log" >&2; exit 1; }
-echo "distributed_scaling: binary $binary, pack $pack, wall pressure $pressure Pa, work $work"
+# The wall pressure after the contraction, printed before the first solve (which one capped Newton
+# iteration then ends). A tiling keeps the state, but its outer walls are images of the original's
+# low walls when k is even and of both when k is odd: so it depends on the parity of k alone.
+probe() {
+  local k=$1
+  "$binary" aggregate examples/pack_240.prm --set "Pack/Prepared pack file=$pack" --set "Pack/Mirror copies per axis=$k" \
+    --set "Compaction/Initial strain=1e-4" --set "Compaction/Pressures=1" --set "Equilibrium/Relaxation=false" \
+    --set "Equilibrium/Maximum iterations=1" --set "Output/Write VTP=false" --output "$work/probe$k" > "$work/probe$k.log" 2>&1 || true
+  sed -n 's/.*initial strain 0.0001: wall pressure \([0-9.e+-]*\) Pa.*/\1/p' "$work/probe$k.log"
+}
+pressure_odd=$(probe 1)
+pressure_even=$(probe 2)
+[ -n "$pressure_odd" ] && [ -n "$pressure_even" ] || { echo "distributed_scaling: no wall pressure in $work/probe*.log" >&2; exit 1; }
+echo "distributed_scaling: binary $binary, pack $pack, wall pressure $pressure_odd Pa (odd k), $pressure_even Pa (even k), work $work"
 echo "machine: $(nproc --all) cores, load $(cut -d' ' -f1-3 /proc/loadavg)"
 if [ -z "$runs" ]; then
   for k in $tilings; do for p in $ranks; do runs="$runs $k:$p"; done; done
@@ -49,6 +55,7 @@ for run in $runs; do
   k=${run%:*}
   p=${run#*:}
   name="k${k}_p${p}"
+  if [ $((k % 2)) = 0 ]; then pressure=$pressure_even; else pressure=$pressure_odd; fi
   rm -rf "$work/$name" "$work/$name".rss.*
   args=(aggregate examples/pack_240.prm --set "Pack/Prepared pack file=$pack" --set "Pack/Mirror copies per axis=$k"
         --set "Compaction/Initial strain=1e-4" --set "Compaction/Pressures=$pressure" --set "Output/Write VTP=false"

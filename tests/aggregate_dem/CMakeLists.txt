@@ -35,6 +35,9 @@ pscreep_add_test(NAME aggregate_distributed_equilibrium SOURCES test_distributed
                  LABELS mpi TIMEOUT 300 OWN_MAIN MPI_RANKS 2 ARGS "--gtest_filter=-*TwoThousand*")
 pscreep_add_test_run(NAME aggregate_distributed_equilibrium_2000 EXECUTABLE aggregate_distributed_equilibrium
                      LABELS mpi heavy TIMEOUT 1200 MPI_RANKS 2 ARGS "--gtest_filter=*TwoThousand*")
+# Multigrid CG iterations of Newton's solve against the pack size (scaling model; label bench).
+pscreep_add_test(NAME aggregate_bench_distributed_amg SOURCES bench_distributed_amg.cc LIBS pscreep_dem
+                 LABELS bench mpi TIMEOUT 3600 OWN_MAIN MPI_RANKS 2)
 # The creep with its equilibria over two MPI ranks against one rank and one process; checkpoints
 # moved between rank counts.
 pscreep_add_test(NAME aggregate_distributed_creep SOURCES test_distributed_creep.cc LIBS pscreep_dem
