@@ -25,18 +25,9 @@ namespace pscreep
     nlohmann::json provenance(const dealii::ParameterHandler &prm, const CalibrationSettings &s,
                               const std::vector<ContactRunSeries> &series)
     {
-      nlohmann::json cases = nlohmann::json::array(), held_out = nlohmann::json::array();
-      for (const CalibrationCase &c : s.cases) cases.push_back(c.id());
-      for (const CalibrationCase &c : s.validation_cases) held_out.push_back(c.id());
-      return {{"code_version", code_version()},
-              {"created_utc", utc_timestamp()},
-              {"fem", series.empty() ? "" : series.front().fem_description},
-              {"objective", objective_name(s.fit)},
-              {"level_spacing", s.fit.logarithmic_levels ? "logarithmic" : "linear"},
-              {"cases", cases},
-              {"validation_cases", held_out},
-              {"samples_per_case", s.samples_per_case},
-              {"parameters", nlohmann::json::parse(fem_key(prm))}};
+      nlohmann::json p = fit_provenance(s, series);
+      p["parameters"] = nlohmann::json::parse(fem_key(prm));
+      return p;
     }
 
     /// The aggregate check (if enabled) into <report directory>/aggregate/; null otherwise.
@@ -99,7 +90,8 @@ namespace pscreep
         const std::unique_ptr<RateLaw> calibrated = read_fitted_law(law_file);
         const nlohmann::json aggregate = aggregate_check(prm, in_.aggregate_check, law_file, out->file("report"));
         const nlohmann::json report =
-          write_error_report(out->file("report"), with_fitted_geometry(s, law_file), sweep.series, *calibrated, aggregate);
+          write_error_report(out->file("report"), with_fitted_geometry(s, law_file), sweep.series, *calibrated, aggregate,
+                             provenance(prm, s, sweep.series));
 
         nlohmann::json summary;
         summary["calibrated_law_file"] = law_file;
@@ -123,6 +115,7 @@ namespace pscreep
         summary["cases_cached"] = sweep.reused;
         summary["report"] = report["matrix"];
         if (report.contains("validation")) summary["validation"] = report["validation"];
+        summary["laws"] = report["laws"];
         if (!aggregate.is_null()) summary["aggregate_check"] = aggregate;
         summary["report_directory"] = out->file("report");
         out->write_summary(summary);
@@ -161,7 +154,8 @@ namespace pscreep
         const std::unique_ptr<RateLaw> calibrated = read_fitted_law(law_file);
         const auto series = read_cached_cases(s.all_cases(), (fs::path(dir) / "cases").string());
         const nlohmann::json aggregate = aggregate_check(prm, in_.aggregate_check, law_file, options.output_directory);
-        write_error_report(options.output_directory, with_fitted_geometry(s, law_file), series, *calibrated, aggregate);
+        write_error_report(options.output_directory, with_fitted_geometry(s, law_file), series, *calibrated, aggregate,
+                           provenance(prm, s, series));
         return 0;
       }
 

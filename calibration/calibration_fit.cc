@@ -5,6 +5,7 @@
 
 #include "../common/hdf5_file.h"
 #include "../common/input_error.h"
+#include "../common/run_directory.h"
 
 namespace pscreep
 {
@@ -47,6 +48,21 @@ namespace pscreep
       }
     out.fit = fit_eq7_to_convergence_times(data, s.fit);
     return out;
+  }
+
+  nlohmann::json fit_provenance(const CalibrationSettings &s, const std::vector<ContactRunSeries> &series)
+  {
+    nlohmann::json cases = nlohmann::json::array(), held_out = nlohmann::json::array();
+    for (const CalibrationCase &c : s.cases) cases.push_back(c.id());
+    for (const CalibrationCase &c : s.validation_cases) held_out.push_back(c.id());
+    return {{"code_version", code_version()},
+            {"created_utc", utc_timestamp()},
+            {"fem", series.empty() ? "" : series.front().fem_description},
+            {"objective", objective_name(s.fit)},
+            {"level_spacing", s.fit.logarithmic_levels ? "logarithmic" : "linear"},
+            {"cases", cases},
+            {"validation_cases", held_out},
+            {"samples_per_case", s.samples_per_case}};
   }
 
   void write_fit_data(const CalibrationSettings &s, const CalibrationFit &f, HDF5File &h5)

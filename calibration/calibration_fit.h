@@ -5,6 +5,8 @@
 
 #include "calibration_parameters.h"
 
+#include <nlohmann/json.hpp>
+
 #include <string>
 #include <vector>
 
@@ -25,6 +27,10 @@ namespace pscreep
 
   /// `series` is ordered as settings.all_cases(); only the first settings.cases.size() are fitted.
   CalibrationFit fit_calibration(const CalibrationSettings &settings, const std::vector<ContactRunSeries> &series);
+
+  /// The provenance of a law fitted to the cases of `settings` (calibrated law file): code
+  /// version, time, the FEM, objective, level spacing, the cases and the held-out cases.
+  nlohmann::json fit_provenance(const CalibrationSettings &settings, const std::vector<ContactRunSeries> &series);
 
   /// /fit_samples/... (objective dissolution rate) or /fit_levels/... (convergence time).
   void write_fit_data(const CalibrationSettings &settings, const CalibrationFit &fit, HDF5File &h5);

@@ -199,6 +199,13 @@ namespace pscreep
                   "Levels of the total centre convergence / R at which the report gives the time to reach "
                   "them, FEM and laws.",
                   List(Double(0.)));
+    add_parameter(prm, "Compared laws", compared_laws, "-",
+                  "Laws the report compares on the same cases besides eq. 7 with its default coefficients and the "
+                  "calibrated law: each a form to fit by the same fit, a Rate law/Model optionally 'with' a Flat "
+                  "geometry/Model (its parameters from section Flat geometry; without: the run's geometry), e.g. "
+                  "'eq7 with effective flat, eq7 stress shape with effective flat' (each law file written to "
+                  "<report>/compared_laws/), or a calibrated law file (*.json) evaluated as it is, with its geometry.",
+                  List(dealii::Patterns::Anything()));
     prm.leave_subsection();
     aggregate_check.add_parameters(prm);
     geometry.add_parameters(prm);
@@ -231,6 +238,11 @@ namespace pscreep
                            "' needs 'Calibration/Fit objective' = 'convergence time'");
         s.fit.law = rate_law_from_json({{"model", rate_law}}, "parameter 'Calibration/Rate law'");
       }
+    s.compared_laws = compared_law_settings(compared_laws, geometry);
+    for (const ComparedLawSetting &c : s.compared_laws)
+      if (c.law_file.empty() && c.law && s.fit.objective != Eq7FitSettings::Objective::convergence_time)
+        throw InputError("parameter 'Report/Compared laws': fitting '" + c.entry +
+                         "' needs 'Calibration/Fit objective' = 'convergence time'");
     if (fit_flat_fraction)
       {
         const double phi = flat_geometry_parameter(*s.geometry, "Flat fraction");

@@ -6,6 +6,7 @@
 
 #include "aggregate_check.h"
 #include "calibration_case.h"
+#include "compared_laws.h"
 #include "eq7_fit.h"
 
 #include "../common/material.h"
@@ -31,6 +32,8 @@ namespace pscreep
     Material material;
     /// The geometry of the one-contact model (section Flat geometry; null: the default, cap).
     std::shared_ptr<const FlatGeometry> geometry;
+    /// The laws the report compares besides eq7_default and eq7_calibrated (Report/Compared laws).
+    std::vector<ComparedLawSetting> compared_laws;
 
     const FlatGeometry &flat_geometry() const { return geometry ? *geometry : default_flat_geometry(); }
     /// The calibration cases, then the validation cases (the order of the sweep's series).
@@ -58,6 +61,7 @@ namespace pscreep
     bool fit_flat_fraction = false;
     std::string rate_law = "eq7";  // the form fitted (a registered rate law)
     NumberList report_levels{"0.01, 0.02, 0.05"};
+    std::string compared_laws;  // Report/Compared laws (calibration/compared_laws.h)
     contact_fem::EvolutionParameters fem;  // the contact-FEM settings of every case, Material included
     AggregateCheckParameters aggregate_check;
     FlatGeometryParameters geometry;  // of the one-contact model; the FEM does not use it

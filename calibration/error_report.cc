@@ -4,10 +4,12 @@
 #include "effective_flat.h"
 
 #include "../common/hdf5_file.h"
+#include "../common/input_error.h"
 
 #include <algorithm>
 #include <cmath>
 #include <iomanip>
+#include <map>
 #include <sstream>
 
 namespace pscreep
@@ -57,8 +59,7 @@ namespace pscreep
 
     std::vector<CaseReport> case_reports(const std::vector<CalibrationCase> &cases,
                                          const std::vector<ContactRunSeries> &series, const Material &material,
-                                         const RateLaw &default_law, const RateLaw &calibrated_law,
-                                         const std::vector<double> &fractions, const FlatGeometry &geometry)
+                                         const std::vector<ReportedLaw> &laws, const std::vector<double> &fractions)
     {
       std::vector<CaseReport> out;
       for (std::size_t i = 0; i < cases.size(); ++i)
@@ -72,22 +73,55 @@ namespace pscreep
           for (double l : levels)
             c.fem_time_to_convergence.push_back(l <= conv.back() ? time_to_reach(c.fem.time, conv, l) : -1.);
           c.effective_flat_radius = effective_flat_series(c.c, c.fem, material);
-          const ConvergencePath path(c.c.conditions, material, conv.back(), default_contact_law(), geometry);
-          c.default_law = compare(c.c, c.fem, path, material, default_law, levels, c.fem_time_to_convergence, geometry);
-          c.calibrated_law = compare(c.c, c.fem, path, material, calibrated_law, levels, c.fem_time_to_convergence, geometry);
+          // one path per geometry: laws of the same geometry share it
+          std::map<std::string, ConvergencePath> paths;
+          for (const ReportedLaw &l : laws)
+            {
+              const std::string geometry = l.geometry->description();
+              if (!paths.count(geometry))
+                paths.emplace(geometry, ConvergencePath(c.c.conditions, material, conv.back(), default_contact_law(),
+                                                        *l.geometry));
+              c.laws.push_back(compare(c.c, c.fem, paths.at(geometry), material, *l.law, levels,
+                                       c.fem_time_to_convergence, *l.geometry));
+            }
           out.push_back(std::move(c));
         }
       return out;
     }
 
-    nlohmann::json law_summary(const std::vector<CaseReport> &cases, bool calibrated)
+    // Over the cases, each level apart: max and median of |time error| and the cases that reach it.
+    nlohmann::json per_level_summary(const std::vector<CaseReport> &cases, std::size_t law,
+                                     const std::vector<double> &fractions)
+    {
+      nlohmann::json out = nlohmann::json::array();
+      for (std::size_t level = 0; level < fractions.size(); ++level)
+        {
+          std::vector<double> errors;
+          for (const CaseReport &c : cases)
+            if (!std::isnan(c.laws[law].time_error[level])) errors.push_back(c.laws[law].time_error[level]);
+          nlohmann::json j = {{"convergence_fraction_of_R", fractions[level]}, {"cases", errors.size()}};
+          j["max_abs_time_error"] = nullptr;
+          j["median_abs_time_error"] = nullptr;
+          if (!errors.empty())
+            {
+              double max = 0.;
+              for (double e : errors) max = std::max(max, std::abs(e));
+              j["max_abs_time_error"] = max;
+              j["median_abs_time_error"] = median_abs(errors);
+            }
+          out.push_back(j);
+        }
+      return out;
+    }
+
+    nlohmann::json law_summary(const std::vector<CaseReport> &cases, std::size_t law, const std::vector<double> &fractions)
     {
       double max_rate = -1., max_time = -1.;
       std::string worst_rate_case, worst_time_case;
       std::vector<double> medians, time_errors;
       for (const CaseReport &c : cases)
         {
-          const LawComparison &l = calibrated ? c.calibrated_law : c.default_law;
+          const LawComparison &l = c.laws[law];
           medians.push_back(l.median_abs_rate_error);
           if (l.max_abs_rate_error > max_rate) max_rate = l.max_abs_rate_error, worst_rate_case = c.c.id();
           for (double e : l.time_error)
@@ -104,6 +138,15 @@ namespace pscreep
         j.update({{"max_abs_time_error", max_time},
                   {"median_abs_time_error", median_abs(time_errors)},
                   {"worst_time_case", worst_time_case}});
+      j["per_level"] = per_level_summary(cases, law, fractions);
+      return j;
+    }
+
+    // `matrix` or `validation`: one block per law.
+    nlohmann::json laws_summary(const ErrorReport &r, const std::vector<CaseReport> &cases)
+    {
+      nlohmann::json j = nlohmann::json::object();
+      for (std::size_t l = 0; l < r.laws.size(); ++l) j[r.laws[l].key] = law_summary(cases, l, r.convergence_fractions);
       return j;
     }
 
@@ -120,10 +163,7 @@ namespace pscreep
       return a;
     }
 
-    const std::vector<std::pair<std::string, const LawComparison CaseReport::*>> laws = {
-      {"eq7_default", &CaseReport::default_law}, {"eq7_calibrated", &CaseReport::calibrated_law}};
-
-    nlohmann::json cases_json(const std::vector<CaseReport> &cases)
+    nlohmann::json cases_json(const std::vector<ReportedLaw> &laws, const std::vector<CaseReport> &cases)
     {
       nlohmann::json out = nlohmann::json::array();
       for (const CaseReport &c : cases)
@@ -139,10 +179,10 @@ namespace pscreep
                                {"fem_final_convergence", c.fem.convergence().back()},
                                {"fem_final_time", c.fem.time.back()},
                                {"fem_time_to_convergence", finite_or_null(c.fem_time_to_convergence)}};
-          for (const auto &[name, member] : laws)
+          for (std::size_t k = 0; k < laws.size(); ++k)
             {
-              const LawComparison &l = c.*member;
-              cj[name] = {{"max_abs_rate_error", l.max_abs_rate_error},
+              const LawComparison &l = c.laws[k];
+              cj[laws[k].key] = {{"max_abs_rate_error", l.max_abs_rate_error},
                           {"median_abs_rate_error", l.median_abs_rate_error},
                           {"worst_at_delta_u", l.worst_delta_u},
                           {"worst_at_contact_radius", l.worst_contact_radius},
@@ -154,7 +194,8 @@ namespace pscreep
       return out;
     }
 
-    void write_cases_h5(const std::vector<CaseReport> &cases, const std::string &root, HDF5File &h5)
+    void write_cases_h5(const std::vector<ReportedLaw> &laws, const std::vector<CaseReport> &cases,
+                        const std::string &root, HDF5File &h5)
     {
       for (const CaseReport &c : cases)
         {
@@ -163,9 +204,10 @@ namespace pscreep
           h5.write(g + "/fem/convergence", c.fem.convergence(), "m");
           h5.write(g + "/fem/effective_flat_radius", c.effective_flat_radius, "m");
           h5.write(g + "/fem_time_to_convergence", c.fem_time_to_convergence, "s");
-          for (const auto &[name, member] : laws)
+          for (std::size_t k = 0; k < laws.size(); ++k)
             {
-              const LawComparison &l = c.*member;
+              const LawComparison &l = c.laws[k];
+              const std::string &name = laws[k].key;
               h5.write(g + "/" + name + "/rate", l.rate, "m/s");
               h5.write(g + "/" + name + "/relative_rate_error", l.relative_error, "1");
               h5.write(g + "/" + name + "/trajectory/time", l.trajectory.time, "s");
@@ -192,12 +234,13 @@ namespace pscreep
       return o.str();
     }
 
-    void summary_table(std::ostringstream &s, const nlohmann::json &m)
+    void summary_table(std::ostringstream &s, const std::vector<ReportedLaw> &laws, const nlohmann::json &m)
     {
       s << "| law | max abs time error | median abs time error | worst case (time) | max abs rate error | "
            "median abs rate error | worst case (rate) |\n| --- | --- | --- | --- | --- | --- | --- |\n";
-      for (const auto &[name, member] : laws)
+      for (const ReportedLaw &law : laws)
         {
+          const std::string &name = law.key;
           const auto &l = m[name];
           auto get = [&](const char *key) { return l.contains(key) ? abs_pct(l[key].get<double>()) : "-"; };
           s << "| " << name << " | " << get("max_abs_time_error") << " | " << get("median_abs_time_error") << " | "
@@ -207,13 +250,41 @@ namespace pscreep
         }
     }
 
-    void case_tables(std::ostringstream &s, const std::vector<CaseReport> &cases, const std::vector<double> &fractions)
+    // max / median of |time error| over the cases, one column per level, one row per law.
+    void per_level_table(std::ostringstream &s, const std::vector<ReportedLaw> &laws, const nlohmann::json &m,
+                         const std::vector<double> &fractions)
+    {
+      s << "\n|time error| per level, max / median over the cases that reach it:\n\n| law |";
+      for (double f : fractions) s << " " << f << " R |";
+      s << "\n| --- |";
+      for (std::size_t l = 0; l < fractions.size(); ++l) s << " --- |";
+      s << "\n";
+      for (const ReportedLaw &law : laws)
+        {
+          s << "| " << law.key << " |";
+          for (const auto &level : m[law.key]["per_level"])
+            s << " "
+              << (level["max_abs_time_error"].is_null()
+                    ? std::string("-")
+                    : abs_pct(level["max_abs_time_error"].get<double>()) + " / " +
+                        abs_pct(level["median_abs_time_error"].get<double>()))
+              << " |";
+          s << "\n";
+        }
+    }
+
+    void case_tables(std::ostringstream &s, const std::vector<ReportedLaw> &laws, const std::vector<CaseReport> &cases,
+                     const std::vector<double> &fractions)
     {
       s << "Time to reach each level of total centre convergence: t_FEM, and the error of the one-contact model "
-           "(eq. 7 + Digby + the flat geometry) with the default and the calibrated law.\n\n| case |";
-      for (double f : fractions) s << " t_FEM at " << f << " R [s] | default at " << f << " R | calibrated at " << f << " R |";
+           "(rate law + Digby + the flat geometry) with each law.\n\n| case |";
+      for (double f : fractions)
+        {
+          s << " t_FEM at " << f << " R [s] |";
+          for (const ReportedLaw &law : laws) s << " " << law.key << " at " << f << " R |";
+        }
       s << "\n| --- |";
-      for (std::size_t l = 0; l < 3 * fractions.size(); ++l) s << " --- |";
+      for (std::size_t l = 0; l < (laws.size() + 1) * fractions.size(); ++l) s << " --- |";
       s << "\n";
       for (const CaseReport &c : cases)
         {
@@ -222,81 +293,104 @@ namespace pscreep
             {
               if (c.fem_time_to_convergence[l] < 0.) s << " - |";
               else s << " " << std::setprecision(4) << c.fem_time_to_convergence[l] << " |";
-              s << " " << pct(c.default_law.time_error[l]) << " | " << pct(c.calibrated_law.time_error[l]) << " |";
+              for (const LawComparison &law : c.laws) s << " " << pct(law.time_error[l]) << " |";
             }
           s << "\n";
         }
-      s << "\nRate error (diagnostic): eq. 7 evaluated at the FEM's own stressed radius a and force N.\n\n"
-        << "| case | default: max | default: median | calibrated: max | calibrated: median | worst (calibrated) at Delta u / R |\n"
-        << "| --- | --- | --- | --- | --- | --- |\n";
+      s << "\nRate error (diagnostic): each rate law evaluated at the FEM's own stressed radius a and force N; max / "
+           "median over the case's steps, and where the calibrated law's worst is.\n\n| case |";
+      for (const ReportedLaw &law : laws) s << " " << law.key << " |";
+      const std::size_t worst = laws.size() > 1 ? 1 : 0;  // the calibrated law
+      s << " worst (" << laws[worst].key << ") at Delta u / R |\n| --- |";
+      for (std::size_t l = 0; l <= laws.size(); ++l) s << " --- |";
+      s << "\n";
       for (const CaseReport &c : cases)
-        s << "| " << c.c.id() << " | " << abs_pct(c.default_law.max_abs_rate_error) << " | "
-          << abs_pct(c.default_law.median_abs_rate_error) << " | " << abs_pct(c.calibrated_law.max_abs_rate_error)
-          << " | " << abs_pct(c.calibrated_law.median_abs_rate_error) << " | " << std::setprecision(3)
-          << c.calibrated_law.worst_delta_u / c.c.conditions.grain_radius << " |\n";
+        {
+          s << "| " << c.c.id() << " |";
+          for (const LawComparison &law : c.laws)
+            s << " " << abs_pct(law.max_abs_rate_error) << " / " << abs_pct(law.median_abs_rate_error) << " |";
+          s << " " << std::setprecision(3) << c.laws[worst].worst_delta_u / c.c.conditions.grain_radius << " |\n";
+        }
     }
   }  // namespace
+
+  ReportedLaw reported_law(const std::string &key, const RateLaw &law, const FlatGeometry &geometry)
+  {
+    // aliasing shared_ptrs that own nothing
+    return {key, std::shared_ptr<const RateLaw>(std::shared_ptr<const RateLaw>(), &law),
+            std::shared_ptr<const FlatGeometry>(std::shared_ptr<const FlatGeometry>(), &geometry)};
+  }
 
   ErrorReport make_error_report(const std::vector<CalibrationCase> &cases, const std::vector<ContactRunSeries> &series,
                                 const std::vector<CalibrationCase> &validation_cases,
                                 const std::vector<ContactRunSeries> &validation_series, const Material &material,
-                                const RateLaw &default_law, const RateLaw &calibrated_law,
-                                const std::vector<double> &fractions, const FlatGeometry &geometry)
+                                const std::vector<ReportedLaw> &laws, const std::vector<double> &fractions)
   {
+    for (std::size_t k = 0; k < laws.size(); ++k)
+      for (std::size_t i = 0; i < k; ++i)
+        if (laws[i].key == laws[k].key)
+          throw InputError("error report: the law '" + laws[k].key + "' is listed twice");
+    if (laws.empty()) throw InputError("error report: no law to compare");
     ErrorReport r;
     r.convergence_fractions = fractions;
-    r.cases = case_reports(cases, series, material, default_law, calibrated_law, fractions, geometry);
-    r.validation =
-      case_reports(validation_cases, validation_series, material, default_law, calibrated_law, fractions, geometry);
+    r.laws = laws;
+    r.cases = case_reports(cases, series, material, laws, fractions);
+    r.validation = case_reports(validation_cases, validation_series, material, laws, fractions);
     return r;
   }
 
   void write_error_report_h5(const ErrorReport &r, HDF5File &h5)
   {
     h5.write("/convergence_fractions", r.convergence_fractions, "1");
-    write_cases_h5(r.cases, "/cases", h5);
-    write_cases_h5(r.validation, "/validation_cases", h5);
+    write_cases_h5(r.laws, r.cases, "/cases", h5);
+    write_cases_h5(r.laws, r.validation, "/validation_cases", h5);
   }
 
   nlohmann::json error_report_summary(const ErrorReport &r)
   {
     nlohmann::json j;
     j["convergence_fractions_of_R"] = r.convergence_fractions;
-    j["matrix"] = {{"eq7_default", law_summary(r.cases, false)}, {"eq7_calibrated", law_summary(r.cases, true)}};
-    if (!r.validation.empty())
-      j["validation"] = {{"eq7_default", law_summary(r.validation, false)},
-                         {"eq7_calibrated", law_summary(r.validation, true)}};
-    j["cases"] = cases_json(r.cases);
-    j["validation_cases"] = cases_json(r.validation);
+    j["laws"] = nlohmann::json::array();
+    for (const ReportedLaw &l : r.laws)
+      {
+        nlohmann::json about = {{"key", l.key}, {"rate_law", l.law->description()},
+                                {"flat_geometry", l.geometry->description()}};
+        about.update(l.about);
+        j["laws"].push_back(about);
+      }
+    j["matrix"] = laws_summary(r, r.cases);
+    if (!r.validation.empty()) j["validation"] = laws_summary(r, r.validation);
+    j["cases"] = cases_json(r.laws, r.cases);
+    j["validation_cases"] = cases_json(r.laws, r.validation);
     j["units"] = {{"time", "s"}, {"convergence", "m"}, {"delta_u", "m"}, {"contact_radius", "m"},
                   {"errors", "relative (eq7/FEM - 1)"}};
     return j;
   }
 
-  std::string error_report_markdown(const ErrorReport &r, const nlohmann::json &summary,
-                                    const std::string &default_law, const std::string &calibrated_law,
-                                    const std::string &geometry)
+  std::string error_report_markdown(const ErrorReport &r, const nlohmann::json &summary)
   {
     std::ostringstream s;
     s << "# Eq. 7 error report\n\n"
-      << "How far the aggregate's one-contact model (eq. 7 + Digby + the flat geometry) is from the finite-element "
-         "contact. Errors are relative: model / FEM - 1 (a positive time error: the model is late). How to read "
-         "this report: docs/calibration.md.\n\n"
-      << "- default law: " << default_law << "\n- calibrated law: " << calibrated_law
-      << "\n- flat geometry: " << geometry << "\n\n"
-      << "## Summary over the fitted matrix (" << r.cases.size() << " cases)\n\n";
-    summary_table(s, summary["matrix"]);
+      << "How far the aggregate's one-contact model (rate law + Digby + the flat geometry) is from the finite-element "
+         "contact, for each law on the same cases. Errors are relative: model / FEM - 1 (a positive time error: the "
+         "model is late). How to read this report: docs/calibration.md.\n\n";
+    for (const ReportedLaw &l : r.laws)
+      s << "- " << l.key << ": " << l.law->description() << "; flat geometry: " << l.geometry->description() << "\n";
+    s << "\n## Summary over the fitted matrix (" << r.cases.size() << " cases)\n\n";
+    summary_table(s, r.laws, summary["matrix"]);
+    per_level_table(s, r.laws, summary["matrix"], r.convergence_fractions);
     if (!r.validation.empty())
       {
         s << "\n## Summary over the held-out validation cases (" << r.validation.size() << " cases, never fitted)\n\n";
-        summary_table(s, summary["validation"]);
+        summary_table(s, r.laws, summary["validation"]);
+        per_level_table(s, r.laws, summary["validation"], r.convergence_fractions);
       }
     s << "\n## Fitted cases\n\n";
-    case_tables(s, r.cases, r.convergence_fractions);
+    case_tables(s, r.laws, r.cases, r.convergence_fractions);
     if (!r.validation.empty())
       {
         s << "\n## Held-out validation cases\n\n";
-        case_tables(s, r.validation, r.convergence_fractions);
+        case_tables(s, r.laws, r.validation, r.convergence_fractions);
       }
     s << "\n## Figures\n\n"
       << "![time error vs convergence](time_error_vs_convergence.png)\n\n"

@@ -1,6 +1,8 @@
 #include "report_writer.h"
 
 #include "aggregate_check.h"
+#include "calibration_fit.h"
+#include "compared_laws.h"
 #include "error_report.h"
 
 #include "../common/input_error.h"
@@ -15,17 +17,23 @@ namespace pscreep
 {
   nlohmann::json write_error_report(const std::string &directory, const CalibrationSettings &settings,
                                     const std::vector<ContactRunSeries> &series, const RateLaw &calibrated_law,
-                                    const nlohmann::json &aggregate_check)
+                                    const nlohmann::json &aggregate_check, const nlohmann::json &provenance)
   {
     const Eq7RateLaw default_law;
     const std::size_t n = settings.cases.size();
     if (series.size() != n + settings.validation_cases.size())
       throw InputError("error report: " + std::to_string(series.size()) + " FEM series for " +
                        std::to_string(n + settings.validation_cases.size()) + " cases");
-    const ErrorReport report = make_error_report(
-      settings.cases, {series.begin(), series.begin() + n}, settings.validation_cases, {series.begin() + n, series.end()},
-      settings.material, default_law, calibrated_law, settings.report_convergence_fractions,
-      settings.flat_geometry());
+    std::vector<ReportedLaw> laws = {reported_law("eq7_default", default_law, settings.flat_geometry()),
+                                     reported_law("eq7_calibrated", calibrated_law, settings.flat_geometry())};
+    laws[0].about = {{"origin", "eq. 7 with its default coefficients"}};
+    laws[1].about = {{"origin", "the calibrated law of the run"}};
+    for (ReportedLaw &l : compared_laws(settings, series, (std::filesystem::path(directory) / "compared_laws").string(),
+                                        provenance.is_null() ? fit_provenance(settings, series) : provenance))
+      laws.push_back(std::move(l));
+    const ErrorReport report = make_error_report(settings.cases, {series.begin(), series.begin() + n},
+                                                 settings.validation_cases, {series.begin() + n, series.end()},
+                                                 settings.material, laws, settings.report_convergence_fractions);
     RunDirectory out(directory, "report");
     out.write_results([&](HDF5File &h5) { write_error_report_h5(report, h5); }, "report.h5");
     nlohmann::json summary = error_report_summary(report);
@@ -35,8 +43,7 @@ namespace pscreep
     if (!aggregate_check.is_null()) summary["aggregate_check"] = aggregate_check;
     out.write_summary(summary);
     atomic_write_text(out.file("report.md"),
-                      error_report_markdown(report, summary, default_law.description(), calibrated_law.description(),
-                                            settings.flat_geometry().description()) +
+                      error_report_markdown(report, summary) +
                         (aggregate_check.is_null() ? "" : "\n" + aggregate_check_markdown(aggregate_check)));
 
     // Debian's python3 has the h5py and matplotlib that scripts/install_dependencies.sh

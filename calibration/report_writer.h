@@ -14,10 +14,14 @@
 
 namespace pscreep
 {
+  /// The laws: eq7_default, eq7_calibrated (`calibrated_law`), both with the settings' flat
+  /// geometry, then settings.compared_laws (calibration/compared_laws.h; the fitted ones' law
+  /// files in directory/compared_laws/, with `provenance`, null: fit_provenance()).
   /// `series`: those of settings.all_cases() (calibration, then validation); `aggregate_check`:
   /// the table of run_aggregate_check, or null. Returns the report's summary (also written to
   /// directory/summary.json).
   nlohmann::json write_error_report(const std::string &directory, const CalibrationSettings &settings,
                                     const std::vector<ContactRunSeries> &series, const RateLaw &calibrated_law,
-                                    const nlohmann::json &aggregate_check = nullptr);
+                                    const nlohmann::json &aggregate_check = nullptr,
+                                    const nlohmann::json &provenance = nullptr);
 }  // namespace pscreep

@@ -99,13 +99,22 @@ namespace pscreep
     /// The law that `Model` names, built from its parameters.
     std::unique_ptr<Base> create() const
     {
-      const auto &entries = PluginRegistry<Base>::instance().entries();
-      const std::string name = is_automatic() ? fallback_ : model;
-      const auto it = entries.find(name);
-      const auto p = parameters_.find(name);
-      if (it == entries.end() || p == parameters_.end())
+      if (!has(is_automatic() ? fallback_ : model))
         throw InputError("parameter '" + section_ + "/Model' = '" + model + "': no such law");
+      return create(is_automatic() ? fallback_ : model);
+    }
+    /// The registered law `name` (whatever `Model` says), built from its parameters in this
+    /// section: a run that compares several laws of one kind.
+    std::unique_ptr<Base> create(const std::string &name) const
+    {
+      const auto it = PluginRegistry<Base>::instance().entries().find(name);
+      const auto p = parameters_.find(name);
+      if (!has(name)) throw InputError("'" + name + "' is no law of section '" + section_ + "'");
       return it->second.create(*p->second);
+    }
+    bool has(const std::string &name) const
+    {
+      return PluginRegistry<Base>::instance().entries().count(name) && parameters_.count(name);
     }
 
     std::string model;

@@ -5,7 +5,9 @@ usage: plot_eq7_report.py REPORT_DIR
 
 Reads REPORT_DIR/report.h5 and REPORT_DIR/summary.json (written by `pscreep report`) and
 writes time_error_vs_convergence.png, rate_error_vs_a.png, rate_error_vs_delta_u.png and
-report.html. Fitted cases are solid lines, held-out validation cases dashed.
+report.html. Fitted cases are solid lines, held-out validation cases dashed. One panel and one
+table column per law of the report (summary.json "laws": eq7_default, eq7_calibrated and the
+compared laws; a report without the list has the first two).
 """
 import html
 import json
@@ -19,7 +21,11 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-LAWS = ("eq7_default", "eq7_calibrated")
+DEFAULT_LAWS = ("eq7_default", "eq7_calibrated")
+
+
+def law_keys(summary):
+    return [law["key"] for law in summary["laws"]] if "laws" in summary else list(DEFAULT_LAWS)
 
 
 def pct(x):
@@ -48,11 +54,13 @@ def time_error(g, law):
     return c_fem[keep], np.interp(c_fem[keep], c_mod, t_mod) / t_fem[keep] - 1
 
 
-def figures(f, report_dir):
+def figures(f, report_dir, laws):
     cases = groups(f)
     colors = plt.cm.viridis(np.linspace(0, 0.9, max(len(cases), 1)))
-    fig, axes = plt.subplots(1, 2, figsize=(11, 4.2), sharey=True)
-    for ax, law in zip(axes, LAWS):
+    width = 5.5 * len(laws)
+    fig, axes = plt.subplots(1, len(laws), figsize=(width, 4.2), sharey=True, squeeze=False)
+    axes = axes[0]
+    for ax, law in zip(axes, laws):
         for (g, name, style), col in zip(cases, colors):
             R = float(g.attrs["grain_radius"])
             c, e = time_error(g, law)
@@ -63,15 +71,16 @@ def figures(f, report_dir):
         ax.set_title(law.replace("_", " "))
         ax.grid(alpha=0.3)
     axes[0].set_ylabel("time to reach it: model / FEM - 1  [%]")
-    axes[1].legend(fontsize=6, loc="best")
+    axes[-1].legend(fontsize=6, loc="best")
     fig.tight_layout()
     fig.savefig(os.path.join(report_dir, "time_error_vs_convergence.png"), dpi=110)
     plt.close(fig)
 
     for xname, fname, xlabel in (("contact_radius", "rate_error_vs_a.png", r"$a / R$"),
                                  ("delta_u", "rate_error_vs_delta_u.png", r"$\Delta u / R$")):
-        fig, axes = plt.subplots(1, 2, figsize=(11, 4.2), sharey=True)
-        for ax, law in zip(axes, LAWS):
+        fig, axes = plt.subplots(1, len(laws), figsize=(width, 4.2), sharey=True, squeeze=False)
+        axes = axes[0]
+        for ax, law in zip(axes, laws):
             for (g, name, style), col in zip(cases, colors):
                 R = float(g.attrs["grain_radius"])
                 x = g["fem"][xname][:] / R
@@ -81,16 +90,16 @@ def figures(f, report_dir):
             ax.set_xlabel(xlabel)
             ax.set_title(law.replace("_", " ") + " (at the FEM's a and N)")
             ax.grid(alpha=0.3)
-        axes[0].set_ylabel("eq. 7 rate / FEM rate - 1  [%]")
-        axes[1].legend(fontsize=6, loc="best")
+        axes[0].set_ylabel("law's rate / FEM rate - 1  [%]")
+        axes[-1].legend(fontsize=6, loc="best")
         fig.tight_layout()
         fig.savefig(os.path.join(report_dir, fname), dpi=110)
         plt.close(fig)
 
 
-def summary_table(m):
+def summary_table(m, laws):
     rows = []
-    for law in LAWS:
+    for law in laws:
         s = m[law]
         rows.append(f"<tr><td>{law}</td><td>{abs_pct(s.get('max_abs_time_error'))}</td>"
                     f"<td>{abs_pct(s.get('median_abs_time_error'))}</td>"
@@ -101,13 +110,30 @@ def summary_table(m):
             + "".join(rows) + "</table>")
 
 
-def case_table(cases, levels):
-    head = "".join(f"<th>t_FEM at {x} R [s]</th><th>default at {x} R</th><th>calibrated at {x} R</th>" for x in levels)
+def per_level_table(m, laws, levels):
+    """max / median |time error| over the cases, one column per level, one row per law."""
+    if "per_level" not in m[laws[0]]:
+        return ""
+    head = "".join(f"<th>{x} R</th>" for x in levels)
+    rows = []
+    for law in laws:
+        cells = "".join("<td>-</td>" if p["max_abs_time_error"] is None
+                        else f"<td>{abs_pct(p['max_abs_time_error'])} / {abs_pct(p['median_abs_time_error'])}</td>"
+                        for p in m[law]["per_level"])
+        rows.append(f"<tr><td>{html.escape(law)}</td>{cells}</tr>")
+    return (f"<p>|time error| per level, max / median over the cases that reach it</p>"
+            f"<table><tr><th>law</th>{head}</tr>{''.join(rows)}</table>")
+
+
+def case_table(cases, levels, laws):
+    head = "".join(f"<th>t_FEM at {x} R [s]</th>" + "".join(f"<th>{html.escape(law)} at {x} R</th>" for law in laws)
+                   for x in levels)
     rows = []
     for c in cases:
         cells = ""
-        for t, d, k in zip(c["fem_time_to_convergence"], c["eq7_default"]["time_error"], c["eq7_calibrated"]["time_error"]):
-            cells += f"<td>{'-' if t is None else f'{t:.4g}'}</td><td>{pct(d)}</td><td>{pct(k)}</td>"
+        for level, t in enumerate(c["fem_time_to_convergence"]):
+            cells += f"<td>{'-' if t is None else f'{t:.4g}'}</td>"
+            cells += "".join(f"<td>{pct(c[law]['time_error'][level])}</td>" for law in laws)
         rows.append(f"<tr><td>{html.escape(c['id'])}</td>{cells}</tr>")
     return f"<table><tr><th>case</th>{head}</tr>{''.join(rows)}</table>"
 
@@ -133,22 +159,27 @@ def aggregate_table(check):
 
 def main(report_dir):
     summary = json.load(open(os.path.join(report_dir, "summary.json")))
+    laws = law_keys(summary)
     with h5py.File(os.path.join(report_dir, "report.h5"), "r") as f:
-        figures(f, report_dir)
+        figures(f, report_dir, laws)
     levels = summary["convergence_fractions_of_R"]
     validation = ""
     if "validation" in summary:
-        validation = (f"<h2>Summary over the held-out validation cases (never fitted)</h2>{summary_table(summary['validation'])}"
-                      f"<h2>Held-out validation cases</h2>{case_table(summary['validation_cases'], levels)}")
+        validation = (f"<h2>Summary over the held-out validation cases (never fitted)</h2>"
+                      f"{summary_table(summary['validation'], laws)}{per_level_table(summary['validation'], laws, levels)}"
+                      f"<h2>Held-out validation cases</h2>{case_table(summary['validation_cases'], levels, laws)}")
+    described = "".join(f"<li>{html.escape(law['key'])}: {html.escape(law['rate_law'])}; flat geometry: "
+                        f"{html.escape(law['flat_geometry'])}</li>" for law in summary.get("laws", []))
     page = f"""<!DOCTYPE html><html><head><meta charset="utf-8"><title>Eq. 7 error report</title>
 <style>body{{font-family:sans-serif;max-width:1200px;margin:auto}}table{{border-collapse:collapse}}
 td,th{{border:1px solid #aaa;padding:3px 8px;font-size:13px}}</style></head><body>
 <h1>Eq. 7 error report</h1>
-<p>The aggregate's one-contact model (eq. 7 + Digby + cap geometry) against the contact FEM: relative errors,
-model / FEM - 1 (a positive time error: the model is late). Default law: {html.escape(summary.get('default_law', ''))}.
-Calibrated law: {html.escape(summary.get('calibrated_law', ''))}.</p>
-<h2>Summary over the fitted matrix</h2>{summary_table(summary['matrix'])}
-<h2>Fitted cases: time to reach each level of total centre convergence</h2>{case_table(summary['cases'], levels)}
+<p>The aggregate's one-contact model (rate law + Digby + the flat geometry) against the contact FEM, for each law
+on the same cases: relative errors, model / FEM - 1 (a positive time error: the model is late). Default law:
+{html.escape(summary.get('default_law', ''))}. Calibrated law: {html.escape(summary.get('calibrated_law', ''))}.</p>
+<ul>{described}</ul>
+<h2>Summary over the fitted matrix</h2>{summary_table(summary['matrix'], laws)}{per_level_table(summary['matrix'], laws, levels)}
+<h2>Fitted cases: time to reach each level of total centre convergence</h2>{case_table(summary['cases'], levels, laws)}
 {validation}
 {aggregate_table(summary['aggregate_check']) if 'aggregate_check' in summary else ''}
 <h2>Figures</h2>

@@ -67,12 +67,33 @@ TEST(CalibrateCli, TinyMatrixLawReportAndUse)
   EXPECT_EQ(json_of("cal_tiny/summary.json")["cases_cached"], 3);
   EXPECT_EQ(json_of("cal_tiny/calibrated_law.json")["coefficients"], law["coefficients"]);
 
-  // report again, into another directory
+  // report again, into another directory, with a compared law fitted on the same cases: in the
+  // matrix and the validation blocks with the same fields as the two laws, its law file written
   fs::remove_all("cal_report");
-  r = run("", "report cal_tiny --output cal_report");
+  r = run("", "report cal_tiny --set 'Report/Compared laws=eq7 with effective flat' --output cal_report");
   ASSERT_EQ(r.status, 0) << r.err;
-  EXPECT_EQ(json_of("cal_report/summary.json")["cases"].size(), 2u);
-  EXPECT_EQ(json_of("cal_report/summary.json")["validation_cases"].size(), 1u);
+  const auto again = json_of("cal_report/summary.json");
+  EXPECT_EQ(again["cases"].size(), 2u);
+  EXPECT_EQ(again["validation_cases"].size(), 1u);
+  const std::string compared = "fit_eq7_with_effective_flat";
+  ASSERT_EQ(again["laws"].size(), 3u);
+  EXPECT_EQ(again["laws"][2]["key"], compared);
+  for (const char *block : {"matrix", "validation"})
+    for (const char *key : {"max_abs_time_error", "median_abs_time_error", "worst_time_case", "max_abs_rate_error"})
+      {
+        EXPECT_TRUE(again[block][compared].contains(key)) << block << " " << key;
+        EXPECT_TRUE(again[block]["eq7_calibrated"].contains(key)) << block << " " << key;
+      }
+  // the two laws of the run are those of the first report
+  EXPECT_EQ(again["matrix"]["eq7_calibrated"], report["matrix"]["eq7_calibrated"]);
+  EXPECT_EQ(again["validation"]["eq7_default"], report["validation"]["eq7_default"]);
+  const auto compared_law = json_of("cal_report/compared_laws/" + compared + ".json");
+  EXPECT_FALSE(compared_law.contains("rate_law"));  // eq. 7
+  EXPECT_EQ(compared_law["flat_geometry"]["model"], "effective flat");
+  for (const char *c : {"alpha", "beta"}) EXPECT_EQ(again["laws"][2]["coefficients"][c], compared_law["coefficients"][c]);
+  // the effective flat removes the cap's early lag: the young tiny contacts are fitted closer
+  EXPECT_LT(again["matrix"][compared]["max_abs_time_error"].get<double>(),
+            again["matrix"]["eq7_calibrated"]["max_abs_time_error"].get<double>());
 
   // a chain run with the law: recorded, and warned about the grain radius outside the range
   fs::remove_all("cal_chain");
