@@ -54,12 +54,33 @@ def time_error(g, law):
     return c_fem[keep], np.interp(c_fem[keep], c_mod, t_mod) / t_fem[keep] - 1
 
 
+def panels(n):
+    """One panel per law, two per row (each with its own y scale: the errors differ by orders of
+    magnitude between laws)."""
+    cols = min(n, 2)
+    rows = (n + cols - 1) // cols
+    fig, axes = plt.subplots(rows, cols, figsize=(11, 4.0 * rows + 1.6), squeeze=False)
+    axes = axes.ravel()
+    for ax in axes[n:]:
+        ax.set_visible(False)
+    return fig, axes[:n]
+
+
+def finish(fig, axes, ylabel, path):
+    for ax in axes[::2]:
+        ax.set_ylabel(ylabel)
+    handles, labels = axes[0].get_legend_handles_labels()
+    fig.legend(handles, labels, fontsize=6, loc="lower center", ncol=4, frameon=False)
+    rows = (len(axes) + 1) // 2
+    fig.tight_layout(rect=(0, 1.6 / (4.0 * rows + 1.6), 1, 1))
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
 def figures(f, report_dir, laws):
     cases = groups(f)
     colors = plt.cm.viridis(np.linspace(0, 0.9, max(len(cases), 1)))
-    width = 5.5 * len(laws)
-    fig, axes = plt.subplots(1, len(laws), figsize=(width, 4.2), sharey=True, squeeze=False)
-    axes = axes[0]
+    fig, axes = panels(len(laws))
     for ax, law in zip(axes, laws):
         for (g, name, style), col in zip(cases, colors):
             R = float(g.attrs["grain_radius"])
@@ -70,16 +91,11 @@ def figures(f, report_dir, laws):
         ax.set_xlabel("total centre convergence / R")
         ax.set_title(law.replace("_", " "))
         ax.grid(alpha=0.3)
-    axes[0].set_ylabel("time to reach it: model / FEM - 1  [%]")
-    axes[-1].legend(fontsize=6, loc="best")
-    fig.tight_layout()
-    fig.savefig(os.path.join(report_dir, "time_error_vs_convergence.png"), dpi=110)
-    plt.close(fig)
+    finish(fig, axes, "time to reach it: model / FEM - 1  [%]", os.path.join(report_dir, "time_error_vs_convergence.png"))
 
     for xname, fname, xlabel in (("contact_radius", "rate_error_vs_a.png", r"$a / R$"),
                                  ("delta_u", "rate_error_vs_delta_u.png", r"$\Delta u / R$")):
-        fig, axes = plt.subplots(1, len(laws), figsize=(width, 4.2), sharey=True, squeeze=False)
-        axes = axes[0]
+        fig, axes = panels(len(laws))
         for ax, law in zip(axes, laws):
             for (g, name, style), col in zip(cases, colors):
                 R = float(g.attrs["grain_radius"])
@@ -90,11 +106,7 @@ def figures(f, report_dir, laws):
             ax.set_xlabel(xlabel)
             ax.set_title(law.replace("_", " ") + " (at the FEM's a and N)")
             ax.grid(alpha=0.3)
-        axes[0].set_ylabel("law's rate / FEM rate - 1  [%]")
-        axes[-1].legend(fontsize=6, loc="best")
-        fig.tight_layout()
-        fig.savefig(os.path.join(report_dir, fname), dpi=110)
-        plt.close(fig)
+        finish(fig, axes, "law's rate / FEM rate - 1  [%]", os.path.join(report_dir, fname))
 
 
 def summary_table(m, laws):
