@@ -183,11 +183,11 @@ namespace pscreep
             {
               const LawComparison &l = c.laws[k];
               cj[laws[k].key] = {{"max_abs_rate_error", l.max_abs_rate_error},
-                          {"median_abs_rate_error", l.median_abs_rate_error},
-                          {"worst_at_delta_u", l.worst_delta_u},
-                          {"worst_at_contact_radius", l.worst_contact_radius},
-                          {"time_to_convergence", finite_or_null(l.time_to_convergence)},
-                          {"time_error", errors_or_null(l.time_error)}};
+                                 {"median_abs_rate_error", l.median_abs_rate_error},
+                                 {"worst_at_delta_u", l.worst_delta_u},
+                                 {"worst_at_contact_radius", l.worst_contact_radius},
+                                 {"time_to_convergence", finite_or_null(l.time_to_convergence)},
+                                 {"time_error", errors_or_null(l.time_error)}};
             }
           out.push_back(cj);
         }
