@@ -95,6 +95,23 @@ TEST(CalibrateCli, TinyMatrixLawReportAndUse)
   EXPECT_LT(again["matrix"][compared]["max_abs_time_error"].get<double>(),
             again["matrix"]["eq7_calibrated"]["max_abs_time_error"].get<double>());
 
+  // a calibration directory written before Report/Compared laws existed (its parameters.prm
+  // without the entry): the two-law report it gave
+  fs::remove_all("cal_old");
+  fs::copy("cal_tiny", "cal_old", fs::copy_options::recursive);
+  {
+    std::ifstream in("cal_tiny/parameters.prm");
+    std::ofstream out("cal_old/parameters.prm");
+    for (std::string line; std::getline(in, line);)
+      if (line.find("Compared laws") == std::string::npos) out << line << "\n";
+  }
+  r = run("", "report cal_old --output cal_old_report");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto old_report = json_of("cal_old_report/summary.json");
+  EXPECT_EQ(old_report["laws"].size(), 2u);
+  EXPECT_EQ(old_report["matrix"], report["matrix"]);
+  EXPECT_EQ(old_report["validation"], report["validation"]);
+
   // a chain run with the law: recorded, and warned about the grain radius outside the range
   fs::remove_all("cal_chain");
   r = run("", "chain " + std::string(PSCREEP_SOURCE_DIR) +
