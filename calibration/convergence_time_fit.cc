@@ -3,6 +3,7 @@
 #include "../common/input_error.h"
 
 #include <cmath>
+#include <iostream>
 #include <memory>
 #include <tuple>
 
@@ -136,7 +137,16 @@ namespace pscreep
       for (std::size_t b = 0; b < m; ++b) r.log_covariance.push_back(solution.covariance[a * p + b]);
     for (std::size_t i = 0; i < m; ++i)
       {
-        const double c = std::exp(solution.x[i]), e = c * std::sqrt(solution.covariance[i * p + i]);
+        const double ln_error = std::sqrt(solution.covariance[i * p + i]);
+        const double c = std::exp(solution.x[i]), e = c * ln_error;
+        if (!(ln_error <= 1.))
+          {
+            r.undetermined.push_back(unknowns[i].first);
+            std::cerr << "pscreep: warning: trajectory fit: '" << unknowns[i].first << "' = " << c
+                      << " is not determined by the cases (standard error of its ln " << ln_error
+                      << " > 1); the fitted law is not meaningful: add cases or convergence levels, or fit "
+                         "fewer coefficients\n";
+          }
         r.coefficients.emplace_back(unknowns[i].first, c);
         r.coefficient_errors.emplace_back(unknowns[i].first, e);
         if (unknowns[i].first == "Alpha") std::tie(r.alpha, r.alpha_error) = std::make_pair(c, e);

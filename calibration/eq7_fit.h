@@ -72,6 +72,9 @@ namespace pscreep
     /// errors in the order of the unknowns, and the fitted law (alpha, beta, q above are its
     /// Alpha, Beta and Transition exponent).
     PluginParameterValues coefficients, coefficient_errors;
+    /// Coefficients the data do not determine: the standard error of their ln exceeds 1 (a
+    /// factor e either way) or is not finite. The fit is then not meaningful (a warning).
+    std::vector<std::string> undetermined;
     std::shared_ptr<const RateLaw> law;
   };
 

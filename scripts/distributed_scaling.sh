@@ -33,14 +33,14 @@ if [ ! -f "$pack" ]; then
   "$binary" aggregate examples/pack_240.prm --set "Compaction/Pressures=0" --set "Output/Write VTP=false" \
     --output "$work/pack" > "$work/pack.log" 2>&1
 fi
-# The wall pressure after the contraction, printed before the first solve (which one capped Newton
-# iteration then ends). A tiling keeps the state, but its outer walls are images of the original's
-# low walls when k is even and of both when k is odd: so it depends on the parity of k alone.
+# The wall pressure after the contraction, printed before the first solve (which a force tolerance
+# of 1e9 N ends at once). A tiling keeps the state, but its outer walls are images of the
+# original's low walls when k is even and of both when k is odd: so it depends on the parity of k.
 probe() {
   local k=$1
   "$binary" aggregate examples/pack_240.prm --set "Pack/Prepared pack file=$pack" --set "Pack/Mirror copies per axis=$k" \
-    --set "Compaction/Initial strain=1e-4" --set "Compaction/Pressures=1" --set "Equilibrium/Relaxation=false" \
-    --set "Equilibrium/Maximum iterations=1" --set "Output/Write VTP=false" --output "$work/probe$k" > "$work/probe$k.log" 2>&1 || true
+    --set "Compaction/Initial strain=1e-4" --set "Compaction/Pressures=1" --set "Equilibrium/Force tolerance=1e9" \
+    --set "Output/Write VTP=false" --output "$work/probe$k" > "$work/probe$k.log" 2>&1 || true
   sed -n 's/.*initial strain 0.0001: wall pressure \([0-9.e+-]*\) Pa.*/\1/p' "$work/probe$k.log"
 }
 pressure_odd=$(probe 1)

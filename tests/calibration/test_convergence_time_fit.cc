@@ -66,6 +66,22 @@ TEST(ConvergenceTimeFit, RecoversKnownCoefficientsOfAStandIn)
   EXPECT_LT(r.max_abs_residual, 1e-3);  // the interpolation of the stand-in's ODE output between its steps
   EXPECT_EQ(r.residual_quantity, "ln time to convergence level");
   EXPECT_EQ(r.residuals.size(), 16u * 30u);
+  EXPECT_TRUE(r.undetermined.empty());
+}
+
+TEST(ConvergenceTimeFit, FlagsCoefficientsTheDataDoNotDetermine)
+{
+  // A solution whose ln Beta has a standard error of 5 (a runaway fit: Beta = 1e8, the data do
+  // not feel it) and a well-determined ln Alpha (0.01): only Beta is flagged.
+  LeastSquaresResult solution;
+  solution.x = {0., std::log(1e8)};
+  solution.covariance = {1e-4, 0., 0., 25.};
+  const PluginParameterValues unknowns{{"Alpha", 1.}, {"Beta", 0.125}};
+  const Eq7FitResult r = convergence_time_fit_result(solution, unknowns, std::make_shared<Eq7RateLaw>(1., 1e8), false);
+  ASSERT_EQ(r.undetermined.size(), 1u);
+  EXPECT_EQ(r.undetermined.front(), "Beta");
+  solution.covariance[3] = std::nan("");
+  EXPECT_EQ(convergence_time_fit_result(solution, unknowns, std::make_shared<Eq7RateLaw>(1., 1e8), false).undetermined.size(), 1u);
 }
 
 TEST(ConvergenceTimeFit, StandardErrorsScaleWithTheNoise)
