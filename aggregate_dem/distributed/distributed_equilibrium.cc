@@ -94,12 +94,7 @@ namespace pscreep
     report.relaxation_iterations = fire.iterations;
     report.max_unbalanced_force = fire.max_unbalanced_force;
     counters_.relaxation_iterations += fire.iterations;
-    energy.update();
-    energy.evaluate(false);
-    report.pressure = energy.wall_pressure();
-    report.box_side = slab.local().box_side;
-    slab.gather(pack);
-    counters_.communication += slab.communication();
+    finish(slab, energy, pack, report);
     return report;
   }
 
@@ -169,14 +164,20 @@ namespace pscreep
     counters_.newton_iterations += report.iterations;
     counters_.relaxation_iterations += report.relaxation_iterations;
     counters_.preconditioners += report.factorizations;
-    energy->update();
-    energy->evaluate(false);
-    report.pressure = energy->wall_pressure();
-    report.box_side = slab->local().box_side;
+    finish(*slab, *energy, pack, report);
     if (stress) report.pressure_error = std::abs(report.pressure - p_c) / p_c;
-    slab->gather(pack);
-    counters_.communication += slab->communication();
     return report;
+  }
+
+  void DistributedEquilibrium::finish(DistributedPack &slab, DistributedEnergy &energy, SpherePack &pack,
+                                      EquilibriumReport &report)
+  {
+    energy.update();
+    energy.evaluate(false);
+    report.pressure = energy.wall_pressure();
+    report.box_side = slab.local().box_side;
+    slab.gather(pack);
+    counters_.communication += slab.communication();
   }
 
   double DistributedEquilibrium::handover_force(const DistributedEnergy &energy, bool stress, double p_c) const

@@ -72,6 +72,9 @@ namespace pscreep
     /// converge, from `pack` again by FIRE, then Newton.
     EquilibriumReport solve(SpherePack &pack, const ContactMemoryMap &memory, bool stress, double p_c,
                             unsigned int newton_first);
+    /// The wall pressure and box side of the solved state into `report`, the pack gathered into
+    /// `pack`, the slab's messages counted.
+    void finish(DistributedPack &slab, DistributedEnergy &energy, SpherePack &pack, EquilibriumReport &report);
     void relax_then_newton(DistributedEnergy &energy, bool stress, double p_c, EquilibriumReport &report);
     /// Newton to convergence (true); with a `budget` > 0 false once it is spent or the line
     /// search fails, without one those throw ConvergenceError.
