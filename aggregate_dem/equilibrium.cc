@@ -61,6 +61,11 @@ namespace pscreep
     add_parameter(prm, "Local correction layers", local_layers, "-",
                   "Neighbour layers (in the neighbour list) around the largest forces that a local correction moves.",
                   Integer(0, 100));
+    add_parameter(prm, "Reference steps", reference_steps, "-",
+                  "Creep stages: accepted steps that share the factorised Hessian of the chord steps (1: "
+                  "refactorised at every accepted state); it is refactorised sooner when a stage needed "
+                  "Newton on the whole pack.",
+                  Integer(1, 1000));
     add_parameter(prm, "Linear solver", linear_solver.method, "-",
                   "Newton's linear solve: supernodal Cholesky (cholmod), simplicial LDL^T (ldlt), "
                   "incomplete-Cholesky CG (pcg), or auto (ldlt below 3000 unknowns, pcg above 'Iterative solver threshold', cholmod between).",
@@ -115,12 +120,13 @@ namespace pscreep
   struct QuasiStaticEquilibrium::Reference
   {
     explicit Reference(const ContactLaw &law, double skin) : energy(law, skin) {}
-    SpherePack pack;
-    PackEnergy energy;
-    std::unique_ptr<NewtonLinearSolver> solver;
+    SpherePack pack;    // the accepted state every stage starts from
+    PackEnergy energy;  // its neighbour list
+    std::unique_ptr<NewtonLinearSolver> solver;  // the factorised Hessian of `factorized`
+    FactorizedState factorized;
     unsigned long analyzed_pattern = ~0ul;  // energy.pattern_version() of the solver's symbolic analysis
-    double p_c = 0.;
-    bool valid = false;
+    double p_c = 0., factorized_p_c = 0.;
+    bool valid = false;  // the factorisation succeeded
   };
 
   QuasiStaticEquilibrium::QuasiStaticEquilibrium(const ContactLaw &law, const EquilibriumSettings &s)
@@ -364,15 +370,23 @@ namespace pscreep
     if (stress) report.pressure_error = std::abs(report.pressure - p_c) / p_c;
   }
 
-  void QuasiStaticEquilibrium::set_reference_state(const SpherePack &pack, const ContactMemoryMap &memory,
-                                                   double p_c)
+  bool QuasiStaticEquilibrium::keeps_factorization(const SpherePack &pack, double p_c) const
   {
-    if (!reference_) reference_ = std::make_unique<Reference>(law_, settings_.skin);
+    // The factorisation of an earlier accepted state serves while it is young enough and no
+    // stage since needed the full Newton (its chord steps did not describe the pack any more).
+    const Reference *ref = reference_.get();
+    return ref && ref->valid && ref->factorized.steps < settings_.reference_steps &&
+           ref->factorized.newton_fallbacks == counters_.newton_fallbacks && ref->factorized_p_c == p_c &&
+           ref->factorized.pack.size() == pack.size();
+  }
+
+  unsigned int QuasiStaticEquilibrium::factorize_reference(const SpherePack &pack, const ContactMemoryMap &memory,
+                                                           double p_c)
+  {
     Reference &ref = *reference_;
-    ref.pack = pack;
-    ref.p_c = p_c;
+    ref.factorized = {pack, memory, 1, counters_.newton_fallbacks};
+    ref.factorized_p_c = p_c;
     ref.valid = false;
-    if (settings_.chord_steps == 0) return;
     ref.energy.rebuild(pack, memory);
     ref.energy.evaluate(pack, false);
     // Contacts about to touch (within 1e-2 r_mean) enter the reference Hessian with their
@@ -399,7 +413,45 @@ namespace pscreep
       {
         // No predictor from this state: the stages fall back to Newton.
       }
-    counters_.factorizations += factorizations;
+    return factorizations;
+  }
+
+  void QuasiStaticEquilibrium::set_reference_state(const SpherePack &pack, const ContactMemoryMap &memory,
+                                                   double p_c)
+  {
+    if (!reference_) reference_ = std::make_unique<Reference>(law_, settings_.skin);
+    Reference &ref = *reference_;
+    if (settings_.chord_steps == 0)
+      {
+        ref.pack = pack;
+        ref.p_c = p_c;
+        ref.valid = false;
+        return;
+      }
+    if (keeps_factorization(pack, p_c))
+      {
+        ++ref.factorized.steps;
+        ref.energy.rebuild(pack, memory);  // the stages' list at the new start
+      }
+    else
+      counters_.factorizations += factorize_reference(pack, memory, p_c);
+    ref.pack = pack;
+    ref.p_c = p_c;
+  }
+
+  const QuasiStaticEquilibrium::FactorizedState *QuasiStaticEquilibrium::factorized_state() const
+  {
+    return reference_ && settings_.chord_steps > 0 ? &reference_->factorized : nullptr;
+  }
+
+  void QuasiStaticEquilibrium::restore_factorized_state(const FactorizedState &state, double p_c)
+  {
+    if (settings_.chord_steps == 0) return;
+    if (!reference_) reference_ = std::make_unique<Reference>(law_, settings_.skin);
+    factorize_reference(state.pack, state.memory, p_c);
+    reference_->factorized = state;
+    reference_->pack = state.pack;
+    reference_->p_c = p_c;
   }
 
   bool QuasiStaticEquilibrium::chord(SpherePack &pack, const ContactMemoryMap &memory, EquilibriumReport &report,

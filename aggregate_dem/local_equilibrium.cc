@@ -61,6 +61,7 @@ namespace pscreep
     for (unsigned int i : spheres_) energy.incident_candidates(i, candidates_);
     std::sort(candidates_.begin(), candidates_.end());
     candidates_.erase(std::unique(candidates_.begin(), candidates_.end()), candidates_.end());
+    pattern_valid_ = false;
   }
 
   double LocalEquilibrium::gradient(const PackEnergy &energy, Eigen::VectorXd &g) const
@@ -75,51 +76,91 @@ namespace pscreep
     return largest;
   }
 
-  Eigen::SparseMatrix<double> LocalEquilibrium::hessian(const PackEnergy &energy, double &scale) const
+  bool LocalEquilibrium::active(const PackEnergy::Evaluation &e)
   {
-    // The rows and columns of the moved spheres of the full Hessian (lower triangle), with its
-    // regularisation (1e-9 of the largest stiffness on the diagonal).
-    const int m = static_cast<int>(3 * spheres_.size());
-    std::vector<Eigen::Triplet<double>> t;
-    for (int d = 0; d < m; ++d) t.emplace_back(d, d, 0.);  // every diagonal entry exists
-    auto add_diagonal = [&](int l, const Eigen::Matrix3d &K) {
-      for (int b = 0; b < 3; ++b)
-        for (int a = b; a < 3; ++a) t.emplace_back(3 * l + a, 3 * l + b, K(a, b));
-    };
+    return e.stiffness != 0. || e.force != 0.;
+  }
+
+  template <class Term>
+  void LocalEquilibrium::for_each_term(const PackEnergy &energy, Term &&term) const
+  {
+    // The terms of the moved spheres' rows and columns of the full Hessian (lower triangle),
+    // candidate by candidate: every sum of the assembly is taken in this order.
     for (unsigned int k : candidates_)
       {
         const PackEnergy::Candidate &c = energy.candidates()[k];
         const PackEnergy::Evaluation &e = energy.evaluations()[k];
-        if (e.stiffness == 0. && e.force == 0.) continue;
+        if (!active(e)) continue;
         const int li = local_[c.i];
         if (c.wall)
           {
             const int axis = static_cast<int>((c.j - n_) / 2);
-            t.emplace_back(3 * li + axis, 3 * li + axis, e.stiffness);
+            term(3 * li + axis, 3 * li + axis, e.stiffness);
             continue;
           }
         const Eigen::Matrix3d K = PackEnergy::pair_block(e, e.stiffness, true);
         const int lj = local_[c.j];
-        if (li >= 0) add_diagonal(li, K);
-        if (lj >= 0) add_diagonal(lj, K);
+        for (int l : {li, lj})
+          if (l >= 0)
+            for (int b = 0; b < 3; ++b)
+              for (int a = b; a < 3; ++a) term(3 * l + a, 3 * l + b, K(a, b));
         if (li >= 0 && lj >= 0)
           {
             const int row = std::max(li, lj), col = std::min(li, lj);
             for (int b = 0; b < 3; ++b)
-              for (int a = 0; a < 3; ++a) t.emplace_back(3 * row + a, 3 * col + b, -K(a, b));
+              for (int a = 0; a < 3; ++a) term(3 * row + a, 3 * col + b, -K(a, b));
           }
       }
-    Eigen::SparseMatrix<double> H(m, m);
-    H.setFromTriplets(t.begin(), t.end());
-    H.makeCompressed();
-    // Lower triangle, rows ascending: the first entry of each column is its diagonal.
-    double *v = H.valuePtr();
-    const int *first = H.outerIndexPtr();
+  }
+
+  bool LocalEquilibrium::same_active_contacts(const PackEnergy &energy) const
+  {
+    if (!pattern_valid_) return false;
+    for (std::size_t q = 0; q < candidates_.size(); ++q)
+      if (active(energy.evaluations()[candidates_[q]]) != bool(active_[q])) return false;
+    return true;
+  }
+
+  void LocalEquilibrium::build_pattern(const PackEnergy &energy)
+  {
+    const int m = static_cast<int>(3 * spheres_.size());
+    std::vector<Eigen::Triplet<double>> t;
+    for (int d = 0; d < m; ++d) t.emplace_back(d, d, 0.);  // every diagonal entry exists
+    for_each_term(energy, [&](int row, int col, double) { t.emplace_back(row, col, 0.); });
+    H_.resize(m, m);
+    H_.setFromTriplets(t.begin(), t.end());
+    H_.makeCompressed();
+    slots_.clear();
+    const int *outer = H_.outerIndexPtr(), *inner = H_.innerIndexPtr();
+    for_each_term(energy, [&](int row, int col, double) {
+      slots_.push_back(static_cast<int>(std::lower_bound(inner + outer[col], inner + outer[col + 1], row) - inner));
+    });
+    active_.resize(candidates_.size());
+    for (std::size_t q = 0; q < candidates_.size(); ++q) active_[q] = active(energy.evaluations()[candidates_[q]]);
+    pattern_valid_ = true;
+  }
+
+  const Eigen::SparseMatrix<double> &LocalEquilibrium::hessian(const PackEnergy &energy, double &scale,
+                                                               bool &new_pattern)
+  {
+    // Assembled into the pattern of the active contacts, kept (with the solver's ordering and
+    // symbolic analysis) while the same contacts are active: the same sums, in the same order,
+    // as a fresh assembly from triplets.
+    new_pattern = !same_active_contacts(energy);
+    if (new_pattern) build_pattern(energy);
+    const int m = static_cast<int>(H_.rows());
+    double *v = H_.valuePtr();
+    std::fill(v, v + H_.nonZeros(), 0.);
+    std::size_t next = 0;
+    for_each_term(energy, [&](int, int, double value) { v[slots_[next++]] += value; });
+    // Lower triangle, rows ascending: the first entry of each column is its diagonal. The
+    // regularisation of the full Hessian: 1e-9 of the largest stiffness on the diagonal.
+    const int *first = H_.outerIndexPtr();
     double k_max = 0.;
     for (int d = 0; d < m; ++d) k_max = std::max(k_max, v[first[d]]);
     scale = std::max(k_max, 1e-30);
     for (int d = 0; d < m; ++d) v[first[d]] += std::max(1e-9 * k_max, 1e-30);
-    return H;
+    return H_;
   }
 
   void LocalEquilibrium::limit(Eigen::VectorXd &step) const
@@ -188,11 +229,12 @@ namespace pscreep
         if (it >= settings_.max_iterations) return r;
         ++r.iterations;
         double scale = 1.;
-        const Eigen::SparseMatrix<double> H = hessian(energy, scale);
+        bool new_pattern = true;
+        const Eigen::SparseMatrix<double> &H = hessian(energy, scale, new_pattern);
         try
           {
-            const double mu = factorize_shifted(*solver_, H, scale, true, last_shift > 1e-7 * scale ? last_shift : 0.,
-                                                r.factorizations, last_shift);
+            const double mu = factorize_shifted(*solver_, H, scale, new_pattern,
+                                                last_shift > 1e-7 * scale ? last_shift : 0., r.factorizations, last_shift);
             last_shift = 0.1 * mu;
           }
         catch (const ConvergenceError &)

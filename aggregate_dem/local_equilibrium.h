@@ -53,12 +53,25 @@ namespace pscreep
     std::vector<int> local_;                // per sphere of the pack: its index in spheres_, or -1
     std::vector<unsigned int> candidates_;  // the candidates of the neighbourhood, ascending
     std::unique_ptr<NewtonLinearSolver> solver_;
+    // The sub-Hessian in a pattern kept while the same candidates are active.
+    Eigen::SparseMatrix<double> H_;
+    std::vector<int> slots_;    // the value index of every term, in assembly order
+    std::vector<char> active_;  // per entry of candidates_: active when the pattern was built
+    bool pattern_valid_ = false;
 
     void select(const PackEnergy &energy, unsigned int n, const Eigen::VectorXd &g, double tolerance);
     void collect_candidates(const PackEnergy &energy);
     /// The moved spheres' gradient (3 per sphere); returns its largest sphere force.
     double gradient(const PackEnergy &energy, Eigen::VectorXd &g) const;
-    Eigen::SparseMatrix<double> hessian(const PackEnergy &energy, double &scale) const;
+    /// The moved spheres' rows and columns of the full Hessian (lower triangle); `new_pattern`:
+    /// its pattern differs from the last call's.
+    const Eigen::SparseMatrix<double> &hessian(const PackEnergy &energy, double &scale, bool &new_pattern);
+    /// Calls term(row, column, value) for every term of the sub-Hessian, in assembly order.
+    template <class Term>
+    void for_each_term(const PackEnergy &energy, Term &&term) const;
+    static bool active(const PackEnergy::Evaluation &e);  // carries a force or a stiffness
+    bool same_active_contacts(const PackEnergy &energy) const;
+    void build_pattern(const PackEnergy &energy);
     void limit(Eigen::VectorXd &step) const;
     /// Armijo backtracking along `step`; false if the energy never decreased.
     bool line_search(PackEnergy &energy, SpherePack &pack, const ContactMemoryMap &memory,
