@@ -169,3 +169,57 @@ TEST(LocalEquilibrium, CreepStageWithOneStrongContactChangeNeedsNoFullFactorisat
   EXPECT_LT(max_distance(stage, newton), 1e-9);
   EXPECT_NEAR(stage.box_side, newton.box_side, 1e-9 * newton.box_side);
 }
+
+// 'Reference steps': the factorisation of an earlier accepted state serves the stages of the
+// next ones (chord steps with an older H0 converge to the same equilibrium, without a full
+// factorisation) until it has served that many steps; then the accepted state is refactorised.
+TEST(LocalEquilibrium, KeptReferenceFactorisationServesLaterStates)
+{
+  const LoadedPack &L = loaded();
+  EquilibriumSettings kept;
+  kept.reference_steps = 3;
+  QuasiStaticEquilibrium eq(L.prepared.law, kept);
+  ContactMemoryMap memory = L.memory;
+  std::vector<double> du = memory.dissolved();
+  eq.set_reference_state(L.pack, memory, p_c);
+  const unsigned long first = eq.counters().factorizations;
+  ASSERT_GT(first, 0u);
+
+  // Two accepted steps of a uniform dissolution (as a creep step: 2e-10 m on every contact).
+  SpherePack accepted = L.pack;
+  for (int step = 1; step <= 2; ++step)
+    {
+      for (double &x : du) x += 2e-10;
+      memory.set_dissolved(L.pack, du);
+      SpherePack stage;
+      const EquilibriumReport r = eq.solve_from_reference(stage, memory);
+      EXPECT_LE(r.max_unbalanced_force, 1e-6);
+      EXPECT_LE(r.box_force_residual, 1e-6);
+      EXPECT_EQ(r.factorizations, 0u) << step;
+      accepted = stage;
+      eq.set_reference_state(accepted, memory, p_c);
+      ASSERT_NE(eq.factorized_state(), nullptr);
+      EXPECT_EQ(eq.counters().factorizations, first) << step;  // kept
+      EXPECT_EQ(eq.factorized_state()->steps, 1u + step);
+      EXPECT_EQ(eq.factorized_state()->pack.position, L.pack.position);  // the first state's
+    }
+
+  // A stage from the third accepted state with the first state's factorisation finds the
+  // equilibrium a freshly factorised reference finds (both to 1e-6 N: ~1e-11 m apart, see above).
+  for (double &x : du) x += 2e-10;
+  memory.set_dissolved(L.pack, du);
+  SpherePack with_kept, with_fresh;
+  const EquilibriumReport rk = eq.solve_from_reference(with_kept, memory);
+  EXPECT_EQ(rk.factorizations, 0u);
+  QuasiStaticEquilibrium fresh(L.prepared.law, EquilibriumSettings());
+  fresh.set_reference_state(accepted, memory, p_c);
+  fresh.solve_from_reference(with_fresh, memory);
+  EXPECT_LT(max_distance(with_kept, with_fresh), 1e-9);
+  EXPECT_NEAR(with_kept.box_side, with_fresh.box_side, 1e-9 * with_fresh.box_side);
+
+  // It has served 3 steps: the next accepted state is factorised.
+  eq.set_reference_state(with_kept, memory, p_c);
+  EXPECT_GT(eq.counters().factorizations, first);
+  EXPECT_EQ(eq.factorized_state()->steps, 1u);
+  EXPECT_EQ(eq.factorized_state()->pack.position, with_kept.position);
+}
