@@ -1,5 +1,7 @@
 #include "equilibrium.h"
 
+#include "anderson_acceleration.h"
+
 #include "parallel.h"
 
 #include "../common/input_error.h"
@@ -60,6 +62,10 @@ namespace pscreep
                   Integer(0, 100));
     add_parameter(prm, "Local correction layers", local_layers, "-",
                   "Neighbour layers (in the neighbour list) around the largest forces that a local correction moves.",
+                  Integer(0, 100));
+    add_parameter(prm, "Chord acceleration", chord_acceleration, "steps",
+                  "Creep stages: Anderson acceleration of the chord steps with the last this many "
+                  "differences of iterates and steps (0: plain chord steps).",
                   Integer(0, 100));
     add_parameter(prm, "Reference steps", reference_steps, "-",
                   "Creep stages: accepted steps that share the factorised Hessian of the chord steps (1: "
@@ -465,10 +471,15 @@ namespace pscreep
     double residual = std::max(report.max_unbalanced_force, report.box_force_residual);
     initial = reached = residual;
     unsigned int corrections = 0;
+    AndersonAcceleration anderson(settings_.chord_acceleration);
+    Eigen::VectorXd x(3 * n + 1), f;
     for (unsigned int k = 0; settings_.chord_steps > 0;)
       {
-        if (!reference_->solver->solve(-g, step)) return false;
+        if (!reference_->solver->solve(-g, f)) return false;
         ++report.iterations;
+        for (unsigned int i = 0; i < n; ++i) x.segment<3>(3 * i) = pack.position[i];
+        x[3 * n] = pack.box_side;
+        anderson.step(x, f, step);
         if (settings_.local_corrections > 0) hold_free_spheres(pack, step);
         else limit_step(pack, true, step);
         for (unsigned int i = 0; i < n; ++i) pack.position[i] += step.segment<3>(3 * i);
@@ -479,6 +490,7 @@ namespace pscreep
         if (converged(g, n, true, report)) return true;
         double next = std::max(report.max_unbalanced_force, report.box_force_residual);
         reached = next;
+        if (!(next < residual)) anderson.reset();  // the history no longer describes the map
         if (next < 0.25 * residual && ++k < settings_.chord_steps)
           {
             residual = next;

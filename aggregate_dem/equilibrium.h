@@ -43,6 +43,7 @@ namespace pscreep
     unsigned int local_corrections = 20; // local equilibria when chord steps stall (creep)
     unsigned int local_layers = 2;   // neighbour layers around the largest forces
     unsigned int reference_steps = 1; // accepted creep steps that share one reference factorisation
+    unsigned int chord_acceleration = 0;  // Anderson memory of the chord steps (0: plain)
     LinearSolverSettings linear_solver;
     unsigned int threads = 0;        // for set_thread_count (0: all cores)
 

@@ -5,12 +5,16 @@
 //    the reference factorisation stall, local corrections finish the stage without a full
 //    factorisation, at the equilibrium a fresh Newton solve finds.
 #include "../../aggregate_dem/equilibrium.h"
+#include "../../aggregate_dem/anderson_acceleration.h"
 #include "../../aggregate_dem/local_equilibrium.h"
 #include "prepared_test_pack.h"
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Dense>
+
 #include <algorithm>
+#include <cmath>
 
 using namespace pscreep;
 
@@ -222,4 +226,46 @@ TEST(LocalEquilibrium, KeptReferenceFactorisationServesLaterStates)
   EXPECT_GT(eq.counters().factorizations, first);
   EXPECT_EQ(eq.factorized_state()->steps, 1u);
   EXPECT_EQ(eq.factorized_state()->pack.position, with_kept.position);
+}
+
+// Anderson acceleration of a linear fixed-point iteration x <- x + M^-1 (b - A x) whose
+// "preconditioner" M is A with three directions wrong by a factor of 10-100 (as H0 where
+// contacts changed): the plain iteration contracts by only 0.9-0.99 per step along them, the
+// accelerated one (memory 5 >= the number of bad directions) reaches 1e-10 in a few steps more
+// than there are bad directions.
+TEST(AndersonAcceleration, RemovesTheFewSlowDirectionsOfAChordIteration)
+{
+  const int n = 40;
+  Eigen::MatrixXd Q = Eigen::MatrixXd::Identity(n, n);
+  {
+    Eigen::MatrixXd R(n, n);
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < n; ++j) R(i, j) = std::sin(1. + i * 7. + j * 3.);  // fixed, full rank
+    Q = Eigen::HouseholderQR<Eigen::MatrixXd>(R).householderQ();
+  }
+  Eigen::VectorXd lambda(n), mu(n);
+  for (int i = 0; i < n; ++i) lambda[i] = 1. + i;  // A's spectrum
+  mu = lambda;
+  mu[3] *= 10.;  // M too stiff there: step 1/10 of what is needed
+  mu[17] *= 30.;
+  mu[31] *= 100.;
+  const Eigen::MatrixXd A = Q * lambda.asDiagonal() * Q.transpose();
+  const Eigen::MatrixXd M_inv = Q * mu.cwiseInverse().asDiagonal() * Q.transpose();
+  const Eigen::VectorXd b = Eigen::VectorXd::Ones(n), solution = A.ldlt().solve(b);
+
+  auto iterations = [&](unsigned int memory) {
+    AndersonAcceleration anderson(memory);
+    Eigen::VectorXd x = Eigen::VectorXd::Zero(n), step;
+    for (int k = 1; k <= 2000; ++k)
+      {
+        anderson.step(x, M_inv * (b - A * x), step);
+        x += step;
+        if ((x - solution).norm() <= 1e-10 * solution.norm()) return k;
+      }
+    return 2001;
+  };
+  const int plain = iterations(0), accelerated = iterations(5);
+  std::cout << "chord iterations to 1e-10: plain " << plain << ", Anderson(5) " << accelerated << "\n";
+  EXPECT_GT(plain, 1000);  // 0.99^k = 1e-10: k ~ 2300
+  EXPECT_LE(accelerated, 12);
 }
