@@ -23,10 +23,8 @@ namespace pscreep
 {
   namespace
   {
-    // Version 2 adds the equilibrium counters (summary.json reports the same counts after a
-    // resume), version 3 the state of the reference factorisation (/reference).
-    constexpr const char *checkpoint_format = "pscreep aggregate creep checkpoint 3";
-    constexpr const char *checkpoint_format_2 = "pscreep aggregate creep checkpoint 2";
+    // Version 2 adds the equilibrium counters (summary.json reports the same counts after a resume).
+    constexpr const char *checkpoint_format = "pscreep aggregate creep checkpoint 2";
   }  // namespace
 
   CreepSettings::CreepSettings()
@@ -343,12 +341,6 @@ namespace pscreep
       h5.write_integers("/equilibrium/counters", {(long long)e.factorizations, (long long)e.chord_solves,
                                                   (long long)e.newton_fallbacks, (long long)e.local_solves,
                                                   (long long)e.local_corrections});
-      if (const auto *f = equilibrium_.factorized_state())
-        {
-          // The state the chord steps' factorisation came from (it may be an earlier step's).
-          write_pack(h5, "/reference", f->pack, f->memory);
-          h5.write_integers("/reference/counters", {(long long)f->steps, (long long)f->newton_fallbacks});
-        }
       h5.write("/creep/initial_box_side", {L0_}, "m");
       std::vector<double> ts, tt, ps, pt;
       for (const auto &e : time_at_strain_) ts.push_back(e.first), tt.push_back(e.second);
@@ -363,20 +355,6 @@ namespace pscreep
     std::rename(tmp.c_str(), path.c_str());
   }
 
-  void AggregateCreep::restore_reference(const HDF5File &h5, const std::string &what)
-  {
-    // Version 2 has none: the first step factorises its own state, as that version did.
-    if (!h5.exists("/reference")) return;
-    QuasiStaticEquilibrium::FactorizedState f{SpherePack(), memory_, 0, 0};
-    read_pack(h5, "/reference", what + " (reference state)", f.pack, f.memory);
-    const auto c = h5.read_integers("/reference/counters");
-    if (c.size() != 2 || c[0] < 1 || c[1] < 0 || f.pack.size() != pack_.size())
-      throw InputError(what + " is inconsistent (reference state)");
-    f.steps = c[0];
-    f.newton_fallbacks = c[1];
-    equilibrium_.restore_factorized_state(f, settings_.confining_pressure);
-  }
-
   void AggregateCreep::restore(const std::string &path)
   {
     const std::string what = "checkpoint '" + path + "'";
@@ -384,8 +362,7 @@ namespace pscreep
       {
         verify_hdf5_content_checksum(path, what);
         const HDF5File h5(path, HDF5File::Mode::read_only);
-        const std::string format = h5.read_attribute("/", "format");
-        if (format != checkpoint_format && format != checkpoint_format_2)
+        if (h5.read_attribute("/", "format") != checkpoint_format)
           throw InputError(what + " has an unknown format (expected '" + std::string(checkpoint_format) +
                            "'; a checkpoint of another version cannot be resumed)");
         read_pack(h5, "/pack", what, pack_, memory_);
@@ -407,7 +384,6 @@ namespace pscreep
           throw InputError(what + " is inconsistent (equilibrium counters)");
         equilibrium_.restore_counters({(unsigned long)e[0], (unsigned long)e[1], (unsigned long)e[2],
                                        e.size() > 3 ? (unsigned long)e[3] : 0ul, e.size() > 4 ? (unsigned long)e[4] : 0ul});
-        restore_reference(h5, what);
         L0_ = h5.read("/creep/initial_box_side").at(0);
         const auto ts = h5.read("/creep/time_at_strain/strain"), tt = h5.read("/creep/time_at_strain/time");
         const auto ps = h5.read("/creep/time_at_porosity/porosity"), pt = h5.read("/creep/time_at_porosity/time");

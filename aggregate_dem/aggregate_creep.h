@@ -116,7 +116,5 @@ namespace pscreep
     void record(double t, double dt, const SpherePack &p);
     void locate_reports(double e0, double phi0, double e1, double phi1);
     void write_checkpoint(const std::string &path) const;
-    /// The reference factorisation's state of a checkpoint (/reference), if it has one.
-    void restore_reference(const HDF5File &h5, const std::string &what);
   };
 }  // namespace pscreep

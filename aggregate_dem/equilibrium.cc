@@ -1,7 +1,5 @@
 #include "equilibrium.h"
 
-#include "anderson_acceleration.h"
-
 #include "parallel.h"
 
 #include "../common/input_error.h"
@@ -63,15 +61,6 @@ namespace pscreep
     add_parameter(prm, "Local correction layers", local_layers, "-",
                   "Neighbour layers (in the neighbour list) around the largest forces that a local correction moves.",
                   Integer(0, 100));
-    add_parameter(prm, "Chord acceleration", chord_acceleration, "steps",
-                  "Creep stages: Anderson acceleration of the chord steps with the last this many "
-                  "differences of iterates and steps (0: plain chord steps).",
-                  Integer(0, 100));
-    add_parameter(prm, "Reference steps", reference_steps, "-",
-                  "Creep stages: accepted steps that share the factorised Hessian of the chord steps (1: "
-                  "refactorised at every accepted state); it is refactorised sooner when a stage needed "
-                  "Newton on the whole pack.",
-                  Integer(1, 1000));
     add_parameter(prm, "Linear solver", linear_solver.method, "-",
                   "Newton's linear solve: supernodal Cholesky (cholmod), simplicial LDL^T (ldlt), "
                   "incomplete-Cholesky CG (pcg), or auto (ldlt below 3000 unknowns, pcg above 'Iterative solver threshold', cholmod between).",
@@ -126,13 +115,12 @@ namespace pscreep
   struct QuasiStaticEquilibrium::Reference
   {
     explicit Reference(const ContactLaw &law, double skin) : energy(law, skin) {}
-    SpherePack pack;    // the accepted state every stage starts from
-    PackEnergy energy;  // its neighbour list
-    std::unique_ptr<NewtonLinearSolver> solver;  // the factorised Hessian of `factorized`
-    FactorizedState factorized;
+    SpherePack pack;
+    PackEnergy energy;
+    std::unique_ptr<NewtonLinearSolver> solver;
     unsigned long analyzed_pattern = ~0ul;  // energy.pattern_version() of the solver's symbolic analysis
-    double p_c = 0., factorized_p_c = 0.;
-    bool valid = false;  // the factorisation succeeded
+    double p_c = 0.;
+    bool valid = false;
   };
 
   QuasiStaticEquilibrium::QuasiStaticEquilibrium(const ContactLaw &law, const EquilibriumSettings &s)
@@ -376,23 +364,15 @@ namespace pscreep
     if (stress) report.pressure_error = std::abs(report.pressure - p_c) / p_c;
   }
 
-  bool QuasiStaticEquilibrium::keeps_factorization(const SpherePack &pack, double p_c) const
+  void QuasiStaticEquilibrium::set_reference_state(const SpherePack &pack, const ContactMemoryMap &memory,
+                                                   double p_c)
   {
-    // The factorisation of an earlier accepted state serves while it is young enough and no
-    // stage since needed the full Newton (its chord steps did not describe the pack any more).
-    const Reference *ref = reference_.get();
-    return ref && ref->valid && ref->factorized.steps < settings_.reference_steps &&
-           ref->factorized.newton_fallbacks == counters_.newton_fallbacks && ref->factorized_p_c == p_c &&
-           ref->factorized.pack.size() == pack.size();
-  }
-
-  unsigned int QuasiStaticEquilibrium::factorize_reference(const SpherePack &pack, const ContactMemoryMap &memory,
-                                                           double p_c)
-  {
+    if (!reference_) reference_ = std::make_unique<Reference>(law_, settings_.skin);
     Reference &ref = *reference_;
-    ref.factorized = {pack, memory, 1, counters_.newton_fallbacks};
-    ref.factorized_p_c = p_c;
+    ref.pack = pack;
+    ref.p_c = p_c;
     ref.valid = false;
+    if (settings_.chord_steps == 0) return;
     ref.energy.rebuild(pack, memory);
     ref.energy.evaluate(pack, false);
     // Contacts about to touch (within 1e-2 r_mean) enter the reference Hessian with their
@@ -419,45 +399,7 @@ namespace pscreep
       {
         // No predictor from this state: the stages fall back to Newton.
       }
-    return factorizations;
-  }
-
-  void QuasiStaticEquilibrium::set_reference_state(const SpherePack &pack, const ContactMemoryMap &memory,
-                                                   double p_c)
-  {
-    if (!reference_) reference_ = std::make_unique<Reference>(law_, settings_.skin);
-    Reference &ref = *reference_;
-    if (settings_.chord_steps == 0)
-      {
-        ref.pack = pack;
-        ref.p_c = p_c;
-        ref.valid = false;
-        return;
-      }
-    if (keeps_factorization(pack, p_c))
-      {
-        ++ref.factorized.steps;
-        ref.energy.rebuild(pack, memory);  // the stages' list at the new start
-      }
-    else
-      counters_.factorizations += factorize_reference(pack, memory, p_c);
-    ref.pack = pack;
-    ref.p_c = p_c;
-  }
-
-  const QuasiStaticEquilibrium::FactorizedState *QuasiStaticEquilibrium::factorized_state() const
-  {
-    return reference_ && settings_.chord_steps > 0 ? &reference_->factorized : nullptr;
-  }
-
-  void QuasiStaticEquilibrium::restore_factorized_state(const FactorizedState &state, double p_c)
-  {
-    if (settings_.chord_steps == 0) return;
-    if (!reference_) reference_ = std::make_unique<Reference>(law_, settings_.skin);
-    factorize_reference(state.pack, state.memory, p_c);
-    reference_->factorized = state;
-    reference_->pack = state.pack;
-    reference_->p_c = p_c;
+    counters_.factorizations += factorizations;
   }
 
   bool QuasiStaticEquilibrium::chord(SpherePack &pack, const ContactMemoryMap &memory, EquilibriumReport &report,
@@ -471,15 +413,10 @@ namespace pscreep
     double residual = std::max(report.max_unbalanced_force, report.box_force_residual);
     initial = reached = residual;
     unsigned int corrections = 0;
-    AndersonAcceleration anderson(settings_.chord_acceleration);
-    Eigen::VectorXd x(3 * n + 1), f;
     for (unsigned int k = 0; settings_.chord_steps > 0;)
       {
-        if (!reference_->solver->solve(-g, f)) return false;
+        if (!reference_->solver->solve(-g, step)) return false;
         ++report.iterations;
-        for (unsigned int i = 0; i < n; ++i) x.segment<3>(3 * i) = pack.position[i];
-        x[3 * n] = pack.box_side;
-        anderson.step(x, f, step);
         if (settings_.local_corrections > 0) hold_free_spheres(pack, step);
         else limit_step(pack, true, step);
         for (unsigned int i = 0; i < n; ++i) pack.position[i] += step.segment<3>(3 * i);
@@ -490,7 +427,6 @@ namespace pscreep
         if (converged(g, n, true, report)) return true;
         double next = std::max(report.max_unbalanced_force, report.box_force_residual);
         reached = next;
-        if (!(next < residual)) anderson.reset();  // the history no longer describes the map
         if (next < 0.25 * residual && ++k < settings_.chord_steps)
           {
             residual = next;

@@ -40,10 +40,12 @@ namespace pscreep
     unsigned int max_relaxation_iterations = 200000;
     double relaxation_time_step = 0.7;  // FIRE's largest time step (FireSettings::dt_max)
     unsigned int chord_steps = 4;    // chord steps with the reference factorisation (creep)
-    unsigned int local_corrections = 20; // local equilibria when chord steps stall (creep)
+    // Local equilibria when chord steps stall (creep). A late round costs a few hundredths of a
+    // full factorisation at 1e4 spheres; stages after a small creep step crawl to the tolerance
+    // at 10-20 % per round, and 20 rounds sent 15 of 37 such stages to Newton
+    // (docs/performance.md, "The round budget of local corrections").
+    unsigned int local_corrections = 60;
     unsigned int local_layers = 2;   // neighbour layers around the largest forces
-    unsigned int reference_steps = 1; // accepted creep steps that share one reference factorisation
-    unsigned int chord_acceleration = 0;  // Anderson memory of the chord steps (0: plain)
     LinearSolverSettings linear_solver;
     unsigned int threads = 0;        // for set_thread_count (0: all cores)
 
@@ -96,23 +98,6 @@ namespace pscreep
     /// The equilibrium for `memory` (a changed dissolution state), starting from the
     /// reference pack with the predictor and chord steps, then Newton if needed.
     EquilibriumReport solve_from_reference(SpherePack &pack, const ContactMemoryMap &memory);
-
-    /// The state whose Hessian the reference factorisation is, and how long it has served: a
-    /// reference keeps the factorisation of an earlier accepted state for up to
-    /// 'Reference steps' steps. A checkpoint holds it, so that a resumed run refactorises
-    /// exactly that state (bitwise the same chord steps).
-    struct FactorizedState
-    {
-      SpherePack pack;
-      ContactMemoryMap memory;
-      unsigned long steps = 0;             // set_reference_state calls it has served
-      unsigned long newton_fallbacks = 0;  // counters().newton_fallbacks when it was factorised
-    };
-    /// Null before the first reference state (or without chord steps).
-    const FactorizedState *factorized_state() const;
-    /// The reference factorisation of an interrupted run, refactorised from `state` (not
-    /// counted: the restored counters already hold it).
-    void restore_factorized_state(const FactorizedState &state, double confining_pressure);
 
     const ContactLaw &law() const { return law_; }
     const EquilibriumSettings &settings() const { return settings_; }
@@ -182,11 +167,6 @@ namespace pscreep
     bool line_search(SpherePack &pack, const ContactMemoryMap &memory, bool stress, double p_c,
                      const Eigen::VectorXd &g, const Eigen::VectorXd &step, double energy);
     void finish(const SpherePack &pack, bool stress, double p_c, EquilibriumReport &report);
-    /// True when the reference keeps its factorisation for the accepted state `pack`.
-    bool keeps_factorization(const SpherePack &pack, double confining_pressure) const;
-    /// Factorises the reference Hessian at (`pack`, `memory`) (the list rebuilt there); returns
-    /// the factorisation attempts.
-    unsigned int factorize_reference(const SpherePack &pack, const ContactMemoryMap &memory, double confining_pressure);
     double handover_force(const SpherePack &pack, bool stress, double p_c) const;
     void ensure_solver(unsigned int n_dofs);
   };

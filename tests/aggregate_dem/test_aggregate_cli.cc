@@ -80,32 +80,22 @@ TEST(AggregateCli, BadInputNothingOverwritten)
 
 // A creep run killed with SIGKILL part-way and resumed with --resume gives the same time
 // series and final state as an uninterrupted run, bitwise (one thread; every stage solves
-// from the last accepted state, which the checkpoint stores exactly, with the state of the
-// reference factorisation). `settings`: more --set options; returns the killed run's
-// checkpoint's /reference/counters (steps served by the factorisation, Newton fallbacks).
-namespace
-{
-std::vector<long long> expect_killed_creep_resumes_to_the_same_answer(const std::string &settings)
+// from the last accepted state, which the checkpoint stores exactly).
+TEST(AggregateCli, KilledCreepResumesToTheSameAnswer)
 {
   fs::remove_all("cli_pack30");
-  EXPECT_EQ(run_pscreep(example + " --output cli_pack30 --set 'Pack/Number of spheres=30' --set 'Preparation/Number of cycles=1'"
+  ASSERT_EQ(run_pscreep(example + " --output cli_pack30 --set 'Pack/Number of spheres=30' --set 'Preparation/Number of cycles=1'"
                     " --set 'Compaction/Pressures=0'"), 0) << text("cli.log");
   const std::string creep = example + " --set 'Aggregate/Task=creep' --set 'Pack/Prepared pack file=cli_pack30/prepared_pack.h5'"
-                            " --set 'Creep/Stop porosity=0.3' --set 'Creep/Checkpoint interval=5' --set 'Output/Write VTP=false'" +
-                            settings;
+                            " --set 'Creep/Stop porosity=0.3' --set 'Creep/Checkpoint interval=5' --set 'Output/Write VTP=false'";
   fs::remove_all("cli_creep_full");
   fs::remove_all("cli_creep_killed");
-  EXPECT_EQ(run_pscreep(creep + " --output cli_creep_full"), 0) << text("cli.log");
+  ASSERT_EQ(run_pscreep(creep + " --output cli_creep_full"), 0) << text("cli.log");
   const int killed = run_pscreep(creep + " --output cli_creep_killed", "killed.log", "PSCREEP_TEST_KILL_AFTER_STEPS=12");
   EXPECT_NE(killed, 0);  // killed by the signal: no normal exit
-  EXPECT_TRUE(fs::exists("cli_creep_killed/checkpoint.h5"));
+  ASSERT_TRUE(fs::exists("cli_creep_killed/checkpoint.h5"));
   EXPECT_FALSE(fs::exists("cli_creep_killed/summary.json"));
-  std::vector<long long> reference;
-  {
-    const pscreep::HDF5File c("cli_creep_killed/checkpoint.h5", pscreep::HDF5File::Mode::read_only);
-    reference = c.read_integers("/reference/counters");
-  }
-  EXPECT_EQ(run_pscreep("--resume cli_creep_killed", "resume.log"), 0) << text("resume.log");
+  ASSERT_EQ(run_pscreep("--resume cli_creep_killed", "resume.log"), 0) << text("resume.log");
   EXPECT_NE(text("resume.log").find("resuming"), std::string::npos);
 
   const pscreep::HDF5File a("cli_creep_full/results.h5", pscreep::HDF5File::Mode::read_only);
@@ -127,25 +117,6 @@ std::vector<long long> expect_killed_creep_resumes_to_the_same_answer(const std:
     EXPECT_EQ(s1[k], s2[k]) << k;
   EXPECT_GT(s1["factorizations"].get<long>(), 0);
   EXPECT_GT(s1["local_corrections"].get<long>(), 0);  // the resumed stages include local corrections
-  return reference;
-}
-}  // namespace
-
-TEST(AggregateCli, KilledCreepResumesToTheSameAnswer)
-{
-  const auto reference = expect_killed_creep_resumes_to_the_same_answer("");
-  ASSERT_EQ(reference.size(), 2u);
-  EXPECT_EQ(reference[0], 1);  // 'Reference steps = 1': refactorised at every step
-}
-
-// The same with a reference factorisation kept over several steps: the checkpoint (after step
-// 10) holds an earlier step's factorisation, which the resumed run refactorises exactly.
-TEST(AggregateCli, KilledCreepWithAKeptReferenceResumesToTheSameAnswer)
-{
-  const auto reference = expect_killed_creep_resumes_to_the_same_answer(" --set 'Equilibrium/Reference steps=4'");
-  ASSERT_EQ(reference.size(), 2u);
-  EXPECT_GT(reference[0], 1);  // the step-10 checkpoint's factorisation is an earlier step's
-  EXPECT_LE(reference[0], 4);
 }
 
 // The 2^3 mirror tiling of the saved 40-sphere pack (docs/aggregate_dem.md): 320 spheres at the

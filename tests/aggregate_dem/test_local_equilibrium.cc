@@ -5,16 +5,12 @@
 //    the reference factorisation stall, local corrections finish the stage without a full
 //    factorisation, at the equilibrium a fresh Newton solve finds.
 #include "../../aggregate_dem/equilibrium.h"
-#include "../../aggregate_dem/anderson_acceleration.h"
 #include "../../aggregate_dem/local_equilibrium.h"
 #include "prepared_test_pack.h"
 
 #include <gtest/gtest.h>
 
-#include <Eigen/Dense>
-
 #include <algorithm>
-#include <cmath>
 
 using namespace pscreep;
 
@@ -172,100 +168,4 @@ TEST(LocalEquilibrium, CreepStageWithOneStrongContactChangeNeedsNoFullFactorisat
   // 8e-14 m).
   EXPECT_LT(max_distance(stage, newton), 1e-9);
   EXPECT_NEAR(stage.box_side, newton.box_side, 1e-9 * newton.box_side);
-}
-
-// 'Reference steps': the factorisation of an earlier accepted state serves the stages of the
-// next ones (chord steps with an older H0 converge to the same equilibrium, without a full
-// factorisation) until it has served that many steps; then the accepted state is refactorised.
-TEST(LocalEquilibrium, KeptReferenceFactorisationServesLaterStates)
-{
-  const LoadedPack &L = loaded();
-  EquilibriumSettings kept;
-  kept.reference_steps = 3;
-  QuasiStaticEquilibrium eq(L.prepared.law, kept);
-  ContactMemoryMap memory = L.memory;
-  std::vector<double> du = memory.dissolved();
-  eq.set_reference_state(L.pack, memory, p_c);
-  const unsigned long first = eq.counters().factorizations;
-  ASSERT_GT(first, 0u);
-
-  // Two accepted steps of a uniform dissolution (as a creep step: 2e-10 m on every contact).
-  SpherePack accepted = L.pack;
-  for (int step = 1; step <= 2; ++step)
-    {
-      for (double &x : du) x += 2e-10;
-      memory.set_dissolved(L.pack, du);
-      SpherePack stage;
-      const EquilibriumReport r = eq.solve_from_reference(stage, memory);
-      EXPECT_LE(r.max_unbalanced_force, 1e-6);
-      EXPECT_LE(r.box_force_residual, 1e-6);
-      EXPECT_EQ(r.factorizations, 0u) << step;
-      accepted = stage;
-      eq.set_reference_state(accepted, memory, p_c);
-      ASSERT_NE(eq.factorized_state(), nullptr);
-      EXPECT_EQ(eq.counters().factorizations, first) << step;  // kept
-      EXPECT_EQ(eq.factorized_state()->steps, 1u + step);
-      EXPECT_EQ(eq.factorized_state()->pack.position, L.pack.position);  // the first state's
-    }
-
-  // A stage from the third accepted state with the first state's factorisation finds the
-  // equilibrium a freshly factorised reference finds (both to 1e-6 N: ~1e-11 m apart, see above).
-  for (double &x : du) x += 2e-10;
-  memory.set_dissolved(L.pack, du);
-  SpherePack with_kept, with_fresh;
-  const EquilibriumReport rk = eq.solve_from_reference(with_kept, memory);
-  EXPECT_EQ(rk.factorizations, 0u);
-  QuasiStaticEquilibrium fresh(L.prepared.law, EquilibriumSettings());
-  fresh.set_reference_state(accepted, memory, p_c);
-  fresh.solve_from_reference(with_fresh, memory);
-  EXPECT_LT(max_distance(with_kept, with_fresh), 1e-9);
-  EXPECT_NEAR(with_kept.box_side, with_fresh.box_side, 1e-9 * with_fresh.box_side);
-
-  // It has served 3 steps: the next accepted state is factorised.
-  eq.set_reference_state(with_kept, memory, p_c);
-  EXPECT_GT(eq.counters().factorizations, first);
-  EXPECT_EQ(eq.factorized_state()->steps, 1u);
-  EXPECT_EQ(eq.factorized_state()->pack.position, with_kept.position);
-}
-
-// Anderson acceleration of a linear fixed-point iteration x <- x + M^-1 (b - A x) whose
-// "preconditioner" M is A with three directions wrong by a factor of 10-100 (as H0 where
-// contacts changed): the plain iteration contracts by only 0.9-0.99 per step along them, the
-// accelerated one (memory 5 >= the number of bad directions) reaches 1e-10 in a few steps more
-// than there are bad directions.
-TEST(AndersonAcceleration, RemovesTheFewSlowDirectionsOfAChordIteration)
-{
-  const int n = 40;
-  Eigen::MatrixXd Q = Eigen::MatrixXd::Identity(n, n);
-  {
-    Eigen::MatrixXd R(n, n);
-    for (int i = 0; i < n; ++i)
-      for (int j = 0; j < n; ++j) R(i, j) = std::sin(1. + i * 7. + j * 3.);  // fixed, full rank
-    Q = Eigen::HouseholderQR<Eigen::MatrixXd>(R).householderQ();
-  }
-  Eigen::VectorXd lambda(n), mu(n);
-  for (int i = 0; i < n; ++i) lambda[i] = 1. + i;  // A's spectrum
-  mu = lambda;
-  mu[3] *= 10.;  // M too stiff there: step 1/10 of what is needed
-  mu[17] *= 30.;
-  mu[31] *= 100.;
-  const Eigen::MatrixXd A = Q * lambda.asDiagonal() * Q.transpose();
-  const Eigen::MatrixXd M_inv = Q * mu.cwiseInverse().asDiagonal() * Q.transpose();
-  const Eigen::VectorXd b = Eigen::VectorXd::Ones(n), solution = A.ldlt().solve(b);
-
-  auto iterations = [&](unsigned int memory) {
-    AndersonAcceleration anderson(memory);
-    Eigen::VectorXd x = Eigen::VectorXd::Zero(n), step;
-    for (int k = 1; k <= 2000; ++k)
-      {
-        anderson.step(x, M_inv * (b - A * x), step);
-        x += step;
-        if ((x - solution).norm() <= 1e-10 * solution.norm()) return k;
-      }
-    return 2001;
-  };
-  const int plain = iterations(0), accelerated = iterations(5);
-  std::cout << "chord iterations to 1e-10: plain " << plain << ", Anderson(5) " << accelerated << "\n";
-  EXPECT_GT(plain, 1000);  // 0.99^k = 1e-10: k ~ 2300
-  EXPECT_LE(accelerated, 12);
 }
