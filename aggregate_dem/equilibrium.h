@@ -41,7 +41,11 @@ namespace pscreep
     unsigned int max_relaxation_iterations = 200000;
     double relaxation_time_step = 0.7;  // FIRE's largest time step (FireSettings::dt_max)
     unsigned int chord_steps = 4;    // chord steps with the reference factorisation (creep)
-    unsigned int local_corrections = 20; // local equilibria when chord steps stall (creep)
+    // Local equilibria when chord steps stall (creep). A late round costs a few hundredths of a
+    // full factorisation at 1e4 spheres; stages after a small creep step crawl to the tolerance
+    // at 10-20 % per round, and 20 rounds sent 15 of 37 such stages to Newton
+    // (docs/performance.md, "The round budget of local corrections").
+    unsigned int local_corrections = 60;
     unsigned int local_layers = 2;   // neighbour layers around the largest forces
     LinearSolverSettings linear_solver;
     unsigned int threads = 0;        // for set_thread_count (0: all cores)
