@@ -417,8 +417,7 @@ namespace pscreep
       throw InputError(what + " is inconsistent (equilibrium counters)");
     // Checkpoints without names are the one-process solver's: three counters before the
     // local corrections, five since.
-    std::vector<std::string> names{"factorizations", "stages_converged_by_chord_steps", "stages_finished_by_newton",
-                                   "stages_converged_with_local_corrections", "local_corrections"};
+    std::vector<std::string> names = QuasiStaticEquilibrium::work_counter_names();
     if (h5.has_attribute("/equilibrium/counters", "names"))
       {
         names.clear();

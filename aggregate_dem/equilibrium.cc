@@ -502,13 +502,19 @@ namespace pscreep
     finish(pack, true, p_c, report);
     return report;
   }
+  const std::vector<std::string> &QuasiStaticEquilibrium::work_counter_names()
+  {
+    static const std::vector<std::string> names{"factorizations", "stages_converged_by_chord_steps",
+                                                "stages_finished_by_newton", "stages_converged_with_local_corrections",
+                                                "local_corrections"};
+    return names;
+  }
+
   CreepEquilibrium::WorkCounters QuasiStaticEquilibrium::work_counters() const
   {
-    return {{"factorizations", counters_.factorizations},
-            {"stages_converged_by_chord_steps", counters_.chord_solves},
-            {"stages_finished_by_newton", counters_.newton_fallbacks},
-            {"stages_converged_with_local_corrections", counters_.local_solves},
-            {"local_corrections", counters_.local_corrections}};
+    const auto &n = work_counter_names();
+    return {{n[0], counters_.factorizations}, {n[1], counters_.chord_solves}, {n[2], counters_.newton_fallbacks},
+            {n[3], counters_.local_solves}, {n[4], counters_.local_corrections}};
   }
 
   void QuasiStaticEquilibrium::restore_work_counters(const std::vector<unsigned long> &v)

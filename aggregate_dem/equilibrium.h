@@ -113,7 +113,9 @@ namespace pscreep
       unsigned long local_corrections = 0; // local equilibria solved (each a few small factorisations)
     };
     const Counters &counters() const { return counters_; }
-    /// The Counters under the names of summary.json.
+    /// The Counters under the names of summary.json, in this order (also that of checkpoints
+    /// written before the names were stored).
+    static const std::vector<std::string> &work_counter_names();
     WorkCounters work_counters() const override;
     void restore_work_counters(const std::vector<unsigned long> &values) override;
     std::string linear_solver_name(unsigned int n_dofs) const;

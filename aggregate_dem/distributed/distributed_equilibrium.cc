@@ -142,29 +142,18 @@ namespace pscreep
     report.stress_controlled = stress;
     report.target_pressure = p_c;
     last_shift_ = 0.;
-    std::optional<DistributedPack> slab;
-    slab.emplace(comm_, pack, memory, settings_.skin * pack.mean_radius());
-    std::optional<DistributedEnergy> energy;
-    energy.emplace(*slab, law_, settings_.skin);
-    if (!settings_.relaxation) newton(*energy, stress, p_c, report, 0);
-    else if (newton_first == 0 || !newton(*energy, stress, p_c, report, newton_first))
+    DistributedPack slab(comm_, pack, memory, settings_.skin * pack.mean_radius());
+    DistributedEnergy energy(slab, law_, settings_.skin);
+    if (!settings_.relaxation) newton(energy, stress, p_c, report, 0);
+    else if (newton_first == 0 || !newton_or_undo(energy, stress, p_c, report, newton_first))
       {
-        if (newton_first > 0)
-          {
-            // Newton's iterates depend on the partition (multigrid); FIRE starts from `pack`
-            // again, so that its path stays the same for any number of ranks.
-            energy.reset();
-            counters_.communication += slab->communication();
-            slab.emplace(comm_, pack, memory, settings_.skin * pack.mean_radius());
-            energy.emplace(*slab, law_, settings_.skin);
-            last_shift_ = 0.;
-          }
-        relax_then_newton(*energy, stress, p_c, report);
+        last_shift_ = 0.;
+        relax_then_newton(energy, stress, p_c, report);
       }
     counters_.newton_iterations += report.iterations;
     counters_.relaxation_iterations += report.relaxation_iterations;
     counters_.preconditioners += report.factorizations;
-    finish(*slab, *energy, pack, report);
+    finish(slab, energy, pack, report);
     if (stress) report.pressure_error = std::abs(report.pressure - p_c) / p_c;
     return report;
   }
@@ -207,16 +196,22 @@ namespace pscreep
         // A Newton attempt that does not converge within its budget is undone: FIRE resumes from
         // its own state, so the relaxation path stays bitwise independent of the number of
         // ranks (Newton's multigrid steps are not: the aggregates follow the partition).
-        DistributedPack &pack = energy.pack();
-        const std::vector<Eigen::Vector3d> relaxed(pack.local().position.begin(),
-                                                   pack.local().position.begin() + pack.n_owned());
-        const double relaxed_box = pack.local().box_side;
-        if (newton(energy, stress, p_c, report, settings_.newton_budget_after_relaxation)) return;
-        std::copy(relaxed.begin(), relaxed.end(), pack.local().position.begin());
-        pack.local().box_side = relaxed_box;
-        energy.update();
+        if (newton_or_undo(energy, stress, p_c, report, settings_.newton_budget_after_relaxation)) return;
         ++report.relaxation_restarts;
       }
+  }
+
+  bool DistributedEquilibrium::newton_or_undo(DistributedEnergy &energy, bool stress, double p_c,
+                                              EquilibriumReport &report, unsigned int budget)
+  {
+    DistributedPack &pack = energy.pack();
+    const std::vector<Eigen::Vector3d> start(pack.local().position.begin(), pack.local().position.begin() + pack.n_owned());
+    const double start_box = pack.local().box_side;
+    if (newton(energy, stress, p_c, report, budget)) return true;
+    std::copy(start.begin(), start.end(), pack.local().position.begin());
+    pack.local().box_side = start_box;
+    energy.update();
+    return false;
   }
 
   bool DistributedEquilibrium::converged(const DistributedEnergy &energy, const Eigen::VectorXd &g, bool stress,

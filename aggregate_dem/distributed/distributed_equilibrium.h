@@ -76,6 +76,10 @@ namespace pscreep
     /// `pack`, the slab's messages counted.
     void finish(DistributedPack &slab, DistributedEnergy &energy, SpherePack &pack, EquilibriumReport &report);
     void relax_then_newton(DistributedEnergy &energy, bool stress, double p_c, EquilibriumReport &report);
+    /// Newton within `budget`; if it does not converge, its iterates are undone (FIRE then
+    /// resumes from the start: Newton's multigrid steps follow the partition, FIRE's path must not).
+    bool newton_or_undo(DistributedEnergy &energy, bool stress, double p_c, EquilibriumReport &report,
+                        unsigned int budget);
     /// Newton to convergence (true); with a `budget` > 0 false once it is spent or the line
     /// search fails, without one those throw ConvergenceError.
     bool newton(DistributedEnergy &energy, bool stress, double p_c, EquilibriumReport &report, unsigned int budget);
