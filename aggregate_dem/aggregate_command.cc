@@ -183,7 +183,7 @@ namespace pscreep
     }
 
     /// The k x k x k mirror tiling of the loaded pack, in place (k = 1: the pack itself).
-    void tile_pack(long k, SpherePack &pack, ContactMemoryMap &memory)
+    void tile_pack(long k, SpherePack &pack, ContactMemoryMap &memory, bool verbose)
     {
       if (k == 1) return;
       const double n_tiled = double(k) * k * k * pack.size();
@@ -191,9 +191,10 @@ namespace pscreep
       SpherePack tiled;
       ContactMemoryMap tiled_memory;
       const MirrorTilingReport r = mirror_tiling(pack, memory, k, tiled, tiled_memory);
-      std::cerr << "pscreep aggregate: mirror tiling " << k << "^3 of " << pack.size() << " spheres: "
-                << tiled.size() << " spheres, " << r.interior_wall_memories
-                << " wall contacts became mirror-pair contacts\n";
+      if (verbose)
+        std::cerr << "pscreep aggregate: mirror tiling " << k << "^3 of " << pack.size() << " spheres: "
+                  << tiled.size() << " spheres, " << r.interior_wall_memories
+                  << " wall contacts became mirror-pair contacts\n";
       pack = std::move(tiled);
       memory = std::move(tiled_memory);
     }
@@ -286,6 +287,10 @@ namespace pscreep
         const auto rate_law = create_rate_law(in_.rate_law);
         geometry_ = run_flat_geometry(in_.flat_geometry, rate_law->flat_geometry, rate_law->source);
         const std::string checkpoint = checkpoint_file(options);
+        const unsigned int ranks = over_the_ranks_ ? mpi_ranks() : 1;
+        // Under several ranks every rank runs the same algorithm on the same whole pack and only
+        // the equilibria are spread (docs/distributed.md); rank 0 alone writes and reports.
+        const bool writer = ranks == 1 || dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0;
         SpherePack pack;
         ContactMemoryMap memory;
         if (checkpoint.empty())
@@ -293,7 +298,7 @@ namespace pscreep
             if (!in_.pack_file.empty())
               {
                 read_prepared_pack(in_.pack_file, pack, memory);
-                tile_pack(in_.mirror_copies, pack, memory);
+                tile_pack(in_.mirror_copies, pack, memory, writer);
               }
             else pack = generate_random_pack(in_.pack);
           }
@@ -302,14 +307,10 @@ namespace pscreep
         // The grain radius compared is the pack's mean radius (the FEM's R).
         const double mean_radius = (pack.size() > 0 ? pack.mean_radius() : in_.pack.mean_radius) * in_.grain_size_scaling;
         const auto conditions_outside =
-          in_.task == "creep" ? check_rate_law_validity(*rate_law, in_.creep.temperature, in_.creep.retardation, mean_radius)
-                              : std::vector<std::string>();
-
-        const unsigned int ranks = over_the_ranks_ ? mpi_ranks() : 1;
+          in_.task == "creep"
+            ? check_rate_law_validity(*rate_law, in_.creep.temperature, in_.creep.retardation, mean_radius, writer)
+            : std::vector<std::string>();
         if (options.check_only) return 0;
-        // Under several ranks every rank runs the same algorithm on the same whole pack and only
-        // the equilibria are spread (docs/distributed.md); rank 0 alone writes.
-        const bool writer = ranks == 1 || dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0;
         std::optional<RunDirectory> out;
         if (writer)
           {

@@ -72,6 +72,10 @@ namespace pscreep
                   "under mpirun with several ranks). "
                   "Results are bitwise the same for any number.",
                   Integer(0, 1024));
+    add_parameter(prm, "Progress interval", progress_interval, "s",
+                  "Wall time between progress lines (FIRE or Newton iteration, largest unbalanced force, box "
+                  "residual) from inside one solve; a shorter solve prints none. 0: none.",
+                  Double(0.));
     prm.leave_subsection();
   }
 
@@ -129,6 +133,11 @@ namespace pscreep
 
   QuasiStaticEquilibrium::~QuasiStaticEquilibrium() = default;
 
+  void QuasiStaticEquilibrium::start_progress(const SpherePack &pack)
+  {
+    progress_.emplace("equilibrium of " + std::to_string(pack.size()) + " spheres", settings_.progress_interval);
+  }
+
   std::string QuasiStaticEquilibrium::linear_solver_name(unsigned int n_dofs) const
   {
     return create_linear_solver(settings_.linear_solver, n_dofs)->name();
@@ -152,7 +161,9 @@ namespace pscreep
                                                                     double force_target, unsigned int max_iterations)
   {
     energy_.rebuild(pack, memory);
-    const FireReport fire = fire_relax(energy_, pack, memory, false, 0., force_target, max_iterations, settings_.fire());
+    start_progress(pack);
+    const FireReport fire =
+      fire_relax(energy_, pack, memory, false, 0., force_target, max_iterations, settings_.fire(), &*progress_);
     EquilibriumReport report;
     report.relaxation_iterations = fire.iterations;
     report.max_unbalanced_force = fire.max_unbalanced_force;
@@ -169,6 +180,7 @@ namespace pscreep
     last_shift_ = 0.;
     // A fresh neighbour list: every solve depends only on its inputs (bitwise restarts).
     energy_.rebuild(pack, memory);
+    start_progress(pack);
     // Optionally Newton first (near equilibrium it needs a few iterations); otherwise, or if it
     // has not converged within its budget, FIRE, then Newton.
     const bool done = settings_.relaxation && settings_.newton_budget > 0 &&
@@ -213,7 +225,7 @@ namespace pscreep
       {
         energy_.evaluate(pack, false);
         const FireReport fire = fire_relax(energy_, pack, memory, stress, p_c, target,
-                                           settings_.max_relaxation_iterations, settings_.fire());
+                                           settings_.max_relaxation_iterations, settings_.fire(), &*progress_);
         report.relaxation_iterations += fire.iterations;
         if (target <= settings_.force_tolerance || fire.iterations >= settings_.max_relaxation_iterations)
           {
@@ -245,7 +257,10 @@ namespace pscreep
         energy_.evaluate(pack, true);
         const double energy = energy_.energy(pack, stress, p_c);
         energy_.gradient(pack, stress, p_c, g);
-        if (converged(g, n, stress, report)) return true;
+        const bool done = converged(g, n, stress, report);
+        progress_->iteration("Newton", it, report.max_unbalanced_force, report.box_force_residual,
+                             settings_.force_tolerance);
+        if (done) return true;
         if (budget > 0 && it >= budget) return false;
         if (it >= settings_.max_iterations)
           {
@@ -481,6 +496,7 @@ namespace pscreep
     EquilibriumReport report;
     report.stress_controlled = true;
     report.target_pressure = p_c;
+    start_progress(pack);
     // The reference's list at the reference's positions: as a rebuild, without the search.
     energy_.adopt_list(reference_->energy, memory, pack);
     double initial = 0., reached = 0.;

@@ -20,7 +20,10 @@
 #include "local_equilibrium.h"
 #include "pack_energy.h"
 
+#include "../common/progress.h"
+
 #include <memory>
+#include <optional>
 #include <string>
 
 namespace dealii { class ParameterHandler; }
@@ -49,6 +52,7 @@ namespace pscreep
     unsigned int local_layers = 2;   // neighbour layers around the largest forces
     LinearSolverSettings linear_solver;
     unsigned int threads = 0;        // for set_thread_count (0: all cores)
+    double progress_interval = 10.;  // s of wall time between progress lines within one solve (0: none)
 
     void add_parameters(dealii::ParameterHandler &prm);
     void validate() const;
@@ -129,6 +133,10 @@ namespace pscreep
     std::unique_ptr<NewtonLinearSolver> solver_;
     unsigned long factorized_pattern_ = ~0ul;
     double last_shift_ = 0.;  // Levenberg-Marquardt memory within one solve
+    std::optional<SolveProgress> progress_;  // of the current solve
+
+    /// A new progress clock for a solve of `pack`.
+    void start_progress(const SpherePack &pack);
 
     struct Reference;
     std::unique_ptr<Reference> reference_;

@@ -16,6 +16,8 @@
 #include "fire_relaxation.h"
 #include "parallel.h"
 
+#include "../common/progress.h"
+
 #include <algorithm>
 #include <cmath>
 #include <vector>
@@ -186,10 +188,10 @@ namespace pscreep
     };
 
     /// The FIRE loop: until the unbalanced force of every sphere and of the box is below
-    /// `force_target`, or `max_iterations` are spent.
+    /// `force_target`, or `max_iterations` are spent; its residuals go to `progress`, if any.
     template <class System>
     FireReport relax(System &system, bool stress, double p_c, double force_target, unsigned int max_iterations,
-                     const FireSettings &s)
+                     const FireSettings &s, SolveProgress *progress = nullptr)
     {
       Dynamics<System> fire(system, stress, p_c, s);
       FireReport report;
@@ -198,6 +200,8 @@ namespace pscreep
           const double f_box = fire.evaluate_forces();
           report.iterations = it;
           fire.report_forces(report);
+          if (progress)
+            progress->iteration("FIRE", it, report.max_unbalanced_force, report.box_force_residual, force_target);
           if (report.max_unbalanced_force <= force_target && report.box_force_residual <= force_target)
             {
               report.converged = true;

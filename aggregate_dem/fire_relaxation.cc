@@ -51,9 +51,10 @@ namespace pscreep
   }  // namespace
 
   FireReport fire_relax(PackEnergy &energy, SpherePack &pack, const ContactMemoryMap &memory, bool stress,
-                        double p_c, double force_target, unsigned int max_iterations, const FireSettings &s)
+                        double p_c, double force_target, unsigned int max_iterations, const FireSettings &s,
+                        SolveProgress *progress)
   {
     PackFireSystem system(energy, pack, memory, stress, p_c);
-    return fire::relax(system, stress, p_c, force_target, max_iterations, s);
+    return fire::relax(system, stress, p_c, force_target, max_iterations, s, progress);
   }
 }  // namespace pscreep

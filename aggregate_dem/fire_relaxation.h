@@ -16,6 +16,8 @@
 
 namespace pscreep
 {
+  class SolveProgress;
+
   struct FireSettings
   {
     double dt_start = 0.1, dt_max = 0.7, dt_min = 0.002;  // pseudo-time, in 1/sqrt(k/m) units
@@ -35,7 +37,8 @@ namespace pscreep
 
   /// Relaxes `pack` (and, under stress control, its box side) until the unbalanced force of
   /// every sphere and of the box is below `force_target` (N), or `max_iterations` are spent.
+  /// A long relaxation reports its residuals to `progress`, if given.
   FireReport fire_relax(PackEnergy &energy, SpherePack &pack, const ContactMemoryMap &memory, bool stress,
                         double p_c, double force_target, unsigned int max_iterations,
-                        const FireSettings &settings = FireSettings());
+                        const FireSettings &settings = FireSettings(), SolveProgress *progress = nullptr);
 }  // namespace pscreep

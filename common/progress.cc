@@ -39,3 +39,23 @@ namespace pscreep
     print(simulated_time, strain, -1.);
   }
 }  // namespace pscreep
+
+namespace pscreep
+{
+  SolveProgress::SolveProgress(std::string label, double interval_seconds)
+    : label_(std::move(label)), interval_(interval_seconds), start_(std::chrono::steady_clock::now()), last_(start_)
+  {}
+
+  void SolveProgress::iteration(const char *method, unsigned int iteration, double max_force, double box_residual,
+                                double target)
+  {
+    if (interval_ <= 0.) return;
+    const auto now = std::chrono::steady_clock::now();
+    if (std::chrono::duration<double>(now - last_).count() < interval_) return;
+    last_ = now;
+    ++lines_;
+    std::fprintf(stderr, "%s: %s iteration %u  max force %.2e N  box %.2e N  target %.1e N  wall %.1f s\n",
+                 label_.c_str(), method, iteration, max_force, box_residual, target,
+                 std::chrono::duration<double>(now - start_).count());
+  }
+}  // namespace pscreep

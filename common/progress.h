@@ -25,3 +25,27 @@ namespace pscreep
     void print(double t, double strain, double eta) const;
   };
 }  // namespace pscreep
+
+namespace pscreep
+{
+  /// Progress from inside one long iterative solve (a FIRE relaxation or Newton on a large
+  /// pack): at most one line on stderr every `interval_seconds` of wall time, so a solve shorter
+  /// than the interval prints nothing:
+  ///   equilibrium of 1250000 spheres: FIRE iteration 4200  max force 3.1e-04 N  box 2.0e-05 N  target 1.0e-06 N  wall 30.2 s
+  class SolveProgress
+  {
+  public:
+    /// `interval_seconds` <= 0: silent (e.g. every MPI rank but the first).
+    SolveProgress(std::string label, double interval_seconds);
+    /// After the residuals of `iteration` of `method` are known (forces in N).
+    void iteration(const char *method, unsigned int iteration, double max_force, double box_residual,
+                   double target);
+    unsigned int lines_printed() const { return lines_; }
+
+  private:
+    std::string label_;
+    double interval_;
+    std::chrono::steady_clock::time_point start_, last_;
+    unsigned int lines_ = 0;
+  };
+}  // namespace pscreep

@@ -41,7 +41,7 @@ namespace pscreep
   }
 
   std::vector<std::string> check_rate_law_validity(const RateLaw &law, double T, double fr,
-                                                   double grain_radius)
+                                                   double grain_radius, bool print_warnings)
   {
     const auto v = law.validity.conditions_outside(T, fr, grain_radius);
     for (const std::string &m : v)
@@ -49,7 +49,7 @@ namespace pscreep
         if (law.validity_policy == "refuse")
           throw InputError("calibrated rate law (" + law.source + "): " + m +
                            " (set 'Rate law/Validity check = warn' to run anyway)");
-        std::cerr << "pscreep: warning: calibrated rate law: " << m << "\n";
+        if (print_warnings) std::cerr << "pscreep: warning: calibrated rate law: " << m << "\n";
       }
     return v;
   }

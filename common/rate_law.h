@@ -74,10 +74,11 @@ namespace pscreep
   using RateLawRegistry = PluginRegistry<RateLaw>;
 
   /// Checks a run's conditions against the law's validity ranges: with policy "refuse" an
-  /// InputError, with "warn" one warning line per violation on stderr. Returns the violations
-  /// (for the run's summary).
+  /// InputError, with "warn" one warning line per violation on stderr (if `print_warnings`: one
+  /// process of several that run the same pack prints them). Returns the violations (for the
+  /// run's summary).
   std::vector<std::string> check_rate_law_validity(const RateLaw &law, double T, double fr,
-                                                   double grain_radius);
+                                                   double grain_radius, bool print_warnings = true);
 
   /// Section "Rate law": Model (default eq7), Validity check and the parameters of every
   /// registered law, bound to the members.

@@ -71,6 +71,15 @@ namespace pscreep
       krylov_(settings.linear_solver.relative_tolerance, std::min(settings.linear_solver.max_iterations, 500u))
   {}
 
+  void DistributedEquilibrium::start_progress(const SpherePack &pack)
+  {
+    // Every rank has the same global residuals; the first prints them.
+    const bool first = dealii::Utilities::MPI::this_mpi_process(comm_) == 0;
+    progress_.emplace("equilibrium of " + std::to_string(pack.size()) + " spheres on " +
+                        std::to_string(dealii::Utilities::MPI::n_mpi_processes(comm_)) + " ranks",
+                      first ? settings_.progress_interval : 0.);
+  }
+
   EquilibriumReport DistributedEquilibrium::solve_strain_controlled(SpherePack &pack, const ContactMemoryMap &memory)
   {
     return solve(pack, memory, false, 0., settings_.newton_budget);
@@ -90,7 +99,8 @@ namespace pscreep
     DistributedPack slab(comm_, pack, memory, settings_.skin * pack.mean_radius());
     DistributedEnergy energy(slab, law_, settings_.skin);
     DistributedFireSystem system(energy, law_, false, 0.);
-    const FireReport fire = fire::relax(system, false, 0., force_target, max_iterations, settings_.fire());
+    start_progress(pack);
+    const FireReport fire = fire::relax(system, false, 0., force_target, max_iterations, settings_.fire(), &*progress_);
     report.relaxation_iterations = fire.iterations;
     report.max_unbalanced_force = fire.max_unbalanced_force;
     counters_.relaxation_iterations += fire.iterations;
@@ -144,6 +154,7 @@ namespace pscreep
     last_shift_ = 0.;
     DistributedPack slab(comm_, pack, memory, settings_.skin * pack.mean_radius());
     DistributedEnergy energy(slab, law_, settings_.skin);
+    start_progress(pack);
     if (!settings_.relaxation) newton(energy, stress, p_c, report, 0);
     else if (newton_first == 0 || !newton_or_undo(energy, stress, p_c, report, newton_first))
       {
@@ -186,7 +197,7 @@ namespace pscreep
       {
         DistributedFireSystem system(energy, law_, stress, p_c);
         const FireReport fire =
-          fire::relax(system, stress, p_c, target, settings_.max_relaxation_iterations, fire_settings);
+          fire::relax(system, stress, p_c, target, settings_.max_relaxation_iterations, fire_settings, &*progress_);
         report.relaxation_iterations += fire.iterations;
         if (target <= settings_.force_tolerance || fire.iterations >= settings_.max_relaxation_iterations)
           {
@@ -233,7 +244,10 @@ namespace pscreep
         energy.evaluate(true);
         const double value = energy.energy(stress, p_c);
         energy.gradient(stress, p_c, g);
-        if (converged(energy, g, stress, report)) return true;
+        const bool done = converged(energy, g, stress, report);
+        progress_->iteration("Newton", it, report.max_unbalanced_force, report.box_force_residual,
+                             settings_.force_tolerance);
+        if (done) return true;
         if (budget > 0 && it >= budget) return false;
         if (it >= settings_.max_iterations)
           {

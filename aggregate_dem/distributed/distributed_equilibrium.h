@@ -67,6 +67,10 @@ namespace pscreep
       double p_c = 0.;
     };
     std::optional<Reference> reference_;
+    std::optional<SolveProgress> progress_;  // of the current solve; printed by the first rank
+
+    /// A new progress clock for a solve of `pack`.
+    void start_progress(const SpherePack &pack);
 
     /// Newton first for up to `newton_first` iterations (0: FIRE first); if it does not
     /// converge, from `pack` again by FIRE, then Newton.

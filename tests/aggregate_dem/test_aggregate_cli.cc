@@ -175,6 +175,16 @@ TEST(AggregateCli, TwoRanksCompactAndCreepAPreparedPackAsOneRankDoes)
       EXPECT_EQ(a["contacts"], b["contacts"]);
       EXPECT_NEAR(a["pressure"].get<double>(), b["pressure"].get<double>(), 1e-6 * b["pressure"].get<double>());
     }
+  // Messages come from rank 0 alone: the mirror tiling's line once, not once per rank.
+  fs::remove_all("cli_mpi_tiled");
+  ASSERT_EQ(run_pscreep(example + " --output cli_mpi_tiled --set 'Pack/Prepared pack file=cli_mpi_pack/prepared_pack.h5'"
+                                  " --set 'Pack/Mirror copies per axis=2' --set 'Compaction/Pressures=0'"
+                                  " --set 'Output/Write VTP=false'", "cli_mpi_tiled.log", mpirun), 0)
+    << text("cli_mpi_tiled.log");
+  const std::string tiled_log = text("cli_mpi_tiled.log");
+  const std::string tiling_line = "mirror tiling 2^3 of 120 spheres: 960 spheres";
+  ASSERT_NE(tiled_log.find(tiling_line), std::string::npos) << tiled_log;
+  EXPECT_EQ(tiled_log.find(tiling_line, tiled_log.find(tiling_line) + 1), std::string::npos) << tiled_log;
   // The creep of the prepared pack on two ranks is the serial run's to the force tolerance, and
   // its checkpoint resumes on one rank (docs/distributed.md).
   const std::string creep = std::string(PSCREEP_SOURCE_DIR) + "/examples/creep_3d_873K_80MPa_fast.prm"

@@ -4,6 +4,7 @@
 // tolerance and their dry-compaction statistics to 1e-8 relative, on a prepared 250-sphere pack
 // and on its 2 x 2 x 2 mirror tiling (2000 spheres) loaded to 40 MPa; a small strain that does
 // not rearrange gives the serial solver's equilibrium as well.
+// Progress lines come from the first rank only and leave the solve unchanged.
 #include "prepared_test_pack.h"
 
 #include "../../aggregate_dem/distributed/distributed_equilibrium.h"
@@ -226,3 +227,31 @@ TEST(DistributedPreparation, TwoRanksPrepareThePackOneRankPrepares)
 }
 
 #include "mpi_test_main.h"
+
+TEST(DistributedEquilibrium, TheFirstRankAloneReportsProgressAndTheSolveIsUnchanged)
+{
+  // A line after every iteration on the first rank, none on the others; the solve is the one
+  // without progress lines, bitwise.
+  const auto &p = prepared();
+  SpherePack quiet = p.pack, verbose = p.pack;
+  EquilibriumSettings s = tight_settings();
+  s.progress_interval = 0.;
+  const EquilibriumReport rq = DistributedEquilibrium(MPI_COMM_WORLD, p.law, s).solve_stress_controlled(quiet, p.memory, 40e6);
+  s.progress_interval = 1e-12;
+  testing::internal::CaptureStderr();
+  const EquilibriumReport rv = DistributedEquilibrium(MPI_COMM_WORLD, p.law, s).solve_stress_controlled(verbose, p.memory, 40e6);
+  const std::string printed = testing::internal::GetCapturedStderr();
+  const unsigned int ranks = dealii::Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD);
+  if (dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0)
+    {
+      const std::string label = "equilibrium of 250 spheres on " + std::to_string(ranks) + " ranks: ";
+      EXPECT_NE(printed.find(label + "FIRE iteration 1 "), std::string::npos) << printed.substr(0, 400);
+      EXPECT_NE(printed.find("Newton iteration 0 "), std::string::npos);
+    }
+  else
+    EXPECT_EQ(printed, "");
+  EXPECT_EQ(rq.relaxation_iterations, rv.relaxation_iterations);
+  EXPECT_EQ(rq.iterations, rv.iterations);
+  EXPECT_EQ(quiet.box_side, verbose.box_side);
+  for (std::size_t i = 0; i < quiet.size(); ++i) EXPECT_EQ(quiet.position[i], verbose.position[i]) << i;
+}

@@ -2,6 +2,7 @@
 //  - every linear solver (cholmod, ldlt, pcg) reaches the same equilibrium;
 //  - 1 and 2 threads give bitwise the same preparation (FIRE and Newton), also for a pack
 //    large enough for CHOLMOD;
+//  - progress lines from inside a solve leave its result bitwise unchanged;
 //  - the creep predictor (reference factorisation + chord steps) reaches the equilibrium a
 //    fresh Newton solve finds, without refactorising for a small dissolution increment.
 #include "../../aggregate_dem/compaction.h"
@@ -97,6 +98,34 @@ TEST(EquilibriumSolvers, AllLinearSolversReachTheSameEquilibrium)
       // The box: 1e-6 N over the stiffness of the ~40 upper-wall contacts (~2e7 N/m) is ~5e-14 m.
       EXPECT_NEAR(pack.box_side, reference.box_side, 1e-10 * reference.box_side) << method;
     }
+}
+
+TEST(EquilibriumSolvers, ProgressLinesLeaveTheEquilibriumBitwiseUnchanged)
+{
+  // FIRE from the prepared state to 80 MPa, then Newton: once with a line after every
+  // iteration, once without any. The lines must name the methods and leave the path alone.
+  const Prepared &P = pack150();
+  SpherePack packs[2] = {P.pack, P.pack};
+  EquilibriumReport reports[2];
+  std::string printed[2];
+  for (int verbose : {0, 1})
+    {
+      EquilibriumSettings s;
+      s.progress_interval = verbose ? 1e-12 : 0.;
+      QuasiStaticEquilibrium eq(quartz_law(0.2e-6), s);
+      testing::internal::CaptureStderr();
+      reports[verbose] = eq.solve_stress_controlled(packs[verbose], P.memory, 80e6);
+      printed[verbose] = testing::internal::GetCapturedStderr();
+    }
+  EXPECT_EQ(printed[0], "");
+  EXPECT_GT(reports[1].relaxation_iterations, 0u);
+  EXPECT_NE(printed[1].find("equilibrium of 150 spheres: FIRE iteration 1 "), std::string::npos);
+  EXPECT_NE(printed[1].find("Newton iteration 0 "), std::string::npos);
+  EXPECT_EQ(reports[0].relaxation_iterations, reports[1].relaxation_iterations);
+  EXPECT_EQ(reports[0].iterations, reports[1].iterations);
+  EXPECT_EQ(packs[0].box_side, packs[1].box_side);
+  EXPECT_EQ(0, std::memcmp(packs[0].position.data(), packs[1].position.data(),
+                           packs[0].size() * sizeof(Eigen::Vector3d)));
 }
 
 TEST(EquilibriumSolvers, OneAndTwoThreadsAreBitwiseIdentical)
