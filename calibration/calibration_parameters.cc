@@ -269,6 +269,12 @@ namespace pscreep
     j.erase("Report");
     j.erase("Aggregate check");
     j.erase("Flat geometry");  // the one-contact model only
+    // The dissolved-surface mesh, when off, computes what cases cached before it existed did.
+    if (j.contains("Mesh") && j["Mesh"].value("Follow dissolved surface", "false") == "false")
+      {
+        j["Mesh"].erase("Follow dissolved surface");
+        j["Mesh"].erase("Surface update");
+      }
     return j.dump();
   }
 }  // namespace pscreep

@@ -221,6 +221,7 @@ namespace pscreep
       summary["steps"] = r.steps;
       summary["rejected_steps"] = r.rejected_steps;
       summary["remeshes"] = r.remeshes;
+      if (p.mesh.follow_dissolved_surface) summary["surface_updates"] = r.surface_updates;
       summary["wall_seconds"] = r.wall_seconds;
       summary["final_time"] = s.time.back();
       summary["final_delta_u"] = s.delta_u.back();

@@ -76,6 +76,7 @@ namespace pscreep
       std::unique_ptr<SurfaceContact> contact;
       double zone_radius = 0., element_size = 0.;
       std::vector<double> w;  // dissolved thickness of the modelled grain at the nodes, m
+      std::vector<double> w_mesh;  // the w whose shape the elastic body has (Follow dissolved surface)
       double t = 0., dt = 0., m0 = 0., approach0 = 0.;
       unsigned int next_time_target = 0, next_du_target = 0, consecutive_rejections = 0;
       StepController controller;
@@ -101,6 +102,8 @@ namespace pscreep
       void accept(Evaluation &current, StepAttempt &attempt);
       void report_progress() const;
       void remesh_if_needed(Evaluation &current);
+      void follow_surface_if_needed(Evaluation &current);
+      void follow_surface(const std::vector<double> &dissolved);
 
       void build_grain(double zone, double h);
       void remesh_for(double a);
@@ -115,6 +118,8 @@ namespace pscreep
       void write_checkpoint() const;
       void read_checkpoint(const std::string &file);
       void read_checkpoint_content(const std::string &file, const std::string &what);
+      /// The dissolved shape the checkpointed body had (Follow dissolved surface), restored.
+      void read_followed_surface(const HDF5File &h5, const std::string &what);
       [[noreturn]] void fail(const std::string &what) const;
     };
 
@@ -254,6 +259,11 @@ namespace pscreep
                  "mixed: t s, dt s, m0 m, approach0 m, zone m, h m, counters, step controller history");
         h5.write("/state/r", grain->node_radii(), "m");
         h5.write("/state/dissolved", w, "m");
+        if (p.mesh.follow_dissolved_surface)
+          {
+            h5.write("/state/mesh_dissolved", w_mesh, "m");
+            h5.write("/state/surface_updates", {double(result.surface_updates)}, "1");
+          }
         write_evolution_datasets(h5, const_cast<EvolutionResult &>(result));
         h5.write("/profiles/count", {double(result.profiles.size())}, "1");
       }
@@ -299,6 +309,7 @@ namespace pscreep
       if (w.size() != grain->node_radii().size() ||
           max_abs_difference(h5.read("/state/r"), grain->node_radii()) > 1e-12 * p.geometry.grain_radius)
         throw InputError("checkpoint '" + file + "' does not match the mesh of these parameters (were Mesh settings changed?)");
+      read_followed_surface(h5, what);
       for (auto &[name, v] : result.series.columns()) *v = h5.read("/time_series/" + name);
       for (auto &[name, v] : result.series.columns())
         if (v->size() != result.series.time.size() || v->empty())
@@ -321,6 +332,19 @@ namespace pscreep
           sn.dissolved = h5.read(g + "/dissolved");
           result.profiles.push_back(sn);
         }
+    }
+
+    void ContactEvolution::Implementation::read_followed_surface(const HDF5File &h5, const std::string &what)
+    {
+      const bool followed = h5.exists("/state/mesh_dissolved");
+      if (followed != p.mesh.follow_dissolved_surface)
+        throw InputError(what + (followed ? " was written with" : " was written without") +
+                         " 'Mesh/Follow dissolved surface'; resume it with the same setting");
+      if (!followed) return;
+      const std::vector<double> shape = h5.read("/state/mesh_dissolved");
+      if (shape.size() != w.size()) throw InputError(what + " is inconsistent (dissolved shape of the mesh)");
+      follow_surface(shape);
+      result.surface_updates = h5.read("/state/surface_updates").at(0);
     }
 
     void ContactEvolution::Implementation::fail(const std::string &what) const
@@ -358,6 +382,7 @@ namespace pscreep
           accept(current, attempt);
           report_progress();
           remesh_if_needed(current);
+          follow_surface_if_needed(current);
         }
       write_checkpoint();
       result.wall_seconds = timer.wall_time();
@@ -376,6 +401,7 @@ namespace pscreep
       // The initial flat a0: the sphere truncated at the height of the flat.
       const double z0 = sphere_cap_height(R, p.geometry.initial_flat_radius);
       for (std::size_t i = 0; i < w.size(); ++i) w[i] = std::max(0., z0 - sphere_cap_height(R, grain->node_radii()[i]));
+      if (p.mesh.follow_dissolved_surface) follow_surface(w);
       const Evaluation e = evaluate(w, nullptr);
       m0 = e.lowest_point;
       approach0 = p.geometry.approach_factor() * e.contact.approach;
@@ -549,7 +575,24 @@ namespace pscreep
     {
       if (current.contact.radius <= p.remesh_fraction * zone_radius) return;
       remesh_for(current.contact.radius);
+      if (p.mesh.follow_dissolved_surface) follow_surface(w);
       current = evaluate(w, nullptr);
+    }
+
+    void ContactEvolution::Implementation::follow_surface_if_needed(Evaluation &current)
+    {
+      if (!p.mesh.follow_dissolved_surface || w_mesh.size() != w.size() ||
+          max_abs_difference(w, w_mesh) <= p.mesh.surface_update * scale(current))
+        return;
+      follow_surface(w);
+      current = evaluate(w, nullptr);
+    }
+
+    void ContactEvolution::Implementation::follow_surface(const std::vector<double> &dissolved)
+    {
+      grain->follow_dissolved_surface(dissolved);
+      w_mesh = dissolved;
+      ++result.surface_updates;
     }
 
     void write_evolution_datasets(HDF5File &h5, EvolutionResult &r)

@@ -99,6 +99,7 @@ namespace pscreep
       std::vector<ProfileSnapshot> profiles;
       std::string stop_reason;
       unsigned int steps = 0, rejected_steps = 0, remeshes = 0;
+      unsigned int surface_updates = 0;  // compliances of the dissolved grain (Mesh/Follow dissolved surface)
       double wall_seconds = 0.;
     };
 

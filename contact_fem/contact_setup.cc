@@ -63,6 +63,13 @@ namespace pscreep
                     "Radius of the elastic body / R: 1 = the grain (default); >> 1 approximates the "
                     "half-space of Hertz theory (verification), the profile stays the sphere R.",
                     Double(1., 1000.));
+      add_parameter(prm, "Follow dissolved surface", follow_dissolved_surface, "-",
+                    "Evolution: the elastic body is the dissolved grain (its mesh follows the dissolved surface, "
+                    "and the stiffness and surface compliance are recomputed) instead of the undissolved sphere.");
+      add_parameter(prm, "Surface update", surface_update, "a^2/R",
+                    "With 'Follow dissolved surface': the compliance is recomputed after a step once the "
+                    "dissolved thickness changed by more than this, anywhere, since the last update.",
+                    Double(1e-4, 1.));
       prm.leave_subsection();
     }
 

@@ -51,6 +51,10 @@ namespace pscreep
       double zone_radius_factor = 1.6;  // candidate zone = factor * a
       double grading = 0.15;
       double body_radius_factor = 1.;   // elastic body radius / R (>> 1: half-space verification)
+      // The compliance of the dissolved grain instead of the undissolved sphere's: the mesh
+      // follows the dissolved surface, updated whenever it moved by `surface_update` a^2/R.
+      bool follow_dissolved_surface = false;
+      double surface_update = 0.05;
 
       MeshSettings for_contact_radius(double grain_radius, double contact_radius) const;
 

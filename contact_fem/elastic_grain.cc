@@ -1,5 +1,7 @@
 #include "elastic_grain.h"
 
+#include "surface_profile.h"
+
 #include "../common/input_error.h"
 
 #include <deal.II/base/quadrature_lib.h>
@@ -246,7 +248,7 @@ namespace pscreep
       const double lambda = lame_lambda(youngs_modulus, poisson_ratio),
                    mu = lame_mu(youngs_modulus, poisson_ratio);
       const QGauss<2> quadrature(2);
-      FEValues<2> fe_values(mapping, fe, quadrature,
+      FEValues<2> fe_values(current_mapping(), fe, quadrature,
                             update_values | update_gradients | update_quadrature_points | update_JxW_values);
       const unsigned int n = fe.n_dofs_per_cell();
       FullMatrix<double> cell_matrix(n, n);
@@ -279,7 +281,7 @@ namespace pscreep
       // Lumped projected area of each surface node: integral of phi_i 2 pi r |n_z| ds.
       Vector<double> area(dof_handler.n_dofs());
       const QGauss<1> face_quadrature(3);
-      FEFaceValues<2> fe_face(mapping, fe, face_quadrature,
+      FEFaceValues<2> fe_face(current_mapping(), fe, face_quadrature,
                               update_values | update_quadrature_points | update_normal_vectors | update_JxW_values);
       Vector<double> cell_area(n);
       for (const auto &cell : dof_handler.active_cell_iterators())
@@ -302,6 +304,39 @@ namespace pscreep
     }
 
     void ElasticGrain::factorize() { stiffness_factorization.initialize(stiffness_matrix); }
+
+    const Mapping<2> &ElasticGrain::current_mapping() const
+    {
+      if (dissolved_mapping) return *dissolved_mapping;
+      return mapping;
+    }
+
+    void ElasticGrain::follow_dissolved_surface(const std::vector<double> &dissolved)
+    {
+      AssertDimension(dissolved.size(), candidate_radius.size());
+      // u_z-shift of every vertex: the dissolved thickness at its radius, fading with its depth
+      // above the undeformed surface (the cells near the contact, a/50 tall, then move whole).
+      std::vector<Point<2>> support(dof_handler.n_dofs());
+      DoFTools::map_dofs_to_support_points(mapping, dof_handler, support);
+      const IndexSet uz = DoFTools::extract_dofs(dof_handler, fe.component_mask(FEValuesExtractors::Scalar(1)));
+      const double fade_depth = mesh.zone_radius;
+      surface_shift.reinit(dof_handler.n_dofs());
+      for (const auto i : uz)
+        {
+          const double r = support[i][0], depth = support[i][1] - sphere_height(r);
+          if (r > candidate_radius.back() || depth >= fade_depth) continue;
+          const double fade = (1. - std::max(0., depth) / fade_depth);
+          surface_shift(i) = interpolate(candidate_radius, dissolved, r) * fade * fade;
+        }
+      constraints.distribute(surface_shift);  // hanging vertices stay on their parents' edges
+      dissolved_mapping = std::make_unique<MappingQEulerian<2>>(1, dof_handler, surface_shift);
+      Timer timer;
+      stiffness_matrix = 0;
+      assemble_system();
+      factorize();
+      compute_surface_compliance();
+      compliance_seconds = timer.wall_time();
+    }
 
     void ElasticGrain::compute_surface_compliance()
     {
@@ -363,7 +398,7 @@ namespace pscreep
         2, DataComponentInterpretation::component_is_part_of_vector);
       data_out.add_data_vector(u, names, DataOut<2>::type_dof_data, kind);
       data_out.add_data_vector(u, stress);
-      data_out.build_patches(mapping);
+      data_out.build_patches(current_mapping());
       const std::string tmp = vtu_file + ".tmp";
       {
         std::ofstream out(tmp);

@@ -10,12 +10,14 @@
 // problem is reduced to the surface: surface_compliance()(i, j) is the upward displacement of
 // candidate node i (mid-plane held fixed) under a unit upward nodal force at candidate node j.
 // Changing the contact profile (part 2: the dissolved surface) changes only the gap, never
-// this matrix.
+// this matrix, unless the mesh is asked to follow the dissolved surface
+// (follow_dissolved_surface: the compliance of the truncated grain, through MappingQEulerian).
 #pragma once
 
 #include <deal.II/dofs/dof_handler.h>
 #include <deal.II/fe/fe_system.h>
 #include <deal.II/fe/mapping_q.h>
+#include <deal.II/fe/mapping_q_eulerian.h>
 #include <deal.II/grid/manifold_lib.h>
 #include <deal.II/grid/tria.h>
 #include <deal.II/lac/affine_constraints.h>
@@ -26,6 +28,7 @@
 
 #include <Eigen/Dense>
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -74,6 +77,12 @@ namespace pscreep
       /// Height of the spherical mesh surface above its lowest point, m.
       double sphere_height(double r) const { return sphere_cap_height(radius, r); }
 
+      /// The body becomes the dissolved grain: its lower surface rises by `dissolved` (m, at the
+      /// candidate nodes; 0 beyond them), the shift fading out as (1 - depth / zone radius)^2
+      /// into the body, and the stiffness, its factorisation and the surface compliance are
+      /// recomputed on that shape (a MappingQEulerian of the mesh). All zeros: the sphere again.
+      void follow_dissolved_surface(const std::vector<double> &dissolved);
+
       unsigned int n_cells() const;
       unsigned int n_dofs() const;
       /// Seconds spent in run(): mesh + assembly, factorisation, compliance.
@@ -93,6 +102,8 @@ namespace pscreep
       void assemble_system();
       void factorize();
       void compute_surface_compliance();
+      /// The undeformed mapping, or the one that follows the dissolved surface.
+      const dealii::Mapping<2> &current_mapping() const;
 
       const double radius, youngs_modulus, poisson_ratio;
       const MeshSettings mesh;
@@ -103,6 +114,8 @@ namespace pscreep
       dealii::FESystem<2> fe;
       dealii::MappingQ<2> mapping;
       dealii::DoFHandler<2> dof_handler;
+      dealii::Vector<double> surface_shift;  // of the dissolved surface, m, on dof_handler
+      std::unique_ptr<dealii::MappingQEulerian<2>> dissolved_mapping;
       dealii::AffineConstraints<double> constraints;
       dealii::SparsityPattern sparsity_pattern;
       dealii::SparseMatrix<double> stiffness_matrix;

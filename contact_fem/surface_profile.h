@@ -1,6 +1,7 @@
 // Profiles of the lower grain surface, z_s(r) >= 0 = height above its lowest point, sampled
-// at the candidate contact nodes of an ElasticGrain. The profile is data: the mesh is always
-// the full sphere, a profile changes only the gap (see surface_contact.h).
+// at the candidate contact nodes of an ElasticGrain. The profile is data: the mesh is the full
+// sphere (unless it follows the dissolved surface), a profile changes only the gap (see
+// surface_contact.h).
 #pragma once
 
 #include <vector>

@@ -2,12 +2,14 @@
 // integrated along the Digby/cap geometry. Checks the cache (no re-run), the resume after a
 // failed case, the FEM key, the fit samples, and that the fit recovers the coefficients.
 #include "../../calibration/calibrated_law.h"
+#include "../../calibration/calibration_parameters.h"
 #include "../../calibration/sweep.h"
 #include "../../common/input_error.h"
 #include "../../common/work_distribution.h"
 #include "eq7_stand_in.h"
 
 #include <deal.II/base/mpi.h>
+#include <deal.II/base/parameter_handler.h>
 
 #include <gtest/gtest.h>
 
@@ -160,6 +162,26 @@ TEST(CalibrationSweep, CacheKeyIgnoresOnlyStepLimits)
   EXPECT_FALSE(fem_keys_match(key, tighter));
   EXPECT_FALSE(fem_keys_match(key, finer));
   EXPECT_FALSE(fem_keys_match("not json", key));
+}
+
+TEST(CalibrationSweep, CacheKeyHoldsTheDissolvedSurfaceMeshOnlyWhenOn)
+{
+  // Off (the default), the key is the one of cases cached before the setting existed; on, the
+  // cases are other computations.
+  dealii::ParameterHandler prm;
+  CalibrationInput input;
+  input.add_parameters(prm);
+  const std::string off = fem_key(prm);
+  EXPECT_EQ(off.find("Follow dissolved surface"), std::string::npos);
+  EXPECT_EQ(off.find("Surface update"), std::string::npos);
+  EXPECT_NE(off.find("Elements per contact radius"), std::string::npos);
+  prm.enter_subsection("Mesh");
+  prm.set("Follow dissolved surface", "true");
+  prm.leave_subsection();
+  const std::string on = fem_key(prm);
+  EXPECT_NE(on.find("Follow dissolved surface"), std::string::npos);
+  EXPECT_NE(on.find("Surface update"), std::string::npos);
+  EXPECT_FALSE(fem_keys_match(off, on));
 }
 
 int main(int argc, char **argv)

@@ -107,3 +107,41 @@ TEST(ContactElastic, ApproachControlInvertsForceControl)
   EXPECT_NEAR(d.force, 0.2, 2e-3 * 0.2);
   EXPECT_NEAR(d.contact_radius, f.contact_radius, 2e-3 * f.contact_radius);
 }
+
+// The mesh that follows a dissolved surface (MappingQEulerian): a zero dissolved thickness is
+// the sphere's compliance, bitwise; the grain truncated by a flat of radius 0.3 R (a removed cap
+// of 0.046 R) is stiffer under a pressure on the flat, by less than 10 %; and following zeros
+// again gives back the sphere's compliance.
+TEST(ContactElastic, DissolvedSurfaceMeshIsTheTruncatedGrain)
+{
+  const double R = 40e-6, a0 = 0.3 * R;
+  const Material q;
+  MeshSettings m = mesh().for_contact_radius(R, 1.25 * a0);
+  ElasticGrain grain(R, q.youngs_modulus, q.poisson_ratio, m);
+  grain.run();
+  const Eigen::MatrixXd sphere = grain.surface_compliance();
+  const std::vector<double> &r = grain.node_radii();
+  grain.follow_dissolved_surface(std::vector<double>(r.size(), 0.));
+  EXPECT_EQ((grain.surface_compliance() - sphere).cwiseAbs().maxCoeff(), 0.);
+
+  std::vector<double> cap(r.size());
+  for (std::size_t i = 0; i < r.size(); ++i) cap[i] = std::max(0., sphere_cap_height(R, a0) - sphere_cap_height(R, r[i]));
+  grain.follow_dissolved_surface(cap);
+  const Eigen::MatrixXd truncated = grain.surface_compliance();
+  EXPECT_LT((truncated - truncated.transpose()).cwiseAbs().maxCoeff(), 1e-12 * truncated.cwiseAbs().maxCoeff());
+  EXPECT_EQ(Eigen::LLT<Eigen::MatrixXd>(truncated).info(), Eigen::Success);
+  // A uniform pressure on the flat (a point force's diagonal entry is a singular, mesh-bound
+  // number; a distributed load's work is not): the truncated grain does less work, by a few
+  // per cent at most (the removed layer is 0.046 R of a body loaded over 0.3 R).
+  Eigen::VectorXd f = Eigen::VectorXd::Zero(r.size());
+  for (std::size_t i = 0; i < r.size(); ++i)
+    if (r[i] < a0) f[i] = grain.node_areas()[i];
+  EXPECT_GT((f.array() > 0.).count(), 20);
+  const double work_sphere = f.dot(sphere * f), work_truncated = f.dot(truncated * f);
+  std::printf("uniform pressure on the flat r < 0.3 R: work of the truncated grain / the sphere's = %.5f\n",
+              work_truncated / work_sphere);
+  EXPECT_LT(work_truncated, work_sphere);
+  EXPECT_GT(work_truncated, 0.9 * work_sphere);
+  grain.follow_dissolved_surface(std::vector<double>(r.size(), 0.));
+  EXPECT_LT((grain.surface_compliance() - sphere).cwiseAbs().maxCoeff(), 1e-12 * sphere.cwiseAbs().maxCoeff());
+}

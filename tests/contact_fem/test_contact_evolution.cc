@@ -1,7 +1,8 @@
 // Part 2 evolution (fast variants): a short run from a Hertz contact; tightening the time
 // step and the mesh changes Delta u at the end by < 1%; --resume from a checkpoint gives the
-// same result as an uninterrupted run, bitwise, with rejected steps before the checkpoint; bad
-// input is refused.
+// same result as an uninterrupted run, bitwise, with rejected steps before the checkpoint (also
+// with the mesh that follows the dissolved surface, whose checkpoints resume only with that
+// setting); bad input is refused.
 #include "../../contact_fem/contact_evolution.h"
 #include "../../common/input_error.h"
 
@@ -112,6 +113,42 @@ TEST(ContactEvolution, ResumeGivesTheUninterruptedResult)
   for (std::size_t k = 0; k < full_columns.size(); ++k)
     EXPECT_EQ(*rest_columns[k].second, *full_columns[k].second) << full_columns[k].first;
   EXPECT_EQ(rest.profiles.size(), full.profiles.size());
+}
+
+TEST(ContactEvolution, ResumeWithTheDissolvedSurfaceMeshGivesTheUninterruptedResult)
+{
+  EvolutionParameters p = short_run(1.);
+  p.checkpoint_interval = 5;
+  p.mesh.follow_dissolved_surface = true;
+  p.mesh.surface_update = 0.01;  // several updates in this short run
+  EvolutionResult full = run_contact_evolution(p);
+  EXPECT_GT(full.surface_updates, 3u);
+
+  std::filesystem::remove("evolution_surface_checkpoint.h5");
+  EvolutionParameters first = p;
+  first.max_steps = full.steps / 2;
+  ContactEvolution interrupted(first);
+  interrupted.set_checkpoint_file("evolution_surface_checkpoint.h5");
+  const EvolutionResult part = interrupted.run();
+  EXPECT_LT(part.surface_updates, full.surface_updates);
+
+  ContactEvolution resumed(p);
+  resumed.resume_from("evolution_surface_checkpoint.h5");
+  EvolutionResult rest = resumed.run();
+  print("dissolved surface, whole", full);
+  print("dissolved surface, resumed", rest);
+  EXPECT_EQ(rest.steps, full.steps);
+  EXPECT_EQ(rest.surface_updates, full.surface_updates);
+  const auto full_columns = full.series.columns(), rest_columns = rest.series.columns();
+  for (std::size_t k = 0; k < full_columns.size(); ++k)
+    EXPECT_EQ(*rest_columns[k].second, *full_columns[k].second) << full_columns[k].first;
+
+  // The same checkpoint with the undissolved sphere's compliance would silently change the run.
+  EvolutionParameters sphere = p;
+  sphere.mesh.follow_dissolved_surface = false;
+  ContactEvolution other(sphere);
+  other.resume_from("evolution_surface_checkpoint.h5");
+  EXPECT_THROW(other.run(), InputError);
 }
 
 TEST(ContactEvolution, BadInput)
