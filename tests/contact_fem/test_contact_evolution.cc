@@ -84,35 +84,50 @@ TEST(ContactEvolution, ShortRunConvergesInTimeStepAndMesh)
     }
 }
 
+namespace
+{
+  struct InterruptedRun
+  {
+    EvolutionResult full, part, rest;  // uninterrupted; stopped half-way; resumed from its checkpoint
+  };
+
+  /// `p` uninterrupted, then stopped after half its steps with a checkpoint in `file`, then
+  /// resumed from that checkpoint; the resumed series must be the uninterrupted ones, bitwise.
+  InterruptedRun interrupt_and_resume(const EvolutionParameters &p, const std::string &file)
+  {
+    InterruptedRun r;
+    r.full = run_contact_evolution(p);
+    std::filesystem::remove(file);
+    EvolutionParameters first = p;
+    first.max_steps = r.full.steps / 2;
+    ContactEvolution interrupted(first);
+    interrupted.set_checkpoint_file(file);
+    r.part = interrupted.run();
+    EXPECT_EQ(r.part.stop_reason, "maximum number of steps");
+    ContactEvolution resumed(p);
+    resumed.resume_from(file);
+    r.rest = resumed.run();
+    print("uninterrupted", r.full);
+    print("resumed", r.rest);
+    EXPECT_EQ(r.rest.steps, r.full.steps);
+    EXPECT_EQ(r.rest.rejected_steps, r.full.rejected_steps);
+    EXPECT_EQ(r.rest.series.size(), r.full.series.size());
+    // Bitwise: every series, every value (time steps included).
+    const auto full_columns = r.full.series.columns(), rest_columns = r.rest.series.columns();
+    for (std::size_t k = 0; k < full_columns.size(); ++k)
+      EXPECT_EQ(*rest_columns[k].second, *full_columns[k].second) << full_columns[k].first;
+    EXPECT_EQ(r.rest.profiles.size(), r.full.profiles.size());
+    return r;
+  }
+}  // namespace
+
 TEST(ContactEvolution, ResumeGivesTheUninterruptedResult)
 {
   EvolutionParameters p = short_run(1.);
   p.checkpoint_interval = 5;
   p.initial_time_step = 20.;  // too long: rejected steps fill the step controller's history
-  EvolutionResult full = run_contact_evolution(p);
-  EXPECT_GT(full.rejected_steps, 0u);
-
-  std::filesystem::remove("evolution_checkpoint.h5");
-  EvolutionParameters first = p;
-  first.max_steps = full.steps / 2;
-  ContactEvolution interrupted(first);
-  interrupted.set_checkpoint_file("evolution_checkpoint.h5");
-  const EvolutionResult part = interrupted.run();
-  EXPECT_EQ(part.stop_reason, "maximum number of steps");
-
-  ContactEvolution resumed(p);
-  resumed.resume_from("evolution_checkpoint.h5");
-  EvolutionResult rest = resumed.run();
-  print("uninterrupted", full);
-  print("resumed", rest);
-  ASSERT_EQ(rest.series.size(), full.series.size());
-  EXPECT_EQ(rest.steps, full.steps);
-  EXPECT_EQ(rest.rejected_steps, full.rejected_steps);
-  // Bitwise: every series, every value (time steps included).
-  const auto full_columns = full.series.columns(), rest_columns = rest.series.columns();
-  for (std::size_t k = 0; k < full_columns.size(); ++k)
-    EXPECT_EQ(*rest_columns[k].second, *full_columns[k].second) << full_columns[k].first;
-  EXPECT_EQ(rest.profiles.size(), full.profiles.size());
+  const InterruptedRun r = interrupt_and_resume(p, "evolution_checkpoint.h5");
+  EXPECT_GT(r.full.rejected_steps, 0u);
 }
 
 TEST(ContactEvolution, ResumeWithTheDissolvedSurfaceMeshGivesTheUninterruptedResult)
@@ -121,27 +136,10 @@ TEST(ContactEvolution, ResumeWithTheDissolvedSurfaceMeshGivesTheUninterruptedRes
   p.checkpoint_interval = 5;
   p.mesh.follow_dissolved_surface = true;
   p.mesh.surface_update = 0.01;  // several updates in this short run
-  EvolutionResult full = run_contact_evolution(p);
-  EXPECT_GT(full.surface_updates, 3u);
-
-  std::filesystem::remove("evolution_surface_checkpoint.h5");
-  EvolutionParameters first = p;
-  first.max_steps = full.steps / 2;
-  ContactEvolution interrupted(first);
-  interrupted.set_checkpoint_file("evolution_surface_checkpoint.h5");
-  const EvolutionResult part = interrupted.run();
-  EXPECT_LT(part.surface_updates, full.surface_updates);
-
-  ContactEvolution resumed(p);
-  resumed.resume_from("evolution_surface_checkpoint.h5");
-  EvolutionResult rest = resumed.run();
-  print("dissolved surface, whole", full);
-  print("dissolved surface, resumed", rest);
-  EXPECT_EQ(rest.steps, full.steps);
-  EXPECT_EQ(rest.surface_updates, full.surface_updates);
-  const auto full_columns = full.series.columns(), rest_columns = rest.series.columns();
-  for (std::size_t k = 0; k < full_columns.size(); ++k)
-    EXPECT_EQ(*rest_columns[k].second, *full_columns[k].second) << full_columns[k].first;
+  const InterruptedRun r = interrupt_and_resume(p, "evolution_surface_checkpoint.h5");
+  EXPECT_GT(r.full.surface_updates, 3u);
+  EXPECT_LT(r.part.surface_updates, r.full.surface_updates);
+  EXPECT_EQ(r.rest.surface_updates, r.full.surface_updates);
 
   // The same checkpoint with the undissolved sphere's compliance would silently change the run.
   EvolutionParameters sphere = p;
