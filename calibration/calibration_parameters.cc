@@ -1,6 +1,10 @@
 #include "calibration_parameters.h"
 
 #include "fem_case_runner.h"
+#include "sweep.h"
+
+#include "../common/contact_family.h"
+#include "../common/digby.h"
 
 #include "../common/input_error.h"
 #include "../common/physical_ranges.h"
@@ -32,7 +36,14 @@ namespace pscreep
       add_parameter(prm, "Grain radii", m.radii, "m", "Grain radii R" + of + ".", List(Double(0.)));
       add_parameter(prm, "Forces", m.forces, "N", "Constant normal forces N" + of + ".", List(Double(0.)));
       add_parameter(prm, "Initial flat radii", m.flats, "m",
-                    "Initial flat radii a0" + of + " (0: start from a Hertz contact).", List(Double(0.)));
+                    "Initial flat radii a0" + of + " (0: start from a Hertz contact; this list and Initial flat "
+                    "fractions both empty: a Hertz start" + (validation ? ", or Calibration's flats" : "") + ").",
+                    List(Double(0.)));
+      add_parameter(prm, "Initial flat fractions", m.flat_fractions, "-",
+                    "Instead of Initial flat radii: the initial flats" + of +
+                    " as fractions a0 / a_Hertz of the Hertz radius at the case's N and R (Digby's law with a0 = 0 "
+                    "for the contact family), e.g. 0, 0.5: a Hertz start and a flat prepared to half the Hertz radius.",
+                    List(Double(0.)));
       add_parameter(prm, "Temperatures", m.temperatures, "K", "Temperatures T" + of + ".", List(Double(0.)));
       add_parameter(prm, "Film retardations", m.retardations, "-", "Film retardation factors f_r" + of + ".",
                     List(Double(0.)));
@@ -42,10 +53,17 @@ namespace pscreep
     {
       std::vector<ContactFamily> families;
       std::vector<double> radii, forces, flats, temperatures, retardations;
+      bool flats_are_fractions = false;  // flats: a0 / a_Hertz, else a0 in m
       bool empty() const
       {
         return families.empty() && radii.empty() && forces.empty() && flats.empty() && temperatures.empty() &&
                retardations.empty();
+      }
+      std::string flat_list_name() const { return flats_are_fractions ? "Initial flat fractions" : "Initial flat radii"; }
+      std::vector<unsigned int> n_levels() const
+      {
+        return {unsigned(families.size()), unsigned(radii.size()),        unsigned(forces.size()),
+                unsigned(flats.size()),    unsigned(temperatures.size()), unsigned(retardations.size())};
       }
     };
 
@@ -88,15 +106,39 @@ namespace pscreep
       m.radii = positive_list(lists.radii, section, "Grain radii", "m");
       m.forces = positive_list(lists.forces, section, "Forces", "N");
       m.flats = positive_list(lists.flats, section, "Initial flat radii", "m", true);
+      const std::vector<double> fractions = positive_list(lists.flat_fractions, section, "Initial flat fractions", "", true);
+      if (!m.flats.empty() && !fractions.empty())
+        throw InputError("parameters '" + section + "/Initial flat radii' and '" + section +
+                         "/Initial flat fractions' are both set: give the initial flats either in m or as fractions "
+                         "of the Hertz radius, and leave the other list empty");
+      if (!fractions.empty()) m.flats = fractions, m.flats_are_fractions = true;
       m.temperatures = positive_list(lists.temperatures, section, "Temperatures", "K");
       m.retardations = positive_list(lists.retardations, section, "Film retardations", "");
       for (double T : m.temperatures) require_temperature(section + "/Temperatures", T);
       for (double fr : m.retardations) require_retardation(section + "/Film retardations", fr);
-      for (double R : m.radii)
-        for (double a0 : m.flats)
-          if (!(a0 < R))
-            throw_out_of_range(section + "/Initial flat radii", a0, "< the grain radius " + std::to_string(R) + " m");
       return m;
+    }
+
+    // The Hertz radius of the case's family at N and R (Digby with a0 = 0), m.
+    double hertz_radius(ContactFamily family, double R, double N, const Material &material)
+    {
+      const FamilyContact contact = FamilyContact::identical_grains(family, R);
+      return digby::state_from_force(contact.contact_modulus(material), contact.equivalent_radius(), 0., N).radius;
+    }
+
+    // The case of one combination of the levels (family, R, N, flat, T, f_r), its flat in m.
+    CalibrationCase case_at(const MatrixLists &m, const LevelCombination &l, const Material &material)
+    {
+      CalibrationCase c;
+      Eq7TrajectoryCase &k = c.conditions;
+      k.family = m.families[l[0]];
+      k.grain_radius = m.radii[l[1]];
+      k.force = m.forces[l[2]];
+      k.initial_flat_radius = m.flats[l[3]];
+      if (m.flats_are_fractions) k.initial_flat_radius *= hertz_radius(k.family, k.grain_radius, k.force, material);
+      k.temperature = m.temperatures[l[4]];
+      k.film_retardation = m.retardations[l[5]];
+      return c;
     }
 
     template <typename T>
@@ -111,20 +153,33 @@ namespace pscreep
       require_listed(calibration.families, c, "Contact families");
       require_listed(calibration.radii, c, "Grain radii");
       require_listed(calibration.forces, c, "Forces");
-      require_listed(calibration.flats, c, "Initial flat radii");
       require_listed(calibration.temperatures, c, "Temperatures");
       require_listed(calibration.retardations, c, "Film retardations");
     }
 
-    std::vector<CalibrationCase> cases_of(const MatrixLists &m)
+    // The cases of the design over the lists; each flat smaller than its grain.
+    std::vector<CalibrationCase> cases_of(const MatrixLists &m, MatrixDesign design, const Material &material,
+                                          const std::string &section)
     {
-      return case_matrix(m.families, m.radii, m.forces, m.flats, m.temperatures, m.retardations);
+      const auto cost = [&](const LevelCombination &l) { return expected_case_cost(case_at(m, l, material)); };
+      std::vector<CalibrationCase> cases;
+      for (const LevelCombination &l : design_combinations(design, m.n_levels(), cost, "Calibration/Design"))
+        {
+          cases.push_back(case_at(m, l, material));
+          const Eq7TrajectoryCase &k = cases.back().conditions;
+          if (!(k.initial_flat_radius < k.grain_radius))
+            throw_out_of_range(section + "/" + m.flat_list_name(), m.flats[l[3]],
+                               "giving a0 < the grain radius " + std::to_string(k.grain_radius) + " m (a0 = " +
+                                   std::to_string(k.initial_flat_radius) + " m)");
+        }
+      return cases;
     }
 
     // The held-out cases: the Validation lists, an empty one taking Calibration's; none if all
     // are empty. Each must differ from every fitted case.
     std::vector<CalibrationCase> validation_cases(MatrixLists validation, const MatrixLists &calibration,
-                                                  const std::vector<CalibrationCase> &fitted)
+                                                  const std::vector<CalibrationCase> &fitted, MatrixDesign design,
+                                                  const Material &material)
     {
       if (validation.empty()) return {};
       auto inherit = [](auto &v, const auto &from) {
@@ -133,14 +188,11 @@ namespace pscreep
       inherit(validation.families, calibration.families);
       inherit(validation.radii, calibration.radii);
       inherit(validation.forces, calibration.forces);
-      inherit(validation.flats, calibration.flats);
+      if (validation.flats.empty())
+        validation.flats = calibration.flats, validation.flats_are_fractions = calibration.flats_are_fractions;
       inherit(validation.temperatures, calibration.temperatures);
       inherit(validation.retardations, calibration.retardations);
-      for (double R : validation.radii)
-        for (double a0 : validation.flats)
-          if (!(a0 < R))
-            throw_out_of_range("Validation/Initial flat radii", a0, "< the grain radius " + std::to_string(R) + " m");
-      const std::vector<CalibrationCase> held_out = cases_of(validation);
+      const std::vector<CalibrationCase> held_out = cases_of(validation, design, material, "Validation");
       for (const CalibrationCase &v : held_out)
         for (const CalibrationCase &k : fitted)
           if (v.id() == k.id())
@@ -161,6 +213,11 @@ namespace pscreep
   {
     prm.enter_subsection("Calibration");
     add_matrix_lists(prm, calibration, false);
+    add_parameter(prm, "Design", design,
+                  {{"full factorial", MatrixDesign::full_factorial}, {"pairwise", MatrixDesign::pairwise}}, "-",
+                  "Which combinations of the lists are run, here and in section Validation: full factorial (the "
+                  "Cartesian product) or pairwise (every pair of levels of every two lists in at least one case, "
+                  "chosen greedily by expected cost, so that the expensive levels meet only where a pair needs it).");
     add_parameter(prm, "Samples per case", samples_per_case, "-",
                   "Fit samples per case (equal weight per case): convergence levels uniform in ln from 1% of the "
                   "case's final centre convergence to the final one (objective convergence time), or radii "
@@ -215,20 +272,22 @@ namespace pscreep
   CalibrationSettings CalibrationInput::settings() const
   {
     CalibrationSettings s;
-    const MatrixLists matrix = read_matrix_lists(calibration, "Calibration");
+    MatrixLists matrix = read_matrix_lists(calibration, "Calibration");
+    if (matrix.flats.empty()) matrix.flats = {0.};  // a Hertz start
     require_complete(matrix);
+    fem.material.validate();
     s.samples_per_case = samples_per_case;
     s.fit.objective = objective;
     s.fit.fit_transition_exponent = fit_transition_exponent;
     s.fit.logarithmic_levels = level_spacing == "logarithmic";
-    s.cases = cases_of(matrix);
-    s.validation_cases = validation_cases(read_matrix_lists(validation, "Validation"), matrix, s.cases);
+    s.cases = cases_of(matrix, design, fem.material, "Calibration");
+    s.validation_cases =
+      validation_cases(read_matrix_lists(validation, "Validation"), matrix, s.cases, design, fem.material);
 
     report_levels.check("Report/Convergence levels");
     s.report_convergence_fractions = report_levels.values;
     for (double f : s.report_convergence_fractions)
       if (!(f > 0. && f < 1.)) throw_out_of_range("Report/Convergence levels", f, "in (0, 1)");
-    fem.material.validate();
     s.material = fem.material;
     s.geometry = create_flat_geometry(geometry);
     if (rate_law != Eq7RateLaw::registered_name)

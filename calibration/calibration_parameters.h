@@ -8,6 +8,7 @@
 #include "calibration_case.h"
 #include "compared_laws.h"
 #include "eq7_fit.h"
+#include "matrix_design.h"
 
 #include "../common/material.h"
 #include "../common/flat_geometry.h"
@@ -41,19 +42,22 @@ namespace pscreep
   };
 
   /// The lists of one case matrix as the input file gives them (section Calibration, or
-  /// Validation, where an empty list takes Calibration's).
+  /// Validation, where an empty list takes Calibration's). The initial flats are given either
+  /// in m (`flats`) or as fractions of the Hertz radius at the case's N and R (`flat_fractions`);
+  /// both empty in Calibration: a Hertz start.
   struct CaseMatrixLists
   {
     std::string families;
-    NumberList radii, forces, flats, temperatures, retardations;
+    NumberList radii, forces, flats, temperatures, retardations, flat_fractions;
   };
 
   /// Everything `pscreep calibrate` and `pscreep report` read, bound to the entries
   /// (common/parameters.h).
   struct CalibrationInput
   {
-    CaseMatrixLists calibration{"grain-grain", "40e-6", "0.5", "0", "873", "1, 1e-3"};
+    CaseMatrixLists calibration{"grain-grain", "40e-6", "0.5", "", "873", "1, 1e-3", ""};
     CaseMatrixLists validation;
+    MatrixDesign design = MatrixDesign::full_factorial;  // of both the Calibration and the Validation lists
     unsigned int samples_per_case = 40;
     Eq7FitSettings::Objective objective = Eq7FitSettings::Objective::convergence_time;
     std::string level_spacing = "linear";

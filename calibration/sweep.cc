@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include <chrono>
+#include <ctime>
 #include <cmath>
 #include <filesystem>
 #include <sstream>
@@ -64,7 +65,7 @@ namespace pscreep
     }
 
     void write_case(const std::string &file, const CalibrationCase &c, const ContactRunSeries &s,
-                    const std::string &fem_key, double seconds)
+                    const std::string &fem_key, double seconds, double cpu_seconds)
     {
       const std::string tmp = file + ".tmp";
       {
@@ -72,6 +73,7 @@ namespace pscreep
         h5.write_attribute("/", "fem_key", fem_key);
         h5.write_attribute("/", "case", c.id());
         h5.write_attribute("/", "wall_seconds", std::to_string(seconds));
+        h5.write_attribute("/", "cpu_seconds", std::to_string(cpu_seconds));  // of this rank's process
         s.write(h5, "/series");
       }
       add_hdf5_content_checksum(tmp);
@@ -111,14 +113,16 @@ namespace pscreep
         log << "calibrate [rank " << rank << "]: case " << i + 1 << "/" << cases.size() << " "
             << cases[i].id() << std::endl;
         const auto start = std::chrono::steady_clock::now();
+        const std::clock_t cpu_start = std::clock();
         try
           {
             const ContactRunSeries s = runner(cases[i]);
             s.validate("case " + cases[i].id());
             const double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-            write_case(file, cases[i], s, fem_key, sec);
-            log << "calibrate [rank " << rank << "]: case " << cases[i].id() << " done in " << sec
-                << " s (" << s.time.size() << " steps)" << std::endl;
+            const double cpu = double(std::clock() - cpu_start) / CLOCKS_PER_SEC;
+            write_case(file, cases[i], s, fem_key, sec, cpu);
+            log << "calibrate [rank " << rank << "]: case " << cases[i].id() << " done in " << sec << " s ("
+                << cpu << " s CPU, " << s.time.size() << " steps)" << std::endl;
             ++computed;
           }
         catch (const std::exception &e)
