@@ -21,7 +21,9 @@ law=examples/calibrated/quartz_eq7_effective_flat.json
 echo "== 1. pscreep calibrate (small matrix) and the eq. 7 error report"
 $P calibrate examples/calibration_quartz.prm --output $out/calibration \
    --set "Calibration/Contact families=grain-grain" --set "Calibration/Temperatures=873" \
-   --set "Time stepping/Stop Delta u=0.02" --set "Report/Convergence levels=0.005, 0.01, 0.02"
+   --set "Time stepping/Stop Delta u=0.02" --set "Report/Convergence levels=0.005, 0.01, 0.02" \
+   --set "Calibration/Design=full factorial" --set "Calibration/Grain radii=40e-6" --set "Calibration/Forces=0.5" \
+   --set "Calibration/Initial flat fractions=0" --set "Calibration/Film retardations=1, 1e-3" --set "Report/Compared laws="
 $P report $out/calibration --output $out/report
 echo "== 2. pscreep study with the shipped calibrated law ($law)"
 $P study examples/study_quickstart.prm --output $out/study --set "Rate law/Coefficients file=$law" \

@@ -17,6 +17,8 @@ cd "$work"
   --set "Calibration/Contact families=grain-grain" --set "Calibration/Temperatures=873" \
   --set "Calibration/Samples per case=8" --set "Time stepping/Stop Delta u=0.002" \
   --set "Report/Convergence levels=0.001, 0.002" --set "Mesh/Elements per contact radius=12" \
+  --set "Calibration/Design=full factorial" --set "Calibration/Grain radii=40e-6" --set "Calibration/Forces=0.5" \
+  --set "Calibration/Initial flat fractions=0" --set "Calibration/Film retardations=1, 1e-3" --set "Report/Compared laws=" \
   --output cal 2> calibrate.log || { cat calibrate.log; exit 1; }
 test -f cal/calibrated_law.json
 "$pscreep" report cal --output rep 2> report.log || { cat report.log; exit 1; }

@@ -24,7 +24,10 @@ namespace
   const std::string tiny = std::string(PSCREEP_SOURCE_DIR) + "/examples/calibration_quartz.prm" +
                            " --set 'Calibration/Contact families=grain-grain' --set 'Calibration/Temperatures=873'" +
                            " --set 'Time stepping/Stop Delta u=0.005' --set 'Report/Convergence levels=0.002, 0.005'" +
-                           " --set 'Calibration/Samples per case=15'";
+                           " --set 'Calibration/Samples per case=15'" +
+                           " --set 'Calibration/Design=full factorial' --set 'Calibration/Grain radii=40e-6'" +
+                           " --set 'Calibration/Forces=0.5' --set 'Calibration/Initial flat fractions=0'" +
+                           " --set 'Calibration/Film retardations=1, 1e-3' --set 'Report/Compared laws='";
 
   const std::string validated = tiny + " --set 'Validation/Film retardations=0.01'";
 

@@ -266,7 +266,11 @@ TEST_F(BadInput, NonsenseValuesAndLateChecksWriteNothing)
     {"aggregate", aggregate + " --set 'Creep/Confining pressure=1e300'", "Creep/Confining pressure"},
     {"calibrate", calibrate + " --set 'Calibration/Film retardations=1, 1'", "Film retardations"},
     {"calibrate", calibrate + " --set 'Calibration/Temperatures=1e-300'", "Temperatures"},
-    {"calibrate", calibrate + " --set 'Calibration/Initial flat radii=30e-6'", "Initial flat radius"},
+    {"calibrate",
+     calibrate + " --set 'Calibration/Initial flat fractions=' --set 'Calibration/Grain radii=40e-6'"
+                 " --set 'Calibration/Initial flat radii=30e-6'",
+     "Initial flat radius"},
+    {"calibrate", calibrate + " --set 'Calibration/Initial flat radii=1e-6'", "Initial flat fractions"},  // both lists
     {"calibrate", calibrate + " --set 'Calibration/Contact families=grain-grain, grain-grain'", "Contact families"},
     {"calibrate", calibrate + " --set 'Calibration/Fit flat fraction=true'", "Fit flat fraction"},  // with the cap
   };
