@@ -1,0 +1,53 @@
+#include "stress_shape_nonlinear_film_rate_law.h"
+
+#include "eq7_calibrated_file.h"
+
+#include <sstream>
+#include <stdexcept>
+
+namespace pscreep
+{
+  StressShapeNonlinearFilmRateLaw::StressShapeNonlinearFilmRateLaw(const Eq7RateLaw &eq7, double s_H, double k)
+    : film(eq7), shape(eq7, s_H, k)
+  {
+    source = eq7.source;
+  }
+
+  double StressShapeNonlinearFilmRateLaw::convergence_rate_at_flat(const ContactKinetics &k, double force,
+                                                                   double radius, double flat_radius) const
+  {
+    if (force <= 0. || radius <= 0.) return 0.;
+    const double X_mean = k.stress_to_driving_force() * force / (pi * radius * radius);
+    return film.rate_at_driving_force(k, shape.shape_factor(flat_radius, radius) * X_mean, radius);
+  }
+
+  double StressShapeNonlinearFilmRateLaw::convergence_rate(const ContactKinetics &, double, double) const
+  {
+    throw std::logic_error("the eq7 stress shape nonlinear film law needs the flat radius: call convergence_rate_at_flat");
+  }
+
+  std::string StressShapeNonlinearFilmRateLaw::description() const
+  {
+    std::ostringstream s;
+    s.precision(10);
+    s << "eq. 7 with the nonlinear film at the axis driving force s(a0/a) X, s = s_H + (1 - s_H)(a0/a)^k: alpha = "
+      << film.eq7.alpha << ", beta = " << film.eq7.beta << ", F = " << film.eq7.multiplier_F
+      << ", s_H = " << shape.hertz_shape_factor << ", k = " << shape.shape_exponent << " (" << source << ")";
+    return s.str();
+  }
+
+  std::unique_ptr<RateLaw> StressShapeNonlinearFilmRateLaw::create(const Parameters &p)
+  {
+    if (p.coefficients_file.empty())
+      {
+        const auto eq7 = Eq7RateLaw::create(p);
+        return std::make_unique<StressShapeNonlinearFilmRateLaw>(static_cast<const Eq7RateLaw &>(*eq7),
+                                                                 p.hertz_shape_factor, p.shape_exponent);
+      }
+    return read_calibrated_rate_law(p.coefficients_file, "Rate law/Coefficients file", registered_name, p.multiplier_F);
+  }
+}  // namespace pscreep
+
+PSCREEP_REGISTER_RATE_LAW(StressShapeNonlinearFilmRateLaw, StressShapeNonlinearFilmRateLaw::registered_name,
+                          "the eq7 nonlinear film law at the axis driving force s(a0/a) X of the stress-shape factor "
+                          "(eq7 stress shape's entries)")
