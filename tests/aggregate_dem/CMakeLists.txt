@@ -29,12 +29,12 @@ add_test(NAME aggregate_bench_equilibrium1e5
 set_tests_properties(aggregate_bench_equilibrium1e5 PROPERTIES LABELS "bench" TIMEOUT 3600)
 # The flat geometry in the DEM and the chain against the cap and the calibration's one-contact model.
 pscreep_add_test(NAME aggregate_flat_geometry SOURCES test_flat_geometry_dem.cc LIBS pscreep_dem pscreep_calibration LABELS unit TIMEOUT 60)
-# One pack over two MPI ranks against one rank and the serial solver (label mpi); the 2000-sphere
-# case (about 130 s on the loaded 2-core machine) under heavy.
+# One pack over two MPI ranks against one rank and the serial solver (label mpi); the
+# stress-controlled 2000-sphere case as a test of its own (36 s on 2 cores at load 2.4).
 pscreep_add_test(NAME aggregate_distributed_equilibrium SOURCES test_distributed_equilibrium.cc LIBS pscreep_dem
                  LABELS mpi TIMEOUT 300 OWN_MAIN MPI_RANKS 2 ARGS "--gtest_filter=-*TwoThousand*")
 pscreep_add_test_run(NAME aggregate_distributed_equilibrium_2000 EXECUTABLE aggregate_distributed_equilibrium
-                     LABELS mpi heavy TIMEOUT 1200 MPI_RANKS 2 ARGS "--gtest_filter=*TwoThousand*")
+                     LABELS mpi TIMEOUT 1200 MPI_RANKS 2 ARGS "--gtest_filter=*TwoThousand*")
 # Multigrid CG iterations of Newton's solve against the pack size (scaling model; label bench).
 pscreep_add_test(NAME aggregate_bench_distributed_amg SOURCES bench_distributed_amg.cc LIBS pscreep_dem
                  LABELS bench mpi TIMEOUT 3600 OWN_MAIN MPI_RANKS 2)

@@ -150,9 +150,9 @@ TEST(DistributedEquilibrium, TwoThousandSpheresOnTwoRanksAreTheOneRankEquilibriu
 
 TEST(DistributedEquilibrium, Tiling2000AfterASmallStrainOnTwoRanksIsTheOneRankEquilibrium)
 {
-  // The default set's 2000-sphere case: the tiling contracted by 1e-4 (strain control) does not
-  // rearrange, and takes ~500 FIRE iterations (the 40 MPa case of the heavy test: 1e4 and
-  // Newton with shifts, minutes under mpirun on the loaded 2-core machine).
+  // The quick 2000-sphere case: the tiling contracted by 1e-4 (strain control) does not
+  // rearrange, and takes ~500 FIRE iterations (the 40 MPa case, 1e4 FIRE iterations and
+  // Newton with shifts, tens of seconds under mpirun, is the test of its own).
   ASSERT_EQ(tiled().pack.size(), 2000u);
   SpherePack serial = tiled().pack, one = serial, two = serial;
   for (SpherePack *pack : {&serial, &one, &two}) pack->strain_affinely(1. - 1e-4);
