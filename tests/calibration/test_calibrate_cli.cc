@@ -34,6 +34,19 @@ namespace
   nlohmann::json json_of(const std::string &file) { return nlohmann::json::parse(std::ifstream(file)); }
 }  // namespace
 
+TEST(CalibrateCli, ACaseMatrixThatCannotDetermineTheLawIsRefusedWithAdvice)
+{
+  // One fast-film case: the fit runs off along beta's flat valley. A clear input error (exit 2),
+  // not an invalid law file or a crash.
+  fs::remove_all("cal_one");
+  const std::string one = tiny + " --set 'Calibration/Film retardations=1'";
+  const Result r = run("", "calibrate " + one + " --output cal_one");
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_NE(r.err.find("do not determine it"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("add cases"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists("cal_one/calibrated_law.json"));
+}
+
 TEST(CalibrateCli, TinyMatrixLawReportAndUse)
 {
   fs::remove_all("cal_tiny");
