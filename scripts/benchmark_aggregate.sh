@@ -43,6 +43,10 @@ work=${PSCREEP_BENCH_DIR:-$(mktemp -d /tmp/pscreep_bench.XXXXXX)}
 mkdir -p "$work"
 echo "benchmark_aggregate: binary $binary, threads $threads, repeat $repeat, work directory $work"
 echo "machine: $(nproc) cores, load $(cut -d' ' -f1-3 /proc/loadavg)"
+# CHOLMOD's supernodes run on whichever BLAS libblas.so.3 is: the reference BLAS (Debian's
+# /usr/lib/x86_64-linux-gnu/blas/) is about 2x slower at 1e4 spheres than OpenBLAS.
+blas=$(ldd "$binary" | awk '$1 == "libblas.so.3" { print $3 }')
+echo "BLAS: ${blas:-none} -> $( [ -n "$blas" ] && readlink -f "$blas")"
 
 # run NAME TARGET_S ARGS...: runs pscreep ARGS with --output $work/NAME.k and reports.
 run() {
