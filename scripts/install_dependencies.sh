@@ -9,7 +9,7 @@ packages=(
   libeigen3-dev             # sparse Newton of the DEM
   libsuitesparse-dev libtbb-dev   # CHOLMOD and threads of the DEM (also pulled in by deal.II)
   libopenblas0-pthread      # an optimised BLAS for CHOLMOD's supernodes (Debian's alternative for
-                            # libblas.so.3; without it the reference BLAS makes the 1e4 creep 2x slower)
+                            # libblas.so.3; without it the reference BLAS makes the 1e4 creep 2.9x slower)
   libgsl-dev                # nonlinear least squares of the calibration, Bessel functions
   libhdf5-openmpi-dev       # results.h5, checkpoints (the HDF5 deal.II is built with)
   openmpi-bin               # mpirun: the mpi tests, and calibrate, study and aggregate over ranks
