@@ -4,15 +4,27 @@
 
 namespace pscreep
 {
-  ProgressReporter::ProgressReporter(std::string label, double interval_seconds)
-    : label_(std::move(label)), interval_(interval_seconds),
-      start_(std::chrono::steady_clock::now()), last_(start_)
+  ProgressClock::ProgressClock(double interval_seconds)
+    : interval_(interval_seconds), start_(std::chrono::steady_clock::now()), last_(start_)
   {}
 
-  double ProgressReporter::wall_seconds() const
+  bool ProgressClock::due()
+  {
+    if (interval_ <= 0.) return false;
+    const auto now = std::chrono::steady_clock::now();
+    if (std::chrono::duration<double>(now - last_).count() < interval_) return false;
+    last_ = now;
+    return true;
+  }
+
+  double ProgressClock::seconds() const
   {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
   }
+
+  ProgressReporter::ProgressReporter(std::string label, double interval_seconds)
+    : label_(std::move(label)), clock_(interval_seconds)
+  {}
 
   void ProgressReporter::print(double t, double strain, double eta) const
   {
@@ -26,9 +38,7 @@ namespace pscreep
 
   void ProgressReporter::update(double simulated_time, double strain, double fraction_done)
   {
-    const auto now = std::chrono::steady_clock::now();
-    if (std::chrono::duration<double>(now - last_).count() < interval_) return;
-    last_ = now;
+    if (!clock_.due()) return;
     const double wall = wall_seconds();
     const double eta = fraction_done > 1e-6 ? wall * (1. - fraction_done) / fraction_done : 0.;
     print(simulated_time, strain, eta);
@@ -38,24 +48,16 @@ namespace pscreep
   {
     print(simulated_time, strain, -1.);
   }
-}  // namespace pscreep
 
-namespace pscreep
-{
   SolveProgress::SolveProgress(std::string label, double interval_seconds)
-    : label_(std::move(label)), interval_(interval_seconds), start_(std::chrono::steady_clock::now()), last_(start_)
+    : label_(std::move(label)), clock_(interval_seconds)
   {}
 
   void SolveProgress::iteration(const char *method, unsigned int iteration, double max_force, double box_residual,
                                 double target)
   {
-    if (interval_ <= 0.) return;
-    const auto now = std::chrono::steady_clock::now();
-    if (std::chrono::duration<double>(now - last_).count() < interval_) return;
-    last_ = now;
-    ++lines_;
+    if (!clock_.due()) return;
     std::fprintf(stderr, "%s: %s iteration %u  max force %.2e N  box %.2e N  target %.1e N  wall %.1f s\n",
-                 label_.c_str(), method, iteration, max_force, box_residual, target,
-                 std::chrono::duration<double>(now - start_).count());
+                 label_.c_str(), method, iteration, max_force, box_residual, target, clock_.seconds());
   }
 }  // namespace pscreep

@@ -1,5 +1,6 @@
-// One progress line on stderr every few seconds of wall time for long runs:
-//   chain: t = 3.2e+09 s  strain = 0.0712  wall 4.1 s  ETA 3.9 s
+// Progress lines on stderr for long runs, at most one every few seconds of wall time:
+//   chain: t = 3.2e+09 s  strain = 0.0712  wall 4.1 s  ETA 3.9 s                  (ProgressReporter)
+//   equilibrium of 1250000 spheres: FIRE iteration 4200  max force 3.1e-04 N  ...  (SolveProgress)
 #pragma once
 
 #include <chrono>
@@ -7,6 +8,22 @@
 
 namespace pscreep
 {
+  /// The wall-time clock of a progress reporter: when the next line is due.
+  class ProgressClock
+  {
+  public:
+    /// `interval_seconds` <= 0: never due.
+    explicit ProgressClock(double interval_seconds);
+    /// True (and the interval restarts) once `interval_seconds` have passed since the last due line.
+    bool due();
+    /// Since construction.
+    double seconds() const;
+
+  private:
+    double interval_;
+    std::chrono::steady_clock::time_point start_, last_;
+  };
+
   class ProgressReporter
   {
   public:
@@ -16,22 +33,16 @@ namespace pscreep
     void update(double simulated_time, double strain, double fraction_done);
     /// Final line (always printed).
     void finish(double simulated_time, double strain);
-    double wall_seconds() const;
+    double wall_seconds() const { return clock_.seconds(); }
 
   private:
     std::string label_;
-    double interval_;
-    std::chrono::steady_clock::time_point start_, last_;
+    ProgressClock clock_;
     void print(double t, double strain, double eta) const;
   };
-}  // namespace pscreep
 
-namespace pscreep
-{
   /// Progress from inside one long iterative solve (a FIRE relaxation or Newton on a large
-  /// pack): at most one line on stderr every `interval_seconds` of wall time, so a solve shorter
-  /// than the interval prints nothing:
-  ///   equilibrium of 1250000 spheres: FIRE iteration 4200  max force 3.1e-04 N  box 2.0e-05 N  target 1.0e-06 N  wall 30.2 s
+  /// pack): a solve shorter than the interval prints nothing.
   class SolveProgress
   {
   public:
@@ -40,12 +51,9 @@ namespace pscreep
     /// After the residuals of `iteration` of `method` are known (forces in N).
     void iteration(const char *method, unsigned int iteration, double max_force, double box_residual,
                    double target);
-    unsigned int lines_printed() const { return lines_; }
 
   private:
     std::string label_;
-    double interval_;
-    std::chrono::steady_clock::time_point start_, last_;
-    unsigned int lines_ = 0;
+    ProgressClock clock_;
   };
 }  // namespace pscreep
