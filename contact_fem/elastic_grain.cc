@@ -330,12 +330,7 @@ namespace pscreep
         }
       constraints.distribute(surface_shift);  // hanging vertices stay on their parents' edges
       dissolved_mapping = std::make_unique<MappingQEulerian<2>>(1, dof_handler, surface_shift);
-      Timer timer;
-      stiffness_matrix = 0;
-      assemble_system();
-      factorize();
-      compute_surface_compliance();
-      compliance_seconds = timer.wall_time();
+      build_surface_compliance();
     }
 
     void ElasticGrain::compute_surface_compliance()
@@ -362,14 +357,22 @@ namespace pscreep
       if (candidate_dof.size() < 8)
         throw InputError("Mesh: only " + std::to_string(candidate_dof.size()) +
                          " surface nodes in the contact zone; reduce the surface element size");
+      setup_seconds += timer.wall_time();
+      build_surface_compliance();
+    }
+
+    void ElasticGrain::build_surface_compliance()
+    {
+      Timer timer;
+      stiffness_matrix = 0;
       assemble_system();
-      setup_seconds = timer.wall_time();
+      setup_seconds += timer.wall_time();
       timer.restart();
       factorize();
-      factorization_seconds = timer.wall_time();
+      factorization_seconds += timer.wall_time();
       timer.restart();
       compute_surface_compliance();
-      compliance_seconds = timer.wall_time();
+      compliance_seconds += timer.wall_time();
     }
 
     void ElasticGrain::displacement_field(const std::vector<double> &nodal_force, double approach,

@@ -85,7 +85,8 @@ namespace pscreep
 
       unsigned int n_cells() const;
       unsigned int n_dofs() const;
-      /// Seconds spent in run(): mesh + assembly, factorisation, compliance.
+      /// Seconds spent in run() and every follow_dissolved_surface(): mesh + assembly,
+      /// factorisation, compliance.
       double setup_seconds = 0., factorization_seconds = 0., compliance_seconds = 0.;
 
       /// Displacement field for upward nodal contact forces f (N, at the candidate nodes) and
@@ -102,6 +103,8 @@ namespace pscreep
       void assemble_system();
       void factorize();
       void compute_surface_compliance();
+      /// Assembly on the current mapping, factorisation and surface compliance (timed).
+      void build_surface_compliance();
       /// The undeformed mapping, or the one that follows the dissolved surface.
       const dealii::Mapping<2> &current_mapping() const;
 
