@@ -157,14 +157,19 @@ namespace pscreep
       }, "prepared_pack.h5");
     }
 
-    /// The solvers of a preparation or compaction on `ranks` ranks (one process for 1).
+    /// The equilibrium solver of `law` on `ranks` ranks: one process for 1, else the pack spread
+    /// over MPI_COMM_WORLD.
+    std::unique_ptr<CreepEquilibrium> equilibrium_solver(const ContactLaw &law, const EquilibriumSettings &settings,
+                                                         unsigned int ranks)
+    {
+      if (ranks > 1) return std::make_unique<DistributedEquilibrium>(MPI_COMM_WORLD, law, settings);
+      return std::make_unique<QuasiStaticEquilibrium>(law, settings);
+    }
+
+    /// The solvers of a preparation or compaction on `ranks` ranks.
     EquilibriumSolverFactory solver_factory(const EquilibriumSettings &settings, unsigned int ranks)
     {
-      if (ranks > 1)
-        return [settings](const ContactLaw &law) {
-          return std::make_unique<DistributedEquilibrium>(MPI_COMM_WORLD, law, settings);
-        };
-      return [settings](const ContactLaw &law) { return std::make_unique<QuasiStaticEquilibrium>(law, settings); };
+      return [settings, ranks](const ContactLaw &law) { return equilibrium_solver(law, settings, ranks); };
     }
 
     /// Generates the pack's preparation path (docs/aggregate_dem.md) on `ranks` ranks and saves
@@ -374,13 +379,6 @@ namespace pscreep
         });
       }
 
-      /// The creep's equilibrium solver: one process, or the pack spread over the ranks.
-      std::unique_ptr<CreepEquilibrium> creep_equilibrium(const ContactLaw &law, unsigned int ranks) const
-      {
-        if (ranks > 1) return std::make_unique<DistributedEquilibrium>(MPI_COMM_WORLD, law, in_.equilibrium);
-        return std::make_unique<QuasiStaticEquilibrium>(law, in_.equilibrium);
-      }
-
       /// The creep of the prepared pack (or of a checkpoint's state) on `ranks` ranks; `out`
       /// is null on the ranks that do not write.
       int creep(const ContactLaw &law_unscaled, const RateLaw &rate_law, SpherePack &pack, ContactMemoryMap &memory,
@@ -396,7 +394,8 @@ namespace pscreep
         if (checkpoint.empty()) scale_pack(in_.grain_size_scaling, pack, memory);
         const ContactLaw law = scaled(law_unscaled, in_.grain_size_scaling);
         const ContactKinetics kinetics = in_.material.kinetics(in_.creep.temperature, in_.creep.retardation);
-        AggregateCreep creep(pack, memory, law, creep_equilibrium(law, ranks), rate_law, kinetics, in_.creep);
+        AggregateCreep creep(pack, memory, law, equilibrium_solver(law, in_.equilibrium, ranks), rate_law, kinetics,
+                             in_.creep);
         start_creep(creep, checkpoint, out != nullptr);
         if (out)
           std::cerr << "pscreep aggregate: creep of " << creep.pack().size() << " spheres at p_c = "
