@@ -98,6 +98,15 @@ namespace pscreep
     return law;
   }
 
+  std::unique_ptr<RateLaw> create_eq7_form(const Eq7RateLaw::Parameters &p, const std::string &model,
+                                           const std::function<std::unique_ptr<RateLaw>(const Eq7RateLaw &)> &make)
+  {
+    if (!p.coefficients_file.empty())
+      return read_calibrated_rate_law(p.coefficients_file, "Rate law/Coefficients file", model, p.multiplier_F);
+    const auto eq7 = Eq7RateLaw::create(p);
+    return make(static_cast<const Eq7RateLaw &>(*eq7));
+  }
+
   CalibratedEq7Law read_calibrated_law_file(const std::string &path, const std::string &parameter)
   {
     CalibratedEq7Law law;

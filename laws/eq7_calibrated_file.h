@@ -9,6 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <functional>
 #include <string>
 
 namespace pscreep
@@ -43,4 +44,8 @@ namespace pscreep
   /// geometry and source "calibrated, from <path>".
   std::unique_ptr<RateLaw> read_calibrated_rate_law(const std::string &path, const std::string &parameter,
                                                     const std::string &model, double multiplier_F);
+  /// The create() of a law of the form `model` built on eq. 7's entries: read from `Coefficients
+  /// file` when one is set, else `make` applied to eq. 7 of the entries (Eq7RateLaw::create).
+  std::unique_ptr<RateLaw> create_eq7_form(const Eq7RateLaw::Parameters &p, const std::string &model,
+                                           const std::function<std::unique_ptr<RateLaw>(const Eq7RateLaw &)> &make);
 }  // namespace pscreep

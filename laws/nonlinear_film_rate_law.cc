@@ -77,12 +77,9 @@ namespace pscreep
 
   std::unique_ptr<RateLaw> NonlinearFilmRateLaw::create(const Parameters &p)
   {
-    if (p.coefficients_file.empty())
-      {
-        const auto eq7 = Eq7RateLaw::create(p);
-        return std::make_unique<NonlinearFilmRateLaw>(static_cast<const Eq7RateLaw &>(*eq7));
-      }
-    return read_calibrated_rate_law(p.coefficients_file, "Rate law/Coefficients file", registered_name, p.multiplier_F);
+    return create_eq7_form(p, registered_name, [&](const Eq7RateLaw &eq7) {
+      return std::make_unique<NonlinearFilmRateLaw>(eq7);
+    });
   }
 }  // namespace pscreep
 

@@ -38,13 +38,9 @@ namespace pscreep
 
   std::unique_ptr<RateLaw> StressShapeNonlinearFilmRateLaw::create(const Parameters &p)
   {
-    if (p.coefficients_file.empty())
-      {
-        const auto eq7 = Eq7RateLaw::create(p);
-        return std::make_unique<StressShapeNonlinearFilmRateLaw>(static_cast<const Eq7RateLaw &>(*eq7),
-                                                                 p.hertz_shape_factor, p.shape_exponent);
-      }
-    return read_calibrated_rate_law(p.coefficients_file, "Rate law/Coefficients file", registered_name, p.multiplier_F);
+    return create_eq7_form(p, registered_name, [&](const Eq7RateLaw &eq7) {
+      return std::make_unique<StressShapeNonlinearFilmRateLaw>(eq7, p.hertz_shape_factor, p.shape_exponent);
+    });
   }
 }  // namespace pscreep
 
