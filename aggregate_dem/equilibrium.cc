@@ -119,12 +119,12 @@ namespace pscreep
   struct QuasiStaticEquilibrium::Reference
   {
     explicit Reference(const ContactLaw &law, double skin) : energy(law, skin) {}
-    SpherePack pack;
-    PackEnergy energy;
-    std::unique_ptr<NewtonLinearSolver> solver;
+    SpherePack pack;    // the accepted state every stage starts from
+    PackEnergy energy;  // its neighbour list
+    std::unique_ptr<NewtonLinearSolver> solver;  // its factorised Hessian
     unsigned long analyzed_pattern = ~0ul;  // energy.pattern_version() of the solver's symbolic analysis
     double p_c = 0.;
-    bool valid = false;
+    bool valid = false;  // the factorisation succeeded
   };
 
   QuasiStaticEquilibrium::QuasiStaticEquilibrium(const ContactLaw &law, const EquilibriumSettings &s)
@@ -518,6 +518,7 @@ namespace pscreep
     finish(pack, true, p_c, report);
     return report;
   }
+
   const std::vector<std::string> &QuasiStaticEquilibrium::work_counter_names()
   {
     static const std::vector<std::string> names{"factorizations", "stages_converged_by_chord_steps",

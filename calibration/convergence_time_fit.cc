@@ -95,10 +95,10 @@ namespace pscreep
           // A coefficient the data do not pin down can run off to 0 or infinity along a flat valley.
           if (!(std::isfinite(v[i].second) && v[i].second > 0.))
             throw InputError("trajectory fit: '" + v[i].first + "' ran off to " + (x[i] < 0. ? "0" : "infinity") +
-                                   ": the " + std::to_string(data.size()) +
-                                   " case(s) do not determine it (e.g. dissolution-controlled, fast-film cases alone "
-                                   "leave Beta free, film-controlled ones Alpha); add cases in the other regime, or "
-                                   "fit fewer coefficients");
+                             ": the " + std::to_string(data.size()) +
+                             " case(s) do not determine it (e.g. dissolution-controlled, fast-film cases alone "
+                             "leave Beta free, film-controlled ones Alpha); add cases in the other regime, or "
+                             "fit fewer coefficients");
         }
       return rate_law_with(*start, v);
     };
