@@ -89,6 +89,8 @@ namespace pscreep
 
     const std::vector<Candidate> &candidates() const { return candidates_; }
     const std::vector<Evaluation> &evaluations() const { return evaluations_; }
+    /// N n of each candidate (zero if open), from the last evaluation: what the gradient adds.
+    const std::vector<Eigen::Vector3d> &force_vectors() const { return force_vectors_; }
     static unsigned int n_dofs(const SpherePack &pack, bool stress) { return 3 * pack.size() + (stress ? 1 : 0); }
 
   private:

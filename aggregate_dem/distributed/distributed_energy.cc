@@ -35,7 +35,13 @@ namespace pscreep
     const auto &candidates = energy_->candidates();
     const unsigned int n_owned = pack_.n_owned(), n_local = pack_.local().size();
     counted_.resize(candidates.size());
-    std::vector<std::vector<Incidence>> per_sphere(n_owned);
+    struct Entry
+    {
+      std::uint64_t partner;
+      Incidence incidence;
+      bool counter;  // this sphere counts the candidate in the global sums
+    };
+    std::vector<std::vector<Entry>> per_sphere(n_owned);
     for (unsigned int k = 0; k < candidates.size(); ++k)
       {
         const auto &c = candidates[k];
@@ -44,19 +50,32 @@ namespace pscreep
         counted_[k] = pack_.owned(first);
         if (c.wall)
           {
-            if (pack_.owned(c.i)) per_sphere[c.i].push_back({pack_.n_global() + (c.j - n_local), k, 1., true});
+            if (pack_.owned(c.i)) per_sphere[c.i].push_back({pack_.n_global() + (c.j - n_local), {k, 1.}, true});
             continue;
           }
-        if (pack_.owned(c.i)) per_sphere[c.i].push_back({pack_.global_index(c.j), k, 1., first == c.i});
-        if (pack_.owned(c.j)) per_sphere[c.j].push_back({pack_.global_index(c.i), k, -1., first == c.j});
+        if (pack_.owned(c.i)) per_sphere[c.i].push_back({pack_.global_index(c.j), {k, 1.}, first == c.i});
+        if (pack_.owned(c.j)) per_sphere[c.j].push_back({pack_.global_index(c.i), {k, -1.}, first == c.j});
       }
     incident_begin_.assign(1, 0);
+    counted_begin_.assign(1, 0);
+    upper_begin_.assign(1, 0);
     incident_.clear();
+    counted_by_sphere_.clear();
+    upper_by_sphere_.clear();
     for (auto &list : per_sphere)
       {
-        std::sort(list.begin(), list.end(), [](const Incidence &a, const Incidence &b) { return a.partner < b.partner; });
-        incident_.insert(incident_.end(), list.begin(), list.end());
+        std::sort(list.begin(), list.end(), [](const Entry &a, const Entry &b) { return a.partner < b.partner; });
+        for (const Entry &entry : list)
+          {
+            const unsigned int k = entry.incidence.candidate;
+            incident_.push_back(entry.incidence);
+            if (!entry.counter) continue;
+            counted_by_sphere_.push_back(k);
+            if (candidates[k].wall && (candidates[k].j - n_local) % 2 == 1) upper_by_sphere_.push_back(k);
+          }
         incident_begin_.push_back(incident_.size());
+        counted_begin_.push_back(counted_by_sphere_.size());
+        upper_begin_.push_back(upper_by_sphere_.size());
       }
   }
 
@@ -65,8 +84,7 @@ namespace pscreep
   {
     std::vector<double> terms(pack_.n_owned(), 0.);
     for (unsigned int i = 0; i < pack_.n_owned(); ++i)
-      for (unsigned int m = incident_begin_[i]; m < incident_begin_[i + 1]; ++m)
-        if (incident_[m].counter) terms[i] += term(incident_[m].candidate);
+      for (unsigned int m = counted_begin_[i]; m < counted_begin_[i + 1]; ++m) terms[i] += term(counted_by_sphere_[m]);
     return terms;
   }
 
@@ -88,10 +106,11 @@ namespace pscreep
 
   void DistributedEnergy::gradient(bool stress, double p_c, Eigen::VectorXd &g) const
   {
-    // Each owned sphere adds its contacts' forces in the order of the partner's global index.
-    const auto &candidates = energy_->candidates();
-    const auto &e = energy_->evaluations();
-    const unsigned int n = pack_.n_owned(), n_local = pack_.local().size();
+    // Each owned sphere adds its contacts' forces in the order of the partner's global index;
+    // the compact N n of each candidate, not the whole evaluation, as the loop is bound by
+    // memory traffic.
+    const auto &force = energy_->force_vectors();
+    const unsigned int n = pack_.n_owned();
     g.resize(3 * n + (stress ? 1 : 0));
     for (unsigned int i = 0; i < n; ++i)
       {
@@ -99,19 +118,23 @@ namespace pscreep
         for (unsigned int m = incident_begin_[i]; m < incident_begin_[i + 1]; ++m)
           {
             const Incidence &r = incident_[m];
-            const auto &ek = e[r.candidate];
-            const Eigen::Vector3d force = ek.force > 0. ? Eigen::Vector3d(ek.force * ek.normal) : Eigen::Vector3d::Zero();
-            if (r.sign > 0.) f += force;
-            else f -= force;
+            if (r.sign > 0.) f += force[r.candidate];
+            else f -= force[r.candidate];
           }
         g.segment<3>(3 * i) = f;
       }
     if (!stress) return;
-    const double upper = counted_sum([&](unsigned int k) {
-      return candidates[k].wall && (candidates[k].j - n_local) % 2 == 1 ? e[k].force : 0.;
-    });
     const double L = pack_.local().box_side;
-    g[3 * n] = -upper + 3. * p_c * L * L;
+    g[3 * n] = -upper_wall_force() + 3. * p_c * L * L;
+  }
+
+  double DistributedEnergy::upper_wall_force() const
+  {
+    const auto &e = energy_->evaluations();
+    std::vector<double> terms(pack_.n_owned(), 0.);
+    for (unsigned int i = 0; i < pack_.n_owned(); ++i)
+      for (unsigned int m = upper_begin_[i]; m < upper_begin_[i + 1]; ++m) terms[i] += e[upper_by_sphere_[m]].force;
+    return pack_.sum_over_spheres(terms);
   }
 
   double DistributedEnergy::max_sphere_force(const Eigen::VectorXd &g) const

@@ -78,16 +78,17 @@ namespace pscreep
     double stiffness_scale_ = 1.;
     void classify_candidates();
     // Per owned sphere, its candidates in the order of the partner's global index (walls after
-    // the spheres, by wall): CSR.
+    // the spheres, by wall), as CSR: all of them (the gradient, the stiffness), and those it
+    // counts in the global sums.
     struct Incidence
     {
-      std::uint64_t partner;
       unsigned int candidate;
-      double sign;   // +1: the sphere is i of the candidate (or on the wall), -1: it is j
-      bool counter;  // this sphere counts the candidate in the global sums
+      double sign;  // +1: the sphere is i of the candidate (or on the wall), -1: it is j
     };
-    std::vector<unsigned int> incident_begin_;
+    std::vector<unsigned int> incident_begin_, counted_begin_, upper_begin_;
     std::vector<Incidence> incident_;
+    std::vector<unsigned int> counted_by_sphere_;  // candidates
+    std::vector<unsigned int> upper_by_sphere_;    // the counted ones on an upper wall (dH/dL)
     /// terms[i] = sum over the candidates that owned sphere i counts of term(k), in order.
     template <typename Term>
     std::vector<double> counted_terms(const Term &term) const;
@@ -97,6 +98,9 @@ namespace pscreep
     {
       return pack_.sum_over_spheres(counted_terms(term));
     }
+    /// The upper walls' force, counted_sum of the force of the candidates on an upper wall
+    /// (bitwise: the other candidates would add +0 to each sphere's term).
+    double upper_wall_force() const;
     /// The sparsity pattern of the owned rows.
     void build_pattern(dealii::TrilinosWrappers::SparseMatrix &H) const;
   };
