@@ -47,6 +47,7 @@ namespace pscreep
     built_at_ = pack.position;
     built_box_ = pack.box_side;
     built_half_skin_ = 0.5 * skin;
+    built_max_radius_ = n > 0 ? pack.max_radius() : 0.;
     build_incidence(n);
   }
 
@@ -98,6 +99,7 @@ namespace pscreep
     built_at_ = source.built_at_;
     built_box_ = source.built_box_;
     built_half_skin_ = source.built_half_skin_;
+    built_max_radius_ = source.built_max_radius_;
     incident_begin_ = source.incident_begin_;
     incident_ = source.incident_;
     upper_walls_ = source.upper_walls_;
@@ -106,6 +108,7 @@ namespace pscreep
   bool PackEnergy::stale(const SpherePack &pack) const
   {
     if (built_at_.size() != pack.size()) return true;
+    if (affine_moves_) return stale_after_affine_map(pack);
     const double box_move = std::abs(pack.box_side - built_box_);
     // Some sphere's move + box_move > half the skin iff the largest one's is; the root of the
     // largest square is the largest root.
@@ -113,6 +116,20 @@ namespace pscreep
       return (pack.position[i] - built_at_[i]).squaredNorm();
     }));
     return largest + box_move > built_half_skin_;
+  }
+
+  bool PackEnergy::stale_after_affine_map(const SpherePack &pack) const
+  {
+    // With lambda = L / L_built and d_i = x_i - lambda x_built,i, a pair outside the list
+    // (|x_built,j - x_built,i| >= r_i + r_j + s) is now at least lambda (r_i + r_j + s) - 2 max|d|
+    // apart: it cannot touch while max|d| + max(0, 1 - lambda) r_max <= lambda s / 2. A wall
+    // (gap >= s at the rebuild, walls at 0 and L) needs half as much. Under MPI every rank
+    // checks its own spheres against the same bound, so the sum over two ranks holds too.
+    const double lambda = pack.box_side / built_box_;
+    const double largest = std::sqrt(parallel_max(pack.size(), sphere_grain, [&](std::size_t i) {
+      return (pack.position[i] - lambda * built_at_[i]).squaredNorm();
+    }));
+    return largest + std::max(0., 1. - lambda) * built_max_radius_ > lambda * built_half_skin_;
   }
 
   void PackEnergy::update(const SpherePack &pack, const ContactMemoryMap &memory)

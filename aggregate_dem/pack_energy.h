@@ -47,7 +47,15 @@ namespace pscreep
     /// without the cell search, and the Hessian pattern is kept when the pairs are the same.
     void adopt_list(const PackEnergy &source, const ContactMemoryMap &memory, const SpherePack &pack);
     /// True when a sphere (with the box change) has moved half the skin since the rebuild.
+    /// With moves measured from the affine map, true when some sphere's move away from
+    /// x_built L / L_built could let a pair outside the list touch (stale_after_affine_map).
     bool stale(const SpherePack &pack) const;
+    /// Measure the moves from the box's affine map of the rebuilt positions (off: from the
+    /// positions themselves). A loading step then rebuilds the list when the pack rearranges,
+    /// not whenever the box side has shrunk by half the skin over the far spheres' distance
+    /// from the origin. The contact sums do not depend on when the list was rebuilt, but the
+    /// Hessian's pattern does (its open candidates), so this is the distributed solver's setting.
+    void measure_moves_from_affine_map(bool on) { affine_moves_ = on; }
     /// Rebuilds if stale (or never built).
     void update(const SpherePack &pack, const ContactMemoryMap &memory);
     /// Counts rebuilds whose pairs differ from the previous list (the Hessian pattern changed).
@@ -104,7 +112,9 @@ namespace pscreep
     std::vector<Evaluation> evaluations_;
     std::vector<std::uint64_t> keys_;
     std::vector<Eigen::Vector3d> built_at_;
-    double built_box_ = 0., built_half_skin_ = 0.;
+    double built_box_ = 0., built_half_skin_ = 0., built_max_radius_ = 0.;
+    bool affine_moves_ = false;
+    bool stale_after_affine_map(const SpherePack &pack) const;
     // Per sphere, the candidates it belongs to (CSR, candidate order): parallel gathers.
     struct Incidence
     {

@@ -7,7 +7,8 @@
 #   A: on one rank (the serial path), B: under mpirun -np 2, C: two one-rank runs side by side,
 # REPEAT times each, in turn (A B C A B C ...). Prints CPU (user + sys of all processes) and wall
 # per run, then the medians, the 2-rank gain wall(A)/wall(B), the side-by-side throughput gain
-# 2 wall(A)/wall(C) and their ratio (target >= 0.9), with the Newton, FIRE and CG counts.
+# 2 wall(A)/wall(C) and their ratio (target >= 0.9), the same for the equilibrium's own wall time
+# (from the logs: without the process and MPI start-up), with the Newton, FIRE and CG counts.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 repeat=3
@@ -47,12 +48,23 @@ timed() {
   echo "$name $(python3 -c "print(f'{$user + $sys:.2f}')") $wall" | tee -a "$work/times.txt"
 }
 
-rm -f "$work/times.txt"
+# solve_time NAME LOG...: the equilibrium's own wall time, as the program reports it ("compacted
+# in X s"; the largest of several logs), without the process and MPI start-up and the output.
+solve_time() {
+  local name=$1
+  shift
+  echo "$name $(sed -n 's/.*compacted in \([0-9.e+-]*\) s.*/\1/p' "$@" | sort -g | tail -1)" >> "$work/solve.txt"
+}
+
+rm -f "$work/times.txt" "$work/solve.txt"
 for r in $(seq 1 "$repeat"); do
   timed one "$binary" "${args[@]}" --output "$work/one"
+  solve_time one "$work/one.log"
   timed two mpirun --oversubscribe -np 2 "$binary" "${args[@]}" --output "$work/two"
+  solve_time two "$work/two.log"
   timed pair bash -c "'$binary' \"\$@\" --output '$work/pair_a' > '$work/pair_a.log' 2>&1 & \
                       '$binary' \"\$@\" --output '$work/pair_b' > '$work/pair_b.log' 2>&1; wait" _ "${args[@]}"
+  solve_time pair "$work/pair_a.log" "$work/pair_b.log"
 done
 python3 - "$work" <<'PY'
 import json, statistics, sys
@@ -67,6 +79,14 @@ for n in ("one", "two", "pair"):
 gain = med["one"][1] / med["two"][1]
 side = 2 * med["one"][1] / med["pair"][1]
 print(f"2-rank gain {gain:.3f}, side-by-side gain {side:.3f}, ratio {gain / side:.3f} (target >= 0.9)")
+solve = {}
+for line in open(f"{work}/solve.txt"):
+    name, t = line.split()
+    solve.setdefault(name, []).append(float(t))
+ms = {n: statistics.median(v) for n, v in solve.items()}
+print(f"the equilibrium alone (medians of its reported wall time: one {ms['one']:.2f} s, two {ms['two']:.2f} s, "
+      f"pair {ms['pair']:.2f} s): 2-rank gain {ms['one'] / ms['two']:.3f}, side-by-side gain "
+      f"{2 * ms['one'] / ms['pair']:.3f}, ratio {(ms['one'] / ms['two']) / (2 * ms['one'] / ms['pair']):.3f}")
 for n in ("one", "two"):
     s = json.load(open(f"{work}/{n}/summary.json"))
     r = s["dry_compaction"][-1]

@@ -21,6 +21,10 @@ namespace pscreep
     const double local_mean = local.size() > 0 ? local.mean_radius() : pack_.mean_radius();
     std::vector<std::uint64_t> after;
     energy_ = std::make_unique<PackEnergy>(law_, skin_ / local_mean);
+    // Ghosts are chosen within 2 r_max + skin, the list's own reach, so the bound that keeps
+    // the list valid keeps the ghosts valid too; the FIRE sums are in partner order and do not
+    // depend on when the list was rebuilt.
+    energy_->measure_moves_from_affine_map(true);
     energy_->rebuild(local, pack_.memory());
     for (const auto &c : energy_->candidates())  // in global indices (walls after the spheres)
       after.push_back(ContactMemoryMap::key(pack_.global_index(c.i), c.wall ? pack_.n_global() + (c.j - local.size())

@@ -3,6 +3,7 @@
 // stress-free assignment, stress vs strain control.
 #include "../../aggregate_dem/cell_list.h"
 #include "../../aggregate_dem/compaction.h"
+#include "../../aggregate_dem/pack_energy.h"
 #include "../../aggregate_dem/preparation.h"
 #include "../../common/input_error.h"
 #include "../../common/material.h"
@@ -11,6 +12,8 @@
 
 #include <chrono>
 #include <cmath>
+#include <random>
+#include <set>
 
 using namespace pscreep;
 
@@ -135,6 +138,68 @@ TEST(CellList, SameClosePairsAsAllPairs)
       if ((p.position[i] - p.position[j]).norm() < p.radius[i] + p.radius[j] + skin) brute.emplace_back(i, j);
   EXPECT_GT(brute.size(), 100u);
   EXPECT_EQ(CellList(p, skin).close_pairs(), brute);
+}
+
+// Moves measured from the box's affine map: a list that is not stale holds every touching pair
+// and wall, over random contractions and expansions of the box with random non-affine moves up
+// to the bound; a pure contraction that moves the far spheres by more than half the skin keeps the list.
+TEST(PackEnergy, ListNotStaleAfterTheAffineMapHoldsEveryContact)
+{
+  SpherePack built = generate_random_pack(small_pack(400));
+  for (auto &x : built.position) x *= 0.8;  // dense, with overlaps
+  built.box_side *= 0.8;
+  const ContactLaw law = quartz_law();
+  const double skin = 0.1;  // mean radii
+  const double half_skin = 0.5 * skin * built.mean_radius();
+  PackEnergy energy(law, skin), absolute(law, skin);
+  energy.measure_moves_from_affine_map(true);
+  ContactMemoryMap memory(built.size());
+  energy.rebuild(built, memory);
+  absolute.rebuild(built, memory);
+  std::set<std::pair<unsigned int, unsigned int>> listed;
+  for (const auto &c : energy.candidates()) listed.emplace(c.i, c.j);
+
+  SpherePack contracted = built;
+  for (auto &x : contracted.position) x *= 0.99;
+  contracted.box_side *= 0.99;
+  EXPECT_GT(0.01 * built.box_side, 3. * half_skin);  // the far spheres move by three half skins
+  EXPECT_FALSE(energy.stale(contracted));
+  EXPECT_TRUE(absolute.stale(contracted));
+
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> unit(-1., 1.);
+  unsigned int kept = 0, touching_checked = 0;
+  for (int trial = 0; trial < 400; ++trial)
+    {
+      const double lambda = 1. + 0.03 * unit(rng);
+      const double reach = half_skin * (0.2 + 1.2 * std::abs(unit(rng)));  // about the bound
+      SpherePack moved = built;
+      moved.box_side = lambda * built.box_side;
+      for (auto &x : moved.position)
+        {
+          const Eigen::Vector3d d(unit(rng), unit(rng), unit(rng));
+          x = lambda * x + reach * std::abs(unit(rng)) * d.normalized();
+        }
+      if (energy.stale(moved)) continue;
+      ++kept;
+      const unsigned int n = moved.size();
+      for (unsigned int i = 0; i < n; ++i)
+        {
+          for (unsigned int j = i + 1; j < n; ++j)
+            if ((moved.position[j] - moved.position[i]).norm() < moved.radius[i] + moved.radius[j])
+              {
+                ++touching_checked;
+                EXPECT_TRUE(listed.count({i, j})) << "trial " << trial << ": pair " << i << "-" << j;
+              }
+          for (unsigned int w = 0; w < n_walls; ++w)
+            if (wall_distance(moved, i, w, nullptr) < moved.radius[i])
+              {
+                EXPECT_TRUE(listed.count({i, n + w})) << "trial " << trial << ": wall " << w << " of " << i;
+              }
+        }
+    }
+  EXPECT_GT(kept, 50u);
+  EXPECT_GT(touching_checked, 1000u);
 }
 
 TEST(Preparation, StressFreeAfterAssignmentAndRigid)
