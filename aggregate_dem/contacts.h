@@ -70,6 +70,11 @@ namespace pscreep
     /// Stores a memory computed elsewhere as it is (the flats are not recomputed): a copy of
     /// another map's memory for the same two spheres under other indices.
     void insert(unsigned int i, unsigned int j, const ContactMemory &m) { entries_[key(i, j)] = m; }
+    /// The same for many memories at once, given in ascending key order (linear time).
+    void insert_sorted(const std::vector<std::pair<std::uint64_t, ContactMemory>> &sorted)
+    {
+      for (const auto &[k, m] : sorted) entries_.insert_or_assign(entries_.end(), k, m);
+    }
     /// The memory a contact without one would get under `law` (new-contact a0, cap geometry h0).
     ContactMemory new_contact(const SpherePack &pack, unsigned int i, unsigned int j,
                               const ContactLaw &law) const;
@@ -79,6 +84,25 @@ namespace pscreep
       const ContactMemory *m = find(i, j);
       return m ? *m : new_contact(pack, i, j, law);
     }
+    /// find() for keys asked in ascending order: one walk along the map instead of a search
+    /// per key (the neighbour-list rebuild asks for its candidates in (i, j) order).
+    class AscendingLookup
+    {
+    public:
+      AscendingLookup(const ContactMemoryMap &map, unsigned int first_sphere)
+        : end_(map.entries_.end()), at_(map.entries_.lower_bound(key(first_sphere, 0)))
+      {}
+      /// The memory of (i, j), or nullptr; (i, j) must not be below the previous call's.
+      const ContactMemory *find(unsigned int i, unsigned int j)
+      {
+        const std::uint64_t k = key(i, j);
+        while (at_ != end_ && at_->first < k) ++at_;
+        return at_ != end_ && at_->first == k ? &at_->second : nullptr;
+      }
+
+    private:
+      std::map<std::uint64_t, ContactMemory>::const_iterator end_, at_;
+    };
     /// Delta u of every remembered contact, in key order (the creep state vector).
     std::vector<double> dissolved() const;
     void set_dissolved(const SpherePack &pack, const std::vector<double> &delta_u);

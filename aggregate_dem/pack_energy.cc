@@ -26,13 +26,14 @@ namespace pscreep
     std::vector<std::vector<Candidate>> chunk(chunk_count(n, sphere_grain));
     parallel_chunks(n, sphere_grain, [&](std::size_t c, std::size_t begin, std::size_t end) {
       std::vector<unsigned int> partners;
+      ContactMemoryMap::AscendingLookup lookup(memory, begin);  // the chunk's keys ascend
       for (std::size_t i = begin; i < end; ++i)
         {
           cells.partners(i, partners);
-          for (unsigned int j : partners) chunk[c].push_back(new_candidate(pack, memory, i, j));
+          for (unsigned int j : partners) chunk[c].push_back(new_candidate(pack, memory, lookup, i, j));
           for (unsigned int w = 0; w < n_walls; ++w)
             if (wall_distance(pack, i, w, nullptr) < pack.radius[i] + skin)
-              chunk[c].push_back(new_candidate(pack, memory, i, n + w));
+              chunk[c].push_back(new_candidate(pack, memory, lookup, i, n + w));
         }
     });
     candidates_.clear();
@@ -52,7 +53,8 @@ namespace pscreep
   }
 
   PackEnergy::Candidate PackEnergy::new_candidate(const SpherePack &pack, const ContactMemoryMap &memory,
-                                                  unsigned int i, unsigned int j) const
+                                                  ContactMemoryMap::AscendingLookup &lookup, unsigned int i,
+                                                  unsigned int j) const
   {
     Candidate c;
     c.i = i;
@@ -60,7 +62,8 @@ namespace pscreep
     c.wall = j >= pack.size();
     c.E_star = law_.modulus(c.wall);
     c.r_ij = equivalent_radius(pack, i, j, c.wall);
-    c.memory = memory.find_or_new(pack, i, j, law_);
+    const ContactMemory *m = lookup.find(i, j);
+    c.memory = m ? *m : memory.new_contact(pack, i, j, law_);
     return c;
   }
 

@@ -104,8 +104,8 @@ namespace pscreep
   private:
     double incipient_stiffness(const Candidate &c) const;
     void evaluate_candidate(const SpherePack &pack, std::size_t k, bool with_energy);
-    Candidate new_candidate(const SpherePack &pack, const ContactMemoryMap &memory, unsigned int i,
-                            unsigned int j) const;
+    Candidate new_candidate(const SpherePack &pack, const ContactMemoryMap &memory,
+                            ContactMemoryMap::AscendingLookup &lookup, unsigned int i, unsigned int j) const;
     ContactLaw law_;
     double skin_;
     std::vector<Candidate> candidates_;

@@ -4,7 +4,6 @@
 #include <limits>
 #include <map>
 #include <numeric>
-#include <unordered_map>
 
 namespace pscreep
 {
@@ -107,36 +106,47 @@ namespace pscreep
     local_.position.resize(n_owned_);
     global_.resize(n_owned_);
     std::iota(global_.begin(), global_.end(), first_);
-    std::unordered_map<unsigned int, unsigned int> local_of_input;
-    for (unsigned int i = 0; i < n_owned_; ++i) local_of_input[owned_original_[i]] = i;
+    // (input index, local index) of every local sphere, sorted: a contiguous search table,
+    // rebuilt at every choice of the ghosts (the hot path of a rearranging pack).
+    std::vector<std::pair<unsigned int, unsigned int>> local_of_input;
+    local_of_input.reserve(n_owned_ + ghosts.size());
+    for (unsigned int i = 0; i < n_owned_; ++i) local_of_input.emplace_back(owned_original_[i], i);
     for (const Ghost &g : ghosts)
       {
-        local_of_input[g.original] = local_.size();
+        local_of_input.emplace_back(g.original, local_.size());
         global_.push_back(g.global);
         local_.radius.push_back(g.radius);
         local_.position.emplace_back(g.x, g.y, g.z);
       }
+    std::sort(local_of_input.begin(), local_of_input.end());
+    constexpr unsigned int absent = std::numeric_limits<unsigned int>::max();
+    auto local_index = [&](unsigned int input) {
+      const auto it = std::lower_bound(local_of_input.begin(), local_of_input.end(), std::make_pair(input, 0u));
+      return it != local_of_input.end() && it->first == input ? it->second : absent;
+    };
     const unsigned int n_local = local_.size();
-    local_memory_ = ContactMemoryMap(n_local, *geometry_);
+    std::vector<std::pair<std::uint64_t, ContactMemory>> entries;
+    entries.reserve(owned_memories_.size());
     for (const auto &[key, m] : owned_memories_)
       {
         const unsigned int i = ContactMemoryMap::first(key), j = ContactMemoryMap::second(key);
-        const auto li = local_of_input.find(i);
-        if (li == local_of_input.end()) continue;  // a pair of a ghost that is out of reach now
-        unsigned int a = li->second, b;
+        unsigned int a = local_index(i), b;
+        if (a == absent) continue;  // a pair of a ghost that is out of reach now
         if (j >= n_input_)
           b = n_local + (j - n_input_);
         else
           {
-            const auto lj = local_of_input.find(j);
-            if (lj == local_of_input.end()) continue;
-            b = lj->second;
+            b = local_index(j);
+            if (b == absent) continue;
             if (a > b) std::swap(a, b);
           }
         // As computed from the input's orientation of the pair: the cap formulas are not
         // bitwise symmetric in the two radii, and every rank must see the same flats.
-        local_memory_.insert(a, b, m);
+        entries.emplace_back(ContactMemoryMap::key(a, b), m);
       }
+    std::sort(entries.begin(), entries.end(), [](const auto &x, const auto &y) { return x.first < y.first; });
+    local_memory_ = ContactMemoryMap(n_local, *geometry_);
+    local_memory_.insert_sorted(entries);
   }
 
   void DistributedPack::build_exchange()
