@@ -125,10 +125,11 @@ namespace pscreep
       return it != local_of_input.end() && it->first == input ? it->second : absent;
     };
     const unsigned int n_local = local_.size();
-    std::vector<std::pair<std::uint64_t, ContactMemory>> entries;
-    entries.reserve(owned_memories_.size());
-    for (const auto &[key, m] : owned_memories_)
+    std::vector<std::pair<std::uint64_t, unsigned int>> order;  // (local key, owned memory)
+    order.reserve(owned_memories_.size());
+    for (unsigned int k = 0; k < owned_memories_.size(); ++k)
       {
+        const std::uint64_t key = owned_memories_[k].first;
         const unsigned int i = ContactMemoryMap::first(key), j = ContactMemoryMap::second(key);
         unsigned int a = local_index(i), b;
         if (a == absent) continue;  // a pair of a ghost that is out of reach now
@@ -140,11 +141,14 @@ namespace pscreep
             if (b == absent) continue;
             if (a > b) std::swap(a, b);
           }
-        // As computed from the input's orientation of the pair: the cap formulas are not
-        // bitwise symmetric in the two radii, and every rank must see the same flats.
-        entries.emplace_back(ContactMemoryMap::key(a, b), m);
+        order.emplace_back(ContactMemoryMap::key(a, b), k);
       }
-    std::sort(entries.begin(), entries.end(), [](const auto &x, const auto &y) { return x.first < y.first; });
+    std::sort(order.begin(), order.end());
+    // As computed from the input's orientation of the pair: the cap formulas are not bitwise
+    // symmetric in the two radii, and every rank must see the same flats.
+    std::vector<std::pair<std::uint64_t, ContactMemory>> entries;
+    entries.reserve(order.size());
+    for (const auto &[key, k] : order) entries.emplace_back(key, owned_memories_[k].second);
     local_memory_ = ContactMemoryMap(n_local, *geometry_);
     local_memory_.insert_sorted(entries);
   }
