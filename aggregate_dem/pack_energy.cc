@@ -45,6 +45,7 @@ namespace pscreep
     keys_.swap(keys);
     evaluations_.assign(candidates_.size(), Evaluation());
     force_vectors_.assign(candidates_.size(), Eigen::Vector3d::Zero());
+    stiffnesses_.assign(candidates_.size(), 0.);
     built_at_ = pack.position;
     built_box_ = pack.box_side;
     built_half_skin_ = 0.5 * skin;
@@ -99,6 +100,7 @@ namespace pscreep
     for (Candidate &c : candidates_) c.memory = memory.find_or_new(pack, c.i, c.j, law_);
     evaluations_.assign(candidates_.size(), Evaluation());
     force_vectors_.assign(candidates_.size(), Eigen::Vector3d::Zero());
+    stiffnesses_.assign(candidates_.size(), 0.);
     built_at_ = source.built_at_;
     built_box_ = source.built_box_;
     built_half_skin_ = source.built_half_skin_;
@@ -163,6 +165,7 @@ namespace pscreep
         if (with_energy) e.energy = digby::elastic_energy(c.E_star, c.r_ij, c.memory.a0, approach);
       }
     force_vectors_[k] = e.force > 0. ? Eigen::Vector3d(e.force * e.normal) : Eigen::Vector3d::Zero();
+    stiffnesses_[k] = e.stiffness;
   }
 
   void PackEnergy::evaluate(const SpherePack &pack, bool with_energy)
@@ -360,7 +363,7 @@ namespace pscreep
         {
           double sum = 0.;
           for (unsigned int m = incident_begin_[i]; m < incident_begin_[i + 1]; ++m)
-            sum += evaluations_[incident_[m].candidate].stiffness;
+            sum += stiffnesses_[incident_[m].candidate];
           k[i] = sum;
         }
     });

@@ -99,6 +99,8 @@ namespace pscreep
     const std::vector<Evaluation> &evaluations() const { return evaluations_; }
     /// N n of each candidate (zero if open), from the last evaluation: what the gradient adds.
     const std::vector<Eigen::Vector3d> &force_vectors() const { return force_vectors_; }
+    /// dN/dh of each candidate (zero if open), from the last evaluation.
+    const std::vector<double> &stiffnesses() const { return stiffnesses_; }
     static unsigned int n_dofs(const SpherePack &pack, bool stress) { return 3 * pack.size() + (stress ? 1 : 0); }
 
   private:
@@ -121,7 +123,10 @@ namespace pscreep
       unsigned int candidate;
       double sign;  // +1: the sphere is i of the pair (or the sphere on a wall), -1: it is j
     };
-    std::vector<Eigen::Vector3d> force_vectors_;  // N n per candidate, from the last evaluation
+    // N n and dN/dh per candidate, from the last evaluation: the per-sphere gathers read
+    // these compact arrays, not the whole evaluations.
+    std::vector<Eigen::Vector3d> force_vectors_;
+    std::vector<double> stiffnesses_;
     std::vector<unsigned int> incident_begin_;
     std::vector<Incidence> incident_;
     std::vector<unsigned int> upper_walls_;  // the candidates on an upper wall, in order: dH/dL

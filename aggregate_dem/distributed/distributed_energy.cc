@@ -256,10 +256,10 @@ namespace pscreep
 
   void DistributedEnergy::sphere_stiffness(std::vector<double> &k) const
   {
-    const auto &e = energy_->evaluations();
+    const auto &stiffness = energy_->stiffnesses();
     k.assign(pack_.n_owned(), 0.);
     for (unsigned int i = 0; i < pack_.n_owned(); ++i)
-      for (unsigned int m = incident_begin_[i]; m < incident_begin_[i + 1]; ++m) k[i] += e[incident_[m].candidate].stiffness;
+      for (unsigned int m = incident_begin_[i]; m < incident_begin_[i + 1]; ++m) k[i] += stiffness[incident_[m].candidate];
   }
 
   double DistributedEnergy::affine_stiffness() const
