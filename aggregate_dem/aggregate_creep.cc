@@ -166,7 +166,7 @@ namespace pscreep
       {
         const ContactForce c = evaluate_contact(p, memory_, law_, ContactMemoryMap::first(e.first),
                                                 ContactMemoryMap::second(e.first));
-        dydt[k++] = c.active() ? rate_law_.convergence_rate_at_flat(kinetics_, c.state.force, c.state.radius, c.stressed_flat) : 0.;
+        dydt[k++] = c.active() ? rate_law_.convergence_rate_at_flat(kinetics_, c.state.force, c.state.radius, c.law_flat) : 0.;
       }
   }
 

@@ -103,7 +103,7 @@ namespace pscreep
     Eigen::Vector3d normal = Eigen::Vector3d::Zero();  // unit vector from i towards j / the wall
     double distance = 0.;  // centre distance (grain) or centre-to-wall distance, m
     double r_ij = 0., E_star = 0., a0 = 0., h0 = 0.;  // a0: the elastic flat
-    double stressed_flat = 0.;  // the flat of the stressed radius (the rate law's a0), m
+    double law_flat = 0.;  // the rate law's a0 (the flat geometry's law flat), m
     bool remembered = false;
     // force N, approach h0 - distance and stiffness of Digby at a0; radius: the stressed radius
     // the rate law sees (Digby's at a0, or at the geometry's stressed flat at the same N).

@@ -117,6 +117,6 @@ namespace pscreep
     rates.resize(n_contacts());
     for (std::size_t i = 0; i < n_contacts(); ++i)
       rates[i] = law.convergence_rate_at_flat(kinetics, state.force, state.contacts[i].radius,
-                                              geometry_.stressed_flat_radius(state.cap_flat_radius[i], family(i).a0_start));
+                                              geometry_.law_flat_radius(state.cap_flat_radius[i], family(i).a0_start));
   }
 }  // namespace pscreep

@@ -58,13 +58,54 @@ namespace pscreep
       return c;
     }
 
+    // The fixed parameters of a form, "Entry = value; Entry = value" (the text in parentheses),
+    // as the keys of its JSON object (common/plugin_json.h), which checks them.
+    nlohmann::json form_parameters(const std::string &text, const std::string &entry)
+    {
+      nlohmann::json j = nlohmann::json::object();
+      std::istringstream in(text);
+      for (std::string item; std::getline(in, item, ';');)
+        {
+          const std::size_t eq = item.find('=');
+          const std::string name = trimmed(item.substr(0, eq)), value = eq == std::string::npos ? "" : trimmed(item.substr(eq + 1));
+          std::size_t used = 0;
+          double v = 0.;
+          try
+            {
+              v = std::stod(value, &used);
+            }
+          catch (...)
+            {
+              used = 0;
+            }
+          if (name.empty() || value.empty() || used != value.size())
+            throw InputError("parameter '" + parameter + "': '" + trimmed(item) + "' in '" + entry +
+                             "' is no 'Entry = number'");
+          j[plugin_json_key(name)] = v;
+        }
+      return j;
+    }
+
+    // "name (Entry = value; ...)" -> name, and the parameters as JSON keys into `j`.
+    std::string split_parameters(const std::string &text, const std::string &entry, nlohmann::json &j)
+    {
+      const std::size_t open = text.find('(');
+      if (open == std::string::npos) return text;
+      if (text.back() != ')')
+        throw InputError("parameter '" + parameter + "': '" + entry + "': the parameters in parentheses must end '" +
+                         text.substr(0, open) + "'");
+      j = form_parameters(text.substr(open + 1, text.size() - open - 2), entry);
+      return trimmed(text.substr(0, open));
+    }
+
     ComparedLawSetting form_setting(const std::string &entry, const FlatGeometryParameters &geometry)
     {
       ComparedLawSetting c;
       c.entry = entry;
       c.key = "fit_" + key_of(entry);
       const std::size_t with = entry.find(" with ");
-      const std::string form = trimmed(entry.substr(0, with));
+      nlohmann::json law = nlohmann::json::object();
+      const std::string form = split_parameters(trimmed(entry.substr(0, with)), entry, law);
       if (!RateLawRegistry::instance().entries().count(form))
         {
           std::string names;
@@ -72,14 +113,22 @@ namespace pscreep
           throw InputError("parameter '" + parameter + "': '" + form + "' in '" + entry +
                            "' is no Rate law/Model (" + names + ") and no law file (*.json)");
         }
-      if (form != Eq7RateLaw::registered_name)
-        c.law = rate_law_from_json({{"model", form}}, "parameter '" + parameter + "'");
+      law["model"] = form;
+      if (form != Eq7RateLaw::registered_name || law.size() > 1)
+        c.law = rate_law_from_json(law, "parameter '" + parameter + "'");
       if (with != std::string::npos)
         {
-          const std::string name = trimmed(entry.substr(with + 6));
+          nlohmann::json fixed = nlohmann::json::object();
+          const std::string name = split_parameters(trimmed(entry.substr(with + 6)), entry, fixed);
           if (!geometry.geometry.has(name))
             throw InputError("parameter '" + parameter + "': '" + name + "' in '" + entry + "' is no Flat geometry/Model");
           c.geometry = geometry.geometry.create(name);
+          if (!fixed.empty())
+            {
+              nlohmann::json g = flat_geometry_json(*c.geometry);  // the section's parameters, then these
+              g.update(fixed);
+              c.geometry = flat_geometry_from_json(g, "parameter '" + parameter + "'");
+            }
         }
       return c;
     }

@@ -5,7 +5,11 @@
 //                   geometry/Model` (its parameters from section Flat geometry; without: the
 //                   run's geometry), e.g. "eq7 stress shape with effective flat"; fitted from its
 //                   default coefficients by the run's fit (calibration/calibration_fit.h) on the
-//                   run's calibration cases; key "fit_<entry>" (words joined by _);
+//                   run's calibration cases; key "fit_<entry>" (words joined by _); parameters
+//                   that the fit keeps fixed may follow the law's or the geometry's name in
+//                   parentheses, "Entry = value" separated by ';' (the others: the law's defaults,
+//                   the section's geometry), e.g. "eq7 stress shape (Shape decay exponent = 3) with
+//                   effective flat (Prepared flat share = 0.5)";
 //   a law file:     a calibrated law file (*.json), evaluated as it is with the geometry it
 //                   records; key "file_<file name without .json>".
 // A new rate law or geometry is one new file in laws/; it is comparable by its name.

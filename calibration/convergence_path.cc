@@ -35,7 +35,7 @@ namespace pscreep
       delta_u_.push_back(du);
       radius_.push_back(s.radius);
       flat_.push_back(contact.flat_radius(du));
-      stressed_flat_.push_back(contact.stressed_flat_radius(du));
+      law_flat_.push_back(contact.law_flat_radius(du));
       approach_.push_back(s.approach);
       convergence_.push_back(du + s.approach - contact.approach0());
     };
@@ -52,7 +52,7 @@ namespace pscreep
     std::vector<double> t(n, 0.), f(n, 0.);
     for (std::size_t k = 1; k < n; ++k)
       {
-        const double v = law.convergence_rate_at_flat(kinetics_, force_, radius_[k], stressed_flat_[k]);
+        const double v = law.convergence_rate_at_flat(kinetics_, force_, radius_[k], law_flat_[k]);
         if (!(v > 0.)) throw InputError("rate law " + law.description() + " gives a non-positive rate");
         f[k] = delta_u_[k] / v;
       }
@@ -94,7 +94,7 @@ namespace pscreep
     tr.elastic_approach = approach_;
     tr.convergence = convergence_;
     for (std::size_t k = 0; k < radius_.size(); ++k)
-      tr.rate.push_back(law.convergence_rate_at_flat(kinetics_, force_, radius_[k], stressed_flat_[k]));
+      tr.rate.push_back(law.convergence_rate_at_flat(kinetics_, force_, radius_[k], law_flat_[k]));
     return tr;
   }
 }  // namespace pscreep

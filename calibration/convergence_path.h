@@ -36,7 +36,7 @@ namespace pscreep
   private:
     ContactKinetics kinetics_;
     double force_;
-    std::vector<double> delta_u_, radius_, flat_, stressed_flat_, approach_, convergence_;
+    std::vector<double> delta_u_, radius_, flat_, law_flat_, approach_, convergence_;
     std::vector<double> cumulative_time(const RateLaw &law) const;
   };
 }  // namespace pscreep

@@ -49,7 +49,7 @@ namespace pscreep
     s.absolute_tolerance = 1e-14;
     CreepIntegrator integ(
       [&](const std::vector<double> &y, std::vector<double> &f) {
-        f[0] = law.convergence_rate_at_flat(kinetics, c.force, radius(y[0]), contact.stressed_flat_radius(y[0]));
+        f[0] = law.convergence_rate_at_flat(kinetics, c.force, radius(y[0]), contact.law_flat_radius(y[0]));
       },
       s);
     integ.initialize(0., {0.});
@@ -64,7 +64,7 @@ namespace pscreep
       t.elastic_approach.push_back(st.approach);
       t.convergence.push_back(du + st.approach - contact.approach0());
       t.flat_radius.push_back(contact.flat_radius(du));
-      t.rate.push_back(law.convergence_rate_at_flat(kinetics, c.force, a, contact.stressed_flat_radius(du)));
+      t.rate.push_back(law.convergence_rate_at_flat(kinetics, c.force, a, contact.law_flat_radius(du)));
     };
     record(0., 0.);
     while (integ.state()[0] < delta_u_end)

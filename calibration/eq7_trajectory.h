@@ -36,10 +36,15 @@ namespace pscreep
     {
       return geometry_.elastic_flat_radius(contact_.flat_radius(h0_initial_ - delta_u), a0_start_, delta_u);
     }
-    /// The flat of the stressed radius (the rate law's a0): the geometry's stressed flat.
+    /// The flat of the stressed radius: the geometry's stressed flat.
     double stressed_flat_radius(double delta_u) const
     {
       return geometry_.stressed_flat_radius(contact_.flat_radius(h0_initial_ - delta_u), a0_start_);
+    }
+    /// The rate law's a0: the geometry's law flat (the stressed flat unless it counts a prepared flat otherwise).
+    double law_flat_radius(double delta_u) const
+    {
+      return geometry_.law_flat_radius(contact_.flat_radius(h0_initial_ - delta_u), a0_start_);
     }
     /// The contact law's state at the geometry's flat; its radius is that of the geometry's
     /// stressed flat (the same flat for the cap).

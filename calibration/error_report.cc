@@ -28,14 +28,14 @@ namespace pscreep
                           const std::vector<double> &fem_times, const FlatGeometry &geometry)
     {
       LawComparison out;
-      // the rate law's flat at the FEM's Delta u: the one-contact model's stressed flat there
+      // the rate law's flat at the FEM's Delta u: the one-contact model's law flat there
       const ContactAtConstantForce model(c.conditions, material, default_contact_law(), geometry);
       const ContactKinetics k = material.kinetics(c.conditions.temperature, c.conditions.film_retardation);
       double worst = -1.;
       for (std::size_t j = 0; j < fem.time.size(); ++j)
         {
           const double r =
-            law.convergence_rate_at_flat(k, fem.force, fem.contact_radius[j], model.stressed_flat_radius(fem.delta_u[j]));
+            law.convergence_rate_at_flat(k, fem.force, fem.contact_radius[j], model.law_flat_radius(fem.delta_u[j]));
           out.rate.push_back(r);
           out.relative_error.push_back(r / fem.dissolution_rate[j] - 1.);
           if (std::abs(out.relative_error.back()) > worst)

@@ -43,6 +43,12 @@ namespace pscreep
     {
       return elastic_flat_radius(a0_cap, a0_start);
     }
+    /// The flat a0 that the rate law sees with the stressed radius (its stress shape a0/a), m:
+    /// the stressed flat, unless the geometry counts a prepared flat otherwise (the effective flat).
+    virtual double law_flat_radius(double a0_cap, double a0_start) const
+    {
+      return stressed_flat_radius(a0_cap, a0_start);
+    }
 
     /// elastic_flat_radius(), but the cap's flat itself before any dissolution (Delta u = 0,
     /// where a0_cap is a0_start up to rounding): an undissolved contact is exactly as it was set.

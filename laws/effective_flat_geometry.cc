@@ -2,14 +2,32 @@
 
 #include "../common/input_error.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
 namespace pscreep
 {
-  EffectiveFlatGeometry::EffectiveFlatGeometry(double phi) : flat_fraction(phi)
+  EffectiveFlatGeometry::EffectiveFlatGeometry(double phi, double w) : flat_fraction(phi), prepared_flat_share(w)
   {
     if (!(phi > 0. && phi <= 1.)) throw_out_of_range("Flat geometry/Flat fraction", phi, "in (0, 1]");
+    if (!(w >= 0. && w <= 1.)) throw_out_of_range("Flat geometry/Prepared flat share", w, "in [0, 1]");
+  }
+
+  PluginParameterValues EffectiveFlatGeometry::parameters() const
+  {
+    PluginParameterValues p{{"Flat fraction", flat_fraction}};
+    if (prepared_flat_share != default_prepared_flat_share) p.emplace_back("Prepared flat share", prepared_flat_share);
+    return p;
+  }
+
+  double EffectiveFlatGeometry::law_flat_radius(double a0_cap, double a0_start) const
+  {
+    // Written so that w = 1 and a Hertz start give a0_cap bitwise; continuous at Delta u = 0,
+    // where a0_cap = a0_start up to rounding (sqrt(w) a0_start).
+    if (prepared_flat_share == 1. || a0_start == 0. || !(a0_cap > 0.)) return a0_cap;
+    const double q = std::min(1., a0_start / a0_cap);
+    return a0_cap * std::sqrt(1. - (1. - prepared_flat_share) * q * q);
   }
 
   std::string EffectiveFlatGeometry::description() const
@@ -17,6 +35,8 @@ namespace pscreep
     std::ostringstream s;
     s.precision(6);
     s << "effective flat: elastic flat a0 = " << flat_fraction << " x the cap's, stressed radius with the cap's flat";
+    if (prepared_flat_share != default_prepared_flat_share)
+      s << ", the rate law's flat with " << prepared_flat_share << " of a prepared flat's area";
     return s.str();
   }
 
@@ -35,6 +55,10 @@ namespace pscreep
     add_parameter(prm, "Flat fraction", flat_fraction, "-",
                   "effective flat: a0 = phi a0_cap, the flat radius as a fraction phi of the cap's at the same "
                   "h0 (1: the cap geometry).",
+                  dealii::Patterns::Double(0., 1.));
+    add_parameter(prm, "Prepared flat share", prepared_flat_share, "-",
+                  "effective flat: the share w of a prepared flat's area in the flat the rate law sees (its stress "
+                  "shape): a0_law^2 = a0_cap^2 - (1 - w) a0_start^2 (1: the cap's flat; 0: the dissolved area only).",
                   dealii::Patterns::Double(0., 1.));
   }
 }  // namespace pscreep

@@ -7,8 +7,9 @@
 
 namespace pscreep
 {
-  StressShapeNonlinearFilmRateLaw::StressShapeNonlinearFilmRateLaw(const Eq7RateLaw &eq7, double s_H, double k)
-    : film(eq7), shape(eq7, s_H, k)
+  StressShapeNonlinearFilmRateLaw::StressShapeNonlinearFilmRateLaw(const Eq7RateLaw &eq7, double s_H, double k,
+                                                                   double m, double w)
+    : film(eq7, w), shape(eq7, s_H, k, m)
   {
     source = eq7.source;
   }
@@ -30,20 +31,36 @@ namespace pscreep
   {
     std::ostringstream s;
     s.precision(10);
-    s << "eq. 7 with the nonlinear film at the axis driving force s(a0/a) X, s = s_H + (1 - s_H)(a0/a)^k: alpha = "
-      << film.eq7.alpha << ", beta = " << film.eq7.beta << ", F = " << film.eq7.multiplier_F
-      << ", s_H = " << shape.hertz_shape_factor << ", k = " << shape.shape_exponent << " (" << source << ")";
+    s << "eq. 7 with the nonlinear film at the axis driving force s(a0/a) X, s = " << shape.shape_formula()
+      << ": alpha = " << film.eq7.alpha << ", beta = " << film.eq7.beta << ", F = " << film.eq7.multiplier_F
+      << shape.shape_values();
+    if (film.disc_film_fraction != 0.) s << ", disc film w = " << film.disc_film_fraction;
+    s << " (" << source << ")";
     return s.str();
+  }
+
+  PluginParameterValues StressShapeNonlinearFilmRateLaw::parameters() const
+  {
+    PluginParameterValues p = shape.parameters();
+    film.add_film_parameters(p);
+    return p;
+  }
+
+  void StressShapeNonlinearFilmRateLaw::Parameters::add_parameters(dealii::ParameterHandler &prm)
+  {
+    StressShapeRateLaw::Parameters::add_parameters(prm);
+    NonlinearFilmRateLaw::add_film_parameter(prm, disc_film_fraction);
   }
 
   std::unique_ptr<RateLaw> StressShapeNonlinearFilmRateLaw::create(const Parameters &p)
   {
     return create_eq7_form(p, registered_name, [&](const Eq7RateLaw &eq7) {
-      return std::make_unique<StressShapeNonlinearFilmRateLaw>(eq7, p.hertz_shape_factor, p.shape_exponent);
+      return std::make_unique<StressShapeNonlinearFilmRateLaw>(eq7, p.hertz_shape_factor, p.shape_exponent,
+                                                               p.shape_decay_exponent, p.disc_film_fraction);
     });
   }
 }  // namespace pscreep
 
 PSCREEP_REGISTER_RATE_LAW(StressShapeNonlinearFilmRateLaw, StressShapeNonlinearFilmRateLaw::registered_name,
                           "the eq7 nonlinear film law at the axis driving force s(a0/a) X of the stress-shape factor "
-                          "(eq7 stress shape's entries)")
+                          "(eq7 stress shape's entries, Disc film fraction)")

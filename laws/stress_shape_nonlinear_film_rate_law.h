@@ -6,7 +6,8 @@
 // apply there: the shape of the stress (young against mature contacts) and the film's
 // nonlinearity (the force dependence of slow films). With a linear film this is exactly the
 // eq7 stress shape law. Registered as `Rate law/Model = eq7 stress shape nonlinear film`; its
-// entries are those of eq7 stress shape; it fits Alpha, Beta and Hertz shape factor.
+// entries are those of eq7 stress shape and the film's Disc film fraction; it fits Alpha, Beta and
+// Hertz shape factor.
 #pragma once
 
 #include "nonlinear_film_rate_law.h"
@@ -21,7 +22,9 @@ namespace pscreep
 
     StressShapeNonlinearFilmRateLaw(const Eq7RateLaw &eq7,
                                     double hertz_shape_factor = StressShapeRateLaw::default_hertz_shape_factor,
-                                    double shape_exponent = StressShapeRateLaw::default_shape_exponent);
+                                    double shape_exponent = StressShapeRateLaw::default_shape_exponent,
+                                    double shape_decay_exponent = StressShapeRateLaw::default_shape_decay_exponent,
+                                    double disc_film_fraction = NonlinearFilmRateLaw::default_disc_film_fraction);
 
     double convergence_rate_at_flat(const ContactKinetics &kinetics, double force, double radius,
                                     double flat_radius) const override;
@@ -29,10 +32,14 @@ namespace pscreep
     double convergence_rate(const ContactKinetics &kinetics, double force, double radius) const override;
     std::string description() const override;
     std::string name() const override { return registered_name; }
-    PluginParameterValues parameters() const override { return shape.parameters(); }
+    PluginParameterValues parameters() const override;
     PluginParameterValues coefficients() const override { return shape.coefficients(); }
 
-    using Parameters = StressShapeRateLaw::Parameters;
+    struct Parameters : StressShapeRateLaw::Parameters
+    {
+      double disc_film_fraction = NonlinearFilmRateLaw::default_disc_film_fraction;
+      void add_parameters(dealii::ParameterHandler &prm) override;
+    };
     static std::unique_ptr<RateLaw> create(const Parameters &parameters);
 
     const NonlinearFilmRateLaw film;

@@ -248,3 +248,32 @@ TEST(ErrorReport, ComparedLawSettingsAndAFittedForm)
   EXPECT_EQ(from_file[0].law->description(), summary["laws"][2]["rate_law"].get<std::string>());
   EXPECT_NE(text_of("report_fitted/report.md").find("| fit_eq7 |"), std::string::npos);
 }
+
+TEST(ErrorReport, AComparedFormTakesFixedParametersInParentheses)
+{
+  dealii::ParameterHandler prm;
+  FlatGeometryParameters geometry;
+  geometry.add_parameters(prm);
+  const auto c = compared_law_settings(
+    "eq7 stress shape nonlinear film (Shape decay exponent = 3; Disc film fraction = 0.6) with effective flat "
+    "(Prepared flat share = 0.5), eq7 (Transition exponent = 1.5), eq7 stress shape nonlinear film",
+    geometry);
+  ASSERT_EQ(c.size(), 3u);
+  EXPECT_EQ(c[0].key, "fit_eq7_stress_shape_nonlinear_film_shape_decay_exponent_3_disc_film_fraction_0_6_with_"
+                      "effective_flat_prepared_flat_share_0_5");
+  EXPECT_EQ(c[0].law->name(), "eq7 stress shape nonlinear film");
+  EXPECT_EQ(rate_law_parameter(*c[0].law, "Shape decay exponent"), 3.);
+  EXPECT_EQ(rate_law_parameter(*c[0].law, "Disc film fraction"), 0.6);
+  EXPECT_EQ(rate_law_parameter(*c[0].law, "Hertz shape factor"), 1.5);  // the coefficients start at their defaults
+  EXPECT_EQ(c[0].geometry->name(), "effective flat");
+  EXPECT_EQ(flat_geometry_parameter(*c[0].geometry, "Prepared flat share"), 0.5);
+  EXPECT_EQ(flat_geometry_parameter(*c[0].geometry, "Flat fraction"), EffectiveFlatGeometry::default_flat_fraction);
+  ASSERT_NE(c[1].law, nullptr);  // eq7 with a parameter is no longer the fit's own start
+  EXPECT_EQ(rate_law_parameter(*c[1].law, "Transition exponent"), 1.5);
+  EXPECT_EQ(rate_law_json(*c[2].law), rate_law_json(*rate_law_from_json({{"model", "eq7 stress shape nonlinear film"}}, "t")));
+  for (const char *bad : {"eq7 stress shape (Shape exponent)", "eq7 stress shape (Shape exponent = two)",
+                          "eq7 stress shape (No such entry = 1)", "eq7 stress shape (Shape exponent = 1",
+                          "eq7 stress shape (Hertz shape factor = -1)", "eq7 with effective flat (Flat fraction = 2)",
+                          "eq7 with effective flat (Shape exponent = 1)"})
+    EXPECT_THROW(compared_law_settings(bad, geometry), InputError) << bad;
+}

@@ -235,3 +235,44 @@ TEST(FlatFractionFit, RecoversAlphaBetaAndThePhiOfAStandIn)
   s.fit_flat_fraction = false;
   EXPECT_GT(fit_eq7_to_convergence_times(data, s).max_abs_residual, 0.1);
 }
+
+TEST(FlatGeometry, TheRateLawsFlatCountsAPreparedFlatWithItsShare)
+{
+  // a0_law^2 = a0_cap^2 - (1 - w) a0_start^2: the cap's flat at w = 1 (bitwise, the default, and
+  // the cap geometry's stressed flat), the dissolved area only at w = 0, continuous at Delta u = 0
+  // (sqrt(w) a0_start), a Hertz start unchanged by any w; never above the cap's flat.
+  const EffectiveFlatGeometry full(0.69), half(0.69, 0.5), none(0.69, 0.);
+  EXPECT_EQ(EffectiveFlatGeometry().prepared_flat_share, 1.);
+  for (double a0_start : {0., 0.2e-6, 2.5e-6})
+    for (double a0_cap : {a0_start, a0_start + 1e-9, 1.5 * a0_start + 1e-7, 4e-6 + a0_start})
+      {
+        EXPECT_EQ(full.law_flat_radius(a0_cap, a0_start), a0_cap);
+        EXPECT_EQ(cap.law_flat_radius(a0_cap, a0_start), cap.stressed_flat_radius(a0_cap, a0_start));
+        for (const auto *g : {&half, &none})
+          {
+            const double law = g->law_flat_radius(a0_cap, a0_start), w = g->prepared_flat_share;
+            EXPECT_NEAR(law * law, a0_cap * a0_cap - (1. - w) * a0_start * a0_start, 1e-12 * a0_cap * a0_cap + 1e-30);
+            EXPECT_LE(law, a0_cap);
+            if (a0_start == 0.) { EXPECT_EQ(law, a0_cap); }
+          }
+      }
+  EXPECT_NEAR(half.law_flat_radius(2e-6 * (1. + 1e-12), 2e-6) / (std::sqrt(0.5) * 2e-6), 1., 1e-9);
+  EXPECT_EQ(none.law_flat_radius(2e-6, 2e-6), 0.);
+  EXPECT_THROW(EffectiveFlatGeometry(0.69, 1.2), InputError);
+  // by name and back; the default share writes no entry (law files fitted before it read the same)
+  EXPECT_FALSE(flat_geometry_json(full).contains("prepared_flat_share"));
+  const auto back = flat_geometry_from_json(flat_geometry_json(half), "test");
+  EXPECT_EQ(flat_geometry_parameter(*back, "Prepared flat share"), 0.5);
+  EXPECT_EQ(back->law_flat_radius(3e-6, 2e-6), half.law_flat_radius(3e-6, 2e-6));
+  // the one-contact model gives the law that flat, the contact law the stressed one
+  Eq7TrajectoryCase c = hertz_case(ContactFamily::grain_grain);
+  c.initial_flat_radius = 2e-6;
+  const ContactAtConstantForce with_half(c, quartz, default_contact_law(), half), with_full(c, quartz, default_contact_law(), full);
+  for (double du : {1e-9, 1e-7, 1e-6})
+    {
+      EXPECT_EQ(with_half.state(du).radius, with_full.state(du).radius);
+      EXPECT_EQ(with_half.stressed_flat_radius(du), with_full.law_flat_radius(du));
+      const double f = with_full.law_flat_radius(du);
+      EXPECT_NEAR(with_half.law_flat_radius(du), std::sqrt(f * f - 0.5 * 4e-12), 1e-12 * f);
+    }
+}

@@ -129,3 +129,35 @@ TEST(StressShapeLaw, TrajectoryFitRecoversItsThreeCoefficientsFromAStandIn)
   s.law = nullptr;
   EXPECT_GT(fit_eq7_to_convergence_times(data, s).max_abs_residual, 0.02);
 }
+
+TEST(StressShapeLaw, DecayExponentOneIsTheLawAsItWasAndOtherwiseKeepsItsLimits)
+{
+  // s(x) = 1 + (s_H - 1)(1 - x^k)^m: m = 1 is s_H + (1 - s_H) x^k bitwise; any m keeps s(0) = s_H
+  // and s(1) = 1 and is monotone in between; with m > 1 the excess over the mean is smaller and
+  // reaches 0 with zero slope at a full flat.
+  const Eq7RateLaw eq7(0.9, 0.05);
+  const StressShapeRateLaw plain(eq7, 1.45, 2.), one(eq7, 1.45, 2., 1.), three(eq7, 1.45, 2., 3.);
+  double previous = 1.45;
+  for (const double x : {0., 0.1, 0.3, 0.5, 0.7, 0.9, 0.99, 1.})
+    {
+      EXPECT_EQ(one.shape_factor(x, 1.), plain.shape_factor(x, 1.)) << x;
+      const double s = three.shape_factor(x, 1.);
+      EXPECT_NEAR(s, 1. + 0.45 * std::pow(1. - x * x, 3.), 1e-14) << x;
+      EXPECT_LE(s, previous + 1e-15);
+      EXPECT_LE(s, plain.shape_factor(x, 1.) + 1e-15);
+      previous = s;
+    }
+  EXPECT_EQ(three.shape_factor(0., 1.), 1.45);
+  EXPECT_EQ(three.shape_factor(1., 1.), 1.);
+  EXPECT_THROW(StressShapeRateLaw(eq7, 1.5, 2., 0.), InputError);
+  // the JSON of a law with m = 1 has no entry for it (law files written before it read the
+  // same); another m round-trips by name
+  EXPECT_FALSE(rate_law_json(plain).contains("shape_decay_exponent"));
+  const nlohmann::json j = rate_law_json(three);
+  EXPECT_EQ(j["shape_decay_exponent"], 3.);
+  const auto back = rate_law_from_json(j, "test");
+  EXPECT_EQ(rate_law_parameter(*back, "Shape decay exponent"), 3.);
+  EXPECT_EQ(rate_law_json(*back), j);
+  EXPECT_NE(back->description().find("1 + (s_H - 1)(1 - (a0/a)^k)^m"), std::string::npos) << back->description();
+  EXPECT_NE(plain.description().find("s_H + (1 - s_H)(a0/a)^k: "), std::string::npos) << plain.description();
+}
