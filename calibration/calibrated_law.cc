@@ -76,7 +76,10 @@ namespace pscreep
     law.validity = v;
     law.statistics["standard_errors"] = {{"alpha", fit.alpha_error}, {"beta", fit.beta_error},
                                          {"transition_exponent", fit.transition_exponent_error}};
-    law.statistics["fitted_transition_exponent"] = fit.n_parameters == 3;
+    // The dissolution-rate fit has 2 or 3 unknowns (alpha, beta[, q]); the trajectory fit names its own.
+    bool fitted_q = fit.coefficients.empty() && fit.n_parameters == 3;
+    for (const auto &c : fit.coefficients) fitted_q = fitted_q || c.first == "Transition exponent";
+    law.statistics["fitted_transition_exponent"] = fitted_q;
     law.statistics["log_parameter_covariance"] = fit.log_covariance;
     law.statistics["residuals"] = {{"quantity", fit.residual_quantity}, {"n_samples", fit.residuals.size()}, {"rms", fit.rms_residual},
                                            {"median_abs", fit.median_abs_residual}, {"max_abs", fit.max_abs_residual}};

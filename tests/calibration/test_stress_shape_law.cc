@@ -76,9 +76,14 @@ TEST(StressShapeLaw, LawFileRoundTripAndRefusalUnderAnotherModel)
   fit.law = std::make_shared<StressShapeRateLaw>(Eq7RateLaw(1.1, 0.06), 1.4);
   fit.coefficients = {{"Alpha", 1.1}, {"Beta", 0.06}, {"Hertz shape factor", 1.4}};
   fit.coefficient_errors = {{"Alpha", 0.01}, {"Beta", 0.001}, {"Hertz shape factor", 0.02}};
+  fit.n_parameters = 3;  // as the trajectory fit counts them: three unknowns, none of them q
   ValidityRanges v;
   const nlohmann::json j = calibrated_law_json(fit, v, nlohmann::json::object(), EffectiveFlatGeometry(0.69));
   EXPECT_EQ(j["rate_law"]["model"], "eq7 stress shape");
+  EXPECT_EQ(j["fitted_transition_exponent"], false);
+  fit.coefficients.emplace_back("Transition exponent", 1.2);
+  EXPECT_EQ(calibrated_law_json(fit, v, nlohmann::json::object(), EffectiveFlatGeometry(0.69))["fitted_transition_exponent"], true);
+  fit.coefficients.pop_back();
   EXPECT_EQ(j["coefficients"]["hertz_shape_factor"], 1.4);
   EXPECT_EQ(j["standard_errors"]["hertz_shape_factor"], 0.02);
   std::ofstream("shape_law.json") << j.dump(2);
