@@ -5,9 +5,9 @@
 #      Delta u = 0.02 R), and its eq. 7 error report;
 #   2. study: prepare the default 240-sphere pack, creep it (3-D) and 10-grain chains at two
 #      temperatures and two pressures with the shipped calibrated quartz law
-#      (examples/calibrated/quartz_eq7_effective_flat.json: eq. 7 and the effective flat,
-#      fitted by examples/calibration_quartz_wide.prm), kept inside that law's calibrated
-#      range; then the constitutive analysis (n, H, xi).
+#      (examples/calibrated/quartz_extended.json: eq. 7 with the stress shape and the nonlinear
+#      film on the effective flat, fitted by examples/calibration_quartz.prm), kept inside that
+#      law's calibrated range; then the constitutive analysis (n, H, xi).
 # The small calibration of step 1 shows the calibration and its report; it covers too little
 # (one radius, one force, Delta u <= 0.02 R) to drive the creep runs, which is why step 2 uses
 # the shipped law.
@@ -17,7 +17,7 @@ bash scripts/install_dependencies.sh
 bash scripts/build.sh pscreep
 P=./build/bin/pscreep
 out=output-quickstart
-law=examples/calibrated/quartz_eq7_effective_flat.json
+law=examples/calibrated/quartz_extended.json
 echo "== 1. pscreep calibrate (small matrix) and the eq. 7 error report"
 $P calibrate examples/calibration_quartz.prm --output $out/calibration \
    --set "Calibration/Contact families=grain-grain" --set "Calibration/Temperatures=873" \
@@ -26,8 +26,8 @@ $P calibrate examples/calibration_quartz.prm --output $out/calibration \
    --set "Calibration/Initial flat fractions=0" --set "Calibration/Film retardations=1, 1e-3" --set "Report/Compared laws="
 $P report $out/calibration --output $out/report
 echo "== 2. pscreep study with the shipped calibrated law ($law)"
-$P study examples/study_quickstart.prm --output $out/study --set "Rate law/Coefficients file=$law" \
-   --set "Rate law/Validity check=refuse"
+$P study examples/study_quickstart.prm --output $out/study --set "Rate law/Model=eq7 stress shape nonlinear film" \
+   --set "Rate law/Coefficients file=$law" --set "Rate law/Validity check=refuse"
 /usr/bin/env python3 - "$out" "$law" <<'PY'
 import json, os, sys
 out, law_file = sys.argv[1], sys.argv[2]
