@@ -5,6 +5,7 @@
 #include "calibration_parameters.h"
 
 #include "../common/input_error.h"
+#include "../common/parameters.h"
 #include "../common/run_directory.h"
 #include "../laws/eq7_rate_law.h"
 
@@ -68,17 +69,8 @@ namespace pscreep
         {
           const std::size_t eq = item.find('=');
           const std::string name = trimmed(item.substr(0, eq)), value = eq == std::string::npos ? "" : trimmed(item.substr(eq + 1));
-          std::size_t used = 0;
           double v = 0.;
-          try
-            {
-              v = std::stod(value, &used);
-            }
-          catch (...)
-            {
-              used = 0;
-            }
-          if (name.empty() || value.empty() || used != value.size())
+          if (name.empty() || !strict_double(value, v))
             throw InputError("parameter '" + parameter + "': '" + trimmed(item) + "' in '" + entry +
                              "' is no 'Entry = number'");
           j[plugin_json_key(name)] = v;

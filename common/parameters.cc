@@ -262,18 +262,6 @@ namespace pscreep
       return m.prefix().str() + "line " + std::to_string(line) + " of file '" + file + "'" + m.suffix().str();
     }
 
-    // A number as a user means it: the whole text is one finite value of normal size.
-    bool strict_double(const std::string &text, double &value)
-    {
-      const std::string t = trim(text);
-      if (t.empty()) return false;
-      errno = 0;
-      char *end = nullptr;
-      value = std::strtod(t.c_str(), &end);
-      if (end != t.c_str() + t.size() || errno == ERANGE) return false;
-      return std::isfinite(value) && (value == 0. || std::abs(value) >= std::numeric_limits<double>::min());
-    }
-
     std::string printable(const std::string &value)
     {
       return value.size() > 60 ? value.substr(0, 60) + "..." : value;
@@ -327,6 +315,17 @@ namespace pscreep
       check_values(tree, "");
     }
   }  // namespace
+
+  bool strict_double(const std::string &text, double &value)
+  {
+    const std::string t = trim(text);
+    if (t.empty()) return false;
+    errno = 0;
+    char *end = nullptr;
+    value = std::strtod(t.c_str(), &end);
+    if (end != t.c_str() + t.size() || errno == ERANGE) return false;
+    return std::isfinite(value) && (value == 0. || std::abs(value) >= std::numeric_limits<double>::min());
+  }
 
   void read_parameters(dealii::ParameterHandler &prm, const std::string &input_file,
                        const std::vector<std::string> &overrides)

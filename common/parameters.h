@@ -117,6 +117,9 @@ namespace pscreep
   /// A list as the text of a list entry, each number by exact_text: "0, 4e+07, 8e+07".
   std::string exact_list_text(const std::vector<double> &values);
 
+  /// A number as a user means it: true if the whole text (blanks around it aside) is one finite
+  /// value of normal size (or 0), then in `value`.
+  bool strict_double(const std::string &text, double &value);
   /// A comma-separated list of doubles, e.g. "0.01, 0.05"; throws InputError naming `name`.
   std::vector<double> parse_double_list(const std::string &name, const std::string &text);
 

@@ -272,6 +272,7 @@ TEST(ErrorReport, AComparedFormTakesFixedParametersInParentheses)
   EXPECT_EQ(rate_law_parameter(*c[1].law, "Transition exponent"), 1.5);
   EXPECT_EQ(rate_law_json(*c[2].law), rate_law_json(*rate_law_from_json({{"model", "eq7 stress shape nonlinear film"}}, "t")));
   for (const char *bad : {"eq7 stress shape (Shape exponent)", "eq7 stress shape (Shape exponent = two)",
+                          "eq7 stress shape (Shape exponent = inf)", "eq7 stress shape (Shape exponent = 2 m)",
                           "eq7 stress shape (No such entry = 1)", "eq7 stress shape (Shape exponent = 1",
                           "eq7 stress shape (Hertz shape factor = -1)", "eq7 with effective flat (Flat fraction = 2)",
                           "eq7 with effective flat (Shape exponent = 1)"})
