@@ -61,11 +61,9 @@ namespace pscreep
         if (pack_.owned(c.j)) per_sphere[c.j].push_back({pack_.global_index(c.i), {k, -1.}, first == c.j});
       }
     incident_begin_.assign(1, 0);
-    counted_begin_.assign(1, 0);
-    upper_begin_.assign(1, 0);
     incident_.clear();
-    counted_by_sphere_.clear();
-    upper_by_sphere_.clear();
+    counted_lists_.clear();
+    upper_wall_lists_.clear();
     for (auto &list : per_sphere)
       {
         std::sort(list.begin(), list.end(), [](const Entry &a, const Entry &b) { return a.partner < b.partner; });
@@ -74,22 +72,28 @@ namespace pscreep
             const unsigned int k = entry.incidence.candidate;
             incident_.push_back(entry.incidence);
             if (!entry.counter) continue;
-            counted_by_sphere_.push_back(k);
-            if (candidates[k].wall && (candidates[k].j - n_local) % 2 == 1) upper_by_sphere_.push_back(k);
+            counted_lists_.candidates.push_back(k);
+            if (candidates[k].wall && (candidates[k].j - n_local) % 2 == 1) upper_wall_lists_.candidates.push_back(k);
           }
         incident_begin_.push_back(incident_.size());
-        counted_begin_.push_back(counted_by_sphere_.size());
-        upper_begin_.push_back(upper_by_sphere_.size());
+        counted_lists_.close_sphere();
+        upper_wall_lists_.close_sphere();
       }
   }
 
+  void DistributedEnergy::SphereLists::clear()
+  {
+    begin.assign(1, 0);
+    candidates.clear();
+  }
+
   template <typename Term>
-  std::vector<double> DistributedEnergy::counted_terms(const Term &term) const
+  double DistributedEnergy::sum_over(const SphereLists &lists, const Term &term) const
   {
     std::vector<double> terms(pack_.n_owned(), 0.);
     for (unsigned int i = 0; i < pack_.n_owned(); ++i)
-      for (unsigned int m = counted_begin_[i]; m < counted_begin_[i + 1]; ++m) terms[i] += term(counted_by_sphere_[m]);
-    return terms;
+      for (unsigned int m = lists.begin[i]; m < lists.begin[i + 1]; ++m) terms[i] += term(lists.candidates[m]);
+    return pack_.sum_over_spheres(terms);
   }
 
   void DistributedEnergy::update()
@@ -135,10 +139,7 @@ namespace pscreep
   double DistributedEnergy::upper_wall_force() const
   {
     const auto &e = energy_->evaluations();
-    std::vector<double> terms(pack_.n_owned(), 0.);
-    for (unsigned int i = 0; i < pack_.n_owned(); ++i)
-      for (unsigned int m = upper_begin_[i]; m < upper_begin_[i + 1]; ++m) terms[i] += e[upper_by_sphere_[m]].force;
-    return pack_.sum_over_spheres(terms);
+    return sum_over(upper_wall_lists_, [&](unsigned int k) { return e[k].force; });
   }
 
   double DistributedEnergy::max_sphere_force(const Eigen::VectorXd &g) const

@@ -85,21 +85,27 @@ namespace pscreep
       unsigned int candidate;
       double sign;  // +1: the sphere is i of the candidate (or on the wall), -1: it is j
     };
-    std::vector<unsigned int> incident_begin_, counted_begin_, upper_begin_;
+    std::vector<unsigned int> incident_begin_;
     std::vector<Incidence> incident_;
-    std::vector<unsigned int> counted_by_sphere_;  // candidates
-    std::vector<unsigned int> upper_by_sphere_;    // the counted ones on an upper wall (dH/dL)
-    /// terms[i] = sum over the candidates that owned sphere i counts of term(k), in order.
+    // Per owned sphere, some of its candidates in the same order (CSR).
+    struct SphereLists
+    {
+      std::vector<unsigned int> begin, candidates;
+      void clear();
+      void close_sphere() { begin.push_back(candidates.size()); }
+    };
+    SphereLists counted_lists_;     // the candidates each sphere counts in the global sums
+    SphereLists upper_wall_lists_;  // the counted ones on an upper wall (dH/dL)
+    /// sum_over_spheres of terms[i] = the sum of term(k) over `lists` of owned sphere i, in order.
     template <typename Term>
-    std::vector<double> counted_terms(const Term &term) const;
-    /// sum_over_spheres of counted_terms(term).
+    double sum_over(const SphereLists &lists, const Term &term) const;
     template <typename Term>
     double counted_sum(const Term &term) const
     {
-      return pack_.sum_over_spheres(counted_terms(term));
+      return sum_over(counted_lists_, term);
     }
-    /// The upper walls' force, counted_sum of the force of the candidates on an upper wall
-    /// (bitwise: the other candidates would add +0 to each sphere's term).
+    /// The upper walls' force: counted_sum of the force of the candidates on an upper wall,
+    /// over their own lists (bitwise: the other candidates would add +0 to each sphere's term).
     double upper_wall_force() const;
     /// The sparsity pattern of the owned rows.
     void build_pattern(dealii::TrilinosWrappers::SparseMatrix &H) const;
