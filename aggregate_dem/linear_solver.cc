@@ -1,5 +1,6 @@
 #include "linear_solver.h"
 
+#include "../common/blas_threads.h"
 #include "../common/input_error.h"
 
 #include <Eigen/CholmodSupport>
@@ -8,7 +9,6 @@
 
 #include <cmath>
 
-#include <dlfcn.h>
 #include <omp.h>
 
 namespace pscreep
@@ -16,16 +16,6 @@ namespace pscreep
   namespace
   {
     using SparseMatrix = Eigen::SparseMatrix<double>;
-
-    /// CHOLMOD's supernodes call the system BLAS. Debian's default is OpenBLAS with its own
-    /// pthreads, which ignore OpenMP's setting: without this a "one-thread" run used both
-    /// cores and spent a fifth of its time spinning in the kernel. Looked up at run time so
-    /// that any other BLAS works unchanged.
-    void single_threaded_blas()
-    {
-      using SetThreads = void (*)(int);
-      if (auto set = reinterpret_cast<SetThreads>(dlsym(RTLD_DEFAULT, "openblas_set_num_threads"))) set(1);
-    }
 
     /// A sparse direct factorisation (Eigen's interface): the symbolic analysis is redone only
     /// when the pattern changed.
@@ -69,7 +59,9 @@ namespace pscreep
       {
         omp_set_num_threads(1);
         omp_set_max_active_levels(0);
-        single_threaded_blas();
+        // Without this a "one-thread" run used both cores and spent a fifth of its time
+        // spinning in the kernel (OpenBLAS's pthreads ignore OpenMP).
+        hold_blas_at_one_thread();
         factorization_.cholmod().print = 0;  // "not positive definite" is an answer here, not a warning
       }
       std::string name() const override { return "cholmod"; }

@@ -6,6 +6,7 @@
 #include "analyze_command.h"
 #include "study_command.h"
 #include "../contact_fem/contact_command.h"
+#include "../common/blas_threads.h"
 #include "../common/command.h"
 
 #include <deal.II/base/mpi.h>
@@ -30,5 +31,8 @@ int main(int argc, char **argv)
   // One thread per rank keeps runs reproducible; the aggregate model raises this with
   // 'Equilibrium/Threads' (its results do not depend on the thread count).
   dealii::MultithreadInfo::set_thread_limit(1);
+  // And one BLAS thread (common/blas_threads.h); this also stops the OpenBLAS workers that
+  // would otherwise spin on the other core for 0.1 s of CPU in every run.
+  pscreep::hold_blas_at_one_thread();
   return pscreep::pscreep_main(argc, argv, commands);
 }

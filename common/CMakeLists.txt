@@ -2,7 +2,7 @@
 # the interfaces and registries of the rate and contact laws (their implementations are in
 # laws/), the creep integrator, input parameters, the command interface and the output contract.
 add_library(pscreep_common STATIC
-  cap_geometry.cc command.cc contact_family.cc flat_geometry.cc plugin_json.cc contact_law.cc creep_integrator.cc digby.cc
+  blas_threads.cc cap_geometry.cc command.cc contact_family.cc flat_geometry.cc plugin_json.cc contact_law.cc creep_integrator.cc digby.cc
   hdf5_file.cc input_error.cc installation.cc material.cc parameters.cc physical_ranges.cc hdf5_checksum.cc
   law_file_checks.cc progress.cc rate_law.cc run_directory.cc test_hooks.cc work_distribution.cc)
 target_link_libraries(pscreep_common PUBLIC nlohmann_json::nlohmann_json)

@@ -9,6 +9,7 @@
 #include "../../aggregate_dem/pack_energy.h"
 #include "../../aggregate_dem/parallel.h"
 #include "../../aggregate_dem/preparation.h"
+#include "../../common/blas_threads.h"
 #include "../../common/material.h"
 
 #include <deal.II/base/multithread_info.h>
@@ -19,6 +20,8 @@
 #include <tbb/global_control.h>
 
 #include <cstring>
+#include <fstream>
+#include <string>
 
 #include <dlfcn.h>
 
@@ -307,5 +310,53 @@ TEST(EquilibriumSolvers, CholmodHoldsOpenBlasAtOneThread)
   s.method = "cholmod";
   const auto solver = create_linear_solver(s, 3000);
   EXPECT_EQ(solver->name(), "cholmod");
+  EXPECT_EQ(get(), 1);
+}
+
+namespace
+{
+  unsigned int threads_of_this_process()
+  {
+    std::ifstream status("/proc/self/status");
+    for (std::string line; std::getline(status, line);)
+      if (line.rfind("Threads:", 0) == 0) return std::stoul(line.substr(8));
+    return 0;
+  }
+}  // namespace
+
+TEST(EquilibriumSolvers, HoldingBlasAtOneThreadStopsItsWorkers)
+{
+  // OpenBLAS starts a worker per further core when it loads; left running, each spun for 0.1 s
+  // of CPU in every pscreep process (0.7 s in a contact FEM run). Start a pool of two, then hold.
+  using SetThreads = void (*)(int);
+  using GetThreads = int (*)();
+  using Dgemm = void (*)(const char *, const char *, const int *, const int *, const int *, const double *,
+                         const double *, const int *, const double *, const int *, const double *, double *, const int *);
+  const auto set = reinterpret_cast<SetThreads>(dlsym(RTLD_DEFAULT, "openblas_set_num_threads"));
+  const auto get = reinterpret_cast<GetThreads>(dlsym(RTLD_DEFAULT, "openblas_get_num_threads"));
+  const auto dgemm = reinterpret_cast<Dgemm>(dlsym(RTLD_DEFAULT, "dgemm_"));
+  if (!set || !get || !dgemm) GTEST_SKIP() << "the BLAS in this process is not OpenBLAS";
+  const int n = 300;  // large enough for OpenBLAS to use its threads
+  std::vector<double> a(n * n), b(n * n), c(n * n);
+  for (int i = 0; i < n * n; ++i)
+    {
+      a[i] = (i % 7) * 0.1;
+      b[i] = (i % 5) * 0.3;
+    }
+  const double one = 1., zero = 0.;
+  const auto product = [&] {
+    dgemm("N", "N", &n, &n, &n, &one, a.data(), &n, b.data(), &n, &zero, c.data(), &n);
+    return c;
+  };
+  set(1);
+  const std::vector<double> with_one = product();
+  set(2);
+  product();  // the pool runs (two threads round differently from one)
+  const unsigned int before = threads_of_this_process();
+  hold_blas_at_one_thread();
+  EXPECT_EQ(get(), 1);
+  EXPECT_EQ(threads_of_this_process(), before - 1) << "the idle OpenBLAS worker still runs";
+  EXPECT_EQ(product(), with_one);  // BLAS still works, in the caller's thread
+  hold_blas_at_one_thread();       // harmless twice
   EXPECT_EQ(get(), 1);
 }
