@@ -24,7 +24,8 @@ namespace pscreep
     {
       out << "pscreep " << code_version() << ": pressure-solution creep, one contact to an aggregate\n\n"
           << "usage: pscreep <command> [<input.prm>] [--set \"Section/Name=value\"]... [--output DIR]\n"
-          << "       pscreep <command> --help     (every parameter with default, range and [unit])\n\n"
+          << "       pscreep <command> --help     (every parameter with default, range and [unit])\n"
+          << "       pscreep --version\n\n"
           << "commands:\n";
       for (const auto &c : commands) out << "  " << c->name() << std::string(12 - std::min<std::size_t>(11, c->name().size()), ' ') << c->summary() << "\n";
     }
@@ -236,6 +237,11 @@ namespace pscreep
       {
         usage(args.empty() ? std::cerr : std::cout, commands);
         return args.empty() ? 2 : 0;
+      }
+    if (args[0] == "--version")
+      {
+        std::cout << "pscreep " << code_version() << "\n";
+        return 0;
       }
     Command *command = find_command(args[0], commands);
     auto fail = [&](int status, const std::string &message) {

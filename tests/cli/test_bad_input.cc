@@ -238,6 +238,20 @@ TEST_F(BadInput, SetMisuseAndCommandLine)
   for (const Case &c : pick(cases, {7, 9, 12})) check(c);
 }
 
+TEST(CommandLine, VersionHelpAndNoCommand)
+{
+  const auto version = run_pscreep("--version", "", "version");
+  EXPECT_EQ(version.status, 0);
+  EXPECT_EQ(version.out.rfind("pscreep ", 0), 0u) << version.out;
+  EXPECT_EQ(std::count(version.out.begin(), version.out.end(), '\n'), 1) << "one line: " << version.out;
+  const auto help = run_pscreep("--help", "", "version");
+  EXPECT_EQ(help.status, 0);
+  EXPECT_NE(help.out.find("commands:"), std::string::npos);
+  const auto nothing = run_pscreep("", "", "version");
+  EXPECT_EQ(nothing.status, 2);  // usage on stderr: a call without a command is a mistake
+  EXPECT_NE(nothing.err.find("usage:"), std::string::npos);
+}
+
 // Values inside the declared patterns but outside physics, lists with empty items, and the
 // checks that used to run after parameters.prm (or the law) had been written.
 TEST_F(BadInput, NonsenseValuesAndLateChecksWriteNothing)
