@@ -12,6 +12,7 @@
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/multithread_info.h>
 
+#include <cstdlib>
 #include <optional>
 
 int main(int argc, char **argv)
@@ -31,8 +32,9 @@ int main(int argc, char **argv)
   // One thread per rank keeps runs reproducible; the aggregate model raises this with
   // 'Equilibrium/Threads' (its results do not depend on the thread count).
   dealii::MultithreadInfo::set_thread_limit(1);
-  // And one BLAS thread (common/blas_threads.h); this also stops the OpenBLAS workers that
-  // would otherwise spin on the other core for 0.1 s of CPU in every run.
-  pscreep::hold_blas_at_one_thread();
+  // And one BLAS thread (common/blas_threads.h), unless the user asked OpenBLAS for more; this
+  // also stops the OpenBLAS workers that would otherwise spin on the other core for 0.1 s of
+  // CPU in every run. The aggregate model's CHOLMOD solver holds one thread in any case.
+  if (!std::getenv("OPENBLAS_NUM_THREADS")) pscreep::hold_blas_at_one_thread();
   return pscreep::pscreep_main(argc, argv, commands);
 }
