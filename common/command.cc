@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include <cstdlib>
+#include <dlfcn.h>
 #include <filesystem>
 #include <functional>
 #include <new>
@@ -20,6 +21,25 @@ namespace pscreep
 {
   namespace
   {
+    /// The libraries this process runs on, for `--version`: deal.II, the BLAS (its speed sets
+    /// the supernodal Cholesky's, docs/building.md) and MPI.
+    void print_libraries(std::ostream &out)
+    {
+      out << "  deal.II " << DEAL_II_PACKAGE_VERSION << "\n";
+      using GetConfig = const char *(*)();
+      if (const auto config = reinterpret_cast<GetConfig>(dlsym(RTLD_DEFAULT, "openblas_get_config")))
+        out << "  BLAS: " << config() << "\n";
+      else
+        out << "  BLAS: not OpenBLAS (the reference BLAS makes the aggregate model's large solves about 3x slower)\n";
+      char mpi[MPI_MAX_LIBRARY_VERSION_STRING];
+      int length = 0;
+      if (MPI_Get_library_version(mpi, &length) == MPI_SUCCESS)  // allowed before MPI_Init
+        {
+          std::string first_line(mpi, length);
+          out << "  MPI: " << first_line.substr(0, first_line.find_first_of("\n,")) << "\n";
+        }
+    }
+
     void usage(std::ostream &out, const std::vector<std::unique_ptr<Command>> &commands)
     {
       out << "pscreep " << code_version() << ": pressure-solution creep, one contact to an aggregate\n\n"
@@ -241,6 +261,7 @@ namespace pscreep
     if (args[0] == "--version")
       {
         std::cout << "pscreep " << code_version() << "\n";
+        print_libraries(std::cout);
         return 0;
       }
     Command *command = find_command(args[0], commands);

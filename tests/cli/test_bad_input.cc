@@ -243,7 +243,10 @@ TEST(CommandLine, VersionHelpAndNoCommand)
   const auto version = run_pscreep("--version", "", "version");
   EXPECT_EQ(version.status, 0);
   EXPECT_EQ(version.out.rfind("pscreep ", 0), 0u) << version.out;
-  EXPECT_EQ(std::count(version.out.begin(), version.out.end(), '\n'), 1) << "one line: " << version.out;
+  // Then the libraries it runs on, one indented line each.
+  EXPECT_NE(version.out.find("\n  deal.II 9."), std::string::npos) << version.out;
+  EXPECT_NE(version.out.find("\n  BLAS: "), std::string::npos) << version.out;
+  EXPECT_NE(version.out.find("\n  MPI: "), std::string::npos) << version.out;
   const auto help = run_pscreep("--help", "", "version");
   EXPECT_EQ(help.status, 0);
   EXPECT_NE(help.out.find("commands:"), std::string::npos);
