@@ -355,8 +355,12 @@ TEST(EquilibriumSolvers, HoldingBlasAtOneThreadStopsItsWorkers)
   const unsigned int before = threads_of_this_process();
   hold_blas_at_one_thread();
   EXPECT_EQ(get(), 1);
-  EXPECT_EQ(threads_of_this_process(), before - 1) << "the idle OpenBLAS worker still runs";
+  // The pool had at least one worker (two threads just ran); it has as many as the machine has
+  // further cores if OpenBLAS started it at load.
+  const unsigned int after = threads_of_this_process();
+  EXPECT_LT(after, before) << "the idle OpenBLAS workers still run";
   EXPECT_EQ(product(), with_one);  // BLAS still works, in the caller's thread
   hold_blas_at_one_thread();       // harmless twice
   EXPECT_EQ(get(), 1);
+  EXPECT_EQ(threads_of_this_process(), after);
 }
