@@ -7,8 +7,6 @@
 #include "../common/parameters.h"
 #include "../common/run_directory.h"
 
-#include <cstdlib>
-#include <filesystem>
 #include <iostream>
 
 namespace pscreep
@@ -23,12 +21,11 @@ namespace pscreep
     /// executable); the tables are complete without them.
     void plot(const std::string &directory)
     {
-      const std::string python = std::filesystem::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
-      const std::string script = installed_data_file("plot_analysis.py");
-      if (script.empty())
+      const ScriptRun run = run_installed_script("plot_analysis.py", directory);
+      if (run == ScriptRun::not_installed)
         std::cerr << "pscreep analyze: warning: plot_analysis.py is not in share/pscreep next to this executable; "
                      "no figures (the tables are complete)\n";
-      else if (std::system((python + " '" + script + "' '" + directory + "' 1>&2").c_str()) != 0)
+      else if (run == ScriptRun::failed)
         std::cerr << "pscreep analyze: warning: the figures and analysis.html were not made (needs python3 with numpy "
                      "and matplotlib: scripts/install_dependencies.sh); the tables are complete\n";
     }

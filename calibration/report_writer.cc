@@ -9,7 +9,6 @@
 #include "../common/installation.h"
 #include "../common/run_directory.h"
 
-#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 
@@ -46,16 +45,12 @@ namespace pscreep
                       error_report_markdown(report, summary) +
                         (aggregate_check.is_null() ? "" : "\n" + aggregate_check_markdown(aggregate_check)));
 
-    // Debian's python3 has the h5py and matplotlib that scripts/install_dependencies.sh
-    // installs; a python3 earlier on PATH (pyenv, conda) may not.
     // The script is installed with the executable (common/installation.h).
-    const std::string python = std::filesystem::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
-    const std::string script = installed_data_file("plot_eq7_report.py");
-    const std::string cmd = python + " '" + script + "' '" + directory + "' 1>&2";
-    if (script.empty())
+    const ScriptRun run = run_installed_script("plot_eq7_report.py", directory);
+    if (run == ScriptRun::not_installed)
       std::cerr << "pscreep report: warning: plot_eq7_report.py is not in share/pscreep next to this executable; "
                    "report.md and summary.json are complete\n";
-    else if (std::system(cmd.c_str()) != 0)
+    else if (run == ScriptRun::failed)
       std::cerr << "pscreep report: warning: the figures and report.html were not made (needs python3 with h5py and "
                    "matplotlib: scripts/install_dependencies.sh); report.md and summary.json are complete\n";
     std::cerr << "pscreep report: eq. 7 error report in " << directory << "/report.html (and report.md, summary.json)\n";

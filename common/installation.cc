@@ -1,5 +1,6 @@
 #include "installation.h"
 
+#include <cstdlib>
 #include <filesystem>
 #include <system_error>
 
@@ -17,5 +18,15 @@ namespace pscreep
     if (error) return "";
     const fs::path file = executable.parent_path() / PSCREEP_DATA_FROM_BIN / name;
     return fs::exists(file, error) ? fs::weakly_canonical(file, error).string() : "";
+  }
+
+  ScriptRun run_installed_script(const std::string &script, const std::string &directory)
+  {
+    const std::string path = installed_data_file(script);
+    if (path.empty()) return ScriptRun::not_installed;
+    const std::string python = std::filesystem::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
+    const std::string blas = std::getenv("OPENBLAS_NUM_THREADS") ? "" : "OPENBLAS_NUM_THREADS=1 ";
+    const std::string command = blas + python + " '" + path + "' '" + directory + "' 1>&2";
+    return std::system(command.c_str()) == 0 ? ScriptRun::done : ScriptRun::failed;
   }
 }  // namespace pscreep

@@ -10,4 +10,18 @@ namespace pscreep
 {
   /// <directory of the executable>/../share/pscreep/<name>; empty if no such file.
   std::string installed_data_file(const std::string &name);
+
+  enum class ScriptRun
+  {
+    done,
+    not_installed,  // no share/pscreep/<script> next to the executable
+    failed          // python3 or one of its modules is missing, or the script failed
+  };
+
+  /// Runs the installed python script share/pscreep/<script> on `directory`, its output on
+  /// stderr. Debian's python3 first: it has the numpy, h5py and matplotlib that
+  /// scripts/install_dependencies.sh installs, and a python3 earlier on PATH (pyenv, conda) may
+  /// not. numpy's OpenBLAS gets one thread unless OPENBLAS_NUM_THREADS is set: its idle workers
+  /// otherwise spin for most of a plotting script's CPU time.
+  ScriptRun run_installed_script(const std::string &script, const std::string &directory);
 }  // namespace pscreep
