@@ -21,7 +21,7 @@ namespace pscreep
   /// Runs the installed python script share/pscreep/<script> on `directory`, its output on
   /// stderr. Debian's python3 first: it has the numpy, h5py and matplotlib that
   /// scripts/install_dependencies.sh installs, and a python3 earlier on PATH (pyenv, conda) may
-  /// not. numpy's OpenBLAS gets one thread unless OPENBLAS_NUM_THREADS is set: its idle workers
-  /// otherwise spin for most of a plotting script's CPU time.
+  /// not. numpy's OpenBLAS gets one thread unless OPENBLAS_NUM_THREADS is set: otherwise its
+  /// idle workers spin for about 40 % of a plotting script's CPU time.
   ScriptRun run_installed_script(const std::string &script, const std::string &directory);
 }  // namespace pscreep
