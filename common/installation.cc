@@ -20,13 +20,24 @@ namespace pscreep
     return fs::exists(file, error) ? fs::weakly_canonical(file, error).string() : "";
   }
 
+  namespace
+  {
+    /// `text` as one word for /bin/sh, whatever it holds: in single quotes, each ' as '\''.
+    std::string shell_word(const std::string &text)
+    {
+      std::string word = "'";
+      for (char c : text) word += c == '\'' ? std::string("'\\''") : std::string(1, c);
+      return word + "'";
+    }
+  }  // namespace
+
   ScriptRun run_installed_script(const std::string &script, const std::string &directory)
   {
     const std::string path = installed_data_file(script);
     if (path.empty()) return ScriptRun::not_installed;
     const std::string python = std::filesystem::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
     const std::string blas = std::getenv("OPENBLAS_NUM_THREADS") ? "" : "OPENBLAS_NUM_THREADS=1 ";
-    const std::string command = blas + python + " '" + path + "' '" + directory + "' 1>&2";
+    const std::string command = blas + python + " " + shell_word(path) + " " + shell_word(directory) + " 1>&2";
     return std::system(command.c_str()) == 0 ? ScriptRun::done : ScriptRun::failed;
   }
 }  // namespace pscreep

@@ -26,4 +26,7 @@ for f in report.md summary.json report.html rate_error_vs_a.png rate_error_vs_de
   test -s "rep/$f" || { echo "missing rep/$f"; cat report.log; exit 1; }
 done
 if grep -q warning report.log; then cat report.log; exit 1; fi
+# A run directory whose name holds a quote: the plotting script is started through the shell.
+"$pscreep" report cal --output "rep'quoted" 2> report_quoted.log || { cat report_quoted.log; exit 1; }
+test -s "rep'quoted/report.html" || { echo "no report.html for a directory name with a quote"; cat report_quoted.log; exit 1; }
 echo "installed pscreep ran calibrate and report from $work/moved"
