@@ -47,6 +47,7 @@ echo "machine: $(nproc) cores, load $(cut -d' ' -f1-3 /proc/loadavg)"
 # /usr/lib/x86_64-linux-gnu/blas/) is about 2x slower at 1e4 spheres than OpenBLAS.
 blas=$(ldd "$binary" | awk '$1 == "libblas.so.3" { print $3 }')
 echo "BLAS: ${blas:-none} -> $( [ -n "$blas" ] && readlink -f "$blas")"
+"$binary" --version 2> /dev/null || true  # the source version and the libraries (older binaries: nothing)
 
 # run NAME TARGET_S ARGS...: runs pscreep ARGS with --output $work/NAME.k and reports.
 run() {
