@@ -15,4 +15,11 @@ namespace pscreep
     // in the caller; a later request for more threads starts the pool again.
     if (const auto shutdown = reinterpret_cast<Shutdown>(dlsym(RTLD_DEFAULT, "blas_thread_shutdown_"))) shutdown();
   }
+
+  std::string blas_configuration()
+  {
+    using GetConfig = const char *(*)();
+    const auto config = reinterpret_cast<GetConfig>(dlsym(RTLD_DEFAULT, "openblas_get_config"));
+    return config ? config() : "";
+  }
 }  // namespace pscreep

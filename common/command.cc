@@ -1,5 +1,6 @@
 #include "command.h"
 
+#include "blas_threads.h"
 #include "input_error.h"
 #include "parameters.h"
 #include "run_directory.h"
@@ -10,7 +11,6 @@
 #include <nlohmann/json.hpp>
 
 #include <cstdlib>
-#include <dlfcn.h>
 #include <filesystem>
 #include <functional>
 #include <new>
@@ -26,11 +26,12 @@ namespace pscreep
     void print_libraries(std::ostream &out)
     {
       out << "  deal.II " << DEAL_II_PACKAGE_VERSION << "\n";
-      using GetConfig = const char *(*)();
-      if (const auto config = reinterpret_cast<GetConfig>(dlsym(RTLD_DEFAULT, "openblas_get_config")))
-        out << "  BLAS: " << config() << "\n";
-      else
-        out << "  BLAS: not OpenBLAS (the reference BLAS makes the aggregate model's large solves about 3x slower)\n";
+      const std::string blas = blas_configuration();
+      out << "  BLAS: "
+          << (blas.empty() ? "not OpenBLAS (if it is Debian's reference BLAS, the aggregate model's large solves take "
+                             "about 3x as long: scripts/install_dependencies.sh installs OpenBLAS)"
+                           : blas)
+          << "\n";
       char mpi[MPI_MAX_LIBRARY_VERSION_STRING];
       int length = 0;
       if (MPI_Get_library_version(mpi, &length) == MPI_SUCCESS)  // allowed before MPI_Init
