@@ -47,16 +47,16 @@ namespace pscreep
   PluginParameterValues NonlinearFilmRateLaw::parameters() const
   {
     PluginParameterValues p = eq7.parameters();
-    add_film_parameters(p);
+    append_film_values(p);
     return p;
   }
 
-  void NonlinearFilmRateLaw::add_film_parameters(PluginParameterValues &p) const
+  void NonlinearFilmRateLaw::append_film_values(PluginParameterValues &p) const
   {
     if (disc_film_fraction != default_disc_film_fraction) p.emplace_back("Disc film fraction", disc_film_fraction);
   }
 
-  void NonlinearFilmRateLaw::add_film_parameter(dealii::ParameterHandler &prm, double &w)
+  void NonlinearFilmRateLaw::declare_film_parameter(dealii::ParameterHandler &prm, double &w)
   {
     add_parameter(prm, "Disc film fraction", w, "-",
                   "eq7 nonlinear film (and its stress-shape form): the share w of the uniform disc's own film "
@@ -68,7 +68,7 @@ namespace pscreep
   void NonlinearFilmRateLaw::Parameters::add_parameters(dealii::ParameterHandler &prm)
   {
     Eq7RateLaw::Parameters::add_parameters(prm);
-    add_film_parameter(prm, disc_film_fraction);
+    declare_film_parameter(prm, disc_film_fraction);
   }
 
   double NonlinearFilmRateLaw::resistance_ratio(const ContactKinetics &k, double radius) const

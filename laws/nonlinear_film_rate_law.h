@@ -45,7 +45,7 @@ namespace pscreep
     /// eq7's; Disc film fraction where it is not the default (a law file of w = 0 stays as it was).
     PluginParameterValues parameters() const override;
     /// Disc film fraction appended to `p` where it is not the default (this law and its combinations).
-    void add_film_parameters(PluginParameterValues &p) const;
+    void append_film_values(PluginParameterValues &p) const;
     PluginParameterValues coefficients() const override { return eq7.coefficients(); }
 
     struct Parameters : Eq7RateLaw::Parameters
@@ -54,7 +54,7 @@ namespace pscreep
       void add_parameters(dealii::ParameterHandler &prm) override;
     };
     /// Declares Disc film fraction bound to `w` (section "Rate law"; this law and its combinations).
-    static void add_film_parameter(dealii::ParameterHandler &prm, double &w);
+    static void declare_film_parameter(dealii::ParameterHandler &prm, double &w);
     /// A Coefficients file (laws/eq7_calibrated_file.h) must hold a law of this form.
     static std::unique_ptr<RateLaw> create(const Parameters &parameters);
 

@@ -42,14 +42,14 @@ namespace pscreep
   PluginParameterValues StressShapeNonlinearFilmRateLaw::parameters() const
   {
     PluginParameterValues p = shape.parameters();
-    film.add_film_parameters(p);
+    film.append_film_values(p);
     return p;
   }
 
   void StressShapeNonlinearFilmRateLaw::Parameters::add_parameters(dealii::ParameterHandler &prm)
   {
     StressShapeRateLaw::Parameters::add_parameters(prm);
-    NonlinearFilmRateLaw::add_film_parameter(prm, disc_film_fraction);
+    NonlinearFilmRateLaw::declare_film_parameter(prm, disc_film_fraction);
   }
 
   std::unique_ptr<RateLaw> StressShapeNonlinearFilmRateLaw::create(const Parameters &p)

@@ -11,8 +11,9 @@
 // how the excess over the mean decays as the flat takes over: the factor the contact FEM asks for
 // falls faster than 1 - x^2 at first and reaches 1 smoothly, with zero slope, before the flat
 // covers the disc (k = 2, m = 3: docs/calibration.md, "A nonlinear film"). s_H (Hertz shape
-// factor) is the one coefficient the calibration fits with alpha and beta. Registered as `Rate law/Model = eq7 stress shape`; Alpha, Beta, Rate multiplier F,
-// Transition exponent and Coefficients file are eq7's entries (shared).
+// factor) is the one coefficient the calibration fits with alpha and beta. Registered as
+// `Rate law/Model = eq7 stress shape`; Alpha, Beta, Rate multiplier F, Transition exponent and
+// Coefficients file are eq7's entries (shared).
 #pragma once
 
 #include "eq7_rate_law.h"
