@@ -1,6 +1,6 @@
-# The DEM of sphere packs and the 1-D chains. Depends on common/ and the laws.
+# The DEM of sphere packs (3-D), serial and distributed. Depends on common/ and the laws.
 add_library(pscreep_aggregate_dem STATIC
-  grain_chain.cc chain_creep.cc chain_command.cc parallel.cc
+  parallel.cc
   pack_energy.cc linear_solver.cc fire_relaxation.cc
   sphere_pack.cc cell_list.cc contacts.cc equilibrium.cc local_equilibrium.cc pack_statistics.cc
   preparation.cc compaction.cc pack_io.cc mirror_tiling.cc aggregate_creep.cc aggregate_command.cc
@@ -17,6 +17,3 @@ target_include_directories(pscreep_aggregate_dem SYSTEM PUBLIC ${CHOLMOD_INCLUDE
 target_link_libraries(pscreep_aggregate_dem PUBLIC ${PSCREEP_LAWS} pscreep_common Eigen3::Eigen ${CHOLMOD_LIBRARY}
                       ${SUITESPARSECONFIG_LIBRARY} TBB::tbb ${GOMP_LIBRARY})
 pscreep_setup_target(pscreep_aggregate_dem)
-add_library(pscreep_dem ALIAS pscreep_aggregate_dem)  # former name, still used by tests/aggregate_dem
-add_subdirectory(analysis)
-add_subdirectory(study)

@@ -1,6 +1,7 @@
 # The pscreep executable: main() and the list of commands.
-add_executable(pscreep pscreep.cc analyze_command.cc study_command.cc)
-target_link_libraries(pscreep PRIVATE pscreep_study pscreep_analysis pscreep_calibration pscreep_aggregate_dem pscreep_contact_fem pscreep_common)
+add_executable(pscreep pscreep.cc)
+target_link_libraries(pscreep PRIVATE pscreep_study pscreep_analysis pscreep_calibration pscreep_chain
+                      pscreep_aggregate_dem pscreep_contact_fem pscreep_common)
 pscreep_setup_target(pscreep)
 set_target_properties(pscreep PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 install(TARGETS pscreep RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

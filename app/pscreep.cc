@@ -1,10 +1,10 @@
 // The pscreep executable: the list of commands (the command registry) and main(). A new
 // command is one make_*_command() line here; common/command.h parses the command line.
 #include "../aggregate_dem/aggregate_command.h"
-#include "../aggregate_dem/chain_command.h"
+#include "../chain/chain_command.h"
 #include "../calibration/calibrate_command.h"
-#include "analyze_command.h"
-#include "study_command.h"
+#include "../analysis/analyze_command.h"
+#include "../study/study_command.h"
 #include "../contact_fem/contact_command.h"
 #include "../common/blas_threads.h"
 #include "../common/command.h"

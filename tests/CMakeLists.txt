@@ -51,7 +51,7 @@ function(pscreep_add_test)
                        WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 endfunction()
 
-foreach(dir common chain contact_fem aggregate_dem calibration app cli)
+foreach(dir common laws contact_fem chain aggregate_dem analysis study calibration app)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()

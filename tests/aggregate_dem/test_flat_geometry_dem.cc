@@ -4,7 +4,7 @@
 // force (prepared flats included: the calibration and the aggregate must agree); a calibrated
 // law file's geometry is used by a run, and an input that contradicts it is refused.
 #include "../../aggregate_dem/aggregate_creep.h"
-#include "../../aggregate_dem/chain_creep.h"
+#include "../../chain/chain_creep.h"
 #include "../../calibration/convergence_path.h"
 #include "../../common/input_error.h"
 #include "../../common/parameters.h"

@@ -1,5 +1,5 @@
 // A single contact evolved by eq. 7 alone, against a closed-form solution and the chain.
-#include "../../aggregate_dem/chain_creep.h"
+#include "../../chain/chain_creep.h"
 #include "../../calibration/eq7_trajectory.h"
 
 #include <gtest/gtest.h>

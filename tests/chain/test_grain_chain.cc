@@ -1,6 +1,6 @@
 // The 1-D chain: equilibrium against a hand computation with Digby's law, both loading
 // modes, time-step convergence, and an independent high-order reference integration (GSL).
-#include "../../aggregate_dem/chain_creep.h"
+#include "../../chain/chain_creep.h"
 #include "../../common/cap_geometry.h"
 #include "../../common/input_error.h"
 

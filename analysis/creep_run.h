@@ -1,0 +1,53 @@
+// One creep run as the analysis sees it: its conditions (geometry, T, p_c, f_r, mean grain
+// radius), read from the run directory's parameters.prm and summary.json, and its dense time
+// series (time, strain, porosity if recorded, microstructure if recorded) from results.h5.
+// Works for `pscreep aggregate` (Task = creep) and `pscreep chain` run directories.
+#pragma once
+
+#include "../common/input_error.h"
+
+#include <map>
+#include <string>
+#include <vector>
+
+namespace pscreep
+{
+  struct CreepConditions
+  {
+    std::string geometry;         // "3d", "1d_isostatic" or "1d_oedometric"
+    double temperature = 0.;      // K
+    double pressure = 0.;         // Pa: p_c (3-D, 1-D isostatic) or p_x (1-D oedometric)
+    double film_retardation = 0.; // f_r
+    double mean_radius = 0.;      // m (after the grain-size scaling)
+  };
+
+  struct CreepRun
+  {
+    std::string name;        // the run directory relative to the study directory
+    std::string directory;
+    CreepConditions conditions;
+    std::vector<double> time, strain, porosity;  // porosity empty for 1-D chains
+    /// Microstructure series of 3-D runs (coordination_without_rattlers, N_mean, N_std,
+    /// grain_grain/a_mean), each as long as `time`; empty for runs that do not record them.
+    std::map<std::string, std::vector<double>> microstructure;
+  };
+
+  /// The entries of a deal.II parameter file as "Section/Sub/Name" -> value (comments dropped).
+  std::map<std::string, std::string> read_parameter_entries(const std::string &path);
+
+  /// A run directory that is an aggregate run of another task (a study's pack preparation):
+  /// skipped by the analysis like an unreadable run, but expected, so not warned about.
+  struct NotACreepRun : InputError
+  {
+    using InputError::InputError;
+  };
+
+  /// Reads a run directory; throws InputError with one line naming the directory and what is
+  /// missing (no summary.json, not a creep run, a missing dataset, too short a series, ...).
+  CreepRun read_creep_run(const std::string &directory, const std::string &name);
+
+  /// Every directory under `study_directory` (depth <= 3, sorted) that holds summary.json and
+  /// results.h5, except those under `excluded` (the analysis output).
+  std::vector<std::string> find_run_directories(const std::string &study_directory,
+                                                const std::string &excluded);
+}  // namespace pscreep

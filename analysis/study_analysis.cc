@@ -1,0 +1,203 @@
+#include "study_analysis.h"
+
+#include "../common/input_error.h"
+
+#include <algorithm>
+#include <filesystem>
+#include <iostream>
+#include <map>
+
+namespace fs = std::filesystem;
+
+namespace pscreep
+{
+  namespace
+  {
+    nlohmann::json number_or_null(double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr); }
+
+    nlohmann::json conditions_json(const CreepConditions &c)
+    {
+      return {{"geometry", c.geometry}, {"temperature_K", c.temperature}, {"pressure_Pa", c.pressure},
+              {"film_retardation", c.film_retardation}, {"mean_radius_m", c.mean_radius}};
+    }
+
+    /// The family of quantity q for (geometry, f_r) with the most runs, or nullptr.
+    const ApparentFamily *main_family(const std::vector<ApparentFamily> &families, ApparentQuantity q,
+                                      const std::string &geometry, double fr)
+    {
+      const ApparentFamily *best = nullptr;
+      for (const auto &f : families)
+        if (f.quantity == q && f.geometry == geometry && f.film_retardation == fr &&
+            (!best || f.members.size() > best->members.size()))
+          best = &f;
+      return best;
+    }
+
+    /// (value, uncertainty, strain) at the first or last available strain level.
+    void end_value(const ApparentFamily *f, bool last, double &value, double &uncertainty, double &strain)
+    {
+      if (!f) return;
+      const ApparentValue *chosen = nullptr;
+      for (const auto &v : f->values)
+        if (v.available && (!chosen || last)) chosen = &v;
+      if (!chosen) return;
+      value = chosen->value;
+      uncertainty = chosen->uncertainty >= 0. ? chosen->uncertainty : NAN;
+      strain = chosen->strain;
+    }
+
+    int geometry_order(const std::string &g)
+    {
+      return g == "3d" ? 0 : g == "1d_isostatic" ? 1 : g == "1d_oedometric" ? 2 : 3;
+    }
+  }  // namespace
+
+  nlohmann::json Table2Record::to_json() const
+  {
+    return {{"geometry", geometry}, {"film_retardation", film_retardation}, {"reference_run", reference_run},
+            {"xi_late", number_or_null(xi_late)}, {"xi_late_uncertainty", number_or_null(xi_late_uncertainty)},
+            {"H0_kJ_per_mol", number_or_null(H0)}, {"H0_uncertainty_kJ_per_mol", number_or_null(H0_uncertainty)},
+            {"H0_strain", number_or_null(H0_strain)},
+            {"H_inf_kJ_per_mol", number_or_null(H_inf)},
+            {"H_inf_uncertainty_kJ_per_mol", number_or_null(H_inf_uncertainty)},
+            {"H_inf_strain", number_or_null(H_inf_strain)},
+            {"n0", number_or_null(n0)}, {"n0_uncertainty", number_or_null(n0_uncertainty)},
+            {"n0_strain", number_or_null(n0_strain)},
+            {"n_inf", number_or_null(n_inf)}, {"n_inf_uncertainty", number_or_null(n_inf_uncertainty)},
+            {"n_inf_strain", number_or_null(n_inf_strain)}, {"notes", notes}};
+  }
+
+  StudyAnalysis::StudyAnalysis(const std::string &study_directory, const std::string &excluded,
+                               const StudyAnalysisSettings &settings)
+    : settings_(settings)
+  {
+    if (!fs::is_directory(study_directory)) throw InputError("'" + study_directory + "' is not a directory");
+    read_runs(study_directory, excluded);
+    for (const auto &r : runs_)
+      {
+        exponents_.push_back(fit_creep_exponents(r.curve, settings_.windows));
+        classic_.push_back(test_classic_law(r.curve, settings_.classic_law));
+      }
+    families_ = apparent_parameters(runs_, settings_.strain_levels);
+    assemble_table2();
+  }
+
+  bool StudyAnalysis::is_preparation(const std::string &run) const
+  {
+    return std::find(preparations_.begin(), preparations_.end(), run) != preparations_.end();
+  }
+
+  void StudyAnalysis::read_runs(const std::string &study_directory, const std::string &excluded)
+  {
+    const auto directories = find_run_directories(study_directory, excluded);
+    for (const auto &d : directories)
+      {
+        const std::string name = fs::relative(d, study_directory).string();
+        try
+          {
+            CreepRun run = read_creep_run(d, name);
+            SmoothCreepCurve curve(run.time, run.strain, run.porosity, settings_.smoothing);
+            runs_.push_back({std::move(run), std::move(curve)});
+          }
+        catch (const NotACreepRun &e)
+          {
+            skipped_.emplace_back(name, e.what());
+            preparations_.push_back(name);
+          }
+        catch (const InputError &e)
+          {
+            skipped_.emplace_back(name, e.what());
+          }
+      }
+    if (runs_.empty())
+      {
+        std::string why = directories.empty() ? "no run directory (with summary.json and results.h5)"
+                                              : std::to_string(directories.size()) + " run directories, none readable";
+        if (!skipped_.empty()) why += "; first: " + skipped_.front().second;
+        throw InputError("no creep runs to analyse in '" + study_directory + "': " + why);
+      }
+  }
+
+  void StudyAnalysis::assemble_table2()
+  {
+    std::vector<std::pair<std::string, double>> groups;
+    for (const auto &r : runs_)
+      {
+        const std::pair<std::string, double> g(r.run.conditions.geometry, r.run.conditions.film_retardation);
+        if (std::find(groups.begin(), groups.end(), g) == groups.end()) groups.push_back(g);
+      }
+    std::sort(groups.begin(), groups.end(), [](const auto &a, const auto &b) {
+      return geometry_order(a.first) != geometry_order(b.first) ? geometry_order(a.first) < geometry_order(b.first)
+                                                                 : a.second > b.second;
+    });
+    for (const auto &[geometry, fr] : groups)
+      {
+        Table2Record rec;
+        rec.geometry = geometry;
+        rec.film_retardation = fr;
+        const ApparentFamily *nf = main_family(families_, ApparentQuantity::stress_exponent, geometry, fr);
+        const ApparentFamily *hf = main_family(families_, ApparentQuantity::activation_enthalpy, geometry, fr);
+        end_value(nf, false, rec.n0, rec.n0_uncertainty, rec.n0_strain);
+        end_value(nf, true, rec.n_inf, rec.n_inf_uncertainty, rec.n_inf_strain);
+        end_value(hf, false, rec.H0, rec.H0_uncertainty, rec.H0_strain);
+        end_value(hf, true, rec.H_inf, rec.H_inf_uncertainty, rec.H_inf_strain);
+        if (!nf) rec.notes.push_back("n not available: no two runs differ only in the pressure");
+        else if (!std::isfinite(rec.n0)) rec.notes.push_back("n not available: the pressure runs share no strain level");
+        if (!hf) rec.notes.push_back("H not available: no two runs differ only in the temperature");
+        else if (!std::isfinite(rec.H0)) rec.notes.push_back("H not available: the temperature runs share no strain level");
+        // Reference run: in both families if possible, else the first run of the group.
+        std::size_t ref = runs_.size();
+        for (std::size_t i = 0; i < runs_.size(); ++i)
+          {
+            const auto &c = runs_[i].run.conditions;
+            if (c.geometry != geometry || c.film_retardation != fr) continue;
+            const bool in_n = nf && std::count(nf->members.begin(), nf->members.end(), i);
+            const bool in_h = hf && std::count(hf->members.begin(), hf->members.end(), i);
+            if (ref == runs_.size() || (in_n && in_h)) ref = i;
+            if (in_n && in_h) break;
+          }
+        rec.reference_run = runs_[ref].run.name;
+        const ExponentFit &xi = exponents_[ref].late.xi;
+        if (xi.available)
+          rec.xi_late = xi.value, rec.xi_late_uncertainty = xi.uncertainty;
+        else
+          rec.notes.push_back("xi_late not available: " + xi.note);
+        table2_.push_back(rec);
+      }
+  }
+
+  nlohmann::json StudyAnalysis::to_json() const
+  {
+    nlohmann::json runs = nlohmann::json::array();
+    for (std::size_t i = 0; i < runs_.size(); ++i)
+      {
+        const auto &r = runs_[i];
+        nlohmann::json at_strain = nlohmann::json::array();
+        for (double e : settings_.strain_levels)
+          {
+            const double t = r.curve.time_at_strain(e);
+            at_strain.push_back({{"strain", e}, {"time_s", number_or_null(t > 0. ? t : NAN)},
+                                 {"rate_per_s", number_or_null(t > 0. ? r.curve.strain_rate(t) : NAN)}});
+          }
+        runs.push_back({{"name", r.run.name}, {"conditions", conditions_json(r.run.conditions)},
+                        {"at_strain_levels", at_strain},
+                        {"final_time_s", r.run.time.back()}, {"final_strain", r.run.strain.back()},
+                        {"exponents", exponents_[i].to_json()}, {"classic_law", classic_[i].to_json()}});
+      }
+    nlohmann::json families = nlohmann::json::array();
+    for (const auto &f : families_) families.push_back(f.to_json(runs_));
+    nlohmann::json table = nlohmann::json::array();
+    for (const auto &t : table2_) table.push_back(t.to_json());
+    nlohmann::json skipped = nlohmann::json::array();
+    for (const auto &[d, why] : skipped_) skipped.push_back({{"run", d}, {"reason", why}});
+    return {{"runs", runs}, {"apparent_parameters", families}, {"table2", table}, {"skipped_runs", skipped},
+            {"strain_levels", settings_.strain_levels},
+            {"settings", {{"smoothing_half_width_decades", settings_.smoothing.half_width_decades},
+                          {"smoothing_minimum_points", settings_.smoothing.minimum_points},
+                          {"early_window_strains", {settings_.windows.early_strain_begin, settings_.windows.early_strain_end}},
+                          {"late_window_decades", settings_.windows.late_decades},
+                          {"classic_law_from_strain", settings_.classic_law.from_strain}}},
+            {"units", {{"H", "kJ/mol"}, {"time", "s"}, {"pressure", "Pa"}, {"temperature", "K"},
+                       {"radius", "m"}, {"strain", "1"}, {"rate", "1/s"}}}};
+  }
+}  // namespace pscreep

@@ -1,0 +1,359 @@
+// The constitutive analysis (`pscreep analyze`) on synthetic creep runs with known xi, n, H,
+// m and q: each is recovered to 1e-3 or within its stated fit uncertainty; bad input gives
+// one-line errors or entries marked not available.
+#include "synthetic_creep_runs.h"
+
+#include "../../analysis/analysis_tables.h"
+#include "../../analysis/study_analysis.h"
+#include "../../common/input_error.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+namespace fs = std::filesystem;
+using namespace pscreep;
+
+namespace
+{
+  // eps = c s^x1 (1 + s)^(x2 - x1): local exponent x1 for s << 1, x2 for s >> 1.
+  std::function<double(double)> crossover(double c, double x1, double x2)
+  {
+    return [=](double s) { return c * std::pow(s, x1) * std::pow(1. + s, x2 - x1); };
+  }
+
+  fs::path fresh(const std::string &name)
+  {
+    fs::remove_all(name);
+    fs::create_directories(name);
+    return name;
+  }
+
+  StudyAnalysisSettings default_settings() { return {}; }
+}  // namespace
+
+TEST(SmoothCreepCurve, PowerLawRateIsExact)
+{
+  synthetic::Run r;
+  synthetic::sample(r, [](double s) { return 0.01 * std::pow(s, 0.4); }, 1., 1e-4, 0.14, 8);  // chain-like density
+  const SmoothCreepCurve c(r.time, r.strain, {}, SmoothingSettings{});
+  for (double t : {1e-3, 1., 300.})
+    {
+      const double exact = 0.4 * 0.01 * std::pow(t, -0.6);
+      EXPECT_NEAR(c.strain_rate(t) / exact, 1., 1e-9) << t;
+      EXPECT_NEAR(c.log_slope(t), 0.4, 1e-9);
+    }
+}
+
+TEST(SmoothCreepCurve, RunStoppedAtAStrainLevelReachesIt)
+{
+  // Real runs stop at the stop strain to rounding (0.1399999999999998 for 0.14).
+  synthetic::Run r;
+  synthetic::sample(r, [](double s) { return 0.01 * std::pow(s, 0.4); }, 1., 1e-4, 0.1);
+  r.time.push_back(std::pow(14., 2.5));
+  r.strain.push_back(0.1399999999999998);
+  const SmoothCreepCurve c(r.time, r.strain, {}, SmoothingSettings{});
+  EXPECT_NEAR(c.time_at_strain(0.14), std::pow(14., 2.5), 1e-6);
+  EXPECT_LT(c.time_at_strain(0.1401), 0.);
+}
+
+TEST(SmoothCreepCurve, NoisyCurveRateWithinOnePercent)
+{
+  // 1e-4 relative noise on a non-power-law curve: finite differences of 20 states per decade
+  // would err by ~1e-4 / (0.05 ln 10 * 0.5) ~ 0.2 %, locally; the smoothing keeps the rate
+  // within 1 % everywhere and within 0.2 % on average.
+  synthetic::Run r;
+  const auto f = crossover(1e-2, 0.7, 0.3);
+  synthetic::sample(r, f, 1., 1e-3, 0.14, 20);
+  unsigned int seed = 12345;
+  for (double &e : r.strain)
+    {
+      seed = seed * 1103515245u + 12345u;
+      e *= 1. + 1e-4 * ((seed >> 8) % 2001 / 1000. - 1.);
+    }
+  const SmoothCreepCurve c(r.time, r.strain, {}, SmoothingSettings{});
+  double mean_error = 0.;
+  int n = 0;
+  for (double t = 1e-2; t < 0.5 * r.time.back(); t *= 1.5, ++n)
+    {
+      const double h = 1e-6 * t;
+      const double exact = (f(t + h) - f(t - h)) / (2 * h);
+      const double err = std::abs(c.strain_rate(t) / exact - 1.);
+      EXPECT_LT(err, 1e-2) << t;
+      mean_error += err;
+    }
+  EXPECT_LT(mean_error / n, 2e-3);
+}
+
+TEST(CreepExponents, PowerLawGivesXiAndTheConsistencyChecks)
+{
+  const fs::path d = fresh("analysis_power_law");
+  synthetic::Run r;
+  synthetic::sample(r, [](double s) { return 0.01 * std::pow(s, 0.4); }, 1., 1e-4, 0.14);
+  synthetic::write_run(d / "run", r);
+  const StudyAnalysis a(d.string(), "", default_settings());
+  ASSERT_EQ(a.runs().size(), 1u);
+  for (const WindowExponents *w : {&a.exponents()[0].early, &a.exponents()[0].late})
+    {
+      ASSERT_TRUE(w->xi.available && w->a.available && w->b.available);
+      EXPECT_NEAR(w->xi.value, 0.4, 1e-6);
+      EXPECT_NEAR(w->a.value, 0.6, 1e-6);
+      EXPECT_NEAR(w->b.value, 1.5, 1e-6);
+      EXPECT_LT(w->xi.uncertainty, 1e-6);
+      EXPECT_NEAR(w->a_check, 0., 1e-6);
+      EXPECT_NEAR(w->b_check, 0., 1e-6);
+    }
+  // Early window from eps = 0.1 % to 1 %: t = (0.1)^2.5 to 1 s.
+  EXPECT_NEAR(a.exponents()[0].early.xi.time_begin, std::pow(0.1, 2.5), 1e-9);
+  EXPECT_NEAR(a.exponents()[0].early.xi.time_end, 1., 1e-9);
+}
+
+TEST(CreepExponents, EarlyAndLateExponentsOfACrossover)
+{
+  // x1 = 0.7 early, x2 = 0.3 late; the windows are set so that the crossover (s = 1) is
+  // > 2.5 decades from both: the fits recover x1 and x2 to 1e-3 and within their uncertainty.
+  const fs::path d = fresh("analysis_crossover");
+  synthetic::Run r;
+  synthetic::sample(r, crossover(1e-3, 0.7, 0.3), 1., 1e-6, 0.14);
+  synthetic::write_run(d / "run", r);
+  StudyAnalysisSettings s;
+  s.windows.early_strain_begin = 1e-6;
+  s.windows.early_strain_end = 1e-5;
+  const StudyAnalysis a(d.string(), "", s);
+  const CreepExponents &e = a.exponents()[0];
+  std::cout << "MEASURED xi early " << e.early.xi.value << " +- " << e.early.xi.uncertainty << " (truth 0.7), late "
+            << e.late.xi.value << " +- " << e.late.xi.uncertainty << " (truth 0.3); a late " << e.late.a.value
+            << ", b late " << e.late.b.value << "\n";
+  EXPECT_NEAR(e.early.xi.value, 0.7, 1e-3);
+  EXPECT_NEAR(e.late.xi.value, 0.3, 1e-3);
+  EXPECT_LE(std::abs(e.early.xi.value - 0.7), 2 * e.early.xi.uncertainty + 1e-9);
+  EXPECT_LE(std::abs(e.late.xi.value - 0.3), 2 * e.late.xi.uncertainty + 1e-9);
+  // a = 1 - xi and b = (1 - xi)/xi hold asymptotically.
+  EXPECT_NEAR(e.late.a.value, 0.7, 2e-3);
+  EXPECT_NEAR(e.late.b.value, 0.7 / 0.3, 1e-2);
+  EXPECT_LT(std::abs(e.late.a_check), 2e-3);
+}
+
+namespace
+{
+  /// The paper's matrix: T = 773, 873, 973 K at 80 MPa; p = 40, 80, 120 MPa at 873 K;
+  /// r = 20, 40, 80 um at 873 K, 80 MPa (7 runs, the reference run shared).
+  fs::path write_matrix(const std::string &name, const synthetic::Truth &truth, const std::string &geometry,
+                        double fr, bool with_pressures = true)
+  {
+    const fs::path d = fresh(name);
+    struct C { double T, p, r; };
+    std::vector<C> cs = {{773, 80e6, 40e-6}, {873, 80e6, 40e-6}, {973, 80e6, 40e-6},
+                         {873, 80e6, 20e-6}, {873, 80e6, 80e-6}};
+    if (with_pressures) cs.insert(cs.end(), {{873, 40e6, 40e-6}, {873, 120e6, 40e-6}});
+    int i = 0;
+    for (const C &c : cs)
+      {
+        synthetic::Run r;
+        r.geometry = geometry;
+        r.T = c.T, r.p = c.p, r.r = c.r, r.fr = fr;
+        // The same start time for every run: the sampling is not aligned with k t.
+        synthetic::sample(r, crossover(2e-3, 0.6, 0.25), truth.rate_constant(c.p, c.T, c.r), 1e-2, 0.15);
+        synthetic::write_run(d / ("run_" + std::to_string(i++)), r);
+      }
+    return d;
+  }
+
+  const ApparentFamily &family(const StudyAnalysis &a, ApparentQuantity q)
+  {
+    for (const auto &f : a.families())
+      if (f.quantity == q) return f;
+    throw std::runtime_error("no family " + symbol(q));
+  }
+}  // namespace
+
+TEST(ApparentParameters, RecoversNHAndMAtEveryStrainLevel)
+{
+  const synthetic::Truth truth;
+  const fs::path d = write_matrix("analysis_matrix", truth, "3d", 1.);
+  const StudyAnalysis a(d.string(), "", default_settings());
+  ASSERT_EQ(a.runs().size(), 7u);
+  ASSERT_EQ(a.families().size(), 3u);  // one family per quantity
+  const struct { ApparentQuantity q; double truth; } cases[] = {
+    {ApparentQuantity::stress_exponent, truth.n},
+    {ApparentQuantity::activation_enthalpy, truth.H / 1e3},
+    {ApparentQuantity::grain_size_exponent, truth.m}};
+  for (const auto &c : cases)
+    {
+      const ApparentFamily &f = family(a, c.q);
+      EXPECT_EQ(f.members.size(), 3u);
+      ASSERT_EQ(f.values.size(), 6u);
+      for (const auto &v : f.values)
+        {
+          ASSERT_TRUE(v.available) << symbol(c.q) << " at " << v.strain << ": " << v.note;
+          EXPECT_NEAR(v.value / c.truth, 1., 1e-3) << symbol(c.q) << " at strain " << v.strain;
+          std::cout << "MEASURED " << symbol(c.q) << "(" << v.strain << ") = " << v.value << " +- " << v.uncertainty
+                    << " (truth " << c.truth << ")\n";
+          EXPECT_GE(v.uncertainty, 0.);
+          EXPECT_LT(v.uncertainty, 1e-3 * c.truth);
+        }
+    }
+  // Table 2: one record, H_0/n_0 at 0.5 %, H_inf/n_inf at 14 %, xi_late of the reference run.
+  ASSERT_EQ(a.table2().size(), 1u);
+  const Table2Record &t = a.table2()[0];
+  EXPECT_EQ(t.geometry, "3d");
+  EXPECT_NEAR(t.H0, 150., 0.15);
+  EXPECT_NEAR(t.H_inf, 150., 0.15);
+  EXPECT_NEAR(t.n0, 1.7, 1.7e-3);
+  EXPECT_NEAR(t.n_inf, 1.7, 1.7e-3);
+  EXPECT_DOUBLE_EQ(t.H0_strain, 0.005);
+  EXPECT_DOUBLE_EQ(t.H_inf_strain, 0.14);
+  EXPECT_EQ(t.reference_run, "run_1");  // 873 K, 80 MPa, 40 um: in the T and the p series
+  EXPECT_TRUE(std::isfinite(t.xi_late));
+  const nlohmann::json j = a.to_json()["table2"][0];
+  for (const char *k : {"geometry", "film_retardation", "xi_late", "xi_late_uncertainty", "H0_kJ_per_mol",
+                        "H_inf_kJ_per_mol", "n0", "n_inf"})
+    EXPECT_TRUE(j.contains(k)) << k;
+}
+
+TEST(ApparentParameters, OnePressureOnlyMarksNNotAvailable)
+{
+  const synthetic::Truth truth;
+  const fs::path d = write_matrix("analysis_one_pressure", truth, "1d_isostatic", 1e-3, false);
+  const StudyAnalysis a(d.string(), "", default_settings());
+  ASSERT_EQ(a.table2().size(), 1u);
+  const Table2Record &t = a.table2()[0];
+  EXPECT_EQ(t.geometry, "1d_isostatic");
+  EXPECT_DOUBLE_EQ(t.film_retardation, 1e-3);
+  EXPECT_FALSE(std::isfinite(t.n0));
+  EXPECT_FALSE(std::isfinite(t.n_inf));
+  EXPECT_NEAR(t.H0, 150., 0.15);
+  ASSERT_FALSE(t.notes.empty());
+  EXPECT_NE(t.notes[0].find("n not available"), std::string::npos);
+  const nlohmann::json j = a.to_json()["table2"][0];
+  EXPECT_TRUE(j["n0"].is_null());
+  EXPECT_TRUE(j["n_inf"].is_null());
+}
+
+TEST(ClassicLaw, Equation9RunIsFittedExactlyAndAPowerLawIsNot)
+{
+  // phi(t) = -(1/q) ln(K q t + exp(-q phi0)) (eq. 10), eps = (phi0 - phi)/3: eq. 9 holds exactly.
+  const double q = 20., phi0 = 0.4, K = 1e-4;
+  const fs::path d = fresh("analysis_classic");
+  synthetic::Run r;
+  synthetic::sample(r, [&](double t) { return (phi0 + std::log(K * q * t + std::exp(-q * phi0)) / q) / 3.; }, 1.,
+                    1e-2, 0.12);
+  for (double e : r.strain) r.porosity.push_back(phi0 - 3. * e);
+  synthetic::write_run(d / "eq9", r);
+  synthetic::Run p;
+  synthetic::sample(p, [](double s) { return 0.01 * std::pow(s, 0.4); }, 1., 1e-4, 0.12);
+  for (double e : p.strain) p.porosity.push_back(phi0 - 3. * e);
+  synthetic::write_run(d / "power_law", p);
+  const StudyAnalysis a(d.string(), "", default_settings());
+  ASSERT_EQ(a.runs().size(), 2u);
+  ASSERT_EQ(a.runs()[0].run.name, "eq9");
+  const ClassicLawTest &e = a.classic_law()[0], &w = a.classic_law()[1];
+  ASSERT_TRUE(e.log_rate_vs_porosity.available && e.inverse_rate_vs_time.available);
+  EXPECT_NEAR(e.log_rate_vs_porosity.slope / q, 1., 1e-3);
+  EXPECT_GT(e.log_rate_vs_porosity.r_squared, 1. - 1e-6);
+  EXPECT_NEAR(e.inverse_rate_vs_time.slope / (3 * q), 1., 1e-3);
+  EXPECT_GT(e.inverse_rate_vs_time.r_squared, 1. - 1e-5);  // smoothing error of the log curve ~1e-6
+  std::cout << "MEASURED eq9 run: q = " << e.log_rate_vs_porosity.slope << " (truth " << q << "), R^2 "
+            << e.log_rate_vs_porosity.r_squared << "; 1/rate slope " << e.inverse_rate_vs_time.slope << " (truth "
+            << 3 * q << "), R^2 " << e.inverse_rate_vs_time.r_squared << "\nMEASURED power-law run: eq. 9 R^2 "
+            << w.log_rate_vs_porosity.r_squared << ", rms " << w.log_rate_vs_porosity.rms_residual << "; 1/rate R^2 "
+            << w.inverse_rate_vs_time.r_squared << ", rms relative " << w.inverse_rate_vs_time.rms_residual << "\n";
+  // The power law eps ~ t^0.4 follows neither line.
+  EXPECT_LT(w.log_rate_vs_porosity.r_squared, 0.99);
+  EXPECT_GT(w.inverse_rate_vs_time.rms_residual, 1e-2);
+}
+
+TEST(AnalysisInput, DirectoryWithoutRunsIsAnInputError)
+{
+  const fs::path d = fresh("analysis_empty");
+  fs::create_directories(d / "not_a_run");
+  try
+    {
+      StudyAnalysis a(d.string(), "", default_settings());
+      FAIL() << "no error";
+    }
+  catch (const InputError &e)
+    {
+      EXPECT_NE(std::string(e.what()).find("no creep runs"), std::string::npos) << e.what();
+    }
+}
+
+TEST(AnalysisInput, RunWithoutStrainIsSkippedWithItsReason)
+{
+  const fs::path d = fresh("analysis_missing_dataset");
+  synthetic::Run r;
+  synthetic::sample(r, [](double s) { return 0.01 * std::pow(s, 0.4); }, 1., 1e-4, 0.14);
+  synthetic::write_run(d / "good", r);
+  synthetic::write_run(d / "no_strain", r, false);
+  fs::create_directories(d / "garbage");
+  synthetic::write_text(d / "garbage" / "summary.json", "{\"command\": \"aggregate\"}");
+  synthetic::write_text(d / "garbage" / "parameters.prm", "subsection Aggregate\n set Task = creep\nend\n");
+  synthetic::write_text(d / "garbage" / "results.h5", "not HDF5");
+  const StudyAnalysis a(d.string(), "", default_settings());
+  ASSERT_EQ(a.runs().size(), 1u);
+  ASSERT_EQ(a.skipped().size(), 2u);
+  EXPECT_EQ(a.skipped()[0].first, "garbage");
+  EXPECT_NE(a.skipped()[0].second.find("cannot read results.h5"), std::string::npos) << a.skipped()[0].second;
+  EXPECT_EQ(a.skipped()[1].first, "no_strain");
+  EXPECT_NE(a.skipped()[1].second.find("/time_series/strain"), std::string::npos) << a.skipped()[1].second;
+  EXPECT_EQ(a.to_json()["skipped_runs"].size(), 2u);
+  // Alone, the broken run gives a one-line error.
+  fs::remove_all(d / "good");
+  fs::remove_all(d / "garbage");
+  EXPECT_THROW(StudyAnalysis(d.string(), "", default_settings()), InputError);
+}
+
+TEST(AnalysisInput, TooShortRunIsSkipped)
+{
+  const fs::path d = fresh("analysis_short");
+  synthetic::Run r;
+  r.time = {0., 1., 2., 3.};
+  r.strain = {0., 1e-3, 2e-3, 3e-3};
+  synthetic::write_run(d / "short", r);
+  EXPECT_THROW(StudyAnalysis(d.string(), "", default_settings()), InputError);
+}
+
+TEST(AnalysisTables, CurvesCarryTheMicrostructureRatios)
+{
+  // A 3-D run with N_mean = 0.5 (1 - eps), N_std = 0.3, z_c = 6 + 10 eps, a_mean = 1e-5 (1 + eps):
+  // curves/<run>.csv holds N/N_0, sigma_N/N_0, z_c and a/r (r = 40 um) at every state.
+  const fs::path d = fresh("analysis_tables");
+  synthetic::Run r;
+  synthetic::sample(r, [](double s) { return 0.01 * std::pow(s, 0.4); }, 1., 1e-3, 0.1);
+  for (double e : r.strain)
+    {
+      r.porosity.push_back(0.4 - 3 * e);
+      r.extra["N_mean"].push_back(0.5 * (1 - e));
+      r.extra["N_std"].push_back(0.3);
+      r.extra["coordination_without_rattlers"].push_back(6 + 10 * e);
+      r.extra["grain_grain/a_mean"].push_back(1e-5 * (1 + e));
+    }
+  synthetic::write_run(d / "run", r);
+  const StudyAnalysis a(d.string(), "", default_settings());
+  write_analysis_tables(a, (d / "out").string());
+  std::ifstream in(d / "out" / "curves" / "run.csv");
+  std::string header, line;
+  std::getline(in, header);
+  EXPECT_EQ(header, "time [s],strain [1],strain_smoothed [1],porosity [1],strain_rate [1/s],local_exponent [1],"
+                    "z_c [1],N_over_N0 [1],sigma_N_over_N0 [1],a_over_r [1]");
+  std::size_t rows = 0;
+  while (std::getline(in, line))
+    {
+      std::vector<double> v;
+      std::stringstream s(line);
+      for (std::string c; std::getline(s, c, ',');) v.push_back(c.empty() ? NAN : std::stod(c));
+      ASSERT_EQ(v.size(), 10u) << line;
+      const double e = r.strain[rows++];
+      EXPECT_NEAR(v[6], 6 + 10 * e, 1e-4);
+      EXPECT_NEAR(v[7], 1 - e, 1e-5);
+      EXPECT_NEAR(v[8], 0.6, 1e-5);
+      EXPECT_NEAR(v[9], 0.25 * (1 + e), 1e-5);
+      if (e > 0) { EXPECT_NEAR(v[4] / (0.4 * e / v[0]), 1., 1e-6); }  // rate = xi eps / t
+    }
+  EXPECT_EQ(rows, r.time.size());
+  for (const char *f : {"analysis.json", "table2.md", "runs.csv", "apparent_parameters.csv", "classic_law.csv"})
+    EXPECT_TRUE(fs::exists(d / "out" / f)) << f;
+}
