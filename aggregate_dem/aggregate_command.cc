@@ -23,7 +23,7 @@
 #include <iostream>
 #include <optional>
 
-namespace pscreep
+namespace pscreep::aggregate_dem
 {
   namespace
   {
@@ -554,4 +554,4 @@ namespace pscreep
   {
     return std::make_unique<AggregateCommand>(over_the_ranks);
   }
-}  // namespace pscreep
+}  // namespace pscreep::aggregate_dem

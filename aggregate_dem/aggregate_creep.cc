@@ -19,7 +19,7 @@
 #include <iostream>
 #include <sstream>
 
-namespace pscreep
+namespace pscreep::aggregate_dem
 {
   namespace
   {
@@ -440,4 +440,4 @@ namespace pscreep
                 << "against several ranks): its work counters start again from 0\n";
     equilibrium_->restore_work_counters(restored);
   }
-}  // namespace pscreep
+}  // namespace pscreep::aggregate_dem

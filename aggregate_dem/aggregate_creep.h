@@ -27,7 +27,10 @@ namespace pscreep
 {
   class HDF5File;
   class ProgressReporter;
+}  // namespace pscreep
 
+namespace pscreep::aggregate_dem
+{
   /// Section "Creep".
   struct CreepSettings
   {
@@ -127,4 +130,4 @@ namespace pscreep
     /// solver, e.g. written on one rank and resumed on several, shares none: they restart at 0).
     void restore_work_counters(const HDF5File &h5, const std::string &what);
   };
-}  // namespace pscreep
+}  // namespace pscreep::aggregate_dem

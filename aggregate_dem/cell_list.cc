@@ -4,7 +4,7 @@
 
 #include <algorithm>
 
-namespace pscreep
+namespace pscreep::aggregate_dem
 {
   CellList::CellList(const SpherePack &pack, double skin) : pack_(pack), skin_(skin)
   {
@@ -70,4 +70,4 @@ namespace pscreep
     for (const auto &c : chunk) pairs.insert(pairs.end(), c.begin(), c.end());
     return pairs;
   }
-}  // namespace pscreep
+}  // namespace pscreep::aggregate_dem

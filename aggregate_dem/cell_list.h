@@ -7,7 +7,7 @@
 #include <utility>
 #include <vector>
 
-namespace pscreep
+namespace pscreep::aggregate_dem
 {
   class CellList
   {
@@ -27,4 +27,4 @@ namespace pscreep
     std::vector<unsigned int> cell_start_, sphere_in_cell_;  // counting-sort bins
     int cell_of(double x) const;
   };
-}  // namespace pscreep
+}  // namespace pscreep::aggregate_dem

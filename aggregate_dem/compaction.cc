@@ -7,7 +7,7 @@
 
 #include <iostream>
 
-namespace pscreep
+namespace pscreep::aggregate_dem
 {
   void CompactionSettings::add_parameters(dealii::ParameterHandler &prm)
   {
@@ -91,4 +91,4 @@ namespace pscreep
       }
     return records;
   }
-}  // namespace pscreep
+}  // namespace pscreep::aggregate_dem

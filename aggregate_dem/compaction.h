@@ -15,7 +15,7 @@
 
 namespace dealii { class ParameterHandler; }
 
-namespace pscreep
+namespace pscreep::aggregate_dem
 {
   /// Section "Compaction".
   struct CompactionSettings
@@ -46,4 +46,4 @@ namespace pscreep
   std::vector<CompactionRecord> dry_compaction(SpherePack &pack, const ContactMemoryMap &memory, const ContactLaw &law,
                                                const StressControlledSolve &solve,
                                                const CompactionSettings &settings, bool verbose = false);
-}  // namespace pscreep
+}  // namespace pscreep::aggregate_dem

@@ -7,7 +7,7 @@
 
 #include <stdexcept>
 
-namespace pscreep
+namespace pscreep::aggregate_dem
 {
   const ContactMemory *ContactMemoryMap::find(unsigned int i, unsigned int j) const
   {
@@ -193,4 +193,4 @@ namespace pscreep
         }
     return added;
   }
-}  // namespace pscreep
+}  // namespace pscreep::aggregate_dem

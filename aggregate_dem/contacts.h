@@ -19,7 +19,7 @@
 #include <map>
 #include <vector>
 
-namespace pscreep
+namespace pscreep::aggregate_dem
 {
   constexpr unsigned int n_walls = 6;
 
@@ -149,4 +149,4 @@ namespace pscreep
   /// many were added.
   unsigned int remember_new_contacts(const SpherePack &pack, ContactMemoryMap &memory,
                                      const ContactLaw &law);
-}  // namespace pscreep
+}  // namespace pscreep::aggregate_dem

@@ -12,7 +12,7 @@
 #include <utility>
 #include <vector>
 
-namespace pscreep
+namespace pscreep::aggregate_dem
 {
   class CreepEquilibrium : public EquilibriumSolver
   {
@@ -31,4 +31,4 @@ namespace pscreep
     /// Continues the counts of an interrupted run: `values` in the order of work_counters().
     virtual void restore_work_counters(const std::vector<unsigned long> &values) = 0;
   };
-}  // namespace pscreep
+}  // namespace pscreep::aggregate_dem

@@ -11,7 +11,7 @@
 #include <cmath>
 #include <sstream>
 
-namespace pscreep
+namespace pscreep::aggregate_dem
 {
   void EquilibriumSettings::add_parameters(dealii::ParameterHandler &prm)
   {
@@ -539,4 +539,4 @@ namespace pscreep
     if (v.size() != 5) throw std::logic_error("QuasiStaticEquilibrium::restore_work_counters: 5 counters expected");
     counters_ = {v[0], v[1], v[2], v[3], v[4]};
   }
-}  // namespace pscreep
+}  // namespace pscreep::aggregate_dem

@@ -28,7 +28,7 @@
 
 namespace dealii { class ParameterHandler; }
 
-namespace pscreep
+namespace pscreep::aggregate_dem
 {
   /// Section "Equilibrium".
   struct EquilibriumSettings
@@ -182,4 +182,4 @@ namespace pscreep
     double handover_force(const SpherePack &pack, bool stress, double p_c) const;
     void ensure_solver(unsigned int n_dofs);
   };
-}  // namespace pscreep
+}  // namespace pscreep::aggregate_dem

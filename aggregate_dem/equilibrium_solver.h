@@ -8,7 +8,7 @@
 #include <functional>
 #include <memory>
 
-namespace pscreep
+namespace pscreep::aggregate_dem
 {
   struct EquilibriumReport;
 
@@ -28,4 +28,4 @@ namespace pscreep
 
   /// Makes the solver of a contact law (the preparation changes its law between steps).
   using EquilibriumSolverFactory = std::function<std::unique_ptr<EquilibriumSolver>(const ContactLaw &)>;
-}  // namespace pscreep
+}  // namespace pscreep::aggregate_dem

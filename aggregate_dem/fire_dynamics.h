@@ -22,7 +22,7 @@
 #include <cmath>
 #include <vector>
 
-namespace pscreep
+namespace pscreep::aggregate_dem
 {
   namespace fire
   {
@@ -216,4 +216,4 @@ namespace pscreep
         }
     }
   }  // namespace fire
-}  // namespace pscreep
+}  // namespace pscreep::aggregate_dem

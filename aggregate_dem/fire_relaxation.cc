@@ -2,7 +2,7 @@
 
 #include "fire_dynamics.h"
 
-namespace pscreep
+namespace pscreep::aggregate_dem
 {
   namespace
   {
@@ -57,4 +57,4 @@ namespace pscreep
     PackFireSystem system(energy, pack, memory, stress, p_c);
     return fire::relax(system, stress, p_c, force_target, max_iterations, s, progress);
   }
-}  // namespace pscreep
+}  // namespace pscreep::aggregate_dem

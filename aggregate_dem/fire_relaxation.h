@@ -17,7 +17,10 @@
 namespace pscreep
 {
   class SolveProgress;
+}  // namespace pscreep
 
+namespace pscreep::aggregate_dem
+{
   struct FireSettings
   {
     double dt_start = 0.1, dt_max = 0.7, dt_min = 0.002;  // pseudo-time, in 1/sqrt(k/m) units
@@ -41,4 +44,4 @@ namespace pscreep
   FireReport fire_relax(PackEnergy &energy, SpherePack &pack, const ContactMemoryMap &memory, bool stress,
                         double p_c, double force_target, unsigned int max_iterations,
                         const FireSettings &settings = FireSettings(), SolveProgress *progress = nullptr);
-}  // namespace pscreep
+}  // namespace pscreep::aggregate_dem

@@ -11,7 +11,7 @@
 
 #include <omp.h>
 
-namespace pscreep
+namespace pscreep::aggregate_dem
 {
   namespace
   {
@@ -152,4 +152,4 @@ namespace pscreep
     if (method == "pcg") return std::make_unique<PcgSolver>(s);
     throw InputError("Equilibrium/Linear solver: unknown method '" + s.method + "' (auto, cholmod, ldlt, pcg)");
   }
-}  // namespace pscreep
+}  // namespace pscreep::aggregate_dem

@@ -16,7 +16,7 @@
 #include <memory>
 #include <string>
 
-namespace pscreep
+namespace pscreep::aggregate_dem
 {
   class NewtonLinearSolver
   {
@@ -55,4 +55,4 @@ namespace pscreep
   /// The solver of `settings.method` for a system of n_dofs unknowns.
   std::unique_ptr<NewtonLinearSolver> create_linear_solver(const LinearSolverSettings &settings,
                                                            unsigned int n_dofs);
-}  // namespace pscreep
+}  // namespace pscreep::aggregate_dem

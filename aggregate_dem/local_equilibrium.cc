@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
-namespace pscreep
+namespace pscreep::aggregate_dem
 {
   void LocalEquilibrium::select(const PackEnergy &energy, unsigned int n, const Eigen::VectorXd &g, double tolerance)
   {
@@ -246,4 +246,4 @@ namespace pscreep
         if (!line_search(energy, pack, memory, gl, step, energy.energy_of(candidates_))) return r;
       }
   }
-}  // namespace pscreep
+}  // namespace pscreep::aggregate_dem

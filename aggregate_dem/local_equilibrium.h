@@ -15,7 +15,7 @@
 #include <memory>
 #include <vector>
 
-namespace pscreep
+namespace pscreep::aggregate_dem
 {
   class LocalEquilibrium
   {
@@ -79,4 +79,4 @@ namespace pscreep
     /// Evaluates the neighbourhood at `pack` (rebuilding the list first if it is stale).
     void evaluate(PackEnergy &energy, const SpherePack &pack, const ContactMemoryMap &memory);
   };
-}  // namespace pscreep
+}  // namespace pscreep::aggregate_dem

@@ -9,7 +9,7 @@
 #include <utility>
 #include <vector>
 
-namespace pscreep
+namespace pscreep::aggregate_dem
 {
   namespace
   {
@@ -123,4 +123,4 @@ namespace pscreep
     tiled_memory.set_dissolved(tiled, delta_u);
     return report;
   }
-}  // namespace pscreep
+}  // namespace pscreep::aggregate_dem

@@ -13,7 +13,7 @@
 
 #include "contacts.h"
 
-namespace pscreep
+namespace pscreep::aggregate_dem
 {
   struct MirrorTilingReport
   {
@@ -33,4 +33,4 @@ namespace pscreep
   {
     return ((mz * k + my) * k + mx) * n + i;
   }
-}  // namespace pscreep
+}  // namespace pscreep::aggregate_dem

@@ -6,7 +6,7 @@
 #include <algorithm>
 #include <cmath>
 
-namespace pscreep
+namespace pscreep::aggregate_dem
 {
   namespace
   {
@@ -368,4 +368,4 @@ namespace pscreep
         }
     });
   }
-}  // namespace pscreep
+}  // namespace pscreep::aggregate_dem

@@ -17,7 +17,7 @@
 #include <cstdint>
 #include <vector>
 
-namespace pscreep
+namespace pscreep::aggregate_dem
 {
   class PackEnergy
   {
@@ -144,4 +144,4 @@ namespace pscreep
     double stiffness_scale_ = 1.;
     void build_pattern(const SpherePack &pack, bool stress);
   };
-}  // namespace pscreep
+}  // namespace pscreep::aggregate_dem

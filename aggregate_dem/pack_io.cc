@@ -8,7 +8,7 @@
 #include <sstream>
 #include <stdexcept>
 
-namespace pscreep
+namespace pscreep::aggregate_dem
 {
   void write_pack(HDF5File &h5, const std::string &g, const SpherePack &pack, const ContactMemoryMap &memory)
   {
@@ -230,4 +230,4 @@ namespace pscreep
     cells(s, "Lines", contacts.size(), 2);
     atomic_write_text(path, polydata(ends.size(), contacts.size(), s.str()));
   }
-}  // namespace pscreep
+}  // namespace pscreep::aggregate_dem

@@ -15,7 +15,7 @@
 #include <string>
 #include <vector>
 
-namespace pscreep
+namespace pscreep::aggregate_dem
 {
   /// The attribute "format" of a prepared pack file.
   inline const char *prepared_pack_format() { return "pscreep prepared pack 1"; }
@@ -34,4 +34,4 @@ namespace pscreep
                          const std::vector<ContactForce> &contacts);
   void write_vtp_contacts(const std::string &path, const SpherePack &pack,
                           const std::vector<ContactForce> &contacts);
-}  // namespace pscreep
+}  // namespace pscreep::aggregate_dem

@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-namespace pscreep
+namespace pscreep::aggregate_dem
 {
   MeanAndStd MeanAndStd::of(const std::vector<double> &v)
   {
@@ -133,4 +133,4 @@ namespace pscreep
             {"p_z", p_z},
             {"pressure", pressure}};
   }
-}  // namespace pscreep
+}  // namespace pscreep::aggregate_dem

@@ -12,7 +12,7 @@
 
 #include <vector>
 
-namespace pscreep
+namespace pscreep::aggregate_dem
 {
   struct MeanAndStd
   {
@@ -43,4 +43,4 @@ namespace pscreep
                                   unsigned int min_contacts = 4);
   PackStatistics pack_statistics(const SpherePack &pack, const ContactMemoryMap &memory,
                                  const std::vector<ContactForce> &contacts);
-}  // namespace pscreep
+}  // namespace pscreep::aggregate_dem

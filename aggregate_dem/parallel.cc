@@ -7,7 +7,7 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
-namespace pscreep
+namespace pscreep::aggregate_dem
 {
   void set_thread_count(unsigned int n)
   {
@@ -53,4 +53,4 @@ namespace pscreep
       for (std::size_t c = r.begin(); c < r.end(); ++c) run(c);
     });
   }
-}  // namespace pscreep
+}  // namespace pscreep::aggregate_dem

@@ -8,7 +8,7 @@
 #include <functional>
 #include <vector>
 
-namespace pscreep
+namespace pscreep::aggregate_dem
 {
   /// Limits the threads of every later parallel_for (0: all cores, one per rank under mpirun
   /// with several ranks). Process-wide.
@@ -57,4 +57,4 @@ namespace pscreep
     for (double t : terms) sum += t;
     return sum;
   }
-}  // namespace pscreep
+}  // namespace pscreep::aggregate_dem

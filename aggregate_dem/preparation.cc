@@ -11,7 +11,7 @@
 #include <cmath>
 #include <iostream>
 
-namespace pscreep
+namespace pscreep::aggregate_dem
 {
   void PreparationSettings::add_parameters(dealii::ParameterHandler &prm)
   {
@@ -186,4 +186,4 @@ namespace pscreep
     result.flats_assigned = assign_flats(pack, memory, hertz_);
     return result;
   }
-}  // namespace pscreep
+}  // namespace pscreep::aggregate_dem

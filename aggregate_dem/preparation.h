@@ -18,7 +18,7 @@
 
 namespace dealii { class ParameterHandler; }
 
-namespace pscreep
+namespace pscreep::aggregate_dem
 {
   /// Section "Preparation".
   struct PreparationSettings
@@ -87,4 +87,4 @@ namespace pscreep
     void record(const std::string &label, const SpherePack &pack, const ContactMemoryMap &memory,
                 const EquilibriumReport &rep, PreparationResult &result) const;
   };
-}  // namespace pscreep
+}  // namespace pscreep::aggregate_dem

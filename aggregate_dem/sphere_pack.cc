@@ -11,7 +11,7 @@
 #include <cmath>
 #include <random>
 
-namespace pscreep
+namespace pscreep::aggregate_dem
 {
   double SpherePack::sphere_volume() const
   {
@@ -146,4 +146,4 @@ namespace pscreep
       }
     return pack;
   }
-}  // namespace pscreep
+}  // namespace pscreep::aggregate_dem

@@ -9,7 +9,7 @@
 
 namespace dealii { class ParameterHandler; }
 
-namespace pscreep
+namespace pscreep::aggregate_dem
 {
   struct SpherePack
   {
@@ -50,4 +50,4 @@ namespace pscreep
   /// random without overlap (random sequential addition) in a cube sized for the initial
   /// porosity. Same seed -> same pack. InputError if the porosity cannot be reached.
   SpherePack generate_random_pack(const PackSettings &settings);
-}  // namespace pscreep
+}  // namespace pscreep::aggregate_dem

@@ -8,7 +8,7 @@
 
 namespace fs = std::filesystem;
 
-namespace pscreep
+namespace pscreep::analysis
 {
   namespace
   {
@@ -152,4 +152,4 @@ namespace pscreep
     atomic_write_text((d / "classic_law.csv").string(), classic_csv(a));
     for (const auto &r : a.runs()) atomic_write_text((d / "curves" / file_name(r.run.name)).string(), curve_csv(r));
   }
-}  // namespace pscreep
+}  // namespace pscreep::analysis

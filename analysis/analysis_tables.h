@@ -9,10 +9,10 @@
 
 #include <string>
 
-namespace pscreep
+namespace pscreep::analysis
 {
   void write_analysis_tables(const StudyAnalysis &analysis, const std::string &directory);
 
   /// The Table-2 Markdown table (also printed by the command).
   std::string table2_markdown(const StudyAnalysis &analysis);
-}  // namespace pscreep
+}  // namespace pscreep::analysis

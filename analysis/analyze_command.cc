@@ -9,7 +9,7 @@
 
 #include <iostream>
 
-namespace pscreep
+namespace pscreep::analysis
 {
   namespace
   {
@@ -118,4 +118,4 @@ namespace pscreep
   }
 
   std::unique_ptr<Command> make_analyze_command() { return std::make_unique<AnalyzeCommand>(); }
-}  // namespace pscreep
+}  // namespace pscreep::analysis

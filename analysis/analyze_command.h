@@ -9,7 +9,7 @@
 #include <memory>
 #include <string>
 
-namespace pscreep
+namespace pscreep::analysis
 {
   std::unique_ptr<Command> make_analyze_command();
 
@@ -33,4 +33,4 @@ namespace pscreep
   /// setting is invalid.
   void analyze_study(const dealii::ParameterHandler &prm, const AnalysisInput &in, const std::string &study_directory,
                      const std::string &output_directory);
-}
+}  // namespace pscreep::analysis

@@ -9,7 +9,7 @@
 #include <set>
 #include <sstream>
 
-namespace pscreep
+namespace pscreep::analysis
 {
   namespace
   {
@@ -168,4 +168,4 @@ namespace pscreep
       }
     return families;
   }
-}  // namespace pscreep
+}  // namespace pscreep::analysis

@@ -17,7 +17,7 @@
 #include <string>
 #include <vector>
 
-namespace pscreep
+namespace pscreep::analysis
 {
   constexpr double gas_constant = 8.314462618;  // J/(mol K)
 
@@ -59,4 +59,4 @@ namespace pscreep
   /// the strain levels; a strain level that fewer than two members reach is not available.
   std::vector<ApparentFamily> apparent_parameters(const std::vector<AnalysedRun> &runs,
                                                   const std::vector<double> &strain_levels);
-}  // namespace pscreep
+}  // namespace pscreep::analysis

@@ -6,7 +6,7 @@
 
 #include <cmath>
 
-namespace pscreep
+namespace pscreep::analysis
 {
   namespace
   {
@@ -74,4 +74,4 @@ namespace pscreep
       test.log_rate_vs_porosity.note = "not available: the run records no porosity (1-D chain)";
     return test;
   }
-}  // namespace pscreep
+}  // namespace pscreep::analysis

@@ -14,7 +14,7 @@
 
 #include <string>
 
-namespace pscreep
+namespace pscreep::analysis
 {
   struct ClassicLawSettings
   {
@@ -37,4 +37,4 @@ namespace pscreep
   };
 
   ClassicLawTest test_classic_law(const SmoothCreepCurve &curve, const ClassicLawSettings &settings);
-}  // namespace pscreep
+}  // namespace pscreep::analysis

@@ -7,7 +7,7 @@
 #include <algorithm>
 #include <cmath>
 
-namespace pscreep
+namespace pscreep::analysis
 {
   namespace
   {
@@ -111,4 +111,4 @@ namespace pscreep
       e.early = fit_window(curve, t0, t1, s.points_per_decade);
     return e;
   }
-}  // namespace pscreep
+}  // namespace pscreep::analysis

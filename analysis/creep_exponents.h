@@ -19,7 +19,7 @@
 
 #include <string>
 
-namespace pscreep
+namespace pscreep::analysis
 {
   struct ExponentWindowSettings
   {
@@ -52,4 +52,4 @@ namespace pscreep
   };
 
   CreepExponents fit_creep_exponents(const SmoothCreepCurve &curve, const ExponentWindowSettings &settings);
-}  // namespace pscreep
+}  // namespace pscreep::analysis

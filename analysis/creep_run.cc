@@ -13,7 +13,7 @@
 
 namespace fs = std::filesystem;
 
-namespace pscreep
+namespace pscreep::analysis
 {
   namespace
   {
@@ -193,4 +193,4 @@ namespace pscreep
     std::sort(found.begin(), found.end());
     return found;
   }
-}  // namespace pscreep
+}  // namespace pscreep::analysis

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-namespace pscreep
+namespace pscreep::analysis
 {
   struct CreepConditions
   {
@@ -50,4 +50,4 @@ namespace pscreep
   /// results.h5, except those under `excluded` (the analysis output).
   std::vector<std::string> find_run_directories(const std::string &study_directory,
                                                 const std::string &excluded);
-}  // namespace pscreep
+}  // namespace pscreep::analysis

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
-namespace pscreep
+namespace pscreep::analysis
 {
   LineFit fit_line(const std::vector<double> &x, const std::vector<double> &y)
   {
@@ -37,4 +37,4 @@ namespace pscreep
     f.slope_standard_error = n > 2 ? std::sqrt(ssr / (n - 2) / sxx) : 0.;
     return f;
   }
-}  // namespace pscreep
+}  // namespace pscreep::analysis

@@ -5,7 +5,7 @@
 #include <cstddef>
 #include <vector>
 
-namespace pscreep
+namespace pscreep::analysis
 {
   struct LineFit
   {
@@ -18,4 +18,4 @@ namespace pscreep
 
   /// Throws std::invalid_argument for fewer than two points or no spread in x.
   LineFit fit_line(const std::vector<double> &x, const std::vector<double> &y);
-}  // namespace pscreep
+}  // namespace pscreep::analysis

@@ -7,7 +7,7 @@
 #include <algorithm>
 #include <cmath>
 
-namespace pscreep
+namespace pscreep::analysis
 {
   SmoothCreepCurve::SmoothCreepCurve(const std::vector<double> &time, const std::vector<double> &strain,
                                      const std::vector<double> &porosity, const SmoothingSettings &settings)
@@ -103,4 +103,4 @@ namespace pscreep
     for (std::size_t i = 0; i < n; ++i) t[i] = std::exp(u_.front() + (u_.back() - u_.front()) * i / (n - 1.));
     return t;
   }
-}  // namespace pscreep
+}  // namespace pscreep::analysis

@@ -12,7 +12,7 @@
 #include <cmath>
 #include <vector>
 
-namespace pscreep
+namespace pscreep::analysis
 {
   struct SmoothingSettings
   {
@@ -52,4 +52,4 @@ namespace pscreep
     /// Value and first derivative at u0 of the local weighted quadratic fit of y(u).
     void local_fit(const std::vector<double> &y, double u0, double &value, double &derivative) const;
   };
-}  // namespace pscreep
+}  // namespace pscreep::analysis

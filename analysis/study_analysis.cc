@@ -9,7 +9,7 @@
 
 namespace fs = std::filesystem;
 
-namespace pscreep
+namespace pscreep::analysis
 {
   namespace
   {
@@ -200,4 +200,4 @@ namespace pscreep
             {"units", {{"H", "kJ/mol"}, {"time", "s"}, {"pressure", "Pa"}, {"temperature", "K"},
                        {"radius", "m"}, {"strain", "1"}, {"rate", "1/s"}}}};
   }
-}  // namespace pscreep
+}  // namespace pscreep::analysis

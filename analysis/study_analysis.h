@@ -21,7 +21,7 @@
 #include <utility>
 #include <vector>
 
-namespace pscreep
+namespace pscreep::analysis
 {
   struct StudyAnalysisSettings
   {
@@ -77,4 +77,4 @@ namespace pscreep
     void read_runs(const std::string &study_directory, const std::string &excluded);
     void assemble_table2();
   };
-}  // namespace pscreep
+}  // namespace pscreep::analysis

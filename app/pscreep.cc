@@ -18,13 +18,13 @@
 int main(int argc, char **argv)
 {
   std::vector<std::unique_ptr<pscreep::Command>> commands;
-  commands.push_back(pscreep::make_chain_command());
-  commands.push_back(pscreep::make_aggregate_command());
-  commands.push_back(pscreep::make_contact_command());
-  commands.push_back(pscreep::make_calibrate_command());
-  commands.push_back(pscreep::make_report_command());
-  commands.push_back(pscreep::make_analyze_command());
-  commands.push_back(pscreep::make_study_command());
+  commands.push_back(pscreep::chain::make_chain_command());
+  commands.push_back(pscreep::aggregate_dem::make_aggregate_command());
+  commands.push_back(pscreep::contact_fem::make_contact_command());
+  commands.push_back(pscreep::calibration::make_calibrate_command());
+  commands.push_back(pscreep::calibration::make_report_command());
+  commands.push_back(pscreep::analysis::make_analyze_command());
+  commands.push_back(pscreep::study::make_study_command());
   // MPI only for commands that use it, or under an MPI launcher: starting it alone costs about
   // 1.5 s of wall time (Open MPI spawns its daemon even for one rank).
   std::optional<dealii::Utilities::MPI::MPI_InitFinalize> mpi;

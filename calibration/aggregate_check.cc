@@ -15,7 +15,7 @@
 #include <memory>
 #include <sstream>
 
-namespace pscreep
+namespace pscreep::calibration
 {
   namespace
   {
@@ -30,7 +30,7 @@ namespace pscreep
     nlohmann::json run_aggregate(ParameterHandler &calibration, const std::vector<std::pair<std::string, std::string>> &entries,
                                  const std::string &directory)
     {
-      std::unique_ptr<Command> command = make_aggregate_command();
+      std::unique_ptr<Command> command = aggregate_dem::make_aggregate_command();
       ParameterHandler prm;
       command->declare_parameters(prm);
       std::ostringstream json;
@@ -111,7 +111,7 @@ namespace pscreep
                                      {"Output/Write VTP", "false"}});
           if (which == "eq7_calibrated")
             {
-              creep.push_back({"Rate law/Model", read_calibrated_law_file(law, "calibrated law file").model()});
+              creep.push_back({"Rate law/Model", laws::read_calibrated_law_file(law, "calibrated law file").model()});
               creep.push_back({"Rate law/Coefficients file", law});
             }
           std::cerr << "pscreep calibrate: aggregate check: creep with " << which << ", f_r = " << fr << "\n";
@@ -161,4 +161,4 @@ namespace pscreep
       }
     return s.str();
   }
-}  // namespace pscreep
+}  // namespace pscreep::calibration

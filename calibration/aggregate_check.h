@@ -13,7 +13,7 @@
 
 namespace dealii { class ParameterHandler; }
 
-namespace pscreep
+namespace pscreep::calibration
 {
   struct AggregateCheckParameters
   {
@@ -40,4 +40,4 @@ namespace pscreep
 
   /// The check's table in Markdown (one row per law and f_r, one column per strain/porosity).
   std::string aggregate_check_markdown(const nlohmann::json &check);
-}  // namespace pscreep
+}  // namespace pscreep::calibration

@@ -16,7 +16,7 @@
 #include <filesystem>
 #include <iostream>
 
-namespace pscreep
+namespace pscreep::calibration
 {
   namespace
   {
@@ -166,4 +166,4 @@ namespace pscreep
 
   std::unique_ptr<Command> make_calibrate_command() { return std::make_unique<CalibrateCommand>(); }
   std::unique_ptr<Command> make_report_command() { return std::make_unique<ReportCommand>(); }
-}  // namespace pscreep
+}  // namespace pscreep::calibration

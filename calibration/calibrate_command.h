@@ -7,8 +7,8 @@
 
 #include <memory>
 
-namespace pscreep
+namespace pscreep::calibration
 {
   std::unique_ptr<Command> make_calibrate_command();
   std::unique_ptr<Command> make_report_command();
-}  // namespace pscreep
+}  // namespace pscreep::calibration

@@ -8,7 +8,7 @@
 #include <algorithm>
 #include <cmath>
 
-namespace pscreep
+namespace pscreep::calibration
 {
   std::vector<RateSample> fit_samples(const CalibrationCase &c, const ContactRunSeries &s,
                                       const Material &material, unsigned int samples)
@@ -69,7 +69,7 @@ namespace pscreep
   nlohmann::json calibrated_law_json(const Eq7FitResult &fit, const ValidityRanges &v,
                                      const nlohmann::json &provenance, const FlatGeometry &geometry)
   {
-    CalibratedEq7Law law;
+    laws::CalibratedEq7Law law;
     law.alpha = fit.alpha;
     law.beta = fit.beta;
     law.transition_exponent = fit.transition_exponent;
@@ -84,7 +84,7 @@ namespace pscreep
     law.statistics["residuals"] = {{"quantity", fit.residual_quantity}, {"n_samples", fit.residuals.size()}, {"rms", fit.rms_residual},
                                            {"median_abs", fit.median_abs_residual}, {"max_abs", fit.max_abs_residual}};
     const bool fitted = fit.flat_fraction > 0.;
-    if (fit.law && fit.law->name() != Eq7RateLaw::registered_name)
+    if (fit.law && fit.law->name() != laws::Eq7RateLaw::registered_name)
       {
         law.rate_law = rate_law_json(*fit.law);
         law.rate_law.erase(plugin_json_key("Rate multiplier F"));  // the run's input
@@ -95,20 +95,20 @@ namespace pscreep
     law.flat_geometry["fitted"] = fitted;
     if (fitted) law.flat_geometry["flat_fraction_error"] = fit.flat_fraction_error;
     law.provenance = provenance;
-    return calibrated_law_file_json(law);
+    return laws::calibrated_law_file_json(law);
   }
 
   std::unique_ptr<RateLaw> read_fitted_law(const std::string &law_file)
   {
-    return read_calibrated_rate_law(law_file, "calibrated law file",
-                                    read_calibrated_law_file(law_file, "calibrated law file").model(),
-                                    Eq7RateLaw::default_multiplier_F);
+    return laws::read_calibrated_rate_law(law_file, "calibrated law file",
+                                    laws::read_calibrated_law_file(law_file, "calibrated law file").model(),
+                                    laws::Eq7RateLaw::default_multiplier_F);
   }
 
   std::shared_ptr<const FlatGeometry> fitted_flat_geometry(const std::string &law_file)
   {
-    const CalibratedEq7Law law = read_calibrated_law_file(law_file, "calibrated law file");
+    const laws::CalibratedEq7Law law = laws::read_calibrated_law_file(law_file, "calibrated law file");
     if (law.flat_geometry.is_null()) return nullptr;
     return flat_geometry_from_json(law.flat_geometry, "calibrated law file '" + law_file + "'");
   }
-}  // namespace pscreep
+}  // namespace pscreep::calibration

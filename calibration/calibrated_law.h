@@ -15,7 +15,7 @@
 #include <string>
 #include <vector>
 
-namespace pscreep
+namespace pscreep::calibration
 {
   /// `samples` points per case, uniform in ln a between the first and the last stressed
   /// radius of the FEM series; ln(rate) interpolated linearly in ln a. Throws InputError if a
@@ -40,4 +40,4 @@ namespace pscreep
   /// The flat geometry a calibrated law file records (its "flat_geometry" entry), or null if it
   /// records none (a file written before the entry).
   std::shared_ptr<const FlatGeometry> fitted_flat_geometry(const std::string &law_file);
-}  // namespace pscreep
+}  // namespace pscreep::calibration

@@ -5,7 +5,7 @@
 
 #include <sstream>
 
-namespace pscreep
+namespace pscreep::calibration
 {
   std::string CalibrationCase::id() const
   {
@@ -101,4 +101,4 @@ namespace pscreep
                 }
     return cases;
   }
-}  // namespace pscreep
+}  // namespace pscreep::calibration

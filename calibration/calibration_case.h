@@ -10,7 +10,10 @@
 namespace pscreep
 {
   class HDF5File;
+}  // namespace pscreep
 
+namespace pscreep::calibration
+{
   struct CalibrationCase
   {
     Eq7TrajectoryCase conditions;  // family, R, N, a0, T, f_r
@@ -57,4 +60,4 @@ namespace pscreep
                                            const std::vector<double> &initial_flats,
                                            const std::vector<double> &temperatures,
                                            const std::vector<double> &film_retardations);
-}  // namespace pscreep
+}  // namespace pscreep::calibration

@@ -7,7 +7,7 @@
 #include "../common/input_error.h"
 #include "../common/run_directory.h"
 
-namespace pscreep
+namespace pscreep::calibration
 {
   namespace
   {
@@ -82,4 +82,4 @@ namespace pscreep
         h5.write("/fit_levels/residual_ln_time", f.fit.residuals, "1");
       }
   }
-}  // namespace pscreep
+}  // namespace pscreep::calibration

@@ -13,7 +13,10 @@
 namespace pscreep
 {
   class HDF5File;
+}  // namespace pscreep
 
+namespace pscreep::calibration
+{
   struct CalibrationFit
   {
     Eq7FitResult fit;
@@ -34,4 +37,4 @@ namespace pscreep
 
   /// /fit_samples/... (objective dissolution rate) or /fit_levels/... (convergence time).
   void write_fit_data(const CalibrationSettings &settings, const CalibrationFit &fit, HDF5File &h5);
-}  // namespace pscreep
+}  // namespace pscreep::calibration

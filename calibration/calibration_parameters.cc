@@ -16,7 +16,7 @@
 #include <cmath>
 #include <sstream>
 
-namespace pscreep
+namespace pscreep::calibration
 {
   using dealii::Patterns::Integer;
   using dealii::Patterns::List;
@@ -290,7 +290,7 @@ namespace pscreep
       if (!(f > 0. && f < 1.)) throw_out_of_range("Report/Convergence levels", f, "in (0, 1)");
     s.material = fem.material;
     s.geometry = create_flat_geometry(geometry);
-    if (rate_law != Eq7RateLaw::registered_name)
+    if (rate_law != laws::Eq7RateLaw::registered_name)
       {
         if (s.fit.objective != Eq7FitSettings::Objective::convergence_time)
           throw InputError("parameter 'Calibration/Rate law' = '" + rate_law +
@@ -336,4 +336,4 @@ namespace pscreep
       }
     return j.dump();
   }
-}  // namespace pscreep
+}  // namespace pscreep::calibration

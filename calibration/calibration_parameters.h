@@ -21,7 +21,7 @@
 #include <string>
 #include <vector>
 
-namespace pscreep
+namespace pscreep::calibration
 {
   struct CalibrationSettings
   {
@@ -78,4 +78,4 @@ namespace pscreep
   /// Every parameter that changes what a case computes (all but the Calibration, Validation,
   /// Report, Aggregate check and Flat geometry sections), as text: cached cases computed with other settings are computed again.
   std::string fem_key(const dealii::ParameterHandler &prm);
-}  // namespace pscreep
+}  // namespace pscreep::calibration

@@ -15,7 +15,7 @@
 #include <iostream>
 #include <sstream>
 
-namespace pscreep
+namespace pscreep::calibration
 {
   namespace
   {
@@ -106,7 +106,7 @@ namespace pscreep
                            "' is no Rate law/Model (" + names + ") and no law file (*.json)");
         }
       law["model"] = form;
-      if (form != Eq7RateLaw::registered_name || law.size() > 1)
+      if (form != laws::Eq7RateLaw::registered_name || law.size() > 1)
         c.law = rate_law_from_json(law, "parameter '" + parameter + "'");
       if (with != std::string::npos)
         {
@@ -196,4 +196,4 @@ namespace pscreep
         out.push_back({c.key, c.law, c.geometry, {{"origin", "law file"}, {"law_file", c.law_file}}});
     return out;
   }
-}  // namespace pscreep
+}  // namespace pscreep::calibration

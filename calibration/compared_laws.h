@@ -26,7 +26,7 @@
 #include <string>
 #include <vector>
 
-namespace pscreep
+namespace pscreep::calibration
 {
   struct CalibrationSettings;
 
@@ -51,4 +51,4 @@ namespace pscreep
   /// `law_directory`/<key>.json with `provenance`; each law file read.
   std::vector<ReportedLaw> compared_laws(const CalibrationSettings &settings, const std::vector<ContactRunSeries> &series,
                                          const std::string &law_directory, const nlohmann::json &provenance);
-}  // namespace pscreep
+}  // namespace pscreep::calibration

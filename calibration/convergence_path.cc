@@ -6,7 +6,7 @@
 #include <cmath>
 #include <sstream>
 
-namespace pscreep
+namespace pscreep::calibration
 {
   ConvergencePath::ConvergencePath(const Eq7TrajectoryCase &c, const Material &material, double convergence_end,
                                    const NormalContactLaw &contact_law, const FlatGeometry &geometry,
@@ -97,4 +97,4 @@ namespace pscreep
       tr.rate.push_back(law.convergence_rate_at_flat(kinetics_, force_, radius_[k], law_flat_[k]));
     return tr;
   }
-}  // namespace pscreep
+}  // namespace pscreep::calibration

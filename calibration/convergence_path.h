@@ -13,7 +13,7 @@
 
 #include <vector>
 
-namespace pscreep
+namespace pscreep::calibration
 {
   class ConvergencePath
   {
@@ -39,4 +39,4 @@ namespace pscreep
     std::vector<double> delta_u_, radius_, flat_, law_flat_, approach_, convergence_;
     std::vector<double> cumulative_time(const RateLaw &law) const;
   };
-}  // namespace pscreep
+}  // namespace pscreep::calibration

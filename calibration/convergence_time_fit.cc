@@ -7,7 +7,7 @@
 #include <memory>
 #include <tuple>
 
-namespace pscreep
+namespace pscreep::calibration
 {
   namespace
   {
@@ -74,8 +74,8 @@ namespace pscreep
     const bool with_q = settings.fit_transition_exponent, with_phi = settings.fit_flat_fraction;
     const std::shared_ptr<const RateLaw> start =
       settings.law ? settings.law
-                   : std::make_shared<Eq7RateLaw>(settings.alpha_start, settings.beta_start,
-                                                  Eq7RateLaw::default_multiplier_F,
+                   : std::make_shared<laws::Eq7RateLaw>(settings.alpha_start, settings.beta_start,
+                                                  laws::Eq7RateLaw::default_multiplier_F,
                                                   with_q ? settings.transition_exponent_start : 1.);
     // The unknowns: ln of each coefficient of the form (ln alpha, ln beta[, ...][, ln q]), then logit phi.
     PluginParameterValues unknowns = start->coefficients();
@@ -172,4 +172,4 @@ namespace pscreep
       }
     return r;
   }
-}  // namespace pscreep
+}  // namespace pscreep::calibration

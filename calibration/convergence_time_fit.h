@@ -14,7 +14,7 @@
 
 #include <vector>
 
-namespace pscreep
+namespace pscreep::calibration
 {
   /// One case's data: the FEM's times to the levels and the model's path through them.
   struct ConvergenceTimes
@@ -49,4 +49,4 @@ namespace pscreep
   /// `law` is the fitted law, logit phi the last unknown if `with_phi`.
   Eq7FitResult convergence_time_fit_result(const LeastSquaresResult &solution, const PluginParameterValues &unknowns,
                                            std::shared_ptr<const RateLaw> law, bool with_phi);
-}  // namespace pscreep
+}  // namespace pscreep::calibration

@@ -1,6 +1,6 @@
 #include "effective_flat.h"
 
-namespace pscreep
+namespace pscreep::calibration
 {
   double effective_flat_radius(const NormalContactLaw &law, double E_star, double r_ij, double force,
                                double approach)
@@ -30,4 +30,4 @@ namespace pscreep
                                          model.approach0() + dh - fem.elastic_approach.front()));
     return a0;
   }
-}  // namespace pscreep
+}  // namespace pscreep::calibration

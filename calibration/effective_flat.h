@@ -9,7 +9,7 @@
 
 #include <vector>
 
-namespace pscreep
+namespace pscreep::calibration
 {
   /// The a0 >= 0 at which `law` at force N gives the approach `approach` (the approach falls
   /// monotonically as the flat grows); 0 if `approach` is at or above the approach without flat.
@@ -22,4 +22,4 @@ namespace pscreep
   std::vector<double> effective_flat_series(const CalibrationCase &c, const ContactRunSeries &fem,
                                             const Material &material,
                                             const NormalContactLaw &law = default_contact_law());
-}  // namespace pscreep
+}  // namespace pscreep::calibration

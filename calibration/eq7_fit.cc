@@ -5,7 +5,7 @@
 
 #include <cmath>
 
-namespace pscreep
+namespace pscreep::calibration
 {
   namespace
   {
@@ -95,4 +95,4 @@ namespace pscreep
     if (p == 3) r.transition_exponent_error = r.transition_exponent * std::sqrt(r.log_covariance[8]);
     return r;
   }
-}  // namespace pscreep
+}  // namespace pscreep::calibration

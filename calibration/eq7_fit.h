@@ -18,7 +18,7 @@
 #include <string>
 #include <vector>
 
-namespace pscreep
+namespace pscreep::calibration
 {
   struct RateSample
   {
@@ -26,7 +26,7 @@ namespace pscreep
     double force;   // N, N
     double radius;  // stressed contact radius a, m
     double rate;    // d(Delta u)/dt of the FEM, m/s (> 0)
-    double multiplier_F = Eq7RateLaw::default_multiplier_F;
+    double multiplier_F = laws::Eq7RateLaw::default_multiplier_F;
   };
 
   struct Eq7FitSettings
@@ -43,8 +43,8 @@ namespace pscreep
     bool fit_flat_fraction = false;
     double flat_fraction_start = 1.;
     // The fit starts from the default coefficients.
-    double alpha_start = Eq7RateLaw::default_alpha, beta_start = Eq7RateLaw::default_beta,
-           transition_exponent_start = Eq7RateLaw::default_transition_exponent;
+    double alpha_start = laws::Eq7RateLaw::default_alpha, beta_start = laws::Eq7RateLaw::default_beta,
+           transition_exponent_start = laws::Eq7RateLaw::default_transition_exponent;
     /// Objective convergence time: the form fitted, its coefficients() the unknowns (from their
     /// values here), with Transition exponent if fit_transition_exponent; null: eq. 7 from
     /// alpha_start, beta_start (and transition_exponent_start).
@@ -54,8 +54,8 @@ namespace pscreep
 
   struct Eq7FitResult
   {
-    double alpha = Eq7RateLaw::default_alpha, beta = Eq7RateLaw::default_beta,
-           transition_exponent = Eq7RateLaw::default_transition_exponent;
+    double alpha = laws::Eq7RateLaw::default_alpha, beta = laws::Eq7RateLaw::default_beta,
+           transition_exponent = laws::Eq7RateLaw::default_transition_exponent;
     /// Standard errors (delta method from the log-parameter covariance), same units.
     double alpha_error = 0., beta_error = 0., transition_exponent_error = 0.;
     /// Covariance of (ln alpha, ln beta[, ln q]), row-major p x p.
@@ -87,4 +87,4 @@ namespace pscreep
   /// The coefficients and their standard errors (delta method) from a least-squares solution
   /// in (ln alpha, ln beta[, ln q]).
   Eq7FitResult eq7_fit_result(const LeastSquaresResult &solution);
-}  // namespace pscreep
+}  // namespace pscreep::calibration

@@ -5,7 +5,7 @@
 
 #include <cmath>
 
-namespace pscreep
+namespace pscreep::calibration
 {
   ContactAtConstantForce::ContactAtConstantForce(const Eq7TrajectoryCase &c, const Material &material,
                                                  const NormalContactLaw &contact_law, const FlatGeometry &geometry)
@@ -89,4 +89,4 @@ namespace pscreep
         }
     return values.empty() || values[0] < target ? -1. : time[0];
   }
-}  // namespace pscreep
+}  // namespace pscreep::calibration

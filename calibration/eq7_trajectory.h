@@ -12,7 +12,7 @@
 
 #include <vector>
 
-namespace pscreep
+namespace pscreep::calibration
 {
   struct Eq7TrajectoryCase
   {
@@ -82,4 +82,4 @@ namespace pscreep
   /// in (ln t, value) between samples (the series grow geometrically in time); -1 if never.
   double time_to_reach(const std::vector<double> &time, const std::vector<double> &values,
                        double target);
-}  // namespace pscreep
+}  // namespace pscreep::calibration

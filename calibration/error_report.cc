@@ -12,7 +12,7 @@
 #include <map>
 #include <sstream>
 
-namespace pscreep
+namespace pscreep::calibration
 {
   namespace
   {
@@ -397,4 +397,4 @@ namespace pscreep
       << "![rate error vs a](rate_error_vs_a.png)\n\n![rate error vs Delta u](rate_error_vs_delta_u.png)\n";
     return s.str();
   }
-}  // namespace pscreep
+}  // namespace pscreep::calibration

@@ -22,7 +22,10 @@
 namespace pscreep
 {
   class HDF5File;
+}  // namespace pscreep
 
+namespace pscreep::calibration
+{
   struct LawComparison
   {
     std::vector<double> rate;            // eq. 7 at the FEM's (a, N), m/s
@@ -79,4 +82,4 @@ namespace pscreep
   nlohmann::json error_report_summary(const ErrorReport &r);
   /// A Markdown page with the tables (the plots are added by scripts/plot_eq7_report.py).
   std::string error_report_markdown(const ErrorReport &r, const nlohmann::json &summary);
-}  // namespace pscreep
+}  // namespace pscreep::calibration

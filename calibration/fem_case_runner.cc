@@ -7,7 +7,7 @@
 #include <array>
 #include <sstream>
 
-namespace pscreep
+namespace pscreep::calibration
 {
   namespace
   {
@@ -112,4 +112,4 @@ namespace pscreep
       return s;
     };
   }
-}  // namespace pscreep
+}  // namespace pscreep::calibration

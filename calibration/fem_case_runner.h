@@ -9,7 +9,7 @@
 
 #include <deal.II/base/parameter_handler.h>
 
-namespace pscreep
+namespace pscreep::calibration
 {
   /// The contact-FEM sections (and Material) used by every case, bound to `base`.
   void add_fem_case_parameters(dealii::ParameterHandler &prm, contact_fem::EvolutionParameters &base);
@@ -17,4 +17,4 @@ namespace pscreep
   /// defaults) and the parameters of each case; the returned runner runs one FEM evolution per case.
   CaseRunner make_fem_case_runner(dealii::ParameterHandler &prm, const contact_fem::EvolutionParameters &base,
                                   const std::vector<CalibrationCase> &cases);
-}  // namespace pscreep
+}  // namespace pscreep::calibration

@@ -11,7 +11,7 @@
 #include <cmath>
 #include <memory>
 
-namespace pscreep
+namespace pscreep::calibration
 {
   namespace
   {
@@ -93,4 +93,4 @@ namespace pscreep
       for (std::size_t k = 0; k < p; ++k) r.covariance[i * p + k] = s2 * gsl_matrix_get(covar.get(), i, k);
     return r;
   }
-}  // namespace pscreep
+}  // namespace pscreep::calibration

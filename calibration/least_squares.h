@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-namespace pscreep
+namespace pscreep::calibration
 {
   struct LeastSquaresProblem
   {
@@ -30,4 +30,4 @@ namespace pscreep
   /// Throws ConvergenceError naming `what` if the iteration fails.
   LeastSquaresResult solve_least_squares(const LeastSquaresProblem &problem, const std::vector<double> &x0,
                                          unsigned int max_iterations, const std::string &what);
-}  // namespace pscreep
+}  // namespace pscreep::calibration

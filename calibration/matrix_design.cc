@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <numeric>
 
-namespace pscreep
+namespace pscreep::calibration
 {
   namespace
   {
@@ -145,4 +145,4 @@ namespace pscreep
       for (std::size_t q : index.pairs_of(c)) covered[q] = true;
     return std::count(covered.begin(), covered.end(), false);
   }
-}  // namespace pscreep
+}  // namespace pscreep::calibration

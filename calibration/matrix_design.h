@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-namespace pscreep
+namespace pscreep::calibration
 {
   enum class MatrixDesign
   {
@@ -43,4 +43,4 @@ namespace pscreep
   /// (0: every pair is covered).
   std::size_t uncovered_pairs(const std::vector<unsigned int> &n_levels,
                               const std::vector<LevelCombination> &design);
-}  // namespace pscreep
+}  // namespace pscreep::calibration

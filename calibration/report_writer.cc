@@ -12,13 +12,13 @@
 #include <filesystem>
 #include <iostream>
 
-namespace pscreep
+namespace pscreep::calibration
 {
   nlohmann::json write_error_report(const std::string &directory, const CalibrationSettings &settings,
                                     const std::vector<ContactRunSeries> &series, const RateLaw &calibrated_law,
                                     const nlohmann::json &aggregate_check, const nlohmann::json &provenance)
   {
-    const Eq7RateLaw default_law;
+    const laws::Eq7RateLaw default_law;
     const std::size_t n = settings.cases.size();
     if (series.size() != n + settings.validation_cases.size())
       throw InputError("error report: " + std::to_string(series.size()) + " FEM series for " +
@@ -56,4 +56,4 @@ namespace pscreep
     std::cerr << "pscreep report: eq. 7 error report in " << directory << "/report.html (and report.md, summary.json)\n";
     return summary;
   }
-}  // namespace pscreep
+}  // namespace pscreep::calibration

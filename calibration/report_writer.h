@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-namespace pscreep
+namespace pscreep::calibration
 {
   /// The laws: eq7_default, eq7_calibrated (`calibrated_law`), both with the settings' flat
   /// geometry, then settings.compared_laws (calibration/compared_laws.h; the fitted ones' law
@@ -24,4 +24,4 @@ namespace pscreep
                                     const std::vector<ContactRunSeries> &series, const RateLaw &calibrated_law,
                                     const nlohmann::json &aggregate_check = nullptr,
                                     const nlohmann::json &provenance = nullptr);
-}  // namespace pscreep
+}  // namespace pscreep::calibration

@@ -15,7 +15,7 @@
 #include <filesystem>
 #include <sstream>
 
-namespace pscreep
+namespace pscreep::calibration
 {
   namespace fs = std::filesystem;
 
@@ -171,4 +171,4 @@ namespace pscreep
       }
     return out;
   }
-}  // namespace pscreep
+}  // namespace pscreep::calibration

@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-namespace pscreep
+namespace pscreep::calibration
 {
   struct SweepResult
   {
@@ -47,4 +47,4 @@ namespace pscreep
   /// initial flat are not modelled.
   double expected_case_cost(const CalibrationCase &c);
 
-}  // namespace pscreep
+}  // namespace pscreep::calibration

@@ -10,7 +10,7 @@
 
 #include <iostream>
 
-namespace pscreep
+namespace pscreep::chain
 {
   namespace
   {
@@ -219,4 +219,4 @@ namespace pscreep
   }  // namespace
 
   std::unique_ptr<Command> make_chain_command() { return std::make_unique<ChainCommand>(); }
-}  // namespace pscreep
+}  // namespace pscreep::chain

@@ -3,7 +3,7 @@
 
 #include "../common/command.h"
 
-namespace pscreep
+namespace pscreep::chain
 {
   std::unique_ptr<Command> make_chain_command();
-}
+}  // namespace pscreep::chain

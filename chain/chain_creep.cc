@@ -7,7 +7,7 @@
 #include <cmath>
 #include <numeric>
 
-namespace pscreep
+namespace pscreep::chain
 {
   void FamilySeries::push(const ChainState &s, const std::vector<double> &du,
                           const std::vector<double> &rates, const std::vector<std::size_t> &members)
@@ -143,4 +143,4 @@ namespace pscreep
     if (progress) progress->finish(result.time.back(), result.strain.back());
     return result;
   }
-}  // namespace pscreep
+}  // namespace pscreep::chain

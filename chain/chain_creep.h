@@ -13,7 +13,10 @@
 namespace pscreep
 {
   class ProgressReporter;
+}  // namespace pscreep
 
+namespace pscreep::chain
+{
   struct ChainRunSettings
   {
     double stop_strain = 0.14;
@@ -47,4 +50,4 @@ namespace pscreep
   ChainResult run_chain_creep(const GrainChain &chain, const ContactKinetics &kinetics,
                               const RateLaw &law, const ChainRunSettings &settings,
                               ProgressReporter *progress = nullptr);
-}  // namespace pscreep
+}  // namespace pscreep::chain

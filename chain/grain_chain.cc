@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-namespace pscreep
+namespace pscreep::chain
 {
   void ChainSetup::validate() const
   {
@@ -119,4 +119,4 @@ namespace pscreep
       rates[i] = law.convergence_rate_at_flat(kinetics, state.force, state.contacts[i].radius,
                                               geometry_.law_flat_radius(state.cap_flat_radius[i], family(i).a0_start));
   }
-}  // namespace pscreep
+}  // namespace pscreep::chain

@@ -17,7 +17,7 @@
 #include <string>
 #include <vector>
 
-namespace pscreep
+namespace pscreep::chain
 {
   enum class ChainLoading
   {
@@ -88,4 +88,4 @@ namespace pscreep
     /// Replaces the radii of `s` by the stressed radii (outside the force balance's iterations).
     void set_stressed_radii(ChainState &s) const;
   };
-}  // namespace pscreep
+}  // namespace pscreep::chain

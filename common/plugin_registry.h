@@ -1,5 +1,6 @@
 // Physics laws as plugins selected by name in an input file (as ASPECT's plugin registries
-// or LAMMPS styles). A law registers itself with one line at the end of its .cc file,
+// or LAMMPS styles). A law registers itself with one line at the end of its .cc file, inside
+// its namespace (pscreep::laws),
 //   PSCREEP_REGISTER_RATE_LAW(MyLaw, "my law", "one-line description")
 // (or PSCREEP_REGISTER_CONTACT_LAW); the class provides
 //   struct Parameters : LawParameters { double c = 1.; void add_parameters(prm) override; };
@@ -126,18 +127,17 @@ namespace pscreep
   };
 }  // namespace pscreep
 
-// Class: the law's unqualified class name, visible from namespace pscreep.
+// Used inside the law's namespace (laws: pscreep::laws), where Class is its unqualified name.
 #define PSCREEP_REGISTER_PLUGIN(Base, Class, name, description)                                      \
-  namespace pscreep                                                                                  \
+  namespace                                                                                          \
   {                                                                                                  \
-    namespace                                                                                        \
-    {                                                                                                \
-      [[maybe_unused]] const bool registered_##Class =                                               \
-        PluginRegistry<Base>::instance().add(                                                        \
-          name, description,                                                                         \
-          []() -> std::unique_ptr<LawParameters> { return std::make_unique<Class::Parameters>(); },   \
-          [](const LawParameters &p) -> std::unique_ptr<Base> {                                      \
-            return Class::create(static_cast<const Class::Parameters &>(p));                         \
-          });                                                                                        \
-    }                                                                                                \
+    [[maybe_unused]] const bool registered_##Class =                                                 \
+      ::pscreep::PluginRegistry<Base>::instance().add(                                               \
+        name, description,                                                                           \
+        []() -> std::unique_ptr<::pscreep::LawParameters> {                                          \
+          return std::make_unique<Class::Parameters>();                                              \
+        },                                                                                           \
+        [](const ::pscreep::LawParameters &p) -> std::unique_ptr<Base> {                             \
+          return Class::create(static_cast<const Class::Parameters &>(p));                           \
+        });                                                                                          \
   }

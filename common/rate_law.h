@@ -101,7 +101,3 @@ namespace pscreep
 
 #define PSCREEP_REGISTER_RATE_LAW(Class, name, description) \
   PSCREEP_REGISTER_PLUGIN(::pscreep::RateLaw, Class, name, description)
-
-// Transitional: code that names Eq7RateLaw through this header (the DEM tests) keeps
-// compiling; new code includes laws/eq7_rate_law.h.
-#include "../laws/eq7_rate_law.h"

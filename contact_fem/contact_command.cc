@@ -16,11 +16,10 @@
 #include <iomanip>
 #include <iostream>
 
-namespace pscreep
+namespace pscreep::contact_fem
 {
   namespace
   {
-    using namespace contact_fem;
     using dealii::ParameterHandler;
     using dealii::Patterns::Selection;
 
@@ -212,7 +211,7 @@ namespace pscreep
       out.write_results([&](HDF5File &h5) {
         write_evolution_datasets(h5, r);
         h5.write_attribute("/", "contact_family", p.geometry.family_name());
-        h5.write_attribute("/", "rate_law", Eq7RateLaw().description());
+        h5.write_attribute("/", "rate_law", laws::Eq7RateLaw().description());
       });
       nlohmann::json summary;
       summary["mode"] = "evolution";
@@ -273,4 +272,4 @@ namespace pscreep
   }  // namespace
 
   std::unique_ptr<Command> make_contact_command() { return std::make_unique<ContactCommand>(); }
-}  // namespace pscreep
+}  // namespace pscreep::contact_fem

@@ -7,7 +7,7 @@
 
 #include <memory>
 
-namespace pscreep
+namespace pscreep::contact_fem
 {
   std::unique_ptr<Command> make_contact_command();
-}
+}  // namespace pscreep::contact_fem

@@ -69,7 +69,7 @@ namespace pscreep
       ContactEvolution &owner;
       const ContactKinetics kinetics;
       const FilmDiffusion film;
-      const Eq7RateLaw eq7;  // default coefficients: the raw material of the calibration
+      const laws::Eq7RateLaw eq7;  // default coefficients: the raw material of the calibration
       const std::vector<double> du_targets, time_targets;  // profile outputs, sorted
 
       std::unique_ptr<ElasticGrain> grain;

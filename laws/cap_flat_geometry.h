@@ -5,7 +5,7 @@
 
 #include "../common/flat_geometry.h"
 
-namespace pscreep
+namespace pscreep::laws
 {
   class CapFlatGeometry final : public FlatGeometry
   {
@@ -19,4 +19,4 @@ namespace pscreep
     using Parameters = LawParameters;
     static std::unique_ptr<FlatGeometry> create(const Parameters &) { return std::make_unique<CapFlatGeometry>(); }
   };
-}  // namespace pscreep
+}  // namespace pscreep::laws

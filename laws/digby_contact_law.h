@@ -5,7 +5,7 @@
 
 #include "../common/contact_law.h"
 
-namespace pscreep
+namespace pscreep::laws
 {
   class DigbyContactLaw final : public NormalContactLaw
   {
@@ -30,4 +30,4 @@ namespace pscreep
       return std::make_unique<DigbyContactLaw>();
     }
   };
-}  // namespace pscreep
+}  // namespace pscreep::laws

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <sstream>
 
-namespace pscreep
+namespace pscreep::laws
 {
   EffectiveFlatGeometry::EffectiveFlatGeometry(double phi, double w) : flat_fraction(phi), prepared_flat_share(w)
   {
@@ -61,8 +61,8 @@ namespace pscreep
                   "shape): a0_law^2 = a0_cap^2 - (1 - w) a0_start^2 (1: the cap's flat; 0: the dissolved area only).",
                   dealii::Patterns::Double(0., 1.));
   }
-}  // namespace pscreep
 
-PSCREEP_REGISTER_FLAT_GEOMETRY(EffectiveFlatGeometry, EffectiveFlatGeometry::registered_name,
-                                  "a0 = Flat fraction x the cap's a0 (the elastic flat of a rounded dissolved "
-                                  "profile; 1: the cap)")
+  PSCREEP_REGISTER_FLAT_GEOMETRY(EffectiveFlatGeometry, EffectiveFlatGeometry::registered_name,
+                                    "a0 = Flat fraction x the cap's a0 (the elastic flat of a rounded dissolved "
+                                    "profile; 1: the cap)")
+}  // namespace pscreep::laws

@@ -19,7 +19,7 @@
 
 #include "../common/flat_geometry.h"
 
-namespace pscreep
+namespace pscreep::laws
 {
   class EffectiveFlatGeometry final : public FlatGeometry
   {
@@ -59,4 +59,4 @@ namespace pscreep
 
     const double flat_fraction, prepared_flat_share;
   };
-}  // namespace pscreep
+}  // namespace pscreep::laws

@@ -6,7 +6,7 @@
 #include <array>
 #include <cmath>
 
-namespace pscreep
+namespace pscreep::laws
 {
   namespace
   {
@@ -140,4 +140,4 @@ namespace pscreep
       }
     return law;
   }
-}  // namespace pscreep
+}  // namespace pscreep::laws

@@ -12,7 +12,7 @@
 #include <functional>
 #include <string>
 
-namespace pscreep
+namespace pscreep::laws
 {
   struct CalibratedEq7Law
   {
@@ -48,4 +48,4 @@ namespace pscreep
   /// file` when one is set, else `make` applied to eq. 7 of the entries (Eq7RateLaw::create).
   std::unique_ptr<RateLaw> create_eq7_form(const Eq7RateLaw::Parameters &p, const std::string &model,
                                            const std::function<std::unique_ptr<RateLaw>(const Eq7RateLaw &)> &make);
-}  // namespace pscreep
+}  // namespace pscreep::laws

@@ -10,7 +10,7 @@
 #include <cmath>
 #include <sstream>
 
-namespace pscreep
+namespace pscreep::laws
 {
   Eq7RateLaw::Eq7RateLaw(double alpha_, double beta_, double multiplier_F_, double q)
     : alpha(alpha_), beta(beta_), multiplier_F(multiplier_F_), transition_exponent(q)
@@ -103,8 +103,8 @@ namespace pscreep
     if (!law->has_default_coefficients()) law->source = "coefficients from the input file";
     return law;
   }
-}  // namespace pscreep
 
-PSCREEP_REGISTER_RATE_LAW(Eq7RateLaw, Eq7RateLaw::registered_name,
-                          "eq. 7, dissolution and film-diffusion resistances in series (Alpha, Beta, "
-                          "Rate multiplier F, Transition exponent, Coefficients file)")
+  PSCREEP_REGISTER_RATE_LAW(Eq7RateLaw, Eq7RateLaw::registered_name,
+                            "eq. 7, dissolution and film-diffusion resistances in series (Alpha, Beta, "
+                            "Rate multiplier F, Transition exponent, Coefficients file)")
+}  // namespace pscreep::laws

@@ -9,7 +9,7 @@
 
 #include "../common/rate_law.h"
 
-namespace pscreep
+namespace pscreep::laws
 {
   class Eq7RateLaw : public RateLaw
   {
@@ -57,4 +57,4 @@ namespace pscreep
 
     double alpha, beta, multiplier_F, transition_exponent;
   };
-}  // namespace pscreep
+}  // namespace pscreep::laws

@@ -10,7 +10,7 @@
 #include <limits>
 #include <sstream>
 
-namespace pscreep
+namespace pscreep::laws
 {
   NonlinearFilmRateLaw::NonlinearFilmRateLaw(const Eq7RateLaw &eq7_, double w) : eq7(eq7_), disc_film_fraction(w)
   {
@@ -130,8 +130,8 @@ namespace pscreep
       return std::make_unique<NonlinearFilmRateLaw>(eq7, p.disc_film_fraction);
     });
   }
-}  // namespace pscreep
 
-PSCREEP_REGISTER_RATE_LAW(NonlinearFilmRateLaw, NonlinearFilmRateLaw::registered_name,
-                          "eq. 7 with the film's nonlinear driving force: reaction (X - theta)/R_d balanced by "
-                          "film diffusion (e^theta - 1)/R_f, theta = ln(c/c0) (eq7's entries, Disc film fraction)")
+  PSCREEP_REGISTER_RATE_LAW(NonlinearFilmRateLaw, NonlinearFilmRateLaw::registered_name,
+                            "eq. 7 with the film's nonlinear driving force: reaction (X - theta)/R_d balanced by "
+                            "film diffusion (e^theta - 1)/R_f, theta = ln(c/c0) (eq7's entries, Disc film fraction)")
+}  // namespace pscreep::laws

@@ -22,7 +22,7 @@
 
 #include "eq7_rate_law.h"
 
-namespace pscreep
+namespace pscreep::laws
 {
   class NonlinearFilmRateLaw final : public RateLaw
   {
@@ -67,4 +67,4 @@ namespace pscreep
     /// R_f / R_d of eq. 7's two resistances (infinite without dissolution resistance).
     double resistance_ratio(const ContactKinetics &kinetics, double radius) const;
   };
-}  // namespace pscreep
+}  // namespace pscreep::laws

@@ -5,7 +5,7 @@
 #include <sstream>
 #include <stdexcept>
 
-namespace pscreep
+namespace pscreep::laws
 {
   StressShapeNonlinearFilmRateLaw::StressShapeNonlinearFilmRateLaw(const Eq7RateLaw &eq7, double s_H, double k,
                                                                    double m, double w)
@@ -59,8 +59,8 @@ namespace pscreep
                                                                p.shape_decay_exponent, p.disc_film_fraction);
     });
   }
-}  // namespace pscreep
 
-PSCREEP_REGISTER_RATE_LAW(StressShapeNonlinearFilmRateLaw, StressShapeNonlinearFilmRateLaw::registered_name,
-                          "the eq7 nonlinear film law at the axis driving force s(a0/a) X of the stress-shape factor "
-                          "(eq7 stress shape's entries, Disc film fraction)")
+  PSCREEP_REGISTER_RATE_LAW(StressShapeNonlinearFilmRateLaw, StressShapeNonlinearFilmRateLaw::registered_name,
+                            "the eq7 nonlinear film law at the axis driving force s(a0/a) X of the stress-shape factor "
+                            "(eq7 stress shape's entries, Disc film fraction)")
+}  // namespace pscreep::laws

@@ -13,7 +13,7 @@
 #include "nonlinear_film_rate_law.h"
 #include "stress_shape_rate_law.h"
 
-namespace pscreep
+namespace pscreep::laws
 {
   class StressShapeNonlinearFilmRateLaw final : public RateLaw
   {
@@ -45,4 +45,4 @@ namespace pscreep
     const NonlinearFilmRateLaw film;
     const StressShapeRateLaw shape;  // its coefficients and s(a0/a)
   };
-}  // namespace pscreep
+}  // namespace pscreep::laws

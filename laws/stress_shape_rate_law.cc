@@ -10,7 +10,7 @@
 #include <sstream>
 #include <stdexcept>
 
-namespace pscreep
+namespace pscreep::laws
 {
   StressShapeRateLaw::StressShapeRateLaw(const Eq7RateLaw &eq7_, double s_H, double k, double m)
     : eq7(eq7_), hertz_shape_factor(s_H), shape_exponent(k), shape_decay_exponent(m)
@@ -105,8 +105,8 @@ namespace pscreep
                                                   p.shape_decay_exponent);
     });
   }
-}  // namespace pscreep
 
-PSCREEP_REGISTER_RATE_LAW(StressShapeRateLaw, StressShapeRateLaw::registered_name,
-                          "eq. 7 x a stress-shape factor s_H + (1 - s_H)(a0/a)^k of the flat a0 over the stressed "
-                          "radius a (eq7's entries, Hertz shape factor, Shape exponent, Shape decay exponent)")
+  PSCREEP_REGISTER_RATE_LAW(StressShapeRateLaw, StressShapeRateLaw::registered_name,
+                            "eq. 7 x a stress-shape factor s_H + (1 - s_H)(a0/a)^k of the flat a0 over the stressed "
+                            "radius a (eq7's entries, Hertz shape factor, Shape exponent, Shape decay exponent)")
+}  // namespace pscreep::laws

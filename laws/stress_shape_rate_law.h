@@ -18,7 +18,7 @@
 
 #include "eq7_rate_law.h"
 
-namespace pscreep
+namespace pscreep::laws
 {
   class StressShapeRateLaw final : public RateLaw
   {
@@ -62,4 +62,4 @@ namespace pscreep
     const Eq7RateLaw eq7;
     const double hertz_shape_factor, shape_exponent, shape_decay_exponent;
   };
-}  // namespace pscreep
+}  // namespace pscreep::laws

@@ -14,7 +14,7 @@
 #include <filesystem>
 #include <iostream>
 
-namespace pscreep
+namespace pscreep::study
 {
   namespace
   {
@@ -85,7 +85,7 @@ namespace pscreep
           {
             try
               {
-                analyze_study(prm, analysis_, dir, (std::filesystem::path(dir) / "analyze").string());
+                analysis::analyze_study(prm, analysis_, dir, (std::filesystem::path(dir) / "analyze").string());
                 keep_run_directory_changes();
                 summary["analysis_directory"] = "analyze";
               }
@@ -121,10 +121,10 @@ namespace pscreep
     private:
       StudyPlanner planner_;
       bool analyze_ = true;
-      AnalysisInput analysis_;
+      analysis::AnalysisInput analysis_;
       RateLawParameters rate_law_;
     };
   }  // namespace
 
   std::unique_ptr<Command> make_study_command() { return std::make_unique<StudyCommand>(); }
-}  // namespace pscreep
+}  // namespace pscreep::study

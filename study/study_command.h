@@ -8,7 +8,7 @@
 
 #include <memory>
 
-namespace pscreep
+namespace pscreep::study
 {
   std::unique_ptr<Command> make_study_command();
-}
+}  // namespace pscreep::study

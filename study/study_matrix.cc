@@ -7,7 +7,7 @@
 #include <algorithm>
 #include <sstream>
 
-namespace pscreep
+namespace pscreep::study
 {
   namespace
   {
@@ -108,4 +108,4 @@ namespace pscreep
         }
     return runs;
   }
-}  // namespace pscreep
+}  // namespace pscreep::study

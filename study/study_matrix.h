@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-namespace pscreep
+namespace pscreep::study
 {
   struct StudyRun
   {
@@ -42,4 +42,4 @@ namespace pscreep
 
   std::vector<StudyRun> study_matrix(const StudyMatrixSettings &s, double reference_radius_3d,
                                      double reference_radius_chain);
-}  // namespace pscreep
+}  // namespace pscreep::study

@@ -18,7 +18,7 @@
 
 namespace fs = std::filesystem;
 
-namespace pscreep
+namespace pscreep::study
 {
   namespace
   {
@@ -76,7 +76,7 @@ std::string saved_settings(const std::string &text)
     return out;
   }
 
-  StudyPlanner::StudyPlanner() : aggregate_(make_aggregate_command(false)), chain_(make_chain_command()) {}
+  StudyPlanner::StudyPlanner() : aggregate_(aggregate_dem::make_aggregate_command(false)), chain_(chain::make_chain_command()) {}
 
   void StudyPlanner::declare_parameters(ParameterHandler &prm)
   {
@@ -185,7 +185,7 @@ std::string saved_settings(const std::string &text)
     const std::vector<double> pressures = pressures_3d(matrix_runs);
     if (pressures.size() > 1)
       {
-        PlannedRun p = new_run(make_aggregate_command(false), "pack", study, study_directory);
+        PlannedRun p = new_run(aggregate_dem::make_aggregate_command(false), "pack", study, study_directory);
         p.is_pack = true;
         set_entry(*p.prm, "Aggregate/Task", "prepare");
         set_entry(*p.prm, "Compaction/Pressures", exact_list_text(pressures));
@@ -194,7 +194,7 @@ std::string saved_settings(const std::string &text)
       }
     for (const StudyRun &r : matrix_runs)
       {
-        PlannedRun p = new_run(r.is_3d() ? make_aggregate_command(false) : make_chain_command(), r.name(), study,
+        PlannedRun p = new_run(r.is_3d() ? aggregate_dem::make_aggregate_command(false) : chain::make_chain_command(), r.name(), study,
                                study_directory);
         p.run = r;
         p.cost = expected_cost(r, n_spheres, n_grains);
@@ -209,4 +209,4 @@ std::string saved_settings(const std::string &text)
       }
     return runs;
   }
-}  // namespace pscreep
+}  // namespace pscreep::study

@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-namespace pscreep
+namespace pscreep::study
 {
   struct PlannedRun
   {
@@ -47,4 +47,4 @@ namespace pscreep
 
   /// A parameters.prm text without its comments and blank lines: what the cache compares.
   std::string saved_settings(const std::string &parameters_text);
-}  // namespace pscreep
+}  // namespace pscreep::study

@@ -22,7 +22,7 @@
 
 namespace fs = std::filesystem;
 
-namespace pscreep
+namespace pscreep::study
 {
   namespace
   {
@@ -269,4 +269,4 @@ namespace pscreep
     execute_assigned(runs, states, work, comm, rank, log, who);
     return gather_records(work.records, comm);
   }
-}  // namespace pscreep
+}  // namespace pscreep::study

@@ -15,7 +15,7 @@
 #include <string>
 #include <vector>
 
-namespace pscreep
+namespace pscreep::study
 {
   enum class RunState { fresh, stale, resumable, complete };
   enum class RunStatus { none = 0, cached = 1, computed = 2, resumed = 3, failed = 4 };
@@ -32,4 +32,4 @@ namespace pscreep
   /// (longest first, the pack on rank 0 first), runs them (a failed run is reported by name
   /// in one line and does not stop the others) and gathers every run's record on every rank.
   std::vector<StudyRecord> run_study(const std::vector<PlannedRun> &runs, MPI_Comm comm, std::ostream &log);
-}  // namespace pscreep
+}  // namespace pscreep::study

@@ -26,7 +26,7 @@ namespace
     return v;
   }
 
-  void write_cloud(const pscreep::SpherePack &pack, const pscreep::PackSettings &s, const std::string &file)
+  void write_cloud(const pscreep::aggregate_dem::SpherePack &pack, const pscreep::aggregate_dem::PackSettings &s, const std::string &file)
   {
     std::ofstream out(file);
     if (!out) throw pscreep::InputError("cannot write '" + file + "'");
@@ -52,7 +52,7 @@ int main(int argc, char **argv)
     }
   try
     {
-      pscreep::PackSettings s;
+      pscreep::aggregate_dem::PackSettings s;
       const double n = parse_number(argv[1], "n"), seed = parse_number(argv[2], "seed");
       if (!(n >= 1. && n < 1e8 && n == static_cast<unsigned int>(n)))
         throw pscreep::InputError(std::string("argument 'n' = ") + argv[1] + " must be a positive integer");
@@ -63,7 +63,7 @@ int main(int argc, char **argv)
       s.mean_radius = parse_number(argv[3], "mean radius");
       s.radius_std = parse_number(argv[4], "radius std");
       s.initial_porosity = parse_number(argv[5], "initial porosity");
-      const pscreep::SpherePack pack = pscreep::generate_random_pack(s);
+      const pscreep::aggregate_dem::SpherePack pack = pscreep::aggregate_dem::generate_random_pack(s);
       write_cloud(pack, s, argv[6]);
       std::cerr << "pscreep_export_cloud: " << pack.size() << " spheres, L = " << pack.box_side << " m -> "
                 << argv[6] << "\n";

@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
-namespace pscreep
+namespace pscreep::aggregate_dem
 {
   DistributedEnergy::DistributedEnergy(DistributedPack &pack, const ContactLaw &law, double skin)
     : pack_(pack), law_(law), skin_(skin * pack.mean_radius())
@@ -268,4 +268,4 @@ namespace pscreep
     const auto &e = energy_->evaluations();
     return counted_sum([&](unsigned int k) { return e[k].stiffness * e[k].distance * e[k].distance; });
   }
-}  // namespace pscreep
+}  // namespace pscreep::aggregate_dem

@@ -19,7 +19,7 @@
 #include <array>
 #include <memory>
 
-namespace pscreep
+namespace pscreep::aggregate_dem
 {
   class DistributedEnergy
   {
@@ -110,4 +110,4 @@ namespace pscreep
     /// The sparsity pattern of the owned rows.
     void build_pattern(dealii::TrilinosWrappers::SparseMatrix &H) const;
   };
-}  // namespace pscreep
+}  // namespace pscreep::aggregate_dem

@@ -5,7 +5,7 @@
 
 #include <cmath>
 
-namespace pscreep
+namespace pscreep::aggregate_dem
 {
   namespace
   {
@@ -366,4 +366,4 @@ namespace pscreep
     energy.update();
     return false;
   }
-}  // namespace pscreep
+}  // namespace pscreep::aggregate_dem

@@ -23,7 +23,7 @@
 
 #include <optional>
 
-namespace pscreep
+namespace pscreep::aggregate_dem
 {
   class DistributedEquilibrium : public CreepEquilibrium
   {
@@ -101,4 +101,4 @@ namespace pscreep
                      const Eigen::VectorXd &step, double energy_value);
     double handover_force(const DistributedEnergy &energy, bool stress, double p_c) const;
   };
-}  // namespace pscreep
+}  // namespace pscreep::aggregate_dem

@@ -5,7 +5,7 @@
 #include <map>
 #include <numeric>
 
-namespace pscreep
+namespace pscreep::aggregate_dem
 {
   namespace
   {
@@ -229,4 +229,4 @@ namespace pscreep
       }
     pack.box_side = local_.box_side;
   }
-}  // namespace pscreep
+}  // namespace pscreep::aggregate_dem

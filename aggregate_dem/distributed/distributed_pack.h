@@ -20,7 +20,7 @@
 
 #include <vector>
 
-namespace pscreep
+namespace pscreep::aggregate_dem
 {
   class DistributedPack
   {
@@ -118,4 +118,4 @@ namespace pscreep
     void build_local(const std::vector<Ghost> &ghosts);
     void build_exchange();
   };
-}  // namespace pscreep
+}  // namespace pscreep::aggregate_dem

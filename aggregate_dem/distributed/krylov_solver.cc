@@ -3,7 +3,7 @@
 #include <deal.II/lac/solver_cg.h>
 #include <deal.II/lac/solver_control.h>
 
-namespace pscreep
+namespace pscreep::aggregate_dem
 {
   void AmgConjugateGradient::initialize(const dealii::TrilinosWrappers::SparseMatrix &H)
   {
@@ -54,4 +54,4 @@ namespace pscreep
     last_iterations_ = control.last_step();
     return true;
   }
-}  // namespace pscreep
+}  // namespace pscreep::aggregate_dem

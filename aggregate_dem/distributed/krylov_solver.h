@@ -9,7 +9,7 @@
 #include <deal.II/lac/trilinos_sparse_matrix.h>
 #include <deal.II/lac/trilinos_vector.h>
 
-namespace pscreep
+namespace pscreep::aggregate_dem
 {
   class AmgConjugateGradient
   {
@@ -30,4 +30,4 @@ namespace pscreep
     dealii::TrilinosWrappers::PreconditionAMG amg_;
     unsigned int last_iterations_ = 0;
   };
-}  // namespace pscreep
+}  // namespace pscreep::aggregate_dem

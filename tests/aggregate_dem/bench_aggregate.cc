@@ -4,6 +4,7 @@
 //     ~240, 1e3 and 1e4 equal spheres (time per solve, Newton iterations);
 //  3. 3-D creep of the prepared 240 pack at 80 MPa, 873 K, f_r = 1 to phi = 0.15 (target <= 60 s).
 #include "../../aggregate_dem/aggregate_creep.h"
+#include "../../laws/eq7_rate_law.h"
 #include "../../aggregate_dem/compaction.h"
 #include "../../aggregate_dem/preparation.h"
 #include "../../common/material.h"
@@ -15,6 +16,8 @@
 #include <cstdio>
 
 using namespace pscreep;
+using namespace pscreep::laws;
+using namespace pscreep::aggregate_dem;
 
 namespace
 {

@@ -23,6 +23,7 @@
 namespace
 {
   using namespace pscreep;
+  using namespace pscreep::aggregate_dem;
 
   double seconds_since(std::chrono::steady_clock::time_point t0)
   {

@@ -11,20 +11,20 @@ namespace pscreep_test
 {
   struct PreparedTestPack
   {
-    pscreep::SpherePack pack;
-    pscreep::ContactMemoryMap memory;
-    pscreep::ContactLaw law;
+    pscreep::aggregate_dem::SpherePack pack;
+    pscreep::aggregate_dem::ContactMemoryMap memory;
+    pscreep::aggregate_dem::ContactLaw law;
     PreparedTestPack(long n_spheres, std::uint64_t seed)
     {
-      pscreep::PackSettings s;
+      pscreep::aggregate_dem::PackSettings s;
       s.n_spheres = n_spheres;
       s.seed = seed;
-      pack = pscreep::generate_random_pack(s);
+      pack = pscreep::aggregate_dem::generate_random_pack(s);
       const pscreep::Material q;
-      pscreep::PreparationSettings ps;
+      pscreep::aggregate_dem::PreparationSettings ps;
       ps.cycles = 1;
-      pscreep::PackPreparation prep(ps, {q.contact_modulus_grain_grain(), q.contact_modulus_grain_wall(), 0.},
-                                    pscreep::EquilibriumSettings());
+      pscreep::aggregate_dem::PackPreparation prep(ps, {q.contact_modulus_grain_grain(), q.contact_modulus_grain_wall(), 0.},
+                                    pscreep::aggregate_dem::EquilibriumSettings());
       prep.run(pack, memory);
       law = prep.law_after_preparation();
     }

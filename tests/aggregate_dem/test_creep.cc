@@ -2,6 +2,7 @@
 // tolerance (4x tighter changes it by < 1 %), porosity and strain increase monotonically,
 // contacts dissolve by the same rate law as the chain, and new contacts join the state.
 #include "../../aggregate_dem/aggregate_creep.h"
+#include "../../laws/eq7_rate_law.h"
 #include "../../common/material.h"
 #include "prepared_test_pack.h"
 
@@ -10,6 +11,8 @@
 #include <cmath>
 
 using namespace pscreep;
+using namespace pscreep::laws;
+using namespace pscreep::aggregate_dem;
 
 namespace
 {

@@ -10,6 +10,7 @@
 #include "prepared_test_pack.h"
 
 #include "../../aggregate_dem/aggregate_creep.h"
+#include "../../laws/eq7_rate_law.h"
 #include "../../aggregate_dem/distributed/distributed_equilibrium.h"
 #include "../../common/material.h"
 
@@ -23,6 +24,8 @@
 namespace
 {
   using namespace pscreep;
+  using namespace pscreep::laws;
+  using namespace pscreep::aggregate_dem;
 
   const pscreep_test::PreparedTestPack &prepared()
   {

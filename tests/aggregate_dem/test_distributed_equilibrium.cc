@@ -21,6 +21,7 @@
 namespace
 {
   using namespace pscreep;
+  using namespace pscreep::aggregate_dem;
 
   const pscreep_test::PreparedTestPack &prepared()
   {

@@ -26,6 +26,7 @@
 #include <dlfcn.h>
 
 using namespace pscreep;
+using namespace pscreep::aggregate_dem;
 
 namespace
 {

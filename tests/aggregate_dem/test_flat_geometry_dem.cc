@@ -19,6 +19,10 @@
 #include <fstream>
 
 using namespace pscreep;
+using namespace pscreep::laws;
+using namespace pscreep::chain;
+using namespace pscreep::aggregate_dem;
+using namespace pscreep::calibration;
 
 namespace
 {

@@ -16,6 +16,7 @@
 #include <tuple>
 
 using namespace pscreep;
+using namespace pscreep::aggregate_dem;
 
 namespace
 {

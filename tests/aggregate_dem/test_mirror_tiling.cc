@@ -14,6 +14,7 @@
 #include <map>
 
 using namespace pscreep;
+using namespace pscreep::aggregate_dem;
 
 namespace
 {

@@ -16,6 +16,7 @@
 #include <set>
 
 using namespace pscreep;
+using namespace pscreep::aggregate_dem;
 
 namespace
 {

@@ -13,6 +13,7 @@
 #include <fstream>
 
 using namespace pscreep;
+using namespace pscreep::aggregate_dem;
 
 namespace
 {

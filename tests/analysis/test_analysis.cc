@@ -16,6 +16,7 @@
 
 namespace fs = std::filesystem;
 using namespace pscreep;
+using namespace pscreep::analysis;
 
 namespace
 {

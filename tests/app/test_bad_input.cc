@@ -9,6 +9,7 @@
 // are also unit tests in tests/common/test_parameters.cc); the heavy test cli_bad_input_full
 // (PSCREEP_FUZZ=full) runs every case.
 #include "../../calibration/calibration_case.h"
+#include "../../laws/eq7_rate_law.h"
 #include "../../calibration/calibration_parameters.h"
 #include "../../common/hdf5_checksum.h"
 #include "../../common/hdf5_file.h"
@@ -447,6 +448,8 @@ protected:
   static void make_calibration_directory(const std::string &dir)
   {
     using namespace pscreep;
+    using namespace pscreep::laws;
+    using namespace pscreep::calibration;
     fs::remove_all(dir);
     fs::create_directories(dir + "/cases");
     const std::string prm_text = "subsection Calibration\n  set Contact families = grain-grain\n  set Temperatures = 873\n"

@@ -11,15 +11,15 @@ namespace pscreep_test
 {
   /// The series of case `c` under `law` up to Delta u = delta_u_end_fraction R (relative
   /// tolerance `tolerance` of the integration).
-  inline pscreep::ContactRunSeries eq7_stand_in(const pscreep::CalibrationCase &c, const pscreep::Material &material,
+  inline pscreep::calibration::ContactRunSeries eq7_stand_in(const pscreep::calibration::CalibrationCase &c, const pscreep::Material &material,
                                                 const pscreep::RateLaw &law, double delta_u_end_fraction,
                                                 double tolerance,
                                                 const pscreep::FlatGeometry &geometry = pscreep::default_flat_geometry())
   {
-    const pscreep::Eq7Trajectory t =
-      pscreep::integrate_eq7_trajectory(c.conditions, material, law, delta_u_end_fraction * c.conditions.grain_radius,
+    const pscreep::calibration::Eq7Trajectory t =
+      pscreep::calibration::integrate_eq7_trajectory(c.conditions, material, law, delta_u_end_fraction * c.conditions.grain_radius,
                                         tolerance, pscreep::default_contact_law(), geometry);
-    pscreep::ContactRunSeries s;
+    pscreep::calibration::ContactRunSeries s;
     s.time = t.time;
     s.delta_u = t.delta_u;
     s.contact_radius = t.contact_radius;

@@ -2,6 +2,7 @@
 // integrated along the Digby/cap geometry. Checks the cache (no re-run), the resume after a
 // failed case, the FEM key, the fit samples, and that the fit recovers the coefficients.
 #include "../../calibration/calibrated_law.h"
+#include "../../laws/eq7_rate_law.h"
 #include "../../calibration/calibration_parameters.h"
 #include "../../calibration/sweep.h"
 #include "../../common/input_error.h"
@@ -19,6 +20,8 @@
 #include <sstream>
 
 using namespace pscreep;
+using namespace pscreep::laws;
+using namespace pscreep::calibration;
 namespace fs = std::filesystem;
 
 namespace

@@ -2,6 +2,7 @@
 // DEM and the chain use, recovery of known coefficients from a stand-in "FEM" (eq. 7 along
 // Digby and the cap geometry), and held-out validation cases that never enter the fit.
 #include "../../calibration/calibration_fit.h"
+#include "../../laws/eq7_rate_law.h"
 #include "../../calibration/convergence_path.h"
 #include "../../calibration/convergence_time_fit.h"
 #include "../../calibration/report_writer.h"
@@ -16,6 +17,8 @@
 #include <fstream>
 
 using namespace pscreep;
+using namespace pscreep::laws;
+using namespace pscreep::calibration;
 
 namespace
 {

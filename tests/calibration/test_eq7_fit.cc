@@ -1,6 +1,7 @@
 // The eq. 7 fit: exact recovery from eq. 7 data, and standard errors that match the scatter
 // of the estimates over many noisy synthetic data sets.
 #include "../../calibration/eq7_fit.h"
+#include "../../laws/eq7_rate_law.h"
 #include "../../common/input_error.h"
 #include "../../common/rate_law.h"
 
@@ -10,6 +11,8 @@
 #include <random>
 
 using namespace pscreep;
+using namespace pscreep::laws;
+using namespace pscreep::calibration;
 
 namespace
 {

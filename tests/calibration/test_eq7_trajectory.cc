@@ -1,5 +1,6 @@
 // A single contact evolved by eq. 7 alone, against a closed-form solution and the chain.
 #include "../../chain/chain_creep.h"
+#include "../../laws/eq7_rate_law.h"
 #include "../../calibration/eq7_trajectory.h"
 
 #include <gtest/gtest.h>
@@ -7,6 +8,9 @@
 #include <cmath>
 
 using namespace pscreep;
+using namespace pscreep::laws;
+using namespace pscreep::chain;
+using namespace pscreep::calibration;
 
 TEST(Eq7Trajectory, DiffusionControlledMatchesQuadrature)
 {

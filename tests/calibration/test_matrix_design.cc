@@ -21,6 +21,7 @@
 #include <sstream>
 
 using namespace pscreep;
+using namespace pscreep::calibration;
 
 namespace
 {

@@ -1,6 +1,7 @@
 // The 1-D chain: equilibrium against a hand computation with Digby's law, both loading
 // modes, time-step convergence, and an independent high-order reference integration (GSL).
 #include "../../chain/chain_creep.h"
+#include "../../laws/eq7_rate_law.h"
 #include "../../common/cap_geometry.h"
 #include "../../common/input_error.h"
 
@@ -11,6 +12,8 @@
 #include <cmath>
 
 using namespace pscreep;
+using namespace pscreep::laws;
+using namespace pscreep::chain;
 
 namespace
 {

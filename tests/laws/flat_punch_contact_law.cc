@@ -3,7 +3,7 @@
 // Delta h -> 0), stiffness E* a0, energy E* a0 Delta h^2 / 2.
 #include "../../common/contact_law.h"
 
-namespace pscreep
+namespace pscreep::laws
 {
   class FlatPunchContactLaw : public NormalContactLaw
   {
@@ -36,6 +36,6 @@ namespace pscreep
       return std::make_unique<FlatPunchContactLaw>();
     }
   };
-}  // namespace pscreep
 
-PSCREEP_REGISTER_CONTACT_LAW(FlatPunchContactLaw, "flat punch", "test law: constant radius a0")
+  PSCREEP_REGISTER_CONTACT_LAW(FlatPunchContactLaw, "flat punch", "test law: constant radius a0")
+}  // namespace pscreep::laws

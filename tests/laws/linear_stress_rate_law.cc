@@ -3,7 +3,7 @@
 #include "../../common/parameters.h"
 #include "../../common/rate_law.h"
 
-namespace pscreep
+namespace pscreep::laws
 {
   class LinearStressRateLaw : public RateLaw
   {
@@ -32,6 +32,6 @@ namespace pscreep
 
     double coefficient;
   };
-}  // namespace pscreep
 
-PSCREEP_REGISTER_RATE_LAW(LinearStressRateLaw, "linear stress", "test law: C K_s X")
+  PSCREEP_REGISTER_RATE_LAW(LinearStressRateLaw, "linear stress", "test law: C K_s X")
+}  // namespace pscreep::laws

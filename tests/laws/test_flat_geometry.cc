@@ -15,6 +15,8 @@
 #include <cmath>
 
 using namespace pscreep;
+using namespace pscreep::laws;
+using namespace pscreep::calibration;
 
 namespace
 {

@@ -17,6 +17,8 @@
 #include <fstream>
 
 using namespace pscreep;
+using namespace pscreep::laws;
+using namespace pscreep::calibration;
 
 namespace
 {

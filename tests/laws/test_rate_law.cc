@@ -12,6 +12,7 @@
 #include <fstream>
 
 using namespace pscreep;
+using namespace pscreep::laws;
 
 namespace
 {

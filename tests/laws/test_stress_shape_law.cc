@@ -14,6 +14,8 @@
 #include <fstream>
 
 using namespace pscreep;
+using namespace pscreep::laws;
+using namespace pscreep::calibration;
 
 namespace
 {
