@@ -48,14 +48,14 @@ namespace pscreep::aggregate_dem
     struct AggregateInput
     {
       std::string task = "prepare";
-      PackSettings pack;
+      PackParameters pack;
       std::string pack_file;
       double grain_size_scaling = 1.;
       long mirror_copies = 1;
-      EquilibriumSettings equilibrium;
-      PreparationSettings preparation;
-      CompactionSettings compaction;
-      CreepSettings creep;
+      EquilibriumParameters equilibrium;
+      PreparationParameters preparation;
+      CompactionParameters compaction;
+      CreepParameters creep;
       bool write_vtp = true;
       RateLawParameters rate_law;
       FlatGeometryParameters flat_geometry;
@@ -159,7 +159,7 @@ namespace pscreep::aggregate_dem
 
     /// The equilibrium solver of `law` on `ranks` ranks: one process for 1, else the pack spread
     /// over MPI_COMM_WORLD.
-    std::unique_ptr<CreepEquilibrium> equilibrium_solver(const ContactLaw &law, const EquilibriumSettings &settings,
+    std::unique_ptr<CreepEquilibrium> equilibrium_solver(const ContactLaw &law, const EquilibriumParameters &settings,
                                                          unsigned int ranks)
     {
       if (ranks > 1) return std::make_unique<DistributedEquilibrium>(MPI_COMM_WORLD, law, settings);
@@ -167,7 +167,7 @@ namespace pscreep::aggregate_dem
     }
 
     /// The solvers of a preparation or compaction on `ranks` ranks.
-    EquilibriumSolverFactory solver_factory(const EquilibriumSettings &settings, unsigned int ranks)
+    EquilibriumSolverFactory solver_factory(const EquilibriumParameters &settings, unsigned int ranks)
     {
       return [settings, ranks](const ContactLaw &law) { return equilibrium_solver(law, settings, ranks); };
     }
@@ -387,6 +387,7 @@ namespace pscreep::aggregate_dem
       {
         const auto t0 = std::chrono::steady_clock::now();
         nlohmann::json summary;
+        summary["task"] = "creep";
         if (checkpoint.empty() && in_.pack_file.empty())
           summary["preparation"] = prepare_and_save(in_, law_unscaled, ranks, pack, memory, out);
         // The geometry before the scaling: the scaled flats are then those of the cap run bitwise.
@@ -495,6 +496,7 @@ namespace pscreep::aggregate_dem
       {
         const auto t0 = std::chrono::steady_clock::now();
         nlohmann::json summary = ready_prepared_pack(law_unscaled, 1, pack, memory, &out);
+        summary["task"] = "prepare";
         scale_pack(in_.grain_size_scaling, pack, memory);
         const ContactLaw law = scaled(law_unscaled, in_.grain_size_scaling);
         const double prepared_seconds = seconds_since(t0);
@@ -519,6 +521,7 @@ namespace pscreep::aggregate_dem
         const auto t0 = std::chrono::steady_clock::now();
         nlohmann::json summary = ready_prepared_pack(law_unscaled, dealii::Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD),
                                                      pack, memory, out);
+        summary["task"] = "prepare";
         scale_pack(in_.grain_size_scaling, pack, memory);
         const ContactLaw law = scaled(law_unscaled, in_.grain_size_scaling);
         const double prepared_seconds = seconds_since(t0);

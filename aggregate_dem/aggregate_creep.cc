@@ -27,16 +27,16 @@ namespace pscreep::aggregate_dem
     constexpr const char *checkpoint_format = "pscreep aggregate creep checkpoint 2";
   }  // namespace
 
-  CreepSettings::CreepSettings()
+  CreepParameters::CreepParameters()
   {
     // Chosen by a convergence study of the default pack (docs/aggregate_dem.md): the reported
     // times agree with those of max-norm 1e-4 / 1e-12 m to 1e-4, at a quarter of the steps.
     integrator.relative_tolerance = 1e-3;
     integrator.absolute_tolerance = 1e-10;
-    integrator.error_norm = CreepIntegrator::Settings::Norm::rms;
+    integrator.error_norm = CreepIntegrator::Parameters::Norm::rms;
   }
 
-  void CreepSettings::add_parameters(dealii::ParameterHandler &prm)
+  void CreepParameters::add_parameters(dealii::ParameterHandler &prm)
   {
     using dealii::Patterns::Double;
     using dealii::Patterns::Integer;
@@ -62,7 +62,7 @@ namespace pscreep::aggregate_dem
     add_parameter(prm, "Absolute tolerance", integrator.absolute_tolerance, "m",
                   "Error floor on Delta u (young contacts); it also sets the first step.", Double());
     add_parameter(prm, "Error norm", integrator.error_norm,
-                  {{"max", CreepIntegrator::Settings::Norm::max}, {"rms", CreepIntegrator::Settings::Norm::rms}}, "-",
+                  {{"max", CreepIntegrator::Parameters::Norm::max}, {"rms", CreepIntegrator::Parameters::Norm::rms}}, "-",
                   "Norm of the scaled local error over the contacts: max (every Delta u within its "
                   "tolerance) or rms (root mean square).");
     add_parameter(prm, "Checkpoint interval", checkpoint_interval, "steps",
@@ -76,7 +76,7 @@ namespace pscreep::aggregate_dem
     prm.leave_subsection();
   }
 
-  void CreepSettings::validate() const
+  void CreepParameters::validate() const
   {
     report_strains.check("Creep/Report strains");
     report_porosities.check("Creep/Report porosities");
@@ -120,15 +120,15 @@ namespace pscreep::aggregate_dem
   }
 
   AggregateCreep::AggregateCreep(const SpherePack &pack, const ContactMemoryMap &memory, const ContactLaw &law,
-                                 const EquilibriumSettings &equilibrium, const RateLaw &rate_law,
-                                 const ContactKinetics &kinetics, const CreepSettings &settings)
+                                 const EquilibriumParameters &equilibrium, const RateLaw &rate_law,
+                                 const ContactKinetics &kinetics, const CreepParameters &settings)
     : AggregateCreep(pack, memory, law, std::make_unique<QuasiStaticEquilibrium>(law, equilibrium), rate_law,
                      kinetics, settings)
   {}
 
   AggregateCreep::AggregateCreep(const SpherePack &pack, const ContactMemoryMap &memory, const ContactLaw &law,
                                  std::unique_ptr<CreepEquilibrium> equilibrium, const RateLaw &rate_law,
-                                 const ContactKinetics &kinetics, const CreepSettings &settings)
+                                 const ContactKinetics &kinetics, const CreepParameters &settings)
     : pack_(pack), memory_(memory), law_(law), equilibrium_(std::move(equilibrium)), rate_law_(rate_law),
       kinetics_(kinetics), settings_(settings), kill_after_steps_(test_kill_after_steps()),
       integrator_([this](const std::vector<double> &y, std::vector<double> &f) { rates(y, f); },
@@ -302,6 +302,12 @@ namespace pscreep::aggregate_dem
     }
   }  // namespace
 
+  CreepConditions AggregateCreep::conditions() const
+  {
+    // The pack's own radii: dissolution truncates the spheres, it does not change r.
+    return {"3d", settings_.temperature, settings_.confining_pressure, settings_.retardation, pack_.mean_radius()};
+  }
+
   nlohmann::json AggregateCreep::summary() const
   {
     nlohmann::json final_state = pack_statistics(pack_, memory_, contacts()).to_json();
@@ -318,9 +324,7 @@ namespace pscreep::aggregate_dem
             {"equilibrium_iterations", equilibrium_iterations_},
             {"new_contacts", new_contacts_},
             {"first_time_step", series_.size() > 1 ? series_.columns.at("time_step")[1] : 0.},
-            {"conditions", {{"confining_pressure", settings_.confining_pressure},
-                            {"temperature", settings_.temperature},
-                            {"film_retardation", settings_.retardation}}},
+            {"conditions", conditions_json(conditions())},
             {"rate_law", rate_law_.description()}};
     for (const auto &c : equilibrium_->work_counters()) s[c.first] = c.second;
     return s;

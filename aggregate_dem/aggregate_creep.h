@@ -9,6 +9,7 @@
 // the state vector (the integrator is restored with the grown state).
 #pragma once
 
+#include "../common/creep_conditions.h"
 #include "../common/creep_integrator.h"
 #include "equilibrium.h"
 #include "pack_statistics.h"
@@ -32,7 +33,7 @@ namespace pscreep
 namespace pscreep::aggregate_dem
 {
   /// Section "Creep".
-  struct CreepSettings
+  struct CreepParameters
   {
     double confining_pressure = 80e6;  // p_c, Pa
     double temperature = 873.;         // T, K
@@ -44,12 +45,12 @@ namespace pscreep::aggregate_dem
     unsigned long max_steps = 100000;
     NumberList report_strains{"0.01, 0.02, 0.05, 0.1"};
     NumberList report_porosities{"0.3, 0.25, 0.2, 0.15"};
-    CreepIntegrator::Settings integrator;  // rms norm, relative tolerance 1e-3, absolute 1e-10 m
+    CreepIntegrator::Parameters integrator;  // rms norm, relative tolerance 1e-3, absolute 1e-10 m
     unsigned int checkpoint_interval = 10;  // accepted steps; 0: never
     unsigned int snapshot_interval = 0;     // accepted steps; 0: only initial and final
     bool vtp_snapshots = false;
 
-    CreepSettings();
+    CreepParameters();
     void add_parameters(dealii::ParameterHandler &prm);
     void validate() const;
   };
@@ -71,13 +72,13 @@ namespace pscreep::aggregate_dem
     /// `pack` and `memory`: the prepared, stress-free pack (possibly scaled); the equilibria
     /// by QuasiStaticEquilibrium with `equilibrium`.
     AggregateCreep(const SpherePack &pack, const ContactMemoryMap &memory, const ContactLaw &law,
-                   const EquilibriumSettings &equilibrium, const RateLaw &rate_law,
-                   const ContactKinetics &kinetics, const CreepSettings &settings);
+                   const EquilibriumParameters &equilibrium, const RateLaw &rate_law,
+                   const ContactKinetics &kinetics, const CreepParameters &settings);
     /// The same with another equilibrium solver (e.g. DistributedEquilibrium: then every rank
     /// runs the same AggregateCreep on the same whole pack, and only the solves are spread).
     AggregateCreep(const SpherePack &pack, const ContactMemoryMap &memory, const ContactLaw &law,
                    std::unique_ptr<CreepEquilibrium> equilibrium, const RateLaw &rate_law,
-                   const ContactKinetics &kinetics, const CreepSettings &settings);
+                   const ContactKinetics &kinetics, const CreepParameters &settings);
 
     /// Loads the pack to p_c and records t = 0.
     void setup();
@@ -90,6 +91,8 @@ namespace pscreep::aggregate_dem
 
     void write_time_series(HDF5File &h5, const std::string &group) const;
     nlohmann::json summary() const;
+    /// Geometry, T, p_c, f_r and the pack's mean radius: summary.json's "conditions".
+    CreepConditions conditions() const;
 
     const SpherePack &pack() const { return pack_; }
     const ContactMemoryMap &memory() const { return memory_; }
@@ -104,7 +107,7 @@ namespace pscreep::aggregate_dem
     std::unique_ptr<CreepEquilibrium> equilibrium_;
     const RateLaw &rate_law_;
     ContactKinetics kinetics_;
-    CreepSettings settings_;
+    CreepParameters settings_;
     unsigned long kill_after_steps_;  // test hook PSCREEP_TEST_KILL_AFTER_STEPS (0: never)
     CreepIntegrator integrator_;
 

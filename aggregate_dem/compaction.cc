@@ -9,7 +9,7 @@
 
 namespace pscreep::aggregate_dem
 {
-  void CompactionSettings::add_parameters(dealii::ParameterHandler &prm)
+  void CompactionParameters::add_parameters(dealii::ParameterHandler &prm)
   {
     prm.enter_subsection("Compaction");
     add_parameter(prm, "Pressures", pressures, "Pa",
@@ -23,7 +23,7 @@ namespace pscreep::aggregate_dem
     prm.leave_subsection();
   }
 
-  void CompactionSettings::validate() const
+  void CompactionParameters::validate() const
   {
     pressures.check("Compaction/Pressures");
     for (std::size_t k = 0; k < pressures.size(); ++k)
@@ -52,7 +52,7 @@ namespace pscreep::aggregate_dem
 
   std::vector<CompactionRecord> dry_compaction(SpherePack &pack, const ContactMemoryMap &memory,
                                                QuasiStaticEquilibrium &equilibrium,
-                                               const CompactionSettings &settings, bool verbose)
+                                               const CompactionParameters &settings, bool verbose)
   {
     return dry_compaction(
       pack, memory, equilibrium.law(),
@@ -62,7 +62,7 @@ namespace pscreep::aggregate_dem
 
   std::vector<CompactionRecord> dry_compaction(SpherePack &pack, const ContactMemoryMap &memory, const ContactLaw &law,
                                                const StressControlledSolve &solve,
-                                               const CompactionSettings &settings, bool verbose)
+                                               const CompactionParameters &settings, bool verbose)
   {
     settings.validate();
     std::vector<CompactionRecord> records;

@@ -18,7 +18,7 @@ namespace dealii { class ParameterHandler; }
 namespace pscreep::aggregate_dem
 {
   /// Section "Compaction".
-  struct CompactionSettings
+  struct CompactionParameters
   {
     NumberList pressures{"0, 40e6, 80e6, 120e6"};  // Pa, ascending, >= 0
     double initial_strain = 0.;  // affine isotropic contraction before the first equilibrium
@@ -41,9 +41,9 @@ namespace pscreep::aggregate_dem
   /// Compacts `pack` in place (it ends at the last pressure).
   std::vector<CompactionRecord> dry_compaction(SpherePack &pack, const ContactMemoryMap &memory,
                                                QuasiStaticEquilibrium &equilibrium,
-                                               const CompactionSettings &settings, bool verbose = false);
+                                               const CompactionParameters &settings, bool verbose = false);
   /// The same with any solver of the contact law `law`.
   std::vector<CompactionRecord> dry_compaction(SpherePack &pack, const ContactMemoryMap &memory, const ContactLaw &law,
                                                const StressControlledSolve &solve,
-                                               const CompactionSettings &settings, bool verbose = false);
+                                               const CompactionParameters &settings, bool verbose = false);
 }  // namespace pscreep::aggregate_dem

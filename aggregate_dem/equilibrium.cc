@@ -13,7 +13,7 @@
 
 namespace pscreep::aggregate_dem
 {
-  void EquilibriumSettings::add_parameters(dealii::ParameterHandler &prm)
+  void EquilibriumParameters::add_parameters(dealii::ParameterHandler &prm)
   {
     using dealii::Patterns::Double;
     using dealii::Patterns::Integer;
@@ -79,7 +79,7 @@ namespace pscreep::aggregate_dem
     prm.leave_subsection();
   }
 
-  void EquilibriumSettings::validate() const
+  void EquilibriumParameters::validate() const
   {
     require_positive("Equilibrium/Force tolerance", force_tolerance, "N");
     require_positive("Equilibrium/Neighbour skin", skin, "mean radii");
@@ -127,7 +127,7 @@ namespace pscreep::aggregate_dem
     bool valid = false;  // the factorisation succeeded
   };
 
-  QuasiStaticEquilibrium::QuasiStaticEquilibrium(const ContactLaw &law, const EquilibriumSettings &s)
+  QuasiStaticEquilibrium::QuasiStaticEquilibrium(const ContactLaw &law, const EquilibriumParameters &s)
     : law_(law), settings_(s), energy_(law, s.skin)
   {}
 
@@ -207,9 +207,9 @@ namespace pscreep::aggregate_dem
     return std::max(settings_.force_tolerance, settings_.handover * p * r * r);
   }
 
-  FireSettings EquilibriumSettings::fire() const
+  FireParameters EquilibriumParameters::fire() const
   {
-    FireSettings s;
+    FireParameters s;
     s.dt_max = relaxation_time_step;
     s.dt_start = std::min(s.dt_start, s.dt_max);
     return s;
@@ -473,7 +473,7 @@ namespace pscreep::aggregate_dem
   {
     if (!local_)
       {
-        LocalEquilibrium::Settings s;
+        LocalEquilibrium::Parameters s;
         s.layers = settings_.local_layers;
         local_ = std::make_unique<LocalEquilibrium>(s);
       }

@@ -31,7 +31,7 @@ namespace dealii { class ParameterHandler; }
 namespace pscreep::aggregate_dem
 {
   /// Section "Equilibrium".
-  struct EquilibriumSettings
+  struct EquilibriumParameters
   {
     double force_tolerance = 1e-6;   // N: max unbalanced force per sphere (and on the box)
     unsigned int max_iterations = 1000;  // Newton iterations per solve
@@ -42,7 +42,7 @@ namespace pscreep::aggregate_dem
     double handover = 1e-3;          // FIRE hands over to Newton below handover * p r_mean^2
     unsigned int newton_budget_after_relaxation = 8;  // then FIRE resumes to a tenth of the force
     unsigned int max_relaxation_iterations = 200000;
-    double relaxation_time_step = 0.7;  // FIRE's largest time step (FireSettings::dt_max)
+    double relaxation_time_step = 0.7;  // FIRE's largest time step (FireParameters::dt_max)
     unsigned int chord_steps = 4;    // chord steps with the reference factorisation (creep)
     // Local equilibria when chord steps stall (creep). A late round costs a few hundredths of a
     // full factorisation at 1e4 spheres; stages after a small creep step crawl to the tolerance
@@ -50,14 +50,14 @@ namespace pscreep::aggregate_dem
     // (docs/performance.md, "The round budget of local corrections").
     unsigned int local_corrections = 60;
     unsigned int local_layers = 2;   // neighbour layers around the largest forces
-    LinearSolverSettings linear_solver;
+    LinearSolverParameters linear_solver;
     unsigned int threads = 0;        // for set_thread_count (0: all cores)
     double progress_interval = 10.;  // s of wall time between progress lines within one solve (0: none)
 
     void add_parameters(dealii::ParameterHandler &prm);
     void validate() const;
     /// FIRE's settings: the largest time step from `relaxation_time_step`, the rest defaults.
-    FireSettings fire() const;
+    FireParameters fire() const;
   };
 
   /// What every equilibrium solve reports.
@@ -84,7 +84,7 @@ namespace pscreep::aggregate_dem
   class QuasiStaticEquilibrium : public CreepEquilibrium
   {
   public:
-    QuasiStaticEquilibrium(const ContactLaw &law, const EquilibriumSettings &settings);
+    QuasiStaticEquilibrium(const ContactLaw &law, const EquilibriumParameters &settings);
     ~QuasiStaticEquilibrium() override;
 
     /// Moves the spheres of `pack` to equilibrium in its box (L fixed).
@@ -105,7 +105,7 @@ namespace pscreep::aggregate_dem
     EquilibriumReport solve_from_reference(SpherePack &pack, const ContactMemoryMap &memory) override;
 
     const ContactLaw &law() const { return law_; }
-    const EquilibriumSettings &settings() const { return settings_; }
+    const EquilibriumParameters &settings() const { return settings_; }
     unsigned long total_iterations() const { return total_iterations_; }
     /// Work done since construction (reported in summary.json).
     struct Counters
@@ -126,7 +126,7 @@ namespace pscreep::aggregate_dem
 
   private:
     ContactLaw law_;
-    EquilibriumSettings settings_;
+    EquilibriumParameters settings_;
     unsigned long total_iterations_ = 0;
     Counters counters_;
     PackEnergy energy_;

@@ -42,7 +42,7 @@ namespace pscreep::aggregate_dem
     class Dynamics
     {
     public:
-      Dynamics(System &system, bool stress, double p_c, const FireSettings &s)
+      Dynamics(System &system, bool stress, double p_c, const FireParameters &s)
         : sys_(system), stress_(stress), p_c_(p_c), s_(s), n_(system.n()), v_(n_, Eigen::Vector3d::Zero()),
           dt_(s.dt_start), alpha_(s.alpha_start),
           // No sphere moves farther than this per iteration, nor the box by as much per grain.
@@ -175,7 +175,7 @@ namespace pscreep::aggregate_dem
       System &sys_;
       const bool stress_;
       const double p_c_;
-      const FireSettings &s_;
+      const FireParameters &s_;
       const unsigned int n_;
       std::vector<Eigen::Vector3d> v_;
       double v_box_ = 0., dt_, alpha_, box_mass_ = 1.;
@@ -191,7 +191,7 @@ namespace pscreep::aggregate_dem
     /// `force_target`, or `max_iterations` are spent; its residuals go to `progress`, if any.
     template <class System>
     FireReport relax(System &system, bool stress, double p_c, double force_target, unsigned int max_iterations,
-                     const FireSettings &s, SolveProgress *progress = nullptr)
+                     const FireParameters &s, SolveProgress *progress = nullptr)
     {
       Dynamics<System> fire(system, stress, p_c, s);
       FireReport report;

@@ -51,7 +51,7 @@ namespace pscreep::aggregate_dem
   }  // namespace
 
   FireReport fire_relax(PackEnergy &energy, SpherePack &pack, const ContactMemoryMap &memory, bool stress,
-                        double p_c, double force_target, unsigned int max_iterations, const FireSettings &s,
+                        double p_c, double force_target, unsigned int max_iterations, const FireParameters &s,
                         SolveProgress *progress)
   {
     PackFireSystem system(energy, pack, memory, stress, p_c);

@@ -21,7 +21,7 @@ namespace pscreep
 
 namespace pscreep::aggregate_dem
 {
-  struct FireSettings
+  struct FireParameters
   {
     double dt_start = 0.1, dt_max = 0.7, dt_min = 0.002;  // pseudo-time, in 1/sqrt(k/m) units
     unsigned int delay = 20;                                // steps before dt may grow
@@ -43,5 +43,5 @@ namespace pscreep::aggregate_dem
   /// A long relaxation reports its residuals to `progress`, if given.
   FireReport fire_relax(PackEnergy &energy, SpherePack &pack, const ContactMemoryMap &memory, bool stress,
                         double p_c, double force_target, unsigned int max_iterations,
-                        const FireSettings &settings = FireSettings(), SolveProgress *progress = nullptr);
+                        const FireParameters &settings = FireParameters(), SolveProgress *progress = nullptr);
 }  // namespace pscreep::aggregate_dem

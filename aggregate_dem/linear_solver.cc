@@ -81,7 +81,7 @@ namespace pscreep::aggregate_dem
     class PcgSolver : public NewtonLinearSolver
     {
     public:
-      explicit PcgSolver(const LinearSolverSettings &s) : settings_(s) {}
+      explicit PcgSolver(const LinearSolverParameters &s) : settings_(s) {}
       std::string name() const override { return "pcg"; }
       bool factorize(const SparseMatrix &H, double shift, bool) override
       {
@@ -119,7 +119,7 @@ namespace pscreep::aggregate_dem
       unsigned int last_iterations() const override { return iterations_; }
 
     private:
-      LinearSolverSettings settings_;
+      LinearSolverParameters settings_;
       SparseMatrix A_;
       Eigen::IncompleteCholesky<double, Eigen::Lower, Eigen::AMDOrdering<int>> ic_;
       unsigned int iterations_ = 0;
@@ -142,7 +142,7 @@ namespace pscreep::aggregate_dem
                            "the pack may have lost all contacts (check the pressures)");
   }
 
-  std::unique_ptr<NewtonLinearSolver> create_linear_solver(const LinearSolverSettings &s, unsigned int n_dofs)
+  std::unique_ptr<NewtonLinearSolver> create_linear_solver(const LinearSolverParameters &s, unsigned int n_dofs)
   {
     std::string method = s.method;
     if (method == "auto")

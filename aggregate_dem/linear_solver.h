@@ -34,7 +34,7 @@ namespace pscreep::aggregate_dem
     virtual unsigned int last_iterations() const { return 1; }
   };
 
-  struct LinearSolverSettings
+  struct LinearSolverParameters
   {
     std::string method = "auto";               // auto | cholmod | ldlt | pcg
     unsigned int direct_threshold = 3000;      // unknowns below which "auto" takes ldlt
@@ -53,6 +53,6 @@ namespace pscreep::aggregate_dem
                            bool new_pattern, double mu_start, unsigned int &factorizations, double hint = 0.);
 
   /// The solver of `settings.method` for a system of n_dofs unknowns.
-  std::unique_ptr<NewtonLinearSolver> create_linear_solver(const LinearSolverSettings &settings,
+  std::unique_ptr<NewtonLinearSolver> create_linear_solver(const LinearSolverParameters &settings,
                                                            unsigned int n_dofs);
 }  // namespace pscreep::aggregate_dem

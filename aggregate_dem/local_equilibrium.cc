@@ -214,7 +214,7 @@ namespace pscreep::aggregate_dem
     Result r;
     r.spheres = spheres_.size();
     if (spheres_.empty()) return r;
-    if (!solver_) solver_ = create_linear_solver(LinearSolverSettings{"ldlt"}, 0);
+    if (!solver_) solver_ = create_linear_solver(LinearSolverParameters{"ldlt"}, 0);
     energy.evaluate(pack, candidates_, true);
     Eigen::VectorXd gl, step;
     double last_shift = 0.;

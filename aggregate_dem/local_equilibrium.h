@@ -20,7 +20,7 @@ namespace pscreep::aggregate_dem
   class LocalEquilibrium
   {
   public:
-    struct Settings
+    struct Parameters
     {
       unsigned int layers = 2;           // neighbour layers around the seeds
       double seed_fraction = 0.1;        // seeds: unbalanced force above this times the largest
@@ -34,7 +34,7 @@ namespace pscreep::aggregate_dem
       double largest_force = 0.;      // N, over the moved spheres at the end
     };
 
-    explicit LocalEquilibrium(const Settings &settings) : settings_(settings) {}
+    explicit LocalEquilibrium(const Parameters &settings) : settings_(settings) {}
 
     /// Moves the neighbourhood of the largest forces of `g` (the gradient of the last
     /// evaluation of `energy` at `pack`) to equilibrium to `tolerance` (N), no sphere moving
@@ -46,7 +46,7 @@ namespace pscreep::aggregate_dem
     const std::vector<unsigned int> &spheres() const { return spheres_; }
 
   private:
-    Settings settings_;
+    Parameters settings_;
     unsigned int n_ = 0;                    // spheres of the pack
     double max_move_ = 0.;
     std::vector<unsigned int> spheres_;     // the neighbourhood, ascending

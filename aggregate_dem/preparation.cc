@@ -13,7 +13,7 @@
 
 namespace pscreep::aggregate_dem
 {
-  void PreparationSettings::add_parameters(dealii::ParameterHandler &prm)
+  void PreparationParameters::add_parameters(dealii::ParameterHandler &prm)
   {
     using dealii::Patterns::Double;
     using dealii::Patterns::Integer;
@@ -39,7 +39,7 @@ namespace pscreep::aggregate_dem
     prm.leave_subsection();
   }
 
-  void PreparationSettings::validate() const
+  void PreparationParameters::validate() const
   {
     // Bounds on the work of the preparation loops (a count of 2^31 or a strain step of 1e-12 never ends).
     if (!(jamming_strain_increment >= 1e-4 && jamming_strain_increment < 0.1))
@@ -76,15 +76,15 @@ namespace pscreep::aggregate_dem
             {"path", path}};
   }
 
-  PackPreparation::PackPreparation(const PreparationSettings &settings, const ContactLaw &law,
-                                   const EquilibriumSettings &equilibrium)
+  PackPreparation::PackPreparation(const PreparationParameters &settings, const ContactLaw &law,
+                                   const EquilibriumParameters &equilibrium)
     : PackPreparation(settings, law, equilibrium, [equilibrium](const ContactLaw &l) {
         return std::make_unique<QuasiStaticEquilibrium>(l, equilibrium);
       })
   {}
 
-  PackPreparation::PackPreparation(const PreparationSettings &settings, const ContactLaw &law,
-                                   const EquilibriumSettings &equilibrium, EquilibriumSolverFactory solver)
+  PackPreparation::PackPreparation(const PreparationParameters &settings, const ContactLaw &law,
+                                   const EquilibriumParameters &equilibrium, EquilibriumSolverFactory solver)
     : settings_(settings), hertz_(law), make_solver_(std::move(solver)), force_tolerance_(equilibrium.force_tolerance)
   {
     settings_.validate();

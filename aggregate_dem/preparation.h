@@ -21,7 +21,7 @@ namespace dealii { class ParameterHandler; }
 namespace pscreep::aggregate_dem
 {
   /// Section "Preparation".
-  struct PreparationSettings
+  struct PreparationParameters
   {
     double jamming_strain_increment = 0.005;  // affine box strain per increment
     double jamming_pressure = 1e5;             // Pa: the pack counts as jammed above this
@@ -61,10 +61,10 @@ namespace pscreep::aggregate_dem
   {
   public:
     /// The equilibria by QuasiStaticEquilibrium with `equilibrium`.
-    PackPreparation(const PreparationSettings &settings, const ContactLaw &law,
-                    const EquilibriumSettings &equilibrium);
+    PackPreparation(const PreparationParameters &settings, const ContactLaw &law,
+                    const EquilibriumParameters &equilibrium);
     /// The equilibria by the solvers `solver` makes (e.g. DistributedEquilibrium with `equilibrium`).
-    PackPreparation(const PreparationSettings &settings, const ContactLaw &law, const EquilibriumSettings &equilibrium,
+    PackPreparation(const PreparationParameters &settings, const ContactLaw &law, const EquilibriumParameters &equilibrium,
                     EquilibriumSolverFactory solver);
     /// Runs steps 1-3 on `pack` (a loose cloud); fills `memory` with the flats. Progress
     /// lines go to stderr when `verbose`.
@@ -79,7 +79,7 @@ namespace pscreep::aggregate_dem
     ContactLaw law_after_preparation() const;
 
   private:
-    PreparationSettings settings_;
+    PreparationParameters settings_;
     ContactLaw hertz_;
     EquilibriumSolverFactory make_solver_;
     double force_tolerance_;  // N, of the solvers

@@ -50,7 +50,7 @@ namespace pscreep::aggregate_dem
     box_side *= f;
   }
 
-  void PackSettings::add_parameters(dealii::ParameterHandler &prm)
+  void PackParameters::add_parameters(dealii::ParameterHandler &prm)
   {
     using dealii::Patterns::Double;
     using dealii::Patterns::Integer;
@@ -69,7 +69,7 @@ namespace pscreep::aggregate_dem
     prm.leave_subsection();
   }
 
-  void PackSettings::validate() const
+  void PackParameters::validate() const
   {
     if (n_spheres <= 0) throw_out_of_range("Pack/Number of spheres", n_spheres, "> 0");
     require_positive("Pack/Mean radius", mean_radius, "m");
@@ -86,7 +86,7 @@ namespace pscreep::aggregate_dem
     require_memory("Pack/Number of spheres", n_spheres, 2e4 * n_spheres);
   }
 
-  SpherePack generate_random_pack(const PackSettings &s)
+  SpherePack generate_random_pack(const PackParameters &s)
   {
     s.validate();
     std::mt19937_64 rng(s.seed);

@@ -31,7 +31,7 @@ namespace pscreep::aggregate_dem
   };
 
   /// Section "Pack": how the loose cloud is generated.
-  struct PackSettings
+  struct PackParameters
   {
     long n_spheres = 240;                // > 0 (validate)
     double mean_radius = 40e-6;          // m
@@ -49,5 +49,5 @@ namespace pscreep::aggregate_dem
   /// Radii uniform in [mean - sqrt(3) std, mean + sqrt(3) std], centres placed one by one at
   /// random without overlap (random sequential addition) in a cube sized for the initial
   /// porosity. Same seed -> same pack. InputError if the porosity cannot be reached.
-  SpherePack generate_random_pack(const PackSettings &settings);
+  SpherePack generate_random_pack(const PackParameters &settings);
 }  // namespace pscreep::aggregate_dem

@@ -75,9 +75,9 @@ namespace pscreep::analysis
     prm.leave_subsection();
   }
 
-  StudyAnalysisSettings AnalysisInput::validated() const
+  StudyAnalysisParameters AnalysisInput::validated() const
   {
-    StudyAnalysisSettings s = settings;
+    StudyAnalysisParameters s = settings;
     strain_levels.check("Analysis/Strain levels");
     s.strain_levels = strain_levels.values;
     early_window.check("Analysis/Early window strains");
@@ -97,7 +97,7 @@ namespace pscreep::analysis
   void analyze_study(const ParameterHandler &prm, const AnalysisInput &in, const std::string &study_directory,
                      const std::string &output_directory)
   {
-    const StudyAnalysisSettings settings = in.validated();
+    const StudyAnalysisParameters settings = in.validated();
     const StudyAnalysis analysis(study_directory, output_directory, settings);
     RunDirectory out(output_directory, "analyze");
     out.write_parameters(prm);

@@ -19,12 +19,12 @@ namespace pscreep::analysis
   {
     NumberList strain_levels{"0.005, 0.01, 0.02, 0.05, 0.1, 0.14"};
     NumberList early_window{"0.001, 0.01"};
-    StudyAnalysisSettings settings;  // smoothing, late window, classic law
+    StudyAnalysisParameters settings;  // smoothing, late window, classic law
     bool figures = true;
 
     void add_parameters(dealii::ParameterHandler &prm);
     /// The analysis settings, validated (throws InputError).
-    StudyAnalysisSettings validated() const;
+    StudyAnalysisParameters validated() const;
   };
 
   /// Analyses every creep run under `study_directory` with the settings `in` and writes the

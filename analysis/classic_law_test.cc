@@ -37,7 +37,7 @@ namespace pscreep::analysis
             {"inverse_rate_vs_time", fit_json(inverse_rate_vs_time, "1", "s", "relative to the mean of 1/rate")}};
   }
 
-  ClassicLawTest test_classic_law(const SmoothCreepCurve &curve, const ClassicLawSettings &s)
+  ClassicLawTest test_classic_law(const SmoothCreepCurve &curve, const ClassicLawParameters &s)
   {
     ClassicLawTest test;
     double t0 = curve.time_at_strain(s.from_strain);

@@ -16,7 +16,7 @@
 
 namespace pscreep::analysis
 {
-  struct ClassicLawSettings
+  struct ClassicLawParameters
   {
     double from_strain = 5e-3;
     unsigned int points = 200;
@@ -36,5 +36,5 @@ namespace pscreep::analysis
     nlohmann::json to_json() const;
   };
 
-  ClassicLawTest test_classic_law(const SmoothCreepCurve &curve, const ClassicLawSettings &settings);
+  ClassicLawTest test_classic_law(const SmoothCreepCurve &curve, const ClassicLawParameters &settings);
 }  // namespace pscreep::analysis

@@ -94,7 +94,7 @@ namespace pscreep::analysis
 
   nlohmann::json CreepExponents::to_json() const { return {{"early", early.to_json()}, {"late", late.to_json()}}; }
 
-  CreepExponents fit_creep_exponents(const SmoothCreepCurve &curve, const ExponentWindowSettings &s)
+  CreepExponents fit_creep_exponents(const SmoothCreepCurve &curve, const ExponentWindowParameters &s)
   {
     CreepExponents e;
     const double t_end = curve.last_time();

@@ -21,7 +21,7 @@
 
 namespace pscreep::analysis
 {
-  struct ExponentWindowSettings
+  struct ExponentWindowParameters
   {
     double early_strain_begin = 1e-3, early_strain_end = 1e-2;
     double late_decades = 1.;
@@ -51,5 +51,5 @@ namespace pscreep::analysis
     nlohmann::json to_json() const;
   };
 
-  CreepExponents fit_creep_exponents(const SmoothCreepCurve &curve, const ExponentWindowSettings &settings);
+  CreepExponents fit_creep_exponents(const SmoothCreepCurve &curve, const ExponentWindowParameters &settings);
 }  // namespace pscreep::analysis

@@ -1,9 +1,10 @@
 // One creep run as the analysis sees it: its conditions (geometry, T, p_c, f_r, mean grain
-// radius), read from the run directory's parameters.prm and summary.json, and its dense time
+// radius) as the run recorded them in summary.json ("conditions"), and its dense time
 // series (time, strain, porosity if recorded, microstructure if recorded) from results.h5.
 // Works for `pscreep aggregate` (Task = creep) and `pscreep chain` run directories.
 #pragma once
 
+#include "../common/creep_conditions.h"
 #include "../common/input_error.h"
 
 #include <map>
@@ -12,15 +13,6 @@
 
 namespace pscreep::analysis
 {
-  struct CreepConditions
-  {
-    std::string geometry;         // "3d", "1d_isostatic" or "1d_oedometric"
-    double temperature = 0.;      // K
-    double pressure = 0.;         // Pa: p_c (3-D, 1-D isostatic) or p_x (1-D oedometric)
-    double film_retardation = 0.; // f_r
-    double mean_radius = 0.;      // m (after the grain-size scaling)
-  };
-
   struct CreepRun
   {
     std::string name;        // the run directory relative to the study directory
@@ -31,9 +23,6 @@ namespace pscreep::analysis
     /// grain_grain/a_mean), each as long as `time`; empty for runs that do not record them.
     std::map<std::string, std::vector<double>> microstructure;
   };
-
-  /// The entries of a deal.II parameter file as "Section/Sub/Name" -> value (comments dropped).
-  std::map<std::string, std::string> read_parameter_entries(const std::string &path);
 
   /// A run directory that is an aggregate run of another task (a study's pack preparation):
   /// skipped by the analysis like an unreadable run, but expected, so not warned about.

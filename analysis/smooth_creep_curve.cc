@@ -10,7 +10,7 @@
 namespace pscreep::analysis
 {
   SmoothCreepCurve::SmoothCreepCurve(const std::vector<double> &time, const std::vector<double> &strain,
-                                     const std::vector<double> &porosity, const SmoothingSettings &settings)
+                                     const std::vector<double> &porosity, const SmoothingParameters &settings)
     : settings_(settings)
   {
     for (std::size_t i = 0; i < time.size(); ++i)

@@ -14,7 +14,7 @@
 
 namespace pscreep::analysis
 {
-  struct SmoothingSettings
+  struct SmoothingParameters
   {
     double half_width_decades = 0.1;
     unsigned int minimum_points = 9;
@@ -26,7 +26,7 @@ namespace pscreep::analysis
     /// `porosity` may be empty (1-D chains). Throws InputError if fewer than minimum_points
     /// states have t > 0 and eps > 0.
     SmoothCreepCurve(const std::vector<double> &time, const std::vector<double> &strain,
-                     const std::vector<double> &porosity, const SmoothingSettings &settings);
+                     const std::vector<double> &porosity, const SmoothingParameters &settings);
 
     double first_time() const { return u_.empty() ? 0. : std::exp(u_.front()); }
     double last_time() const { return u_.empty() ? 0. : std::exp(u_.back()); }
@@ -48,7 +48,7 @@ namespace pscreep::analysis
 
   private:
     std::vector<double> u_, log_eps_, phi_;  // ln t, ln eps, porosity at the used states
-    SmoothingSettings settings_;
+    SmoothingParameters settings_;
     /// Value and first derivative at u0 of the local weighted quadratic fit of y(u).
     void local_fit(const std::vector<double> &y, double u0, double &value, double &derivative) const;
   };

@@ -15,12 +15,6 @@ namespace pscreep::analysis
   {
     nlohmann::json number_or_null(double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr); }
 
-    nlohmann::json conditions_json(const CreepConditions &c)
-    {
-      return {{"geometry", c.geometry}, {"temperature_K", c.temperature}, {"pressure_Pa", c.pressure},
-              {"film_retardation", c.film_retardation}, {"mean_radius_m", c.mean_radius}};
-    }
-
     /// The family of quantity q for (geometry, f_r) with the most runs, or nullptr.
     const ApparentFamily *main_family(const std::vector<ApparentFamily> &families, ApparentQuantity q,
                                       const std::string &geometry, double fr)
@@ -68,7 +62,7 @@ namespace pscreep::analysis
   }
 
   StudyAnalysis::StudyAnalysis(const std::string &study_directory, const std::string &excluded,
-                               const StudyAnalysisSettings &settings)
+                               const StudyAnalysisParameters &settings)
     : settings_(settings)
   {
     if (!fs::is_directory(study_directory)) throw InputError("'" + study_directory + "' is not a directory");

@@ -23,11 +23,11 @@
 
 namespace pscreep::analysis
 {
-  struct StudyAnalysisSettings
+  struct StudyAnalysisParameters
   {
-    SmoothingSettings smoothing;
-    ExponentWindowSettings windows;
-    ClassicLawSettings classic_law;
+    SmoothingParameters smoothing;
+    ExponentWindowParameters windows;
+    ClassicLawParameters classic_law;
     std::vector<double> strain_levels = {0.005, 0.01, 0.02, 0.05, 0.1, 0.14};
   };
 
@@ -50,7 +50,7 @@ namespace pscreep::analysis
     /// Reads every run under `study_directory` (except `excluded`, the output directory).
     /// Unreadable runs are skipped and listed; no readable run at all is an InputError.
     StudyAnalysis(const std::string &study_directory, const std::string &excluded,
-                  const StudyAnalysisSettings &settings);
+                  const StudyAnalysisParameters &settings);
 
     const std::vector<AnalysedRun> &runs() const { return runs_; }
     const std::vector<CreepExponents> &exponents() const { return exponents_; }
@@ -65,7 +65,7 @@ namespace pscreep::analysis
     nlohmann::json to_json() const;
 
   private:
-    StudyAnalysisSettings settings_;
+    StudyAnalysisParameters settings_;
     std::vector<AnalysedRun> runs_;
     std::vector<CreepExponents> exponents_;
     std::vector<ClassicLawTest> classic_;

@@ -22,7 +22,7 @@ namespace pscreep::calibration
   {
     namespace fs = std::filesystem;
 
-    nlohmann::json provenance(const dealii::ParameterHandler &prm, const CalibrationSettings &s,
+    nlohmann::json provenance(const dealii::ParameterHandler &prm, const CalibrationParameters &s,
                               const std::vector<ContactRunSeries> &series)
     {
       nlohmann::json p = fit_provenance(s, series);
@@ -32,7 +32,7 @@ namespace pscreep::calibration
 
     /// The aggregate check (if enabled) into <report directory>/aggregate/; null otherwise.
     // The settings with the flat geometry fitted with the law, if the law file has one.
-    CalibrationSettings with_fitted_geometry(CalibrationSettings s, const std::string &law_file)
+    CalibrationParameters with_fitted_geometry(CalibrationParameters s, const std::string &law_file)
     {
       if (auto fitted = fitted_flat_geometry(law_file)) s.geometry = fitted;
       return s;
@@ -58,7 +58,7 @@ namespace pscreep::calibration
 
       int run(dealii::ParameterHandler &prm, const CommandOptions &options) override
       {
-        const CalibrationSettings s = in_.settings();
+        const CalibrationParameters s = in_.settings();
         const std::vector<CalibrationCase> all = s.all_cases();
         const CaseRunner runner = make_fem_case_runner(prm, in_.fem, all);
         const bool root = dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0;
@@ -146,7 +146,7 @@ namespace pscreep::calibration
 
       int run(dealii::ParameterHandler &prm, const CommandOptions &options) override
       {
-        const CalibrationSettings s = in_.settings();
+        const CalibrationParameters s = in_.settings();
         const std::string dir = options.run_directory;
         const std::string law_file = (fs::path(dir) / "calibrated_law.json").string();
         if (!fs::exists(law_file))

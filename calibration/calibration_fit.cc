@@ -11,15 +11,15 @@ namespace pscreep::calibration
 {
   namespace
   {
-    bool fits_rates(const CalibrationSettings &s) { return objective_name(s.fit) == "dissolution rate"; }
+    bool fits_rates(const CalibrationParameters &s) { return objective_name(s.fit) == "dissolution rate"; }
   }  // namespace
 
-  std::string objective_name(const Eq7FitSettings &fit)
+  std::string objective_name(const Eq7FitParameters &fit)
   {
-    return fit.objective == Eq7FitSettings::Objective::dissolution_rate ? "dissolution rate" : "convergence time";
+    return fit.objective == Eq7FitParameters::Objective::dissolution_rate ? "dissolution rate" : "convergence time";
   }
 
-  CalibrationFit fit_calibration(const CalibrationSettings &s, const std::vector<ContactRunSeries> &series)
+  CalibrationFit fit_calibration(const CalibrationParameters &s, const std::vector<ContactRunSeries> &series)
   {
     if (series.size() < s.cases.size()) throw InputError("calibration fit: fewer FEM series than calibration cases");
     CalibrationFit out;
@@ -50,7 +50,7 @@ namespace pscreep::calibration
     return out;
   }
 
-  nlohmann::json fit_provenance(const CalibrationSettings &s, const std::vector<ContactRunSeries> &series)
+  nlohmann::json fit_provenance(const CalibrationParameters &s, const std::vector<ContactRunSeries> &series)
   {
     nlohmann::json cases = nlohmann::json::array(), held_out = nlohmann::json::array();
     for (const CalibrationCase &c : s.cases) cases.push_back(c.id());
@@ -65,7 +65,7 @@ namespace pscreep::calibration
             {"samples_per_case", s.samples_per_case}};
   }
 
-  void write_fit_data(const CalibrationSettings &s, const CalibrationFit &f, HDF5File &h5)
+  void write_fit_data(const CalibrationParameters &s, const CalibrationFit &f, HDF5File &h5)
   {
     if (fits_rates(s))
       {

@@ -26,15 +26,15 @@ namespace pscreep::calibration
   };
 
   /// "convergence time" or "dissolution rate".
-  std::string objective_name(const Eq7FitSettings &fit);
+  std::string objective_name(const Eq7FitParameters &fit);
 
   /// `series` is ordered as settings.all_cases(); only the first settings.cases.size() are fitted.
-  CalibrationFit fit_calibration(const CalibrationSettings &settings, const std::vector<ContactRunSeries> &series);
+  CalibrationFit fit_calibration(const CalibrationParameters &settings, const std::vector<ContactRunSeries> &series);
 
   /// The provenance of a law fitted to the cases of `settings` (calibrated law file): code
   /// version, time, the FEM, objective, level spacing, the cases and the held-out cases.
-  nlohmann::json fit_provenance(const CalibrationSettings &settings, const std::vector<ContactRunSeries> &series);
+  nlohmann::json fit_provenance(const CalibrationParameters &settings, const std::vector<ContactRunSeries> &series);
 
   /// /fit_samples/... (objective dissolution rate) or /fit_levels/... (convergence time).
-  void write_fit_data(const CalibrationSettings &settings, const CalibrationFit &fit, HDF5File &h5);
+  void write_fit_data(const CalibrationParameters &settings, const CalibrationFit &fit, HDF5File &h5);
 }  // namespace pscreep::calibration

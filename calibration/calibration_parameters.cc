@@ -84,11 +84,8 @@ namespace pscreep::calibration
     std::vector<ContactFamily> family_list(const std::string &text, const std::string &section)
     {
       std::vector<ContactFamily> families;
-      std::istringstream in(text);
-      for (std::string f; std::getline(in, f, ',');)
+      for (const std::string &f : split_list(text))
         {
-          f.erase(0, f.find_first_not_of(' '));
-          f.erase(f.find_last_not_of(' ') + 1);
           if (f.empty()) continue;
           const ContactFamily family = parse_family(section + "/Contact families", f);
           if (std::find(families.begin(), families.end(), family) != families.end())
@@ -202,7 +199,7 @@ namespace pscreep::calibration
     }
   }  // namespace
 
-  std::vector<CalibrationCase> CalibrationSettings::all_cases() const
+  std::vector<CalibrationCase> CalibrationParameters::all_cases() const
   {
     std::vector<CalibrationCase> all = cases;
     all.insert(all.end(), validation_cases.begin(), validation_cases.end());
@@ -224,8 +221,8 @@ namespace pscreep::calibration
                   "uniform in ln a over the evolution (objective dissolution rate).",
                   Integer(3));
     add_parameter(prm, "Fit objective", objective,
-                  {{"convergence time", Eq7FitSettings::Objective::convergence_time},
-                   {"dissolution rate", Eq7FitSettings::Objective::dissolution_rate}},
+                  {{"convergence time", Eq7FitParameters::Objective::convergence_time},
+                   {"dissolution rate", Eq7FitParameters::Objective::dissolution_rate}},
                   "-",
                   "convergence time: the FEM's time to reach each centre-convergence level against the "
                   "aggregate's one-contact model (rate law + Digby + cap geometry) integrated from the same "
@@ -269,9 +266,9 @@ namespace pscreep::calibration
     add_fem_case_parameters(prm, fem);
   }
 
-  CalibrationSettings CalibrationInput::settings() const
+  CalibrationParameters CalibrationInput::settings() const
   {
-    CalibrationSettings s;
+    CalibrationParameters s;
     MatrixLists matrix = read_matrix_lists(calibration, "Calibration");
     if (matrix.flats.empty()) matrix.flats = {0.};  // a Hertz start
     require_complete(matrix);
@@ -292,20 +289,20 @@ namespace pscreep::calibration
     s.geometry = create_flat_geometry(geometry);
     if (rate_law != laws::Eq7RateLaw::registered_name)
       {
-        if (s.fit.objective != Eq7FitSettings::Objective::convergence_time)
+        if (s.fit.objective != Eq7FitParameters::Objective::convergence_time)
           throw InputError("parameter 'Calibration/Rate law' = '" + rate_law +
                            "' needs 'Calibration/Fit objective' = 'convergence time'");
         s.fit.law = rate_law_from_json({{"model", rate_law}}, "parameter 'Calibration/Rate law'");
       }
     s.compared_laws = compared_law_settings(compared_laws, geometry);
     for (const ComparedLawSetting &c : s.compared_laws)
-      if (c.law_file.empty() && c.law && s.fit.objective != Eq7FitSettings::Objective::convergence_time)
+      if (c.law_file.empty() && c.law && s.fit.objective != Eq7FitParameters::Objective::convergence_time)
         throw InputError("parameter 'Report/Compared laws': fitting '" + c.entry +
                          "' needs 'Calibration/Fit objective' = 'convergence time'");
     if (fit_flat_fraction)
       {
         const double phi = flat_geometry_parameter(*s.geometry, "Flat fraction");
-        if (std::isnan(phi) || s.fit.objective != Eq7FitSettings::Objective::convergence_time)
+        if (std::isnan(phi) || s.fit.objective != Eq7FitParameters::Objective::convergence_time)
           throw InputError("parameter 'Calibration/Fit flat fraction' = true needs a 'Flat geometry/Model' with a "
                            "Flat fraction (effective flat) and 'Calibration/Fit objective' = 'convergence time'");
         s.fit.fit_flat_fraction = true;

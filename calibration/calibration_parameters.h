@@ -23,12 +23,12 @@
 
 namespace pscreep::calibration
 {
-  struct CalibrationSettings
+  struct CalibrationParameters
   {
     std::vector<CalibrationCase> cases;             // fitted
     std::vector<CalibrationCase> validation_cases;  // held out: run, cached and reported, never fitted
     unsigned int samples_per_case = 40;
-    Eq7FitSettings fit;
+    Eq7FitParameters fit;
     std::vector<double> report_convergence_fractions{0.01, 0.02, 0.05};  // centre convergence / R
     Material material;
     /// The geometry of the one-contact model (section Flat geometry; null: the default, cap).
@@ -59,7 +59,7 @@ namespace pscreep::calibration
     CaseMatrixLists validation;
     MatrixDesign design = MatrixDesign::full_factorial;  // of both the Calibration and the Validation lists
     unsigned int samples_per_case = 40;
-    Eq7FitSettings::Objective objective = Eq7FitSettings::Objective::convergence_time;
+    Eq7FitParameters::Objective objective = Eq7FitParameters::Objective::convergence_time;
     std::string level_spacing = "linear";
     bool fit_transition_exponent = false;
     bool fit_flat_fraction = false;
@@ -73,7 +73,7 @@ namespace pscreep::calibration
     void add_parameters(dealii::ParameterHandler &prm);
     /// The case matrices, the fit and the report settings, validated (InputError for empty
     /// or non-physical lists).
-    CalibrationSettings settings() const;
+    CalibrationParameters settings() const;
   };
   /// Every parameter that changes what a case computes (all but the Calibration, Validation,
   /// Report, Aggregate check and Flat geometry sections), as text: cached cases computed with other settings are computed again.

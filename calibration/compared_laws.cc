@@ -21,13 +21,6 @@ namespace pscreep::calibration
   {
     const std::string parameter = "Report/Compared laws";
 
-    std::string trimmed(std::string s)
-    {
-      s.erase(0, s.find_first_not_of(' '));
-      s.erase(s.find_last_not_of(' ') + 1);
-      return s;
-    }
-
     // Lower case, every run of other characters than letters and digits one '_'.
     std::string key_of(const std::string &text)
     {
@@ -68,10 +61,10 @@ namespace pscreep::calibration
       for (std::string item; std::getline(in, item, ';');)
         {
           const std::size_t eq = item.find('=');
-          const std::string name = trimmed(item.substr(0, eq)), value = eq == std::string::npos ? "" : trimmed(item.substr(eq + 1));
+          const std::string name = trim(item.substr(0, eq)), value = eq == std::string::npos ? "" : trim(item.substr(eq + 1));
           double v = 0.;
           if (name.empty() || !strict_double(value, v))
-            throw InputError("parameter '" + parameter + "': '" + trimmed(item) + "' in '" + entry +
+            throw InputError("parameter '" + parameter + "': '" + trim(item) + "' in '" + entry +
                              "' is no 'Entry = number'");
           j[plugin_json_key(name)] = v;
         }
@@ -87,7 +80,7 @@ namespace pscreep::calibration
         throw InputError("parameter '" + parameter + "': '" + entry + "': the parameters in parentheses must end '" +
                          text.substr(0, open) + "'");
       j = form_parameters(text.substr(open + 1, text.size() - open - 2), entry);
-      return trimmed(text.substr(0, open));
+      return trim(text.substr(0, open));
     }
 
     ComparedLawSetting form_setting(const std::string &entry, const FlatGeometryParameters &geometry)
@@ -97,7 +90,7 @@ namespace pscreep::calibration
       c.key = "fit_" + key_of(entry);
       const std::size_t with = entry.find(" with ");
       nlohmann::json law = nlohmann::json::object();
-      const std::string form = split_parameters(trimmed(entry.substr(0, with)), entry, law);
+      const std::string form = split_parameters(trim(entry.substr(0, with)), entry, law);
       if (!RateLawRegistry::instance().entries().count(form))
         {
           std::string names;
@@ -111,7 +104,7 @@ namespace pscreep::calibration
       if (with != std::string::npos)
         {
           nlohmann::json fixed = nlohmann::json::object();
-          const std::string name = split_parameters(trimmed(entry.substr(with + 6)), entry, fixed);
+          const std::string name = split_parameters(trim(entry.substr(with + 6)), entry, fixed);
           if (!geometry.geometry.has(name))
             throw InputError("parameter '" + parameter + "': '" + name + "' in '" + entry + "' is no Flat geometry/Model");
           c.geometry = geometry.geometry.create(name);
@@ -127,7 +120,7 @@ namespace pscreep::calibration
 
     // The run's fit with the form and the geometry of `c` (the flat fraction fitted too if the
     // run fits it and the geometry has one).
-    CalibrationSettings fit_settings(CalibrationSettings s, const ComparedLawSetting &c)
+    CalibrationParameters fit_settings(CalibrationParameters s, const ComparedLawSetting &c)
     {
       s.fit.law = c.law;
       if (c.geometry) s.geometry = c.geometry;
@@ -137,11 +130,11 @@ namespace pscreep::calibration
       return s;
     }
 
-    ReportedLaw fitted_law(const CalibrationSettings &settings, const ComparedLawSetting &c,
+    ReportedLaw fitted_law(const CalibrationParameters &settings, const ComparedLawSetting &c,
                            const std::vector<ContactRunSeries> &series, const std::string &law_directory,
                            nlohmann::json provenance)
     {
-      const CalibrationSettings s = fit_settings(settings, c);
+      const CalibrationParameters s = fit_settings(settings, c);
       const CalibrationFit calibration = fit_calibration(s, series);
       const std::vector<ContactRunSeries> fitted(series.begin(), series.begin() + s.cases.size());
       provenance["report_entry"] = c.entry;
@@ -174,7 +167,7 @@ namespace pscreep::calibration
     std::istringstream in(list);
     for (std::string entry; std::getline(in, entry, ',');)
       {
-        entry = trimmed(entry);
+        entry = trim(entry);
         if (entry.empty()) continue;
         const bool file = std::filesystem::path(entry).extension() == ".json";
         out.push_back(file ? law_file_setting(entry) : form_setting(entry, geometry));
@@ -186,7 +179,7 @@ namespace pscreep::calibration
     return out;
   }
 
-  std::vector<ReportedLaw> compared_laws(const CalibrationSettings &settings, const std::vector<ContactRunSeries> &series,
+  std::vector<ReportedLaw> compared_laws(const CalibrationParameters &settings, const std::vector<ContactRunSeries> &series,
                                          const std::string &law_directory, const nlohmann::json &provenance)
   {
     std::vector<ReportedLaw> out;

@@ -28,7 +28,7 @@
 
 namespace pscreep::calibration
 {
-  struct CalibrationSettings;
+  struct CalibrationParameters;
 
   struct ComparedLawSetting
   {
@@ -49,6 +49,6 @@ namespace pscreep::calibration
   /// The compared laws of `settings`, in their order: each form fitted on settings.cases (the
   /// first settings.cases.size() of `series`), its calibrated law file written to
   /// `law_directory`/<key>.json with `provenance`; each law file read.
-  std::vector<ReportedLaw> compared_laws(const CalibrationSettings &settings, const std::vector<ContactRunSeries> &series,
+  std::vector<ReportedLaw> compared_laws(const CalibrationParameters &settings, const std::vector<ContactRunSeries> &series,
                                          const std::string &law_directory, const nlohmann::json &provenance);
 }  // namespace pscreep::calibration

@@ -69,7 +69,7 @@ namespace pscreep::calibration
   }
 
   Eq7FitResult fit_eq7_to_convergence_times(const std::vector<ConvergenceTimes> &data,
-                                            const Eq7FitSettings &settings)
+                                            const Eq7FitParameters &settings)
   {
     const bool with_q = settings.fit_transition_exponent, with_phi = settings.fit_flat_fraction;
     const std::shared_ptr<const RateLaw> start =

@@ -44,7 +44,7 @@ namespace pscreep::calibration
   /// paths are then not used). Throws InputError for too few levels and ConvergenceError if the
   /// iteration fails.
   Eq7FitResult fit_eq7_to_convergence_times(const std::vector<ConvergenceTimes> &data,
-                                            const Eq7FitSettings &settings);
+                                            const Eq7FitParameters &settings);
   /// The result of such a fit: `unknowns` (entry, start) name its first unknowns (ln of each),
   /// `law` is the fitted law, logit phi the last unknown if `with_phi`.
   Eq7FitResult convergence_time_fit_result(const LeastSquaresResult &solution, const PluginParameterValues &unknowns,

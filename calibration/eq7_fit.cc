@@ -31,7 +31,7 @@ namespace pscreep::calibration
     }
   }  // namespace
 
-  Eq7FitResult fit_eq7(const std::vector<RateSample> &samples, const Eq7FitSettings &settings)
+  Eq7FitResult fit_eq7(const std::vector<RateSample> &samples, const Eq7FitParameters &settings)
   {
     const std::size_t p = settings.fit_transition_exponent ? 3 : 2, n = samples.size();
     if (n <= p)
@@ -68,7 +68,7 @@ namespace pscreep::calibration
     return eq7_fit_result(solution);
   }
 
-  std::vector<double> eq7_fit_start(const Eq7FitSettings &settings)
+  std::vector<double> eq7_fit_start(const Eq7FitParameters &settings)
   {
     std::vector<double> x0{std::log(settings.alpha_start), std::log(settings.beta_start)};
     if (settings.fit_transition_exponent) x0.push_back(std::log(settings.transition_exponent_start));

@@ -29,7 +29,7 @@ namespace pscreep::calibration
     double multiplier_F = laws::Eq7RateLaw::default_multiplier_F;
   };
 
-  struct Eq7FitSettings
+  struct Eq7FitParameters
   {
     /// What the fit matches: the FEM's time to reach each level of centre convergence along
     /// the aggregate's one-contact model, or its instantaneous d(Delta u)/dt at its own a.
@@ -80,10 +80,10 @@ namespace pscreep::calibration
 
   /// Throws InputError for unusable data (fewer samples than parameters, rates <= 0) and
   /// ConvergenceError if the least-squares iteration fails.
-  Eq7FitResult fit_eq7(const std::vector<RateSample> &samples, const Eq7FitSettings &settings);
+  Eq7FitResult fit_eq7(const std::vector<RateSample> &samples, const Eq7FitParameters &settings);
 
   /// Starting point (ln alpha, ln beta[, ln q]) of a fit.
-  std::vector<double> eq7_fit_start(const Eq7FitSettings &settings);
+  std::vector<double> eq7_fit_start(const Eq7FitParameters &settings);
   /// The coefficients and their standard errors (delta method) from a least-squares solution
   /// in (ln alpha, ln beta[, ln q]).
   Eq7FitResult eq7_fit_result(const LeastSquaresResult &solution);

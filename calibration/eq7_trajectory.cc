@@ -44,7 +44,7 @@ namespace pscreep::calibration
     const ContactKinetics kinetics = material.kinetics(c.temperature, c.film_retardation);
     auto radius = [&](double du) { return contact.state(du).radius; };
 
-    CreepIntegrator::Settings s;
+    CreepIntegrator::Parameters s;
     s.relative_tolerance = relative_tolerance;
     s.absolute_tolerance = 1e-14;
     CreepIntegrator integ(

@@ -14,7 +14,7 @@
 
 namespace pscreep::calibration
 {
-  nlohmann::json write_error_report(const std::string &directory, const CalibrationSettings &settings,
+  nlohmann::json write_error_report(const std::string &directory, const CalibrationParameters &settings,
                                     const std::vector<ContactRunSeries> &series, const RateLaw &calibrated_law,
                                     const nlohmann::json &aggregate_check, const nlohmann::json &provenance)
   {

@@ -20,7 +20,7 @@ namespace pscreep::calibration
   /// `series`: those of settings.all_cases() (calibration, then validation); `aggregate_check`:
   /// the table of run_aggregate_check, or null. Returns the report's summary (also written to
   /// directory/summary.json).
-  nlohmann::json write_error_report(const std::string &directory, const CalibrationSettings &settings,
+  nlohmann::json write_error_report(const std::string &directory, const CalibrationParameters &settings,
                                     const std::vector<ContactRunSeries> &series, const RateLaw &calibrated_law,
                                     const nlohmann::json &aggregate_check = nullptr,
                                     const nlohmann::json &provenance = nullptr);

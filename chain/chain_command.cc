@@ -2,6 +2,7 @@
 
 #include "chain_creep.h"
 
+#include "../common/creep_conditions.h"
 #include "../common/input_error.h"
 #include "../common/parameters.h"
 #include "../common/physical_ranges.h"
@@ -40,7 +41,7 @@ namespace pscreep::chain
       ChainSetup setup;
       double temperature = 873.;  // K
       double retardation = 1.;    // f_r
-      ChainRunSettings run;
+      ChainRunParameters run;
       RateLawParameters rate_law;
       ContactLawParameters contact_law;
       FlatGeometryParameters flat_geometry;
@@ -157,6 +158,9 @@ namespace pscreep::chain
       summary["rate_law"] = law.description();
       summary["contact_law"] = contact_law.description();
       summary["rate_law_validity"] = validity_json(law, r, conditions_outside);
+      summary["conditions"] =
+        conditions_json({in.setup.loading == ChainLoading::isostatic ? "1d_isostatic" : "1d_oedometric", in.temperature,
+                         in.setup.pressure, in.retardation, in.setup.radius});
       summary["steps"] = r.steps;
       summary["rejected_steps"] = r.rejected_steps;
       summary["units"] = {{"time", "s"}, {"a", "m"}, {"a0", "m"}, {"N", "N"},

@@ -40,7 +40,7 @@ namespace pscreep::chain
 
   namespace
   {
-    void require_stop_criteria(const ChainRunSettings &settings)
+    void require_stop_criteria(const ChainRunParameters &settings)
     {
       require_positive("Time stepping/Stop strain", settings.stop_strain, "");
       if (!(settings.stop_strain < 1.))
@@ -82,7 +82,7 @@ namespace pscreep::chain
     };
 
     /// The report strains not reached yet, ascending.
-    std::vector<double> pending_report_strains(const ChainRunSettings &settings)
+    std::vector<double> pending_report_strains(const ChainRunParameters &settings)
     {
       std::vector<double> pending;
       for (double e : settings.report_strains)
@@ -93,7 +93,7 @@ namespace pscreep::chain
   }  // namespace
 
   ChainResult run_chain_creep(const GrainChain &chain, const ContactKinetics &kinetics,
-                              const RateLaw &law, const ChainRunSettings &settings,
+                              const RateLaw &law, const ChainRunParameters &settings,
                               ProgressReporter *progress)
   {
     require_stop_criteria(settings);

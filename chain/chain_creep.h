@@ -17,13 +17,13 @@ namespace pscreep
 
 namespace pscreep::chain
 {
-  struct ChainRunSettings
+  struct ChainRunParameters
   {
     double stop_strain = 0.14;
     NumberList report_strains{"0.01, 0.02, 0.05, 0.1, 0.14"};
     double final_time = 1e18;  // s
     unsigned long max_steps = 1000000;
-    CreepIntegrator::Settings integrator;
+    CreepIntegrator::Parameters integrator;
   };
 
   /// Time series of one contact family (mean over its contacts).
@@ -48,6 +48,6 @@ namespace pscreep::chain
   };
 
   ChainResult run_chain_creep(const GrainChain &chain, const ContactKinetics &kinetics,
-                              const RateLaw &law, const ChainRunSettings &settings,
+                              const RateLaw &law, const ChainRunParameters &settings,
                               ProgressReporter *progress = nullptr);
 }  // namespace pscreep::chain

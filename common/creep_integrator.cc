@@ -8,7 +8,7 @@
 
 namespace pscreep
 {
-  CreepIntegrator::CreepIntegrator(RateFunction f, const Settings &settings)
+  CreepIntegrator::CreepIntegrator(RateFunction f, const Parameters &settings)
     : f_fn_(std::move(f)), s_(settings)
   {
     require_positive("Relative tolerance", s_.relative_tolerance, "");
@@ -72,7 +72,7 @@ namespace pscreep
 
     /// The scaled local error y3 - y2 in the chosen norm, with the embedded 2nd-order solution
     /// y2 = y + h (7/24 k1 + 1/4 k2 + 1/3 k3 + 1/8 k4).
-    double scaled_error(const CreepIntegrator::Settings &s, double h, const std::vector<double> &y,
+    double scaled_error(const CreepIntegrator::Parameters &s, double h, const std::vector<double> &y,
                         const std::vector<double> &f, const std::vector<double> &k2, const std::vector<double> &k3,
                         const std::vector<double> &k4, const std::vector<double> &y3)
     {
@@ -83,9 +83,9 @@ namespace pscreep
           const double e = h * (-5. / 72. * f[i] + 1. / 12. * k2[i] + 1. / 9. * k3[i] - 1. / 8. * k4[i]);
           const double scale = s.absolute_tolerance + s.relative_tolerance * std::max(std::abs(y[i]), std::abs(y3[i]));
           const double r = std::abs(e) / scale;
-          err = s.error_norm == CreepIntegrator::Settings::Norm::max ? std::max(err, r) : err + r * r;
+          err = s.error_norm == CreepIntegrator::Parameters::Norm::max ? std::max(err, r) : err + r * r;
         }
-      if (s.error_norm == CreepIntegrator::Settings::Norm::rms && n > 0) err = std::sqrt(err / n);
+      if (s.error_norm == CreepIntegrator::Parameters::Norm::rms && n > 0) err = std::sqrt(err / n);
       return err;
     }
 

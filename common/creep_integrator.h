@@ -15,7 +15,7 @@ namespace pscreep
     /// dydt = f(t, y); may throw (e.g. ConvergenceError of an equilibrium solve).
     using RateFunction = std::function<void(const std::vector<double> &y, std::vector<double> &dydt)>;
 
-    struct Settings
+    struct Parameters
     {
       double relative_tolerance = 1e-5;
       double absolute_tolerance = 1e-12;  // m: floor of the error scale where Delta u ~ 0
@@ -28,7 +28,7 @@ namespace pscreep
       enum class Norm { max, rms } error_norm = Norm::max;
     };
 
-    CreepIntegrator(RateFunction f, const Settings &settings);
+    CreepIntegrator(RateFunction f, const Parameters &settings);
 
     void initialize(double t0, const std::vector<double> &y0);
     /// Advances by one accepted step (rejecting and retrying as needed). Optionally caps the
@@ -52,7 +52,7 @@ namespace pscreep
 
   private:
     RateFunction f_fn_;
-    Settings s_;
+    Parameters s_;
     double t_ = 0., t_prev_ = 0., h_ = 0.;
     std::vector<double> y_, f_, y_prev_, f_prev_;
     unsigned long accepted_ = 0, rejected_ = 0, evaluations_ = 0;

@@ -6,13 +6,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include <cerrno>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <iomanip>
-#include <limits>
 #include <regex>
 #include <sstream>
 
@@ -36,17 +33,6 @@ namespace pscreep
       return out;
     }
 
-    std::string trim(const std::string &s)
-    {
-      const auto b = s.find_first_not_of(" \t");
-      if (b == std::string::npos) return "";
-      const auto e = s.find_last_not_of(" \t");
-      return s.substr(b, e - b + 1);
-    }
-  }  // namespace
-
-  namespace
-  {
     // A default as the input file would say it: 1e-06 or 0.074 (short), exact to the last bit.
     std::string default_text(double value)
     {
@@ -162,18 +148,6 @@ namespace pscreep
       for (std::size_t i = 0; i < names.size(); ++i)
         if (names[i] == value) assign(i);
     });
-  }
-
-  std::string read_text_file(const std::string &path)
-  {
-    std::error_code ec;
-    if (std::filesystem::is_directory(path, ec))
-      throw InputError("cannot read file '" + path + "': it is a directory");
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw InputError("cannot open file '" + path + "' for reading");
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
   }
 
   namespace
@@ -316,17 +290,6 @@ namespace pscreep
     }
   }  // namespace
 
-  bool strict_double(const std::string &text, double &value)
-  {
-    const std::string t = trim(text);
-    if (t.empty()) return false;
-    errno = 0;
-    char *end = nullptr;
-    value = std::strtod(t.c_str(), &end);
-    if (end != t.c_str() + t.size() || errno == ERANGE) return false;
-    return std::isfinite(value) && (value == 0. || std::abs(value) >= std::numeric_limits<double>::min());
-  }
-
   void read_parameters(dealii::ParameterHandler &prm, const std::string &input_file,
                        const std::vector<std::string> &overrides)
   {
@@ -412,16 +375,6 @@ namespace pscreep
     for (std::size_t i = 0; i + 1 < parts.size(); ++i) prm.enter_subsection(parts[i]);
     prm.set(parts.back(), value);
     for (std::size_t i = 0; i + 1 < parts.size(); ++i) prm.leave_subsection();
-  }
-
-  std::string exact_text(double x)
-  {
-    for (int digits = 15;; ++digits)
-      {
-        std::ostringstream s;
-        s << std::setprecision(digits) << x;
-        if (std::stod(s.str()) == x || digits == 17) return s.str();
-      }
   }
 
   std::string exact_list_text(const std::vector<double> &values)

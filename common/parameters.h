@@ -2,7 +2,7 @@
 // unit, and reading an input file plus command-line overrides with errors that fit on one line.
 //
 // The idiom of every parameter section (as deal.II's ParameterHandler::add_parameter):
-//   struct PackSettings {
+//   struct PackParameters {
 //     double mean_radius = 20e-6;   // the default, written once
 //     void add_parameters(dealii::ParameterHandler &prm);   // binds each member to its entry
 //     void validate() const;        // the checks that involve several members
@@ -11,6 +11,8 @@
 // The struct must outlive every parse or `set` of `prm`: reading the file and each --set
 // writes the new value straight into the member.
 #pragma once
+
+#include "text.h"  // exact_text, strict_double: the numbers of the entries
 
 #include <deal.II/base/parameter_handler.h>
 
@@ -112,17 +114,9 @@ namespace pscreep
   std::string get_entry(dealii::ParameterHandler &prm, const std::string &path);
   /// Sets the entry at `path` (its pattern checks the value; deal.II throws if it does not fit).
   void set_entry(dealii::ParameterHandler &prm, const std::string &path, const std::string &value);
-  /// x as the shortest text that reads back as x (20e-6 -> "2e-05", not 2.0000000000000002e-05).
-  std::string exact_text(double x);
   /// A list as the text of a list entry, each number by exact_text: "0, 4e+07, 8e+07".
   std::string exact_list_text(const std::vector<double> &values);
 
-  /// A number as a user means it: true if the whole text (blanks around it aside) is one finite
-  /// value of normal size (or 0), then in `value`.
-  bool strict_double(const std::string &text, double &value);
   /// A comma-separated list of doubles, e.g. "0.01, 0.05"; throws InputError naming `name`.
   std::vector<double> parse_double_list(const std::string &name, const std::string &text);
-
-  /// The full contents of a file (throws InputError if it cannot be read).
-  std::string read_text_file(const std::string &path);
 }  // namespace pscreep

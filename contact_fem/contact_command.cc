@@ -24,7 +24,7 @@ namespace pscreep::contact_fem
     using dealii::Patterns::Selection;
 
     /// Section "Elastic": the load table of Mode = elastic.
-    struct ElasticSettings
+    struct ElasticParameters
     {
       std::string control = "force";
       NumberList loads{"0.01, 0.05, 0.1, 0.5, 1"};
@@ -66,7 +66,7 @@ namespace pscreep::contact_fem
     {
       std::string mode = "elastic";
       EvolutionParameters evolution;  // its geometry, mesh, contact solver and material serve both modes
-      ElasticSettings elastic;
+      ElasticParameters elastic;
       bool write_vtu = true;
 
       void add_parameters(ParameterHandler &prm)
@@ -87,7 +87,7 @@ namespace pscreep::contact_fem
       }
     };
 
-    std::vector<ElasticLoadResult> solve_loads(const ElasticSettings &settings, ElasticContact &contact,
+    std::vector<ElasticLoadResult> solve_loads(const ElasticParameters &settings, ElasticContact &contact,
                                                const RunDirectory &out, bool write_vtu)
     {
       std::vector<ElasticLoadResult> results;

@@ -125,7 +125,7 @@ namespace pscreep
 
     void ContactEvolution::Implementation::build_grain(double zone, double h)
     {
-      MeshSettings m;
+      MeshRefinement m;
       m.global_refinements = p.mesh.global_refinements;
       m.zone_radius = zone;
       m.surface_element_size = h;
@@ -142,7 +142,7 @@ namespace pscreep
     {
       // Refined zone for a contact ~25% larger than now, same elements per contact radius.
       const double a_mesh = 1.25 * a, R = p.geometry.grain_radius;
-      const MeshSettings s = p.mesh.for_contact_radius(R, a_mesh);
+      const MeshRefinement s = p.mesh.for_contact_radius(R, a_mesh);
       if (s.zone_radius < 1.05 * a)
         throw ConvergenceError("the contact (a = " + std::to_string(a) + " m) outgrew the largest refined zone (0.8 R)");
       const std::vector<double> old_r = grain ? grain->node_radii() : std::vector<double>(), old_w = w;

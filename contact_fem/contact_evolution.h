@@ -36,8 +36,8 @@ namespace pscreep
       ContactGeometry geometry;
       Material material;
       MeshParameters mesh;
-      ContactSolverSettings contact_solver;
-      FilmTransportSettings film;
+      ContactSolverParameters contact_solver;
+      FilmTransportParameters film;
 
       double normal_force = 0.5;     // N, N
       double temperature = 873.;     // K

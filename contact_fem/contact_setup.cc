@@ -37,9 +37,9 @@ namespace pscreep
                              " m (a0 >= R is not a truncated sphere; beyond 0.6 R small strain is doubtful)");
     }
 
-    MeshSettings MeshParameters::for_contact_radius(double R, double a) const
+    MeshRefinement MeshParameters::for_contact_radius(double R, double a) const
     {
-      MeshSettings m;
+      MeshRefinement m;
       m.global_refinements = global_refinements;
       m.zone_radius = std::min(zone_radius_factor * a, 0.8 * R);
       m.surface_element_size = a / elements_per_contact_radius;
@@ -73,7 +73,7 @@ namespace pscreep
       prm.leave_subsection();
     }
 
-    void add_contact_solver_parameters(dealii::ParameterHandler &prm, ContactSolverSettings &s)
+    void add_contact_solver_parameters(dealii::ParameterHandler &prm, ContactSolverParameters &s)
     {
       prm.enter_subsection("Contact solver");
       add_parameter(prm, "Maximum active-set iterations", s.max_iterations, "-",

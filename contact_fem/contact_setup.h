@@ -56,14 +56,14 @@ namespace pscreep
       bool follow_dissolved_surface = false;
       double surface_update = 0.05;
 
-      MeshSettings for_contact_radius(double grain_radius, double contact_radius) const;
+      MeshRefinement for_contact_radius(double grain_radius, double contact_radius) const;
 
       /// Section "Mesh".
       void add_parameters(dealii::ParameterHandler &prm);
     };
 
     /// Section "Contact solver", bound to `settings`.
-    void add_contact_solver_parameters(dealii::ParameterHandler &prm, ContactSolverSettings &settings);
+    void add_contact_solver_parameters(dealii::ParameterHandler &prm, ContactSolverParameters &settings);
 
     /// The analytic contact law's prediction (Digby, eqs. 5-6, by default) for the contact
     /// family at force N, or at approach Delta h.

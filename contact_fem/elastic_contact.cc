@@ -11,7 +11,7 @@ namespace pscreep
   namespace contact_fem
   {
     ElasticContact::ElasticContact(const ContactGeometry &g, const Material &m,
-                                   const MeshParameters &mp, const ContactSolverSettings &s)
+                                   const MeshParameters &mp, const ContactSolverParameters &s)
       : geometry(g), material(m), mesh(mp), solver(s)
     {
       geometry.validate();
@@ -40,9 +40,9 @@ namespace pscreep
       if (estimate.radius > 0.5 * R)
         throw InputError("the load gives a contact radius a ~ " + std::to_string(estimate.radius) +
                          " m > 0.5 R: outside small-strain contact theory; reduce the load");
-      const MeshSettings settings = mesh.for_contact_radius(R, estimate.radius);
+      const MeshRefinement settings = mesh.for_contact_radius(R, estimate.radius);
       // Rebuild the grain only when the expected contact radius asks for another mesh.
-      if (!grain || std::abs(grain->mesh_settings().zone_radius - settings.zone_radius) > 1e-12 * R)
+      if (!grain || std::abs(grain->mesh_refinement().zone_radius - settings.zone_radius) > 1e-12 * R)
         {
           grain = std::make_unique<ElasticGrain>(mesh.body_radius_factor * R, material.youngs_modulus,
                                                  material.poisson_ratio, settings);

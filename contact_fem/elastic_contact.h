@@ -34,7 +34,7 @@ namespace pscreep
     {
     public:
       ElasticContact(const ContactGeometry &geometry, const Material &material,
-                     const MeshParameters &mesh, const ContactSolverSettings &solver);
+                     const MeshParameters &mesh, const ContactSolverParameters &solver);
       ~ElasticContact();
 
       ElasticLoadResult solve_force(double force);
@@ -49,7 +49,7 @@ namespace pscreep
       const ContactGeometry geometry;
       const Material material;
       const MeshParameters mesh;
-      const ContactSolverSettings solver;
+      const ContactSolverParameters solver;
       std::unique_ptr<ElasticGrain> grain;
       SurfaceContactState last_state;
     };

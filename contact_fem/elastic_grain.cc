@@ -102,7 +102,7 @@ namespace pscreep
       };
     }  // namespace
 
-    void MeshSettings::validate(double R) const
+    void MeshRefinement::validate(double R) const
     {
       if (!(zone_radius > 0. && zone_radius < R))
         throw_out_of_range("Mesh/zone radius (candidate contact zone)", zone_radius,
@@ -116,7 +116,7 @@ namespace pscreep
         throw_out_of_range("Mesh/Global refinements", global_refinements, "<= 6");
     }
 
-    ElasticGrain::ElasticGrain(double R, double E, double nu, const MeshSettings &m)
+    ElasticGrain::ElasticGrain(double R, double E, double nu, const MeshRefinement &m)
       : radius(R), youngs_modulus(E), poisson_ratio(nu), mesh(m),
         sphere_manifold(Point<2>(0., R)), fe(FE_Q<2>(1), 2), mapping(1)
     {

@@ -39,7 +39,7 @@ namespace pscreep
     /// Geometric refinement toward the potential contact zone {r <= zone_radius} of the lower
     /// surface: a cell is refined while its size exceeds
     ///   surface_element_size + grading * (distance of its centre to the zone).
-    struct MeshSettings
+    struct MeshRefinement
     {
       unsigned int global_refinements = 2;
       double zone_radius = 0.;            // m, candidate contact nodes lie in r <= zone_radius
@@ -61,13 +61,13 @@ namespace pscreep
     {
     public:
       ElasticGrain(double grain_radius, double youngs_modulus, double poisson_ratio,
-                   const MeshSettings &mesh);
+                   const MeshRefinement &mesh);
 
       /// Mesh, DoFs, stiffness, factorisation and surface compliance (the expensive part).
       void run();
 
       double grain_radius() const { return radius; }
-      const MeshSettings &mesh_settings() const { return mesh; }
+      const MeshRefinement &mesh_refinement() const { return mesh; }
       /// Radii of the candidate contact nodes, increasing from r = 0, m.
       const std::vector<double> &node_radii() const { return candidate_radius; }
       /// Lumped projected area of each candidate node, integral of phi_i 2 pi r dr, m^2.
@@ -109,7 +109,7 @@ namespace pscreep
       const dealii::Mapping<2> &current_mapping() const;
 
       const double radius, youngs_modulus, poisson_ratio;
-      const MeshSettings mesh;
+      const MeshRefinement mesh;
 
       dealii::Triangulation<2> triangulation;
       dealii::SphericalManifold<2> sphere_manifold;

@@ -29,7 +29,7 @@ namespace pscreep
       return dissolution_rate / (rho_s * M_PI * a * a);
     }
 
-    FilmDiffusion::FilmDiffusion(const ContactKinetics &k, const FilmTransportSettings &s)
+    FilmDiffusion::FilmDiffusion(const ContactKinetics &k, const FilmTransportParameters &s)
       : kinetics(k), settings(s)
     {}
 

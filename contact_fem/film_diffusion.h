@@ -18,7 +18,7 @@ namespace pscreep
 {
   namespace contact_fem
   {
-    struct FilmTransportSettings
+    struct FilmTransportParameters
     {
       double newton_tolerance = 1e-11;   // relative residual
       unsigned int max_newton_iterations = 100;
@@ -44,7 +44,7 @@ namespace pscreep
     class FilmDiffusion
     {
     public:
-      FilmDiffusion(const ContactKinetics &kinetics, const FilmTransportSettings &settings = {});
+      FilmDiffusion(const ContactKinetics &kinetics, const FilmTransportParameters &settings = {});
       /// `r`: nodes 0 = r_0 < ... < r_n = a; `driving_force`: X at the nodes.
       /// `guess`: theta at the same nodes (e.g. the previous time step), optional.
       FilmSolution solve(const std::vector<double> &r, const std::vector<double> &driving_force,
@@ -52,7 +52,7 @@ namespace pscreep
 
     private:
       const ContactKinetics kinetics;
-      const FilmTransportSettings settings;
+      const FilmTransportParameters settings;
     };
   }  // namespace contact_fem
 }  // namespace pscreep

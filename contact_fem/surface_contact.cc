@@ -20,7 +20,7 @@ namespace pscreep
       return pressure.empty() ? 0. : *std::max_element(pressure.begin(), pressure.end());
     }
 
-    SurfaceContact::SurfaceContact(const ElasticGrain &grain, const ContactSolverSettings &s)
+    SurfaceContact::SurfaceContact(const ElasticGrain &grain, const ContactSolverParameters &s)
       : elastic_grain(grain), settings(s)
     {}
 

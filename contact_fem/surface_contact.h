@@ -18,7 +18,7 @@ namespace pscreep
 {
   namespace contact_fem
   {
-    struct ContactSolverSettings
+    struct ContactSolverParameters
     {
       unsigned int max_iterations = 60;
     };
@@ -44,7 +44,7 @@ namespace pscreep
     class SurfaceContact
     {
     public:
-      SurfaceContact(const ElasticGrain &grain, const ContactSolverSettings &settings = {});
+      SurfaceContact(const ElasticGrain &grain, const ContactSolverParameters &settings = {});
 
       /// Force control. `guess` (e.g. the previous time step) seeds the active set.
       SurfaceContactState solve_force(const std::vector<double> &profile, double force,
@@ -65,7 +65,7 @@ namespace pscreep
       void finish_state(const std::vector<double> &profile, SurfaceContactState &s) const;
 
       const ElasticGrain &elastic_grain;
-      const ContactSolverSettings settings;
+      const ContactSolverParameters settings;
     };
   }  // namespace contact_fem
 }  // namespace pscreep

@@ -33,7 +33,7 @@ namespace pscreep::study
     return s.str();
   }
 
-  void StudyMatrixSettings::add_parameters(ParameterHandler &prm)
+  void StudyMatrixParameters::add_parameters(ParameterHandler &prm)
   {
     using dealii::Patterns::Anything;
     prm.enter_subsection("Study");
@@ -57,20 +57,15 @@ namespace pscreep::study
     prm.leave_subsection();
   }
 
-  std::vector<std::string> StudyMatrixSettings::geometries() const
+  std::vector<std::string> StudyMatrixParameters::geometries() const
   {
     std::vector<std::string> names;
-    std::istringstream in(geometry_list);
-    for (std::string g; std::getline(in, g, ',');)
-      {
-        g.erase(0, g.find_first_not_of(' '));
-        g.erase(g.find_last_not_of(' ') + 1);
-        if (!g.empty() && std::find(names.begin(), names.end(), g) == names.end()) names.push_back(g);
-      }
+    for (const std::string &g : split_list(geometry_list))
+      if (!g.empty() && std::find(names.begin(), names.end(), g) == names.end()) names.push_back(g);
     return names;
   }
 
-  void StudyMatrixSettings::validate() const
+  void StudyMatrixParameters::validate() const
   {
     require_distinct(temperatures, "Temperatures", "temperature");
     require_distinct(pressures, "Pressures", "pressure");
@@ -87,7 +82,7 @@ namespace pscreep::study
     for (double r : radii) require_range("Study/Mean radii", r, 1e-7, 1e-2, "in [1e-7, 1e-2] m");
   }
 
-  std::vector<StudyRun> study_matrix(const StudyMatrixSettings &s, double reference_radius_3d,
+  std::vector<StudyRun> study_matrix(const StudyMatrixParameters &s, double reference_radius_3d,
                                      double reference_radius_chain)
   {
     std::vector<StudyRun> runs;

@@ -24,7 +24,7 @@ namespace pscreep::study
     bool is_3d() const { return geometry == "3d"; }
   };
 
-  struct StudyMatrixSettings
+  struct StudyMatrixParameters
   {
     std::string geometry_list = "3d, 1d_isostatic, 1d_oedometric";
     double reference_temperature = 873., reference_pressure = 80e6;  // K, Pa
@@ -40,6 +40,6 @@ namespace pscreep::study
     std::vector<std::string> geometries() const;
   };
 
-  std::vector<StudyRun> study_matrix(const StudyMatrixSettings &s, double reference_radius_3d,
+  std::vector<StudyRun> study_matrix(const StudyMatrixParameters &s, double reference_radius_3d,
                                      double reference_radius_chain);
 }  // namespace pscreep::study

@@ -140,7 +140,7 @@ std::string saved_settings(const std::string &text)
       set_entry(q, "Chain/Loading mode", r.geometry.substr(3));
       set_entry(q, "Chain/Grain radius", exact_text(r.radius));
       for (const char *flat : {"Chain/Initial grain-grain flat radius", "Chain/Initial grain-wall flat radius"})
-        set_entry(q, flat, exact_text(s * std::stod(get_entry(q, flat))));
+        set_entry(q, flat, exact_text(s * parse_double(flat, get_entry(q, flat))));
       set_entry(q, "Conditions/Temperature", exact_text(r.temperature));
       set_entry(q, "Conditions/Pressure", exact_text(r.pressure));
       set_entry(q, "Conditions/Film retardation f_r", exact_text(r.retardation));
@@ -174,9 +174,9 @@ std::string saved_settings(const std::string &text)
   {
     require_matrix_entries_unset(study);
     matrix_.validate();
-    const double r3d = std::stod(get_entry(study, "Pack/Mean radius")), r1d = std::stod(get_entry(study, "Chain/Grain radius"));
-    const double n_spheres = std::stod(get_entry(study, "Pack/Number of spheres"));
-    const double n_grains = std::stod(get_entry(study, "Chain/Number of grains"));
+    const auto number = [&study](const std::string &path) { return parse_double(path, get_entry(study, path)); };
+    const double r3d = number("Pack/Mean radius"), r1d = number("Chain/Grain radius");
+    const double n_spheres = number("Pack/Number of spheres"), n_grains = number("Chain/Number of grains");
     const std::vector<StudyRun> matrix_runs = study_matrix(matrix_, r3d, r1d);
     const fs::path dir = fs::absolute(study_directory).lexically_normal();
     const std::string pack_file = (dir / "pack" / "prepared_pack.h5").string();

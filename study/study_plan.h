@@ -42,7 +42,7 @@ namespace pscreep::study
 
   private:
     std::unique_ptr<Command> aggregate_, chain_;
-    StudyMatrixSettings matrix_;
+    StudyMatrixParameters matrix_;
   };
 
   /// A parameters.prm text without its comments and blank lines: what the cache compares.

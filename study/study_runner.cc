@@ -2,6 +2,7 @@
 
 #include "../common/input_error.h"
 #include "../common/run_directory.h"
+#include "../common/text.h"
 #include "../common/work_distribution.h"
 
 #include <deal.II/base/mpi.h>
@@ -26,23 +27,15 @@ namespace pscreep::study
 {
   namespace
   {
-    std::string read_text(const fs::path &p)
-    {
-      std::ifstream in(p, std::ios::binary);
-      std::ostringstream s;
-      s << in.rdbuf();
-      return s.str();
-    }
-
     RunState survey(const PlannedRun &p)
     {
       const fs::path d(p.directory);
       if (!fs::exists(d / "parameters.prm")) return fs::exists(d) ? RunState::stale : RunState::fresh;
-      if (saved_settings(read_text(d / "parameters.prm")) != p.settings) return RunState::stale;
+      if (saved_settings(read_text_file((d / "parameters.prm").string())) != p.settings) return RunState::stale;
       bool complete = fs::exists(d / "results.h5") && (!p.is_pack || fs::exists(d / "prepared_pack.h5"));
       try
         {
-          const auto s = nlohmann::json::parse(read_text(d / "summary.json"));
+          const auto s = nlohmann::json::parse(read_text_file((d / "summary.json").string()));
           complete = complete && s.value("command", "") == p.command->name() && s.contains("finished_utc");
         }
       catch (const std::exception &)

@@ -9,7 +9,8 @@
 include(GoogleTest)
 
 # pscreep_add_test(NAME <name> SOURCES <files...> LIBS <libs...> LABELS <labels...> [TIMEOUT s]
-#                  [OWN_MAIN] [MPI_RANKS n])   OWN_MAIN: the test defines main() (e.g. to initialise MPI);
+#                  [OWN_MAIN] [MPI_RANKS n])   OWN_MAIN: the test defines main() (e.g. to initialise MPI:
+#                  tests/mpi_test_main.h);
 #                  MPI_RANKS: run it under mpirun with n ranks; [ARGS ...]: its arguments
 # pscreep_add_test_run(NAME <name> EXECUTABLE <test> LABELS <labels...> [TIMEOUT s] [MPI_RANKS n] ARGS <args...>)
 #                  a second ctest entry of an existing test executable, with arguments
@@ -33,12 +34,20 @@ function(pscreep_add_test_run)
                        WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 endfunction()
 
+# Every test program runs in a fresh temporary directory of its own (test_directory.h): the
+# main() of test_main.cc, or of mpi_test_main.h for OWN_MAIN programs.
+add_library(pscreep_test_main STATIC test_main.cc test_directory.cc)
+target_link_libraries(pscreep_test_main PUBLIC GTest::gtest)
+pscreep_setup_target(pscreep_test_main)
+
 function(pscreep_add_test)
   cmake_parse_arguments(T "OWN_MAIN" "NAME;TIMEOUT;MPI_RANKS" "SOURCES;LIBS;LABELS;ARGS" ${ARGN})
   add_executable(${T_NAME} ${T_SOURCES})
   target_link_libraries(${T_NAME} PRIVATE ${T_LIBS} GTest::gtest)
-  if(NOT T_OWN_MAIN)
-    target_link_libraries(${T_NAME} PRIVATE GTest::gtest_main)
+  if(T_OWN_MAIN)
+    target_sources(${T_NAME} PRIVATE ${PROJECT_SOURCE_DIR}/tests/test_directory.cc)
+  else()
+    target_link_libraries(${T_NAME} PRIVATE pscreep_test_main)
   endif()
   pscreep_setup_target(${T_NAME})
   target_compile_definitions(${T_NAME} PRIVATE

@@ -26,7 +26,7 @@ namespace
     return v;
   }
 
-  void write_cloud(const pscreep::aggregate_dem::SpherePack &pack, const pscreep::aggregate_dem::PackSettings &s, const std::string &file)
+  void write_cloud(const pscreep::aggregate_dem::SpherePack &pack, const pscreep::aggregate_dem::PackParameters &s, const std::string &file)
   {
     std::ofstream out(file);
     if (!out) throw pscreep::InputError("cannot write '" + file + "'");
@@ -52,7 +52,7 @@ int main(int argc, char **argv)
     }
   try
     {
-      pscreep::aggregate_dem::PackSettings s;
+      pscreep::aggregate_dem::PackParameters s;
       const double n = parse_number(argv[1], "n"), seed = parse_number(argv[2], "seed");
       if (!(n >= 1. && n < 1e8 && n == static_cast<unsigned int>(n)))
         throw pscreep::InputError(std::string("argument 'n' = ") + argv[1] + " must be a positive integer");

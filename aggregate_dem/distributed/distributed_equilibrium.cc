@@ -64,7 +64,7 @@ namespace pscreep::aggregate_dem
   }  // namespace
 
   DistributedEquilibrium::DistributedEquilibrium(MPI_Comm comm, const ContactLaw &law,
-                                                 const EquilibriumSettings &settings)
+                                                 const EquilibriumParameters &settings)
     : comm_(comm), law_(law), settings_(settings),
       // Multigrid CG converges in tens of iterations on a positive definite Hessian; hundreds
       // mean it is (nearly) indefinite, which a shift settles faster than more iterations.
@@ -192,7 +192,7 @@ namespace pscreep::aggregate_dem
   {
     // As QuasiStaticEquilibrium::relax_then_newton: FIRE to the handover force, a few Newton
     // iterations, and FIRE to a tenth of the force whenever Newton has not converged by then.
-    const FireSettings fire_settings = settings_.fire();
+    const FireParameters fire_settings = settings_.fire();
     for (double target = handover_force(energy, stress, p_c);; target = std::max(settings_.force_tolerance, 0.1 * target))
       {
         DistributedFireSystem system(energy, law_, stress, p_c);

@@ -28,7 +28,7 @@ namespace pscreep::aggregate_dem
   class DistributedEquilibrium : public CreepEquilibrium
   {
   public:
-    DistributedEquilibrium(MPI_Comm comm, const ContactLaw &law, const EquilibriumSettings &settings);
+    DistributedEquilibrium(MPI_Comm comm, const ContactLaw &law, const EquilibriumParameters &settings);
 
     EquilibriumReport solve_strain_controlled(SpherePack &pack, const ContactMemoryMap &memory);
     EquilibriumReport solve_stress_controlled(SpherePack &pack, const ContactMemoryMap &memory,
@@ -57,7 +57,7 @@ namespace pscreep::aggregate_dem
   private:
     MPI_Comm comm_;
     ContactLaw law_;
-    EquilibriumSettings settings_;
+    EquilibriumParameters settings_;
     Counters counters_;
     AmgConjugateGradient krylov_;
     double last_shift_ = 0.;

@@ -37,14 +37,14 @@ namespace
 TEST(Bench, Prepare240AndCompact)
 {
   const auto t0 = std::chrono::steady_clock::now();
-  prepared240 = generate_random_pack(PackSettings());
-  PackPreparation prep(PreparationSettings(), quartz(0.), EquilibriumSettings());
+  prepared240 = generate_random_pack(PackParameters());
+  PackPreparation prep(PreparationParameters(), quartz(0.), EquilibriumParameters());
   const PreparationResult r = prep.run(prepared240, memory240);
   const double t_prep = since(t0);
   SpherePack pack = prepared240;
-  QuasiStaticEquilibrium eq(prep.law_after_preparation(), EquilibriumSettings());
+  QuasiStaticEquilibrium eq(prep.law_after_preparation(), EquilibriumParameters());
   const auto t1 = std::chrono::steady_clock::now();
-  const auto records = dry_compaction(pack, memory240, eq, CompactionSettings());
+  const auto records = dry_compaction(pack, memory240, eq, CompactionParameters());
   const double t_comp = since(t1);
   std::printf("BENCH prepare240: preparation %.2f s (%lu iterations, %u jamming increments), compaction %.2f s "
               "(%lu iterations); total %.2f s = %.2f x the 5 s target\n",
@@ -76,7 +76,7 @@ TEST(Bench, OneSolveScaling)
       const ContactLaw law = quartz(0.2e-6);
       for (const ContactForce &f : find_contacts(pack, memory, quartz(0.)))
         memory.remember(pack, f.i, f.j, 2e-6, f.j >= pack.size() ? std::sqrt(r * r - 4e-12) : 2. * std::sqrt(r * r - 4e-12));
-      QuasiStaticEquilibrium eq(law, EquilibriumSettings());
+      QuasiStaticEquilibrium eq(law, EquilibriumParameters());
       eq.solve_stress_controlled(pack, memory, 40e6);
       const auto t0 = std::chrono::steady_clock::now();
       const EquilibriumReport rep = eq.solve_stress_controlled(pack, memory, 80e6);
@@ -91,8 +91,8 @@ TEST(Bench, Creep240To015)
   ASSERT_GT(prepared240.size(), 0u);
   const Material q;
   Eq7RateLaw law;
-  CreepSettings s;
-  AggregateCreep creep(prepared240, memory240, quartz(0.2e-6), EquilibriumSettings(), law, q.kinetics(873., 1.), s);
+  CreepParameters s;
+  AggregateCreep creep(prepared240, memory240, quartz(0.2e-6), EquilibriumParameters(), law, q.kinetics(873., 1.), s);
   const auto t0 = std::chrono::steady_clock::now();
   creep.setup();
   creep.run("", nullptr, [](const std::string &) {});

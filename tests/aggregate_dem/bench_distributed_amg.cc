@@ -37,7 +37,7 @@ namespace
     ContactMemoryMap memory;
     mirror_tiling(base.pack, base.memory, k, pack, memory);
     pack.strain_affinely(1. - 1e-4);
-    const EquilibriumSettings settings;
+    const EquilibriumParameters settings;
     DistributedEquilibrium(MPI_COMM_WORLD, base.law, settings).solve_strain_controlled(pack, memory);
 
     DistributedPack slab(MPI_COMM_WORLD, pack, memory, settings.skin * pack.mean_radius());

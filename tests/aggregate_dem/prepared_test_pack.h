@@ -16,15 +16,15 @@ namespace pscreep_test
     pscreep::aggregate_dem::ContactLaw law;
     PreparedTestPack(long n_spheres, std::uint64_t seed)
     {
-      pscreep::aggregate_dem::PackSettings s;
+      pscreep::aggregate_dem::PackParameters s;
       s.n_spheres = n_spheres;
       s.seed = seed;
       pack = pscreep::aggregate_dem::generate_random_pack(s);
       const pscreep::Material q;
-      pscreep::aggregate_dem::PreparationSettings ps;
+      pscreep::aggregate_dem::PreparationParameters ps;
       ps.cycles = 1;
       pscreep::aggregate_dem::PackPreparation prep(ps, {q.contact_modulus_grain_grain(), q.contact_modulus_grain_wall(), 0.},
-                                    pscreep::aggregate_dem::EquilibriumSettings());
+                                    pscreep::aggregate_dem::EquilibriumParameters());
       prep.run(pack, memory);
       law = prep.law_after_preparation();
     }

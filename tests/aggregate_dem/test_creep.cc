@@ -26,12 +26,12 @@ namespace
   {
     static Eq7RateLaw law;
     const Material q;
-    CreepSettings s;
+    CreepParameters s;
     s.stop_porosity = phi_stop;
     s.integrator.relative_tolerance = rtol;
     s.report_strains = {0.01};
     s.report_porosities = {};
-    auto *creep = new AggregateCreep(small().pack, small().memory, small().law, EquilibriumSettings(), law,
+    auto *creep = new AggregateCreep(small().pack, small().memory, small().law, EquilibriumParameters(), law,
                                      q.kinetics(873., 1.), s);
     creep->setup();
     creep->run("", nullptr, [](const std::string &) {});

@@ -33,16 +33,16 @@ namespace
     return p;
   }
 
-  EquilibriumSettings tight_settings()
+  EquilibriumParameters tight_settings()
   {
-    EquilibriumSettings s;
+    EquilibriumParameters s;
     s.force_tolerance = 1e-9;  // N
     return s;
   }
 
-  CreepSettings creep_settings(unsigned long steps)
+  CreepParameters creep_settings(unsigned long steps)
   {
-    CreepSettings s;
+    CreepParameters s;
     s.max_steps = steps;
     s.report_strains = {0.002};
     s.report_porosities = {};
@@ -66,7 +66,7 @@ namespace
   std::unique_ptr<AggregateCreep> creep(MPI_Comm comm, unsigned long steps, const std::string &resume = "",
                                         const std::string &checkpoint = "", unsigned int checkpoint_interval = 0)
   {
-    CreepSettings s = creep_settings(steps);
+    CreepParameters s = creep_settings(steps);
     s.checkpoint_interval = checkpoint_interval;
     auto c = std::make_unique<AggregateCreep>(prepared().pack, prepared().memory, prepared().law, solver(comm), eq7(),
                                               Material().kinetics(873., 1.), s);
@@ -142,4 +142,4 @@ TEST_F(DistributedCreep, CheckpointsMoveBetweenRankCounts)
     for (const std::string &f : {on_two, on_one}) std::remove(f.c_str());
 }
 
-#include "mpi_test_main.h"
+#include "../mpi_test_main.h"

@@ -45,9 +45,9 @@ namespace
     return t;
   }
 
-  EquilibriumSettings tight_settings()
+  EquilibriumParameters tight_settings()
   {
-    EquilibriumSettings s;
+    EquilibriumParameters s;
     s.force_tolerance = 1e-9;  // N: tight, so that the statistics can be compared to 1e-8
     return s;
   }
@@ -190,13 +190,13 @@ namespace
   /// The preparation of a new 60-sphere pack (jamming, one cycle, flats) with the solvers on `comm`.
   PreparationResult prepare_on(MPI_Comm comm, SpherePack &pack, ContactMemoryMap &memory, ContactLaw &law_after)
   {
-    PackSettings s;
+    PackParameters s;
     s.n_spheres = 60;
     s.seed = 2;
     pack = generate_random_pack(s);
-    PreparationSettings ps;
+    PreparationParameters ps;
     ps.cycles = 1;
-    const EquilibriumSettings es = tight_settings();
+    const EquilibriumParameters es = tight_settings();
     const Material q;
     PackPreparation prep(ps, {q.contact_modulus_grain_grain(), q.contact_modulus_grain_wall(), 0.}, es,
                          [&](const ContactLaw &law) { return std::make_unique<DistributedEquilibrium>(comm, law, es); });
@@ -227,7 +227,7 @@ TEST(DistributedPreparation, TwoRanksPrepareThePackOneRankPrepares)
   expect_same_statistics(two, one, m1, law, 1e-8);
 }
 
-#include "mpi_test_main.h"
+#include "../mpi_test_main.h"
 
 TEST(DistributedEquilibrium, TheFirstRankAloneReportsProgressAndTheSolveIsUnchanged)
 {
@@ -235,7 +235,7 @@ TEST(DistributedEquilibrium, TheFirstRankAloneReportsProgressAndTheSolveIsUnchan
   // without progress lines, bitwise.
   const auto &p = prepared();
   SpherePack quiet = p.pack, verbose = p.pack;
-  EquilibriumSettings s = tight_settings();
+  EquilibriumParameters s = tight_settings();
   s.progress_interval = 0.;
   const EquilibriumReport rq = DistributedEquilibrium(MPI_COMM_WORLD, p.law, s).solve_stress_controlled(quiet, p.memory, 40e6);
   s.progress_interval = 1e-12;

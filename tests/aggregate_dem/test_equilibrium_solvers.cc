@@ -43,13 +43,13 @@ namespace
     PreparationResult result;
     explicit Prepared(unsigned int n)
     {
-      PackSettings s;
+      PackParameters s;
       s.n_spheres = n;
       s.seed = 11;
       pack = generate_random_pack(s);
-      PreparationSettings ps;
+      PreparationParameters ps;
       ps.cycles = 1;
-      PackPreparation prep(ps, quartz_law(0.), EquilibriumSettings());
+      PackPreparation prep(ps, quartz_law(0.), EquilibriumParameters());
       result = prep.run(pack, memory);
     }
   };
@@ -76,11 +76,11 @@ TEST(EquilibriumSolvers, AllLinearSolversReachTheSameEquilibrium)
   // (From far away, where it is indefinite, the shifts and so the paths may differ, and a
   // frictionless pack has many equilibria.)
   SpherePack start = P.pack;
-  QuasiStaticEquilibrium(quartz_law(0.2e-6), EquilibriumSettings()).solve_stress_controlled(start, P.memory, 60e6);
+  QuasiStaticEquilibrium(quartz_law(0.2e-6), EquilibriumParameters()).solve_stress_controlled(start, P.memory, 60e6);
   SpherePack reference;
   for (const std::string method : {"cholmod", "ldlt", "pcg"})
     {
-      EquilibriumSettings s;
+      EquilibriumParameters s;
       s.linear_solver.method = method;
       s.relaxation = false;  // the same Newton path for every solver: only the linear solve differs
       QuasiStaticEquilibrium eq(quartz_law(0.2e-6), s);
@@ -114,7 +114,7 @@ TEST(EquilibriumSolvers, ProgressLinesLeaveTheEquilibriumBitwiseUnchanged)
   std::string printed[2];
   for (int verbose : {0, 1})
     {
-      EquilibriumSettings s;
+      EquilibriumParameters s;
       s.progress_interval = verbose ? 1e-12 : 0.;
       QuasiStaticEquilibrium eq(quartz_law(0.2e-6), s);
       testing::internal::CaptureStderr();
@@ -139,15 +139,15 @@ TEST(EquilibriumSolvers, OneAndTwoThreadsAreBitwiseIdentical)
   for (unsigned int t : {1u, 2u})
     {
       set_thread_count(t);
-      PackSettings s;
+      PackParameters s;
       s.n_spheres = 400;  // > 2 x 256 candidates per chunk: the loops really split
       s.seed = 5;
       SpherePack pack = generate_random_pack(s);
       ContactMemoryMap memory;
-      PreparationSettings ps;
+      PreparationParameters ps;
       ps.cycles = 1;
       ps.pressure_increments = 2;
-      PackPreparation prep(ps, quartz_law(0.), EquilibriumSettings());
+      PackPreparation prep(ps, quartz_law(0.), EquilibriumParameters());
       fire[t - 1] = prep.run(pack, memory).relaxation_iterations;
       packs[t - 1] = pack;
     }
@@ -170,13 +170,13 @@ TEST(EquilibriumSolvers, OneAndTwoThreadsAreBitwiseIdenticalWithCholmod)
   for (unsigned int t : {1u, 2u})
     {
       set_thread_count(t);
-      PackSettings s;
+      PackParameters s;
       s.n_spheres = 1000;
       s.seed = 5;
       SpherePack pack = generate_random_pack(s);
-      EquilibriumSettings es;
+      EquilibriumParameters es;
       es.newton_budget = 4;
-      PreparationSettings ps;
+      PreparationParameters ps;
       ps.jamming_iterations = 300;
       PreparationResult jammed;
       PackPreparation(ps, quartz_law(0.), es).jam(pack, jammed);
@@ -202,7 +202,7 @@ TEST(EquilibriumSolvers, CreepPredictorReachesTheNewtonEquilibrium)
 {
   const Prepared &P = pack150();
   const double p_c = 60e6;
-  QuasiStaticEquilibrium eq(quartz_law(0.2e-6), EquilibriumSettings());
+  QuasiStaticEquilibrium eq(quartz_law(0.2e-6), EquilibriumParameters());
   SpherePack loaded = P.pack;
   ContactMemoryMap memory = P.memory;
   eq.solve_stress_controlled(loaded, memory, p_c);
@@ -222,7 +222,7 @@ TEST(EquilibriumSolvers, CreepPredictorReachesTheNewtonEquilibrium)
   EXPECT_EQ(rp.factorizations, 0u);  // the chord steps converged with the reference factorisation
   EXPECT_GE(rp.iterations, 1u);
 
-  QuasiStaticEquilibrium fresh(quartz_law(0.2e-6), EquilibriumSettings());
+  QuasiStaticEquilibrium fresh(quartz_law(0.2e-6), EquilibriumParameters());
   SpherePack newton = loaded;
   const EquilibriumReport rn = fresh.solve_stress_controlled(newton, memory, p_c);
   std::cout << "Newton:    " << rn.describe() << "\n";
@@ -297,7 +297,7 @@ TEST(EquilibriumSolvers, CholmodHoldsOpenBlasAtOneThread)
 {
   // CHOLMOD's OpenMP loops ask for a fixed 4 threads; no active level keeps them on one.
   {
-    LinearSolverSettings s;
+    LinearSolverParameters s;
     s.method = "cholmod";
     create_linear_solver(s, 3000);
     EXPECT_EQ(omp_get_max_active_levels(), 0);
@@ -307,7 +307,7 @@ TEST(EquilibriumSolvers, CholmodHoldsOpenBlasAtOneThread)
   using GetThreads = int (*)();
   const auto get = reinterpret_cast<GetThreads>(dlsym(RTLD_DEFAULT, "openblas_get_num_threads"));
   if (!get) GTEST_SKIP() << "the BLAS in this process is not OpenBLAS";
-  LinearSolverSettings s;
+  LinearSolverParameters s;
   s.method = "cholmod";
   const auto solver = create_linear_solver(s, 3000);
   EXPECT_EQ(solver->name(), "cholmod");

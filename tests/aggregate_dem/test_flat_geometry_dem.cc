@@ -32,7 +32,7 @@ namespace
   ChainResult chain_run(const ChainSetup &setup, const FlatGeometry &g, double stop_strain, double rtol)
   {
     const GrainChain chain(setup, quartz, default_contact_law(), g);
-    ChainRunSettings run;
+    ChainRunParameters run;
     run.stop_strain = stop_strain;
     run.report_strains = {stop_strain};
     run.integrator.relative_tolerance = rtol;
@@ -47,13 +47,13 @@ namespace
   PackRun pack_creep(const pscreep_test::PreparedTestPack &p, const FlatGeometry &g)
   {
     static const Eq7RateLaw law;
-    CreepSettings s;
+    CreepParameters s;
     s.max_steps = 25;
     s.report_strains = {0.001};
     s.report_porosities = {};
     ContactMemoryMap memory = p.memory;
     memory.set_flat_geometry(p.pack, g);
-    AggregateCreep creep(p.pack, memory, p.law, EquilibriumSettings(), law, quartz.kinetics(873., 1.), s);
+    AggregateCreep creep(p.pack, memory, p.law, EquilibriumParameters(), law, quartz.kinetics(873., 1.), s);
     creep.setup();
     creep.run("", nullptr, [](const std::string &) {});
     return {creep.series(), creep.memory().dissolved()};

@@ -112,9 +112,9 @@ namespace
 class LatticeTest : public ::testing::TestWithParam<std::tuple<std::pair<double, double>, std::string>>
 {
 protected:
-  EquilibriumSettings settings() const
+  EquilibriumParameters settings() const
   {
-    EquilibriumSettings s;
+    EquilibriumParameters s;
     const std::string solver = std::get<1>(GetParam());
     if (solver == "fire")
       {

@@ -27,7 +27,7 @@ namespace
     ContactMemoryMap memory = prepared.memory;
     LoadedPack()
     {
-      QuasiStaticEquilibrium(prepared.law, EquilibriumSettings()).solve_stress_controlled(pack, memory, p_c);
+      QuasiStaticEquilibrium(prepared.law, EquilibriumParameters()).solve_stress_controlled(pack, memory, p_c);
       remember_new_contacts(pack, memory, prepared.law);
     }
   };
@@ -108,7 +108,7 @@ TEST(LocalEquilibrium, CreepStageWithOneStrongContactChangeNeedsNoFullFactorisat
 {
   const LoadedPack &L = loaded();
   ContactMemoryMap memory = L.memory;
-  QuasiStaticEquilibrium eq(L.prepared.law, EquilibriumSettings());
+  QuasiStaticEquilibrium eq(L.prepared.law, EquilibriumParameters());
   eq.set_reference_state(L.pack, memory, p_c);
 
   // A small dissolution on every contact, as in one creep stage, and on one loaded
@@ -154,7 +154,7 @@ TEST(LocalEquilibrium, CreepStageWithOneStrongContactChangeNeedsNoFullFactorisat
   EXPECT_EQ(eq.counters().newton_fallbacks, 0u);
 
   // Without local corrections the same stage needs Newton on the whole pack ...
-  EquilibriumSettings no_local;
+  EquilibriumParameters no_local;
   no_local.local_corrections = 0;
   QuasiStaticEquilibrium plain(L.prepared.law, no_local);
   plain.set_reference_state(L.pack, memory, p_c);

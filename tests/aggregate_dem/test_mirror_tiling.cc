@@ -25,7 +25,7 @@ namespace
   {
     Loaded() : PreparedTestPack(60, 7)
     {
-      EquilibriumSettings tight;
+      EquilibriumParameters tight;
       tight.force_tolerance = 1e-8;
       QuasiStaticEquilibrium eq(law, tight);
       eq.solve_stress_controlled(pack, memory, p_c);

@@ -26,9 +26,9 @@ namespace
     return {q.contact_modulus_grain_grain(), q.contact_modulus_grain_wall(), new_a0};
   }
 
-  PackSettings small_pack(unsigned int n, std::uint64_t seed = 7)
+  PackParameters small_pack(unsigned int n, std::uint64_t seed = 7)
   {
-    PackSettings s;
+    PackParameters s;
     s.n_spheres = n;
     s.seed = seed;
     return s;
@@ -61,9 +61,9 @@ namespace
     Prepared()
     {
       pack = generate_random_pack(small_pack(60));
-      PreparationSettings ps;
+      PreparationParameters ps;
       ps.cycles = 1;
-      PackPreparation prep(ps, quartz_law(), EquilibriumSettings());
+      PackPreparation prep(ps, quartz_law(), EquilibriumParameters());
       const auto t0 = std::chrono::steady_clock::now();
       result = prep.run(pack, memory);
       seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -110,8 +110,8 @@ TEST(RandomPack, SameSeedSamePack)
 
 TEST(RandomPack, BadInput)
 {
-  auto expect_input_error = [](PackSettings s) { EXPECT_THROW(generate_random_pack(s), InputError); };
-  PackSettings s = small_pack(10);
+  auto expect_input_error = [](PackParameters s) { EXPECT_THROW(generate_random_pack(s), InputError); };
+  PackParameters s = small_pack(10);
   s.n_spheres = 0;
   expect_input_error(s);
   s = small_pack(10);
@@ -223,7 +223,7 @@ TEST(Preparation, StressFreeAfterAssignmentAndRigid)
   SpherePack q = P.pack;
   for (auto &x : q.position) x *= 1. - 1e-4;
   q.box_side *= 1. - 1e-4;
-  QuasiStaticEquilibrium eq(P.law, EquilibriumSettings());
+  QuasiStaticEquilibrium eq(P.law, EquilibriumParameters());
   const EquilibriumReport rep = eq.solve_strain_controlled(q, P.memory);
   std::cout << "after 1e-4 contraction: " << rep.describe() << "\n";
   unsigned int loaded = 0;
@@ -237,8 +237,8 @@ TEST(Compaction, ForceBalanceAndIsotropy)
 {
   const Prepared &P = prepared();
   SpherePack pack = P.pack;
-  QuasiStaticEquilibrium eq(P.law, EquilibriumSettings());
-  const auto records = dry_compaction(pack, P.memory, eq, CompactionSettings());
+  QuasiStaticEquilibrium eq(P.law, EquilibriumParameters());
+  const auto records = dry_compaction(pack, P.memory, eq, CompactionParameters());
   ASSERT_EQ(records.size(), 4u);
   EXPECT_EQ(records[0].statistics.n_contacts, 0u);  // stress-free: no force-carrying contact
   for (std::size_t k = 1; k < records.size(); ++k)
@@ -269,7 +269,7 @@ TEST(Compaction, StressAndStrainControlAgree)
   // Newton first: both solves then converge to the minimum nearest to their (equal) starts. FIRE
   // first may coast into a neighbouring minimum (2e-10 m away here, with forces 4e-4 N apart):
   // an equally valid equilibrium, but not what this test compares.
-  EquilibriumSettings settings;
+  EquilibriumParameters settings;
   settings.newton_budget = 8;
   QuasiStaticEquilibrium eq(P.law, settings);
   const EquilibriumReport rs = eq.solve_stress_controlled(stress, P.memory, 60e6);
@@ -291,11 +291,11 @@ TEST(Compaction, BitwiseReproducible)
   auto run = []() {
     SpherePack pack = generate_random_pack(small_pack(40, 11));
     ContactMemoryMap memory;
-    PreparationSettings ps;
+    PreparationParameters ps;
     ps.cycles = 1;
-    PackPreparation prep(ps, quartz_law(), EquilibriumSettings());
+    PackPreparation prep(ps, quartz_law(), EquilibriumParameters());
     prep.run(pack, memory);
-    QuasiStaticEquilibrium eq(prep.law_after_preparation(), EquilibriumSettings());
+    QuasiStaticEquilibrium eq(prep.law_after_preparation(), EquilibriumParameters());
     eq.solve_stress_controlled(pack, memory, 80e6);
     return pack;
   };
@@ -315,7 +315,7 @@ TEST(Compaction, GrainSizeScalingLeavesPressureStrainUnchanged)
   mb.scale(2.);
   ContactLaw law_b = P.law;
   law_b.new_contact_flat_radius *= 2.;
-  QuasiStaticEquilibrium ea(P.law, EquilibriumSettings()), eb(law_b, EquilibriumSettings());
+  QuasiStaticEquilibrium ea(P.law, EquilibriumParameters()), eb(law_b, EquilibriumParameters());
   ea.solve_stress_controlled(a, P.memory, 80e6);
   eb.solve_stress_controlled(b, mb, 80e6);
   EXPECT_NEAR(b.box_side / (2. * a.box_side), 1., 1e-8);

@@ -20,7 +20,7 @@ namespace
   // A small pack with a few remembered contacts (flats and dissolution set by hand).
   void small_pack(SpherePack &pack, ContactMemoryMap &memory)
   {
-    PackSettings s;
+    PackParameters s;
     s.n_spheres = 20;
     pack = generate_random_pack(s);
     memory = ContactMemoryMap(pack.size());

@@ -1,20 +1,22 @@
 // Synthetic creep runs with known exponents, written as run directories with the layout of
-// `pscreep aggregate` (Task = creep) and `pscreep chain`: parameters.prm, summary.json and
-// results.h5 with /time_series/{time, strain[, porosity]}.
+// `pscreep aggregate` (Task = creep) and `pscreep chain`: summary.json (with the run's conditions)
+// and results.h5 with /time_series/{time, strain[, porosity]}.
 //
 // The strain follows eps = f(k t) with k = k_ref (p/p_ref)^n (d/d_ref)^-m exp(-H/R (1/T - 1/T_ref)):
 // at every fixed strain d eps/dt is proportional to k, so n, H and m are exact at every
 // strain level, whatever the shape f.
 #pragma once
 
+#include "../../common/creep_conditions.h"
 #include "../../common/hdf5_file.h"
+
+#include <nlohmann/json.hpp>
 
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <functional>
 #include <map>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -58,24 +60,20 @@ namespace synthetic
     std::ofstream(p) << text;
   }
 
+  /// summary.json as the run commands write it: the command, the task and the conditions.
+  inline std::string summary_text(const Run &run)
+  {
+    const bool chain = run.geometry != "3d";
+    nlohmann::json j = {{"command", chain ? "chain" : "aggregate"},
+                        {"conditions", pscreep::conditions_json({run.geometry, run.T, run.p, run.fr, run.r})}};
+    if (!chain) j["task"] = "creep";
+    return j.dump(2) + "\n";
+  }
+
   inline void write_run(const std::filesystem::path &dir, const Run &run, bool with_strain = true)
   {
     std::filesystem::create_directories(dir);
-    const bool chain = run.geometry != "3d";
-    std::ostringstream prm;
-    prm.precision(17);
-    if (chain)
-      prm << "# Parameters of pscreep chain, synthetic\nsubsection Chain\n  set Grain radius = " << run.r
-          << " # default: 4e-05\n  set Loading mode = " << run.geometry.substr(3)
-          << "\nend\nsubsection Conditions\n  set Film retardation f_r = " << run.fr << "\n  set Pressure = " << run.p
-          << "\n  set Temperature = " << run.T << "\nend\n";
-    else
-      prm << "# Parameters of pscreep aggregate, synthetic\nsubsection Aggregate\n  set Task = creep\nend\n"
-          << "subsection Creep\n  set Confining pressure = " << run.p << "\n  # [K] T.\n  set Temperature = " << run.T
-          << "\n  set Film retardation f_r = " << run.fr << "\nend\nsubsection Pack\n  set Mean radius = " << run.r
-          << "\n  set Grain size scaling = 1\nend\n";
-    write_text(dir / "parameters.prm", prm.str());
-    write_text(dir / "summary.json", std::string("{\"command\": \"") + (chain ? "chain" : "aggregate") + "\"}\n");
+    write_text(dir / "summary.json", summary_text(run));
     pscreep::HDF5File h5((dir / "results.h5").string(), pscreep::HDF5File::Mode::create);
     h5.write("/time_series/time", run.time, "s");
     if (with_strain) h5.write("/time_series/strain", run.strain, "1");

@@ -33,14 +33,14 @@ namespace
     return name;
   }
 
-  StudyAnalysisSettings default_settings() { return {}; }
+  StudyAnalysisParameters default_settings() { return {}; }
 }  // namespace
 
 TEST(SmoothCreepCurve, PowerLawRateIsExact)
 {
   synthetic::Run r;
   synthetic::sample(r, [](double s) { return 0.01 * std::pow(s, 0.4); }, 1., 1e-4, 0.14, 8);  // chain-like density
-  const SmoothCreepCurve c(r.time, r.strain, {}, SmoothingSettings{});
+  const SmoothCreepCurve c(r.time, r.strain, {}, SmoothingParameters{});
   for (double t : {1e-3, 1., 300.})
     {
       const double exact = 0.4 * 0.01 * std::pow(t, -0.6);
@@ -56,7 +56,7 @@ TEST(SmoothCreepCurve, RunStoppedAtAStrainLevelReachesIt)
   synthetic::sample(r, [](double s) { return 0.01 * std::pow(s, 0.4); }, 1., 1e-4, 0.1);
   r.time.push_back(std::pow(14., 2.5));
   r.strain.push_back(0.1399999999999998);
-  const SmoothCreepCurve c(r.time, r.strain, {}, SmoothingSettings{});
+  const SmoothCreepCurve c(r.time, r.strain, {}, SmoothingParameters{});
   EXPECT_NEAR(c.time_at_strain(0.14), std::pow(14., 2.5), 1e-6);
   EXPECT_LT(c.time_at_strain(0.1401), 0.);
 }
@@ -75,7 +75,7 @@ TEST(SmoothCreepCurve, NoisyCurveRateWithinOnePercent)
       seed = seed * 1103515245u + 12345u;
       e *= 1. + 1e-4 * ((seed >> 8) % 2001 / 1000. - 1.);
     }
-  const SmoothCreepCurve c(r.time, r.strain, {}, SmoothingSettings{});
+  const SmoothCreepCurve c(r.time, r.strain, {}, SmoothingParameters{});
   double mean_error = 0.;
   int n = 0;
   for (double t = 1e-2; t < 0.5 * r.time.back(); t *= 1.5, ++n)
@@ -120,7 +120,7 @@ TEST(CreepExponents, EarlyAndLateExponentsOfACrossover)
   synthetic::Run r;
   synthetic::sample(r, crossover(1e-3, 0.7, 0.3), 1., 1e-6, 0.14);
   synthetic::write_run(d / "run", r);
-  StudyAnalysisSettings s;
+  StudyAnalysisParameters s;
   s.windows.early_strain_begin = 1e-6;
   s.windows.early_strain_end = 1e-5;
   const StudyAnalysis a(d.string(), "", s);
@@ -290,8 +290,7 @@ TEST(AnalysisInput, RunWithoutStrainIsSkippedWithItsReason)
   synthetic::write_run(d / "good", r);
   synthetic::write_run(d / "no_strain", r, false);
   fs::create_directories(d / "garbage");
-  synthetic::write_text(d / "garbage" / "summary.json", "{\"command\": \"aggregate\"}");
-  synthetic::write_text(d / "garbage" / "parameters.prm", "subsection Aggregate\n set Task = creep\nend\n");
+  synthetic::write_text(d / "garbage" / "summary.json", synthetic::summary_text(r));
   synthetic::write_text(d / "garbage" / "results.h5", "not HDF5");
   const StudyAnalysis a(d.string(), "", default_settings());
   ASSERT_EQ(a.runs().size(), 1u);
@@ -314,6 +313,19 @@ TEST(AnalysisInput, TooShortRunIsSkipped)
   r.time = {0., 1., 2., 3.};
   r.strain = {0., 1e-3, 2e-3, 3e-3};
   synthetic::write_run(d / "short", r);
+  synthetic::Run good;
+  synthetic::sample(good, [](double s) { return 0.01 * std::pow(s, 0.4); }, 1., 1e-4, 0.14);
+  synthetic::write_run(d / "good", good);
+  const StudyAnalysis a(d.string(), "", default_settings());
+  ASSERT_EQ(a.runs().size(), 1u);
+  ASSERT_EQ(a.skipped().size(), 1u);
+  EXPECT_EQ(a.skipped()[0].first, "short");
+  // Three states with positive strain, and the rule says why it is not enough.
+  EXPECT_NE(a.skipped()[0].second.find("fewer than 8 recorded states with positive strain (3)"), std::string::npos)
+    << a.skipped()[0].second;
+  EXPECT_EQ(a.to_json()["skipped_runs"].size(), 1u);
+  // Alone, it is an error that says there is nothing to analyse.
+  fs::remove_all(d / "good");
   EXPECT_THROW(StudyAnalysis(d.string(), "", default_settings()), InputError);
 }
 

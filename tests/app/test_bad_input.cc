@@ -459,7 +459,7 @@ protected:
     dealii::ParameterHandler prm;
     in.add_parameters(prm);
     read_parameters(prm, dir + "/parameters.prm", {});
-    const CalibrationSettings s = in.settings();
+    const CalibrationParameters s = in.settings();
     for (const CalibrationCase &c : s.cases)
       {
         const std::string file = dir + "/cases/" + c.id() + ".h5";

@@ -94,7 +94,7 @@ TEST(CalibrationSweep, CachesResumesAndFits)
       EXPECT_DOUBLE_EQ(s.front().radius, r.series[i].contact_radius.front());
       samples.insert(samples.end(), s.begin(), s.end());
     }
-  const Eq7FitResult fit = fit_eq7(samples, Eq7FitSettings());
+  const Eq7FitResult fit = fit_eq7(samples, Eq7FitParameters());
   EXPECT_NEAR(fit.alpha / 1.4, 1., 1e-4);
   EXPECT_NEAR(fit.beta / 0.09, 1., 1e-4);
 
@@ -187,9 +187,4 @@ TEST(CalibrationSweep, CacheKeyHoldsTheDissolvedSurfaceMeshOnlyWhenOn)
   EXPECT_FALSE(fem_keys_match(off, on));
 }
 
-int main(int argc, char **argv)
-{
-  dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
-  ::testing::InitGoogleTest(&argc, argv);
-  return RUN_ALL_TESTS();
-}
+#include "../mpi_test_main.h"

@@ -63,7 +63,7 @@ TEST(ConvergenceTimeFit, RecoversKnownCoefficientsOfAStandIn)
     data.push_back(convergence_times(c, pscreep_test::eq7_stand_in(c, quartz, truth, 0.05, 1e-9), quartz, 30));
   ASSERT_EQ(data.front().levels.size(), 30u);
   EXPECT_NEAR(data.front().levels.front() / data.front().levels.back(), 0.01, 1e-12);
-  const Eq7FitResult r = fit_eq7_to_convergence_times(data, Eq7FitSettings());
+  const Eq7FitResult r = fit_eq7_to_convergence_times(data, Eq7FitParameters());
   EXPECT_NEAR(r.alpha / 1.4, 1., 1e-3);
   EXPECT_NEAR(r.beta / 0.09, 1., 1e-3);
   EXPECT_LT(r.max_abs_residual, 1e-3);  // the interpolation of the stand-in's ODE output between its steps
@@ -97,7 +97,7 @@ TEST(ConvergenceTimeFit, StandardErrorsScaleWithTheNoise)
       data.push_back(convergence_times(c, pscreep_test::eq7_stand_in(c, quartz, truth, 0.05, 1e-9), quartz, 20));
       for (std::size_t j = 0; j < data.back().fem_times.size(); ++j) data.back().fem_times[j] *= j % 2 ? 1.02 : 1. / 1.02;
     }
-  const Eq7FitResult r = fit_eq7_to_convergence_times(data, Eq7FitSettings());
+  const Eq7FitResult r = fit_eq7_to_convergence_times(data, Eq7FitParameters());
   EXPECT_NEAR(r.rms_residual, std::log(1.02), 2e-3);
   EXPECT_GT(r.alpha_error, 0.);
   EXPECT_LT(std::abs(r.alpha - 1.4), 4. * r.alpha_error + 1e-3);
@@ -108,7 +108,7 @@ TEST(CalibrationFit, ValidationCasesAreNeverFitted)
 {
   // The validation "FEM" follows another law (alpha 0.3, beta 0.5): were its cases fitted, the
   // coefficients would move far from the truth of the calibration cases.
-  CalibrationSettings s;
+  CalibrationParameters s;
   s.samples_per_case = 20;
   s.cases = case_matrix({ContactFamily::grain_grain, ContactFamily::grain_wall}, {40e-6}, {0.5}, {0.}, {873.},
                         {1., 1e-3});
@@ -125,7 +125,7 @@ TEST(CalibrationFit, ValidationCasesAreNeverFitted)
   EXPECT_NEAR(with.fit.alpha / 1.4, 1., 1e-3);
   EXPECT_NEAR(with.fit.beta / 0.09, 1., 1e-3);
   for (double i : with.case_index) EXPECT_LT(i, double(s.cases.size()));
-  CalibrationSettings without = s;
+  CalibrationParameters without = s;
   without.validation_cases.clear();
   const CalibrationFit alone = fit_calibration(without, calibration_only);
   EXPECT_EQ(with.fit.alpha, alone.fit.alpha);
@@ -161,7 +161,7 @@ TEST(CalibrationParameters, ValidationListsFromTheCommandLine)
     return in.settings();
   };
   EXPECT_TRUE(parse({}).validation_cases.empty());
-  const CalibrationSettings s = parse({"Validation/Forces=0.2, 1", "Validation/Contact families=grain-wall"});
+  const CalibrationParameters s = parse({"Validation/Forces=0.2, 1", "Validation/Contact families=grain-wall"});
   ASSERT_EQ(s.validation_cases.size(), 4u);  // 2 forces x 2 f_r
   EXPECT_EQ(s.validation_cases[0].id(), "gw_R4e-05_N0.2_a00_T873_fr1");
   EXPECT_EQ(s.all_cases().size(), s.cases.size() + 4u);

@@ -42,7 +42,7 @@ TEST(Eq7Fit, RecoversKnownCoefficientsTo1e6)
 {
   std::mt19937 rng(1);
   const Eq7RateLaw truth(1.37, 0.0712);
-  const Eq7FitResult r = fit_eq7(synthetic(truth, 0., rng), Eq7FitSettings());
+  const Eq7FitResult r = fit_eq7(synthetic(truth, 0., rng), Eq7FitParameters());
   EXPECT_NEAR(r.alpha / 1.37, 1., 1e-6);
   EXPECT_NEAR(r.beta / 0.0712, 1., 1e-6);
   EXPECT_LT(r.max_abs_residual, 1e-8);
@@ -52,7 +52,7 @@ TEST(Eq7Fit, RecoversTheTransitionExponent)
 {
   std::mt19937 rng(2);
   const Eq7RateLaw truth(0.8, 0.2, 1., 1.6);
-  Eq7FitSettings s;
+  Eq7FitParameters s;
   s.fit_transition_exponent = true;
   const Eq7FitResult r = fit_eq7(synthetic(truth, 0., rng), s);
   EXPECT_NEAR(r.alpha / 0.8, 1., 1e-6);
@@ -71,7 +71,7 @@ TEST(Eq7Fit, StandardErrorsMatchTheScatterOfNoisyFits)
   double sa = 0., saa = 0., sb = 0., sbb = 0., ea = 0., eb = 0., s_rms = 0.;
   for (int k = 0; k < trials; ++k)
     {
-      const Eq7FitResult r = fit_eq7(synthetic(truth, 0.05, rng), Eq7FitSettings());
+      const Eq7FitResult r = fit_eq7(synthetic(truth, 0.05, rng), Eq7FitParameters());
       sa += r.alpha, saa += r.alpha * r.alpha, sb += r.beta, sbb += r.beta * r.beta;
       ea += r.alpha_error, eb += r.beta_error, s_rms += r.rms_residual;
     }
@@ -89,8 +89,8 @@ TEST(Eq7Fit, BadDataIsAnInputError)
   std::mt19937 rng(4);
   auto data = synthetic(Eq7RateLaw(), 0., rng);
   data.resize(2);
-  EXPECT_THROW(fit_eq7(data, Eq7FitSettings()), InputError);
+  EXPECT_THROW(fit_eq7(data, Eq7FitParameters()), InputError);
   data = synthetic(Eq7RateLaw(), 0., rng);
   data[3].rate = 0.;
-  EXPECT_THROW(fit_eq7(data, Eq7FitSettings()), InputError);
+  EXPECT_THROW(fit_eq7(data, Eq7FitParameters()), InputError);
 }

@@ -51,7 +51,7 @@ TEST(Eq7Trajectory, SameAsAChainOfOneGrainPair)
   setup.initial_flat_grain_wall = 3e-6;
   setup.pressure = 0.5 / (4. * 40e-6 * 40e-6);
   const GrainChain chain(setup, quartz);
-  ChainRunSettings run;
+  ChainRunParameters run;
   run.stop_strain = 0.05;
   run.report_strains = {};
   run.integrator.relative_tolerance = 1e-7;

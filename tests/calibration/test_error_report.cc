@@ -36,7 +36,7 @@ namespace
 
 TEST(ErrorReport, KnownErrorsOfTheDefaultAndCalibratedLaws)
 {
-  CalibrationSettings s;
+  CalibrationParameters s;
   s.cases = case_matrix({ContactFamily::grain_grain, ContactFamily::grain_wall}, {40e-6}, {0.5}, {0.}, {873.}, {1., 1e-3});
   s.report_convergence_fractions = {0.01, 0.03, 0.5};  // of the centre convergence / R
   std::vector<ContactRunSeries> series;
@@ -96,7 +96,7 @@ namespace
 
 TEST(ErrorReport, ComparedLawsInEveryBlockWithTheirKnownErrors)
 {
-  CalibrationSettings s;
+  CalibrationParameters s;
   s.cases = case_matrix({ContactFamily::grain_grain, ContactFamily::grain_wall}, {40e-6}, {0.5}, {0.}, {873.}, {1.});
   s.validation_cases = case_matrix({ContactFamily::grain_grain}, {40e-6}, {0.5}, {0.}, {873.}, {1e-3});
   s.report_convergence_fractions = {0.01, 0.03, 0.5};  // 0.5 R: beyond every run
@@ -226,7 +226,7 @@ TEST(ErrorReport, ComparedLawSettingsAndAFittedForm)
   EXPECT_THROW(compared_law_settings("eq7, eq7", geometry), InputError);
   EXPECT_THROW(compared_law_settings("no_such_law.json", geometry), InputError);
 
-  CalibrationSettings s;
+  CalibrationParameters s;
   s.cases = case_matrix({ContactFamily::grain_grain, ContactFamily::grain_wall}, {40e-6}, {0.5}, {0.}, {873.}, {1., 1e-3});
   s.report_convergence_fractions = {0.01, 0.03};
   s.samples_per_case = 12;

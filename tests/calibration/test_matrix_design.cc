@@ -31,7 +31,7 @@ namespace
     "Calibration/Forces=0.05, 0.2, 0.5, 2",                 "Calibration/Initial flat fractions=0, 0.5",
     "Calibration/Temperatures=773, 873, 973",               "Calibration/Film retardations=1e-3, 1e-2, 0.1, 1"};
 
-  CalibrationSettings parse(std::vector<std::string> overrides)
+  CalibrationParameters parse(std::vector<std::string> overrides)
   {
     std::ofstream("matrix_design_test.prm") << "subsection Calibration\n  set Samples per case = 40\nend\n";
     CalibrationInput in;
@@ -84,8 +84,8 @@ namespace
 
 TEST(MatrixDesign, PairwiseCoversEveryPairOfTheQuartzMatrix)
 {
-  const CalibrationSettings full = parse(quartz_matrix);
-  const CalibrationSettings pairwise = parse(with(quartz_matrix, {"Calibration/Design=pairwise"}));
+  const CalibrationParameters full = parse(quartz_matrix);
+  const CalibrationParameters pairwise = parse(with(quartz_matrix, {"Calibration/Design=pairwise"}));
   ASSERT_EQ(full.cases.size(), 576u);
   EXPECT_LT(pairwise.cases.size(), 60u);
   // every design case is a case of the full product
@@ -111,7 +111,7 @@ TEST(MatrixDesign, PairwiseCoversEveryPairOfTheQuartzMatrix)
 
 TEST(MatrixDesign, PairwiseKeepsTheExpensiveLevelsApart)
 {
-  const CalibrationSettings full = parse(quartz_matrix);
+  const CalibrationParameters full = parse(quartz_matrix);
   const std::vector<CalibrationCase> design = parse(with(quartz_matrix, {"Calibration/Design=pairwise"})).cases;
   // The dearest case of the full product (grain-wall, 80 um, 0.05 N, slow film, 58 units) is not run.
   const auto dearest = *std::max_element(full.cases.begin(), full.cases.end(), [](const auto &a, const auto &b) {
@@ -194,7 +194,7 @@ TEST(MatrixDesign, FullFactorialIsTheCartesianProductAsBefore)
 
 TEST(MatrixDesign, InitialFlatsRelativeToTheHertzRadius)
 {
-  const CalibrationSettings s =
+  const CalibrationParameters s =
     parse({"Calibration/Contact families=grain-grain, grain-wall", "Calibration/Grain radii=20e-6, 80e-6",
            "Calibration/Forces=0.05, 2", "Calibration/Initial flat fractions=0, 0.5", "Calibration/Film retardations=1"});
   ASSERT_EQ(s.cases.size(), 16u);
@@ -211,7 +211,7 @@ TEST(MatrixDesign, InitialFlatsRelativeToTheHertzRadius)
   EXPECT_EQ(std::count_if(s.cases.begin(), s.cases.end(), [](const auto &c) { return c.conditions.initial_flat_radius > 0.; }),
             8);
   // Validation inherits the fractions (a held-out force gets the flats of its own Hertz radius)
-  const CalibrationSettings v = parse({"Calibration/Initial flat fractions=0.5", "Validation/Forces=0.2"});
+  const CalibrationParameters v = parse({"Calibration/Initial flat fractions=0.5", "Validation/Forces=0.2"});
   ASSERT_EQ(v.validation_cases.size(), 2u);
   EXPECT_NEAR(v.validation_cases[0].conditions.initial_flat_radius, 0.5 * hertz(false, 40e-6, 0.2), 1e-18);
   EXPECT_NEAR(v.cases[0].conditions.initial_flat_radius, 0.5 * hertz(false, 40e-6, 0.5), 1e-18);
@@ -241,7 +241,7 @@ TEST(MatrixDesign, InitialFlatsRelativeToTheHertzRadius)
 TEST(MatrixDesign, PairwiseValidationStaysApartFromTheFittedCases)
 {
   const std::vector<std::string> design = with(quartz_matrix, {"Calibration/Design=pairwise"});
-  const CalibrationSettings s = parse(with(design, {"Validation/Forces=0.3", "Validation/Temperatures=823"}));
+  const CalibrationParameters s = parse(with(design, {"Validation/Forces=0.3", "Validation/Temperatures=823"}));
   ASSERT_FALSE(s.validation_cases.empty());
   EXPECT_LT(s.validation_cases.size(), 2u * 3u * 2u * 4u);  // fewer than their full product
   for (const CalibrationCase &c : s.validation_cases)

@@ -30,7 +30,7 @@ namespace
   double time_to_strain(ChainLoading mode, double rtol, double strain = 0.14)
   {
     const GrainChain chain(default_setup(mode), quartz);
-    ChainRunSettings run;
+    ChainRunParameters run;
     run.integrator.relative_tolerance = rtol;
     run.stop_strain = strain;
     run.report_strains = {strain};

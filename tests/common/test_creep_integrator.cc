@@ -14,7 +14,7 @@ namespace
   // y' = 1/y (a creep-like law: the rate falls as the state grows), y = sqrt(y0^2 + 2t).
   double integrate_to(double t_end, double rtol, unsigned long *steps = nullptr)
   {
-    CreepIntegrator::Settings s;
+    CreepIntegrator::Parameters s;
     s.relative_tolerance = rtol;
     s.absolute_tolerance = 1e-12;
     CreepIntegrator integ([](const std::vector<double> &y, std::vector<double> &f) { f[0] = 1. / y[0]; }, s);
@@ -40,8 +40,8 @@ TEST(CreepIntegrator, RmsNormControlsTheErrorOfManyComponents)
   // 100 components y_k' = c_k / y_k with y_k = sqrt(y0^2 + 2 c_k t); the rms of the scaled
   // errors is at most their max, so the rms norm takes fewer steps, and its error still
   // follows the tolerance.
-  auto run = [](CreepIntegrator::Settings::Norm norm, double rtol, unsigned long &steps) {
-    CreepIntegrator::Settings s;
+  auto run = [](CreepIntegrator::Parameters::Norm norm, double rtol, unsigned long &steps) {
+    CreepIntegrator::Parameters s;
     s.relative_tolerance = rtol;
     s.absolute_tolerance = 1e-12;
     s.error_norm = norm;
@@ -59,9 +59,9 @@ TEST(CreepIntegrator, RmsNormControlsTheErrorOfManyComponents)
     return worst;
   };
   unsigned long s_max = 0, s_rms = 0, s_rms_tight = 0;
-  const double e_max = run(CreepIntegrator::Settings::Norm::max, 1e-4, s_max);
-  const double e_rms = run(CreepIntegrator::Settings::Norm::rms, 1e-4, s_rms);
-  const double e_rms_tight = run(CreepIntegrator::Settings::Norm::rms, 1e-6, s_rms_tight);
+  const double e_max = run(CreepIntegrator::Parameters::Norm::max, 1e-4, s_max);
+  const double e_rms = run(CreepIntegrator::Parameters::Norm::rms, 1e-4, s_rms);
+  const double e_rms_tight = run(CreepIntegrator::Parameters::Norm::rms, 1e-6, s_rms_tight);
   EXPECT_LE(s_rms, s_max);
   EXPECT_LT(e_max, 1e-3);
   EXPECT_LT(e_rms, 1e-3);
@@ -73,7 +73,7 @@ TEST(CreepIntegrator, AccurateAcrossAJumpOfTheRate)
   // y' = 1 + 0.5 H(y - 1): the rate jumps where y crosses 1 (as when a contact opens). The
   // error control must find the jump (local error ~ h there, not h^3) without a storm of
   // rejections, and the result stays within the tolerance.
-  CreepIntegrator::Settings s;
+  CreepIntegrator::Parameters s;
   s.relative_tolerance = 1e-6;
   s.absolute_tolerance = 1e-12;
   CreepIntegrator integ([](const std::vector<double> &y, std::vector<double> &f) { f[0] = y[0] < 1. ? 1. : 1.5; }, s);
@@ -94,7 +94,7 @@ TEST(CreepIntegrator, StepGrowsByOrdersOfMagnitude)
 
 TEST(CreepIntegrator, DenseOutputIsAccurate)
 {
-  CreepIntegrator::Settings s;
+  CreepIntegrator::Parameters s;
   s.relative_tolerance = 1e-8;
   CreepIntegrator integ([](const std::vector<double> &y, std::vector<double> &f) { f[0] = -y[0]; }, s);
   integ.initialize(0., {1.});
@@ -106,7 +106,7 @@ TEST(CreepIntegrator, DenseOutputIsAccurate)
 
 TEST(CreepIntegrator, FailingRateIsReported)
 {
-  CreepIntegrator::Settings s;
+  CreepIntegrator::Parameters s;
   CreepIntegrator integ([](const std::vector<double> &y, std::vector<double> &f) {
                           if (y[0] > 1.5) throw ConvergenceError("equilibrium failed");
                           f[0] = 1.;
@@ -114,6 +114,6 @@ TEST(CreepIntegrator, FailingRateIsReported)
   integ.initialize(0., {1.});
   EXPECT_THROW(while (true) integ.step(), ConvergenceError);
   EXPECT_THROW(CreepIntegrator([](const std::vector<double> &, std::vector<double> &) {},
-                               CreepIntegrator::Settings{-1., 1e-12, 0., 1e30, 50}),
+                               CreepIntegrator::Parameters{-1., 1e-12, 0., 1e30, 50}),
                InputError);
 }

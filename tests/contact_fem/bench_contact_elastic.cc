@@ -15,7 +15,7 @@ TEST(BenchContactElastic, OneSolveAndRefinement)
   for (const double aR : {0.01, 0.1, 0.3})
     for (const double n : {25., 50., 100., 200.})
       {
-        ElasticContact c(g, q, mesh(n, 0.15, 1.), ContactSolverSettings());
+        ElasticContact c(g, q, mesh(n, 0.15, 1.), ContactSolverParameters());
         const ElasticLoadResult r = c.solve_force(force_for_radius(g, q, aR * g.grain_radius));
         std::printf("a/R %.2f  elements/a %4.0f  cells %6u  dofs %6u  surface nodes %4u  setup %.4f s  "
                     "active-set solve %.5f s  total %.4f s  err a %+.3f%%\n",

@@ -25,9 +25,9 @@ namespace
   }
 
   /// A grain meshed for contacts of a few um (zone 10 um, elements of 1 um).
-  MeshSettings small_zone()
+  MeshRefinement small_zone()
   {
-    MeshSettings m;
+    MeshRefinement m;
     m.zone_radius = 10e-6;
     m.surface_element_size = 1e-6;
     return m;
@@ -37,7 +37,7 @@ namespace
 TEST(ContactBadInput, NonPositiveLoad)
 {
   const Material q;
-  ElasticContact c(geometry(ContactFamily::grain_grain, 0.), q, mesh(), ContactSolverSettings());
+  ElasticContact c(geometry(ContactFamily::grain_grain, 0.), q, mesh(), ContactSolverParameters());
   EXPECT_NE(input_error([&] { c.solve_force(0.); }).find("N"), std::string::npos);
   EXPECT_NE(input_error([&] { c.solve_force(-1.); }), "");
   EXPECT_NE(input_error([&] { c.solve_approach(-1e-9); }), "");
@@ -47,7 +47,7 @@ TEST(ContactBadInput, FlatNotSmallerThanGrain)
 {
   const Material q;
   const std::string m = input_error([&] {
-    ElasticContact c(geometry(ContactFamily::grain_grain, 40e-6), q, mesh(), ContactSolverSettings());
+    ElasticContact c(geometry(ContactFamily::grain_grain, 40e-6), q, mesh(), ContactSolverParameters());
   });
   EXPECT_NE(m.find("Initial flat radius"), std::string::npos) << m;
 }
@@ -55,21 +55,21 @@ TEST(ContactBadInput, FlatNotSmallerThanGrain)
 TEST(ContactBadInput, LoadBeyondSmallStrain)
 {
   const Material q;
-  ElasticContact c(geometry(ContactFamily::grain_grain, 0.), q, mesh(), ContactSolverSettings());
+  ElasticContact c(geometry(ContactFamily::grain_grain, 0.), q, mesh(), ContactSolverParameters());
   EXPECT_NE(input_error([&] { c.solve_force(1e3); }).find("0.5 R"), std::string::npos);
 }
 
 TEST(ContactBadInput, MeshTooCoarseForTheContact)
 {
   // A grain meshed for a large contact cannot resolve a tiny one.
-  const MeshSettings m = small_zone();
+  const MeshRefinement m = small_zone();
   ElasticGrain grain(40e-6, 94.5e9, 0.074, m);
   grain.run();
   const SurfaceContact contact(grain);
   const std::string e = input_error([&] { contact.solve_force(sphere_profile(grain, 40e-6), 1e-4); });
   EXPECT_NE(e.find("too coarse"), std::string::npos) << e;
   // Mesh settings that cannot describe a zone.
-  MeshSettings bad = m;
+  MeshRefinement bad = m;
   bad.surface_element_size = 5e-6;
   EXPECT_NE(input_error([&] { ElasticGrain g(40e-6, 94.5e9, 0.074, bad); }).find("surface element size"), std::string::npos);
 }

@@ -11,7 +11,7 @@ namespace
   ElasticLoadResult solve_at_radius(const ContactGeometry &g, const MeshParameters &m, double a)
   {
     const Material q;
-    ElasticContact contact(g, q, m, ContactSolverSettings());
+    ElasticContact contact(g, q, m, ContactSolverParameters());
     return contact.solve_force(force_for_radius(g, q, a));
   }
 }  // namespace
@@ -100,7 +100,7 @@ TEST(ContactElastic, ApproachControlInvertsForceControl)
 {
   const Material q;
   const ContactGeometry g = geometry(ContactFamily::grain_grain, 2e-6);
-  ElasticContact contact(g, q, mesh(), ContactSolverSettings());
+  ElasticContact contact(g, q, mesh(), ContactSolverParameters());
   const ElasticLoadResult f = contact.solve_force(0.2);
   const ElasticLoadResult d = contact.solve_approach(f.approach);
   // (the two solves build their meshes from slightly different Digby estimates)
@@ -116,7 +116,7 @@ TEST(ContactElastic, DissolvedSurfaceMeshIsTheTruncatedGrain)
 {
   const double R = 40e-6, a0 = 0.3 * R;
   const Material q;
-  MeshSettings m = mesh().for_contact_radius(R, 1.25 * a0);
+  MeshRefinement m = mesh().for_contact_radius(R, 1.25 * a0);
   ElasticGrain grain(R, q.youngs_modulus, q.poisson_ratio, m);
   grain.run();
   const Eigen::MatrixXd sphere = grain.surface_compliance();

@@ -18,7 +18,7 @@ TEST(ContactElasticConvergence, MeshConvergenceTowardHertz)
       std::printf("body radius %g R, Hertz a/R = 0.05\n", body);
       for (const double n : {10., 20., 40., 80., 160.})
         {
-          ElasticContact c(g, q, mesh(n, n >= 80. ? 0.1 : 0.15, body), ContactSolverSettings());
+          ElasticContact c(g, q, mesh(n, n >= 80. ? 0.1 : 0.15, body), ContactSolverParameters());
           const ElasticLoadResult r = c.solve_force(force_for_radius(g, q, a));
           const Errors e = errors(r);
           char label[64];
@@ -45,7 +45,7 @@ TEST(ContactElasticConvergence, FiniteSphereDifference)
   double previous = -1.;
   for (const double aR : {0.01, 0.02, 0.05, 0.1, 0.2, 0.3, 0.4, 0.5})
     {
-      ElasticContact c(g, q, mesh(80., 0.1, 1.), ContactSolverSettings());
+      ElasticContact c(g, q, mesh(80., 0.1, 1.), ContactSolverParameters());
       const ElasticLoadResult r = c.solve_force(force_for_radius(g, q, aR * g.grain_radius));
       const Errors e = errors(r);
       print("grain vs Hertz", aR, r, e);
@@ -69,7 +69,7 @@ TEST(ContactElasticConvergence, DigbyRimOfTheFlat)
   const ContactGeometry g = geometry(ContactFamily::grain_grain, 0.1 * 40e-6);
   for (const double n : {25., 50., 100.})
     {
-      ElasticContact c(g, q, mesh(n, 0.1, 50.), ContactSolverSettings());
+      ElasticContact c(g, q, mesh(n, 0.1, 50.), ContactSolverParameters());
       const ElasticLoadResult r = c.solve_force(force_for_radius(g, q, 1.5 * g.initial_flat_radius));
       const Errors e = errors(r);
       // sigma_n at the rim of the flat (r = a0): the slope discontinuity of the profile gives a

@@ -50,7 +50,7 @@ TEST(FilmDiffusion, BesselUniformStressLinearised)
   for (const double ka : {0.5, 2., 6.})
     {
       const ContactKinetics k = kinetics_with_ka(ka);
-      FilmTransportSettings s;
+      FilmTransportParameters s;
       s.linearised = true;
       const FilmDiffusion film(k, s);
       const double X = 20.;
@@ -129,7 +129,7 @@ TEST(FilmDiffusion, FastAndSlowDiffusionLimits)
       const double X0 = linearised ? 20. : 0.5;
       const std::vector<double> r = nodes(4000);  // resolves the rim layer of width a/(ka)
       const std::vector<double> X = driving(r, X0, true);
-      FilmTransportSettings s;
+      FilmTransportParameters s;
       s.linearised = linearised;
       double previous = 1.;
       for (const double ka : {10., 100., 1000.})

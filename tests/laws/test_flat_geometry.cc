@@ -224,7 +224,7 @@ TEST(FlatFractionFit, RecoversAlphaBetaAndThePhiOfAStandIn)
       data.back().levels.erase(data.back().levels.begin());
       data.back().fem_times.erase(data.back().fem_times.begin());
     }
-  Eq7FitSettings s;
+  Eq7FitParameters s;
   s.fit_flat_fraction = true;
   s.flat_fraction_start = 0.95;
   const Eq7FitResult r = fit_eq7_to_convergence_times(data, s);

@@ -126,7 +126,7 @@ TEST(NonlinearFilmLaw, TrajectoryFitRecoversItsCoefficientsFromAStandIn)
       data.back().levels.erase(data.back().levels.begin());  // the stand-in's interpolation at 1 %
       data.back().fem_times.erase(data.back().fem_times.begin());
     }
-  Eq7FitSettings s;
+  Eq7FitParameters s;
   s.law = std::make_shared<NonlinearFilmRateLaw>(Eq7RateLaw());
   const Eq7FitResult r = fit_eq7_to_convergence_times(data, s);
   EXPECT_NEAR(r.alpha / 1.1, 1., 2e-3);
@@ -212,7 +212,7 @@ TEST(NonlinearFilmLaw, TheFitRecoversTheStressShapeDiscFilmLawOnPreparedFlatsFro
       }
     return data;
   };
-  Eq7FitSettings s;
+  Eq7FitParameters s;
   s.law = std::make_shared<StressShapeNonlinearFilmRateLaw>(Eq7RateLaw(), 1.5, 2., 3., 0.6);
   const Eq7FitResult r = fit_eq7_to_convergence_times(data_with(geometry), s);
   ASSERT_EQ(r.coefficients.size(), 3u);

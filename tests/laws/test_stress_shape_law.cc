@@ -121,7 +121,7 @@ TEST(StressShapeLaw, TrajectoryFitRecoversItsThreeCoefficientsFromAStandIn)
       data.back().levels.erase(data.back().levels.begin());  // the stand-in's interpolation at 1 % (see test_flat_geometry)
       data.back().fem_times.erase(data.back().fem_times.begin());
     }
-  Eq7FitSettings s;
+  Eq7FitParameters s;
   s.law = std::make_shared<StressShapeRateLaw>(Eq7RateLaw());
   const Eq7FitResult r = fit_eq7_to_convergence_times(data, s);
   ASSERT_EQ(r.coefficients.size(), 3u);

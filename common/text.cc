@@ -1,0 +1,71 @@
+#include "text.h"
+
+#include "input_error.h"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <limits>
+#include <sstream>
+
+namespace pscreep
+{
+  std::string trim(const std::string &s)
+  {
+    const char *blanks = " \t\r";
+    const auto b = s.find_first_not_of(blanks);
+    if (b == std::string::npos) return "";
+    return s.substr(b, s.find_last_not_of(blanks) - b + 1);
+  }
+
+  std::vector<std::string> split_list(const std::string &text, char separator)
+  {
+    std::vector<std::string> items;
+    std::istringstream in(text);
+    for (std::string item; std::getline(in, item, separator);) items.push_back(trim(item));
+    return items;
+  }
+
+  std::string read_text_file(const std::string &path)
+  {
+    std::error_code ec;
+    if (std::filesystem::is_directory(path, ec))
+      throw InputError("cannot read file '" + path + "': it is a directory");
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw InputError("cannot open file '" + path + "' for reading");
+    std::ostringstream s;
+    s << in.rdbuf();
+    return s.str();
+  }
+
+  bool strict_double(const std::string &text, double &value)
+  {
+    const std::string t = trim(text);
+    if (t.empty()) return false;
+    errno = 0;
+    char *end = nullptr;
+    value = std::strtod(t.c_str(), &end);
+    if (end != t.c_str() + t.size() || errno == ERANGE) return false;
+    return std::isfinite(value) && (value == 0. || std::abs(value) >= std::numeric_limits<double>::min());
+  }
+
+  double parse_double(const std::string &what, const std::string &text)
+  {
+    double value = 0.;
+    if (!strict_double(text, value)) throw InputError(what + ": '" + text + "' is not a finite number");
+    return value;
+  }
+
+  std::string exact_text(double x)
+  {
+    for (int digits = 15;; ++digits)
+      {
+        std::ostringstream s;
+        s << std::setprecision(digits) << x;
+        if (std::stod(s.str()) == x || digits == 17) return s.str();
+      }
+  }
+}  // namespace pscreep

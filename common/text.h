@@ -1,0 +1,26 @@
+// Text as the inputs hold it: trimming, lists, whole files and numbers read strictly (all of the
+// text must be the number, so "1e5abc" is refused). Every module reads text through these.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace pscreep
+{
+  /// `s` without the blanks (spaces, tabs, carriage returns) at its ends.
+  std::string trim(const std::string &s);
+  /// The items of a `separator`-separated list, each trimmed. Empty items are kept: whether
+  /// "a,,b" or a trailing comma is an error is the caller's rule.
+  std::vector<std::string> split_list(const std::string &text, char separator = ',');
+
+  /// The full contents of a file (throws InputError if it cannot be read).
+  std::string read_text_file(const std::string &path);
+
+  /// A number as a user means it: true if the whole text (blanks around it aside) is one finite
+  /// value of normal size (or 0), then in `value`.
+  bool strict_double(const std::string &text, double &value);
+  /// strict_double, or an InputError naming `what` ("parameter 'Pack/Mean radius'").
+  double parse_double(const std::string &what, const std::string &text);
+  /// x as the shortest text that reads back as x (20e-6 -> "2e-05", not 2.0000000000000002e-05).
+  std::string exact_text(double x);
+}  // namespace pscreep
