@@ -1,5 +1,7 @@
 #include "analysis_tables.h"
 
+#include "paper_results.h"
+
 #include "../common/run_directory.h"
 
 #include <filesystem>
@@ -125,19 +127,36 @@ namespace pscreep::analysis
     }
   }  // namespace
 
+  namespace
+  {
+    void table2_rows(std::ostringstream &out, const std::vector<Table2Record> &table)
+    {
+      out << "| geometry | f_r | xi late | H_0 (kJ/mol) | H_inf (kJ/mol) | n_0 | n_inf | reference run |\n"
+          << "|---|---|---|---|---|---|---|---|\n";
+      for (const auto &t : table)
+        out << "| " << t.geometry << " | " << num(t.film_retardation) << " | "
+            << with_uncertainty(t.xi_late, t.xi_late_uncertainty, 3) << " | " << with_uncertainty(t.H0, t.H0_uncertainty, 4)
+            << " | " << with_uncertainty(t.H_inf, t.H_inf_uncertainty, 4) << " | "
+            << with_uncertainty(t.n0, t.n0_uncertainty, 3) << " | " << with_uncertainty(t.n_inf, t.n_inf_uncertainty, 3)
+            << " | " << t.reference_run << " |\n";
+    }
+  }  // namespace
+
   std::string table2_markdown(const StudyAnalysis &a)
   {
     std::ostringstream out;
-    out << "| geometry | f_r | xi late | H_0 (kJ/mol) | H_inf (kJ/mol) | n_0 | n_inf | reference run |\n"
-        << "|---|---|---|---|---|---|---|---|\n";
-    for (const auto &t : a.table2())
-      out << "| " << t.geometry << " | " << num(t.film_retardation) << " | "
-          << with_uncertainty(t.xi_late, t.xi_late_uncertainty, 3) << " | " << with_uncertainty(t.H0, t.H0_uncertainty, 4)
-          << " | " << with_uncertainty(t.H_inf, t.H_inf_uncertainty, 4) << " | "
-          << with_uncertainty(t.n0, t.n0_uncertainty, 3) << " | " << with_uncertainty(t.n_inf, t.n_inf_uncertainty, 3)
-          << " | " << t.reference_run << " |\n";
-    out << "\nH_0, n_0: at the smallest strain level where available; H_inf, n_inf: at the largest "
-           "(see analysis.json, keys *_strain). n/a: not available (analysis.json `notes` says why).\n";
+    out << "Table 2, fixed-strain sensitivities (analysis.json `table2`): H and n from the strain rates at "
+           "fixed strain; H_0, n_0 at the smallest strain level where available, H_inf, n_inf at the largest "
+           "(keys *_strain); xi late over the last "
+        << num(a.settings().windows.late_decades) << " decade(s) of each run.\n\n";
+    table2_rows(out, a.table2());
+    out << "\nTable 2 in the paper's convention (analysis.json `table2_paper`): H_0, n_0 at the fixed strain "
+        << num(a.settings().paper_early_strain)
+        << " (the early regime); H_inf, n_inf from the prefactor A of the late power law eps = A t^xi "
+           "(one xi per family, the last "
+        << num(a.settings().windows.late_decades) << " decade(s) of each run), about xi times the fixed-strain values.\n\n";
+    table2_rows(out, a.table2_paper());
+    out << "\nn/a: not available (analysis.json `notes` says why).\n";
     return out.str();
   }
 
@@ -145,8 +164,11 @@ namespace pscreep::analysis
   {
     const fs::path d(directory);
     fs::create_directories(d / "curves");
-    atomic_write_text((d / "analysis.json").string(), a.to_json().dump(2) + "\n");
-    atomic_write_text((d / "table2.md").string(), table2_markdown(a));
+    nlohmann::json j = a.to_json();
+    j["paper_comparison"] = paper_comparison(a, a.preparation_directories());
+    atomic_write_text((d / "analysis.json").string(), j.dump(2) + "\n");
+    atomic_write_text((d / "table2.md").string(),
+                      table2_markdown(a) + "\n" + paper_comparison_markdown(j["paper_comparison"]));
     atomic_write_text((d / "runs.csv").string(), runs_csv(a));
     atomic_write_text((d / "apparent_parameters.csv").string(), apparent_csv(a));
     atomic_write_text((d / "classic_law.csv").string(), classic_csv(a));

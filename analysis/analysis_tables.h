@@ -1,6 +1,7 @@
-// The files of `pscreep analyze`: analysis.json (everything, with the `table2` key),
-// table2.md (the Table-2-like Markdown table), CSV tables with units in the headers
-// (runs.csv, apparent_parameters.csv, classic_law.csv) and one curves/<run>.csv per run
+// The files of `pscreep analyze`: analysis.json (everything: the `table2`, `table2_paper` and
+// `paper_comparison` keys), table2.md (both Table 2s and the comparison with the paper), CSV
+// tables with units in the headers (runs.csv, apparent_parameters.csv, classic_law.csv) and
+// one curves/<run>.csv per run
 // (eps, phi, d eps/dt and the microstructure at every recorded state). All written
 // atomically into `directory`.
 #pragma once

@@ -70,6 +70,9 @@ namespace pscreep::analysis
                   "The late power-law window is the last this many decades of time of each run.", Double(0.));
     add_parameter(prm, "Classic law from strain", settings.classic_law.from_strain, "-",
                   "The eq. 9 / 1-over-rate fits use each run from this strain to its end.", Double(0.));
+    add_parameter(prm, "Paper early strain", settings.paper_early_strain, "-",
+                  "table2_paper's H_0 and n_0 are the fixed-strain H and n at this strain (the early regime).",
+                  Double(0.));
     add_parameter(prm, "Figures", figures, "-",
                   "PNG figures and analysis.html (python3 with matplotlib; scripts/plot_analysis.py).");
     prm.leave_subsection();
@@ -91,6 +94,8 @@ namespace pscreep::analysis
     require_positive("Analysis/Smoothing half-width", s.smoothing.half_width_decades, "decades");
     require_positive("Analysis/Late window decades", s.windows.late_decades, "decades");
     require_positive("Analysis/Classic law from strain", s.classic_law.from_strain, "");
+    if (!(s.paper_early_strain > 0. && s.paper_early_strain < 1.))
+      throw_out_of_range("Analysis/Paper early strain", s.paper_early_strain, "0 < strain < 1");
     return s;
   }
 
@@ -109,6 +114,7 @@ namespace pscreep::analysis
                        {"runs", analysis.runs().size()},
                        {"skipped_runs", analysis.skipped().size()},
                        {"table2", analysis.to_json()["table2"]},
+                       {"table2_paper", analysis.to_json()["table2_paper"]},
                        {"files", {"analysis.json", "table2.md", "runs.csv", "apparent_parameters.csv",
                                   "classic_law.csv", "curves/", "analysis.html", "*.png"}}});
     std::cout << table2_markdown(analysis);

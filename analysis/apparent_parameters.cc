@@ -21,27 +21,6 @@ namespace pscreep::analysis
       return s.str();
     }
 
-    double variable(ApparentQuantity q, const CreepConditions &c)
-    {
-      switch (q)
-        {
-        case ApparentQuantity::stress_exponent: return std::log(c.pressure);
-        case ApparentQuantity::activation_enthalpy: return 1. / c.temperature;
-        default: return std::log(2. * c.mean_radius);
-        }
-    }
-
-    /// The slope of ln(rate) against the variable turned into n, H [kJ/mol] or m.
-    double factor(ApparentQuantity q)
-    {
-      switch (q)
-        {
-        case ApparentQuantity::stress_exponent: return 1.;
-        case ApparentQuantity::activation_enthalpy: return -gas_constant / 1e3;
-        default: return -1.;
-        }
-    }
-
     std::string variable_name(ApparentQuantity q)
     {
       switch (q)
@@ -80,7 +59,7 @@ namespace pscreep::analysis
         {
           const double rate = rate_at_strain(runs[i], eps);
           if (!(rate > 0.)) continue;
-          x.push_back(variable(f.quantity, runs[i].run.conditions));
+          x.push_back(family_variable(f.quantity, runs[i].run.conditions));
           y.push_back(std::log(rate));
           distinct.insert(key(x.back()));
         }
@@ -93,12 +72,32 @@ namespace pscreep::analysis
         }
       const LineFit fit = fit_line(x, y);
       v.available = true;
-      v.value = factor(f.quantity) * fit.slope;
-      v.uncertainty = fit.points > 2 ? std::abs(factor(f.quantity)) * fit.slope_standard_error : -1.;
+      v.value = slope_factor(f.quantity) * fit.slope;
+      v.uncertainty = fit.points > 2 ? std::abs(slope_factor(f.quantity)) * fit.slope_standard_error : -1.;
       v.r_squared = fit.r_squared;
       return v;
     }
   }  // namespace
+
+  double family_variable(ApparentQuantity q, const CreepConditions &c)
+  {
+    switch (q)
+      {
+      case ApparentQuantity::stress_exponent: return std::log(c.pressure);
+      case ApparentQuantity::activation_enthalpy: return 1. / c.temperature;
+      default: return std::log(2. * c.mean_radius);
+      }
+  }
+
+  double slope_factor(ApparentQuantity q)
+  {
+    switch (q)
+      {
+      case ApparentQuantity::stress_exponent: return 1.;
+      case ApparentQuantity::activation_enthalpy: return -gas_constant / 1e3;
+      default: return -1.;
+      }
+  }
 
   std::string symbol(ApparentQuantity q)
   {
@@ -153,7 +152,7 @@ namespace pscreep::analysis
         for (const auto &[k, members] : groups)
           {
             std::set<std::string> distinct;
-            for (std::size_t i : members) distinct.insert(key(variable(q, runs[i].run.conditions)));
+            for (std::size_t i : members) distinct.insert(key(family_variable(q, runs[i].run.conditions)));
             if (distinct.size() < 2) continue;  // not a family: nothing varies
             ApparentFamily f;
             f.quantity = q;

@@ -23,6 +23,10 @@ namespace pscreep::analysis
 
   enum class ApparentQuantity { stress_exponent, activation_enthalpy, grain_size_exponent };
   std::string symbol(ApparentQuantity q);  // "n", "H", "m"
+  /// The variable of q's line fits: ln p_c, 1/T or ln d (d = 2r).
+  double family_variable(ApparentQuantity q, const CreepConditions &c);
+  /// The factor that turns the slope of a logarithm over family_variable into n, H [kJ/mol] or m.
+  double slope_factor(ApparentQuantity q);
 
   struct AnalysedRun
   {

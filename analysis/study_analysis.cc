@@ -1,5 +1,7 @@
 #include "study_analysis.h"
 
+#include "late_prefactor.h"
+
 #include "../common/input_error.h"
 
 #include <algorithm>
@@ -48,7 +50,7 @@ namespace pscreep::analysis
 
   nlohmann::json Table2Record::to_json() const
   {
-    return {{"geometry", geometry}, {"film_retardation", film_retardation}, {"reference_run", reference_run},
+    nlohmann::json j = {{"geometry", geometry}, {"film_retardation", film_retardation}, {"reference_run", reference_run},
             {"xi_late", number_or_null(xi_late)}, {"xi_late_uncertainty", number_or_null(xi_late_uncertainty)},
             {"H0_kJ_per_mol", number_or_null(H0)}, {"H0_uncertainty_kJ_per_mol", number_or_null(H0_uncertainty)},
             {"H0_strain", number_or_null(H0_strain)},
@@ -59,11 +61,13 @@ namespace pscreep::analysis
             {"n0_strain", number_or_null(n0_strain)},
             {"n_inf", number_or_null(n_inf)}, {"n_inf_uncertainty", number_or_null(n_inf_uncertainty)},
             {"n_inf_strain", number_or_null(n_inf_strain)}, {"notes", notes}};
+    if (!details.is_null()) j["late_prefactor_fits"] = details;
+    return j;
   }
 
   StudyAnalysis::StudyAnalysis(const std::string &study_directory, const std::string &excluded,
                                const StudyAnalysisParameters &settings)
-    : settings_(settings)
+    : settings_(settings), study_directory_(study_directory)
   {
     if (!fs::is_directory(study_directory)) throw InputError("'" + study_directory + "' is not a directory");
     read_runs(study_directory, excluded);
@@ -79,6 +83,13 @@ namespace pscreep::analysis
   bool StudyAnalysis::is_preparation(const std::string &run) const
   {
     return std::find(preparations_.begin(), preparations_.end(), run) != preparations_.end();
+  }
+
+  std::vector<std::string> StudyAnalysis::preparation_directories() const
+  {
+    std::vector<std::string> directories;
+    for (const auto &p : preparations_) directories.push_back((fs::path(study_directory_) / p).string());
+    return directories;
   }
 
   void StudyAnalysis::read_runs(const std::string &study_directory, const std::string &excluded)
@@ -112,7 +123,7 @@ namespace pscreep::analysis
       }
   }
 
-  void StudyAnalysis::assemble_table2()
+  std::vector<std::pair<std::string, double>> StudyAnalysis::table2_groups() const
   {
     std::vector<std::pair<std::string, double>> groups;
     for (const auto &r : runs_)
@@ -124,7 +135,34 @@ namespace pscreep::analysis
       return geometry_order(a.first) != geometry_order(b.first) ? geometry_order(a.first) < geometry_order(b.first)
                                                                  : a.second > b.second;
     });
-    for (const auto &[geometry, fr] : groups)
+    return groups;
+  }
+
+  void StudyAnalysis::set_reference_run(Table2Record &rec, const ApparentFamily *nf, const ApparentFamily *hf) const
+  {
+    // In both families if possible, else the first run of the group.
+    std::size_t ref = runs_.size();
+    for (std::size_t i = 0; i < runs_.size(); ++i)
+      {
+        const auto &c = runs_[i].run.conditions;
+        if (c.geometry != rec.geometry || c.film_retardation != rec.film_retardation) continue;
+        const bool in_n = nf && std::count(nf->members.begin(), nf->members.end(), i);
+        const bool in_h = hf && std::count(hf->members.begin(), hf->members.end(), i);
+        if (ref == runs_.size() || (in_n && in_h)) ref = i;
+        if (in_n && in_h) break;
+      }
+    rec.reference_run = runs_[ref].run.name;
+    const ExponentFit &xi = exponents_[ref].late.xi;
+    if (xi.available)
+      rec.xi_late = xi.value, rec.xi_late_uncertainty = xi.uncertainty;
+    else
+      rec.notes.push_back("xi_late not available: " + xi.note);
+  }
+
+  void StudyAnalysis::assemble_table2()
+  {
+    const std::vector<ApparentFamily> early_families = apparent_parameters(runs_, {settings_.paper_early_strain});
+    for (const auto &[geometry, fr] : table2_groups())
       {
         Table2Record rec;
         rec.geometry = geometry;
@@ -139,25 +177,48 @@ namespace pscreep::analysis
         else if (!std::isfinite(rec.n0)) rec.notes.push_back("n not available: the pressure runs share no strain level");
         if (!hf) rec.notes.push_back("H not available: no two runs differ only in the temperature");
         else if (!std::isfinite(rec.H0)) rec.notes.push_back("H not available: the temperature runs share no strain level");
-        // Reference run: in both families if possible, else the first run of the group.
-        std::size_t ref = runs_.size();
-        for (std::size_t i = 0; i < runs_.size(); ++i)
-          {
-            const auto &c = runs_[i].run.conditions;
-            if (c.geometry != geometry || c.film_retardation != fr) continue;
-            const bool in_n = nf && std::count(nf->members.begin(), nf->members.end(), i);
-            const bool in_h = hf && std::count(hf->members.begin(), hf->members.end(), i);
-            if (ref == runs_.size() || (in_n && in_h)) ref = i;
-            if (in_n && in_h) break;
-          }
-        rec.reference_run = runs_[ref].run.name;
-        const ExponentFit &xi = exponents_[ref].late.xi;
-        if (xi.available)
-          rec.xi_late = xi.value, rec.xi_late_uncertainty = xi.uncertainty;
-        else
-          rec.notes.push_back("xi_late not available: " + xi.note);
+        set_reference_run(rec, nf, hf);
         table2_.push_back(rec);
+        table2_paper_.push_back(paper_record(geometry, fr, early_families));
       }
+  }
+
+  Table2Record StudyAnalysis::paper_record(const std::string &geometry, double fr,
+                                           const std::vector<ApparentFamily> &early_families) const
+  {
+    Table2Record rec;
+    rec.geometry = geometry;
+    rec.film_retardation = fr;
+    rec.details = nlohmann::json::object();
+    const ApparentFamily *nf = main_family(families_, ApparentQuantity::stress_exponent, geometry, fr);
+    const ApparentFamily *hf = main_family(families_, ApparentQuantity::activation_enthalpy, geometry, fr);
+    // Early: the fixed-strain values at the early strain (the early families have the same members).
+    end_value(main_family(early_families, ApparentQuantity::stress_exponent, geometry, fr), false, rec.n0,
+              rec.n0_uncertainty, rec.n0_strain);
+    end_value(main_family(early_families, ApparentQuantity::activation_enthalpy, geometry, fr), false, rec.H0,
+              rec.H0_uncertainty, rec.H0_strain);
+    if (!std::isfinite(rec.n0)) rec.notes.push_back("n_0 not available at strain " + format_number(settings_.paper_early_strain));
+    if (!std::isfinite(rec.H0)) rec.notes.push_back("H_0 not available at strain " + format_number(settings_.paper_early_strain));
+    // Late: the slopes of the late power law's prefactor.
+    const auto late = [&](const ApparentFamily *f, double &value, double &uncertainty, const char *key) {
+      if (!f) return;
+      const LatePrefactorFit p = fit_late_prefactor(*f, runs_, exponents_, settings_.windows.points_per_decade);
+      if (!p.available)
+        {
+          rec.notes.push_back(std::string(key) + " " + p.note);
+          return;
+        }
+      value = p.value;
+      uncertainty = p.uncertainty >= 0. ? p.uncertainty : NAN;
+      rec.details[key] = {{"shared_late_xi", p.shared_xi}, {"r_squared", p.r_squared}, {"runs", p.ln_prefactor.size()},
+                          {"nonparallel", p.nonparallel}};
+    };
+    late(nf, rec.n_inf, rec.n_inf_uncertainty, "n_inf");
+    late(hf, rec.H_inf, rec.H_inf_uncertainty, "H_inf");
+    if (!nf) rec.notes.push_back("n not available: no two runs differ only in the pressure");
+    if (!hf) rec.notes.push_back("H not available: no two runs differ only in the temperature");
+    set_reference_run(rec, nf, hf);
+    return rec;
   }
 
   nlohmann::json StudyAnalysis::to_json() const
@@ -182,15 +243,19 @@ namespace pscreep::analysis
     for (const auto &f : families_) families.push_back(f.to_json(runs_));
     nlohmann::json table = nlohmann::json::array();
     for (const auto &t : table2_) table.push_back(t.to_json());
+    nlohmann::json paper_table = nlohmann::json::array();
+    for (const auto &t : table2_paper_) paper_table.push_back(t.to_json());
     nlohmann::json skipped = nlohmann::json::array();
     for (const auto &[d, why] : skipped_) skipped.push_back({{"run", d}, {"reason", why}});
-    return {{"runs", runs}, {"apparent_parameters", families}, {"table2", table}, {"skipped_runs", skipped},
+    return {{"runs", runs}, {"apparent_parameters", families}, {"table2", table},
+            {"table2_paper", paper_table}, {"skipped_runs", skipped},
             {"strain_levels", settings_.strain_levels},
             {"settings", {{"smoothing_half_width_decades", settings_.smoothing.half_width_decades},
                           {"smoothing_minimum_points", settings_.smoothing.minimum_points},
                           {"early_window_strains", {settings_.windows.early_strain_begin, settings_.windows.early_strain_end}},
                           {"late_window_decades", settings_.windows.late_decades},
-                          {"classic_law_from_strain", settings_.classic_law.from_strain}}},
+                          {"classic_law_from_strain", settings_.classic_law.from_strain},
+                          {"paper_early_strain", settings_.paper_early_strain}}},
             {"units", {{"H", "kJ/mol"}, {"time", "s"}, {"pressure", "Pa"}, {"temperature", "K"},
                        {"radius", "m"}, {"strain", "1"}, {"rate", "1/s"}}}};
   }

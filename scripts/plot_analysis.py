@@ -166,14 +166,53 @@ def cell(x, u=None, digits=4):
     return s + (" &plusmn; %.2g" % u if u is not None else "")
 
 
-def write_html(analysis, directory, figures):
-    rows = "".join(
+def table2_rows(table):
+    return "".join(
         "<tr><td>%s</td><td>%g</td><td>%s</td><td>%s</td><td>%s</td><td>%s</td><td>%s</td><td>%s</td></tr>"
         % (t["geometry"], t["film_retardation"], cell(t["xi_late"], t["xi_late_uncertainty"], 3),
            cell(t["H0_kJ_per_mol"], t["H0_uncertainty_kJ_per_mol"]), cell(t["H_inf_kJ_per_mol"], t["H_inf_uncertainty_kJ_per_mol"]),
            cell(t["n0"], t["n0_uncertainty"], 3), cell(t["n_inf"], t["n_inf_uncertainty"], 3),
            html.escape("; ".join(t["notes"])))
-        for t in analysis["table2"])
+        for t in table)
+
+
+TABLE2_HEAD = ("<tr><th>geometry</th><th>f_r</th><th>xi late</th><th>H_0 (kJ/mol)</th><th>H_inf (kJ/mol)</th>"
+               "<th>n_0</th><th>n_inf</th><th>notes</th></tr>")
+
+
+def comparison_html(c):
+    """The paper's Table 2, time ratios and Table 1 beside ours (analysis.json paper_comparison)."""
+    if not c:
+        return ""
+    def row(e, first, digits=3, u="paper_uncertainty", ou="our_uncertainty"):
+        within = e.get("within_uncertainty")
+        mark = "" if within is None else (" (within)" if within else " (outside)")
+        return "<tr>%s<td>%s</td><td>%s</td><td>%s%s</td></tr>" % (
+            first, cell(e["paper"], e.get(u), digits), cell(e["ours"], e.get(ou), digits),
+            cell(e["difference"], None, 2), mark)
+    t2 = "".join(row(e, "<td>%s</td><td>%s</td><td>%g</td>" % (e["quantity"], e["geometry"], e["film_retardation"]))
+                 for e in c["table2"])
+    tr = "".join(row(e, "<td>%s</td>" % html.escape(e["ratio"])) +
+                 ("<tr><td colspan=4><i>%s</i></td></tr>" % html.escape(e["note"]) if "note" in e else "")
+                 for e in c["time_to_14_percent_ratios"])
+    t1 = "".join(row(e, "<td>%s (%s)</td><td>%g</td>" % (e["quantity"], e["unit"], e["pressure_Pa"] / 1e6), 4,
+                     "paper_std", "our_std") for e in c["table1"])
+    out = ("<h2>Against the paper</h2><p>%s</p><h3>Table 2 (paper's convention: table2_paper)</h3>"
+           "<table><tr><th>quantity</th><th>geometry</th><th>f_r</th><th>paper</th><th>ours</th><th>difference</th></tr>"
+           "%s</table><h3>Times to 14 %% strain at 873 K, 80 MPa, R = 40 um, as ratios</h3>"
+           "<table><tr><th>ratio</th><th>paper</th><th>ours</th><th>difference</th></tr>%s</table>"
+           % (html.escape(c["source"]), t2, tr))
+    if t1:
+        out += ("<h3>Table 1 (dry compaction; &plusmn; standard deviation over the contacts)</h3>"
+                "<table><tr><th>quantity</th><th>p_c (MPa)</th><th>paper</th><th>ours</th><th>difference</th></tr>"
+                "%s</table>" % t1)
+    return out + "<p>%s</p>" % html.escape(" ".join(c.get("notes", [])))
+
+
+def write_html(analysis, directory, figures):
+    rows = table2_rows(analysis["table2"])
+    paper_rows = table2_rows(analysis.get("table2_paper", []))
+    late = analysis["settings"]["late_window_decades"]
     classic = "".join(
         "<tr><td>%s</td><td>%s</td><td>%s</td><td>%s</td></tr>"
         % (html.escape(r["name"]),
@@ -187,13 +226,19 @@ def write_html(analysis, directory, figures):
 <style>body{font-family:sans-serif;max-width:1200px;margin:auto} td,th{border:1px solid #999;padding:2px 6px}
 table{border-collapse:collapse}</style></head><body>
 <h1>Constitutive analysis (%d runs)</h1>
-<h2>Table 2</h2><table><tr><th>geometry</th><th>f_r</th><th>xi late</th><th>H_0 (kJ/mol)</th><th>H_inf (kJ/mol)</th>
-<th>n_0</th><th>n_inf</th><th>notes</th></tr>%s</table>
-<p>H_0, n_0 at the smallest strain level where available, H_inf, n_inf at the largest (analysis.json).</p>
+<h2>Table 2: fixed-strain sensitivities (table2)</h2><table>%s%s</table>
+<p>H and n from the strain rates at fixed strain: H_0, n_0 at the smallest strain level where available, H_inf,
+n_inf at the largest (analysis.json, keys *_strain); xi late over the last %g decade(s) of each run.</p>
+<h2>Table 2 in the paper's convention (table2_paper)</h2><table>%s%s</table>
+<p>H_0, n_0 at the fixed strain %g (the early regime); H_inf, n_inf from the prefactor A of the late power law
+eps = A t^xi (one xi per family, the last %g decade(s) of each run): about xi times the fixed-strain values.</p>
+%s
 <h2>Classic law (eq. 9: ln rate linear in phi; eq. 11: 1/rate linear in t)</h2>
 <table><tr><th>run</th><th>q</th><th>R^2 eq. 9</th><th>R^2 1/rate vs t</th></tr>%s</table>
 %s<h2>Figures</h2>%s</body></html>
-""" % (len(analysis["runs"]), rows, classic, ("<h2>Skipped runs</h2><ul>%s</ul>" % skipped) if skipped else "", imgs)
+""" % (len(analysis["runs"]), TABLE2_HEAD, rows, late, TABLE2_HEAD, paper_rows,
+       analysis["settings"].get("paper_early_strain", float("nan")), late,
+       comparison_html(analysis.get("paper_comparison")), classic, ("<h2>Skipped runs</h2><ul>%s</ul>" % skipped) if skipped else "", imgs)
     with open(os.path.join(directory, "analysis.html.tmp"), "w") as f:
         f.write(page)
     os.replace(os.path.join(directory, "analysis.html.tmp"), os.path.join(directory, "analysis.html"))

@@ -50,6 +50,18 @@ for run in sorted(os.listdir(f"{out}/study")):
     else:
         outside = ""
     print(f"{run}: time to strain {times}{outside}")
+analysis = json.load(open(f"{out}/study/analyze/analysis.json"))
+c = analysis.get("paper_comparison", {})
+def pm(x, u):
+    return "n/a" if x is None else f"{x:.3g}" + (f" +- {u:.2g}" if u is not None else "")
+print("against the paper (Table 2 in its convention, the entries this small study gives; the rest: analysis.html):")
+for e in c.get("table2", []):
+    if e["ours"] is not None:
+        print(f"  {e['quantity']} {e['geometry']} f_r={e['film_retardation']:g}: paper {pm(e['paper'], e['paper_uncertainty'])}, "
+              f"ours {pm(e['ours'], e['our_uncertainty'])}")
+for e in c.get("time_to_14_percent_ratios", []):
+    if e["ours"] is not None:
+        print(f"  t(14 %) {e['ratio']}: paper {e['paper']:.3g}, ours {e['ours']:.3g}")
 print(f"eq. 7 error report: {out}/report/report.html")
 print(f"study analysis (Table 2, n, H, xi, figures): {out}/study/analyze/analysis.html")
 PY

@@ -4,6 +4,7 @@
 #include "synthetic_creep_runs.h"
 
 #include "../../analysis/analysis_tables.h"
+#include "../../analysis/paper_results.h"
 #include "../../analysis/study_analysis.h"
 #include "../../common/input_error.h"
 
@@ -143,7 +144,8 @@ namespace
   /// The paper's matrix: T = 773, 873, 973 K at 80 MPa; p = 40, 80, 120 MPa at 873 K;
   /// r = 20, 40, 80 um at 873 K, 80 MPa (7 runs, the reference run shared).
   fs::path write_matrix(const std::string &name, const synthetic::Truth &truth, const std::string &geometry,
-                        double fr, bool with_pressures = true)
+                        double fr, bool with_pressures = true,
+                        const std::function<double(double)> &shape = crossover(2e-3, 0.6, 0.25))
   {
     const fs::path d = fresh(name);
     struct C { double T, p, r; };
@@ -157,7 +159,7 @@ namespace
         r.geometry = geometry;
         r.T = c.T, r.p = c.p, r.r = c.r, r.fr = fr;
         // The same start time for every run: the sampling is not aligned with k t.
-        synthetic::sample(r, crossover(2e-3, 0.6, 0.25), truth.rate_constant(c.p, c.T, c.r), 1e-2, 0.15);
+        synthetic::sample(r, shape, truth.rate_constant(c.p, c.T, c.r), 1e-2, 0.15);
         synthetic::write_run(d / ("run_" + std::to_string(i++)), r);
       }
     return d;
@@ -213,6 +215,79 @@ TEST(ApparentParameters, RecoversNHAndMAtEveryStrainLevel)
   for (const char *k : {"geometry", "film_retardation", "xi_late", "xi_late_uncertainty", "H0_kJ_per_mol",
                         "H_inf_kJ_per_mol", "n0", "n_inf"})
     EXPECT_TRUE(j.contains(k)) << k;
+}
+
+TEST(Table2Paper, LatePrefactorGivesXiTimesNAndH)
+{
+  // eps = c (k t)^xi with k ~ p^n exp(-H/RT): the late power law eps = A t^xi has
+  // A = c k^xi, so the paper's n_inf and H_inf are xi n and xi H; n_0 and H_0 are the
+  // fixed-strain n and H (exact at every strain for runs of one shape).
+  const synthetic::Truth truth;
+  const double xi = 0.4;
+  const fs::path d = write_matrix("analysis_paper", truth, "3d", 1., true,
+                                  [xi](double s) { return 2e-3 * std::pow(s, xi); });
+  const StudyAnalysis a(d.string(), "", default_settings());
+  ASSERT_EQ(a.table2_paper().size(), 1u);
+  const Table2Record &t = a.table2_paper()[0];
+  std::cout << "MEASURED table2_paper: " << t.to_json().dump() << "\n";
+  EXPECT_EQ(t.geometry, "3d");
+  EXPECT_NEAR(t.n_inf, xi * truth.n, 1e-6);
+  EXPECT_NEAR(t.H_inf, xi * truth.H / 1e3, 1e-4);
+  EXPECT_NEAR(t.n0, truth.n, 1e-3 * truth.n);
+  EXPECT_NEAR(t.H0, truth.H / 1e3, 1e-3 * truth.H / 1e3);
+  EXPECT_DOUBLE_EQ(t.n0_strain, 2e-3);
+  EXPECT_NEAR(t.xi_late, xi, 1e-6);
+  EXPECT_EQ(t.reference_run, "run_1");
+  // Three runs per family: the uncertainty is defined and tiny for an exact power law.
+  EXPECT_GE(t.n_inf_uncertainty, 0.);
+  EXPECT_LT(t.n_inf_uncertainty, 1e-6);
+  EXPECT_NEAR(t.details["n_inf"]["shared_late_xi"].get<double>(), xi, 1e-6);
+  EXPECT_LT(t.details["n_inf"]["nonparallel"].get<double>(), 1e-9);  // parallel curves
+  EXPECT_EQ(t.details["H_inf"]["runs"].get<std::size_t>(), 3u);
+  // The fixed-strain table of the same runs keeps n and H (they differ by the factor xi).
+  EXPECT_NEAR(a.table2()[0].n_inf, truth.n, 1e-3 * truth.n);
+  const nlohmann::json j = a.to_json()["table2_paper"][0];
+  for (const char *k : {"geometry", "film_retardation", "xi_late", "xi_late_uncertainty", "H0_kJ_per_mol",
+                        "H_inf_kJ_per_mol", "n0", "n_inf", "n_inf_uncertainty", "late_prefactor_fits"})
+    EXPECT_TRUE(j.contains(k)) << k;
+}
+
+TEST(Table2Paper, SharedLateXiMakesTheSlopesIndependentOfTheTimeUnit)
+{
+  // Late exponents that differ from run to run (0.36 to 0.44, eps = c (k t)^xi_j): with one xi
+  // per run, ln A_j = ln eps - xi_j ln t would shift by xi_j ln(unit) and the slopes would
+  // depend on the time unit. With the family's shared xi they must not: every run 1000 times
+  // faster (the time unit changed by 1000) gives the same n_inf and H_inf.
+  const auto write = [](const std::string &name, double speed) {
+    const fs::path d = fresh(name);
+    const synthetic::Truth truth;
+    struct C { double T, p, xi; };
+    const C cs[] = {{773, 80e6, 0.36}, {873, 80e6, 0.40}, {973, 80e6, 0.44}, {873, 40e6, 0.42}, {873, 120e6, 0.38}};
+    int i = 0;
+    for (const C &c : cs)
+      {
+        synthetic::Run r;
+        r.T = c.T, r.p = c.p;
+        synthetic::sample(r, [xi = c.xi](double s) { return 2e-3 * std::pow(s, xi); },
+                          speed * truth.rate_constant(c.p, c.T, r.r), 1e-2, 0.15);
+        synthetic::write_run(d / ("run_" + std::to_string(i++)), r);
+      }
+    return d.string();
+  };
+  const StudyAnalysis a(write("analysis_paper_slow", 1.), "", default_settings());
+  const StudyAnalysis b(write("analysis_paper_fast", 1e3), "", default_settings());
+  const Table2Record &ta = a.table2_paper()[0], &tb = b.table2_paper()[0];
+  std::cout << "MEASURED unequal late xi, table2_paper: " << ta.to_json().dump() << "\n";
+  ASSERT_TRUE(std::isfinite(ta.n_inf) && std::isfinite(ta.H_inf));
+  EXPECT_NEAR(tb.n_inf / ta.n_inf, 1., 1e-6);
+  EXPECT_NEAR(tb.H_inf / ta.H_inf, 1., 1e-6);
+  // The shared xi is the mean of the members' exponents (their late windows are equally long).
+  EXPECT_NEAR(ta.details["H_inf"]["shared_late_xi"].get<double>(), 0.40, 1e-6);
+  EXPECT_NEAR(ta.details["n_inf"]["shared_late_xi"].get<double>(), 0.40, 1e-6);
+  // The curves are not parallel: the uncertainty says by how much that moves the slopes.
+  // (H: 0.67 kJ/mol for xi from 0.36 to 0.44; the exact power laws leave no other error).
+  EXPECT_GT(ta.details["H_inf"]["nonparallel"].get<double>(), 0.1);
+  EXPECT_GE(ta.H_inf_uncertainty, ta.details["H_inf"]["nonparallel"].get<double>());
 }
 
 TEST(ApparentParameters, OnePressureOnlyMarksNNotAvailable)
@@ -369,4 +444,73 @@ TEST(AnalysisTables, CurvesCarryTheMicrostructureRatios)
   EXPECT_EQ(rows, r.time.size());
   for (const char *f : {"analysis.json", "table2.md", "runs.csv", "apparent_parameters.csv", "classic_law.csv"})
     EXPECT_TRUE(fs::exists(d / "out" / f)) << f;
+}
+
+TEST(PaperComparison, EntriesCarryPaperOursAndTheDifference)
+{
+  // A 3-D and a 1-D isostatic run at 873 K, 80 MPa, 40 um, the chain twice as fast: the time
+  // ratio 3d / 1d_isostatic at 14 % strain is 2. A pack preparation's dry compaction gives
+  // Table 1.
+  const fs::path d = fresh("analysis_paper_comparison");
+  for (const auto &[geometry, k] : {std::pair<std::string, double>{"3d", 1e-3}, {"1d_isostatic", 2e-3}})
+    {
+      synthetic::Run r;
+      r.geometry = geometry;
+      synthetic::sample(r, [](double s) { return 0.01 * std::pow(s, 0.4); }, k, 1e-2, 0.15);
+      synthetic::write_run(d / geometry, r);
+    }
+  fs::create_directories(d / "pack");
+  const nlohmann::json record = {{"target_pressure", 80e6}, {"porosity", 0.3934}, {"contacts", 871},
+                                 {"coordination", 6.483},
+                                 {"a_grain_grain", {{"mean", 4.642e-6}, {"std", 1.358e-6}}},
+                                 {"a_grain_wall", {{"mean", 5.252e-6}, {"std", 1.613e-6}}},
+                                 {"N", {{"mean", 0.4331}, {"std", 0.3285}}}};
+  synthetic::write_text(d / "pack" / "summary.json",
+                        nlohmann::json({{"command", "aggregate"}, {"task", "prepare"}, {"dry_compaction", {record}}}).dump());
+  pscreep::HDF5File((d / "pack" / "results.h5").string(), pscreep::HDF5File::Mode::create).write("/x", {1.}, "1");
+
+  const StudyAnalysis a(d.string(), "", default_settings());
+  ASSERT_EQ(a.preparation_directories().size(), 1u);
+  const nlohmann::json c = paper_comparison(a, a.preparation_directories());
+  ASSERT_EQ(c["table2"].size(), 30u);  // 5 quantities x (3 geometries x 2 f_r)
+  for (const auto &e : c["table2"])
+    if (e["quantity"] == "xi_late" && e["geometry"] == "3d" && e["film_retardation"] == 1.)
+      {
+        EXPECT_DOUBLE_EQ(e["paper"].get<double>(), 0.43);
+        EXPECT_DOUBLE_EQ(e["paper_uncertainty"].get<double>(), 0.05);
+        EXPECT_NEAR(e["ours"].get<double>(), 0.4, 1e-6);
+        EXPECT_NEAR(e["difference"].get<double>(), 0.4 - 0.43, 1e-6);
+        EXPECT_TRUE(e["within_uncertainty"].get<bool>());  // |-0.03| <= hypot(0.05, ~0)
+      }
+    else if (e["geometry"] == "1d_oedometric")
+      EXPECT_TRUE(e["ours"].is_null());  // no such run
+  bool ratio_seen = false;
+  for (const auto &e : c["time_to_14_percent_ratios"])
+    if (e["ratio"] == "3d / 1d_isostatic (f_r = 1)")
+      {
+        ratio_seen = true;
+        EXPECT_NEAR(e["paper"].get<double>(), 4640. / 4070., 1e-12);
+        EXPECT_NEAR(e["ours"].get<double>(), 2., 2e-3);
+      }
+    else if (e["ratio"] == "3d / 1d_isostatic (f_r = 0.001)")
+      EXPECT_NE(e["note"].get<std::string>().find("no run"), std::string::npos);
+  EXPECT_TRUE(ratio_seen);
+  // Table 1 at 80 MPa: 7 quantities; a in um.
+  ASSERT_EQ(c["table1"].size(), 7u);
+  for (const auto &e : c["table1"])
+    {
+      EXPECT_DOUBLE_EQ(e["pressure_Pa"].get<double>(), 80e6);
+      if (e["quantity"] == "a_grain_wall")
+        {
+          EXPECT_NEAR(e["ours"].get<double>(), 5.252, 1e-9);
+          EXPECT_NEAR(e["our_std"].get<double>(), 1.613, 1e-9);
+          EXPECT_DOUBLE_EQ(e["paper"].get<double>(), 9.4);
+          EXPECT_NEAR(e["difference"].get<double>(), 5.252 - 9.4, 1e-9);
+        }
+      if (e["quantity"] == "N_std") EXPECT_NEAR(e["ours"].get<double>(), 0.3285, 1e-12);
+    }
+  // The Markdown of table2.md holds the three tables.
+  const std::string md = paper_comparison_markdown(c);
+  for (const char *s : {"Against the paper's Table 2", "Times to 14 % strain", "Against the paper's Table 1"})
+    EXPECT_NE(md.find(s), std::string::npos) << s;
 }
