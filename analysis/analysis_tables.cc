@@ -142,19 +142,26 @@ namespace pscreep::analysis
     }
   }  // namespace
 
+  std::string late_window_text(const ExponentWindowParameters &w)
+  {
+    if (w.late_window == ExponentWindowParameters::LateWindow::after_crossover)
+      return "from " + num(w.crossover_factor) + " times the early-late crossover time to the end of each run";
+    return "over the last " + num(w.late_decades) + " decade(s) of each run";
+  }
+
   std::string table2_markdown(const StudyAnalysis &a)
   {
     std::ostringstream out;
     out << "Table 2, fixed-strain sensitivities (analysis.json `table2`): H and n from the strain rates at "
            "fixed strain; H_0, n_0 at the smallest strain level where available, H_inf, n_inf at the largest "
-           "(keys *_strain); xi late over the last "
-        << num(a.settings().windows.late_decades) << " decade(s) of each run.\n\n";
+           "(keys *_strain); xi late "
+        << late_window_text(a.settings().windows) << ".\n\n";
     table2_rows(out, a.table2());
     out << "\nTable 2 in the paper's convention (analysis.json `table2_paper`): H_0, n_0 at the fixed strain "
         << num(a.settings().paper_early_strain)
         << " (the early regime); H_inf, n_inf from the prefactor A of the late power law eps = A t^xi "
-           "(one xi per family, the last "
-        << num(a.settings().windows.late_decades) << " decade(s) of each run), about xi times the fixed-strain values.\n\n";
+           "(one xi per family, "
+        << late_window_text(a.settings().windows) << "), about xi times the fixed-strain values.\n\n";
     table2_rows(out, a.table2_paper());
     out << "\nn/a: not available (analysis.json `notes` says why).\n";
     return out.str();

@@ -68,6 +68,15 @@ namespace pscreep::analysis
                   dealii::Patterns::Anything());
     add_parameter(prm, "Late window decades", settings.windows.late_decades, "decades",
                   "The late power-law window is the last this many decades of time of each run.", Double(0.));
+    add_parameter(prm, "Late window", settings.windows.late_window,
+                  {{"last decades", ExponentWindowParameters::LateWindow::last_decades},
+                   {"after crossover", ExponentWindowParameters::LateWindow::after_crossover}},
+                  "-",
+                  "last decades: the last `Late window decades` of each run; after crossover: from `Crossover "
+                  "factor` times the time where the early and the last-decades late power laws meet, to the end.");
+    add_parameter(prm, "Crossover factor", settings.windows.crossover_factor, "-",
+                  "With `Late window = after crossover`: the late window starts this many times after the crossover.",
+                  Double(1.));
     add_parameter(prm, "Classic law from strain", settings.classic_law.from_strain, "-",
                   "The eq. 9 / 1-over-rate fits use each run from this strain to its end.", Double(0.));
     add_parameter(prm, "Paper early strain", settings.paper_early_strain, "-",

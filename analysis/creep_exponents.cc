@@ -28,6 +28,7 @@ namespace pscreep::analysis
       const LineFit second = fit_line({x.begin() + h, x.end()}, {y.begin() + h, y.end()});
       f.available = true;
       f.value = sign * all.slope;
+      f.intercept = all.intercept;
       f.uncertainty = std::max(all.slope_standard_error, 0.5 * std::abs(first.slope - second.slope));
       f.points = x.size();
       return f;
@@ -74,6 +75,25 @@ namespace pscreep::analysis
       return w;
     }
 
+    WindowExponents not_available(const std::string &why);
+
+    /// The late window moved to [crossover_factor t_x, t_end], t_x where the early and the
+    /// last-decades late power laws meet.
+    void refit_after_crossover(const SmoothCreepCurve &curve, const ExponentWindowParameters &s, CreepExponents &e)
+    {
+      if (!e.early.xi.available || !e.late.xi.available || !(e.early.xi.value > e.late.xi.value))
+        {
+          e.late = not_available("no early-late crossover (an early and a late window whose xi decreases)");
+          return;
+        }
+      e.crossover_time = std::exp((e.late.xi.intercept - e.early.xi.intercept) / (e.early.xi.value - e.late.xi.value));
+      const double t_end = curve.last_time();
+      const double begin = std::max(curve.first_time(), s.crossover_factor * e.crossover_time);
+      e.late = begin < t_end ? fit_window(curve, begin, t_end, s.points_per_decade)
+                             : not_available("the run ends before " + format_number(s.crossover_factor) +
+                                             " times the crossover time");
+    }
+
     WindowExponents not_available(const std::string &why)
     {
       WindowExponents w;
@@ -92,7 +112,12 @@ namespace pscreep::analysis
     return j;
   }
 
-  nlohmann::json CreepExponents::to_json() const { return {{"early", early.to_json()}, {"late", late.to_json()}}; }
+  nlohmann::json CreepExponents::to_json() const
+  {
+    nlohmann::json j = {{"early", early.to_json()}, {"late", late.to_json()}};
+    if (std::isfinite(crossover_time)) j["crossover_time_s"] = crossover_time;
+    return j;
+  }
 
   CreepExponents fit_creep_exponents(const SmoothCreepCurve &curve, const ExponentWindowParameters &s)
   {
@@ -109,6 +134,7 @@ namespace pscreep::analysis
                               format_number(s.early_strain_end) + ")");
     else
       e.early = fit_window(curve, t0, t1, s.points_per_decade);
+    if (s.late_window == ExponentWindowParameters::LateWindow::after_crossover) refit_after_crossover(curve, s, e);
     return e;
   }
 }  // namespace pscreep::analysis

@@ -254,6 +254,10 @@ namespace pscreep::analysis
                           {"smoothing_minimum_points", settings_.smoothing.minimum_points},
                           {"early_window_strains", {settings_.windows.early_strain_begin, settings_.windows.early_strain_end}},
                           {"late_window_decades", settings_.windows.late_decades},
+                          {"late_window", settings_.windows.late_window ==
+                                              ExponentWindowParameters::LateWindow::after_crossover
+                                            ? "after crossover" : "last decades"},
+                          {"crossover_factor", settings_.windows.crossover_factor},
                           {"classic_law_from_strain", settings_.classic_law.from_strain},
                           {"paper_early_strain", settings_.paper_early_strain}}},
             {"units", {{"H", "kJ/mol"}, {"time", "s"}, {"pressure", "Pa"}, {"temperature", "K"},

@@ -212,7 +212,11 @@ def comparison_html(c):
 def write_html(analysis, directory, figures):
     rows = table2_rows(analysis["table2"])
     paper_rows = table2_rows(analysis.get("table2_paper", []))
-    late = analysis["settings"]["late_window_decades"]
+    st = analysis["settings"]
+    if st.get("late_window") == "after crossover":
+        late = "from %g times the early-late crossover time to the end of each run" % st.get("crossover_factor", 3)
+    else:
+        late = "over the last %g decade(s) of each run" % st["late_window_decades"]
     classic = "".join(
         "<tr><td>%s</td><td>%s</td><td>%s</td><td>%s</td></tr>"
         % (html.escape(r["name"]),
@@ -228,10 +232,10 @@ table{border-collapse:collapse}</style></head><body>
 <h1>Constitutive analysis (%d runs)</h1>
 <h2>Table 2: fixed-strain sensitivities (table2)</h2><table>%s%s</table>
 <p>H and n from the strain rates at fixed strain: H_0, n_0 at the smallest strain level where available, H_inf,
-n_inf at the largest (analysis.json, keys *_strain); xi late over the last %g decade(s) of each run.</p>
+n_inf at the largest (analysis.json, keys *_strain); xi late %s.</p>
 <h2>Table 2 in the paper's convention (table2_paper)</h2><table>%s%s</table>
 <p>H_0, n_0 at the fixed strain %g (the early regime); H_inf, n_inf from the prefactor A of the late power law
-eps = A t^xi (one xi per family, the last %g decade(s) of each run): about xi times the fixed-strain values.</p>
+eps = A t^xi (one xi per family, %s): about xi times the fixed-strain values.</p>
 %s
 <h2>Classic law (eq. 9: ln rate linear in phi; eq. 11: 1/rate linear in t)</h2>
 <table><tr><th>run</th><th>q</th><th>R^2 eq. 9</th><th>R^2 1/rate vs t</th></tr>%s</table>

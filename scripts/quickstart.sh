@@ -54,7 +54,8 @@ analysis = json.load(open(f"{out}/study/analyze/analysis.json"))
 c = analysis.get("paper_comparison", {})
 def pm(x, u):
     return "n/a" if x is None else f"{x:.3g}" + (f" +- {u:.2g}" if u is not None else "")
-print("against the paper (Table 2 in its convention, the entries this small study gives; the rest: analysis.html):")
+print("against the paper (Table 2 in its convention; this small study stops at 5 % strain, so its values do not "
+      "compare: examples/study_paper.prm does, docs/study.md):")
 for e in c.get("table2", []):
     if e["ours"] is not None:
         print(f"  {e['quantity']} {e['geometry']} f_r={e['film_retardation']:g}: paper {pm(e['paper'], e['paper_uncertainty'])}, "

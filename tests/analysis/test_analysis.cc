@@ -113,18 +113,29 @@ TEST(CreepExponents, PowerLawGivesXiAndTheConsistencyChecks)
   EXPECT_NEAR(a.exponents()[0].early.xi.time_end, 1., 1e-9);
 }
 
+namespace
+{
+  /// One run crossing over from t^0.7 to t^0.3 at t = 1 s, with an early window at 1e-6 to
+  /// 1e-5 strain (2.5 decades before the crossover).
+  StudyAnalysis crossover_analysis(const std::string &name, ExponentWindowParameters::LateWindow late)
+  {
+    const fs::path d = fresh(name);
+    synthetic::Run r;
+    synthetic::sample(r, crossover(1e-3, 0.7, 0.3), 1., 1e-6, 0.14);
+    synthetic::write_run(d / "run", r);
+    StudyAnalysisParameters s;
+    s.windows.early_strain_begin = 1e-6;
+    s.windows.early_strain_end = 1e-5;
+    s.windows.late_window = late;
+    return StudyAnalysis(d.string(), "", s);
+  }
+}  // namespace
+
 TEST(CreepExponents, EarlyAndLateExponentsOfACrossover)
 {
   // x1 = 0.7 early, x2 = 0.3 late; the windows are set so that the crossover (s = 1) is
   // > 2.5 decades from both: the fits recover x1 and x2 to 1e-3 and within their uncertainty.
-  const fs::path d = fresh("analysis_crossover");
-  synthetic::Run r;
-  synthetic::sample(r, crossover(1e-3, 0.7, 0.3), 1., 1e-6, 0.14);
-  synthetic::write_run(d / "run", r);
-  StudyAnalysisParameters s;
-  s.windows.early_strain_begin = 1e-6;
-  s.windows.early_strain_end = 1e-5;
-  const StudyAnalysis a(d.string(), "", s);
+  const StudyAnalysis a = crossover_analysis("analysis_crossover", ExponentWindowParameters::LateWindow::last_decades);
   const CreepExponents &e = a.exponents()[0];
   std::cout << "MEASURED xi early " << e.early.xi.value << " +- " << e.early.xi.uncertainty << " (truth 0.7), late "
             << e.late.xi.value << " +- " << e.late.xi.uncertainty << " (truth 0.3); a late " << e.late.a.value
@@ -137,6 +148,24 @@ TEST(CreepExponents, EarlyAndLateExponentsOfACrossover)
   EXPECT_NEAR(e.late.a.value, 0.7, 2e-3);
   EXPECT_NEAR(e.late.b.value, 0.7 / 0.3, 1e-2);
   EXPECT_LT(std::abs(e.late.a_check), 2e-3);
+}
+
+TEST(CreepExponents, LateWindowAfterTheCrossover)
+{
+  // The same run: the early (0.7) and late (0.3) power laws are 1e-3 s^0.7 and 1e-3 s^0.3
+  // asymptotically, so they meet at t_x = 1 s (k = 1). The after-crossover window starts at
+  // 3 t_x and runs to the end: 6.7 decades, in which the local exponent falls from 0.4 to 0.3.
+  const StudyAnalysis a =
+    crossover_analysis("analysis_after_crossover", ExponentWindowParameters::LateWindow::after_crossover);
+  const CreepExponents &e = a.exponents()[0];
+  std::cout << "MEASURED t_x " << e.crossover_time << " s, late window " << e.late.xi.time_begin << "-"
+            << e.late.xi.time_end << " s, xi " << e.late.xi.value << "\n";
+  EXPECT_NEAR(e.crossover_time, 1., 0.02);
+  ASSERT_TRUE(e.late.xi.available);
+  EXPECT_DOUBLE_EQ(e.late.xi.time_begin, 3. * e.crossover_time);
+  EXPECT_GT(e.late.xi.value, 0.3);
+  EXPECT_LT(e.late.xi.value, 0.35);
+  EXPECT_TRUE(a.to_json()["runs"][0]["exponents"].contains("crossover_time_s"));
 }
 
 namespace
