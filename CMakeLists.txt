@@ -84,8 +84,18 @@ function(pscreep_includes_dealii file result)
   set(${result} ${value} PARENT_SCOPE)
 endfunction()
 
+# The project's warnings, on its own code only (deal.II, Eigen and the other dependencies are
+# included as system headers). CI builds with -DPSCREEP_WARNINGS_AS_ERRORS=ON.
+set(PSCREEP_WARNING_FLAGS -Wall -Wextra -Wshadow -Wnon-virtual-dtor -Woverloaded-virtual -Wcast-qual
+                          -Wmissing-declarations -Wundef)
+option(PSCREEP_WARNINGS_AS_ERRORS "Treat the project's warnings as errors" OFF)
+if(PSCREEP_WARNINGS_AS_ERRORS)
+  list(APPEND PSCREEP_WARNING_FLAGS -Werror)
+endif()
+
 macro(pscreep_setup_target target)
   target_link_libraries(${target} PUBLIC pscreep_dealii)
+  target_compile_options(${target} PRIVATE ${PSCREEP_WARNING_FLAGS})
   if(PSCREEP_PRECOMPILED_HEADERS)
     target_precompile_headers(${target} REUSE_FROM pscreep_pch)
     get_target_property(_sources ${target} SOURCES)

@@ -138,9 +138,8 @@ namespace pscreep::aggregate_dem
       write_vtp_contacts(out.file("contacts_" + name + ".vtp"), pack, contacts);
     }
 
-    void write_snapshot(const RunDirectory &out, HDF5File &h5, const std::string &name,
-                        const SpherePack &pack, const ContactMemoryMap &memory, const ContactLaw &law,
-                        bool vtp)
+    void write_snapshot(const RunDirectory &out, HDF5File &h5, const std::string &name, const SpherePack &pack,
+                        const ContactMemoryMap &memory, const ContactLaw &law, bool vtp)
     {
       const auto contacts = find_contacts(pack, memory, law);
       write_pack(h5, "/snapshots/" + name, pack, memory);
@@ -151,10 +150,12 @@ namespace pscreep::aggregate_dem
     /// prepared_pack.h5 of the run directory.
     void save_prepared_pack(const SpherePack &pack, const ContactMemoryMap &memory, const RunDirectory &out)
     {
-      out.write_results([&](HDF5File &h5) {
-        h5.write_attribute("/", "format", prepared_pack_format());
-        write_pack(h5, "/pack", pack, memory);
-      }, "prepared_pack.h5");
+      out.write_results(
+        [&](HDF5File &h5) {
+          h5.write_attribute("/", "format", prepared_pack_format());
+          write_pack(h5, "/pack", pack, memory);
+        },
+        "prepared_pack.h5");
     }
 
     /// The equilibrium solver of `law` on `ranks` ranks: one process for 1, else the pack spread
@@ -197,9 +198,8 @@ namespace pscreep::aggregate_dem
       ContactMemoryMap tiled_memory;
       const MirrorTilingReport r = mirror_tiling(pack, memory, k, tiled, tiled_memory);
       if (verbose)
-        std::cerr << "pscreep aggregate: mirror tiling " << k << "^3 of " << pack.size() << " spheres: "
-                  << tiled.size() << " spheres, " << r.interior_wall_memories
-                  << " wall contacts became mirror-pair contacts\n";
+        std::cerr << "pscreep aggregate: mirror tiling " << k << "^3 of " << pack.size() << " spheres: " << tiled.size()
+                  << " spheres, " << r.interior_wall_memories << " wall contacts became mirror-pair contacts\n";
       pack = std::move(tiled);
       memory = std::move(tiled_memory);
     }
@@ -217,8 +217,8 @@ namespace pscreep::aggregate_dem
                                        std::size_t outside_initial, std::size_t outside_final)
     {
       if (outside_initial + outside_final > 0)
-        std::cerr << "pscreep aggregate: warning: " << outside_initial << " contacts at the start and "
-                  << outside_final << " at the end lie outside the calibrated ranges of a or mean stress\n";
+        std::cerr << "pscreep aggregate: warning: " << outside_initial << " contacts at the start and " << outside_final
+                  << " at the end lie outside the calibrated ranges of a or mean stress\n";
       return {{"ranges_known", rate_law.validity.known},
               {"conditions_outside", conditions_outside},
               {"contacts_outside_at_start", outside_initial},
@@ -310,7 +310,8 @@ namespace pscreep::aggregate_dem
 
         // A calibrated law outside its ranges: refused here, or warned about (as the chain does).
         // The grain radius compared is the pack's mean radius (the FEM's R).
-        const double mean_radius = (pack.size() > 0 ? pack.mean_radius() : in_.pack.mean_radius) * in_.grain_size_scaling;
+        const double mean_radius =
+          (pack.size() > 0 ? pack.mean_radius() : in_.pack.mean_radius) * in_.grain_size_scaling;
         const auto conditions_outside =
           in_.task == "creep"
             ? check_rate_law_validity(*rate_law, in_.creep.temperature, in_.creep.retardation, mean_radius, writer)
@@ -360,11 +361,13 @@ namespace pscreep::aggregate_dem
       /// snapshot_<name>.h5, and its VTP files at the initial and final states (or at every one).
       void write_creep_snapshot(const RunDirectory &out, const AggregateCreep &creep, const std::string &name) const
       {
-        out.write_results([&](HDF5File &h5) {
-          write_pack(h5, "/pack", creep.pack(), creep.memory());
-          write_contacts(h5, "/pack", creep.contacts());
-          h5.write("/time", {creep.series().last("time")}, "s");
-        }, "snapshot_" + name + ".h5");
+        out.write_results(
+          [&](HDF5File &h5) {
+            write_pack(h5, "/pack", creep.pack(), creep.memory());
+            write_contacts(h5, "/pack", creep.contacts());
+            h5.write("/time", {creep.series().last("time")}, "s");
+          },
+          "snapshot_" + name + ".h5");
         if (in_.creep.vtp_snapshots || (in_.write_vtp && (name == "initial" || name == "final")))
           write_vtp(out, name, creep.pack(), creep.contacts());
       }
@@ -382,8 +385,8 @@ namespace pscreep::aggregate_dem
       /// The creep of the prepared pack (or of a checkpoint's state) on `ranks` ranks; `out`
       /// is null on the ranks that do not write.
       int creep(const ContactLaw &law_unscaled, const RateLaw &rate_law, SpherePack &pack, ContactMemoryMap &memory,
-                const std::string &checkpoint, const std::vector<std::string> &conditions_outside,
-                unsigned int ranks, const RunDirectory *out) const
+                const std::string &checkpoint, const std::vector<std::string> &conditions_outside, unsigned int ranks,
+                const RunDirectory *out) const
       {
         const auto t0 = std::chrono::steady_clock::now();
         nlohmann::json summary;
@@ -399,19 +402,18 @@ namespace pscreep::aggregate_dem
                              in_.creep);
         start_creep(creep, checkpoint, out != nullptr);
         if (out)
-          std::cerr << "pscreep aggregate: creep of " << creep.pack().size() << " spheres at p_c = "
-                    << in_.creep.confining_pressure << " Pa, T = " << in_.creep.temperature << " K, f_r = "
-                    << in_.creep.retardation << "; " << rate_law.description() << "; flat geometry "
+          std::cerr << "pscreep aggregate: creep of " << creep.pack().size()
+                    << " spheres at p_c = " << in_.creep.confining_pressure << " Pa, T = " << in_.creep.temperature
+                    << " K, f_r = " << in_.creep.retardation << "; " << rate_law.description() << "; flat geometry "
                     << geometry_->description() << (ranks > 1 ? "; on " + std::to_string(ranks) + " MPI ranks" : "")
                     << "\n";
         const std::size_t outside_initial = contacts_outside(rate_law, creep.contacts());
         const auto t1 = std::chrono::steady_clock::now();
         std::optional<ProgressReporter> progress;
         if (out) progress.emplace("aggregate creep");
-        creep.run(out ? out->file("checkpoint.h5") : "", progress ? &*progress : nullptr,
-                  [&](const std::string &name) {
-                    if (out) write_creep_snapshot(*out, creep, name);
-                  });
+        creep.run(out ? out->file("checkpoint.h5") : "", progress ? &*progress : nullptr, [&](const std::string &name) {
+          if (out) write_creep_snapshot(*out, creep, name);
+        });
         const double creep_seconds = seconds_since(t1);
         if (!out) return 0;
         write_creep_results(*out, creep, rate_law);
@@ -425,12 +427,12 @@ namespace pscreep::aggregate_dem
         summary["seconds"] = {{"total", seconds_since(t0)}, {"creep", creep_seconds}};
         summary["rate_law_validity"] = creep_validity_json(rate_law, conditions_outside, outside_initial,
                                                            contacts_outside(rate_law, creep.contacts()));
-        summary["units"] = {{"time", "s"}, {"pressure", "Pa"}, {"box_side", "m"}, {"a", "m"}, {"N", "N"},
-                            {"porosity", "1"}, {"strain", "1"}, {"seconds", "s (wall time)"}};
+        summary["units"] = {{"time", "s"}, {"pressure", "Pa"}, {"box_side", "m"}, {"a", "m"},
+                            {"N", "N"},    {"porosity", "1"},  {"strain", "1"},   {"seconds", "s (wall time)"}};
         out->write_summary(summary);
-        std::cerr << "pscreep aggregate: " << creep.summary()["steps"] << " steps, stopped by "
-                  << creep.stop_reason() << " at t = " << creep.series().last("time") << " s, porosity "
-                  << creep.series().last("porosity") << "; results in " << out->directory() << "/\n";
+        std::cerr << "pscreep aggregate: " << creep.summary()["steps"] << " steps, stopped by " << creep.stop_reason()
+                  << " at t = " << creep.series().last("time") << " s, porosity " << creep.series().last("porosity")
+                  << "; results in " << out->directory() << "/\n";
         return 0;
       }
 
@@ -456,15 +458,15 @@ namespace pscreep::aggregate_dem
               }
             summary["mirror_tiling"] = {{"source", in_.pack_file}, {"copies_per_axis", in_.mirror_copies}};
           }
-        else
-          summary["prepared_pack_file"] = in_.pack_file;
+        else summary["prepared_pack_file"] = in_.pack_file;
         return summary;
       }
 
       /// results.h5 (the compaction table, the prepared and compacted packs) and summary.json.
-      void write_compaction(const RunDirectory &out, nlohmann::json &summary, const std::vector<CompactionRecord> &records,
-                            const SpherePack &prepared, const SpherePack &pack, const ContactMemoryMap &memory,
-                            const ContactLaw &law, double prepared_seconds, double compaction_seconds) const
+      void write_compaction(const RunDirectory &out, nlohmann::json &summary,
+                            const std::vector<CompactionRecord> &records, const SpherePack &prepared,
+                            const SpherePack &pack, const ContactMemoryMap &memory, const ContactLaw &law,
+                            double prepared_seconds, double compaction_seconds) const
       {
         out.write_results([&](HDF5File &h5) {
           write_compaction_table(h5, records);
@@ -484,11 +486,11 @@ namespace pscreep::aggregate_dem
         summary["grain_size_scaling"] = in_.grain_size_scaling;
         summary["seconds"] = {{"preparation", prepared_seconds}, {"compaction", compaction_seconds}};
         summary["relaxation_iterations_compaction"] = fire;
-        summary["units"] = {{"pressure", "Pa"}, {"box_side", "m"}, {"a", "m"}, {"N", "N"},
-                            {"porosity", "1"}, {"seconds", "s (wall time)"}};
+        summary["units"] = {{"pressure", "Pa"}, {"box_side", "m"}, {"a", "m"},
+                            {"N", "N"},         {"porosity", "1"}, {"seconds", "s (wall time)"}};
         out.write_summary(summary);
-        std::cerr << "pscreep aggregate: prepared in " << prepared_seconds << " s, compacted in "
-                  << compaction_seconds << " s; results in " << out.directory() << "/\n";
+        std::cerr << "pscreep aggregate: prepared in " << prepared_seconds << " s, compacted in " << compaction_seconds
+                  << " s; results in " << out.directory() << "/\n";
       }
 
       int prepare(const ContactLaw &law_unscaled, SpherePack &pack, ContactMemoryMap &memory,
@@ -519,8 +521,8 @@ namespace pscreep::aggregate_dem
                               const RunDirectory *out) const
       {
         const auto t0 = std::chrono::steady_clock::now();
-        nlohmann::json summary = ready_prepared_pack(law_unscaled, dealii::Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD),
-                                                     pack, memory, out);
+        nlohmann::json summary =
+          ready_prepared_pack(law_unscaled, dealii::Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD), pack, memory, out);
         summary["task"] = "prepare";
         scale_pack(in_.grain_size_scaling, pack, memory);
         const ContactLaw law = scaled(law_unscaled, in_.grain_size_scaling);
@@ -541,11 +543,15 @@ namespace pscreep::aggregate_dem
         summary["linear_solver"] = "distributed CG + algebraic multigrid (Trilinos ML)";
         summary["krylov_iterations_compaction"] = c.krylov_iterations;
         const auto &m = c.communication;
-        summary["communication_compaction"] = {
-          {"rank", 0}, {"ghost_updates", m.ghost_updates}, {"ghost_values", m.ghost_values},
-          {"reductions", m.reductions}, {"block_gathers", m.block_gathers}, {"block_values", m.block_values},
-          {"ghost_selections", m.ghost_selections}, {"ghosts_selected", m.ghosts_selected},
-          {"units", "counts; values are doubles received by rank 0"}};
+        summary["communication_compaction"] = {{"rank", 0},
+                                               {"ghost_updates", m.ghost_updates},
+                                               {"ghost_values", m.ghost_values},
+                                               {"reductions", m.reductions},
+                                               {"block_gathers", m.block_gathers},
+                                               {"block_values", m.block_values},
+                                               {"ghost_selections", m.ghost_selections},
+                                               {"ghosts_selected", m.ghosts_selected},
+                                               {"units", "counts; values are doubles received by rank 0"}};
         summary["preconditioner_setups_compaction"] = c.preconditioners;
         write_compaction(*out, summary, records, prepared, pack, memory, law, prepared_seconds, compaction_seconds);
         return 0;

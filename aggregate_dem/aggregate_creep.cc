@@ -50,8 +50,7 @@ namespace pscreep::aggregate_dem
     add_parameter(prm, "Stop porosity", stop_porosity, "-", "The run stops when the porosity reaches this.", Double());
     add_parameter(prm, "Stop strain", stop_strain, "-", "... or when eps = 1 - L/L0 reaches this.", Double());
     add_parameter(prm, "Final time", final_time, "s", "... or at this time.", Double());
-    add_parameter(prm, "Maximum number of steps", max_steps, "-",
-                  "... or after this many accepted steps.", Integer(1));
+    add_parameter(prm, "Maximum number of steps", max_steps, "-", "... or after this many accepted steps.", Integer(1));
     add_parameter(prm, "Report strains", report_strains, "-",
                   "Strains at which summary.json reports the time (time_at_strain).", dealii::Patterns::Anything());
     add_parameter(prm, "Report porosities", report_porosities, "-",
@@ -62,17 +61,18 @@ namespace pscreep::aggregate_dem
     add_parameter(prm, "Absolute tolerance", integrator.absolute_tolerance, "m",
                   "Error floor on Delta u (young contacts); it also sets the first step.", Double());
     add_parameter(prm, "Error norm", integrator.error_norm,
-                  {{"max", CreepIntegrator::Parameters::Norm::max}, {"rms", CreepIntegrator::Parameters::Norm::rms}}, "-",
+                  {{"max", CreepIntegrator::Parameters::Norm::max}, {"rms", CreepIntegrator::Parameters::Norm::rms}},
+                  "-",
                   "Norm of the scaled local error over the contacts: max (every Delta u within its "
                   "tolerance) or rms (root mean square).");
-    add_parameter(prm, "Checkpoint interval", checkpoint_interval, "steps",
-                  "checkpoint.h5 (atomic replacement) every this many accepted steps; 0: none. Resume with --resume DIR.",
-                  Integer(0));
+    add_parameter(
+      prm, "Checkpoint interval", checkpoint_interval, "steps",
+      "checkpoint.h5 (atomic replacement) every this many accepted steps; 0: none. Resume with --resume DIR.",
+      Integer(0));
     add_parameter(prm, "Snapshot interval", snapshot_interval, "steps",
                   "snapshot_<step>.h5 every this many accepted steps; 0: only the initial and final states.",
                   Integer(0));
-    add_parameter(prm, "VTP snapshots", vtp_snapshots, "-",
-                  "Also write spheres/contacts VTP files at every snapshot.");
+    add_parameter(prm, "VTP snapshots", vtp_snapshots, "-", "Also write spheres/contacts VTP files at every snapshot.");
     prm.leave_subsection();
   }
 
@@ -97,24 +97,60 @@ namespace pscreep::aggregate_dem
 
   const std::vector<std::pair<std::string, std::string>> &CreepSeries::names_and_units()
   {
-    static const std::vector<std::pair<std::string, std::string>> n{
-      {"time", "s"}, {"strain", "1"}, {"porosity", "1"}, {"box_side", "m"}, {"time_step", "s"},
-      {"equilibrium_iterations", "1"}, {"coordination", "1"}, {"coordination_without_rattlers", "1"},
-      {"rattlers", "1"}, {"contacts", "1"}, {"new_contacts", "1"},
-      {"grain_grain/N_mean", "N"}, {"grain_grain/N_std", "N"}, {"grain_grain/a_mean", "m"}, {"grain_grain/a_std", "m"},
-      {"grain_wall/N_mean", "N"}, {"grain_wall/N_std", "N"}, {"grain_wall/a_mean", "m"}, {"grain_wall/a_std", "m"},
-      {"N_mean", "N"}, {"N_std", "N"}, {"p_x", "Pa"}, {"p_y", "Pa"}, {"p_z", "Pa"}};
+    static const std::vector<std::pair<std::string, std::string>> n{{"time", "s"},
+                                                                    {"strain", "1"},
+                                                                    {"porosity", "1"},
+                                                                    {"box_side", "m"},
+                                                                    {"time_step", "s"},
+                                                                    {"equilibrium_iterations", "1"},
+                                                                    {"coordination", "1"},
+                                                                    {"coordination_without_rattlers", "1"},
+                                                                    {"rattlers", "1"},
+                                                                    {"contacts", "1"},
+                                                                    {"new_contacts", "1"},
+                                                                    {"grain_grain/N_mean", "N"},
+                                                                    {"grain_grain/N_std", "N"},
+                                                                    {"grain_grain/a_mean", "m"},
+                                                                    {"grain_grain/a_std", "m"},
+                                                                    {"grain_wall/N_mean", "N"},
+                                                                    {"grain_wall/N_std", "N"},
+                                                                    {"grain_wall/a_mean", "m"},
+                                                                    {"grain_wall/a_std", "m"},
+                                                                    {"N_mean", "N"},
+                                                                    {"N_std", "N"},
+                                                                    {"p_x", "Pa"},
+                                                                    {"p_y", "Pa"},
+                                                                    {"p_z", "Pa"}};
     return n;
   }
 
   void CreepSeries::push(double t, double strain, double dt, unsigned int iterations, unsigned long new_contacts,
                          const PackStatistics &s)
   {
-    const double v[] = {t, strain, s.porosity, s.box_side, dt, double(iterations), s.coordination,
-                        s.coordination_without_rattlers, double(s.n_rattlers), double(s.n_contacts),
-                        double(new_contacts), s.N_grain_grain.mean, s.N_grain_grain.std, s.a_grain_grain.mean,
-                        s.a_grain_grain.std, s.N_grain_wall.mean, s.N_grain_wall.std, s.a_grain_wall.mean,
-                        s.a_grain_wall.std, s.N_all.mean, s.N_all.std, s.p_x, s.p_y, s.p_z};
+    const double v[] = {t,
+                        strain,
+                        s.porosity,
+                        s.box_side,
+                        dt,
+                        double(iterations),
+                        s.coordination,
+                        s.coordination_without_rattlers,
+                        double(s.n_rattlers),
+                        double(s.n_contacts),
+                        double(new_contacts),
+                        s.N_grain_grain.mean,
+                        s.N_grain_grain.std,
+                        s.a_grain_grain.mean,
+                        s.a_grain_grain.std,
+                        s.N_grain_wall.mean,
+                        s.N_grain_wall.std,
+                        s.a_grain_wall.mean,
+                        s.a_grain_wall.std,
+                        s.N_all.mean,
+                        s.N_all.std,
+                        s.p_x,
+                        s.p_y,
+                        s.p_z};
     std::size_t k = 0;
     for (const auto &c : names_and_units()) columns[c.first].push_back(v[k++]);
   }
@@ -122,17 +158,17 @@ namespace pscreep::aggregate_dem
   AggregateCreep::AggregateCreep(const SpherePack &pack, const ContactMemoryMap &memory, const ContactLaw &law,
                                  const EquilibriumParameters &equilibrium, const RateLaw &rate_law,
                                  const ContactKinetics &kinetics, const CreepParameters &settings)
-    : AggregateCreep(pack, memory, law, std::make_unique<QuasiStaticEquilibrium>(law, equilibrium), rate_law,
-                     kinetics, settings)
-  {}
+      : AggregateCreep(pack, memory, law, std::make_unique<QuasiStaticEquilibrium>(law, equilibrium), rate_law,
+                       kinetics, settings)
+  {
+  }
 
   AggregateCreep::AggregateCreep(const SpherePack &pack, const ContactMemoryMap &memory, const ContactLaw &law,
                                  std::unique_ptr<CreepEquilibrium> equilibrium, const RateLaw &rate_law,
                                  const ContactKinetics &kinetics, const CreepParameters &settings)
-    : pack_(pack), memory_(memory), law_(law), equilibrium_(std::move(equilibrium)), rate_law_(rate_law),
-      kinetics_(kinetics), settings_(settings), kill_after_steps_(test_kill_after_steps()),
-      integrator_([this](const std::vector<double> &y, std::vector<double> &f) { rates(y, f); },
-                  settings.integrator)
+      : pack_(pack), memory_(memory), law_(law), equilibrium_(std::move(equilibrium)), rate_law_(rate_law),
+        kinetics_(kinetics), settings_(settings), kill_after_steps_(test_kill_after_steps()),
+        integrator_([this](const std::vector<double> &y, std::vector<double> &f) { rates(y, f); }, settings.integrator)
   {
     settings_.validate();
   }
@@ -164,9 +200,10 @@ namespace pscreep::aggregate_dem
     std::size_t k = 0;
     for (const auto &e : memory_.entries())
       {
-        const ContactForce c = evaluate_contact(p, memory_, law_, ContactMemoryMap::first(e.first),
-                                                ContactMemoryMap::second(e.first));
-        dydt[k++] = c.active() ? rate_law_.convergence_rate_at_flat(kinetics_, c.state.force, c.state.radius, c.law_flat) : 0.;
+        const ContactForce c =
+          evaluate_contact(p, memory_, law_, ContactMemoryMap::first(e.first), ContactMemoryMap::second(e.first));
+        dydt[k++] =
+          c.active() ? rate_law_.convergence_rate_at_flat(kinetics_, c.state.force, c.state.radius, c.law_flat) : 0.;
       }
   }
 
@@ -236,14 +273,17 @@ namespace pscreep::aggregate_dem
         const bool stop_phi = phi1 <= settings_.stop_porosity, stop_eps = e1 >= settings_.stop_strain;
         if (stop_phi || stop_eps)
           {
-            const double ts = stop_phi ? locate_crossing([&](double t) {
-                                           return porosity_of(equilibrium_at(integrator_.interpolate(t))) -
-                                                  settings_.stop_porosity; }, t0, phi0 - settings_.stop_porosity,
-                                                                          t1, phi1 - settings_.stop_porosity)
-                                       : locate_crossing([&](double t) {
-                                           return strain_of(equilibrium_at(integrator_.interpolate(t))) -
-                                                  settings_.stop_strain; }, t0, e0 - settings_.stop_strain,
-                                                                        t1, e1 - settings_.stop_strain);
+            const double ts =
+              stop_phi ? locate_crossing(
+                           [&](double t) {
+                             return porosity_of(equilibrium_at(integrator_.interpolate(t))) - settings_.stop_porosity;
+                           },
+                           t0, phi0 - settings_.stop_porosity, t1, phi1 - settings_.stop_porosity)
+                       : locate_crossing(
+                           [&](double t) {
+                             return strain_of(equilibrium_at(integrator_.interpolate(t))) - settings_.stop_strain;
+                           },
+                           t0, e0 - settings_.stop_strain, t1, e1 - settings_.stop_strain);
             pack_ = equilibrium_at(integrator_.interpolate(ts));
             record(ts, ts - t0, pack_);
             stop_reason_ = stop_phi ? "stop porosity" : "stop strain";
@@ -282,7 +322,8 @@ namespace pscreep::aggregate_dem
 
   void AggregateCreep::write_time_series(HDF5File &h5, const std::string &g) const
   {
-    for (const auto &c : CreepSeries::names_and_units()) h5.write(g + "/" + c.first, series_.columns.at(c.first), c.second);
+    for (const auto &c : CreepSeries::names_and_units())
+      h5.write(g + "/" + c.first, series_.columns.at(c.first), c.second);
   }
 
   namespace
@@ -296,8 +337,7 @@ namespace pscreep::aggregate_dem
     nlohmann::json times(const std::vector<double> &reports, const std::map<double, double> &found)
     {
       nlohmann::json j = nlohmann::json::object();
-      for (double x : reports)
-        j[key(x)] = found.count(x) ? nlohmann::json(found.at(x)) : nlohmann::json(nullptr);
+      for (double x : reports) j[key(x)] = found.count(x) ? nlohmann::json(found.at(x)) : nlohmann::json(nullptr);
       return j;
     }
   }  // namespace
@@ -314,18 +354,18 @@ namespace pscreep::aggregate_dem
     final_state["time"] = series_.last("time");
     final_state["strain"] = series_.last("strain");
     nlohmann::json s = {{"time_at_strain", times(settings_.report_strains.values, time_at_strain_)},
-            {"time_at_porosity", times(settings_.report_porosities.values, time_at_porosity_)},
-            {"initial_porosity", series_.columns.at("porosity").front()},
-            {"initial_box_side", L0_},
-            {"final", final_state},
-            {"stop_reason", stop_reason_},
-            {"steps", integrator_.accepted_steps()},
-            {"rejected_steps", integrator_.rejected_steps()},
-            {"equilibrium_iterations", equilibrium_iterations_},
-            {"new_contacts", new_contacts_},
-            {"first_time_step", series_.size() > 1 ? series_.columns.at("time_step")[1] : 0.},
-            {"conditions", conditions_json(conditions())},
-            {"rate_law", rate_law_.description()}};
+                        {"time_at_porosity", times(settings_.report_porosities.values, time_at_porosity_)},
+                        {"initial_porosity", series_.columns.at("porosity").front()},
+                        {"initial_box_side", L0_},
+                        {"final", final_state},
+                        {"stop_reason", stop_reason_},
+                        {"steps", integrator_.accepted_steps()},
+                        {"rejected_steps", integrator_.rejected_steps()},
+                        {"equilibrium_iterations", equilibrium_iterations_},
+                        {"new_contacts", new_contacts_},
+                        {"first_time_step", series_.size() > 1 ? series_.columns.at("time_step")[1] : 0.},
+                        {"conditions", conditions_json(conditions())},
+                        {"rate_law", rate_law_.description()}};
     for (const auto &c : equilibrium_->work_counters()) s[c.first] = c.second;
     return s;
   }
@@ -384,7 +424,8 @@ namespace pscreep::aggregate_dem
         if (y.size() != memory_.size() || f.size() != y.size() || c.size() != 4)
           throw InputError(what + " is inconsistent (state and contact memory differ)");
         const double t = h5.read("/integrator/time").at(0), h = h5.read("/integrator/next_step").at(0);
-        if (!(std::isfinite(t) && t >= 0. && std::isfinite(h) && h > 0.) || c[0] < 0 || c[1] < 0 || c[2] < 0 || c[3] < 0)
+        if (!(std::isfinite(t) && t >= 0. && std::isfinite(h) && h > 0.) || c[0] < 0 || c[1] < 0 || c[2] < 0 ||
+            c[3] < 0)
           throw InputError(what + " is inconsistent (time, step size or counters out of range)");
         for (std::size_t k = 0; k < y.size(); ++k)
           if (!std::isfinite(y[k]) || !std::isfinite(f[k])) throw InputError(what + " holds a non-finite state");
@@ -401,9 +442,12 @@ namespace pscreep::aggregate_dem
           series_.columns[col.first] = h5.read("/time_series/" + col.first);
         const std::size_t n = series_.columns.at("time").size();
         for (const auto &col : series_.columns)
-          if (col.second.size() != n || n == 0) throw InputError(what + " is inconsistent (time series of unequal length)");
-        if (series_.columns.at("time").back() != t) throw InputError(what + " is inconsistent (series and integrator times differ)");
-        if (ts.size() != tt.size() || ps.size() != pt.size()) throw InputError(what + " is inconsistent (report tables)");
+          if (col.second.size() != n || n == 0)
+            throw InputError(what + " is inconsistent (time series of unequal length)");
+        if (series_.columns.at("time").back() != t)
+          throw InputError(what + " is inconsistent (series and integrator times differ)");
+        if (ts.size() != tt.size() || ps.size() != pt.size())
+          throw InputError(what + " is inconsistent (report tables)");
       }
     catch (const InputError &)
       {

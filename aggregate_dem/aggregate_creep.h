@@ -22,7 +22,10 @@
 #include <string>
 #include <vector>
 
-namespace dealii { class ParameterHandler; }
+namespace dealii
+{
+  class ParameterHandler;
+}
 
 namespace pscreep
 {
@@ -35,19 +38,19 @@ namespace pscreep::aggregate_dem
   /// Section "Creep".
   struct CreepParameters
   {
-    double confining_pressure = 80e6;  // p_c, Pa
-    double temperature = 873.;         // T, K
-    double retardation = 1.;           // f_r
+    double confining_pressure = 80e6;     // p_c, Pa
+    double temperature = 873.;            // T, K
+    double retardation = 1.;              // f_r
     unsigned int loading_increments = 4;  // prepared (stress-free) -> p_c
     double stop_porosity = 0.15;
     double stop_strain = 0.5;
-    double final_time = 1e18;          // s
+    double final_time = 1e18;  // s
     unsigned long max_steps = 100000;
     NumberList report_strains{"0.01, 0.02, 0.05, 0.1"};
     NumberList report_porosities{"0.3, 0.25, 0.2, 0.15"};
     CreepIntegrator::Parameters integrator;  // rms norm, relative tolerance 1e-3, absolute 1e-10 m
-    unsigned int checkpoint_interval = 10;  // accepted steps; 0: never
-    unsigned int snapshot_interval = 0;     // accepted steps; 0: only initial and final
+    unsigned int checkpoint_interval = 10;   // accepted steps; 0: never
+    unsigned int snapshot_interval = 0;      // accepted steps; 0: only initial and final
     bool vtp_snapshots = false;
 
     CreepParameters();
@@ -72,8 +75,8 @@ namespace pscreep::aggregate_dem
     /// `pack` and `memory`: the prepared, stress-free pack (possibly scaled); the equilibria
     /// by QuasiStaticEquilibrium with `equilibrium`.
     AggregateCreep(const SpherePack &pack, const ContactMemoryMap &memory, const ContactLaw &law,
-                   const EquilibriumParameters &equilibrium, const RateLaw &rate_law,
-                   const ContactKinetics &kinetics, const CreepParameters &settings);
+                   const EquilibriumParameters &equilibrium, const RateLaw &rate_law, const ContactKinetics &kinetics,
+                   const CreepParameters &settings);
     /// The same with another equilibrium solver (e.g. DistributedEquilibrium: then every rank
     /// runs the same AggregateCreep on the same whole pack, and only the solves are spread).
     AggregateCreep(const SpherePack &pack, const ContactMemoryMap &memory, const ContactLaw &law,
@@ -101,7 +104,7 @@ namespace pscreep::aggregate_dem
     std::vector<ContactForce> contacts() const { return find_contacts(pack_, memory_, law_); }
 
   private:
-    SpherePack pack_;           // the last accepted equilibrium (warm start of every stage)
+    SpherePack pack_;  // the last accepted equilibrium (warm start of every stage)
     ContactMemoryMap memory_;
     ContactLaw law_;
     std::unique_ptr<CreepEquilibrium> equilibrium_;
@@ -111,10 +114,10 @@ namespace pscreep::aggregate_dem
     unsigned long kill_after_steps_;  // test hook PSCREEP_TEST_KILL_AFTER_STEPS (0: never)
     CreepIntegrator integrator_;
 
-    double L0_ = 0.;            // box side at the start of the creep (loaded to p_c), m
+    double L0_ = 0.;  // box side at the start of the creep (loaded to p_c), m
     unsigned long new_contacts_ = 0, equilibrium_iterations_ = 0;
     unsigned int step_iterations_ = 0;
-    SpherePack stage_pack_;     // equilibrium of the last rate evaluation
+    SpherePack stage_pack_;  // equilibrium of the last rate evaluation
     CreepSeries series_;
     std::map<double, double> time_at_strain_, time_at_porosity_;
     std::string stop_reason_;

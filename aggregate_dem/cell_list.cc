@@ -26,10 +26,7 @@ namespace pscreep::aggregate_dem
     for (std::size_t i = 0; i < n; ++i) sphere_in_cell_[fill[cell[i]]++] = i;  // ascending i per cell
   }
 
-  int CellList::cell_of(double x) const
-  {
-    return std::clamp(static_cast<int>(x / cell_), 0, m_ - 1);
-  }
+  int CellList::cell_of(double x) const { return std::clamp(static_cast<int>(x / cell_), 0, m_ - 1); }
 
   void CellList::partners(unsigned int i, std::vector<unsigned int> &partners) const
   {

@@ -23,7 +23,7 @@ namespace pscreep::aggregate_dem
   private:
     const SpherePack &pack_;
     double skin_, cell_;
-    int m_;  // cells per side
+    int m_;                                                  // cells per side
     std::vector<unsigned int> cell_start_, sphere_in_cell_;  // counting-sort bins
     int cell_of(double x) const;
   };

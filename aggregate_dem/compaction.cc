@@ -56,13 +56,15 @@ namespace pscreep::aggregate_dem
   {
     return dry_compaction(
       pack, memory, equilibrium.law(),
-      [&](SpherePack &p, const ContactMemoryMap &m, double p_c) { return equilibrium.solve_stress_controlled(p, m, p_c); },
+      [&](SpherePack &p, const ContactMemoryMap &m, double p_c) {
+        return equilibrium.solve_stress_controlled(p, m, p_c);
+      },
       settings, verbose);
   }
 
   std::vector<CompactionRecord> dry_compaction(SpherePack &pack, const ContactMemoryMap &memory, const ContactLaw &law,
-                                               const StressControlledSolve &solve,
-                                               const CompactionParameters &settings, bool verbose)
+                                               const StressControlledSolve &solve, const CompactionParameters &settings,
+                                               bool verbose)
   {
     settings.validate();
     std::vector<CompactionRecord> records;
@@ -71,22 +73,18 @@ namespace pscreep::aggregate_dem
         pack.strain_affinely(1. - settings.initial_strain);
         if (verbose)
           std::cerr << "pscreep aggregate: initial strain " << settings.initial_strain << ": wall pressure "
-                    << pack_statistics(pack, memory, find_contacts(pack, memory, law)).pressure
-                    << " Pa\n";
+                    << pack_statistics(pack, memory, find_contacts(pack, memory, law)).pressure << " Pa\n";
       }
     for (double p : settings.pressures)
       {
         CompactionRecord r;
         r.target_pressure = p;
-        if (p > 0.)
-          r.equilibrium = solve(pack, memory, p);
-        else
-          r.equilibrium.box_side = pack.box_side;
+        if (p > 0.) r.equilibrium = solve(pack, memory, p);
+        else r.equilibrium.box_side = pack.box_side;
         r.statistics = pack_statistics(pack, memory, find_contacts(pack, memory, law));
         if (verbose)
-          std::cerr << "pscreep aggregate: dry compaction p_c = " << p << " Pa: porosity "
-                    << r.statistics.porosity << ", Z = " << r.statistics.coordination << ", "
-                    << r.equilibrium.iterations << " iterations\n";
+          std::cerr << "pscreep aggregate: dry compaction p_c = " << p << " Pa: porosity " << r.statistics.porosity
+                    << ", Z = " << r.statistics.coordination << ", " << r.equilibrium.iterations << " iterations\n";
         records.push_back(r);
       }
     return records;

@@ -13,7 +13,10 @@
 #include <functional>
 #include <vector>
 
-namespace dealii { class ParameterHandler; }
+namespace dealii
+{
+  class ParameterHandler;
+}
 
 namespace pscreep::aggregate_dem
 {
@@ -21,7 +24,7 @@ namespace pscreep::aggregate_dem
   struct CompactionParameters
   {
     NumberList pressures{"0, 40e6, 80e6, 120e6"};  // Pa, ascending, >= 0
-    double initial_strain = 0.;  // affine isotropic contraction before the first equilibrium
+    double initial_strain = 0.;                    // affine isotropic contraction before the first equilibrium
     void add_parameters(dealii::ParameterHandler &prm);
     void validate() const;
   };
@@ -44,6 +47,6 @@ namespace pscreep::aggregate_dem
                                                const CompactionParameters &settings, bool verbose = false);
   /// The same with any solver of the contact law `law`.
   std::vector<CompactionRecord> dry_compaction(SpherePack &pack, const ContactMemoryMap &memory, const ContactLaw &law,
-                                               const StressControlledSolve &solve,
-                                               const CompactionParameters &settings, bool verbose = false);
+                                               const StressControlledSolve &solve, const CompactionParameters &settings,
+                                               bool verbose = false);
 }  // namespace pscreep::aggregate_dem

@@ -21,8 +21,8 @@ namespace pscreep::aggregate_dem
     const double h = m.h_cap - m.dissolved;
     try
       {
-        m.a0_cap = wall ? cap_geometry::flat_radius_grain_wall(r_i, h)
-                        : cap_geometry::flat_radius_grain_grain(r_i, r_j, h);
+        m.a0_cap =
+          wall ? cap_geometry::flat_radius_grain_wall(r_i, h) : cap_geometry::flat_radius_grain_grain(r_i, r_j, h);
       }
     catch (const std::domain_error &e)
       {
@@ -44,8 +44,7 @@ namespace pscreep::aggregate_dem
     for (auto &e : entries_) update_geometry(e.first, e.second, pack);
   }
 
-  void ContactMemoryMap::remember(const SpherePack &pack, unsigned int i, unsigned int j, double a0,
-                                  double h0)
+  void ContactMemoryMap::remember(const SpherePack &pack, unsigned int i, unsigned int j, double a0, double h0)
   {
     ContactMemory m;
     m.a0_reference = a0;
@@ -81,8 +80,7 @@ namespace pscreep::aggregate_dem
 
   void ContactMemoryMap::set_dissolved(const SpherePack &pack, const std::vector<double> &delta_u)
   {
-    if (delta_u.size() != entries_.size())
-      throw std::logic_error("ContactMemoryMap::set_dissolved: size mismatch");
+    if (delta_u.size() != entries_.size()) throw std::logic_error("ContactMemoryMap::set_dissolved: size mismatch");
     std::size_t k = 0;
     for (auto &e : entries_)
       {
@@ -119,8 +117,8 @@ namespace pscreep::aggregate_dem
     return upper ? pack.box_side - x : x;
   }
 
-  ContactForce evaluate_contact(const SpherePack &pack, const ContactMemoryMap &memory,
-                                const ContactLaw &law, unsigned int i, unsigned int j)
+  ContactForce evaluate_contact(const SpherePack &pack, const ContactMemoryMap &memory, const ContactLaw &law,
+                                unsigned int i, unsigned int j)
   {
     ContactForce c;
     c.i = i;
@@ -147,16 +145,14 @@ namespace pscreep::aggregate_dem
     c.state = digby::state_from_approach(c.E_star, c.r_ij, c.a0, c.h0 - c.distance);
     c.law_flat = memory.flat_geometry().law_flat_radius(m->a0_cap, m->a0_reference);
     if (c.active())
-      c.state.radius = memory.flat_geometry().stressed_radius(m->a0_cap, m->a0_reference, c.a0, c.state.radius,
-                                                              [&](double flat) {
-                                                                return digby::state_from_force(c.E_star, c.r_ij, flat,
-                                                                                               c.state.force).radius;
-                                                              });
+      c.state.radius =
+        memory.flat_geometry().stressed_radius(m->a0_cap, m->a0_reference, c.a0, c.state.radius, [&](double flat) {
+          return digby::state_from_force(c.E_star, c.r_ij, flat, c.state.force).radius;
+        });
     return c;
   }
 
-  std::vector<ContactForce> find_contacts(const SpherePack &pack, const ContactMemoryMap &memory,
-                                          const ContactLaw &law)
+  std::vector<ContactForce> find_contacts(const SpherePack &pack, const ContactMemoryMap &memory, const ContactLaw &law)
   {
     const unsigned int n = pack.size();
     const CellList cells(pack, 0.);
@@ -180,8 +176,7 @@ namespace pscreep::aggregate_dem
     return contacts;
   }
 
-  unsigned int remember_new_contacts(const SpherePack &pack, ContactMemoryMap &memory,
-                                     const ContactLaw &law)
+  unsigned int remember_new_contacts(const SpherePack &pack, ContactMemoryMap &memory, const ContactLaw &law)
   {
     unsigned int added = 0;
     for (const ContactForce &c : find_contacts(pack, memory, law))

@@ -38,8 +38,8 @@ namespace pscreep::aggregate_dem
   /// The elastic law of every contact.
   struct ContactLaw
   {
-    double E_grain_grain = 0.;  // E* = E_Y/(1 - nu^2), Pa
-    double E_grain_wall = 0.;   // 2 E_Y/(1 - nu^2), Pa
+    double E_grain_grain = 0.;            // E* = E_Y/(1 - nu^2), Pa
+    double E_grain_wall = 0.;             // 2 E_Y/(1 - nu^2), Pa
     double new_contact_flat_radius = 0.;  // a0 of a pair without memory, m (0: Hertz)
     double modulus(bool wall) const { return wall ? E_grain_wall : E_grain_grain; }
   };
@@ -47,14 +47,17 @@ namespace pscreep::aggregate_dem
   /// r_ij of grain i with grain j, or with a wall (r_ij = 2 r_i).
   inline double equivalent_radius(const SpherePack &pack, unsigned int i, unsigned int j, bool wall)
   {
-    return wall ? digby::equivalent_radius_wall(pack.radius[i]) : digby::equivalent_radius(pack.radius[i], pack.radius[j]);
+    return wall ? digby::equivalent_radius_wall(pack.radius[i])
+                : digby::equivalent_radius(pack.radius[i], pack.radius[j]);
   }
 
   class ContactMemoryMap
   {
   public:
     explicit ContactMemoryMap(unsigned int n_spheres = 0, const FlatGeometry &geometry = default_flat_geometry())
-      : n_(n_spheres), geometry_(&geometry) {}
+        : n_(n_spheres), geometry_(&geometry)
+    {
+    }
     /// The flat geometry of every contact; `geometry` must outlive the map. Updates the flats.
     void set_flat_geometry(const SpherePack &pack, const FlatGeometry &geometry);
     const FlatGeometry &flat_geometry() const { return *geometry_; }
@@ -76,8 +79,7 @@ namespace pscreep::aggregate_dem
       for (const auto &[k, m] : sorted) entries_.insert_or_assign(entries_.end(), k, m);
     }
     /// The memory a contact without one would get under `law` (new-contact a0, cap geometry h0).
-    ContactMemory new_contact(const SpherePack &pack, unsigned int i, unsigned int j,
-                              const ContactLaw &law) const;
+    ContactMemory new_contact(const SpherePack &pack, unsigned int i, unsigned int j, const ContactLaw &law) const;
     /// The memory of (i, j) if it has one, else new_contact(pack, i, j, law).
     ContactMemory find_or_new(const SpherePack &pack, unsigned int i, unsigned int j, const ContactLaw &law) const
     {
@@ -90,8 +92,9 @@ namespace pscreep::aggregate_dem
     {
     public:
       AscendingLookup(const ContactMemoryMap &map, unsigned int first_sphere)
-        : end_(map.entries_.end()), at_(map.entries_.lower_bound(key(first_sphere, 0)))
-      {}
+          : end_(map.entries_.end()), at_(map.entries_.lower_bound(key(first_sphere, 0)))
+      {
+      }
       /// The memory of (i, j), or nullptr; (i, j) must not be below the previous call's.
       const ContactMemory *find(unsigned int i, unsigned int j)
       {
@@ -125,9 +128,9 @@ namespace pscreep::aggregate_dem
   {
     unsigned int i = 0, j = 0;
     Eigen::Vector3d normal = Eigen::Vector3d::Zero();  // unit vector from i towards j / the wall
-    double distance = 0.;  // centre distance (grain) or centre-to-wall distance, m
-    double r_ij = 0., E_star = 0., a0 = 0., h0 = 0.;  // a0: the elastic flat
-    double law_flat = 0.;  // the rate law's a0 (the flat geometry's law flat), m
+    double distance = 0.;                              // centre distance (grain) or centre-to-wall distance, m
+    double r_ij = 0., E_star = 0., a0 = 0., h0 = 0.;   // a0: the elastic flat
+    double law_flat = 0.;                              // the rate law's a0 (the flat geometry's law flat), m
     bool remembered = false;
     // force N, approach h0 - distance and stiffness of Digby at a0; radius: the stressed radius
     // the rate law sees (Digby's at a0, or at the geometry's stressed flat at the same N).
@@ -136,8 +139,8 @@ namespace pscreep::aggregate_dem
   };
 
   /// Geometry and force of the pair (i, j) (j >= n: a wall) at the current positions.
-  ContactForce evaluate_contact(const SpherePack &pack, const ContactMemoryMap &memory,
-                                const ContactLaw &law, unsigned int i, unsigned int j);
+  ContactForce evaluate_contact(const SpherePack &pack, const ContactMemoryMap &memory, const ContactLaw &law,
+                                unsigned int i, unsigned int j);
   /// Distance from centre i to wall w (0..5) and the unit normal towards the wall.
   double wall_distance(const SpherePack &pack, unsigned int i, unsigned int w, Eigen::Vector3d *normal);
 
@@ -147,6 +150,5 @@ namespace pscreep::aggregate_dem
                                           const ContactLaw &law);
   /// Gives every force-carrying contact without memory its new-contact memory; returns how
   /// many were added.
-  unsigned int remember_new_contacts(const SpherePack &pack, ContactMemoryMap &memory,
-                                     const ContactLaw &law);
+  unsigned int remember_new_contacts(const SpherePack &pack, ContactMemoryMap &memory, const ContactLaw &law);
 }  // namespace pscreep::aggregate_dem

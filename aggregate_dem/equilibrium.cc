@@ -63,7 +63,8 @@ namespace pscreep::aggregate_dem
                   Integer(0, 100));
     add_parameter(prm, "Linear solver", linear_solver.method, "-",
                   "Newton's linear solve: supernodal Cholesky (cholmod), simplicial LDL^T (ldlt), "
-                  "incomplete-Cholesky CG (pcg), or auto (ldlt below 3000 unknowns, pcg above 'Iterative solver threshold', cholmod between).",
+                  "incomplete-Cholesky CG (pcg), or auto (ldlt below 3000 unknowns, pcg above 'Iterative solver "
+                  "threshold', cholmod between).",
                   Selection("auto|cholmod|ldlt|pcg"));
     add_parameter(prm, "Iterative solver threshold", linear_solver.iterative_threshold, "unknowns",
                   "'Linear solver = auto' takes pcg above this many unknowns (3 per sphere).", Integer(1));
@@ -96,10 +97,9 @@ namespace pscreep::aggregate_dem
     s << "), max unbalanced force " << max_unbalanced_force << " N";
     if (relaxation_restarts > 0) s << ", " << relaxation_restarts << " FIRE restarts after Newton";
     if (stress_controlled)
-      s << ", box force residual " << box_force_residual << " N, p = " << pressure << " Pa (target "
-        << target_pressure << " Pa, relative error " << pressure_error << ")";
-    else
-      s << ", p = " << pressure << " Pa";
+      s << ", box force residual " << box_force_residual << " N, p = " << pressure << " Pa (target " << target_pressure
+        << " Pa, relative error " << pressure_error << ")";
+    else s << ", p = " << pressure << " Pa";
     s << ", L = " << box_side << " m";
     return s.str();
   }
@@ -119,17 +119,18 @@ namespace pscreep::aggregate_dem
   struct QuasiStaticEquilibrium::Reference
   {
     explicit Reference(const ContactLaw &law, double skin) : energy(law, skin) {}
-    SpherePack pack;    // the accepted state every stage starts from
-    PackEnergy energy;  // its neighbour list
+    SpherePack pack;                             // the accepted state every stage starts from
+    PackEnergy energy;                           // its neighbour list
     std::unique_ptr<NewtonLinearSolver> solver;  // its factorised Hessian
-    unsigned long analyzed_pattern = ~0ul;  // energy.pattern_version() of the solver's symbolic analysis
+    unsigned long analyzed_pattern = ~0ul;       // energy.pattern_version() of the solver's symbolic analysis
     double p_c = 0.;
     bool valid = false;  // the factorisation succeeded
   };
 
   QuasiStaticEquilibrium::QuasiStaticEquilibrium(const ContactLaw &law, const EquilibriumParameters &s)
-    : law_(law), settings_(s), energy_(law, s.skin)
-  {}
+      : law_(law), settings_(s), energy_(law, s.skin)
+  {
+  }
 
   QuasiStaticEquilibrium::~QuasiStaticEquilibrium() = default;
 
@@ -143,14 +144,12 @@ namespace pscreep::aggregate_dem
     return create_linear_solver(settings_.linear_solver, n_dofs)->name();
   }
 
-  EquilibriumReport QuasiStaticEquilibrium::solve_strain_controlled(SpherePack &pack,
-                                                                    const ContactMemoryMap &memory)
+  EquilibriumReport QuasiStaticEquilibrium::solve_strain_controlled(SpherePack &pack, const ContactMemoryMap &memory)
   {
     return solve(pack, memory, false, 0.);
   }
 
-  EquilibriumReport QuasiStaticEquilibrium::solve_stress_controlled(SpherePack &pack,
-                                                                    const ContactMemoryMap &memory,
+  EquilibriumReport QuasiStaticEquilibrium::solve_stress_controlled(SpherePack &pack, const ContactMemoryMap &memory,
                                                                     double p_c)
   {
     require_positive("confining pressure of a stress-controlled equilibrium", p_c, "Pa");
@@ -281,7 +280,6 @@ namespace pscreep::aggregate_dem
       }
   }
 
-
   void QuasiStaticEquilibrium::ensure_solver(unsigned int n_dofs)
   {
     if (!solver_ || solver_->name() != linear_solver_name(n_dofs))
@@ -307,8 +305,8 @@ namespace pscreep::aggregate_dem
     double mu = last_shift_ > 1e-7 * energy_.stiffness_scale() ? last_shift_ : 0.;
     for (bool first = true;; first = false)
       {
-        mu = factorize_shifted(*solver_, H, energy_.stiffness_scale(), new_pattern && first, mu,
-                               report.factorizations, first ? last_shift_ : 0.);
+        mu = factorize_shifted(*solver_, H, energy_.stiffness_scale(), new_pattern && first, mu, report.factorizations,
+                               first ? last_shift_ : 0.);
         if (solver_->solve(-g, step)) break;
         // An iterative solve met negative curvature that the preconditioner did not reveal.
         mu = next_shift(mu, energy_.stiffness_scale());
@@ -345,9 +343,8 @@ namespace pscreep::aggregate_dem
       }
   }
 
-  bool QuasiStaticEquilibrium::line_search(SpherePack &pack, const ContactMemoryMap &memory, bool stress,
-                                           double p_c, const Eigen::VectorXd &g, const Eigen::VectorXd &step,
-                                           double energy)
+  bool QuasiStaticEquilibrium::line_search(SpherePack &pack, const ContactMemoryMap &memory, bool stress, double p_c,
+                                           const Eigen::VectorXd &g, const Eigen::VectorXd &step, double energy)
   {
     const unsigned int n = pack.size();
     const SpherePack start = pack;
@@ -379,8 +376,7 @@ namespace pscreep::aggregate_dem
     if (stress) report.pressure_error = std::abs(report.pressure - p_c) / p_c;
   }
 
-  void QuasiStaticEquilibrium::set_reference_state(const SpherePack &pack, const ContactMemoryMap &memory,
-                                                   double p_c)
+  void QuasiStaticEquilibrium::set_reference_state(const SpherePack &pack, const ContactMemoryMap &memory, double p_c)
   {
     if (!reference_) reference_ = std::make_unique<Reference>(law_, settings_.skin);
     Reference &ref = *reference_;
@@ -468,8 +464,8 @@ namespace pscreep::aggregate_dem
     return false;
   }
 
-  bool QuasiStaticEquilibrium::local_correction(SpherePack &pack, const ContactMemoryMap &memory,
-                                                Eigen::VectorXd &g, EquilibriumReport &report)
+  bool QuasiStaticEquilibrium::local_correction(SpherePack &pack, const ContactMemoryMap &memory, Eigen::VectorXd &g,
+                                                EquilibriumReport &report)
   {
     if (!local_)
       {
@@ -530,8 +526,11 @@ namespace pscreep::aggregate_dem
   CreepEquilibrium::WorkCounters QuasiStaticEquilibrium::work_counters() const
   {
     const auto &n = work_counter_names();
-    return {{n[0], counters_.factorizations}, {n[1], counters_.chord_solves}, {n[2], counters_.newton_fallbacks},
-            {n[3], counters_.local_solves}, {n[4], counters_.local_corrections}};
+    return {{n[0], counters_.factorizations},
+            {n[1], counters_.chord_solves},
+            {n[2], counters_.newton_fallbacks},
+            {n[3], counters_.local_solves},
+            {n[4], counters_.local_corrections}};
   }
 
   void QuasiStaticEquilibrium::restore_work_counters(const std::vector<unsigned long> &v)

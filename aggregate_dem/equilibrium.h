@@ -26,30 +26,33 @@
 #include <optional>
 #include <string>
 
-namespace dealii { class ParameterHandler; }
+namespace dealii
+{
+  class ParameterHandler;
+}
 
 namespace pscreep::aggregate_dem
 {
   /// Section "Equilibrium".
   struct EquilibriumParameters
   {
-    double force_tolerance = 1e-6;   // N: max unbalanced force per sphere (and on the box)
-    unsigned int max_iterations = 1000;  // Newton iterations per solve
-    double skin = 0.1;               // Verlet skin of the neighbour list, in mean radii
-    double max_displacement = 0.25;  // largest move of a sphere per Newton step, in min radii
-    bool relaxation = true;          // FIRE when Newton does not converge within newton_budget
-    unsigned int newton_budget = 0;  // Newton iterations tried before FIRE (0: FIRE first)
-    double handover = 1e-3;          // FIRE hands over to Newton below handover * p r_mean^2
+    double force_tolerance = 1e-6;                    // N: max unbalanced force per sphere (and on the box)
+    unsigned int max_iterations = 1000;               // Newton iterations per solve
+    double skin = 0.1;                                // Verlet skin of the neighbour list, in mean radii
+    double max_displacement = 0.25;                   // largest move of a sphere per Newton step, in min radii
+    bool relaxation = true;                           // FIRE when Newton does not converge within newton_budget
+    unsigned int newton_budget = 0;                   // Newton iterations tried before FIRE (0: FIRE first)
+    double handover = 1e-3;                           // FIRE hands over to Newton below handover * p r_mean^2
     unsigned int newton_budget_after_relaxation = 8;  // then FIRE resumes to a tenth of the force
     unsigned int max_relaxation_iterations = 200000;
     double relaxation_time_step = 0.7;  // FIRE's largest time step (FireParameters::dt_max)
-    unsigned int chord_steps = 4;    // chord steps with the reference factorisation (creep)
+    unsigned int chord_steps = 4;       // chord steps with the reference factorisation (creep)
     // Local equilibria when chord steps stall (creep). A late round costs a few hundredths of a
     // full factorisation at 1e4 spheres; stages after a small creep step crawl to the tolerance
     // at 10-20 % per round, and 20 rounds sent 15 of 37 such stages to Newton
     // (docs/performance.md, "The round budget of local corrections").
     unsigned int local_corrections = 60;
-    unsigned int local_layers = 2;   // neighbour layers around the largest forces
+    unsigned int local_layers = 2;  // neighbour layers around the largest forces
     LinearSolverParameters linear_solver;
     unsigned int threads = 0;        // for set_thread_count (0: all cores)
     double progress_interval = 10.;  // s of wall time between progress lines within one solve (0: none)
@@ -64,18 +67,18 @@ namespace pscreep::aggregate_dem
   struct EquilibriumReport
   {
     bool stress_controlled = false;
-    unsigned int iterations = 0;          // Newton and chord iterations (linear solves)
+    unsigned int iterations = 0;             // Newton and chord iterations (linear solves)
     unsigned int relaxation_iterations = 0;  // FIRE iterations
     unsigned int factorizations = 0;
     unsigned int local_factorizations = 0;  // of the small Hessians of local corrections
-    unsigned int shifted_steps = 0;       // steps where the Hessian was indefinite and shifted
-    unsigned int relaxation_restarts = 0;  // FIRE resumed because Newton did not converge after it
-    double max_unbalanced_force = 0.;     // N, max over spheres of |sum of contact forces|
-    double box_force_residual = 0.;       // N, d(U + p_c L^3)/dL (stress control)
-    double box_side = 0.;                 // L, m
-    double target_pressure = 0.;          // p_c, Pa (stress control)
-    double pressure = 0.;                 // (p_x + p_y + p_z)/3 from the wall forces, Pa
-    double pressure_error = 0.;           // |pressure - p_c| / p_c (stress control)
+    unsigned int shifted_steps = 0;         // steps where the Hessian was indefinite and shifted
+    unsigned int relaxation_restarts = 0;   // FIRE resumed because Newton did not converge after it
+    double max_unbalanced_force = 0.;       // N, max over spheres of |sum of contact forces|
+    double box_force_residual = 0.;         // N, d(U + p_c L^3)/dL (stress control)
+    double box_side = 0.;                   // L, m
+    double target_pressure = 0.;            // p_c, Pa (stress control)
+    double pressure = 0.;                   // (p_x + p_y + p_z)/3 from the wall forces, Pa
+    double pressure_error = 0.;             // |pressure - p_c| / p_c (stress control)
     std::string describe() const;
     /// The ConvergenceError text of a Newton solve that spent its `iterations` (says what to change).
     std::string not_converged_message(const std::string &solver, unsigned int iterations, double tolerance) const;
@@ -94,12 +97,13 @@ namespace pscreep::aggregate_dem
                                               double confining_pressure) override;
     /// FIRE alone, under strain control, to `force_target` within `max_iterations` (loose
     /// states that need not be exact equilibria). Returns the state reached.
-    EquilibriumReport relax_strain_controlled(SpherePack &pack, const ContactMemoryMap &memory,
-                                              double force_target, unsigned int max_iterations) override;
+    EquilibriumReport relax_strain_controlled(SpherePack &pack, const ContactMemoryMap &memory, double force_target,
+                                              unsigned int max_iterations) override;
 
     /// Keeps the factorised Hessian of the equilibrium (`pack`, `memory`) at p_c as the
     /// reference of later stress-controlled solves that start from this pack.
-    void set_reference_state(const SpherePack &pack, const ContactMemoryMap &memory, double confining_pressure) override;
+    void set_reference_state(const SpherePack &pack, const ContactMemoryMap &memory,
+                             double confining_pressure) override;
     /// The equilibrium for `memory` (a changed dissolution state), starting from the
     /// reference pack with the predictor and chord steps, then Newton if needed.
     EquilibriumReport solve_from_reference(SpherePack &pack, const ContactMemoryMap &memory) override;
@@ -110,11 +114,11 @@ namespace pscreep::aggregate_dem
     /// Work done since construction (reported in summary.json).
     struct Counters
     {
-      unsigned long factorizations = 0;    // of Newton and of the reference states
-      unsigned long chord_solves = 0;      // stages converged by predictor + chord steps alone
-      unsigned long newton_fallbacks = 0;  // stages where Newton had to finish
-      unsigned long local_solves = 0;      // stages converged by chord steps with local corrections
-      unsigned long local_corrections = 0; // local equilibria solved (each a few small factorisations)
+      unsigned long factorizations = 0;     // of Newton and of the reference states
+      unsigned long chord_solves = 0;       // stages converged by predictor + chord steps alone
+      unsigned long newton_fallbacks = 0;   // stages where Newton had to finish
+      unsigned long local_solves = 0;       // stages converged by chord steps with local corrections
+      unsigned long local_corrections = 0;  // local equilibria solved (each a few small factorisations)
     };
     const Counters &counters() const { return counters_; }
     /// The Counters under the names of summary.json, in this order (also that of checkpoints
@@ -132,7 +136,7 @@ namespace pscreep::aggregate_dem
     PackEnergy energy_;
     std::unique_ptr<NewtonLinearSolver> solver_;
     unsigned long factorized_pattern_ = ~0ul;
-    double last_shift_ = 0.;  // Levenberg-Marquardt memory within one solve
+    double last_shift_ = 0.;                 // Levenberg-Marquardt memory within one solve
     std::optional<SolveProgress> progress_;  // of the current solve
 
     /// A new progress clock for a solve of `pack`.

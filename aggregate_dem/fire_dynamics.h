@@ -43,11 +43,12 @@ namespace pscreep::aggregate_dem
     {
     public:
       Dynamics(System &system, bool stress, double p_c, const FireParameters &s)
-        : sys_(system), stress_(stress), p_c_(p_c), s_(s), n_(system.n()), v_(n_, Eigen::Vector3d::Zero()),
-          dt_(s.dt_start), alpha_(s.alpha_start),
-          // No sphere moves farther than this per iteration, nor the box by as much per grain.
-          max_move_(s.max_move * system.r_min()), r_mean_(system.r_mean())
-      {}
+          : sys_(system), stress_(stress), p_c_(p_c), s_(s), n_(system.n()), v_(n_, Eigen::Vector3d::Zero()),
+            dt_(s.dt_start), alpha_(s.alpha_start),
+            // No sphere moves farther than this per iteration, nor the box by as much per grain.
+            max_move_(s.max_move * system.r_min()), r_mean_(system.r_mean())
+      {
+      }
 
       /// The energy gradient g at the current state; returns the generalised force on
       /// eps = ln L: -(sum x_i . g_i + L dH/dL at fixed x).
@@ -63,8 +64,8 @@ namespace pscreep::aggregate_dem
       void report_forces(FireReport &report) const
       {
         // The root of the largest square: the same number as the largest root.
-        report.max_unbalanced_force = std::sqrt(sys_.max(
-          parallel_max(n_, sphere_grain, [&](std::size_t i) { return g_.segment<3>(3 * i).squaredNorm(); })));
+        report.max_unbalanced_force = std::sqrt(
+          sys_.max(parallel_max(n_, sphere_grain, [&](std::size_t i) { return g_.segment<3>(3 * i).squaredNorm(); })));
         report.box_force_residual = stress_ ? std::abs(g_[3 * n_]) : 0.;
       }
 

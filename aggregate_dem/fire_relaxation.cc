@@ -11,8 +11,9 @@ namespace pscreep::aggregate_dem
     {
     public:
       PackFireSystem(PackEnergy &energy, SpherePack &pack, const ContactMemoryMap &memory, bool stress, double p_c)
-        : energy_(energy), pack_(pack), memory_(memory), stress_(stress), p_c_(p_c)
-      {}
+          : energy_(energy), pack_(pack), memory_(memory), stress_(stress), p_c_(p_c)
+      {
+      }
       unsigned int n() const { return pack_.size(); }
       std::vector<Eigen::Vector3d> &positions() { return pack_.position; }
       double &box_side() { return pack_.box_side; }
@@ -50,8 +51,8 @@ namespace pscreep::aggregate_dem
     };
   }  // namespace
 
-  FireReport fire_relax(PackEnergy &energy, SpherePack &pack, const ContactMemoryMap &memory, bool stress,
-                        double p_c, double force_target, unsigned int max_iterations, const FireParameters &s,
+  FireReport fire_relax(PackEnergy &energy, SpherePack &pack, const ContactMemoryMap &memory, bool stress, double p_c,
+                        double force_target, unsigned int max_iterations, const FireParameters &s,
                         SolveProgress *progress)
   {
     PackFireSystem system(energy, pack, memory, stress, p_c);

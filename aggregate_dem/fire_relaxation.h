@@ -24,7 +24,7 @@ namespace pscreep::aggregate_dem
   struct FireParameters
   {
     double dt_start = 0.1, dt_max = 0.7, dt_min = 0.002;  // pseudo-time, in 1/sqrt(k/m) units
-    unsigned int delay = 20;                                // steps before dt may grow
+    unsigned int delay = 20;                              // steps before dt may grow
     double dt_grow = 1.1, dt_shrink = 0.5;
     double alpha_start = 0.25, alpha_shrink = 0.99;
     double mass_floor = 1e-3;  // least mass, relative to the stiffest sphere seen
@@ -41,7 +41,7 @@ namespace pscreep::aggregate_dem
   /// Relaxes `pack` (and, under stress control, its box side) until the unbalanced force of
   /// every sphere and of the box is below `force_target` (N), or `max_iterations` are spent.
   /// A long relaxation reports its residuals to `progress`, if given.
-  FireReport fire_relax(PackEnergy &energy, SpherePack &pack, const ContactMemoryMap &memory, bool stress,
-                        double p_c, double force_target, unsigned int max_iterations,
+  FireReport fire_relax(PackEnergy &energy, SpherePack &pack, const ContactMemoryMap &memory, bool stress, double p_c,
+                        double force_target, unsigned int max_iterations,
                         const FireParameters &settings = FireParameters(), SolveProgress *progress = nullptr);
 }  // namespace pscreep::aggregate_dem

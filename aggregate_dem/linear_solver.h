@@ -36,11 +36,11 @@ namespace pscreep::aggregate_dem
 
   struct LinearSolverParameters
   {
-    std::string method = "auto";               // auto | cholmod | ldlt | pcg
-    unsigned int direct_threshold = 3000;      // unknowns below which "auto" takes ldlt
-    unsigned int iterative_threshold = 600000; // unknowns above which "auto" takes pcg
-    double relative_tolerance = 1e-10;         // of pcg: |r| <= tol |b|
-    unsigned int max_iterations = 5000;        // of pcg
+    std::string method = "auto";                // auto | cholmod | ldlt | pcg
+    unsigned int direct_threshold = 3000;       // unknowns below which "auto" takes ldlt
+    unsigned int iterative_threshold = 600000;  // unknowns above which "auto" takes pcg
+    double relative_tolerance = 1e-10;          // of pcg: |r| <= tol |b|
+    unsigned int max_iterations = 5000;         // of pcg
   };
 
   /// The next Levenberg-Marquardt shift after mu failed: 1e-8 `scale` after 0, else 10 mu.
@@ -53,6 +53,5 @@ namespace pscreep::aggregate_dem
                            bool new_pattern, double mu_start, unsigned int &factorizations, double hint = 0.);
 
   /// The solver of `settings.method` for a system of n_dofs unknowns.
-  std::unique_ptr<NewtonLinearSolver> create_linear_solver(const LinearSolverParameters &settings,
-                                                           unsigned int n_dofs);
+  std::unique_ptr<NewtonLinearSolver> create_linear_solver(const LinearSolverParameters &settings, unsigned int n_dofs);
 }  // namespace pscreep::aggregate_dem

@@ -76,10 +76,7 @@ namespace pscreep::aggregate_dem
     return largest;
   }
 
-  bool LocalEquilibrium::active(const PackEnergy::Evaluation &e)
-  {
-    return e.stiffness != 0. || e.force != 0.;
-  }
+  bool LocalEquilibrium::active(const PackEnergy::Evaluation &e) { return e.stiffness != 0. || e.force != 0.; }
 
   template <class Term>
   void LocalEquilibrium::for_each_term(const PackEnergy &energy, Term &&term) const
@@ -178,8 +175,7 @@ namespace pscreep::aggregate_dem
         energy.evaluate(pack, true);
         collect_candidates(energy);
       }
-    else
-      energy.evaluate(pack, candidates_, true);
+    else energy.evaluate(pack, candidates_, true);
   }
 
   bool LocalEquilibrium::line_search(PackEnergy &energy, SpherePack &pack, const ContactMemoryMap &memory,
@@ -203,9 +199,8 @@ namespace pscreep::aggregate_dem
     return false;
   }
 
-  LocalEquilibrium::Result LocalEquilibrium::solve(PackEnergy &energy, SpherePack &pack,
-                                                   const ContactMemoryMap &memory, const Eigen::VectorXd &g,
-                                                   double tolerance, double max_move)
+  LocalEquilibrium::Result LocalEquilibrium::solve(PackEnergy &energy, SpherePack &pack, const ContactMemoryMap &memory,
+                                                   const Eigen::VectorXd &g, double tolerance, double max_move)
   {
     n_ = pack.size();
     max_move_ = max_move;
@@ -233,8 +228,9 @@ namespace pscreep::aggregate_dem
         const Eigen::SparseMatrix<double> &H = hessian(energy, scale, new_pattern);
         try
           {
-            const double mu = factorize_shifted(*solver_, H, scale, new_pattern,
-                                                last_shift > 1e-7 * scale ? last_shift : 0., r.factorizations, last_shift);
+            const double mu =
+              factorize_shifted(*solver_, H, scale, new_pattern, last_shift > 1e-7 * scale ? last_shift : 0.,
+                                r.factorizations, last_shift);
             last_shift = 0.1 * mu;
           }
         catch (const ConvergenceError &)

@@ -30,8 +30,8 @@ namespace pscreep::aggregate_dem
     struct Result
     {
       unsigned int spheres = 0, iterations = 0, factorizations = 0;
-      bool converged = false;         // every moved sphere's force within the tolerance
-      double largest_force = 0.;      // N, over the moved spheres at the end
+      bool converged = false;     // every moved sphere's force within the tolerance
+      double largest_force = 0.;  // N, over the moved spheres at the end
     };
 
     explicit LocalEquilibrium(const Parameters &settings) : settings_(settings) {}
@@ -47,7 +47,7 @@ namespace pscreep::aggregate_dem
 
   private:
     Parameters settings_;
-    unsigned int n_ = 0;                    // spheres of the pack
+    unsigned int n_ = 0;  // spheres of the pack
     double max_move_ = 0.;
     std::vector<unsigned int> spheres_;     // the neighbourhood, ascending
     std::vector<int> local_;                // per sphere of the pack: its index in spheres_, or -1
@@ -74,8 +74,8 @@ namespace pscreep::aggregate_dem
     void build_pattern(const PackEnergy &energy);
     void limit(Eigen::VectorXd &step) const;
     /// Armijo backtracking along `step`; false if the energy never decreased.
-    bool line_search(PackEnergy &energy, SpherePack &pack, const ContactMemoryMap &memory,
-                     const Eigen::VectorXd &g, const Eigen::VectorXd &step, double u);
+    bool line_search(PackEnergy &energy, SpherePack &pack, const ContactMemoryMap &memory, const Eigen::VectorXd &g,
+                     const Eigen::VectorXd &step, double u);
     /// Evaluates the neighbourhood at `pack` (rebuilding the list first if it is stale).
     void evaluate(PackEnergy &energy, const SpherePack &pack, const ContactMemoryMap &memory);
   };

@@ -71,8 +71,7 @@ namespace pscreep::aggregate_dem
     if (double(k) * k * k * n + n_walls > double(UINT32_MAX))
       throw InputError("mirror tiling: " + std::to_string(k) + "^3 copies of " + std::to_string(n) +
                        " spheres do not fit the 32-bit sphere indices of the contact keys");
-    if (memory.size() == 0)
-      throw InputError("mirror tiling: the pack has no contact memories (not a prepared pack)");
+    if (memory.size() == 0) throw InputError("mirror tiling: the pack has no contact memories (not a prepared pack)");
     place_spheres(pack, k, tiled);
     const unsigned int N = tiled.size();
     tiled_memory = ContactMemoryMap(N, memory.flat_geometry());

@@ -117,9 +117,8 @@ namespace pscreep::aggregate_dem
     const double box_move = std::abs(pack.box_side - built_box_);
     // Some sphere's move + box_move > half the skin iff the largest one's is; the root of the
     // largest square is the largest root.
-    const double largest = std::sqrt(parallel_max(pack.size(), sphere_grain, [&](std::size_t i) {
-      return (pack.position[i] - built_at_[i]).squaredNorm();
-    }));
+    const double largest = std::sqrt(parallel_max(
+      pack.size(), sphere_grain, [&](std::size_t i) { return (pack.position[i] - built_at_[i]).squaredNorm(); }));
     return largest + box_move > built_half_skin_;
   }
 
@@ -147,8 +146,7 @@ namespace pscreep::aggregate_dem
     const unsigned int n = pack.size();
     const Candidate &c = candidates_[k];
     Evaluation &e = evaluations_[k];
-    if (c.wall)
-      e.distance = wall_distance(pack, c.i, c.j - n, &e.normal);
+    if (c.wall) e.distance = wall_distance(pack, c.i, c.j - n, &e.normal);
     else
       {
         const Eigen::Vector3d dx = pack.position[c.j] - pack.position[c.i];
@@ -201,8 +199,7 @@ namespace pscreep::aggregate_dem
     g.resize(n_dofs(pack, stress));
     // Each sphere gathers its own candidates (in parallel; candidate order within a sphere).
     parallel_for(n, sphere_grain, [&](std::size_t begin, std::size_t end) {
-      for (std::size_t i = begin; i < end; ++i)
-        g.segment<3>(3 * i) = sphere_gradient(i);
+      for (std::size_t i = begin; i < end; ++i) g.segment<3>(3 * i) = sphere_gradient(i);
     });
     if (!stress) return;
     g[L_dof] = 0.;

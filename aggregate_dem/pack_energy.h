@@ -137,9 +137,9 @@ namespace pscreep::aggregate_dem
     Eigen::SparseMatrix<double> hessian_;
     unsigned long hessian_version_ = ~0ul;
     bool hessian_stress_ = false;
-    std::vector<std::array<int, 6>> diagonal_block_;   // per sphere: lower entries (a >= b)
-    std::vector<std::array<int, 9>> coupling_block_;   // per candidate pair: rows j, columns i
-    std::vector<int> box_coupling_;                    // per candidate: (L, upper-wall dof), or -1
+    std::vector<std::array<int, 6>> diagonal_block_;  // per sphere: lower entries (a >= b)
+    std::vector<std::array<int, 9>> coupling_block_;  // per candidate pair: rows j, columns i
+    std::vector<int> box_coupling_;                   // per candidate: (L, upper-wall dof), or -1
     int box_diagonal_ = -1;
     double stiffness_scale_ = 1.;
     void build_pattern(const SpherePack &pack, bool stress);

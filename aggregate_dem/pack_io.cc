@@ -58,9 +58,7 @@ namespace pscreep::aggregate_dem
   void read_pack(const HDF5File &h5, const std::string &g, const std::string &what, SpherePack &pack,
                  ContactMemoryMap &memory)
   {
-    auto bad = [&](const std::string &why) {
-      throw InputError(what + " is corrupt or incompatible: " + why);
-    };
+    auto bad = [&](const std::string &why) { throw InputError(what + " is corrupt or incompatible: " + why); };
     try
       {
         pack = SpherePack();
@@ -120,8 +118,8 @@ namespace pscreep::aggregate_dem
         const HDF5File h5(path, HDF5File::Mode::read_only);
         format = h5.read_attribute("/", "format");
         if (format != prepared_pack_format())
-          throw InputError(what + " is incompatible: format '" + format + "', expected '" +
-                           prepared_pack_format() + "'");
+          throw InputError(what + " is incompatible: format '" + format + "', expected '" + prepared_pack_format() +
+                           "'");
         read_pack(h5, "/pack", what, pack, memory);
       }
     catch (const InputError &)

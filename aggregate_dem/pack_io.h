@@ -20,18 +20,15 @@ namespace pscreep::aggregate_dem
   /// The attribute "format" of a prepared pack file.
   inline const char *prepared_pack_format() { return "pscreep prepared pack 1"; }
 
-  void write_pack(HDF5File &h5, const std::string &group, const SpherePack &pack,
-                  const ContactMemoryMap &memory);
+  void write_pack(HDF5File &h5, const std::string &group, const SpherePack &pack, const ContactMemoryMap &memory);
   void write_contacts(HDF5File &h5, const std::string &group, const std::vector<ContactForce> &contacts);
   /// Reads a pack written by write_pack; throws InputError naming `what` if anything is
   /// missing, inconsistent or non-physical (corrupt or incompatible file).
-  void read_pack(const HDF5File &h5, const std::string &group, const std::string &what,
-                 SpherePack &pack, ContactMemoryMap &memory);
+  void read_pack(const HDF5File &h5, const std::string &group, const std::string &what, SpherePack &pack,
+                 ContactMemoryMap &memory);
   /// A prepared pack file: checks the format attribute, then read_pack("/pack").
   void read_prepared_pack(const std::string &path, SpherePack &pack, ContactMemoryMap &memory);
 
-  void write_vtp_spheres(const std::string &path, const SpherePack &pack,
-                         const std::vector<ContactForce> &contacts);
-  void write_vtp_contacts(const std::string &path, const SpherePack &pack,
-                          const std::vector<ContactForce> &contacts);
+  void write_vtp_spheres(const std::string &path, const SpherePack &pack, const std::vector<ContactForce> &contacts);
+  void write_vtp_contacts(const std::string &path, const SpherePack &pack, const std::vector<ContactForce> &contacts);
 }  // namespace pscreep::aggregate_dem

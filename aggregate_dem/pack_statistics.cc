@@ -27,8 +27,8 @@ namespace pscreep::aggregate_dem
         if (m.dissolved == 0.) continue;
         const unsigned int i = ContactMemoryMap::first(e.first), j = ContactMemoryMap::second(e.first);
         // the dissolved caps: the cap's flat, whatever the elastic flat (the flat geometry)
-        v -= cap_geometry::cap_volume(pack.radius[i], m.a0_cap) -
-             cap_geometry::cap_volume(pack.radius[i], m.a0_reference);
+        v -=
+          cap_geometry::cap_volume(pack.radius[i], m.a0_cap) - cap_geometry::cap_volume(pack.radius[i], m.a0_reference);
         if (!memory.is_wall(j))
           v -= cap_geometry::cap_volume(pack.radius[j], m.a0_cap) -
                cap_geometry::cap_volume(pack.radius[j], m.a0_reference);
@@ -36,8 +36,7 @@ namespace pscreep::aggregate_dem
     return v;
   }
 
-  std::vector<bool> find_rattlers(unsigned int n, const std::vector<ContactForce> &contacts,
-                                  unsigned int min_contacts)
+  std::vector<bool> find_rattlers(unsigned int n, const std::vector<ContactForce> &contacts, unsigned int min_contacts)
   {
     std::vector<bool> rattler(n, false);
     for (bool changed = true; changed;)

@@ -23,14 +23,14 @@ namespace pscreep::aggregate_dem
 
   struct PackStatistics
   {
-    double box_side = 0.;        // L, m
-    double solid_volume = 0.;    // V_s, m^3
+    double box_side = 0.;      // L, m
+    double solid_volume = 0.;  // V_s, m^3
     double porosity = 0.;
     unsigned int n_contacts = 0, n_grain_grain = 0, n_grain_wall = 0, n_rattlers = 0;
-    unsigned int n_remembered = 0;    // contacts with a memory (touching at zero load after preparation)
-    unsigned int n_new_contacts = 0;  // force-carrying contacts formed after the flats were assigned
-    double coordination = 0.;                    // mean over all spheres
-    double coordination_without_rattlers = 0.;   // mean over non-rattlers, counting non-rattler partners
+    unsigned int n_remembered = 0;              // contacts with a memory (touching at zero load after preparation)
+    unsigned int n_new_contacts = 0;            // force-carrying contacts formed after the flats were assigned
+    double coordination = 0.;                   // mean over all spheres
+    double coordination_without_rattlers = 0.;  // mean over non-rattlers, counting non-rattler partners
     MeanAndStd a_grain_grain, a_grain_wall, N_grain_grain, N_grain_wall, N_all;  // m, N
     double p_x = 0., p_y = 0., p_z = 0., pressure = 0.;  // Pa; wall force / face area, mean of both walls
     nlohmann::json to_json() const;

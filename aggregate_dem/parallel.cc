@@ -16,8 +16,8 @@ namespace pscreep::aggregate_dem
     // own could only lower it: raise it through deal.II instead.
     // 0: all cores, but one thread per rank when several MPI ranks share the machine (a study
     // under mpirun): more threads than cores made the runs slower, not faster.
-    const bool ranks = dealii::Utilities::MPI::job_supports_mpi() &&
-                       dealii::Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD) > 1;
+    const bool ranks =
+      dealii::Utilities::MPI::job_supports_mpi() && dealii::Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD) > 1;
     if (n == 0 && ranks) n = 1;
     dealii::MultithreadInfo::set_thread_limit(n > 0 ? n : dealii::numbers::invalid_unsigned_int);
   }
@@ -27,8 +27,7 @@ namespace pscreep::aggregate_dem
     return dealii::MultithreadInfo::n_threads();  // the limit TBB actually works under
   }
 
-  void parallel_for(std::size_t n, std::size_t grain,
-                    const std::function<void(std::size_t, std::size_t)> &f)
+  void parallel_for(std::size_t n, std::size_t grain, const std::function<void(std::size_t, std::size_t)> &f)
   {
     if (n < 2 * grain || thread_count() == 1)
       {

@@ -22,8 +22,7 @@ namespace pscreep::aggregate_dem
 
   /// Calls f(begin, end) on chunks of [0, n) of at least `grain` items, possibly in parallel.
   /// Short loops (n < 2 grain or one thread) run inline: threads only pay off on large packs.
-  void parallel_for(std::size_t n, std::size_t grain,
-                    const std::function<void(std::size_t begin, std::size_t end)> &f);
+  void parallel_for(std::size_t n, std::size_t grain, const std::function<void(std::size_t begin, std::size_t end)> &f);
 
   /// The fixed chunks of [0, n): chunk c is [c grain, min(n, (c + 1) grain)), whatever the threads.
   inline std::size_t chunk_count(std::size_t n, std::size_t grain) { return (n + grain - 1) / grain; }

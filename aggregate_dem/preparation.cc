@@ -27,8 +27,8 @@ namespace pscreep::aggregate_dem
     add_parameter(prm, "Jamming iterations per increment", jamming_iterations, "-",
                   "FIRE iterations an increment of the loose cloud may relax before the next one.",
                   Integer(1, 10000000));
-    add_parameter(prm, "Maximum pressure", max_pressure, "Pa",
-                  "p_max of the compress/unload cycles (Hertz contacts).", Double());
+    add_parameter(prm, "Maximum pressure", max_pressure, "Pa", "p_max of the compress/unload cycles (Hertz contacts).",
+                  Double());
     add_parameter(prm, "Unload pressure", unload_pressure, "Pa",
                   "'About zero': the cycles unload to this pressure; its contact radii become a0.", Double());
     add_parameter(prm, "Number of cycles", cycles, "-", "Compress/unload cycles.", Integer(1));
@@ -64,9 +64,13 @@ namespace pscreep::aggregate_dem
   {
     nlohmann::json path = nlohmann::json::array();
     for (const auto &s : stages)
-      path.push_back({{"stage", s.label}, {"pressure", s.pressure}, {"box_side", s.box_side},
-                      {"porosity", s.porosity}, {"iterations", s.iterations},
-                      {"relaxation_iterations", s.relaxation_iterations}, {"contacts", s.contacts}});
+      path.push_back({{"stage", s.label},
+                      {"pressure", s.pressure},
+                      {"box_side", s.box_side},
+                      {"porosity", s.porosity},
+                      {"iterations", s.iterations},
+                      {"relaxation_iterations", s.relaxation_iterations},
+                      {"contacts", s.contacts}});
     return {{"jamming_increments", jamming_increments},
             {"jammed_box_side", jammed_box_side},
             {"equilibrium_iterations", equilibrium_iterations},
@@ -78,14 +82,15 @@ namespace pscreep::aggregate_dem
 
   PackPreparation::PackPreparation(const PreparationParameters &settings, const ContactLaw &law,
                                    const EquilibriumParameters &equilibrium)
-    : PackPreparation(settings, law, equilibrium, [equilibrium](const ContactLaw &l) {
-        return std::make_unique<QuasiStaticEquilibrium>(l, equilibrium);
-      })
-  {}
+      : PackPreparation(settings, law, equilibrium, [equilibrium](const ContactLaw &l) {
+          return std::make_unique<QuasiStaticEquilibrium>(l, equilibrium);
+        })
+  {
+  }
 
   PackPreparation::PackPreparation(const PreparationParameters &settings, const ContactLaw &law,
                                    const EquilibriumParameters &equilibrium, EquilibriumSolverFactory solver)
-    : settings_(settings), hertz_(law), make_solver_(std::move(solver)), force_tolerance_(equilibrium.force_tolerance)
+      : settings_(settings), hertz_(law), make_solver_(std::move(solver)), force_tolerance_(equilibrium.force_tolerance)
   {
     settings_.validate();
     hertz_.new_contact_flat_radius = 0.;
@@ -98,9 +103,8 @@ namespace pscreep::aggregate_dem
     return law;
   }
 
-  void PackPreparation::record(const std::string &label, const SpherePack &pack,
-                               const ContactMemoryMap &memory, const EquilibriumReport &rep,
-                               PreparationResult &result) const
+  void PackPreparation::record(const std::string &label, const SpherePack &pack, const ContactMemoryMap &memory,
+                               const EquilibriumReport &rep, PreparationResult &result) const
   {
     PreparationStage s;
     s.label = label;
@@ -114,9 +118,9 @@ namespace pscreep::aggregate_dem
     result.equilibrium_iterations += rep.iterations;
     if (label != "jammed") result.relaxation_iterations += rep.relaxation_iterations;
     if (verbose_)
-      std::cerr << "pscreep aggregate: preparation " << label << ": p = " << rep.pressure
-                << " Pa, porosity " << s.porosity << ", " << s.contacts << " contacts, "
-                << rep.iterations << " Newton + " << rep.relaxation_iterations << " FIRE iterations\n";
+      std::cerr << "pscreep aggregate: preparation " << label << ": p = " << rep.pressure << " Pa, porosity "
+                << s.porosity << ", " << s.contacts << " contacts, " << rep.iterations << " Newton + "
+                << rep.relaxation_iterations << " FIRE iterations\n";
   }
 
   void PackPreparation::jam(SpherePack &pack, PreparationResult &result)
@@ -134,8 +138,7 @@ namespace pscreep::aggregate_dem
         // Loose states need not be exact: near jamming the relaxation of an increment is a
         // long rearrangement, and the cycles that follow are exact equilibria anyway. So an
         // increment relaxes (FIRE) for at most 'Jamming iterations per increment'.
-        const EquilibriumReport rep =
-          eq->relax_strain_controlled(pack, none, tolerance, settings_.jamming_iterations);
+        const EquilibriumReport rep = eq->relax_strain_controlled(pack, none, tolerance, settings_.jamming_iterations);
         result.relaxation_iterations += rep.relaxation_iterations;
         result.jamming_increments = k;
         if (rep.pressure > settings_.jamming_pressure)

@@ -16,7 +16,10 @@
 #include <string>
 #include <vector>
 
-namespace dealii { class ParameterHandler; }
+namespace dealii
+{
+  class ParameterHandler;
+}
 
 namespace pscreep::aggregate_dem
 {
@@ -24,14 +27,14 @@ namespace pscreep::aggregate_dem
   struct PreparationParameters
   {
     double jamming_strain_increment = 0.005;  // affine box strain per increment
-    double jamming_pressure = 1e5;             // Pa: the pack counts as jammed above this
-    double jamming_force_tolerance = 1e-4;     // N: equilibrium tolerance while still loose
-    unsigned int jamming_iterations = 5000;    // FIRE iterations per loose increment
-    double max_pressure = 120e6;               // p_max, Pa
-    double unload_pressure = 1e6;              // "about zero", Pa
+    double jamming_pressure = 1e5;            // Pa: the pack counts as jammed above this
+    double jamming_force_tolerance = 1e-4;    // N: equilibrium tolerance while still loose
+    unsigned int jamming_iterations = 5000;   // FIRE iterations per loose increment
+    double max_pressure = 120e6;              // p_max, Pa
+    double unload_pressure = 1e6;             // "about zero", Pa
     unsigned int cycles = 2;
-    unsigned int pressure_increments = 6;      // per loading or unloading branch
-    double new_contact_flat_radius = 0.2e-6;   // a0 of contacts formed after preparation, m
+    unsigned int pressure_increments = 6;     // per loading or unloading branch
+    double new_contact_flat_radius = 0.2e-6;  // a0 of contacts formed after preparation, m
 
     void add_parameters(dealii::ParameterHandler &prm);
     void validate() const;
@@ -51,8 +54,8 @@ namespace pscreep::aggregate_dem
     unsigned int jamming_increments = 0;
     unsigned long equilibrium_iterations = 0;  // Newton
     unsigned long relaxation_iterations = 0;   // FIRE
-    double jammed_box_side = 0.;  // m
-    double final_pressure = 0.;   // Pa, of the state whose radii became a0
+    double jammed_box_side = 0.;               // m
+    double final_pressure = 0.;                // Pa, of the state whose radii became a0
     unsigned int flats_assigned = 0;
     nlohmann::json to_json() const;
   };
@@ -64,8 +67,8 @@ namespace pscreep::aggregate_dem
     PackPreparation(const PreparationParameters &settings, const ContactLaw &law,
                     const EquilibriumParameters &equilibrium);
     /// The equilibria by the solvers `solver` makes (e.g. DistributedEquilibrium with `equilibrium`).
-    PackPreparation(const PreparationParameters &settings, const ContactLaw &law, const EquilibriumParameters &equilibrium,
-                    EquilibriumSolverFactory solver);
+    PackPreparation(const PreparationParameters &settings, const ContactLaw &law,
+                    const EquilibriumParameters &equilibrium, EquilibriumSolverFactory solver);
     /// Runs steps 1-3 on `pack` (a loose cloud); fills `memory` with the flats. Progress
     /// lines go to stderr when `verbose`.
     PreparationResult run(SpherePack &pack, ContactMemoryMap &memory, bool verbose = false);
@@ -73,8 +76,7 @@ namespace pscreep::aggregate_dem
     void jam(SpherePack &pack, PreparationResult &result);
     void cycle(SpherePack &pack, unsigned int cycle, PreparationResult &result);
     /// Step 3 alone: a0 = a, h0 = distance for every force-carrying (Hertz) contact.
-    static unsigned int assign_flats(const SpherePack &pack, ContactMemoryMap &memory,
-                                     const ContactLaw &hertz_law);
+    static unsigned int assign_flats(const SpherePack &pack, ContactMemoryMap &memory, const ContactLaw &hertz_law);
     /// The law after preparation (new contacts get the new-contact a0).
     ContactLaw law_after_preparation() const;
 

@@ -63,7 +63,8 @@ namespace pscreep::aggregate_dem
     add_parameter(prm, "Seed", seed, "-", "Seed of the random placement: same seed, same pack.", Integer(0));
     add_parameter(prm, "Initial porosity", initial_porosity, "-",
                   "Porosity 1 - V_spheres/L^3 of the loose random cloud the preparation starts from "
-                  "(random sequential addition cannot go below about 0.65).", Double());
+                  "(random sequential addition cannot go below about 0.65).",
+                  Double());
     add_parameter(prm, "Maximum placement attempts", max_attempts, "-",
                   "Random trials per sphere before the initial porosity is declared unreachable.", Integer(1));
     prm.leave_subsection();
@@ -79,7 +80,8 @@ namespace pscreep::aggregate_dem
                            " m (uniform radii must stay > 0)");
     // Random sequential addition jams near porosity 0.62: below 0.65 the placement fails.
     if (!(initial_porosity >= 0.65 && initial_porosity < 1.))
-      throw_out_of_range("Pack/Initial porosity", initial_porosity, "in [0.65, 1) (random sequential addition jams near 0.62)");
+      throw_out_of_range("Pack/Initial porosity", initial_porosity,
+                         "in [0.65, 1) (random sequential addition jams near 0.62)");
     require_count("Pack/Maximum placement attempts", max_attempts, 1000000);
     // Neighbour lists, the sparse Newton Hessian of the equilibrium (3 x 3 blocks per contact)
     // and its factorisation: about 20 kB per sphere.
@@ -139,9 +141,8 @@ namespace pscreep::aggregate_dem
           }
         if (!placed)
           throw InputError("parameter 'Pack/Initial porosity' = " + std::to_string(s.initial_porosity) +
-                           " is unreachable: sphere " + std::to_string(i) + " of " +
-                           std::to_string(s.n_spheres) + " found no free place in " +
-                           std::to_string(s.max_attempts) +
+                           " is unreachable: sphere " + std::to_string(i) + " of " + std::to_string(s.n_spheres) +
+                           " found no free place in " + std::to_string(s.max_attempts) +
                            " random trials; use a larger initial porosity (e.g. >= 0.7)");
       }
     return pack;

@@ -7,7 +7,10 @@
 #include <cstdint>
 #include <vector>
 
-namespace dealii { class ParameterHandler; }
+namespace dealii
+{
+  class ParameterHandler;
+}
 
 namespace pscreep::aggregate_dem
 {
@@ -33,12 +36,12 @@ namespace pscreep::aggregate_dem
   /// Section "Pack": how the loose cloud is generated.
   struct PackParameters
   {
-    long n_spheres = 240;                // > 0 (validate)
-    double mean_radius = 40e-6;          // m
-    double radius_std = 2.7e-6;          // m, of a uniform distribution
+    long n_spheres = 240;        // > 0 (validate)
+    double mean_radius = 40e-6;  // m
+    double radius_std = 2.7e-6;  // m, of a uniform distribution
     std::uint64_t seed = 1;
-    double initial_porosity = 0.8;       // porosity of the loose cloud in its box
-    unsigned int max_attempts = 20000;   // random trials per sphere before giving up
+    double initial_porosity = 0.8;      // porosity of the loose cloud in its box
+    unsigned int max_attempts = 20000;  // random trials per sphere before giving up
 
     void add_parameters(dealii::ParameterHandler &prm);
     /// InputError for n <= 0, radius_std >= mean / sqrt(3) (a radius could be <= 0), porosity

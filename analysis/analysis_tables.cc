@@ -45,14 +45,14 @@ namespace pscreep::analysis
       for (std::size_t i = 0; i < a.runs().size(); ++i)
         {
           const auto &c = a.runs()[i].run.conditions;
-          out << a.runs()[i].run.name << ',' << c.geometry << ',' << num(c.temperature) << ',' << num(c.pressure)
-              << ',' << num(c.film_retardation) << ',' << num(c.mean_radius) << ',' << num(a.runs()[i].run.time.back())
-              << ',' << num(a.runs()[i].run.strain.back());
+          out << a.runs()[i].run.name << ',' << c.geometry << ',' << num(c.temperature) << ',' << num(c.pressure) << ','
+              << num(c.film_retardation) << ',' << num(c.mean_radius) << ',' << num(a.runs()[i].run.time.back()) << ','
+              << num(a.runs()[i].run.strain.back());
           for (const WindowExponents *w : {&a.exponents()[i].early, &a.exponents()[i].late})
             for (const ExponentFit *f : {&w->xi, &w->a, &w->b}) fit_columns(out, *f);
           const auto &late = a.exponents()[i].late;
-          out << ',' << (late.a.available ? num(late.a_check) : "") << ',' << (late.a.available ? num(late.b_check) : "")
-              << '\n';
+          out << ',' << (late.a.available ? num(late.a_check) : "") << ','
+              << (late.a.available ? num(late.b_check) : "") << '\n';
         }
       return out.str();
     }
@@ -87,8 +87,9 @@ namespace pscreep::analysis
           const ClassicFit &p = a.classic_law()[i].log_rate_vs_porosity, &t = a.classic_law()[i].inverse_rate_vs_time;
           out << a.runs()[i].run.name << ',' << a.runs()[i].run.conditions.geometry << ','
               << (p.available ? num(p.slope) + ',' + num(p.r_squared) + ',' + num(p.rms_residual) : ",,") << ','
-              << (t.available ? num(t.slope) + ',' + num(t.intercept) + ',' + num(t.r_squared) + ',' + num(t.rms_residual)
-                              : ",,,")
+              << (t.available
+                    ? num(t.slope) + ',' + num(t.intercept) + ',' + num(t.r_squared) + ',' + num(t.rms_residual)
+                    : ",,,")
               << '\n';
         }
       return out.str();
@@ -113,7 +114,8 @@ namespace pscreep::analysis
               << (smooth ? num(r.curve.strain_rate(t), 8) : "") << ',' << (smooth ? num(r.curve.log_slope(t)) : "");
           if (micro)
             out << ',' << num(m.at("coordination_without_rattlers")[i]) << ',' << num(m.at("N_mean")[i] / N0) << ','
-                << num(m.at("N_std")[i] / N0) << ',' << num(m.at("grain_grain/a_mean")[i] / r.run.conditions.mean_radius);
+                << num(m.at("N_std")[i] / N0) << ','
+                << num(m.at("grain_grain/a_mean")[i] / r.run.conditions.mean_radius);
           out << '\n';
         }
       return out.str();
@@ -135,10 +137,10 @@ namespace pscreep::analysis
           << "|---|---|---|---|---|---|---|---|\n";
       for (const auto &t : table)
         out << "| " << t.geometry << " | " << num(t.film_retardation) << " | "
-            << with_uncertainty(t.xi_late, t.xi_late_uncertainty, 3) << " | " << with_uncertainty(t.H0, t.H0_uncertainty, 4)
-            << " | " << with_uncertainty(t.H_inf, t.H_inf_uncertainty, 4) << " | "
-            << with_uncertainty(t.n0, t.n0_uncertainty, 3) << " | " << with_uncertainty(t.n_inf, t.n_inf_uncertainty, 3)
-            << " | " << t.reference_run << " |\n";
+            << with_uncertainty(t.xi_late, t.xi_late_uncertainty, 3) << " | "
+            << with_uncertainty(t.H0, t.H0_uncertainty, 4) << " | " << with_uncertainty(t.H_inf, t.H_inf_uncertainty, 4)
+            << " | " << with_uncertainty(t.n0, t.n0_uncertainty, 3) << " | "
+            << with_uncertainty(t.n_inf, t.n_inf_uncertainty, 3) << " | " << t.reference_run << " |\n";
     }
   }  // namespace
 

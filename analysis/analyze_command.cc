@@ -118,18 +118,19 @@ namespace pscreep::analysis
     write_analysis_tables(analysis, out.directory());
     if (in.figures) plot(out.directory());
     for (const auto &[run, why] : analysis.skipped())
-      if (!analysis.is_preparation(run)) std::cerr << "pscreep analyze: warning: skipped " << run << ": " << why << "\n";
+      if (!analysis.is_preparation(run))
+        std::cerr << "pscreep analyze: warning: skipped " << run << ": " << why << "\n";
     out.write_summary({{"study_directory", study_directory},
                        {"runs", analysis.runs().size()},
                        {"skipped_runs", analysis.skipped().size()},
                        {"table2", analysis.to_json()["table2"]},
                        {"table2_paper", analysis.to_json()["table2_paper"]},
-                       {"files", {"analysis.json", "table2.md", "runs.csv", "apparent_parameters.csv",
-                                  "classic_law.csv", "curves/", "analysis.html", "*.png"}}});
+                       {"files",
+                        {"analysis.json", "table2.md", "runs.csv", "apparent_parameters.csv", "classic_law.csv",
+                         "curves/", "analysis.html", "*.png"}}});
     std::cout << table2_markdown(analysis);
-    std::cerr << "pscreep analyze: " << analysis.runs().size() << " runs analysed ("
-              << analysis.skipped().size() << " skipped); results in " << out.directory() << "/ (page: "
-              << out.directory() << "/analysis.html)\n";
+    std::cerr << "pscreep analyze: " << analysis.runs().size() << " runs analysed (" << analysis.skipped().size()
+              << " skipped); results in " << out.directory() << "/ (page: " << out.directory() << "/analysis.html)\n";
   }
 
   std::unique_ptr<Command> make_analyze_command() { return std::make_unique<AnalyzeCommand>(); }

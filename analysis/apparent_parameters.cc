@@ -25,9 +25,9 @@ namespace pscreep::analysis
     {
       switch (q)
         {
-        case ApparentQuantity::stress_exponent: return "pressure";
-        case ApparentQuantity::activation_enthalpy: return "temperature";
-        default: return "grain radius";
+          case ApparentQuantity::stress_exponent: return "pressure";
+          case ApparentQuantity::activation_enthalpy: return "temperature";
+          default: return "grain radius";
         }
     }
 
@@ -66,8 +66,8 @@ namespace pscreep::analysis
       v.runs = x.size();
       if (distinct.size() < 2)
         {
-          v.note = "not available: fewer than two runs with different " + variable_name(f.quantity) +
-                   " reach strain " + format_number(eps);
+          v.note = "not available: fewer than two runs with different " + variable_name(f.quantity) + " reach strain " +
+                   format_number(eps);
           return v;
         }
       const LineFit fit = fit_line(x, y);
@@ -83,9 +83,9 @@ namespace pscreep::analysis
   {
     switch (q)
       {
-      case ApparentQuantity::stress_exponent: return std::log(c.pressure);
-      case ApparentQuantity::activation_enthalpy: return 1. / c.temperature;
-      default: return std::log(2. * c.mean_radius);
+        case ApparentQuantity::stress_exponent: return std::log(c.pressure);
+        case ApparentQuantity::activation_enthalpy: return 1. / c.temperature;
+        default: return std::log(2. * c.mean_radius);
       }
   }
 
@@ -93,9 +93,9 @@ namespace pscreep::analysis
   {
     switch (q)
       {
-      case ApparentQuantity::stress_exponent: return 1.;
-      case ApparentQuantity::activation_enthalpy: return -gas_constant / 1e3;
-      default: return -1.;
+        case ApparentQuantity::stress_exponent: return 1.;
+        case ApparentQuantity::activation_enthalpy: return -gas_constant / 1e3;
+        default: return -1.;
       }
   }
 
@@ -103,9 +103,9 @@ namespace pscreep::analysis
   {
     switch (q)
       {
-      case ApparentQuantity::stress_exponent: return "n";
-      case ApparentQuantity::activation_enthalpy: return "H";
-      default: return "m";
+        case ApparentQuantity::stress_exponent: return "n";
+        case ApparentQuantity::activation_enthalpy: return "H";
+        default: return "m";
       }
   }
 
@@ -130,14 +130,16 @@ namespace pscreep::analysis
             j["uncertainty"] = v.uncertainty >= 0. ? nlohmann::json(v.uncertainty) : nlohmann::json(nullptr);
             j["r_squared"] = v.r_squared;
           }
-        else
-          j["note"] = v.note;
+        else j["note"] = v.note;
         vals.push_back(j);
       }
     return {{"quantity", symbol(quantity)},
             {"unit", quantity == ApparentQuantity::activation_enthalpy ? "kJ/mol" : "1"},
-            {"geometry", geometry}, {"film_retardation", film_retardation}, {"fixed", fixed},
-            {"runs", names}, {"values", vals}};
+            {"geometry", geometry},
+            {"film_retardation", film_retardation},
+            {"fixed", fixed},
+            {"runs", names},
+            {"values", vals}};
   }
 
   std::vector<ApparentFamily> apparent_parameters(const std::vector<AnalysedRun> &runs,

@@ -21,7 +21,12 @@ namespace pscreep::analysis
 {
   constexpr double gas_constant = 8.314462618;  // J/(mol K)
 
-  enum class ApparentQuantity { stress_exponent, activation_enthalpy, grain_size_exponent };
+  enum class ApparentQuantity
+  {
+    stress_exponent,
+    activation_enthalpy,
+    grain_size_exponent
+  };
   std::string symbol(ApparentQuantity q);  // "n", "H", "m"
   /// The variable of q's line fits: ln p_c, 1/T or ln d (d = 2r).
   double family_variable(ApparentQuantity q, const CreepConditions &c);
@@ -49,8 +54,8 @@ namespace pscreep::analysis
     ApparentQuantity quantity;
     std::string geometry;
     double film_retardation = 0.;
-    nlohmann::json fixed;            // the fixed conditions (SI)
-    std::vector<std::size_t> members;  // indices into the analysed runs
+    nlohmann::json fixed;               // the fixed conditions (SI)
+    std::vector<std::size_t> members;   // indices into the analysed runs
     std::vector<ApparentValue> values;  // one per strain level
     nlohmann::json to_json(const std::vector<AnalysedRun> &runs) const;
   };

@@ -25,8 +25,13 @@ namespace pscreep::analysis
                             const std::string &residual)
     {
       if (!f.available) return {{"available", false}, {"note", f.note}};
-      return {{"available", true}, {"slope", f.slope}, {"slope_unit", slope_unit}, {"intercept", f.intercept},
-              {"intercept_unit", intercept_unit}, {"r_squared", f.r_squared}, {"rms_residual", f.rms_residual},
+      return {{"available", true},
+              {"slope", f.slope},
+              {"slope_unit", slope_unit},
+              {"intercept", f.intercept},
+              {"intercept_unit", intercept_unit},
+              {"r_squared", f.r_squared},
+              {"rms_residual", f.rms_residual},
               {"residual", residual}};
     }
   }  // namespace
@@ -68,10 +73,8 @@ namespace pscreep::analysis
     double mean_inverse = 0.;
     for (double v : inverse_rate) mean_inverse += v / inverse_rate.size();
     test.inverse_rate_vs_time = to_classic(fit_line(t, inverse_rate), mean_inverse);
-    if (curve.has_porosity())
-      test.log_rate_vs_porosity = to_classic(fit_line(phi, log_rate), 1.);
-    else
-      test.log_rate_vs_porosity.note = "not available: the run records no porosity (1-D chain)";
+    if (curve.has_porosity()) test.log_rate_vs_porosity = to_classic(fit_line(phi, log_rate), 1.);
+    else test.log_rate_vs_porosity.note = "not available: the run records no porosity (1-D chain)";
     return test;
   }
 }  // namespace pscreep::analysis

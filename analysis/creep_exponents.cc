@@ -14,8 +14,12 @@ namespace pscreep::analysis
     nlohmann::json fit_json(const ExponentFit &f)
     {
       if (!f.available) return {{"available", false}, {"note", f.note}};
-      return {{"available", true}, {"value", f.value}, {"uncertainty", f.uncertainty},
-              {"window_time_begin_s", f.time_begin}, {"window_time_end_s", f.time_end}, {"points", f.points}};
+      return {{"available", true},
+              {"value", f.value},
+              {"uncertainty", f.uncertainty},
+              {"window_time_begin_s", f.time_begin},
+              {"window_time_end_s", f.time_end},
+              {"points", f.points}};
     }
 
     /// Minus-or-plus slope of y(x) with the rule's uncertainty (standard error vs half-window spread).
@@ -89,9 +93,10 @@ namespace pscreep::analysis
       e.crossover_time = std::exp((e.late.xi.intercept - e.early.xi.intercept) / (e.early.xi.value - e.late.xi.value));
       const double t_end = curve.last_time();
       const double begin = std::max(curve.first_time(), s.crossover_factor * e.crossover_time);
-      e.late = begin < t_end ? fit_window(curve, begin, t_end, s.points_per_decade)
-                             : not_available("the run ends before " + format_number(s.crossover_factor) +
-                                             " times the crossover time");
+      e.late =
+        begin < t_end
+          ? fit_window(curve, begin, t_end, s.points_per_decade)
+          : not_available("the run ends before " + format_number(s.crossover_factor) + " times the crossover time");
     }
 
     WindowExponents not_available(const std::string &why)
@@ -106,7 +111,8 @@ namespace pscreep::analysis
   {
     nlohmann::json j = {{"xi", fit_json(xi)}, {"a", fit_json(a)}, {"b", fit_json(b)}};
     if (a.available)
-      j["checks"] = {{"a_minus_1_minus_xi", a_check}, {"a_minus_1_minus_xi_uncertainty", a_check_uncertainty},
+      j["checks"] = {{"a_minus_1_minus_xi", a_check},
+                     {"a_minus_1_minus_xi_uncertainty", a_check_uncertainty},
                      {"b_minus_1_minus_xi_over_xi", b_check},
                      {"b_minus_1_minus_xi_over_xi_uncertainty", b_check_uncertainty}};
     return j;
@@ -132,8 +138,7 @@ namespace pscreep::analysis
     if (t1 < 0.)
       e.early = not_available("the run does not reach the end strain of the early window (" +
                               format_number(s.early_strain_end) + ")");
-    else
-      e.early = fit_window(curve, t0, t1, s.points_per_decade);
+    else e.early = fit_window(curve, t0, t1, s.points_per_decade);
     if (s.late_window == ExponentWindowParameters::LateWindow::after_crossover) refit_after_crossover(curve, s, e);
     return e;
   }

@@ -30,7 +30,11 @@ namespace pscreep::analysis
     /// it starts `crossover_factor` times after the crossover time t_x, where the early power
     /// law meets the late one of the last decades (the paper's late regime starts about a
     /// decade after its early one ends).
-    enum class LateWindow { last_decades, after_crossover } late_window = LateWindow::last_decades;
+    enum class LateWindow
+    {
+      last_decades,
+      after_crossover
+    } late_window = LateWindow::last_decades;
     double late_decades = 1.;
     double crossover_factor = 3.;
     unsigned int points_per_decade = 20;
@@ -39,7 +43,7 @@ namespace pscreep::analysis
   struct ExponentFit
   {
     bool available = false;
-    std::string note;                  // why not available
+    std::string note;  // why not available
     double value = 0., uncertainty = 0.;
     double intercept = 0.;                  // of the fitted line (xi: ln eps at t = 1 s)
     double time_begin = 0., time_end = 0.;  // s

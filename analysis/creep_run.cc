@@ -63,7 +63,8 @@ namespace pscreep::analysis
     CreepRun run;
     run.name = name;
     run.directory = directory;
-    run.conditions = read_conditions(summary.value("conditions", nlohmann::json()), "run " + directory + ": summary.json");
+    run.conditions =
+      read_conditions(summary.value("conditions", nlohmann::json()), "run " + directory + ": summary.json");
     try
       {
         const HDF5File h5((d / "results.h5").string(), HDF5File::Mode::read_only);

@@ -15,7 +15,7 @@ namespace pscreep::analysis
 {
   struct CreepRun
   {
-    std::string name;        // the run directory relative to the study directory
+    std::string name;  // the run directory relative to the study directory
     std::string directory;
     CreepConditions conditions;
     std::vector<double> time, strain, porosity;  // porosity empty for 1-D chains
@@ -37,6 +37,5 @@ namespace pscreep::analysis
 
   /// Every directory under `study_directory` (depth <= 3, sorted) that holds summary.json and
   /// results.h5, except those under `excluded` (the analysis output).
-  std::vector<std::string> find_run_directories(const std::string &study_directory,
-                                                const std::string &excluded);
+  std::vector<std::string> find_run_directories(const std::string &study_directory, const std::string &excluded);
 }  // namespace pscreep::analysis

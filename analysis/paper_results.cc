@@ -32,9 +32,11 @@ namespace pscreep::analysis
       {"n_inf", {0.39, 0.29, 0.48, 0.38, 0.50, 0.38}, {NAN, NAN, NAN, NAN, NAN, NAN}}};
     const char *uncertainty_key(const std::string &q)
     {
-      return q == "xi_late" ? "xi_late_uncertainty" : q == "H0_kJ_per_mol" ? "H0_uncertainty_kJ_per_mol"
-             : q == "n0" ? "n0_uncertainty" : q == "H_inf_kJ_per_mol" ? "H_inf_uncertainty_kJ_per_mol"
-                         : "n_inf_uncertainty";
+      return q == "xi_late"            ? "xi_late_uncertainty"
+             : q == "H0_kJ_per_mol"    ? "H0_uncertainty_kJ_per_mol"
+             : q == "n0"               ? "n0_uncertainty"
+             : q == "H_inf_kJ_per_mol" ? "H_inf_uncertainty_kJ_per_mol"
+                                       : "n_inf_uncertainty";
     }
 
     // Times to 14 % strain in the paper's years (873 K, 80 MPa, R = 40 um).
@@ -46,26 +48,27 @@ namespace pscreep::analysis
       const char *quantity, *unit;
       double value[4], std[4];
     };
-    const Table1Row paper_table1[] = {
-      {"porosity", "1", {0.434, 0.409, 0.395, 0.383}, {NAN, NAN, NAN, NAN}},
-      {"contacts", "1", {716, 838, 880, 904}, {NAN, NAN, NAN, NAN}},
-      {"coordination", "1", {5.2, 6.2, 6.6, 6.8}, {0.3, 0.2, 0.2, 0.2}},
-      {"a_grain_grain", "um", {1.3, 2.3, 2.5, 2.7}, {0.3, 0.3, 0.4, 0.4}},
-      {"a_grain_wall", "um", {2.3, 7.6, 9.4, 10.6}, {0.8, 2.2, 2.6, 3.0}},
-      {"N_mean", "N", {0, 0.23, 0.44, 0.63}, {NAN, NAN, NAN, NAN}},
-      {"N_std", "N", {0, 0.18, 0.34, 0.48}, {NAN, NAN, NAN, NAN}}};
+    const Table1Row paper_table1[] = {{"porosity", "1", {0.434, 0.409, 0.395, 0.383}, {NAN, NAN, NAN, NAN}},
+                                      {"contacts", "1", {716, 838, 880, 904}, {NAN, NAN, NAN, NAN}},
+                                      {"coordination", "1", {5.2, 6.2, 6.6, 6.8}, {0.3, 0.2, 0.2, 0.2}},
+                                      {"a_grain_grain", "um", {1.3, 2.3, 2.5, 2.7}, {0.3, 0.3, 0.4, 0.4}},
+                                      {"a_grain_wall", "um", {2.3, 7.6, 9.4, 10.6}, {0.8, 2.2, 2.6, 3.0}},
+                                      {"N_mean", "N", {0, 0.23, 0.44, 0.63}, {NAN, NAN, NAN, NAN}},
+                                      {"N_std", "N", {0, 0.18, 0.34, 0.48}, {NAN, NAN, NAN, NAN}}};
     const double table1_pressures[] = {0., 40e6, 80e6, 120e6};
 
     /// One compared entry: the difference, and whether it lies within the combined uncertainty.
     nlohmann::json entry(double paper, double paper_uncertainty, double ours, double our_uncertainty)
     {
-      nlohmann::json j = {{"paper", number_or_null(paper)}, {"paper_uncertainty", number_or_null(paper_uncertainty)},
-                          {"ours", number_or_null(ours)}, {"our_uncertainty", number_or_null(our_uncertainty)},
+      nlohmann::json j = {{"paper", number_or_null(paper)},
+                          {"paper_uncertainty", number_or_null(paper_uncertainty)},
+                          {"ours", number_or_null(ours)},
+                          {"our_uncertainty", number_or_null(our_uncertainty)},
                           {"difference", number_or_null(ours - paper)}};
       const double u = std::hypot(std::isfinite(paper_uncertainty) ? paper_uncertainty : 0.,
                                   std::isfinite(our_uncertainty) ? our_uncertainty : 0.);
-      j["within_uncertainty"] = std::isfinite(ours) && u > 0. ? nlohmann::json(std::abs(ours - paper) <= u)
-                                                              : nlohmann::json(nullptr);
+      j["within_uncertainty"] =
+        std::isfinite(ours) && u > 0. ? nlohmann::json(std::abs(ours - paper) <= u) : nlohmann::json(nullptr);
       return j;
     }
 
@@ -170,8 +173,7 @@ namespace pscreep::analysis
     nlohmann::json table1_comparison(const std::vector<std::string> &preparations, std::string &source)
     {
       nlohmann::json records;
-      for (const auto &d : preparations)
-        try
+      for (const auto &d : preparations) try
           {
             const auto s = nlohmann::json::parse(read_text_file((std::filesystem::path(d) / "summary.json").string()));
             if (s.contains("dry_compaction") && s["dry_compaction"].is_array())
@@ -247,8 +249,8 @@ namespace pscreep::analysis
     out << "\nTimes to 14 % strain at 873 K, 80 MPa, R = 40 um, as ratios:\n\n| ratio | paper | ours | note |\n"
            "|---|---|---|---|\n";
     for (const auto &e : c["time_to_14_percent_ratios"])
-      out << "| " << e["ratio"].get<std::string>() << " | " << num(e["paper"], 3) << " | " << num(e["ours"], 3)
-          << " | " << e.value("note", std::string()) << " |\n";
+      out << "| " << e["ratio"].get<std::string>() << " | " << num(e["paper"], 3) << " | " << num(e["ours"], 3) << " | "
+          << e.value("note", std::string()) << " |\n";
     if (!c["table1"].empty())
       {
         out << "\nAgainst the paper's Table 1 (dry compaction; +- standard deviation over the contacts):\n\n"

@@ -16,7 +16,8 @@ namespace pscreep::analysis
 {
   /// analysis.json's `paper_comparison`; `preparation_directories` are the study's pack
   /// preparation runs (their summary.json `dry_compaction` gives Table 1).
-  nlohmann::json paper_comparison(const StudyAnalysis &analysis, const std::vector<std::string> &preparation_directories);
+  nlohmann::json paper_comparison(const StudyAnalysis &analysis,
+                                  const std::vector<std::string> &preparation_directories);
 
   /// The comparison as Markdown tables (table2.md, the main job's printed summary).
   std::string paper_comparison_markdown(const nlohmann::json &comparison);

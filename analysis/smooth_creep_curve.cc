@@ -11,7 +11,7 @@ namespace pscreep::analysis
 {
   SmoothCreepCurve::SmoothCreepCurve(const std::vector<double> &time, const std::vector<double> &strain,
                                      const std::vector<double> &porosity, const SmoothingParameters &settings)
-    : settings_(settings)
+      : settings_(settings)
   {
     for (std::size_t i = 0; i < time.size(); ++i)
       if (time[i] > 0. && strain[i] > 0.)

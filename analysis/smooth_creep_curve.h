@@ -35,7 +35,7 @@ namespace pscreep::analysis
     double strain(double t) const;
     /// d ln eps / d ln t (the local power-law exponent).
     double log_slope(double t) const;
-    double strain_rate(double t) const;   // 1/s
+    double strain_rate(double t) const;  // 1/s
     double porosity(double t) const;
     /// The first time at which the recorded strain reaches `eps` (log-log interpolation
     /// between recorded states); 0 if the first used state is already at or above it, -1 if

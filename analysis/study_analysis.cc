@@ -50,24 +50,31 @@ namespace pscreep::analysis
 
   nlohmann::json Table2Record::to_json() const
   {
-    nlohmann::json j = {{"geometry", geometry}, {"film_retardation", film_retardation}, {"reference_run", reference_run},
-            {"xi_late", number_or_null(xi_late)}, {"xi_late_uncertainty", number_or_null(xi_late_uncertainty)},
-            {"H0_kJ_per_mol", number_or_null(H0)}, {"H0_uncertainty_kJ_per_mol", number_or_null(H0_uncertainty)},
-            {"H0_strain", number_or_null(H0_strain)},
-            {"H_inf_kJ_per_mol", number_or_null(H_inf)},
-            {"H_inf_uncertainty_kJ_per_mol", number_or_null(H_inf_uncertainty)},
-            {"H_inf_strain", number_or_null(H_inf_strain)},
-            {"n0", number_or_null(n0)}, {"n0_uncertainty", number_or_null(n0_uncertainty)},
-            {"n0_strain", number_or_null(n0_strain)},
-            {"n_inf", number_or_null(n_inf)}, {"n_inf_uncertainty", number_or_null(n_inf_uncertainty)},
-            {"n_inf_strain", number_or_null(n_inf_strain)}, {"notes", notes}};
+    nlohmann::json j = {{"geometry", geometry},
+                        {"film_retardation", film_retardation},
+                        {"reference_run", reference_run},
+                        {"xi_late", number_or_null(xi_late)},
+                        {"xi_late_uncertainty", number_or_null(xi_late_uncertainty)},
+                        {"H0_kJ_per_mol", number_or_null(H0)},
+                        {"H0_uncertainty_kJ_per_mol", number_or_null(H0_uncertainty)},
+                        {"H0_strain", number_or_null(H0_strain)},
+                        {"H_inf_kJ_per_mol", number_or_null(H_inf)},
+                        {"H_inf_uncertainty_kJ_per_mol", number_or_null(H_inf_uncertainty)},
+                        {"H_inf_strain", number_or_null(H_inf_strain)},
+                        {"n0", number_or_null(n0)},
+                        {"n0_uncertainty", number_or_null(n0_uncertainty)},
+                        {"n0_strain", number_or_null(n0_strain)},
+                        {"n_inf", number_or_null(n_inf)},
+                        {"n_inf_uncertainty", number_or_null(n_inf_uncertainty)},
+                        {"n_inf_strain", number_or_null(n_inf_strain)},
+                        {"notes", notes}};
     if (!details.is_null()) j["late_prefactor_fits"] = details;
     return j;
   }
 
   StudyAnalysis::StudyAnalysis(const std::string &study_directory, const std::string &excluded,
                                const StudyAnalysisParameters &settings)
-    : settings_(settings), study_directory_(study_directory)
+      : settings_(settings), study_directory_(study_directory)
   {
     if (!fs::is_directory(study_directory)) throw InputError("'" + study_directory + "' is not a directory");
     read_runs(study_directory, excluded);
@@ -133,7 +140,7 @@ namespace pscreep::analysis
       }
     std::sort(groups.begin(), groups.end(), [](const auto &a, const auto &b) {
       return geometry_order(a.first) != geometry_order(b.first) ? geometry_order(a.first) < geometry_order(b.first)
-                                                                 : a.second > b.second;
+                                                                : a.second > b.second;
     });
     return groups;
   }
@@ -153,10 +160,8 @@ namespace pscreep::analysis
       }
     rec.reference_run = runs_[ref].run.name;
     const ExponentFit &xi = exponents_[ref].late.xi;
-    if (xi.available)
-      rec.xi_late = xi.value, rec.xi_late_uncertainty = xi.uncertainty;
-    else
-      rec.notes.push_back("xi_late not available: " + xi.note);
+    if (xi.available) rec.xi_late = xi.value, rec.xi_late_uncertainty = xi.uncertainty;
+    else rec.notes.push_back("xi_late not available: " + xi.note);
   }
 
   void StudyAnalysis::assemble_table2()
@@ -174,9 +179,11 @@ namespace pscreep::analysis
         end_value(hf, false, rec.H0, rec.H0_uncertainty, rec.H0_strain);
         end_value(hf, true, rec.H_inf, rec.H_inf_uncertainty, rec.H_inf_strain);
         if (!nf) rec.notes.push_back("n not available: no two runs differ only in the pressure");
-        else if (!std::isfinite(rec.n0)) rec.notes.push_back("n not available: the pressure runs share no strain level");
+        else if (!std::isfinite(rec.n0))
+          rec.notes.push_back("n not available: the pressure runs share no strain level");
         if (!hf) rec.notes.push_back("H not available: no two runs differ only in the temperature");
-        else if (!std::isfinite(rec.H0)) rec.notes.push_back("H not available: the temperature runs share no strain level");
+        else if (!std::isfinite(rec.H0))
+          rec.notes.push_back("H not available: the temperature runs share no strain level");
         set_reference_run(rec, nf, hf);
         table2_.push_back(rec);
         table2_paper_.push_back(paper_record(geometry, fr, early_families));
@@ -197,8 +204,10 @@ namespace pscreep::analysis
               rec.n0_uncertainty, rec.n0_strain);
     end_value(main_family(early_families, ApparentQuantity::activation_enthalpy, geometry, fr), false, rec.H0,
               rec.H0_uncertainty, rec.H0_strain);
-    if (!std::isfinite(rec.n0)) rec.notes.push_back("n_0 not available at strain " + format_number(settings_.paper_early_strain));
-    if (!std::isfinite(rec.H0)) rec.notes.push_back("H_0 not available at strain " + format_number(settings_.paper_early_strain));
+    if (!std::isfinite(rec.n0))
+      rec.notes.push_back("n_0 not available at strain " + format_number(settings_.paper_early_strain));
+    if (!std::isfinite(rec.H0))
+      rec.notes.push_back("H_0 not available at strain " + format_number(settings_.paper_early_strain));
     // Late: the slopes of the late power law's prefactor.
     const auto late = [&](const ApparentFamily *f, double &value, double &uncertainty, const char *key) {
       if (!f) return;
@@ -210,7 +219,9 @@ namespace pscreep::analysis
         }
       value = p.value;
       uncertainty = p.uncertainty >= 0. ? p.uncertainty : NAN;
-      rec.details[key] = {{"shared_late_xi", p.shared_xi}, {"r_squared", p.r_squared}, {"runs", p.ln_prefactor.size()},
+      rec.details[key] = {{"shared_late_xi", p.shared_xi},
+                          {"r_squared", p.r_squared},
+                          {"runs", p.ln_prefactor.size()},
                           {"nonparallel", p.nonparallel}};
     };
     late(nf, rec.n_inf, rec.n_inf_uncertainty, "n_inf");
@@ -231,13 +242,17 @@ namespace pscreep::analysis
         for (double e : settings_.strain_levels)
           {
             const double t = r.curve.time_at_strain(e);
-            at_strain.push_back({{"strain", e}, {"time_s", number_or_null(t > 0. ? t : NAN)},
+            at_strain.push_back({{"strain", e},
+                                 {"time_s", number_or_null(t > 0. ? t : NAN)},
                                  {"rate_per_s", number_or_null(t > 0. ? r.curve.strain_rate(t) : NAN)}});
           }
-        runs.push_back({{"name", r.run.name}, {"conditions", conditions_json(r.run.conditions)},
+        runs.push_back({{"name", r.run.name},
+                        {"conditions", conditions_json(r.run.conditions)},
                         {"at_strain_levels", at_strain},
-                        {"final_time_s", r.run.time.back()}, {"final_strain", r.run.strain.back()},
-                        {"exponents", exponents_[i].to_json()}, {"classic_law", classic_[i].to_json()}});
+                        {"final_time_s", r.run.time.back()},
+                        {"final_strain", r.run.strain.back()},
+                        {"exponents", exponents_[i].to_json()},
+                        {"classic_law", classic_[i].to_json()}});
       }
     nlohmann::json families = nlohmann::json::array();
     for (const auto &f : families_) families.push_back(f.to_json(runs_));
@@ -247,20 +262,30 @@ namespace pscreep::analysis
     for (const auto &t : table2_paper_) paper_table.push_back(t.to_json());
     nlohmann::json skipped = nlohmann::json::array();
     for (const auto &[d, why] : skipped_) skipped.push_back({{"run", d}, {"reason", why}});
-    return {{"runs", runs}, {"apparent_parameters", families}, {"table2", table},
-            {"table2_paper", paper_table}, {"skipped_runs", skipped},
+    return {{"runs", runs},
+            {"apparent_parameters", families},
+            {"table2", table},
+            {"table2_paper", paper_table},
+            {"skipped_runs", skipped},
             {"strain_levels", settings_.strain_levels},
-            {"settings", {{"smoothing_half_width_decades", settings_.smoothing.half_width_decades},
-                          {"smoothing_minimum_points", settings_.smoothing.minimum_points},
-                          {"early_window_strains", {settings_.windows.early_strain_begin, settings_.windows.early_strain_end}},
-                          {"late_window_decades", settings_.windows.late_decades},
-                          {"late_window", settings_.windows.late_window ==
-                                              ExponentWindowParameters::LateWindow::after_crossover
-                                            ? "after crossover" : "last decades"},
-                          {"crossover_factor", settings_.windows.crossover_factor},
-                          {"classic_law_from_strain", settings_.classic_law.from_strain},
-                          {"paper_early_strain", settings_.paper_early_strain}}},
-            {"units", {{"H", "kJ/mol"}, {"time", "s"}, {"pressure", "Pa"}, {"temperature", "K"},
-                       {"radius", "m"}, {"strain", "1"}, {"rate", "1/s"}}}};
+            {"settings",
+             {{"smoothing_half_width_decades", settings_.smoothing.half_width_decades},
+              {"smoothing_minimum_points", settings_.smoothing.minimum_points},
+              {"early_window_strains", {settings_.windows.early_strain_begin, settings_.windows.early_strain_end}},
+              {"late_window_decades", settings_.windows.late_decades},
+              {"late_window", settings_.windows.late_window == ExponentWindowParameters::LateWindow::after_crossover
+                                ? "after crossover"
+                                : "last decades"},
+              {"crossover_factor", settings_.windows.crossover_factor},
+              {"classic_law_from_strain", settings_.classic_law.from_strain},
+              {"paper_early_strain", settings_.paper_early_strain}}},
+            {"units",
+             {{"H", "kJ/mol"},
+              {"time", "s"},
+              {"pressure", "Pa"},
+              {"temperature", "K"},
+              {"radius", "m"},
+              {"strain", "1"},
+              {"rate", "1/s"}}}};
   }
 }  // namespace pscreep::analysis

@@ -27,7 +27,8 @@ namespace pscreep::calibration
 
     /// One `pscreep aggregate` run with its own parameter set: the aggregate's defaults, the
     /// calibration's Material entries, then `entries`.
-    nlohmann::json run_aggregate(ParameterHandler &calibration, const std::vector<std::pair<std::string, std::string>> &entries,
+    nlohmann::json run_aggregate(ParameterHandler &calibration,
+                                 const std::vector<std::pair<std::string, std::string>> &entries,
                                  const std::string &directory)
     {
       std::unique_ptr<Command> command = aggregate_dem::make_aggregate_command();
@@ -40,7 +41,8 @@ namespace pscreep::calibration
       for (const auto &[path, value] : entries) set_entry(prm, path, value);
       CommandOptions options;
       options.output_directory = directory;
-      if (command->run(prm, options) != 0) throw ConvergenceError("aggregate check: the run in " + directory + " failed");
+      if (command->run(prm, options) != 0)
+        throw ConvergenceError("aggregate check: the run in " + directory + " failed");
       std::ifstream in(fs::path(directory) / "summary.json");
       return nlohmann::json::parse(in);
     }
@@ -52,8 +54,7 @@ namespace pscreep::calibration
     add_parameter(prm, "Enable", enabled, "-",
                   "Also run the 3-D creep of one prepared pack with the default and with the calibrated law, "
                   "and put their times side by side in the report (about a minute at 240 spheres).");
-    add_parameter(prm, "Number of spheres", spheres, "-", "Spheres of the pack (Pack/Number of spheres).",
-                  Integer(1));
+    add_parameter(prm, "Number of spheres", spheres, "-", "Spheres of the pack (Pack/Number of spheres).", Integer(1));
     add_parameter(prm, "Seed", seed, "-", "Seed of the pack (Pack/Seed).", Integer(0));
     add_parameter(prm, "Temperature", temperature, "K", "Temperature of the creep runs.", Double(0.));
     add_parameter(prm, "Confining pressure", pressure, "Pa", "Confining pressure of the creep runs.", Double(0.));
@@ -90,7 +91,8 @@ namespace pscreep::calibration
     prepare.push_back({"Aggregate/Task", "prepare"});
     prepare.push_back({"Compaction/Pressures", "0, " + exact_text(check.pressure)});
     prepare.push_back({"Output/Write VTP", "false"});
-    std::cerr << "pscreep calibrate: aggregate check: preparing " << check.spheres << " spheres in " << pack_dir << "\n";
+    std::cerr << "pscreep calibrate: aggregate check: preparing " << check.spheres << " spheres in " << pack_dir
+              << "\n";
     run_aggregate(calibration, prepare, pack_dir);
 
     nlohmann::json runs = nlohmann::json::array();
@@ -116,12 +118,20 @@ namespace pscreep::calibration
             }
           std::cerr << "pscreep calibrate: aggregate check: creep with " << which << ", f_r = " << fr << "\n";
           const nlohmann::json s = run_aggregate(calibration, creep, run_dir);
-          runs.push_back({{"law", which}, {"film_retardation", fr}, {"time_at_strain", s["time_at_strain"]},
-                          {"time_at_porosity", s["time_at_porosity"]}, {"rate_law_validity", s["rate_law_validity"]},
-                          {"contacts_at_end", s["final"]["contacts"]}, {"directory", name}});
+          runs.push_back({{"law", which},
+                          {"film_retardation", fr},
+                          {"time_at_strain", s["time_at_strain"]},
+                          {"time_at_porosity", s["time_at_porosity"]},
+                          {"rate_law_validity", s["rate_law_validity"]},
+                          {"contacts_at_end", s["final"]["contacts"]},
+                          {"directory", name}});
         }
-    return {{"conditions", {{"spheres", check.spheres}, {"seed", check.seed}, {"temperature", check.temperature},
-                            {"confining_pressure", check.pressure}, {"stop_porosity", check.stop_porosity}}},
+    return {{"conditions",
+             {{"spheres", check.spheres},
+              {"seed", check.seed},
+              {"temperature", check.temperature},
+              {"confining_pressure", check.pressure},
+              {"stop_porosity", check.stop_porosity}}},
             {"runs", runs},
             {"units", {{"time", "s"}, {"temperature", "K"}, {"confining_pressure", "Pa"}}}};
   }
@@ -154,10 +164,10 @@ namespace pscreep::calibration
             }
         const nlohmann::json &v = r["rate_law_validity"];
         if (v.contains("contacts_outside_at_start"))
-          s << " " << v["contacts_outside_at_start"].get<std::size_t>() << " / " << v["contacts_outside_at_end"].get<std::size_t>()
-            << " of " << r["contacts_at_end"].get<std::size_t>() << " |\n";
-        else
-          s << " - |\n";
+          s << " " << v["contacts_outside_at_start"].get<std::size_t>() << " / "
+            << v["contacts_outside_at_end"].get<std::size_t>() << " of " << r["contacts_at_end"].get<std::size_t>()
+            << " |\n";
+        else s << " - |\n";
       }
     return s.str();
   }

@@ -11,7 +11,10 @@
 
 #include <string>
 
-namespace dealii { class ParameterHandler; }
+namespace dealii
+{
+  class ParameterHandler;
+}
 
 namespace pscreep::calibration
 {

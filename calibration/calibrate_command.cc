@@ -69,12 +69,11 @@ namespace pscreep::calibration
             out = std::make_unique<RunDirectory>(dir, name());
             out->write_parameters(prm);
             std::cerr << "pscreep calibrate: " << s.cases.size() << " cases to fit and " << s.validation_cases.size()
-                      << " held-out validation cases on "
-                      << dealii::Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD) << " MPI rank(s); cache in " << dir
-                      << "/cases\n";
+                      << " held-out validation cases on " << dealii::Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD)
+                      << " MPI rank(s); cache in " << dir << "/cases\n";
           }
-        const SweepResult sweep = run_sweep(all, runner, (fs::path(dir) / "cases").string(), fem_key(prm),
-                                            MPI_COMM_WORLD, std::cerr);
+        const SweepResult sweep =
+          run_sweep(all, runner, (fs::path(dir) / "cases").string(), fem_key(prm), MPI_COMM_WORLD, std::cerr);
         if (!root) return 0;
         std::cerr << "pscreep calibrate: " << sweep.computed << " cases computed, " << sweep.reused
                   << " taken from the cache\n";
@@ -84,29 +83,35 @@ namespace pscreep::calibration
         const std::vector<ContactRunSeries> fitted(sweep.series.begin(), sweep.series.begin() + s.cases.size());
         const ValidityRanges validity = covered_ranges(s.cases, fitted);
         const std::string law_file = out->file("calibrated_law.json");
-        atomic_write_text(law_file, calibrated_law_json(fit, validity, provenance(prm, s, sweep.series), s.flat_geometry()).dump(2) + "\n");
+        atomic_write_text(
+          law_file,
+          calibrated_law_json(fit, validity, provenance(prm, s, sweep.series), s.flat_geometry()).dump(2) + "\n");
         out->write_results([&](HDF5File &h5) { write_fit_data(s, calibration, h5); });
 
         const std::unique_ptr<RateLaw> calibrated = read_fitted_law(law_file);
         const nlohmann::json aggregate = aggregate_check(prm, in_.aggregate_check, law_file, out->file("report"));
         const nlohmann::json report =
-          write_error_report(out->file("report"), with_fitted_geometry(s, law_file), sweep.series, *calibrated, aggregate,
-                             provenance(prm, s, sweep.series));
+          write_error_report(out->file("report"), with_fitted_geometry(s, law_file), sweep.series, *calibrated,
+                             aggregate, provenance(prm, s, sweep.series));
 
         nlohmann::json summary;
         summary["calibrated_law_file"] = law_file;
-        summary["coefficients"] = {{"alpha", fit.alpha}, {"beta", fit.beta}, {"transition_exponent", fit.transition_exponent}};
-        summary["standard_errors"] = {{"alpha", fit.alpha_error}, {"beta", fit.beta_error},
-                                      {"transition_exponent", fit.transition_exponent_error}};
+        summary["coefficients"] = {
+          {"alpha", fit.alpha}, {"beta", fit.beta}, {"transition_exponent", fit.transition_exponent}};
+        summary["standard_errors"] = {
+          {"alpha", fit.alpha_error}, {"beta", fit.beta_error}, {"transition_exponent", fit.transition_exponent_error}};
         for (const auto &[entry, value] : fit.coefficients) summary["coefficients"][plugin_json_key(entry)] = value;
-        for (const auto &[entry, error] : fit.coefficient_errors) summary["standard_errors"][plugin_json_key(entry)] = error;
+        for (const auto &[entry, error] : fit.coefficient_errors)
+          summary["standard_errors"][plugin_json_key(entry)] = error;
         summary["rate_law"] = calibrated->description();
         summary["objective"] = objective_name(s.fit);
         summary["flat_geometry"] = with_fitted_geometry(s, law_file).flat_geometry().description();
         if (fit.flat_fraction > 0.)
           summary["flat_fraction"] = {{"value", fit.flat_fraction}, {"standard_error", fit.flat_fraction_error}};
-        summary["residuals"] = {{"quantity", fit.residual_quantity}, {"rms", fit.rms_residual},
-                                {"median_abs", fit.median_abs_residual}, {"max_abs", fit.max_abs_residual},
+        summary["residuals"] = {{"quantity", fit.residual_quantity},
+                                {"rms", fit.rms_residual},
+                                {"median_abs", fit.median_abs_residual},
+                                {"max_abs", fit.max_abs_residual},
                                 {"n_samples", fit.residuals.size()}};
         summary["fit_iterations"] = fit.iterations;
         summary["cases"] = s.cases.size();
@@ -123,9 +128,10 @@ namespace pscreep::calibration
                   << " +- " << fit.beta_error;
         for (const auto &[entry, value] : fit.coefficients)
           if (entry != "Alpha" && entry != "Beta") std::cerr << ", " << entry << " = " << value;
-        if (fit.flat_fraction > 0.) std::cerr << ", flat fraction = " << fit.flat_fraction << " +- " << fit.flat_fraction_error;
-        std::cerr << " (rms residual of " << fit.residual_quantity << " " << fit.rms_residual << "); law in " << law_file
-                  << "\n";
+        if (fit.flat_fraction > 0.)
+          std::cerr << ", flat fraction = " << fit.flat_fraction << " +- " << fit.flat_fraction_error;
+        std::cerr << " (rms residual of " << fit.residual_quantity << " " << fit.rms_residual << "); law in "
+                  << law_file << "\n";
         return 0;
       }
 

@@ -10,16 +10,15 @@
 
 namespace pscreep::calibration
 {
-  std::vector<RateSample> fit_samples(const CalibrationCase &c, const ContactRunSeries &s,
-                                      const Material &material, unsigned int samples)
+  std::vector<RateSample> fit_samples(const CalibrationCase &c, const ContactRunSeries &s, const Material &material,
+                                      unsigned int samples)
   {
     const std::vector<double> &a = s.contact_radius;
     for (std::size_t i = 1; i < a.size(); ++i)
       if (a[i] < a[i - 1])
         throw InputError("case " + c.id() + ": the contact radius of the FEM series is not monotone");
     const double la0 = std::log(a.front()), la1 = std::log(a.back());
-    if (!(la1 > la0) || samples < 2)
-      throw InputError("case " + c.id() + ": the contact did not grow; nothing to fit");
+    if (!(la1 > la0) || samples < 2) throw InputError("case " + c.id() + ": the contact did not grow; nothing to fit");
     const ContactKinetics k = material.kinetics(c.conditions.temperature, c.conditions.film_retardation);
     std::vector<RateSample> out;
     std::size_t j = 1;
@@ -39,8 +38,7 @@ namespace pscreep::calibration
     return out;
   }
 
-  ValidityRanges covered_ranges(const std::vector<CalibrationCase> &cases,
-                                const std::vector<ContactRunSeries> &series)
+  ValidityRanges covered_ranges(const std::vector<CalibrationCase> &cases, const std::vector<ContactRunSeries> &series)
   {
     ValidityRanges v;
     v.known = true;
@@ -66,23 +64,26 @@ namespace pscreep::calibration
     return v;
   }
 
-  nlohmann::json calibrated_law_json(const Eq7FitResult &fit, const ValidityRanges &v,
-                                     const nlohmann::json &provenance, const FlatGeometry &geometry)
+  nlohmann::json calibrated_law_json(const Eq7FitResult &fit, const ValidityRanges &v, const nlohmann::json &provenance,
+                                     const FlatGeometry &geometry)
   {
     laws::CalibratedEq7Law law;
     law.alpha = fit.alpha;
     law.beta = fit.beta;
     law.transition_exponent = fit.transition_exponent;
     law.validity = v;
-    law.statistics["standard_errors"] = {{"alpha", fit.alpha_error}, {"beta", fit.beta_error},
-                                         {"transition_exponent", fit.transition_exponent_error}};
+    law.statistics["standard_errors"] = {
+      {"alpha", fit.alpha_error}, {"beta", fit.beta_error}, {"transition_exponent", fit.transition_exponent_error}};
     // The dissolution-rate fit has 2 or 3 unknowns (alpha, beta[, q]); the trajectory fit names its own.
     bool fitted_q = fit.coefficients.empty() && fit.n_parameters == 3;
     for (const auto &c : fit.coefficients) fitted_q = fitted_q || c.first == "Transition exponent";
     law.statistics["fitted_transition_exponent"] = fitted_q;
     law.statistics["log_parameter_covariance"] = fit.log_covariance;
-    law.statistics["residuals"] = {{"quantity", fit.residual_quantity}, {"n_samples", fit.residuals.size()}, {"rms", fit.rms_residual},
-                                           {"median_abs", fit.median_abs_residual}, {"max_abs", fit.max_abs_residual}};
+    law.statistics["residuals"] = {{"quantity", fit.residual_quantity},
+                                   {"n_samples", fit.residuals.size()},
+                                   {"rms", fit.rms_residual},
+                                   {"median_abs", fit.median_abs_residual},
+                                   {"max_abs", fit.max_abs_residual}};
     const bool fitted = fit.flat_fraction > 0.;
     if (fit.law && fit.law->name() != laws::Eq7RateLaw::registered_name)
       {
@@ -101,8 +102,8 @@ namespace pscreep::calibration
   std::unique_ptr<RateLaw> read_fitted_law(const std::string &law_file)
   {
     return laws::read_calibrated_rate_law(law_file, "calibrated law file",
-                                    laws::read_calibrated_law_file(law_file, "calibrated law file").model(),
-                                    laws::Eq7RateLaw::default_multiplier_F);
+                                          laws::read_calibrated_law_file(law_file, "calibrated law file").model(),
+                                          laws::Eq7RateLaw::default_multiplier_F);
   }
 
   std::shared_ptr<const FlatGeometry> fitted_flat_geometry(const std::string &law_file)

@@ -20,12 +20,11 @@ namespace pscreep::calibration
   /// `samples` points per case, uniform in ln a between the first and the last stressed
   /// radius of the FEM series; ln(rate) interpolated linearly in ln a. Throws InputError if a
   /// does not grow monotonically.
-  std::vector<RateSample> fit_samples(const CalibrationCase &c, const ContactRunSeries &s,
-                                      const Material &material, unsigned int samples);
+  std::vector<RateSample> fit_samples(const CalibrationCase &c, const ContactRunSeries &s, const Material &material,
+                                      unsigned int samples);
 
   /// The ranges of T, f_r, R, a and mean stress N/(pi a^2) that the cases cover.
-  ValidityRanges covered_ranges(const std::vector<CalibrationCase> &cases,
-                                const std::vector<ContactRunSeries> &series);
+  ValidityRanges covered_ranges(const std::vector<CalibrationCase> &cases, const std::vector<ContactRunSeries> &series);
 
   /// The calibrated law file (format documented in docs/calibration.md) of a fit made with the
   /// flat geometry `geometry` (the effective flat of the fitted phi if the fit has one); it

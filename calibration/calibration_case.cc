@@ -11,9 +11,8 @@ namespace pscreep::calibration
   {
     const Eq7TrajectoryCase &c = conditions;
     std::ostringstream s;
-    s << (c.family == ContactFamily::grain_grain ? "gg" : "gw") << "_R" << c.grain_radius << "_N"
-      << c.force << "_a0" << c.initial_flat_radius << "_T" << c.temperature << "_fr"
-      << c.film_retardation;
+    s << (c.family == ContactFamily::grain_grain ? "gg" : "gw") << "_R" << c.grain_radius << "_N" << c.force << "_a0"
+      << c.initial_flat_radius << "_T" << c.temperature << "_fr" << c.film_retardation;
     return s.str();
   }
 
@@ -76,8 +75,7 @@ namespace pscreep::calibration
   }
 
   std::vector<CalibrationCase> case_matrix(const std::vector<ContactFamily> &families,
-                                           const std::vector<double> &grain_radii,
-                                           const std::vector<double> &forces,
+                                           const std::vector<double> &grain_radii, const std::vector<double> &forces,
                                            const std::vector<double> &initial_flats,
                                            const std::vector<double> &temperatures,
                                            const std::vector<double> &film_retardations)

@@ -35,8 +35,8 @@ namespace pscreep::calibration
     /// Mean dissolution rate over the stressed disc, integral of J dA / (rho_s pi a^2), m/s
     /// (equal to d(Delta u)/dt only when the contact dissolves uniformly; reported, not fitted).
     std::vector<double> mean_dissolution_rate;
-    double force = 0.;                     // N, N (constant)
-    std::string fem_description;           // mesh and tolerances, for the provenance
+    double force = 0.;            // N, N (constant)
+    std::string fem_description;  // mesh and tolerances, for the provenance
 
     /// Centre convergence since t = 0: Delta u + Delta h - Delta h(0), m (what the aggregate feels).
     std::vector<double> convergence() const;
@@ -55,8 +55,7 @@ namespace pscreep::calibration
 
   /// The Cartesian product of the lists, in a fixed order (family, R, N, a0, T, f_r).
   std::vector<CalibrationCase> case_matrix(const std::vector<ContactFamily> &families,
-                                           const std::vector<double> &grain_radii,
-                                           const std::vector<double> &forces,
+                                           const std::vector<double> &grain_radii, const std::vector<double> &forces,
                                            const std::vector<double> &initial_flats,
                                            const std::vector<double> &temperatures,
                                            const std::vector<double> &film_retardations);

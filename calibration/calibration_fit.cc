@@ -40,8 +40,8 @@ namespace pscreep::calibration
     std::vector<ConvergenceTimes> data;
     for (std::size_t i = 0; i < s.cases.size(); ++i)
       {
-        data.push_back(convergence_times(s.cases[i], series[i], s.material, s.samples_per_case, s.fit.logarithmic_levels,
-                                         default_contact_law(), s.flat_geometry()));
+        data.push_back(convergence_times(s.cases[i], series[i], s.material, s.samples_per_case,
+                                         s.fit.logarithmic_levels, default_contact_law(), s.flat_geometry()));
         out.case_index.insert(out.case_index.end(), data.back().levels.size(), double(i));
         out.abscissa.insert(out.abscissa.end(), data.back().levels.begin(), data.back().levels.end());
         out.fem_value.insert(out.fem_value.end(), data.back().fem_times.begin(), data.back().fem_times.end());

@@ -18,9 +18,9 @@
 
 namespace pscreep::calibration
 {
+  using dealii::Patterns::Double;
   using dealii::Patterns::Integer;
   using dealii::Patterns::List;
-  using dealii::Patterns::Double;
 
   namespace
   {
@@ -28,22 +28,25 @@ namespace pscreep::calibration
     // section's list (the Validation section, whose defaults are empty).
     void add_matrix_lists(dealii::ParameterHandler &prm, CaseMatrixLists &m, bool validation)
     {
-      const std::string of = validation ? " of the held-out validation cases (empty: those of Calibration)"
-                                        : " of the matrix";
+      const std::string of =
+        validation ? " of the held-out validation cases (empty: those of Calibration)" : " of the matrix";
       add_parameter(prm, "Contact families", m.families, "-",
                     "Contact families" + of + ": two identical grains, or a grain on an insoluble wall.",
                     List(dealii::Patterns::Selection("grain-grain|grain-wall")));
       add_parameter(prm, "Grain radii", m.radii, "m", "Grain radii R" + of + ".", List(Double(0.)));
       add_parameter(prm, "Forces", m.forces, "N", "Constant normal forces N" + of + ".", List(Double(0.)));
       add_parameter(prm, "Initial flat radii", m.flats, "m",
-                    "Initial flat radii a0" + of + " (0: start from a Hertz contact; this list and Initial flat "
-                    "fractions both empty: a Hertz start" + (validation ? ", or Calibration's flats" : "") + ").",
+                    "Initial flat radii a0" + of +
+                      " (0: start from a Hertz contact; this list and Initial flat "
+                      "fractions both empty: a Hertz start" +
+                      (validation ? ", or Calibration's flats" : "") + ").",
                     List(Double(0.)));
-      add_parameter(prm, "Initial flat fractions", m.flat_fractions, "-",
-                    "Instead of Initial flat radii: the initial flats" + of +
-                    " as fractions a0 / a_Hertz of the Hertz radius at the case's N and R (Digby's law with a0 = 0 "
-                    "for the contact family), e.g. 0, 0.5: a Hertz start and a flat prepared to half the Hertz radius.",
-                    List(Double(0.)));
+      add_parameter(
+        prm, "Initial flat fractions", m.flat_fractions, "-",
+        "Instead of Initial flat radii: the initial flats" + of +
+          " as fractions a0 / a_Hertz of the Hertz radius at the case's N and R (Digby's law with a0 = 0 "
+          "for the contact family), e.g. 0, 0.5: a Hertz start and a flat prepared to half the Hertz radius.",
+        List(Double(0.)));
       add_parameter(prm, "Temperatures", m.temperatures, "K", "Temperatures T" + of + ".", List(Double(0.)));
       add_parameter(prm, "Film retardations", m.retardations, "-", "Film retardation factors f_r" + of + ".",
                     List(Double(0.)));
@@ -59,7 +62,10 @@ namespace pscreep::calibration
         return families.empty() && radii.empty() && forces.empty() && flats.empty() && temperatures.empty() &&
                retardations.empty();
       }
-      std::string flat_list_name() const { return flats_are_fractions ? "Initial flat fractions" : "Initial flat radii"; }
+      std::string flat_list_name() const
+      {
+        return flats_are_fractions ? "Initial flat fractions" : "Initial flat radii";
+      }
       std::vector<unsigned int> n_levels() const
       {
         return {unsigned(families.size()), unsigned(radii.size()),        unsigned(forces.size()),
@@ -103,7 +109,8 @@ namespace pscreep::calibration
       m.radii = positive_list(lists.radii, section, "Grain radii", "m");
       m.forces = positive_list(lists.forces, section, "Forces", "N");
       m.flats = positive_list(lists.flats, section, "Initial flat radii", "m", true);
-      const std::vector<double> fractions = positive_list(lists.flat_fractions, section, "Initial flat fractions", "", true);
+      const std::vector<double> fractions =
+        positive_list(lists.flat_fractions, section, "Initial flat fractions", "", true);
       if (!m.flats.empty() && !fractions.empty())
         throw InputError("parameters '" + section + "/Initial flat radii' and '" + section +
                          "/Initial flat fractions' are both set: give the initial flats either in m or as fractions "
@@ -166,8 +173,8 @@ namespace pscreep::calibration
           const Eq7TrajectoryCase &k = cases.back().conditions;
           if (!(k.initial_flat_radius < k.grain_radius))
             throw_out_of_range(section + "/" + m.flat_list_name(), m.flats[l[3]],
-                               "giving a0 < the grain radius " + std::to_string(k.grain_radius) + " m (a0 = " +
-                                   std::to_string(k.initial_flat_radius) + " m)");
+                               "giving a0 < the grain radius " + std::to_string(k.grain_radius) +
+                                 " m (a0 = " + std::to_string(k.initial_flat_radius) + " m)");
         }
       return cases;
     }

@@ -65,7 +65,7 @@ namespace pscreep::calibration
     bool fit_flat_fraction = false;
     std::string rate_law = "eq7";  // the form fitted (a registered rate law)
     NumberList report_levels{"0.01, 0.02, 0.05"};
-    std::string compared_laws;  // Report/Compared laws (calibration/compared_laws.h)
+    std::string compared_laws;             // Report/Compared laws (calibration/compared_laws.h)
     contact_fem::EvolutionParameters fem;  // the contact-FEM settings of every case, Material included
     AggregateCheckParameters aggregate_check;
     FlatGeometryParameters geometry;  // of the one-contact model; the FEM does not use it
@@ -76,6 +76,7 @@ namespace pscreep::calibration
     CalibrationParameters settings() const;
   };
   /// Every parameter that changes what a case computes (all but the Calibration, Validation,
-  /// Report, Aggregate check and Flat geometry sections), as text: cached cases computed with other settings are computed again.
+  /// Report, Aggregate check and Flat geometry sections), as text: cached cases computed with
+  /// other settings are computed again.
   std::string fem_key(const dealii::ParameterHandler &prm);
 }  // namespace pscreep::calibration

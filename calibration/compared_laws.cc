@@ -61,7 +61,8 @@ namespace pscreep::calibration
       for (std::string item; std::getline(in, item, ';');)
         {
           const std::size_t eq = item.find('=');
-          const std::string name = trim(item.substr(0, eq)), value = eq == std::string::npos ? "" : trim(item.substr(eq + 1));
+          const std::string name = trim(item.substr(0, eq)),
+                            value = eq == std::string::npos ? "" : trim(item.substr(eq + 1));
           double v = 0.;
           if (name.empty() || !strict_double(value, v))
             throw InputError("parameter '" + parameter + "': '" + trim(item) + "' in '" + entry +
@@ -95,8 +96,8 @@ namespace pscreep::calibration
         {
           std::string names;
           for (const auto &e : RateLawRegistry::instance().entries()) names += (names.empty() ? "" : ", ") + e.first;
-          throw InputError("parameter '" + parameter + "': '" + form + "' in '" + entry +
-                           "' is no Rate law/Model (" + names + ") and no law file (*.json)");
+          throw InputError("parameter '" + parameter + "': '" + form + "' in '" + entry + "' is no Rate law/Model (" +
+                           names + ") and no law file (*.json)");
         }
       law["model"] = form;
       if (form != laws::Eq7RateLaw::registered_name || law.size() > 1)
@@ -106,7 +107,8 @@ namespace pscreep::calibration
           nlohmann::json fixed = nlohmann::json::object();
           const std::string name = split_parameters(trim(entry.substr(with + 6)), entry, fixed);
           if (!geometry.geometry.has(name))
-            throw InputError("parameter '" + parameter + "': '" + name + "' in '" + entry + "' is no Flat geometry/Model");
+            throw InputError("parameter '" + parameter + "': '" + name + "' in '" + entry +
+                             "' is no Flat geometry/Model");
           c.geometry = geometry.geometry.create(name);
           if (!fixed.empty())
             {
@@ -141,14 +143,16 @@ namespace pscreep::calibration
       std::filesystem::create_directories(law_directory);
       const std::string file = (std::filesystem::path(law_directory) / (c.key + ".json")).string();
       atomic_write_text(
-        file, calibrated_law_json(calibration.fit, covered_ranges(s.cases, fitted), provenance, s.flat_geometry()).dump(2) +
-                "\n");
+        file,
+        calibrated_law_json(calibration.fit, covered_ranges(s.cases, fitted), provenance, s.flat_geometry()).dump(2) +
+          "\n");
       ReportedLaw law;
       law.key = c.key;
       law.law = read_fitted_law(file);
       law.geometry = law.law->flat_geometry;
       const Eq7FitResult &fit = calibration.fit;
-      law.about = {{"origin", "fitted: " + c.entry}, {"law_file", file},
+      law.about = {{"origin", "fitted: " + c.entry},
+                   {"law_file", file},
                    {"residuals", {{"quantity", fit.residual_quantity}, {"rms", fit.rms_residual}}}};
       for (const auto &[entry, value] : fit.coefficients) law.about["coefficients"][plugin_json_key(entry)] = value;
       for (const auto &[entry, error] : fit.coefficient_errors)
@@ -179,14 +183,14 @@ namespace pscreep::calibration
     return out;
   }
 
-  std::vector<ReportedLaw> compared_laws(const CalibrationParameters &settings, const std::vector<ContactRunSeries> &series,
-                                         const std::string &law_directory, const nlohmann::json &provenance)
+  std::vector<ReportedLaw> compared_laws(const CalibrationParameters &settings,
+                                         const std::vector<ContactRunSeries> &series, const std::string &law_directory,
+                                         const nlohmann::json &provenance)
   {
     std::vector<ReportedLaw> out;
     for (const ComparedLawSetting &c : settings.compared_laws)
       if (c.law_file.empty()) out.push_back(fitted_law(settings, c, series, law_directory, provenance));
-      else
-        out.push_back({c.key, c.law, c.geometry, {{"origin", "law file"}, {"law_file", c.law_file}}});
+      else out.push_back({c.key, c.law, c.geometry, {{"origin", "law file"}, {"law_file", c.law_file}}});
     return out;
   }
 }  // namespace pscreep::calibration

@@ -44,11 +44,13 @@ namespace pscreep::calibration
 
   /// The entries of `Report/Compared laws` (comma-separated), checked: the names registered,
   /// the files readable, every key once. InputError naming the parameter.
-  std::vector<ComparedLawSetting> compared_law_settings(const std::string &list, const FlatGeometryParameters &geometry);
+  std::vector<ComparedLawSetting> compared_law_settings(const std::string &list,
+                                                        const FlatGeometryParameters &geometry);
 
   /// The compared laws of `settings`, in their order: each form fitted on settings.cases (the
   /// first settings.cases.size() of `series`), its calibrated law file written to
   /// `law_directory`/<key>.json with `provenance`; each law file read.
-  std::vector<ReportedLaw> compared_laws(const CalibrationParameters &settings, const std::vector<ContactRunSeries> &series,
-                                         const std::string &law_directory, const nlohmann::json &provenance);
+  std::vector<ReportedLaw> compared_laws(const CalibrationParameters &settings,
+                                         const std::vector<ContactRunSeries> &series, const std::string &law_directory,
+                                         const nlohmann::json &provenance);
 }  // namespace pscreep::calibration

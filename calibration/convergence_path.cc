@@ -11,7 +11,7 @@ namespace pscreep::calibration
   ConvergencePath::ConvergencePath(const Eq7TrajectoryCase &c, const Material &material, double convergence_end,
                                    const NormalContactLaw &contact_law, const FlatGeometry &geometry,
                                    unsigned int nodes)
-    : kinetics_(material.kinetics(c.temperature, c.film_retardation)), force_(c.force)
+      : kinetics_(material.kinetics(c.temperature, c.film_retardation)), force_(c.force)
   {
     require_positive("convergence end", convergence_end, "m");
     const ContactAtConstantForce contact(c, material, contact_law, geometry);
@@ -40,8 +40,7 @@ namespace pscreep::calibration
       convergence_.push_back(du + s.approach - contact.approach0());
     };
     push(0.);
-    for (unsigned int k = 0; k < nodes; ++k)
-      push(du_end * std::pow(10., -decades * (1. - k / (nodes - 1.))));
+    for (unsigned int k = 0; k < nodes; ++k) push(du_end * std::pow(10., -decades * (1. - k / (nodes - 1.))));
   }
 
   std::vector<double> ConvergencePath::cumulative_time(const RateLaw &law) const
@@ -62,8 +61,7 @@ namespace pscreep::calibration
     return t;
   }
 
-  std::vector<double> ConvergencePath::times_to_convergence(const RateLaw &law,
-                                                            const std::vector<double> &levels) const
+  std::vector<double> ConvergencePath::times_to_convergence(const RateLaw &law, const std::vector<double> &levels) const
   {
     const std::vector<double> t = cumulative_time(law);
     std::vector<double> out;

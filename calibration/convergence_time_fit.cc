@@ -54,8 +54,14 @@ namespace pscreep::calibration
     const double end = conv.back();
     if (!(end > 0.) || n_levels < 2)
       throw InputError("case " + c.id() + ": the FEM's centre convergence does not grow; nothing to fit");
-    ConvergenceTimes d{ConvergencePath(c.conditions, material, end, contact_law, geometry), {}, {}, c.conditions, end,
-                       material, &contact_law, &geometry};
+    ConvergenceTimes d{ConvergencePath(c.conditions, material, end, contact_law, geometry),
+                       {},
+                       {},
+                       c.conditions,
+                       end,
+                       material,
+                       &contact_law,
+                       &geometry};
     for (unsigned int j = 0; j < n_levels; ++j)
       {
         const double x = j / (n_levels - 1.);
@@ -68,25 +74,25 @@ namespace pscreep::calibration
     return d;
   }
 
-  Eq7FitResult fit_eq7_to_convergence_times(const std::vector<ConvergenceTimes> &data,
-                                            const Eq7FitParameters &settings)
+  Eq7FitResult fit_eq7_to_convergence_times(const std::vector<ConvergenceTimes> &data, const Eq7FitParameters &settings)
   {
     const bool with_q = settings.fit_transition_exponent, with_phi = settings.fit_flat_fraction;
     const std::shared_ptr<const RateLaw> start =
       settings.law ? settings.law
                    : std::make_shared<laws::Eq7RateLaw>(settings.alpha_start, settings.beta_start,
-                                                  laws::Eq7RateLaw::default_multiplier_F,
-                                                  with_q ? settings.transition_exponent_start : 1.);
+                                                        laws::Eq7RateLaw::default_multiplier_F,
+                                                        with_q ? settings.transition_exponent_start : 1.);
     // The unknowns: ln of each coefficient of the form (ln alpha, ln beta[, ...][, ln q]), then logit phi.
     PluginParameterValues unknowns = start->coefficients();
     if (with_q) unknowns.emplace_back("Transition exponent", rate_law_parameter(*start, "Transition exponent"));
     std::size_t n = 0;
     for (const ConvergenceTimes &d : data) n += d.levels.size();
     const std::size_t m = unknowns.size(), p = m + (with_phi ? 1 : 0);
-    if (m == 0) throw InputError("trajectory fit: the rate law '" + start->description() + "' has no coefficients to fit");
+    if (m == 0)
+      throw InputError("trajectory fit: the rate law '" + start->description() + "' has no coefficients to fit");
     if (n <= p)
-      throw InputError("eq. 7 trajectory fit: " + std::to_string(n) + " convergence levels for " +
-                       std::to_string(p) + " coefficients; add cases or samples per case");
+      throw InputError("eq. 7 trajectory fit: " + std::to_string(n) + " convergence levels for " + std::to_string(p) +
+                       " coefficients; add cases or samples per case");
     auto law_at = [&](const std::vector<double> &x) {
       PluginParameterValues v = unknowns;
       for (std::size_t i = 0; i < m; ++i)
@@ -124,8 +130,8 @@ namespace pscreep::calibration
         const double phi0 = std::min(settings.flat_fraction_start, 0.999);
         x0.push_back(std::log(phi0 / (1. - phi0)));
       }
-    const LeastSquaresResult solution = solve_least_squares(problem, x0, settings.max_iterations,
-                                                            "least squares on the convergence times");
+    const LeastSquaresResult solution =
+      solve_least_squares(problem, x0, settings.max_iterations, "least squares on the convergence times");
     return convergence_time_fit_result(solution, unknowns, law_at(solution.x), with_phi);
   }
 

@@ -26,7 +26,7 @@ namespace pscreep::calibration
     double convergence_end = 0.;    // m
     Material material;
     const NormalContactLaw *contact_law = nullptr;  // the path's contact law (outlives the data)
-    const FlatGeometry *geometry = nullptr;          // the path's flat geometry (outlives the data)
+    const FlatGeometry *geometry = nullptr;         // the path's flat geometry (outlives the data)
   };
 
   /// `n_levels` levels between 1 % of the FEM's final convergence and the final one, uniform in

@@ -2,8 +2,7 @@
 
 namespace pscreep::calibration
 {
-  double effective_flat_radius(const NormalContactLaw &law, double E_star, double r_ij, double force,
-                               double approach)
+  double effective_flat_radius(const NormalContactLaw &law, double E_star, double r_ij, double force, double approach)
   {
     auto approach_at = [&](double a0) { return law.state_from_force(E_star, r_ij, a0, force).approach; };
     if (!(approach < approach_at(0.))) return 0.;
@@ -26,8 +25,8 @@ namespace pscreep::calibration
     const double E_star = contact.contact_modulus(material), r_ij = contact.equivalent_radius();
     std::vector<double> a0;
     for (double dh : fem.elastic_approach)
-      a0.push_back(effective_flat_radius(law, E_star, r_ij, fem.force,
-                                         model.approach0() + dh - fem.elastic_approach.front()));
+      a0.push_back(
+        effective_flat_radius(law, E_star, r_ij, fem.force, model.approach0() + dh - fem.elastic_approach.front()));
     return a0;
   }
 }  // namespace pscreep::calibration

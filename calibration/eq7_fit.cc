@@ -11,23 +11,22 @@ namespace pscreep::calibration
   {
     // ln(rate) = ln(F X) - ln R_total, with ln R_total = ln R_d + (1/q) ln(1 + t),
     // t = (R_f/R_d)^q, R_d = alpha/K_s, R_f = beta rho_s a^2/(rho_f Z).
-    void model(const RateSample &s, double ln_alpha, double ln_beta, double q, double &ln_rate,
-               double d[3])
+    void model(const RateSample &s, double ln_alpha, double ln_beta, double q, double &ln_rate, double d[3])
     {
       const ContactKinetics &k = s.kinetics;
       const double X = k.stress_to_driving_force() * s.force / (pi * s.radius * s.radius);
       const double ln_Rd = ln_alpha - std::log(k.dissolution_rate_Ks);
-      const double ln_Rf = ln_beta + std::log(k.solid_density * s.radius * s.radius /
-                                              (k.fluid_density * k.interface_diffusivity_Z));
+      const double ln_Rf =
+        ln_beta + std::log(k.solid_density * s.radius * s.radius / (k.fluid_density * k.interface_diffusivity_Z));
       const double ln_rho = ln_Rf - ln_Rd;
       // ln(1 + t) and t/(1 + t) without overflow for large q ln rho
       const double x = q * ln_rho;
       const double log1pt = x > 0. ? x + std::log1p(std::exp(-x)) : std::log1p(std::exp(x));
       const double w = x > 0. ? 1. / (1. + std::exp(-x)) : std::exp(x) / (1. + std::exp(x));  // t/(1+t)
       ln_rate = std::log(s.multiplier_F * X) - ln_Rd - log1pt / q;
-      d[0] = -(1. - w);                         // d ln_rate / d ln alpha
-      d[1] = -w;                                // d ln_rate / d ln beta
-      d[2] = -(-log1pt / q + w * ln_rho);       // d ln_rate / d ln q
+      d[0] = -(1. - w);                    // d ln_rate / d ln alpha
+      d[1] = -w;                           // d ln_rate / d ln beta
+      d[2] = -(-log1pt / q + w * ln_rho);  // d ln_rate / d ln q
     }
   }  // namespace
 
@@ -55,7 +54,8 @@ namespace pscreep::calibration
         }
     };
     problem.residuals = [&](const std::vector<double> &x, std::vector<double> &f) {
-      for_each_sample(x, [&](std::size_t i, double ln_rate, const double *) { f[i] = ln_rate - std::log(samples[i].rate); });
+      for_each_sample(
+        x, [&](std::size_t i, double ln_rate, const double *) { f[i] = ln_rate - std::log(samples[i].rate); });
     };
     problem.jacobian = [&](const std::vector<double> &x, std::vector<double> &J) {
       for_each_sample(x, [&](std::size_t i, double, const double *d) {

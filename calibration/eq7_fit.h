@@ -33,7 +33,11 @@ namespace pscreep::calibration
   {
     /// What the fit matches: the FEM's time to reach each level of centre convergence along
     /// the aggregate's one-contact model, or its instantaneous d(Delta u)/dt at its own a.
-    enum class Objective { convergence_time, dissolution_rate } objective = Objective::convergence_time;
+    enum class Objective
+    {
+      convergence_time,
+      dissolution_rate
+    } objective = Objective::convergence_time;
     /// Convergence levels from 1 % of a case's final convergence to the final one: uniform in
     /// ln c (every factor of growth weighs the same) or in c (the mature contact dominates).
     bool logarithmic_levels = false;

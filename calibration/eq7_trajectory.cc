@@ -9,7 +9,8 @@ namespace pscreep::calibration
 {
   ContactAtConstantForce::ContactAtConstantForce(const Eq7TrajectoryCase &c, const Material &material,
                                                  const NormalContactLaw &contact_law, const FlatGeometry &geometry)
-    : law_(contact_law), geometry_(geometry), contact_(FamilyContact::identical_grains(c.family, c.grain_radius)), force_(c.force)
+      : law_(contact_law), geometry_(geometry), contact_(FamilyContact::identical_grains(c.family, c.grain_radius)),
+        force_(c.force)
   {
     require_positive("grain radius", c.grain_radius, "m");
     require_positive("force", c.force, "N");
@@ -34,10 +35,9 @@ namespace pscreep::calibration
     return s;
   }
 
-  Eq7Trajectory integrate_eq7_trajectory(const Eq7TrajectoryCase &c, const Material &material,
-                                         const RateLaw &law, double delta_u_end,
-                                         double relative_tolerance, const NormalContactLaw &contact_law,
-                                         const FlatGeometry &geometry)
+  Eq7Trajectory integrate_eq7_trajectory(const Eq7TrajectoryCase &c, const Material &material, const RateLaw &law,
+                                         double delta_u_end, double relative_tolerance,
+                                         const NormalContactLaw &contact_law, const FlatGeometry &geometry)
   {
     require_positive("Delta u end", delta_u_end, "m");
     const ContactAtConstantForce contact(c, material, contact_law, geometry);
@@ -77,8 +77,7 @@ namespace pscreep::calibration
     return t;
   }
 
-  double time_to_reach(const std::vector<double> &time, const std::vector<double> &values,
-                       double target)
+  double time_to_reach(const std::vector<double> &time, const std::vector<double> &values, double target)
   {
     for (std::size_t i = 1; i < values.size(); ++i)
       if (values[i] >= target && values[i - 1] < target)

@@ -17,10 +17,10 @@ namespace pscreep::calibration
   struct Eq7TrajectoryCase
   {
     ContactFamily family = ContactFamily::grain_grain;  // two grains of radius R, or one on a wall
-    double grain_radius = 40e-6;   // R, m
-    double force = 0.5;            // N, N
-    double initial_flat_radius = 0.;  // a0 at t = 0, m
-    double temperature = 873.;     // K
+    double grain_radius = 40e-6;                        // R, m
+    double force = 0.5;                                 // N, N
+    double initial_flat_radius = 0.;                    // a0 at t = 0, m
+    double temperature = 873.;                          // K
     double film_retardation = 1.;
   };
 
@@ -65,21 +65,19 @@ namespace pscreep::calibration
   struct Eq7Trajectory
   {
     std::vector<double> time, delta_u, contact_radius, flat_radius, rate;  // s, m, m, m, m/s
-    std::vector<double> elastic_approach;  // Delta h of the contact law at the force, m
+    std::vector<double> elastic_approach;                                  // Delta h of the contact law at the force, m
     /// Centre convergence since t = 0: Delta u + Delta h - Delta h(0), m.
     std::vector<double> convergence;
   };
 
   /// Integrates until Delta u reaches `delta_u_end` (m), with the embedded integrator at
   /// `relative_tolerance`.
-  Eq7Trajectory integrate_eq7_trajectory(const Eq7TrajectoryCase &c, const Material &material,
-                                         const RateLaw &law, double delta_u_end,
-                                         double relative_tolerance = 1e-6,
+  Eq7Trajectory integrate_eq7_trajectory(const Eq7TrajectoryCase &c, const Material &material, const RateLaw &law,
+                                         double delta_u_end, double relative_tolerance = 1e-6,
                                          const NormalContactLaw &contact_law = default_contact_law(),
                                          const FlatGeometry &geometry = default_flat_geometry());
 
   /// Time at which a monotone series `values(time)` reaches `target`, by linear interpolation
   /// in (ln t, value) between samples (the series grow geometrically in time); -1 if never.
-  double time_to_reach(const std::vector<double> &time, const std::vector<double> &values,
-                       double target);
+  double time_to_reach(const std::vector<double> &time, const std::vector<double> &values, double target);
 }  // namespace pscreep::calibration

@@ -79,8 +79,8 @@ namespace pscreep::calibration
             {
               const std::string geometry = l.geometry->description();
               if (!paths.count(geometry))
-                paths.emplace(geometry, ConvergencePath(c.c.conditions, material, conv.back(), default_contact_law(),
-                                                        *l.geometry));
+                paths.emplace(
+                  geometry, ConvergencePath(c.c.conditions, material, conv.back(), default_contact_law(), *l.geometry));
               c.laws.push_back(compare(c.c, c.fem, paths.at(geometry), material, *l.law, levels,
                                        c.fem_time_to_convergence, *l.geometry));
             }
@@ -114,7 +114,8 @@ namespace pscreep::calibration
       return out;
     }
 
-    nlohmann::json law_summary(const std::vector<CaseReport> &cases, std::size_t law, const std::vector<double> &fractions)
+    nlohmann::json law_summary(const std::vector<CaseReport> &cases, std::size_t law,
+                               const std::vector<double> &fractions)
     {
       double max_rate = -1., max_time = -1.;
       std::string worst_rate_case, worst_time_case;
@@ -264,10 +265,9 @@ namespace pscreep::calibration
           s << "| " << law.key << " |";
           for (const auto &level : m[law.key]["per_level"])
             s << " "
-              << (level["max_abs_time_error"].is_null()
-                    ? std::string("-")
-                    : abs_pct(level["max_abs_time_error"].get<double>()) + " / " +
-                        abs_pct(level["median_abs_time_error"].get<double>()))
+              << (level["max_abs_time_error"].is_null() ? std::string("-")
+                                                        : abs_pct(level["max_abs_time_error"].get<double>()) + " / " +
+                                                            abs_pct(level["median_abs_time_error"].get<double>()))
               << " |";
           s << "\n";
         }
@@ -328,8 +328,7 @@ namespace pscreep::calibration
   {
     for (std::size_t k = 0; k < laws.size(); ++k)
       for (std::size_t i = 0; i < k; ++i)
-        if (laws[i].key == laws[k].key)
-          throw InputError("error report: the law '" + laws[k].key + "' is listed twice");
+        if (laws[i].key == laws[k].key) throw InputError("error report: the law '" + laws[k].key + "' is listed twice");
     if (laws.empty()) throw InputError("error report: no law to compare");
     ErrorReport r;
     r.convergence_fractions = fractions;
@@ -353,8 +352,8 @@ namespace pscreep::calibration
     j["laws"] = nlohmann::json::array();
     for (const ReportedLaw &l : r.laws)
       {
-        nlohmann::json about = {{"key", l.key}, {"rate_law", l.law->description()},
-                                {"flat_geometry", l.geometry->description()}};
+        nlohmann::json about = {
+          {"key", l.key}, {"rate_law", l.law->description()}, {"flat_geometry", l.geometry->description()}};
         about.update(l.about);
         j["laws"].push_back(about);
       }
@@ -362,7 +361,10 @@ namespace pscreep::calibration
     if (!r.validation.empty()) j["validation"] = laws_summary(r, r.validation);
     j["cases"] = cases_json(r.laws, r.cases);
     j["validation_cases"] = cases_json(r.laws, r.validation);
-    j["units"] = {{"time", "s"}, {"convergence", "m"}, {"delta_u", "m"}, {"contact_radius", "m"},
+    j["units"] = {{"time", "s"},
+                  {"convergence", "m"},
+                  {"delta_u", "m"},
+                  {"contact_radius", "m"},
                   {"errors", "relative (eq7/FEM - 1)"}};
     return j;
   }

@@ -28,9 +28,9 @@ namespace pscreep::calibration
 {
   struct LawComparison
   {
-    std::vector<double> rate;            // eq. 7 at the FEM's (a, N), m/s
-    std::vector<double> relative_error;  // rate / FEM rate - 1
-    Eq7Trajectory trajectory;            // the one-contact model under the law
+    std::vector<double> rate;                 // eq. 7 at the FEM's (a, N), m/s
+    std::vector<double> relative_error;       // rate / FEM rate - 1
+    Eq7Trajectory trajectory;                 // the one-contact model under the law
     std::vector<double> time_to_convergence;  // s, at the report levels (-1: not reached)
     std::vector<double> time_error;           // t_law / t_FEM - 1 at the levels (NaN: not reached)
     double max_abs_rate_error = 0., median_abs_rate_error = 0.;
@@ -43,7 +43,7 @@ namespace pscreep::calibration
     ContactRunSeries fem;
     std::vector<double> fem_time_to_convergence;  // s (-1: beyond the FEM run)
     std::vector<double> effective_flat_radius;    // per FEM step, m (calibration/effective_flat.h)
-    std::vector<LawComparison> laws;  // in the order of ErrorReport::laws
+    std::vector<LawComparison> laws;              // in the order of ErrorReport::laws
   };
 
   /// One law of the report.
@@ -63,17 +63,16 @@ namespace pscreep::calibration
   struct ErrorReport
   {
     std::vector<double> convergence_fractions;  // report levels of the centre convergence / R
-    std::vector<ReportedLaw> laws;               // the first two: eq7_default, eq7_calibrated
-    std::vector<CaseReport> cases;               // fitted
-    std::vector<CaseReport> validation;          // held out
+    std::vector<ReportedLaw> laws;              // the first two: eq7_default, eq7_calibrated
+    std::vector<CaseReport> cases;              // fitted
+    std::vector<CaseReport> validation;         // held out
   };
 
   /// Levels beyond a case's FEM run are skipped for that case (-1 / NaN, "-" in the tables).
   ErrorReport make_error_report(const std::vector<CalibrationCase> &cases, const std::vector<ContactRunSeries> &series,
                                 const std::vector<CalibrationCase> &validation_cases,
                                 const std::vector<ContactRunSeries> &validation_series, const Material &material,
-                                const std::vector<ReportedLaw> &laws,
-                                const std::vector<double> &convergence_fractions);
+                                const std::vector<ReportedLaw> &laws, const std::vector<double> &convergence_fractions);
 
   void write_error_report_h5(const ErrorReport &r, HDF5File &h5);
   /// Machine-readable summary: `laws` (key, rate law, flat geometry, origin), `matrix` and

@@ -28,8 +28,8 @@ namespace pscreep::calibration
       std::ostringstream s;
       s << "contact FEM: mesh global refinements " << p.mesh.global_refinements << ", "
         << p.mesh.elements_per_contact_radius << " elements per contact radius, grading " << p.mesh.grading
-        << "; time stepping max increment " << p.max_increment << " a^2/R, error tolerance "
-        << p.error_tolerance << " a^2/R, stop at Delta u = " << p.stop_delta_u << " R";
+        << "; time stepping max increment " << p.max_increment << " a^2/R, error tolerance " << p.error_tolerance
+        << " a^2/R, stop at Delta u = " << p.stop_delta_u << " R";
       return s.str();
     }
 

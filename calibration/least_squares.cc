@@ -65,8 +65,7 @@ namespace pscreep::calibration
     int info = 0;
     const int status = gsl_multifit_nlinear_driver(max_iterations, 1e-14, 1e-14, 0., nullptr, nullptr, &info, w.get());
     gsl_set_error_handler(old_handler);
-    if (status != GSL_SUCCESS)
-      throw ConvergenceError(what + " did not converge (GSL: " + gsl_strerror(status) + ")");
+    if (status != GSL_SUCCESS) throw ConvergenceError(what + " did not converge (GSL: " + gsl_strerror(status) + ")");
 
     LeastSquaresResult r;
     r.iterations = gsl_multifit_nlinear_niter(w.get());

@@ -75,7 +75,8 @@ namespace pscreep::calibration
                         const std::vector<double> &costs, std::vector<unsigned int> &times_covered)
     {
       std::vector<std::size_t> by_cost = chosen;
-      std::stable_sort(by_cost.begin(), by_cost.end(), [&](std::size_t a, std::size_t b) { return costs[a] > costs[b]; });
+      std::stable_sort(by_cost.begin(), by_cost.end(),
+                       [&](std::size_t a, std::size_t b) { return costs[a] > costs[b]; });
       for (const std::size_t k : by_cost)
         {
           const auto &p = pairs[k];
@@ -104,9 +105,9 @@ namespace pscreep::calibration
                                                   const CombinationCost &cost, const std::string &parameter)
   {
     if (product(n_levels) > max_pairwise_candidates)
-      throw InputError("parameter '" + parameter + "' = pairwise: the lists have " +
-                       std::to_string(product(n_levels)) + " combinations, more than the " +
-                       std::to_string(max_pairwise_candidates) + " the design searches: give fewer levels");
+      throw InputError("parameter '" + parameter + "' = pairwise: the lists have " + std::to_string(product(n_levels)) +
+                       " combinations, more than the " + std::to_string(max_pairwise_candidates) +
+                       " the design searches: give fewer levels");
     const std::vector<LevelCombination> candidates = full_factorial(n_levels);
     const PairIndex index(n_levels);
     std::vector<std::vector<std::size_t>> pairs;

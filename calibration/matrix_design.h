@@ -41,6 +41,5 @@ namespace pscreep::calibration
 
   /// The number of pairs of levels of two factors that no combination of `design` holds
   /// (0: every pair is covered).
-  std::size_t uncovered_pairs(const std::vector<unsigned int> &n_levels,
-                              const std::vector<LevelCombination> &design);
+  std::size_t uncovered_pairs(const std::vector<unsigned int> &n_levels, const std::vector<LevelCombination> &design);
 }  // namespace pscreep::calibration

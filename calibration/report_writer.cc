@@ -53,7 +53,8 @@ namespace pscreep::calibration
     else if (run == ScriptRun::failed)
       std::cerr << "pscreep report: warning: the figures and report.html were not made (needs python3 with h5py and "
                    "matplotlib: scripts/install_dependencies.sh); report.md and summary.json are complete\n";
-    std::cerr << "pscreep report: eq. 7 error report in " << directory << "/report.html (and report.md, summary.json)\n";
+    std::cerr << "pscreep report: eq. 7 error report in " << directory
+              << "/report.html (and report.md, summary.json)\n";
     return summary;
   }
 }  // namespace pscreep::calibration

@@ -81,9 +81,8 @@ namespace pscreep::calibration
     }
   }  // namespace
 
-  SweepResult run_sweep(const std::vector<CalibrationCase> &cases, const CaseRunner &runner,
-                        const std::string &dir, const std::string &fem_key, MPI_Comm comm,
-                        std::ostream &log)
+  SweepResult run_sweep(const std::vector<CalibrationCase> &cases, const CaseRunner &runner, const std::string &dir,
+                        const std::string &fem_key, MPI_Comm comm, std::ostream &log)
   {
     const unsigned int rank = dealii::Utilities::MPI::this_mpi_process(comm);
     const unsigned int size = dealii::Utilities::MPI::n_mpi_processes(comm);
@@ -110,8 +109,8 @@ namespace pscreep::calibration
             ++reused;
             continue;
           }
-        log << "calibrate [rank " << rank << "]: case " << i + 1 << "/" << cases.size() << " "
-            << cases[i].id() << std::endl;
+        log << "calibrate [rank " << rank << "]: case " << i + 1 << "/" << cases.size() << " " << cases[i].id()
+            << std::endl;
         const auto start = std::chrono::steady_clock::now();
         const std::clock_t cpu_start = std::clock();
         try
@@ -121,16 +120,15 @@ namespace pscreep::calibration
             const double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
             const double cpu = double(std::clock() - cpu_start) / CLOCKS_PER_SEC;
             write_case(file, cases[i], s, fem_key, sec, cpu);
-            log << "calibrate [rank " << rank << "]: case " << cases[i].id() << " done in " << sec << " s ("
-                << cpu << " s CPU, " << s.time.size() << " steps)" << std::endl;
+            log << "calibrate [rank " << rank << "]: case " << cases[i].id() << " done in " << sec << " s (" << cpu
+                << " s CPU, " << s.time.size() << " steps)" << std::endl;
             ++computed;
           }
         catch (const std::exception &e)
           {
             ++failed;
             if (first_failure.empty()) first_failure = cases[i].id() + ": " + e.what();
-            log << "calibrate [rank " << rank << "]: case " << cases[i].id() << " FAILED: " << e.what()
-                << std::endl;
+            log << "calibrate [rank " << rank << "]: case " << cases[i].id() << " FAILED: " << e.what() << std::endl;
           }
       }
     SweepResult result;
@@ -138,16 +136,15 @@ namespace pscreep::calibration
     result.reused = dealii::Utilities::MPI::sum(reused, comm);
     const unsigned int total_failed = dealii::Utilities::MPI::sum(failed, comm);
     if (total_failed > 0)
-      throw ConvergenceError(std::to_string(total_failed) + " calibration case(s) failed" +
-                             (first_failure.empty() ? std::string(" on another rank")
-                                                    : std::string(", first: ") + first_failure) +
-                             "; the others are cached in '" + dir + "': fix the case settings and run again to resume");
+      throw ConvergenceError(
+        std::to_string(total_failed) + " calibration case(s) failed" +
+        (first_failure.empty() ? std::string(" on another rank") : std::string(", first: ") + first_failure) +
+        "; the others are cached in '" + dir + "': fix the case settings and run again to resume");
     result.series = read_cached_cases(cases, dir);
     return result;
   }
 
-  std::vector<ContactRunSeries> read_cached_cases(const std::vector<CalibrationCase> &cases,
-                                                  const std::string &dir)
+  std::vector<ContactRunSeries> read_cached_cases(const std::vector<CalibrationCase> &cases, const std::string &dir)
   {
     std::vector<ContactRunSeries> out;
     for (const CalibrationCase &c : cases)

@@ -1,8 +1,8 @@
 // The calibration sweep: every case of the matrix is one contact evolution, cached as one
 // HDF5 file in the sweep's directory so that re-fitting and re-reporting never re-run the FEM
 // and a killed sweep resumes where it stopped. Cases are handed out to the MPI ranks by their
-// expected cost, longest first (common/work_distribution.h; mpirun -np P pscreep calibrate ...); each rank writes only its
-// own case files, and no result depends on the number of ranks.
+// expected cost, longest first (common/work_distribution.h; mpirun -np P pscreep calibrate
+// ...); each rank writes only its own case files, and no result depends on the number of ranks.
 #pragma once
 
 #include "calibration_case.h"
@@ -17,7 +17,7 @@ namespace pscreep::calibration
 {
   struct SweepResult
   {
-    std::vector<ContactRunSeries> series;  // in the order of the cases
+    std::vector<ContactRunSeries> series;   // in the order of the cases
     unsigned int computed = 0, reused = 0;  // over all ranks
   };
 
@@ -25,8 +25,8 @@ namespace pscreep::calibration
   /// another key is computed again. Throws ConvergenceError (on every rank) if any case failed;
   /// the cases that succeeded stay cached.
   SweepResult run_sweep(const std::vector<CalibrationCase> &cases, const CaseRunner &runner,
-                        const std::string &cache_directory, const std::string &fem_key,
-                        MPI_Comm comm, std::ostream &log);
+                        const std::string &cache_directory, const std::string &fem_key, MPI_Comm comm,
+                        std::ostream &log);
 
   /// Whether a case cached under `stored` holds what `current` would compute: equal keys but
   /// for the limits that do not change a finished case (Time stepping/Maximum number of steps,

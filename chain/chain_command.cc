@@ -21,8 +21,11 @@ namespace pscreep::chain
 
     nlohmann::json family_json(const FamilySeries &f)
     {
-      return {{"a", f.a.back()}, {"a0", f.a0.back()}, {"N", f.N.back()},
-              {"delta_u", f.delta_u.back()}, {"rate", f.rate.back()}};
+      return {{"a", f.a.back()},
+              {"a0", f.a0.back()},
+              {"N", f.N.back()},
+              {"delta_u", f.delta_u.back()},
+              {"rate", f.rate.back()}};
     }
 
     void write_family(HDF5File &h5, const std::string &group, const FamilySeries &f)
@@ -137,9 +140,8 @@ namespace pscreep::chain
               {"recorded_contact_states_outside", outside}};
     }
 
-    nlohmann::json summary_json(const ChainInput &in, const GrainChain &chain, const ChainResult &r,
-                                const RateLaw &law, const NormalContactLaw &contact_law,
-                                const std::vector<std::string> &conditions_outside)
+    nlohmann::json summary_json(const ChainInput &in, const GrainChain &chain, const ChainResult &r, const RateLaw &law,
+                                const NormalContactLaw &contact_law, const std::vector<std::string> &conditions_outside)
     {
       nlohmann::json summary;
       nlohmann::json tas = nlohmann::json::object();
@@ -163,7 +165,7 @@ namespace pscreep::chain
                          in.setup.pressure, in.retardation, in.setup.radius});
       summary["steps"] = r.steps;
       summary["rejected_steps"] = r.rejected_steps;
-      summary["units"] = {{"time", "s"}, {"a", "m"}, {"a0", "m"}, {"N", "N"},
+      summary["units"] = {{"time", "s"},    {"a", "m"},      {"a0", "m"},    {"N", "N"},
                           {"delta_u", "m"}, {"rate", "m/s"}, {"strain", "1"}};
       return summary;
     }
@@ -203,17 +205,16 @@ namespace pscreep::chain
         ProgressReporter progress("chain");
         const ChainResult r = run_chain_creep(chain, kinetics, *law, in_.run, &progress);
         if (r.stop_reason != "stop strain")
-          std::cerr << "pscreep chain: warning: stopped by " << r.stop_reason << " at strain "
-                    << r.strain.back() << " before the stop strain " << in_.run.stop_strain << "\n";
+          std::cerr << "pscreep chain: warning: stopped by " << r.stop_reason << " at strain " << r.strain.back()
+                    << " before the stop strain " << in_.run.stop_strain << "\n";
 
         // 3. Outputs.
         write_results(out, setup, r, *law, *contact_law);
         nlohmann::json summary = summary_json(in_, chain, r, *law, *contact_law, conditions_outside);
         summary["flat_geometry"] = geometry->description();
         out.write_summary(summary);
-        std::cerr << "pscreep chain: " << r.steps << " steps (" << r.rejected_steps
-                  << " rejected), final strain " << r.strain.back() << " at t = " << r.time.back()
-                  << " s; results in " << out.directory() << "/\n";
+        std::cerr << "pscreep chain: " << r.steps << " steps (" << r.rejected_steps << " rejected), final strain "
+                  << r.strain.back() << " at t = " << r.time.back() << " s; results in " << out.directory() << "/\n";
         return 0;
       }
 

@@ -9,8 +9,8 @@
 
 namespace pscreep::chain
 {
-  void FamilySeries::push(const ChainState &s, const std::vector<double> &du,
-                          const std::vector<double> &rates, const std::vector<std::size_t> &members)
+  void FamilySeries::push(const ChainState &s, const std::vector<double> &du, const std::vector<double> &rates,
+                          const std::vector<std::size_t> &members)
   {
     double sa = 0., sa0 = 0., sdu = 0., sr = 0.;
     for (std::size_t i : members)
@@ -43,8 +43,7 @@ namespace pscreep::chain
     void require_stop_criteria(const ChainRunParameters &settings)
     {
       require_positive("Time stepping/Stop strain", settings.stop_strain, "");
-      if (!(settings.stop_strain < 1.))
-        throw_out_of_range("Time stepping/Stop strain", settings.stop_strain, "< 1");
+      if (!(settings.stop_strain < 1.)) throw_out_of_range("Time stepping/Stop strain", settings.stop_strain, "< 1");
       require_positive("Time stepping/Final time", settings.final_time, "s");
     }
 
@@ -53,7 +52,7 @@ namespace pscreep::chain
     {
     public:
       ChainRecorder(const GrainChain &chain, const ContactKinetics &kinetics, const RateLaw &law, ChainResult &result)
-        : chain_(chain), kinetics_(kinetics), law_(law), result_(result)
+          : chain_(chain), kinetics_(kinetics), law_(law), result_(result)
       {
         for (std::size_t i = 0; i < chain.n_contacts(); ++i) (chain.is_wall_contact(i) ? gw_ : gg_).push_back(i);
       }
@@ -92,9 +91,8 @@ namespace pscreep::chain
     }
   }  // namespace
 
-  ChainResult run_chain_creep(const GrainChain &chain, const ContactKinetics &kinetics,
-                              const RateLaw &law, const ChainRunParameters &settings,
-                              ProgressReporter *progress)
+  ChainResult run_chain_creep(const GrainChain &chain, const ContactKinetics &kinetics, const RateLaw &law,
+                              const ChainRunParameters &settings, ProgressReporter *progress)
   {
     require_stop_criteria(settings);
     auto rates_of = [&](const std::vector<double> &du, std::vector<double> &dydt) {

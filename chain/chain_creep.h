@@ -30,8 +30,8 @@ namespace pscreep::chain
   struct FamilySeries
   {
     std::vector<double> a, a0, N, delta_u, rate;
-    void push(const ChainState &s, const std::vector<double> &delta_u,
-              const std::vector<double> &rates, const std::vector<std::size_t> &members);
+    void push(const ChainState &s, const std::vector<double> &delta_u, const std::vector<double> &rates,
+              const std::vector<std::size_t> &members);
   };
 
   struct ChainResult
@@ -47,7 +47,6 @@ namespace pscreep::chain
     unsigned long steps = 0, rejected_steps = 0, rate_evaluations = 0;
   };
 
-  ChainResult run_chain_creep(const GrainChain &chain, const ContactKinetics &kinetics,
-                              const RateLaw &law, const ChainRunParameters &settings,
-                              ProgressReporter *progress = nullptr);
+  ChainResult run_chain_creep(const GrainChain &chain, const ContactKinetics &kinetics, const RateLaw &law,
+                              const ChainRunParameters &settings, ProgressReporter *progress = nullptr);
 }  // namespace pscreep::chain

@@ -21,7 +21,7 @@ namespace pscreep::chain
 
   GrainChain::GrainChain(const ChainSetup &setup, const Material &material, const NormalContactLaw &contact_law,
                          const FlatGeometry &geometry)
-    : setup_(setup), contact_law_(contact_law), geometry_(geometry)
+      : setup_(setup), contact_law_(contact_law), geometry_(geometry)
   {
     setup_.validate();
     auto make = [&](ContactFamily f, double a0) {
@@ -35,8 +35,7 @@ namespace pscreep::chain
     L0_ = wall_distance(zero, 4. * r * r * setup_.pressure, nullptr);
   }
 
-  double GrainChain::wall_distance(const std::vector<double> &delta_u, double force,
-                                   ChainState *out) const
+  double GrainChain::wall_distance(const std::vector<double> &delta_u, double force, ChainState *out) const
   {
     double L = 0.;
     if (out)
@@ -49,9 +48,9 @@ namespace pscreep::chain
       {
         const Family &f = family(i);
         const double h0 = f.h0 - delta_u[i];
-        if (!(h0 > 0.))
-          throw ConvergenceError("contact " + std::to_string(i) + " has dissolved through the grain");
-        const double a0_cap = f.contact.flat_radius(h0), a0 = geometry_.elastic_flat_radius(a0_cap, f.a0_start, delta_u[i]);
+        if (!(h0 > 0.)) throw ConvergenceError("contact " + std::to_string(i) + " has dissolved through the grain");
+        const double a0_cap = f.contact.flat_radius(h0),
+                     a0 = geometry_.elastic_flat_radius(a0_cap, f.a0_start, delta_u[i]);
         const ContactState c = contact_law_.state_from_force(f.E_star, f.r_ij, a0, force);
         L += h0 - c.approach;
         if (out)
@@ -90,8 +89,7 @@ namespace pscreep::chain
                 break;
               }
           }
-        if (!converged)
-          throw ConvergenceError("isostatic chain force balance did not converge in 50 Newton steps");
+        if (!converged) throw ConvergenceError("isostatic chain force balance did not converge in 50 Newton steps");
       }
     s.force = N;
     s.wall_distance = wall_distance(delta_u, N, &s);
@@ -105,14 +103,14 @@ namespace pscreep::chain
     for (std::size_t i = 0; i < n_contacts(); ++i)
       {
         const Family &f = family(i);
-        s.contacts[i].radius =
-          geometry_.stressed_radius(s.cap_flat_radius[i], f.a0_start, s.flat_radius[i], s.contacts[i].radius,
-                                    [&](double flat) { return contact_law_.state_from_force(f.E_star, f.r_ij, flat, s.force).radius; });
+        s.contacts[i].radius = geometry_.stressed_radius(
+          s.cap_flat_radius[i], f.a0_start, s.flat_radius[i], s.contacts[i].radius,
+          [&](double flat) { return contact_law_.state_from_force(f.E_star, f.r_ij, flat, s.force).radius; });
       }
   }
 
-  void GrainChain::convergence_rates(const ChainState &state, const ContactKinetics &kinetics,
-                                     const RateLaw &law, std::vector<double> &rates) const
+  void GrainChain::convergence_rates(const ChainState &state, const ContactKinetics &kinetics, const RateLaw &law,
+                                     std::vector<double> &rates) const
   {
     rates.resize(n_contacts());
     for (std::size_t i = 0; i < n_contacts(); ++i)

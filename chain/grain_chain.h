@@ -28,20 +28,20 @@ namespace pscreep::chain
   struct ChainSetup
   {
     unsigned int n_grains = 10;
-    double radius = 40e-6;                   // m
+    double radius = 40e-6;                     // m
     double initial_flat_grain_grain = 2.5e-6;  // a0, m
     double initial_flat_grain_wall = 9.4e-6;   // a0, m
     ChainLoading loading = ChainLoading::oedometric;
-    double pressure = 80e6;                  // p_x or p_c, Pa
+    double pressure = 80e6;  // p_x or p_c, Pa
     void validate() const;
   };
 
   /// The equilibrium state of the chain for given dissolved thicknesses.
   struct ChainState
   {
-    double force = 0.;          // N, the same at every contact
-    double wall_distance = 0.;  // L, m
-    double strain = 0.;         // 1 - L/L0
+    double force = 0.;                    // N, the same at every contact
+    double wall_distance = 0.;            // L, m
+    double strain = 0.;                   // 1 - L/L0
     std::vector<double> flat_radius;      // elastic flat a0 per contact, m
     std::vector<double> cap_flat_radius;  // the cap's flat of the dissolved spheres per contact, m
     // per contact: Delta h and stiffness of the contact law at a0; a: the stressed radius the
@@ -65,8 +65,8 @@ namespace pscreep::chain
     /// isostatic force balance does not converge, InputError if a contact has dissolved away.
     ChainState equilibrium(const std::vector<double> &delta_u) const;
     /// d(Delta u)/dt of every contact in `state` by `law`.
-    void convergence_rates(const ChainState &state, const ContactKinetics &kinetics,
-                           const RateLaw &law, std::vector<double> &rates) const;
+    void convergence_rates(const ChainState &state, const ContactKinetics &kinetics, const RateLaw &law,
+                           std::vector<double> &rates) const;
 
     double initial_wall_distance() const { return L0_; }
 

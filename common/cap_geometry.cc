@@ -30,15 +30,11 @@ namespace pscreep
     double flat_radius_grain_wall(double r, double h0)
     {
       if (h0 >= r) return 0.;
-      if (h0 <= 0.)
-        throw std::domain_error("cap geometry: grain centre at or behind the wall");
+      if (h0 <= 0.) throw std::domain_error("cap geometry: grain centre at or behind the wall");
       return std::sqrt((r - h0) * (r + h0));
     }
 
-    double centre_distance_grain_wall(double r, double a0)
-    {
-      return std::sqrt((r - a0) * (r + a0));
-    }
+    double centre_distance_grain_wall(double r, double a0) { return std::sqrt((r - a0) * (r + a0)); }
 
     double cap_volume(double r, double a0)
     {

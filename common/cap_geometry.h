@@ -9,9 +9,11 @@ namespace pscreep
   namespace cap_geometry
   {
     /// Radius of the intersection circle of spheres r_i, r_j at centre distance h0
-    /// (0 if they do not overlap; throws std::domain_error if one sphere contains the other's centre plane inconsistently, i.e. h0 <= |r_i - r_j|).
+    /// (0 if they do not overlap; throws std::domain_error if one sphere contains the other's
+    /// centre plane inconsistently, i.e. h0 <= |r_i - r_j|).
     double flat_radius_grain_grain(double r_i, double r_j, double h0);
-    /// Inverse: the centre distance h0 at which spheres r_i, r_j intersect in a circle of radius a0 (a0 < min(r_i, r_j)).
+    /// Inverse: the centre distance h0 at which spheres r_i, r_j intersect in a circle of
+    /// radius a0 (a0 < min(r_i, r_j)).
     double centre_distance_grain_grain(double r_i, double r_j, double a0);
     /// Grain of radius r at centre-to-wall distance h0: a0^2 = r^2 - h0^2 (0 for h0 >= r).
     double flat_radius_grain_wall(double r, double h0);

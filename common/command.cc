@@ -48,7 +48,9 @@ namespace pscreep
           << "       pscreep <command> --help     (every parameter with default, range and [unit])\n"
           << "       pscreep --version\n\n"
           << "commands:\n";
-      for (const auto &c : commands) out << "  " << c->name() << std::string(12 - std::min<std::size_t>(11, c->name().size()), ' ') << c->summary() << "\n";
+      for (const auto &c : commands)
+        out << "  " << c->name() << std::string(12 - std::min<std::size_t>(11, c->name().size()), ' ') << c->summary()
+            << "\n";
     }
 
     // Every parameter as "Section/Name = default  [unit] documentation  (allowed: pattern)",
@@ -65,8 +67,7 @@ namespace pscreep
                   << "      " << v.value("documentation", std::string()) << "\n"
                   << "      allowed: " << v.value("pattern_description", std::string()) << "\n";
             }
-          else if (v.is_object())
-            print_help_tree(out, v, name);
+          else if (v.is_object()) print_help_tree(out, v, name);
         }
     }
 
@@ -115,14 +116,13 @@ namespace pscreep
       std::string longest;
       std::size_t longest_size = 0;
       std::function<void(const nlohmann::json &, const std::string &)> walk = [&](const nlohmann::json &n,
-                                                                                 const std::string &path) {
+                                                                                  const std::string &path) {
         for (auto it = n.begin(); it != n.end(); ++it)
           {
             const std::string name = path.empty() ? it.key() : path + "/" + it.key();
             if (it.value().is_string() && it.value().get<std::string>().size() > longest_size)
               longest = name, longest_size = it.value().get<std::string>().size();
-            else if (it.value().is_object())
-              walk(it.value(), name);
+            else if (it.value().is_object()) walk(it.value(), name);
           }
       };
       walk(nlohmann::json::parse(json.str()), "");
@@ -181,7 +181,8 @@ namespace pscreep
     {
       std::cout << "pscreep " << command.name() << ": " << command.summary() << "\n"
                 << "Each parameter: Section/Name = default, then [unit] documentation and the allowed values.\n"
-                << "Set them in a .prm file (subsection Section / set Name = value / end) or with --set \"Section/Name=value\".\n\n";
+                << "Set them in a .prm file (subsection Section / set Name = value / end) or with --set "
+                   "\"Section/Name=value\".\n\n";
       print_help(std::cout, prm);
     }
 
@@ -192,9 +193,8 @@ namespace pscreep
       if (command.takes_run_directory())
         {
           if (options.input_file.empty() || !std::filesystem::is_directory(options.input_file))
-            throw InputError("'pscreep " + command.name() + "' takes a run directory, e.g. 'pscreep " +
-                             command.name() + " output-calibration_quartz' ('" + options.input_file +
-                             "' is not a directory)");
+            throw InputError("'pscreep " + command.name() + "' takes a run directory, e.g. 'pscreep " + command.name() +
+                             " output-calibration_quartz' ('" + options.input_file + "' is not a directory)");
           options.run_directory = options.input_file;
           options.input_file = command.reads_run_parameters()
                                  ? (std::filesystem::path(options.run_directory) / "parameters.prm").string()

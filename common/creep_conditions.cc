@@ -10,8 +10,11 @@ namespace pscreep
 {
   nlohmann::json conditions_json(const CreepConditions &c)
   {
-    return {{"geometry", c.geometry}, {"temperature_K", c.temperature}, {"pressure_Pa", c.pressure},
-            {"film_retardation", c.film_retardation}, {"mean_radius_m", c.mean_radius}};
+    return {{"geometry", c.geometry},
+            {"temperature_K", c.temperature},
+            {"pressure_Pa", c.pressure},
+            {"film_retardation", c.film_retardation},
+            {"mean_radius_m", c.mean_radius}};
   }
 
   CreepConditions read_conditions(const nlohmann::json &j, const std::string &where)

@@ -8,8 +8,7 @@
 
 namespace pscreep
 {
-  CreepIntegrator::CreepIntegrator(RateFunction f, const Parameters &settings)
-    : f_fn_(std::move(f)), s_(settings)
+  CreepIntegrator::CreepIntegrator(RateFunction f, const Parameters &settings) : f_fn_(std::move(f)), s_(settings)
   {
     require_positive("Relative tolerance", s_.relative_tolerance, "");
     require_positive("Absolute tolerance", s_.absolute_tolerance, "m");
@@ -28,8 +27,7 @@ namespace pscreep
     y_ = y_prev_ = y0;
     eval(y_, f_);
     f_prev_ = f_;
-    if (s_.initial_step > 0.)
-      h_ = s_.initial_step;
+    if (s_.initial_step > 0.) h_ = s_.initial_step;
     else
       {
         // A step that changes each Delta u by about the absolute tolerance: the error control
@@ -41,8 +39,8 @@ namespace pscreep
     h_ = std::min(h_, s_.max_step);
   }
 
-  void CreepIntegrator::restore(double t, const std::vector<double> &y, const std::vector<double> &f,
-                                double h, unsigned long accepted, unsigned long rejected)
+  void CreepIntegrator::restore(double t, const std::vector<double> &y, const std::vector<double> &f, double h,
+                                unsigned long accepted, unsigned long rejected)
   {
     t_ = t_prev_ = t;
     y_ = y_prev_ = y;
@@ -57,8 +55,8 @@ namespace pscreep
     /// The stages k2, k3 and the 3rd-order solution y3 (with k4 = f(y3), first same as last)
     /// of the Bogacki-Shampine 3(2) pair from (y, k1 = f) with step h.
     template <class Eval>
-    void bogacki_shampine_stages(const Eval &eval, const std::vector<double> &y, const std::vector<double> &f,
-                                 double h, std::vector<double> &k2, std::vector<double> &k3, std::vector<double> &k4,
+    void bogacki_shampine_stages(const Eval &eval, const std::vector<double> &y, const std::vector<double> &f, double h,
+                                 std::vector<double> &k2, std::vector<double> &k3, std::vector<double> &k4,
                                  std::vector<double> &ytmp, std::vector<double> &y3)
     {
       const std::size_t n = y.size();
@@ -115,8 +113,8 @@ namespace pscreep
         if (attempt >= s_.max_rejections_in_a_row)
           {
             std::ostringstream m;
-            m << "creep time step rejected " << attempt << " times in a row at t = " << t_
-              << " s (step " << h_ << " s); loosen 'Relative tolerance' or check the material data";
+            m << "creep time step rejected " << attempt << " times in a row at t = " << t_ << " s (step " << h_
+              << " s); loosen 'Relative tolerance' or check the material data";
             throw ConvergenceError(m.str());
           }
         const double h = std::min(h_, t_limit - t_);
@@ -172,8 +170,7 @@ namespace pscreep
     return y;
   }
 
-  double locate_crossing(const std::function<double(double)> &g, double a, double fa, double b,
-                         double fb)
+  double locate_crossing(const std::function<double(double)> &g, double a, double fa, double b, double fb)
   {
     if (fa == 0.) return a;
     if (fb == 0.) return b;

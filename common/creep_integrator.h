@@ -25,7 +25,11 @@ namespace pscreep
       /// Norm of the scaled local error over the components: the largest (`max`, every
       /// component within its tolerance) or the root mean square (`rms`, as in CVODE and
       /// Hairer's codes: one component whose rate jumps at an event does not reject the step).
-      enum class Norm { max, rms } error_norm = Norm::max;
+      enum class Norm
+      {
+        max,
+        rms
+      } error_norm = Norm::max;
     };
 
     CreepIntegrator(RateFunction f, const Parameters &settings);
@@ -47,8 +51,8 @@ namespace pscreep
     unsigned long rate_evaluations() const { return evaluations_; }
 
     /// Restores a state saved by a checkpoint (time, state, rate, next step size, counters).
-    void restore(double t, const std::vector<double> &y, const std::vector<double> &f, double h,
-                 unsigned long accepted, unsigned long rejected);
+    void restore(double t, const std::vector<double> &y, const std::vector<double> &f, double h, unsigned long accepted,
+                 unsigned long rejected);
 
   private:
     RateFunction f_fn_;
@@ -62,6 +66,5 @@ namespace pscreep
   /// The time in [t0, t1] where g changes sign (g0 = g(t0), g1 = g(t1) of opposite signs or
   /// zero), by Illinois-modified regula falsi to 1e-13 relative: used with the dense output
   /// to hit report and stop values of a monotone quantity within a step.
-  double locate_crossing(const std::function<double(double)> &g, double t0, double g0, double t1,
-                         double g1);
+  double locate_crossing(const std::function<double(double)> &g, double t0, double g0, double t1, double g1);
 }  // namespace pscreep

@@ -22,10 +22,10 @@ namespace pscreep
     /// The state of one loaded contact.
     struct ContactState
     {
-      double force = 0.;     // N, N
-      double radius = 0.;    // a, m (stressed contact radius; a = a0 when unloaded)
-      double approach = 0.;  // Delta h, m
-      double stiffness = 0.; // dN/dDelta h = E* a, N/m (0 when open)
+      double force = 0.;      // N, N
+      double radius = 0.;     // a, m (stressed contact radius; a = a0 when unloaded)
+      double approach = 0.;   // Delta h, m
+      double stiffness = 0.;  // dN/dDelta h = E* a, N/m (0 when open)
     };
 
     // Inline: the aggregate model evaluates these for every contact in every FIRE iteration

@@ -64,10 +64,10 @@ namespace pscreep
 
 #if H5_VERSION_GE(1, 12, 0)
     using ObjectInfo = H5O_info2_t;
-#  define PSCREEP_H5OVISIT(f, op, data) H5Ovisit3(f, H5_INDEX_NAME, H5_ITER_INC, op, data, H5O_INFO_BASIC)
+#define PSCREEP_H5OVISIT(f, op, data) H5Ovisit3(f, H5_INDEX_NAME, H5_ITER_INC, op, data, H5O_INFO_BASIC)
 #else
     using ObjectInfo = H5O_info_t;
-#  define PSCREEP_H5OVISIT(f, op, data) H5Ovisit2(f, H5_INDEX_NAME, H5_ITER_INC, op, data, H5O_INFO_BASIC)
+#define PSCREEP_H5OVISIT(f, op, data) H5Ovisit2(f, H5_INDEX_NAME, H5_ITER_INC, op, data, H5O_INFO_BASIC)
 #endif
 
     herr_t add_object(hid_t root, const char *name, const ObjectInfo *info, void *data)

@@ -23,12 +23,9 @@ namespace pscreep
   HDF5File::HDF5File(const std::string &path, Mode mode) : path_(path)
   {
     H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // our own errors, no HDF5 stack dumps
-    if (mode == Mode::create)
-      file_ = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
-    else
-      file_ = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
-    if (file_ < 0)
-      fail(mode == Mode::create ? "cannot create file" : "cannot open file (missing or not HDF5)", path);
+    if (mode == Mode::create) file_ = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+    else file_ = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+    if (file_ < 0) fail(mode == Mode::create ? "cannot create file" : "cannot open file (missing or not HDF5)", path);
   }
 
   HDF5File::~HDF5File()
@@ -36,8 +33,8 @@ namespace pscreep
     if (file_ >= 0) H5Fclose(file_);
   }
 
-  void HDF5File::write_dataset(const std::string &dataset, hid_t type, const void *data, int rank,
-                               const hsize_t *dims, const std::string &units)
+  void HDF5File::write_dataset(const std::string &dataset, hid_t type, const void *data, int rank, const hsize_t *dims,
+                               const std::string &units)
   {
     const hid_t space = H5Screate_simple(rank, dims, nullptr);
     const hid_t lcpl = link_create_plist();
@@ -45,7 +42,11 @@ namespace pscreep
     H5Pclose(lcpl);
     H5Sclose(space);
     if (set < 0) fail("cannot create dataset " + dataset, path_);
-    const bool empty = [&] { for (int i = 0; i < rank; ++i) if (dims[i] == 0) return true; return false; }();
+    const bool empty = [&] {
+      for (int i = 0; i < rank; ++i)
+        if (dims[i] == 0) return true;
+      return false;
+    }();
     if (!empty && H5Dwrite(set, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0)
       {
         H5Dclose(set);
@@ -55,15 +56,14 @@ namespace pscreep
     if (!units.empty()) write_attribute(dataset, "units", units);
   }
 
-  void HDF5File::write(const std::string &dataset, const std::vector<double> &values,
-                       const std::string &units)
+  void HDF5File::write(const std::string &dataset, const std::vector<double> &values, const std::string &units)
   {
     const hsize_t dims[1] = {values.size()};
     write_dataset(dataset, H5T_NATIVE_DOUBLE, values.data(), 1, dims, units);
   }
 
-  void HDF5File::write_matrix(const std::string &dataset, const std::vector<double> &row_major,
-                              std::size_t rows, std::size_t cols, const std::string &units)
+  void HDF5File::write_matrix(const std::string &dataset, const std::vector<double> &row_major, std::size_t rows,
+                              std::size_t cols, const std::string &units)
   {
     if (row_major.size() != rows * cols) fail("matrix size mismatch for " + dataset, path_);
     const hsize_t dims[2] = {rows, cols};
@@ -76,8 +76,7 @@ namespace pscreep
     write_dataset(dataset, H5T_NATIVE_LLONG, values.data(), 1, dims, "");
   }
 
-  void HDF5File::write_attribute(const std::string &object, const std::string &name,
-                                 const std::string &value)
+  void HDF5File::write_attribute(const std::string &object, const std::string &name, const std::string &value)
   {
     const hid_t type = H5Tcopy(H5T_C_S1);
     H5Tset_size(type, value.size() + 1);
@@ -85,8 +84,8 @@ namespace pscreep
     const hid_t space = H5Screate(H5S_SCALAR);
     if (H5Aexists_by_name(file_, object.c_str(), name.c_str(), H5P_DEFAULT) > 0)
       H5Adelete_by_name(file_, object.c_str(), name.c_str(), H5P_DEFAULT);
-    const hid_t attr = H5Acreate_by_name(file_, object.c_str(), name.c_str(), type, space,
-                                         H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    const hid_t attr =
+      H5Acreate_by_name(file_, object.c_str(), name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
     H5Sclose(space);
     if (attr < 0)
       {
@@ -107,8 +106,7 @@ namespace pscreep
     return H5Lexists(file_, path.c_str(), H5P_DEFAULT) > 0;
   }
 
-  std::vector<double> HDF5File::read_matrix(const std::string &dataset, std::size_t &rows,
-                                            std::size_t &cols) const
+  std::vector<double> HDF5File::read_matrix(const std::string &dataset, std::size_t &rows, std::size_t &cols) const
   {
     if (!exists(dataset)) fail("missing dataset " + dataset, path_);
     const hid_t set = H5Dopen2(file_, dataset.c_str(), H5P_DEFAULT);
@@ -126,8 +124,7 @@ namespace pscreep
     rows = dims[0];
     cols = rank == 2 ? dims[1] : 1;
     std::vector<double> data(rows * cols);
-    if (!data.empty() &&
-        H5Dread(set, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data()) < 0)
+    if (!data.empty() && H5Dread(set, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data()) < 0)
       {
         H5Dclose(set);
         fail("cannot read dataset " + dataset, path_);

@@ -25,16 +25,13 @@ namespace pscreep
   std::string format_number(double x);
 
   /// Throws InputError("parameter 'name' = value is out of range: must be <allowed>").
-  [[noreturn]] void throw_out_of_range(const std::string &name, double value,
-                                       const std::string &allowed);
+  [[noreturn]] void throw_out_of_range(const std::string &name, double value, const std::string &allowed);
 
   inline void require_positive(const std::string &name, double value, const std::string &unit)
   {
-    if (!(value > 0.))
-      throw_out_of_range(name, value, "> 0" + (unit.empty() ? std::string() : " " + unit));
+    if (!(value > 0.)) throw_out_of_range(name, value, "> 0" + (unit.empty() ? std::string() : " " + unit));
   }
-  inline void require_range(const std::string &name, double value, double lo, double hi,
-                            const std::string &allowed)
+  inline void require_range(const std::string &name, double value, double lo, double hi, const std::string &allowed)
   {
     if (!(value >= lo && value <= hi)) throw_out_of_range(name, value, allowed);
   }

@@ -5,7 +5,7 @@
 #include <system_error>
 
 #ifndef PSCREEP_DATA_FROM_BIN
-#  define PSCREEP_DATA_FROM_BIN "../share/pscreep"
+#define PSCREEP_DATA_FROM_BIN "../share/pscreep"
 #endif
 
 namespace pscreep

@@ -26,19 +26,12 @@ namespace pscreep
 
   double Material::interface_diffusivity_Z(double T, double retardation_fr) const
   {
-    return equilibrium_solubility_c0(T) * film_thickness * retardation_fr *
-           molecular_diffusivity_Dm(T);
+    return equilibrium_solubility_c0(T) * film_thickness * retardation_fr * molecular_diffusivity_Dm(T);
   }
 
-  double Material::contact_modulus_grain_grain() const
-  {
-    return youngs_modulus / (1. - poisson_ratio * poisson_ratio);
-  }
+  double Material::contact_modulus_grain_grain() const { return youngs_modulus / (1. - poisson_ratio * poisson_ratio); }
 
-  double Material::contact_modulus_grain_wall() const
-  {
-    return 2. * contact_modulus_grain_grain();
-  }
+  double Material::contact_modulus_grain_wall() const { return 2. * contact_modulus_grain_grain(); }
 
   ContactKinetics Material::kinetics(double T, double retardation_fr) const
   {
@@ -80,7 +73,8 @@ namespace pscreep
                   Double(0.));
     add_parameter(prm, "Solid density", solid_density, "kg/m^3", "rho_s.", Double(0.));
     add_parameter(prm, "Fluid density", fluid_density, "kg/m^3", "rho_f.", Double(0.));
-    add_parameter(prm, "Molecular volume", molecular_volume, "m^3", "Omega_s = M/(rho_s N_A) of the solid.", Double(0.));
+    add_parameter(prm, "Molecular volume", molecular_volume, "m^3", "Omega_s = M/(rho_s N_A) of the solid.",
+                  Double(0.));
     add_parameter(prm, "Youngs modulus", youngs_modulus, "Pa", "E_Y of the grains.", Double(0.));
     add_parameter(prm, "Poisson ratio", poisson_ratio, "-", "nu of the grains.", Double(-1., 0.5));
     prm.leave_subsection();

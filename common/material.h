@@ -4,7 +4,10 @@
 
 #include <string>
 
-namespace dealii { class ParameterHandler; }
+namespace dealii
+{
+  class ParameterHandler;
+}
 
 namespace pscreep
 {
@@ -16,14 +19,14 @@ namespace pscreep
   /// i.e. everything eq. 3, eq. 4 and eq. 7 need, evaluated once.
   struct ContactKinetics
   {
-    double temperature;          // K
-    double kT;                   // J
-    double dissolution_rate_Ks;  // m/s
-    double c0;                   // equilibrium solute mass fraction (-)
+    double temperature;              // K
+    double kT;                       // J
+    double dissolution_rate_Ks;      // m/s
+    double c0;                       // equilibrium solute mass fraction (-)
     double interface_diffusivity_Z;  // c0 w f_r D_m, m^3/s
-    double molecular_volume;     // Omega_s, m^3
-    double solid_density;        // rho_s, kg/m^3
-    double fluid_density;        // rho_f, kg/m^3
+    double molecular_volume;         // Omega_s, m^3
+    double solid_density;            // rho_s, kg/m^3
+    double fluid_density;            // rho_f, kg/m^3
 
     /// Omega_s / (k T), 1/Pa: turns an effective stress into a chemical driving force.
     double stress_to_driving_force() const { return molecular_volume / kT; }
@@ -49,16 +52,16 @@ namespace pscreep
     double Dm_activation_energy = 15000.;  // J/mol
     double gas_constant = 8.31036;         // J/(mol K), the value used with the D_m law
 
-    double film_thickness = 1e-8;          // w, m
-    double solid_density = 2648.;          // rho_s, kg/m^3
-    double fluid_density = 1000.;          // rho_f, kg/m^3
-    double molecular_volume = 3.768e-29;   // Omega_s, m^3
-    double youngs_modulus = 94.5e9;        // E_Y, Pa
-    double poisson_ratio = 0.074;          // nu
+    double film_thickness = 1e-8;         // w, m
+    double solid_density = 2648.;         // rho_s, kg/m^3
+    double fluid_density = 1000.;         // rho_f, kg/m^3
+    double molecular_volume = 3.768e-29;  // Omega_s, m^3
+    double youngs_modulus = 94.5e9;       // E_Y, Pa
+    double poisson_ratio = 0.074;         // nu
 
-    double dissolution_rate_Ks(double T) const;         // m/s
-    double equilibrium_solubility_c0(double T) const;   // -
-    double molecular_diffusivity_Dm(double T) const;    // m^2/s
+    double dissolution_rate_Ks(double T) const;        // m/s
+    double equilibrium_solubility_c0(double T) const;  // -
+    double molecular_diffusivity_Dm(double T) const;   // m^2/s
     /// Z = c0 w f_r D_m, m^3/s.
     double interface_diffusivity_Z(double T, double retardation_fr) const;
 

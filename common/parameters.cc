@@ -57,19 +57,18 @@ namespace pscreep
   // throw: the values a pattern lets through but a run cannot use are reported with the
   // entry's full name once reading ends, by read_parameters (subnormal numbers, bad items of
   // a List of Double) or by the section's validate() (NumberList::check of a free-text list).
-  void add_parameter(dealii::ParameterHandler &prm, const std::string &name, double &member,
-                     const std::string &unit, const std::string &documentation,
-                     const dealii::Patterns::PatternBase &pattern)
+  void add_parameter(dealii::ParameterHandler &prm, const std::string &name, double &member, const std::string &unit,
+                     const std::string &documentation, const dealii::Patterns::PatternBase &pattern)
   {
     declare(prm, name, default_text(member), pattern, unit, documentation);
     prm.add_action(name, [&member](const std::string &value) { member = std::strtod(value.c_str(), nullptr); });
   }
 
-  void add_parameter(dealii::ParameterHandler &prm, const std::string &name, long &member,
-                     const std::string &unit, const std::string &documentation,
-                     const dealii::Patterns::PatternBase &pattern)
+  void add_parameter(dealii::ParameterHandler &prm, const std::string &name, long &member, const std::string &unit,
+                     const std::string &documentation, const dealii::Patterns::PatternBase &pattern)
   {
-    add_integer_parameter(prm, name, member, [&member](long v) { member = v; }, unit, documentation, pattern);
+    add_integer_parameter(
+      prm, name, member, [&member](long v) { member = v; }, unit, documentation, pattern);
   }
 
   void add_integer_parameter(dealii::ParameterHandler &prm, const std::string &name, long default_value,
@@ -80,8 +79,8 @@ namespace pscreep
     prm.add_action(name, [assign](const std::string &value) { assign(std::strtol(value.c_str(), nullptr, 10)); });
   }
 
-  void add_parameter(dealii::ParameterHandler &prm, const std::string &name, bool &member,
-                     const std::string &unit, const std::string &documentation)
+  void add_parameter(dealii::ParameterHandler &prm, const std::string &name, bool &member, const std::string &unit,
+                     const std::string &documentation)
   {
     declare(prm, name, member ? "true" : "false", dealii::Patterns::Bool(), unit, documentation);
     prm.add_action(name, [&member](const std::string &value) { member = value == "true" || value == "yes"; });
@@ -214,7 +213,9 @@ namespace pscreep
                                t.compare(0, 8, "include\t") == 0))
             {
               const std::string target = trim(t.substr(8));
-              if (target.empty()) throw InputError("input file '" + file + "' line " + std::to_string(number) + ": include needs a file name");
+              if (target.empty())
+                throw InputError("input file '" + file + "' line " + std::to_string(number) +
+                                 ": include needs a file name");
               append_file(out, target, stack);
               continue;
             }
@@ -236,10 +237,7 @@ namespace pscreep
       return m.prefix().str() + "line " + std::to_string(line) + " of file '" + file + "'" + m.suffix().str();
     }
 
-    std::string printable(const std::string &value)
-    {
-      return value.size() > 60 ? value.substr(0, 60) + "..." : value;
-    }
+    std::string printable(const std::string &value) { return value.size() > 60 ? value.substr(0, 60) + "..." : value; }
 
     void check_double(const std::string &name, const std::string &item)
     {
@@ -266,10 +264,8 @@ namespace pscreep
           const std::string value = v["value"].get<std::string>();
           if (!is_text(value)) throw InputError("parameter '" + name + "': the value contains control or binary bytes");
           const std::string pattern = v.value("pattern_description", std::string());
-          if (pattern.compare(0, 7, "[Double") == 0)
-            check_double(name, value);
-          else if (pattern.compare(0, 17, "[List of <[Double") == 0)
-            parse_double_list(name, value);
+          if (pattern.compare(0, 7, "[Double") == 0) check_double(name, value);
+          else if (pattern.compare(0, 17, "[List of <[Double") == 0) parse_double_list(name, value);
         }
     }
 
@@ -322,19 +318,16 @@ namespace pscreep
       {
         if (!is_text(o)) throw InputError("--set: the value contains control or binary bytes (not UTF-8 text)");
         const auto eq = o.find('=');
-        if (eq == std::string::npos)
-          throw InputError("--set '" + o + "': expected \"Section/Name=value\"");
+        if (eq == std::string::npos) throw InputError("--set '" + o + "': expected \"Section/Name=value\"");
         const std::string path = trim(o.substr(0, eq)), value = trim(o.substr(eq + 1));
         std::vector<std::string> parts;
         std::istringstream in(path);
         for (std::string p; std::getline(in, p, '/');) parts.push_back(trim(p));
-        if (parts.empty() || parts.back().empty())
-          throw InputError("--set '" + o + "': missing parameter name");
+        if (parts.empty() || parts.back().empty()) throw InputError("--set '" + o + "': missing parameter name");
         unsigned int entered = 0;
         try
           {
-            for (unsigned int i = 0; i + 1 < parts.size(); ++i, ++entered)
-              prm.enter_subsection(parts[i]);
+            for (unsigned int i = 0; i + 1 < parts.size(); ++i, ++entered) prm.enter_subsection(parts[i]);
             // get() throws for an undeclared entry: a misspelt override is an error.
             prm.get(parts.back());
             prm.set(parts.back(), value);

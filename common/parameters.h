@@ -30,14 +30,12 @@ namespace pscreep
   /// The documentation starts with the unit, "[m] ...", so that `pscreep <command> --help`
   /// shows default, range and unit together. Values are checked by the pattern (and by
   /// read_parameters for numbers of normal size); checks across members belong to validate().
-  void add_parameter(dealii::ParameterHandler &prm, const std::string &name, double &member,
-                     const std::string &unit, const std::string &documentation,
-                     const dealii::Patterns::PatternBase &pattern);
-  void add_parameter(dealii::ParameterHandler &prm, const std::string &name, long &member,
-                     const std::string &unit, const std::string &documentation,
-                     const dealii::Patterns::PatternBase &pattern);
-  void add_parameter(dealii::ParameterHandler &prm, const std::string &name, bool &member,
-                     const std::string &unit, const std::string &documentation);
+  void add_parameter(dealii::ParameterHandler &prm, const std::string &name, double &member, const std::string &unit,
+                     const std::string &documentation, const dealii::Patterns::PatternBase &pattern);
+  void add_parameter(dealii::ParameterHandler &prm, const std::string &name, long &member, const std::string &unit,
+                     const std::string &documentation, const dealii::Patterns::PatternBase &pattern);
+  void add_parameter(dealii::ParameterHandler &prm, const std::string &name, bool &member, const std::string &unit,
+                     const std::string &documentation);
   void add_parameter(dealii::ParameterHandler &prm, const std::string &name, std::string &member,
                      const std::string &unit, const std::string &documentation,
                      const dealii::Patterns::PatternBase &pattern);
@@ -46,9 +44,9 @@ namespace pscreep
   struct NumberList
   {
     NumberList(const char *text = "");
-    NumberList(const std::vector<double> &values);
-    NumberList &operator=(const std::vector<double> &values);
-    NumberList &operator=(std::initializer_list<double> values) { return *this = std::vector<double>(values); }
+    NumberList(const std::vector<double> &numbers);
+    NumberList &operator=(const std::vector<double> &numbers);
+    NumberList &operator=(std::initializer_list<double> numbers) { return *this = std::vector<double>(numbers); }
     /// Throws InputError naming `name` (the full "Section/Name") for an empty item or a
     /// number that is not finite and of normal size; validate() functions call it.
     void check(const std::string &name) const;
@@ -79,12 +77,12 @@ namespace pscreep
   /// Any other integer type (unsigned int, std::size_t, ...), through a long.
   template <typename Int, typename = std::enable_if_t<std::is_integral_v<Int> && !std::is_same_v<Int, bool> &&
                                                       !std::is_same_v<Int, long>>>
-  void add_parameter(dealii::ParameterHandler &prm, const std::string &name, Int &member,
-                     const std::string &unit, const std::string &documentation,
-                     const dealii::Patterns::PatternBase &pattern)
+  void add_parameter(dealii::ParameterHandler &prm, const std::string &name, Int &member, const std::string &unit,
+                     const std::string &documentation, const dealii::Patterns::PatternBase &pattern)
   {
-    add_integer_parameter(prm, name, static_cast<long>(member), [&member](long v) { member = static_cast<Int>(v); },
-                          unit, documentation, pattern);
+    add_integer_parameter(
+      prm, name, static_cast<long>(member), [&member](long v) { member = static_cast<Int>(v); }, unit, documentation,
+      pattern);
   }
 
   /// An enumeration chosen by name (Patterns::Selection of the names, in the order given).
@@ -100,8 +98,8 @@ namespace pscreep
         texts.push_back(names[i].first);
         if (names[i].second == member) current = i;
       }
-    add_selection_parameter(prm, name, texts, current, [&member, names](std::size_t i) { member = names[i].second; },
-                            unit, documentation);
+    add_selection_parameter(
+      prm, name, texts, current, [&member, names](std::size_t i) { member = names[i].second; }, unit, documentation);
   }
 
   /// Reads the file (unknown or misspelt entries are errors) and then applies each

@@ -39,7 +39,8 @@ namespace pscreep
     const double available = physical_memory();
     if (bytes <= available) return;
     char text[200];
-    std::snprintf(text, sizeof text, "parameter '%s' = %.6g needs about %.3g GB of memory, more than the %.3g GB of this machine",
+    std::snprintf(text, sizeof text,
+                  "parameter '%s' = %.6g needs about %.3g GB of memory, more than the %.3g GB of this machine",
                   name.c_str(), value, bytes / 1e9, available / 1e9);
     throw InputError(text);
   }

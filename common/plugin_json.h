@@ -66,7 +66,7 @@ namespace pscreep
         if (is_plugin_metadata_key(key)) continue;
         const std::string name = plugin_entry_of_key(prm, section, key);
         if (name.empty()) throw InputError(what + ": '" + key + "' is not a parameter of '" + model + "'");
-        const std::string text = value.is_number() ? exact_text(value.get<double>())
+        const std::string text = value.is_number()   ? exact_text(value.get<double>())
                                  : value.is_string() ? value.get<std::string>()
                                                      : value.dump();
         try

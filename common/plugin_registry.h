@@ -73,7 +73,9 @@ namespace pscreep
     /// A default `automatic` that is no law: it lets code tell "left at the default" from an
     /// explicit choice of any law; create() builds `fallback` for it (doc: what it means).
     LawChoice(const std::string &automatic, const std::string &fallback, const std::string &doc)
-      : model(automatic), automatic_(automatic), fallback_(fallback), automatic_doc_(doc) {}
+        : model(automatic), automatic_(automatic), fallback_(fallback), automatic_doc_(doc)
+    {
+    }
     /// Whether `Model` is the automatic default.
     bool is_automatic() const { return !automatic_.empty() && model == automatic_; }
 
@@ -81,7 +83,8 @@ namespace pscreep
     void add_parameters(dealii::ParameterHandler &prm, const std::string &section)
     {
       section_ = section;
-      std::string names = automatic_, doc = automatic_.empty() ? "" : " " + automatic_ + " (default): " + automatic_doc_ + ".";
+      std::string names = automatic_,
+                  doc = automatic_.empty() ? "" : " " + automatic_ + " (default): " + automatic_doc_ + ".";
       for (const auto &[name, e] : PluginRegistry<Base>::instance().entries())
         {
           names += (names.empty() ? "" : "|") + name;
@@ -128,16 +131,13 @@ namespace pscreep
 }  // namespace pscreep
 
 // Used inside the law's namespace (laws: pscreep::laws), where Class is its unqualified name.
-#define PSCREEP_REGISTER_PLUGIN(Base, Class, name, description)                                      \
-  namespace                                                                                          \
-  {                                                                                                  \
-    [[maybe_unused]] const bool registered_##Class =                                                 \
-      ::pscreep::PluginRegistry<Base>::instance().add(                                               \
-        name, description,                                                                           \
-        []() -> std::unique_ptr<::pscreep::LawParameters> {                                          \
-          return std::make_unique<Class::Parameters>();                                              \
-        },                                                                                           \
-        [](const ::pscreep::LawParameters &p) -> std::unique_ptr<Base> {                             \
-          return Class::create(static_cast<const Class::Parameters &>(p));                           \
-        });                                                                                          \
+#define PSCREEP_REGISTER_PLUGIN(Base, Class, name, description)                                            \
+  namespace                                                                                                \
+  {                                                                                                        \
+    [[maybe_unused]] const bool registered_##Class = ::pscreep::PluginRegistry<Base>::instance().add(      \
+      name, description,                                                                                   \
+      []() -> std::unique_ptr<::pscreep::LawParameters> { return std::make_unique<Class::Parameters>(); }, \
+      [](const ::pscreep::LawParameters &p) -> std::unique_ptr<Base> {                                     \
+        return Class::create(static_cast<const Class::Parameters &>(p));                                   \
+      });                                                                                                  \
   }

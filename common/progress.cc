@@ -5,8 +5,9 @@
 namespace pscreep
 {
   ProgressClock::ProgressClock(double interval_seconds)
-    : interval_(interval_seconds), start_(std::chrono::steady_clock::now()), last_(start_)
-  {}
+      : interval_(interval_seconds), start_(std::chrono::steady_clock::now()), last_(start_)
+  {
+  }
 
   bool ProgressClock::due()
   {
@@ -23,17 +24,18 @@ namespace pscreep
   }
 
   ProgressReporter::ProgressReporter(std::string label, double interval_seconds)
-    : label_(std::move(label)), clock_(interval_seconds)
-  {}
+      : label_(std::move(label)), clock_(interval_seconds)
+  {
+  }
 
   void ProgressReporter::print(double t, double strain, double eta) const
   {
     if (eta >= 0.)
-      std::fprintf(stderr, "%s: t = %.4e s  strain = %.5f  wall %.1f s  ETA %.1f s\n",
-                   label_.c_str(), t, strain, wall_seconds(), eta);
+      std::fprintf(stderr, "%s: t = %.4e s  strain = %.5f  wall %.1f s  ETA %.1f s\n", label_.c_str(), t, strain,
+                   wall_seconds(), eta);
     else
-      std::fprintf(stderr, "%s: t = %.4e s  strain = %.5f  wall %.1f s  done\n", label_.c_str(),
-                   t, strain, wall_seconds());
+      std::fprintf(stderr, "%s: t = %.4e s  strain = %.5f  wall %.1f s  done\n", label_.c_str(), t, strain,
+                   wall_seconds());
   }
 
   void ProgressReporter::update(double simulated_time, double strain, double fraction_done)
@@ -44,14 +46,12 @@ namespace pscreep
     print(simulated_time, strain, eta);
   }
 
-  void ProgressReporter::finish(double simulated_time, double strain)
-  {
-    print(simulated_time, strain, -1.);
-  }
+  void ProgressReporter::finish(double simulated_time, double strain) { print(simulated_time, strain, -1.); }
 
   SolveProgress::SolveProgress(std::string label, double interval_seconds)
-    : label_(std::move(label)), clock_(interval_seconds)
-  {}
+      : label_(std::move(label)), clock_(interval_seconds)
+  {
+  }
 
   void SolveProgress::iteration(const char *method, unsigned int iteration, double max_force, double box_residual,
                                 double target)

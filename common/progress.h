@@ -49,8 +49,7 @@ namespace pscreep
     /// `interval_seconds` <= 0: silent (e.g. every MPI rank but the first).
     SolveProgress(std::string label, double interval_seconds);
     /// After the residuals of `iteration` of `method` are known (forces in N).
-    void iteration(const char *method, unsigned int iteration, double max_force, double box_residual,
-                   double target);
+    void iteration(const char *method, unsigned int iteration, double max_force, double box_residual, double target);
 
   private:
     std::string label_;

@@ -17,8 +17,8 @@ namespace pscreep
     std::string describe(const char *what, const double range[2], double v, const char *unit)
     {
       std::ostringstream s;
-      s << what << " = " << v << " " << unit << " is outside the calibrated range [" << range[0]
-        << ", " << range[1] << "] " << unit;
+      s << what << " = " << v << " " << unit << " is outside the calibrated range [" << range[0] << ", " << range[1]
+        << "] " << unit;
       return s.str();
     }
   }  // namespace
@@ -28,8 +28,7 @@ namespace pscreep
     std::vector<std::string> v;
     if (!known) return v;
     if (outside(temperature, T)) v.push_back(describe("temperature", temperature, T, "K"));
-    if (outside(film_retardation, fr))
-      v.push_back(describe("film retardation f_r", film_retardation, fr, ""));
+    if (outside(film_retardation, fr)) v.push_back(describe("film retardation f_r", film_retardation, fr, ""));
     if (outside(grain_radius, R)) v.push_back(describe("grain radius", grain_radius, R, "m"));
     return v;
   }
@@ -40,8 +39,8 @@ namespace pscreep
     return outside(contact_radius, radius) || outside(mean_stress, force / (pi * radius * radius));
   }
 
-  std::vector<std::string> check_rate_law_validity(const RateLaw &law, double T, double fr,
-                                                   double grain_radius, bool print_warnings)
+  std::vector<std::string> check_rate_law_validity(const RateLaw &law, double T, double fr, double grain_radius,
+                                                   bool print_warnings)
   {
     const auto v = law.validity.conditions_outside(T, fr, grain_radius);
     for (const std::string &m : v)

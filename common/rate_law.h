@@ -39,8 +39,7 @@ namespace pscreep
     virtual ~RateLaw() = default;
     /// d(Delta u)/dt in m/s of a contact carrying the (effective) normal force N (N) over the
     /// stressed radius a (m), with the kinetics of its temperature and film.
-    virtual double convergence_rate(const ContactKinetics &kinetics, double force,
-                                    double radius) const = 0;
+    virtual double convergence_rate(const ContactKinetics &kinetics, double force, double radius) const = 0;
     /// The same for a contact whose stressed radius a is Digby's with the flat a0 = `flat_radius`
     /// (m; the flat geometry's stressed flat, common/flat_geometry.h). The DEM, the chain and the
     /// calibration call this one; a law that does not depend on a0 (eq. 7) keeps the default.
@@ -77,8 +76,8 @@ namespace pscreep
   /// InputError, with "warn" one warning line per violation on stderr (if `print_warnings`: one
   /// process of several that run the same pack prints them). Returns the violations (for the
   /// run's summary).
-  std::vector<std::string> check_rate_law_validity(const RateLaw &law, double T, double fr,
-                                                   double grain_radius, bool print_warnings = true);
+  std::vector<std::string> check_rate_law_validity(const RateLaw &law, double T, double fr, double grain_radius,
+                                                   bool print_warnings = true);
 
   /// Section "Rate law": Model (default eq7), Validity check and the parameters of every
   /// registered law, bound to the members.

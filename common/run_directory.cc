@@ -141,7 +141,7 @@ namespace pscreep
   }
 
   RunDirectory::RunDirectory(const std::string &directory, const std::string &command)
-    : directory_(directory), command_(command)
+      : directory_(directory), command_(command)
   {
     std::error_code ec;
     if (directory_.empty()) throw InputError("the output directory name is empty");
@@ -162,10 +162,7 @@ namespace pscreep
     open_journal(directory_, created);
   }
 
-  std::string RunDirectory::file(const std::string &name) const
-  {
-    return (fs::path(directory_) / name).string();
-  }
+  std::string RunDirectory::file(const std::string &name) const { return (fs::path(directory_) / name).string(); }
 
   void RunDirectory::write_parameters(const dealii::ParameterHandler &prm) const
   {
@@ -183,8 +180,7 @@ namespace pscreep
     atomic_write_text(file("summary.json"), summary.dump(2) + "\n");
   }
 
-  void RunDirectory::write_results(const std::function<void(HDF5File &)> &fill,
-                                   const std::string &name) const
+  void RunDirectory::write_results(const std::function<void(HDF5File &)> &fill, const std::string &name) const
   {
     const std::string path = file(name), tmp = path + ".tmp";
     {

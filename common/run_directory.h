@@ -13,7 +13,10 @@
 #include <functional>
 #include <string>
 
-namespace dealii { class ParameterHandler; }
+namespace dealii
+{
+  class ParameterHandler;
+}
 
 namespace pscreep
 {
@@ -51,8 +54,7 @@ namespace pscreep
     void write_summary(nlohmann::json summary) const;
     /// Calls `fill` on a fresh HDF5 file at results.h5.tmp (with provenance attributes on "/")
     /// and renames it to results.h5 once it is complete.
-    void write_results(const std::function<void(HDF5File &)> &fill,
-                       const std::string &name = "results.h5") const;
+    void write_results(const std::function<void(HDF5File &)> &fill, const std::string &name = "results.h5") const;
 
   private:
     std::string directory_, command_, parameters_text_;

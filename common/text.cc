@@ -32,8 +32,7 @@ namespace pscreep
   std::string read_text_file(const std::string &path)
   {
     std::error_code ec;
-    if (std::filesystem::is_directory(path, ec))
-      throw InputError("cannot read file '" + path + "': it is a directory");
+    if (std::filesystem::is_directory(path, ec)) throw InputError("cannot read file '" + path + "': it is a directory");
     std::ifstream in(path, std::ios::binary);
     if (!in) throw InputError("cannot open file '" + path + "' for reading");
     std::ostringstream s;

@@ -5,9 +5,8 @@
 
 namespace pscreep
 {
-  std::vector<std::vector<unsigned int>> longest_first_assignment(const std::vector<double> &costs,
-                                                                  unsigned int n_ranks,
-                                                                  std::vector<double> initial_load)
+  std::vector<std::vector<unsigned int>>
+  longest_first_assignment(const std::vector<double> &costs, unsigned int n_ranks, std::vector<double> initial_load)
   {
     initial_load.resize(std::max(1u, n_ranks), 0.);
     std::vector<unsigned int> order(costs.size());

@@ -38,7 +38,8 @@ namespace pscreep::contact_fem
                       "force: each load is a normal force N (N); approach: each load is Delta h (m) "
                       "of the contact family.",
                       Selection("force|approach"));
-        add_parameter(prm, "Loads", loads, "N or m", "Comma-separated list of loads; one solve (and one mesh) per load.",
+        add_parameter(prm, "Loads", loads, "N or m",
+                      "Comma-separated list of loads; one solve (and one mesh) per load.",
                       dealii::Patterns::List(dealii::Patterns::Double()));
         prm.leave_subsection();
       }
@@ -52,7 +53,8 @@ namespace pscreep::contact_fem
         for (const double load : loads)
           {
             const double a = (force_control() ? digby_from_force(geometry, material, load)
-                                              : digby_from_approach(geometry, material, load)).radius;
+                                              : digby_from_approach(geometry, material, load))
+                               .radius;
             if (!(a <= 0.5 * geometry.grain_radius))
               throw_out_of_range("Elastic/Loads", load,
                                  "smaller: it gives a contact radius " + std::to_string(a) +
@@ -96,9 +98,9 @@ namespace pscreep::contact_fem
           const double load = settings.loads[k];
           results.push_back(settings.force_control() ? contact.solve_force(load) : contact.solve_approach(load));
           const ElasticLoadResult &r = results.back();
-          std::cerr << std::setprecision(5) << "  N = " << r.force << " N: a = " << r.contact_radius
-                    << " m (Digby " << r.digby.radius << "), Delta h = " << r.approach << " m (Digby "
-                    << r.digby.approach << "), max stress " << r.max_stress << " Pa; " << r.active_set_iterations
+          std::cerr << std::setprecision(5) << "  N = " << r.force << " N: a = " << r.contact_radius << " m (Digby "
+                    << r.digby.radius << "), Delta h = " << r.approach << " m (Digby " << r.digby.approach
+                    << "), max stress " << r.max_stress << " Pa; " << r.active_set_iterations
                     << " active-set iterations, " << r.n_cells << " cells, " << r.setup_seconds + r.solve_seconds
                     << " s\n";
           if (write_vtu) contact.output_results(out.file("elastic_load_" + std::to_string(k) + ".vtu"));
@@ -124,8 +126,10 @@ namespace pscreep::contact_fem
         h5.write("/elastic/pressure_integral", column([](const auto &r) { return r.pressure_integral; }), "N");
         h5.write("/elastic/digby_contact_radius", column([](const auto &r) { return r.digby.radius; }), "m");
         h5.write("/elastic/digby_approach", column([](const auto &r) { return r.digby.approach; }), "m");
-        h5.write("/elastic/digby_force_at_approach", column([](const auto &r) { return r.digby_force_at_approach; }), "N");
-        h5.write("/elastic/active_set_iterations", column([](const auto &r) { return double(r.active_set_iterations); }), "1");
+        h5.write("/elastic/digby_force_at_approach", column([](const auto &r) { return r.digby_force_at_approach; }),
+                 "N");
+        h5.write("/elastic/active_set_iterations",
+                 column([](const auto &r) { return double(r.active_set_iterations); }), "1");
         for (std::size_t k = 0; k < results.size(); ++k)
           {
             const std::string g = "/elastic/profiles/load_" + std::to_string(k);
@@ -142,20 +146,32 @@ namespace pscreep::contact_fem
     {
       nlohmann::json table = nlohmann::json::array();
       for (const auto &r : results)
-        table.push_back({{"N", r.force}, {"a", r.contact_radius}, {"approach", r.approach},
-                         {"grain_approach", r.grain_approach}, {"max_stress", r.max_stress},
-                         {"mean_stress", r.mean_stress}, {"pressure_integral", r.pressure_integral},
-                         {"digby_a", r.digby.radius}, {"digby_approach", r.digby.approach},
-                         {"active_set_iterations", r.active_set_iterations}, {"cells", r.n_cells},
-                         {"dofs", r.n_dofs}, {"wall_seconds", r.setup_seconds + r.solve_seconds}});
+        table.push_back({{"N", r.force},
+                         {"a", r.contact_radius},
+                         {"approach", r.approach},
+                         {"grain_approach", r.grain_approach},
+                         {"max_stress", r.max_stress},
+                         {"mean_stress", r.mean_stress},
+                         {"pressure_integral", r.pressure_integral},
+                         {"digby_a", r.digby.radius},
+                         {"digby_approach", r.digby.approach},
+                         {"active_set_iterations", r.active_set_iterations},
+                         {"cells", r.n_cells},
+                         {"dofs", r.n_dofs},
+                         {"wall_seconds", r.setup_seconds + r.solve_seconds}});
       nlohmann::json summary;
       summary["mode"] = "elastic";
       summary["contact_family"] = geometry.family_name();
       summary["grain_radius"] = geometry.grain_radius;
       summary["initial_flat_radius"] = geometry.initial_flat_radius;
       summary["loads"] = table;
-      summary["units"] = {{"N", "N"}, {"a", "m"}, {"approach", "m"}, {"max_stress", "Pa"}, {"mean_stress", "Pa"},
-                          {"pressure_integral", "N"}, {"wall_seconds", "s"}};
+      summary["units"] = {{"N", "N"},
+                          {"a", "m"},
+                          {"approach", "m"},
+                          {"max_stress", "Pa"},
+                          {"mean_stress", "Pa"},
+                          {"pressure_integral", "N"},
+                          {"wall_seconds", "s"}};
       return summary;
     }
 
@@ -184,20 +200,20 @@ namespace pscreep::contact_fem
       const std::string from = (std::filesystem::path(options.resume_directory) / "checkpoint.h5").string();
       if (!options.resume_directory.empty())
         {
-          if (!std::filesystem::exists(from)) throw InputError("--resume: no checkpoint.h5 in '" + options.resume_directory + "'");
+          if (!std::filesystem::exists(from))
+            throw InputError("--resume: no checkpoint.h5 in '" + options.resume_directory + "'");
           verify_hdf5_content_checksum(from, "checkpoint '" + from + "'");
         }
       RunDirectory out(options.output_directory, "contact");
       if (options.resume_directory.empty()) out.write_parameters(prm);
       const std::string checkpoint = out.file("checkpoint.h5");
       std::cerr << "pscreep contact (evolution): " << p.geometry.family_name() << ", R = " << p.geometry.grain_radius
-                << " m, a0 = " << p.geometry.initial_flat_radius << " m, N = " << p.normal_force << " N, T = "
-                << p.temperature << " K, f_r = " << p.retardation_fr
+                << " m, a0 = " << p.geometry.initial_flat_radius << " m, N = " << p.normal_force
+                << " N, T = " << p.temperature << " K, f_r = " << p.retardation_fr
                 << (options.resume_directory.empty() ? "" : ", resumed from " + checkpoint) << "\n";
       ContactEvolution evolution(p);
       evolution.set_checkpoint_file(checkpoint);
-      if (!options.resume_directory.empty())
-        evolution.resume_from(from);
+      if (!options.resume_directory.empty()) evolution.resume_from(from);
       if (write_vtu)
         evolution.set_snapshot_callback([&](unsigned int k, const std::function<void(const std::string &)> &write) {
           write(out.file("evolution_profile_" + std::to_string(k) + ".vtu"));
@@ -230,13 +246,16 @@ namespace pscreep::contact_fem
       summary["initial_contact_radius"] = s.contact_radius.front();
       summary["initial_rate_ratio"] = s.rate_ratio.front();
       summary["profiles"] = r.profiles.size();
-      summary["units"] = {{"final_time", "s"}, {"final_delta_u", "m"}, {"final_contact_radius", "m"},
-                          {"final_flat_radius", "m"}, {"wall_seconds", "s"}};
+      summary["units"] = {{"final_time", "s"},
+                          {"final_delta_u", "m"},
+                          {"final_contact_radius", "m"},
+                          {"final_flat_radius", "m"},
+                          {"wall_seconds", "s"}};
       out.write_summary(summary);
       std::cerr << "pscreep contact: " << r.steps << " steps (" << r.rejected_steps << " rejected, " << r.remeshes
-                << " re-meshes), Delta u = " << s.delta_u.back() << " m at t = " << s.time.back() << " s, a = "
-                << s.contact_radius.back() << " m, FEM/eq. 7 rate " << s.rate_ratio.back() << " (" << r.stop_reason
-                << "); results in " << out.directory() << "/\n";
+                << " re-meshes), Delta u = " << s.delta_u.back() << " m at t = " << s.time.back()
+                << " s, a = " << s.contact_radius.back() << " m, FEM/eq. 7 rate " << s.rate_ratio.back() << " ("
+                << r.stop_reason << "); results in " << out.directory() << "/\n";
       return 0;
     }
 
@@ -259,8 +278,7 @@ namespace pscreep::contact_fem
         in_.evolution.material.validate();
         if (in_.mode == "elastic")
           {
-            if (!options.resume_directory.empty())
-              throw InputError("--resume applies to Mode = evolution only");
+            if (!options.resume_directory.empty()) throw InputError("--resume applies to Mode = evolution only");
             return run_elastic(prm, options, in_);
           }
         return run_evolution(prm, options, in_.evolution, in_.write_vtu);

@@ -58,9 +58,10 @@ namespace pscreep
     {
     public:
       Implementation(const EvolutionParameters &p_, ContactEvolution &owner_)
-        : p(p_), owner(owner_), kinetics(p.material.kinetics(p.temperature, p.retardation_fr)),
-          film(kinetics, p.film), du_targets(sorted(p.profile_delta_u)), time_targets(sorted(p.profile_times))
-      {}
+          : p(p_), owner(owner_), kinetics(p.material.kinetics(p.temperature, p.retardation_fr)),
+            film(kinetics, p.film), du_targets(sorted(p.profile_delta_u)), time_targets(sorted(p.profile_times))
+      {
+      }
 
       EvolutionResult run();
 
@@ -69,13 +70,13 @@ namespace pscreep
       ContactEvolution &owner;
       const ContactKinetics kinetics;
       const FilmDiffusion film;
-      const laws::Eq7RateLaw eq7;  // default coefficients: the raw material of the calibration
+      const laws::Eq7RateLaw eq7;                          // default coefficients: the raw material of the calibration
       const std::vector<double> du_targets, time_targets;  // profile outputs, sorted
 
       std::unique_ptr<ElasticGrain> grain;
       std::unique_ptr<SurfaceContact> contact;
       double zone_radius = 0., element_size = 0.;
-      std::vector<double> w;  // dissolved thickness of the modelled grain at the nodes, m
+      std::vector<double> w;       // dissolved thickness of the modelled grain at the nodes, m
       std::vector<double> w_mesh;  // the w whose shape the elastic body has (Follow dissolved surface)
       double t = 0., dt = 0., m0 = 0., approach0 = 0.;
       unsigned int next_time_target = 0, next_du_target = 0, consecutive_rejections = 0;
@@ -144,7 +145,8 @@ namespace pscreep
       const double a_mesh = 1.25 * a, R = p.geometry.grain_radius;
       const MeshRefinement s = p.mesh.for_contact_radius(R, a_mesh);
       if (s.zone_radius < 1.05 * a)
-        throw ConvergenceError("the contact (a = " + std::to_string(a) + " m) outgrew the largest refined zone (0.8 R)");
+        throw ConvergenceError("the contact (a = " + std::to_string(a) +
+                               " m) outgrew the largest refined zone (0.8 R)");
       const std::vector<double> old_r = grain ? grain->node_radii() : std::vector<double>(), old_w = w;
       build_grain(s.zone_radius, s.surface_element_size);
       w.assign(grain->node_radii().size(), 0.);
@@ -154,8 +156,7 @@ namespace pscreep
       ++result.remeshes;
     }
 
-    Evaluation ContactEvolution::Implementation::evaluate(const std::vector<double> &w_,
-                                                          const Evaluation *guess) const
+    Evaluation ContactEvolution::Implementation::evaluate(const std::vector<double> &w_, const Evaluation *guess) const
     {
       Evaluation e;
       const auto &r = grain->node_radii();
@@ -251,9 +252,17 @@ namespace pscreep
       const std::string tmp = owner.checkpoint_file + ".tmp";
       {
         HDF5File h5(tmp, HDF5File::Mode::create);
-        std::vector<double> scalars = {t, dt, m0, approach0, zone_radius, element_size, double(result.steps),
-                                       double(result.rejected_steps), double(result.remeshes),
-                                       double(next_time_target), double(next_du_target)};
+        std::vector<double> scalars = {t,
+                                       dt,
+                                       m0,
+                                       approach0,
+                                       zone_radius,
+                                       element_size,
+                                       double(result.steps),
+                                       double(result.rejected_steps),
+                                       double(result.remeshes),
+                                       double(next_time_target),
+                                       double(next_du_target)};
         for (const double x : controller.state()) scalars.push_back(x);
         h5.write("/state/scalars", scalars,
                  "mixed: t s, dt s, m0 m, approach0 m, zone m, h m, counters, step controller history");
@@ -308,7 +317,8 @@ namespace pscreep
       w = h5.read("/state/dissolved");
       if (w.size() != grain->node_radii().size() ||
           max_abs_difference(h5.read("/state/r"), grain->node_radii()) > 1e-12 * p.geometry.grain_radius)
-        throw InputError("checkpoint '" + file + "' does not match the mesh of these parameters (were Mesh settings changed?)");
+        throw InputError("checkpoint '" + file +
+                         "' does not match the mesh of these parameters (were Mesh settings changed?)");
       read_followed_surface(h5, what);
       for (auto &[name, v] : result.series.columns()) *v = h5.read("/time_series/" + name);
       for (auto &[name, v] : result.series.columns())
@@ -316,7 +326,8 @@ namespace pscreep
           throw InputError(what + " is inconsistent (time series of unequal length)");
       if (result.series.time.back() != t) throw InputError(what + " is inconsistent (series and state times differ)");
       const double count = h5.read("/profiles/count").at(0);
-      if (!(count >= 0. && count <= 1e4 && count == std::floor(count))) throw InputError(what + " has an invalid profile count");
+      if (!(count >= 0. && count <= 1e4 && count == std::floor(count)))
+        throw InputError(what + " has an invalid profile count");
       const unsigned int n = count;
       for (unsigned int k = 0; k < n; ++k)
         {
@@ -351,10 +362,11 @@ namespace pscreep
     {
       write_checkpoint();
       std::ostringstream msg;
-      msg << what << " at t = " << t << " s (step " << result.steps << ", Delta u = "
-          << (result.series.delta_u.empty() ? 0. : result.series.delta_u.back()) << " m)";
+      msg << what << " at t = " << t << " s (step " << result.steps
+          << ", Delta u = " << (result.series.delta_u.empty() ? 0. : result.series.delta_u.back()) << " m)";
       if (!owner.checkpoint_file.empty())
-        msg << "; checkpoint written to " << owner.checkpoint_file << ": change the advised setting and continue with --resume";
+        msg << "; checkpoint written to " << owner.checkpoint_file
+            << ": change the advised setting and continue with --resume";
       throw ConvergenceError(msg.str());
     }
 
@@ -427,12 +439,9 @@ namespace pscreep
 
     bool ContactEvolution::Implementation::stop_criterion_reached()
     {
-      if (result.series.delta_u.back() >= p.stop_delta_u * p.geometry.grain_radius)
-        result.stop_reason = "stop Delta u";
-      else if (t >= p.final_time * (1. - 1e-14))
-        result.stop_reason = "final time";
-      else if (result.steps >= p.max_steps)
-        result.stop_reason = "maximum number of steps";
+      if (result.series.delta_u.back() >= p.stop_delta_u * p.geometry.grain_radius) result.stop_reason = "stop Delta u";
+      else if (t >= p.final_time * (1. - 1e-14)) result.stop_reason = "final time";
+      else if (result.steps >= p.max_steps) result.stop_reason = "maximum number of steps";
       return !result.stop_reason.empty();
     }
 
@@ -449,9 +458,9 @@ namespace pscreep
       const double J_max = *std::max_element(current.J.begin(), current.J.end());
       if (!(J_max > 0.)) fail("the contact stopped dissolving (max J <= 0)");
       if (dt <= 0.)
-        dt = p.initial_time_step > 0.
-               ? p.initial_time_step
-               : 0.5 * p.max_increment * scale(current) * kinetics.solid_density / (p.geometry.dissolution_share() * J_max);
+        dt = p.initial_time_step > 0. ? p.initial_time_step
+                                      : 0.5 * p.max_increment * scale(current) * kinetics.solid_density /
+                                          (p.geometry.dissolution_share() * J_max);
       StepAttempt attempt;
       attempt.step = std::min(dt, p.final_time - t);
       if (next_time_target < time_targets.size() && t + attempt.step >= time_targets[next_time_target])
@@ -463,7 +472,7 @@ namespace pscreep
     }
 
     std::vector<double> ContactEvolution::Implementation::backward_euler_update(double step,
-                                                                               const std::vector<double> &J) const
+                                                                                const std::vector<double> &J) const
     {
       const double f = step * p.geometry.dissolution_share() / kinetics.solid_density;
       std::vector<double> w_new(w.size());
@@ -514,7 +523,8 @@ namespace pscreep
               return;
             }
           const std::size_t n = changes.size();
-          if (n >= 4 && changes[n - 1] > changes[n - 2] && changes[n - 2] > changes[n - 3] && changes[n - 3] > changes[n - 4])
+          if (n >= 4 && changes[n - 1] > changes[n - 2] && changes[n - 2] > changes[n - 3] &&
+              changes[n - 3] > changes[n - 4])
             {
               m.diverging = true;
               break;

@@ -22,7 +22,10 @@
 #include <string>
 #include <vector>
 
-namespace dealii { class ParameterHandler; }
+namespace dealii
+{
+  class ParameterHandler;
+}
 
 namespace pscreep
 {
@@ -39,22 +42,22 @@ namespace pscreep
       ContactSolverParameters contact_solver;
       FilmTransportParameters film;
 
-      double normal_force = 0.5;     // N, N
-      double temperature = 873.;     // K
-      double retardation_fr = 1.;    // f_r
+      double normal_force = 0.5;   // N, N
+      double temperature = 873.;   // K
+      double retardation_fr = 1.;  // f_r
 
-      double max_increment = 2e-3;   // largest local dissolved increment per step / (a^2 / R)
-      double error_tolerance = 2e-4; // BE local error per step / (a^2 / R)
-      double initial_time_step = 0.; // s (0: from the increment bound)
-      double stop_delta_u = 0.1;     // stop when Delta u / R reaches this
-      double final_time = 1e16;      // s
+      double max_increment = 2e-3;    // largest local dissolved increment per step / (a^2 / R)
+      double error_tolerance = 2e-4;  // BE local error per step / (a^2 / R)
+      double initial_time_step = 0.;  // s (0: from the increment bound)
+      double stop_delta_u = 0.1;      // stop when Delta u / R reaches this
+      double final_time = 1e16;       // s
       unsigned int max_steps = 20000;
       unsigned int max_fixed_point_iterations = 30;
-      double fixed_point_tolerance = 1e-8;  // change of w between iterations / (a^2/R)
-      double remesh_fraction = 0.7;  // re-mesh when a > this fraction of the refined zone
-      unsigned int checkpoint_interval = 25;  // accepted steps between checkpoints
-      NumberList profile_times;                            // s
-      NumberList profile_delta_u{"0, 0.01, 0.03, 0.1"};    // Delta u / R
+      double fixed_point_tolerance = 1e-8;               // change of w between iterations / (a^2/R)
+      double remesh_fraction = 0.7;                      // re-mesh when a > this fraction of the refined zone
+      unsigned int checkpoint_interval = 25;             // accepted steps between checkpoints
+      NumberList profile_times;                          // s
+      NumberList profile_delta_u{"0, 0.01, 0.03, 0.1"};  // Delta u / R
 
       /// Binds "Evolution", "Film transport", "Time stepping" and "Output" (the other sections
       /// are bound by their own structs).
@@ -78,8 +81,8 @@ namespace pscreep
       std::vector<double> rate_ratio;        // fem_rate / eq7_rate
       std::vector<double> time_step;         // s (0 at index 0)
       std::vector<double> active_set_iterations, newton_iterations, fixed_point_iterations;
-      std::vector<double> max_driving_force; // max Omega sigma_n / kT
-      std::vector<double> contact_nodes;     // nodes in contact
+      std::vector<double> max_driving_force;  // max Omega sigma_n / kT
+      std::vector<double> contact_nodes;      // nodes in contact
 
       std::size_t size() const { return time.size(); }
       /// Every series with its name and units, for output and checkpoints.

@@ -18,7 +18,8 @@ namespace pscreep
     {
       prm.enter_subsection("Contact geometry");
       add_parameter(prm, "Grain radius", grain_radius, "m",
-                    "Radius R of the modelled grain (for two unequal grains: their equivalent radius r_ij).", Double(0.));
+                    "Radius R of the modelled grain (for two unequal grains: their equivalent radius r_ij).",
+                    Double(0.));
       add_parameter(prm, "Contact family", family,
                     {{"grain-grain", ContactFamily::grain_grain}, {"grain-wall", ContactFamily::grain_wall}}, "-",
                     "grain-grain: two identical grains, the plane is their symmetry plane (Delta h = 2 d, "

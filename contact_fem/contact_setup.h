@@ -12,7 +12,10 @@
 
 #include <string>
 
-namespace dealii { class ParameterHandler; }
+namespace dealii
+{
+  class ParameterHandler;
+}
 
 namespace pscreep
 {
@@ -25,16 +28,16 @@ namespace pscreep
     /// (d = rigid approach of the modelled grain.)
     struct ContactGeometry
     {
-      double grain_radius = 40e-6;        // R, m (for unequal grains: the equivalent pair radius r_ij)
+      double grain_radius = 40e-6;  // R, m (for unequal grains: the equivalent pair radius r_ij)
       ContactFamily family = ContactFamily::grain_grain;
-      double initial_flat_radius = 0.;    // a0, m (0: Hertz)
+      double initial_flat_radius = 0.;  // a0, m (0: Hertz)
 
       /// Delta h of the contact = approach_factor() * d.
       double approach_factor() const { return family == ContactFamily::grain_grain ? 2. : 1.; }
       /// Share of the dissolved thickness taken from the modelled grain.
       double dissolution_share() const { return family == ContactFamily::grain_grain ? 0.5 : 1.; }
       FamilyContact contact() const { return FamilyContact::identical_grains(family, grain_radius); }
-      double equivalent_radius() const { return contact().equivalent_radius(); }           // r_ij, m
+      double equivalent_radius() const { return contact().equivalent_radius(); }                // r_ij, m
       double contact_modulus(const Material &m) const { return contact().contact_modulus(m); }  // E*, Pa
       std::string family_name() const { return pscreep::family_name(family); }
 
@@ -50,7 +53,7 @@ namespace pscreep
       double elements_per_contact_radius = 50.;
       double zone_radius_factor = 1.6;  // candidate zone = factor * a
       double grading = 0.15;
-      double body_radius_factor = 1.;   // elastic body radius / R (>> 1: half-space verification)
+      double body_radius_factor = 1.;  // elastic body radius / R (>> 1: half-space verification)
       // The compliance of the dissolved grain instead of the undissolved sphere's: the mesh
       // follows the dissolved surface, updated whenever it moved by `surface_update` a^2/R.
       bool follow_dissolved_surface = false;

@@ -10,9 +10,9 @@ namespace pscreep
 {
   namespace contact_fem
   {
-    ElasticContact::ElasticContact(const ContactGeometry &g, const Material &m,
-                                   const MeshParameters &mp, const ContactSolverParameters &s)
-      : geometry(g), material(m), mesh(mp), solver(s)
+    ElasticContact::ElasticContact(const ContactGeometry &g, const Material &m, const MeshParameters &mp,
+                                   const ContactSolverParameters &s)
+        : geometry(g), material(m), mesh(mp), solver(s)
     {
       geometry.validate();
       material.validate();
@@ -35,8 +35,8 @@ namespace pscreep
     ElasticLoadResult ElasticContact::solve(bool force_control, double value)
     {
       const double R = geometry.grain_radius;
-      const ContactState estimate = force_control ? digby_from_force(geometry, material, value)
-                                                         : digby_from_approach(geometry, material, value);
+      const ContactState estimate =
+        force_control ? digby_from_force(geometry, material, value) : digby_from_approach(geometry, material, value);
       if (estimate.radius > 0.5 * R)
         throw InputError("the load gives a contact radius a ~ " + std::to_string(estimate.radius) +
                          " m > 0.5 R: outside small-strain contact theory; reduce the load");

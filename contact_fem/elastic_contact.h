@@ -14,14 +14,14 @@ namespace pscreep
   {
     struct ElasticLoadResult
     {
-      double force = 0.;              // N, N
-      double approach = 0.;           // Delta h of the contact family, m
-      double grain_approach = 0.;     // d, rigid approach of the modelled grain, m
-      double contact_radius = 0.;     // a, m
-      double max_stress = 0.;         // max sigma_n, Pa
-      double mean_stress = 0.;        // N / (pi a^2), Pa
-      double pressure_integral = 0.;  // integral of sigma_n(r) over the disc, N (check against N)
-      ContactState digby;         // eqs. 5-6 at the same force
+      double force = 0.;                    // N, N
+      double approach = 0.;                 // Delta h of the contact family, m
+      double grain_approach = 0.;           // d, rigid approach of the modelled grain, m
+      double contact_radius = 0.;           // a, m
+      double max_stress = 0.;               // max sigma_n, Pa
+      double mean_stress = 0.;              // N / (pi a^2), Pa
+      double pressure_integral = 0.;        // integral of sigma_n(r) over the disc, N (check against N)
+      ContactState digby;                   // eqs. 5-6 at the same force
       double digby_force_at_approach = 0.;  // eq. 5 at the FEM approach, N
       unsigned int active_set_iterations = 0;
       double complementarity_residual = 0.;
@@ -33,8 +33,8 @@ namespace pscreep
     class ElasticContact
     {
     public:
-      ElasticContact(const ContactGeometry &geometry, const Material &material,
-                     const MeshParameters &mesh, const ContactSolverParameters &solver);
+      ElasticContact(const ContactGeometry &geometry, const Material &material, const MeshParameters &mesh,
+                     const ContactSolverParameters &solver);
       ~ElasticContact();
 
       ElasticLoadResult solve_force(double force);

@@ -29,8 +29,17 @@ namespace pscreep
 
     namespace
     {
-      enum BoundaryId : types::boundary_id { lower_surface = 0, axis = 1, mid_plane = 2 };
-      enum ManifoldId : types::manifold_id { sphere_id = 0, interior_id = 1 };
+      enum BoundaryId : types::boundary_id
+      {
+        lower_surface = 0,
+        axis = 1,
+        mid_plane = 2
+      };
+      enum ManifoldId : types::manifold_id
+      {
+        sphere_id = 0,
+        interior_id = 1
+      };
 
       double lame_lambda(double E, double nu) { return E * nu / ((1. + nu) * (1. - 2. * nu)); }
       double lame_mu(double E, double nu) { return E / (2. * (1. + nu)); }
@@ -41,13 +50,11 @@ namespace pscreep
       {
         double rr, zz, tt, rz;
         AxisymmetricStrain(const Tensor<1, 2> &v, const Tensor<2, 2> &G, double r)
-          : rr(G[0][0]), zz(G[1][1]), tt(v[0] / r), rz(0.5 * (G[0][1] + G[1][0]))
-        {}
-        double trace() const { return rr + zz + tt; }
-        double dot(const AxisymmetricStrain &o) const
+            : rr(G[0][0]), zz(G[1][1]), tt(v[0] / r), rz(0.5 * (G[0][1] + G[1][0]))
         {
-          return rr * o.rr + zz * o.zz + tt * o.tt + 2. * rz * o.rz;
         }
+        double trace() const { return rr + zz + tt; }
+        double dot(const AxisymmetricStrain &o) const { return rr * o.rr + zz * o.zz + tt * o.tt + 2. * rz * o.rz; }
       };
 
       /// Stresses for the VTU output: sigma_rr, sigma_zz, sigma_tt, sigma_rz, von Mises (Pa).
@@ -78,8 +85,9 @@ namespace pscreep
               out[q](1) = s_zz;
               out[q](2) = s_tt;
               out[q](3) = s_rz;
-              out[q](4) = std::sqrt(0.5 * ((s_rr - s_zz) * (s_rr - s_zz) + (s_zz - s_tt) * (s_zz - s_tt) +
-                                           (s_tt - s_rr) * (s_tt - s_rr)) + 3. * s_rz * s_rz);
+              out[q](4) = std::sqrt(
+                0.5 * ((s_rr - s_zz) * (s_rr - s_zz) + (s_zz - s_tt) * (s_zz - s_tt) + (s_tt - s_rr) * (s_tt - s_rr)) +
+                3. * s_rz * s_rz);
             }
         }
         std::vector<std::string> get_names() const override
@@ -110,24 +118,19 @@ namespace pscreep
       if (!(surface_element_size > 1e-7 * R && surface_element_size <= zone_radius / 4.))
         throw_out_of_range("Mesh/surface element size", surface_element_size,
                            "in (1e-7 R, zone radius / 4] (at least 4 elements across the zone)");
-      if (!(grading > 0.05 && grading <= 2.))
-        throw_out_of_range("Mesh/Grading", grading, "in (0.05, 2]");
-      if (global_refinements > 6)
-        throw_out_of_range("Mesh/Global refinements", global_refinements, "<= 6");
+      if (!(grading > 0.05 && grading <= 2.)) throw_out_of_range("Mesh/Grading", grading, "in (0.05, 2]");
+      if (global_refinements > 6) throw_out_of_range("Mesh/Global refinements", global_refinements, "<= 6");
     }
 
     ElasticGrain::ElasticGrain(double R, double E, double nu, const MeshRefinement &m)
-      : radius(R), youngs_modulus(E), poisson_ratio(nu), mesh(m),
-        sphere_manifold(Point<2>(0., R)), fe(FE_Q<2>(1), 2), mapping(1)
+        : radius(R), youngs_modulus(E), poisson_ratio(nu), mesh(m), sphere_manifold(Point<2>(0., R)), fe(FE_Q<2>(1), 2),
+          mapping(1)
     {
       require_positive("Contact geometry/Grain radius", R, "m");
       mesh.validate(R);
     }
 
-    double sphere_cap_height(double R, double r)
-    {
-      return r * r / (R + std::sqrt(std::max(0., R * R - r * r)));
-    }
+    double sphere_cap_height(double R, double r) { return r * r / (R + std::sqrt(std::max(0., R * R - r * r))); }
 
     unsigned int ElasticGrain::n_cells() const { return triangulation.n_active_cells(); }
     unsigned int ElasticGrain::n_dofs() const { return dof_handler.n_dofs(); }
@@ -138,8 +141,7 @@ namespace pscreep
       // (x, y) -> (y, R - x) is a rotation, so the cells keep their orientation.
       GridGenerator::quarter_hyper_ball(triangulation, Point<2>(), radius);
       triangulation.reset_all_manifolds();
-      GridTools::transform([this](const Point<2> &p) { return Point<2>(p[1], radius - p[0]); },
-                           triangulation);
+      GridTools::transform([this](const Point<2> &p) { return Point<2>(p[1], radius - p[0]); }, triangulation);
       triangulation.set_all_manifold_ids(interior_id);
       const double tol = 1e-10 * radius;
       for (const auto &cell : triangulation.active_cell_iterators())
@@ -206,12 +208,10 @@ namespace pscreep
       constraints.clear();
       DoFTools::make_hanging_node_constraints(dof_handler, constraints);
       const FEValuesExtractors::Scalar u_r(0), u_z(1);
-      VectorTools::interpolate_boundary_values(mapping, dof_handler, axis,
-                                               Functions::ZeroFunction<2>(2), constraints,
+      VectorTools::interpolate_boundary_values(mapping, dof_handler, axis, Functions::ZeroFunction<2>(2), constraints,
                                                fe.component_mask(u_r));
-      VectorTools::interpolate_boundary_values(mapping, dof_handler, mid_plane,
-                                               Functions::ZeroFunction<2>(2), constraints,
-                                               fe.component_mask(u_z));
+      VectorTools::interpolate_boundary_values(mapping, dof_handler, mid_plane, Functions::ZeroFunction<2>(2),
+                                               constraints, fe.component_mask(u_z));
       constraints.close();
 
       DynamicSparsityPattern dsp(dof_handler.n_dofs());
@@ -228,8 +228,7 @@ namespace pscreep
               {
                 const double r = cell->face(f)->vertex(v)[0];
                 const types::global_dof_index dof = cell->face(f)->vertex_dof_index(v, 1);
-                if (r <= mesh.zone_radius * (1. + 1e-10) && !constraints.is_constrained(dof))
-                  dof_radius[dof] = r;
+                if (r <= mesh.zone_radius * (1. + 1e-10) && !constraints.is_constrained(dof)) dof_radius[dof] = r;
               }
       std::vector<std::pair<double, types::global_dof_index>> nodes;
       for (const auto &[dof, r] : dof_radius) nodes.emplace_back(r, dof);
@@ -245,8 +244,7 @@ namespace pscreep
 
     void ElasticGrain::assemble_system()
     {
-      const double lambda = lame_lambda(youngs_modulus, poisson_ratio),
-                   mu = lame_mu(youngs_modulus, poisson_ratio);
+      const double lambda = lame_lambda(youngs_modulus, poisson_ratio), mu = lame_mu(youngs_modulus, poisson_ratio);
       const QGauss<2> quadrature(2);
       FEValues<2> fe_values(current_mapping(), fe, quadrature,
                             update_values | update_gradients | update_quadrature_points | update_JxW_values);
@@ -269,8 +267,8 @@ namespace pscreep
                 strain.emplace_back(fe_values[u].value(i, q), fe_values[u].gradient(i, q), r);
               for (unsigned int i = 0; i < n; ++i)
                 for (unsigned int j = 0; j <= i; ++j)
-                  cell_matrix(i, j) += (lambda * strain[i].trace() * strain[j].trace() +
-                                        2. * mu * strain[i].dot(strain[j])) * w;
+                  cell_matrix(i, j) +=
+                    (lambda * strain[i].trace() * strain[j].trace() + 2. * mu * strain[i].dot(strain[j])) * w;
             }
           for (unsigned int i = 0; i < n; ++i)
             for (unsigned int j = i + 1; j < n; ++j) cell_matrix(i, j) = cell_matrix(j, i);
@@ -293,8 +291,7 @@ namespace pscreep
               for (const unsigned int q : fe_face.quadrature_point_indices())
                 for (unsigned int i = 0; i < n; ++i)
                   if (fe.system_to_component_index(i).first == 1)
-                    cell_area(i) += fe_face.shape_value(i, q) * 2. * numbers::PI *
-                                    fe_face.quadrature_point(q)[0] *
+                    cell_area(i) += fe_face.shape_value(i, q) * 2. * numbers::PI * fe_face.quadrature_point(q)[0] *
                                     std::abs(fe_face.normal_vector(q)[1]) * fe_face.JxW(q);
               cell->get_dof_indices(local_dofs);
               constraints.distribute_local_to_global(cell_area, local_dofs, area);

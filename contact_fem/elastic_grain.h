@@ -42,9 +42,9 @@ namespace pscreep
     struct MeshRefinement
     {
       unsigned int global_refinements = 2;
-      double zone_radius = 0.;            // m, candidate contact nodes lie in r <= zone_radius
-      double surface_element_size = 0.;   // m, element size along the zone
-      double grading = 0.4;               // -, growth of the element size with distance
+      double zone_radius = 0.;           // m, candidate contact nodes lie in r <= zone_radius
+      double surface_element_size = 0.;  // m, element size along the zone
+      double grading = 0.4;              // -, growth of the element size with distance
       unsigned int max_refinement_cycles = 30;
 
       /// Throws InputError unless the settings can describe a mesh of a grain of radius R.
@@ -60,8 +60,7 @@ namespace pscreep
     class ElasticGrain
     {
     public:
-      ElasticGrain(double grain_radius, double youngs_modulus, double poisson_ratio,
-                   const MeshRefinement &mesh);
+      ElasticGrain(double grain_radius, double youngs_modulus, double poisson_ratio, const MeshRefinement &mesh);
 
       /// Mesh, DoFs, stiffness, factorisation and surface compliance (the expensive part).
       void run();
@@ -94,8 +93,7 @@ namespace pscreep
       void displacement_field(const std::vector<double> &nodal_force, double approach,
                               dealii::Vector<double> &displacement) const;
       /// VTU of displacement, stresses (sigma_rr, sigma_zz, sigma_tt, sigma_rz, von Mises).
-      void output_results(const std::vector<double> &nodal_force, double approach,
-                          const std::string &vtu_file) const;
+      void output_results(const std::vector<double> &nodal_force, double approach, const std::string &vtu_file) const;
 
     private:
       void make_grid();

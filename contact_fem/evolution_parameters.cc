@@ -35,7 +35,8 @@ namespace pscreep
                     "Largest local dissolved increment per step, as a fraction of a^2/R.", Double(0.));
       add_parameter(prm, "Error tolerance", error_tolerance, "-",
                     "Local error of backward Euler per step (dt/2 times the change of the local "
-                    "dissolution rate), as a fraction of a^2/R.", Double(0.));
+                    "dissolution rate), as a fraction of a^2/R.",
+                    Double(0.));
       add_parameter(prm, "Initial time step", initial_time_step, "s",
                     "First time step (0: chosen from the increment bound).", Double(0.));
       add_parameter(prm, "Stop Delta u", stop_delta_u, "-",
@@ -49,7 +50,8 @@ namespace pscreep
                     "Change of the dissolved thickness between coupling iterations, fraction of a^2/R.", Double(0.));
       add_parameter(prm, "Remesh fraction", remesh_fraction, "-",
                     "The grain is re-meshed (refined zone around the new rim) when a exceeds this "
-                    "fraction of the refined zone radius.", Double(0.3, 0.9));
+                    "fraction of the refined zone radius.",
+                    Double(0.3, 0.9));
       add_parameter(prm, "Checkpoint interval", checkpoint_interval, "-",
                     "Accepted steps between checkpoints (checkpoint.h5 in the output directory).", Integer(1));
       prm.leave_subsection();
@@ -92,12 +94,22 @@ namespace pscreep
 
     std::vector<std::pair<std::string, std::vector<double> *>> EvolutionSeries::columns()
     {
-      return {{"time", &time}, {"delta_u", &delta_u}, {"elastic_approach", &elastic_approach},
-              {"convergence", &convergence}, {"contact_radius", &contact_radius}, {"flat_radius", &flat_radius},
-              {"mean_stress", &mean_stress}, {"delta_u_rate", &delta_u_rate}, {"fem_rate", &fem_rate},
-              {"eq7_rate", &eq7_rate}, {"rate_ratio", &rate_ratio}, {"time_step", &time_step},
-              {"active_set_iterations", &active_set_iterations}, {"newton_iterations", &newton_iterations},
-              {"fixed_point_iterations", &fixed_point_iterations}, {"max_driving_force", &max_driving_force},
+      return {{"time", &time},
+              {"delta_u", &delta_u},
+              {"elastic_approach", &elastic_approach},
+              {"convergence", &convergence},
+              {"contact_radius", &contact_radius},
+              {"flat_radius", &flat_radius},
+              {"mean_stress", &mean_stress},
+              {"delta_u_rate", &delta_u_rate},
+              {"fem_rate", &fem_rate},
+              {"eq7_rate", &eq7_rate},
+              {"rate_ratio", &rate_ratio},
+              {"time_step", &time_step},
+              {"active_set_iterations", &active_set_iterations},
+              {"newton_iterations", &newton_iterations},
+              {"fixed_point_iterations", &fixed_point_iterations},
+              {"max_driving_force", &max_driving_force},
               {"contact_nodes", &contact_nodes}};
     }
 

@@ -29,9 +29,9 @@ namespace pscreep
       return dissolution_rate / (rho_s * M_PI * a * a);
     }
 
-    FilmDiffusion::FilmDiffusion(const ContactKinetics &k, const FilmTransportParameters &s)
-      : kinetics(k), settings(s)
-    {}
+    FilmDiffusion::FilmDiffusion(const ContactKinetics &k, const FilmTransportParameters &s) : kinetics(k), settings(s)
+    {
+    }
 
     namespace
     {
@@ -40,8 +40,8 @@ namespace pscreep
       class FilmSystem
       {
       public:
-        FilmSystem(const std::vector<double> &r, const std::vector<double> &X, double k2, bool linearised)
-          : k2(k2), linearised(linearised), fe(1), dof_handler(triangulation), quadrature(4)
+        FilmSystem(const std::vector<double> &r, const std::vector<double> &X, double film_k2, bool linearise)
+            : k2(film_k2), linearised(linearise), fe(1), dof_handler(triangulation), quadrature(4)
         {
           std::vector<std::vector<double>> steps(1);
           for (std::size_t i = 1; i < r.size(); ++i) steps[0].push_back(r[i] - r[i - 1]);
@@ -74,7 +74,8 @@ namespace pscreep
         void assemble(const Vector<double> &theta, Vector<double> &residual, double &source_integral,
                       bool with_jacobian)
         {
-          FEValues<1> fv(fe, quadrature, update_values | update_gradients | update_quadrature_points | update_JxW_values);
+          FEValues<1> fv(fe, quadrature,
+                         update_values | update_gradients | update_quadrature_points | update_JxW_values);
           residual.reinit(dof_handler.n_dofs());
           if (with_jacobian) jacobian = 0;
           source_integral = 0.;
@@ -99,10 +100,12 @@ namespace pscreep
                       residual(dofs[i]) += (D * dth[q][0] * fv.shape_grad(i, q)[0] - source * fv.shape_value(i, q)) * w;
                       if (with_jacobian)
                         for (unsigned int j = 0; j < 2; ++j)
-                          jacobian.add(dofs[i], dofs[j],
-                                       (D * fv.shape_grad(j, q)[0] * fv.shape_grad(i, q)[0] +
-                                        (linearised ? 0. : D * fv.shape_value(j, q) * dth[q][0] * fv.shape_grad(i, q)[0]) +
-                                        k2 * fv.shape_value(j, q) * fv.shape_value(i, q)) * w);
+                          jacobian.add(
+                            dofs[i], dofs[j],
+                            (D * fv.shape_grad(j, q)[0] * fv.shape_grad(i, q)[0] +
+                             (linearised ? 0. : D * fv.shape_value(j, q) * dth[q][0] * fv.shape_grad(i, q)[0]) +
+                             k2 * fv.shape_value(j, q) * fv.shape_value(i, q)) *
+                              w);
                     }
                 }
             }

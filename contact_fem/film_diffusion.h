@@ -20,22 +20,22 @@ namespace pscreep
   {
     struct FilmTransportParameters
     {
-      double newton_tolerance = 1e-11;   // relative residual
+      double newton_tolerance = 1e-11;  // relative residual
       unsigned int max_newton_iterations = 100;
-      bool linearised = false;           // ln(c/c0) ~ c/c0 - 1 (verification against Bessel)
+      bool linearised = false;  // ln(c/c0) ~ c/c0 - 1 (verification against Bessel)
     };
 
     struct FilmSolution
     {
-      std::vector<double> r;      // nodes, m
-      std::vector<double> theta;  // ln(c/c0) (linearised: c/c0 - 1)
-      std::vector<double> c;      // solute mass fraction
-      std::vector<double> J;      // eq. 3 at the nodes, kg m^-2 s^-1
-      double dissolution_rate = 0.;  // integral of J over the disc, kg/s
-      double rim_flux = 0.;          // solute flux out of the rim (consistent), kg/s
-      double rim_flux_gradient = 0.; // the same from -2 pi a rho_f Z dc/dr at the rim, kg/s
+      std::vector<double> r;          // nodes, m
+      std::vector<double> theta;      // ln(c/c0) (linearised: c/c0 - 1)
+      std::vector<double> c;          // solute mass fraction
+      std::vector<double> J;          // eq. 3 at the nodes, kg m^-2 s^-1
+      double dissolution_rate = 0.;   // integral of J over the disc, kg/s
+      double rim_flux = 0.;           // solute flux out of the rim (consistent), kg/s
+      double rim_flux_gradient = 0.;  // the same from -2 pi a rho_f Z dc/dr at the rim, kg/s
       unsigned int newton_iterations = 0;
-      double residual = 0.;          // final relative residual
+      double residual = 0.;  // final relative residual
 
       /// Mean dissolution rate over the disc as a rate of thickness, integral J dA / (rho_s pi a^2), m/s.
       double mean_thickness_rate(double solid_density) const;

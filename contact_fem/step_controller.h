@@ -24,11 +24,11 @@ namespace pscreep
     /// What one attempted step measured.
     struct StepMeasurement
     {
-      bool converged = false;        // the fixed point converged (and no solver failed)
-      bool diverging = false;        // the fixed point was stopped because it diverged
-      double increment_ratio = 0.;   // largest increment / (Maximum increment a^2/R)
-      double error_ratio = 0.;       // local error / (Error tolerance a^2/R)
-      double contraction = 0.;       // measured contraction factor of the fixed point (0: unknown)
+      bool converged = false;       // the fixed point converged (and no solver failed)
+      bool diverging = false;       // the fixed point was stopped because it diverged
+      double increment_ratio = 0.;  // largest increment / (Maximum increment a^2/R)
+      double error_ratio = 0.;      // local error / (Error tolerance a^2/R)
+      double contraction = 0.;      // measured contraction factor of the fixed point (0: unknown)
     };
 
     class StepController
@@ -50,7 +50,7 @@ namespace pscreep
       static constexpr unsigned int stiffness_memory = 8;  // attempts over which the largest C is taken
       static constexpr unsigned int state_size = 3 + stiffness_memory;
 
-      static constexpr double safety = 0.9;            // target fraction of each bound
+      static constexpr double safety = 0.9;              // target fraction of each bound
       static constexpr double target_contraction = 0.4;  // of the fixed point: fewest evaluations per unit time
       static constexpr double max_growth = 2.;
       static constexpr double min_factor = 0.1, max_reject_factor = 0.7;

@@ -10,10 +10,7 @@ namespace pscreep
 {
   namespace contact_fem
   {
-    double SurfaceContactState::mean_stress() const
-    {
-      return radius > 0. ? force / (M_PI * radius * radius) : 0.;
-    }
+    double SurfaceContactState::mean_stress() const { return radius > 0. ? force / (M_PI * radius * radius) : 0.; }
 
     double SurfaceContactState::max_stress() const
     {
@@ -21,8 +18,9 @@ namespace pscreep
     }
 
     SurfaceContact::SurfaceContact(const ElasticGrain &grain, const ContactSolverParameters &s)
-      : elastic_grain(grain), settings(s)
-    {}
+        : elastic_grain(grain), settings(s)
+    {
+    }
 
     SurfaceContactState SurfaceContact::solve_force(const std::vector<double> &profile, double force,
                                                     const SurfaceContactState *guess) const
@@ -31,8 +29,7 @@ namespace pscreep
       return solve(profile, true, force, guess);
     }
 
-    SurfaceContactState SurfaceContact::solve_approach(const std::vector<double> &profile,
-                                                       double approach,
+    SurfaceContactState SurfaceContact::solve_approach(const std::vector<double> &profile, double approach,
                                                        const SurfaceContactState *guess) const
     {
       require_positive("approach", approach, "m");
@@ -110,8 +107,8 @@ namespace pscreep
       }
     }  // namespace
 
-    SurfaceContactState SurfaceContact::solve(const std::vector<double> &z, bool force_control,
-                                              double value, const SurfaceContactState *guess) const
+    SurfaceContactState SurfaceContact::solve(const std::vector<double> &z, bool force_control, double value,
+                                              const SurfaceContactState *guess) const
     {
       const Eigen::MatrixXd &C = elastic_grain.surface_compliance();
       const unsigned int n = C.rows();
@@ -199,7 +196,8 @@ namespace pscreep
     double SurfaceContact::pressure_integral(const SurfaceContactState &s) const
     {
       const auto &r = elastic_grain.node_radii();
-      std::vector<double> x(r.begin(), r.begin() + s.last_active + 1), p(s.pressure.begin(), s.pressure.begin() + s.last_active + 1);
+      std::vector<double> x(r.begin(), r.begin() + s.last_active + 1),
+        p(s.pressure.begin(), s.pressure.begin() + s.last_active + 1);
       if (s.radius > x.back())
         {
           x.push_back(s.radius);

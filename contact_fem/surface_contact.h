@@ -25,9 +25,9 @@ namespace pscreep
 
     struct SurfaceContactState
     {
-      double force = 0.;     // N, N
-      double approach = 0.;  // rigid approach d of the grain (mid-plane displacement), m
-      double radius = 0.;    // contact radius a (gap opens), m
+      double force = 0.;                // N, N
+      double approach = 0.;             // rigid approach d of the grain (mid-plane displacement), m
+      double radius = 0.;               // contact radius a (gap opens), m
       unsigned int last_active = 0;     // index of the outermost node in contact
       std::vector<double> nodal_force;  // N
       std::vector<double> pressure;     // sigma_n = f_i / area_i, Pa
@@ -60,8 +60,8 @@ namespace pscreep
       const ElasticGrain &grain() const { return elastic_grain; }
 
     private:
-      SurfaceContactState solve(const std::vector<double> &profile, bool force_control,
-                                double value, const SurfaceContactState *guess) const;
+      SurfaceContactState solve(const std::vector<double> &profile, bool force_control, double value,
+                                const SurfaceContactState *guess) const;
       void finish_state(const std::vector<double> &profile, SurfaceContactState &s) const;
 
       const ElasticGrain &elastic_grain;

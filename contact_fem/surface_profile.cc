@@ -11,10 +11,7 @@ namespace pscreep
 {
   namespace contact_fem
   {
-    std::vector<double> sphere_profile(const ElasticGrain &grain, double R)
-    {
-      return flat_profile(grain, R, 0.);
-    }
+    std::vector<double> sphere_profile(const ElasticGrain &grain, double R) { return flat_profile(grain, R, 0.); }
 
     std::vector<double> flat_profile(const ElasticGrain &grain, double R, double a0)
     {
@@ -55,7 +52,8 @@ namespace pscreep
                                "> radius[" + std::to_string(k - 1) + "] (strictly increasing)");
           if (k > 0 && z[k] < z[k - 1])
             throw_out_of_range(name + " height[" + std::to_string(k) + "]", z[k],
-                               ">= height[" + std::to_string(k - 1) + "] (the surface must rise monotonically away from the axis)");
+                               ">= height[" + std::to_string(k - 1) +
+                                 "] (the surface must rise monotonically away from the axis)");
         }
       if (r.back() < grain.node_radii().back())
         throw_out_of_range(name + " last radius", r.back(),

@@ -25,9 +25,6 @@ namespace pscreep::laws
     }
 
     using Parameters = LawParameters;
-    static std::unique_ptr<NormalContactLaw> create(const Parameters &)
-    {
-      return std::make_unique<DigbyContactLaw>();
-    }
+    static std::unique_ptr<NormalContactLaw> create(const Parameters &) { return std::make_unique<DigbyContactLaw>(); }
   };
 }  // namespace pscreep::laws

@@ -63,6 +63,6 @@ namespace pscreep::laws
   }
 
   PSCREEP_REGISTER_FLAT_GEOMETRY(EffectiveFlatGeometry, EffectiveFlatGeometry::registered_name,
-                                    "a0 = Flat fraction x the cap's a0 (the elastic flat of a rounded dissolved "
-                                    "profile; 1: the cap)")
+                                 "a0 = Flat fraction x the cap's a0 (the elastic flat of a rounded dissolved "
+                                 "profile; 1: the cap)")
 }  // namespace pscreep::laws

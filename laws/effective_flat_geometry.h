@@ -1,4 +1,4 @@
-// The effective flat of a dissolved contact (docs/calibration.md, "The flat geometry"): the
+// The effective flat of a dissolved contact (docs/calibrated_laws.md, "The flat geometry"): the
 // contact FEM dissolves a rounded bowl, deepest at the centre of the stressed disc, not a flat
 // cap. Elastically such a profile acts like a flat smaller than the cap's at the same lowest
 // point: on the 40 FEM cases of the shipped calibration, the flat a0_eff for which Digby's
@@ -13,7 +13,7 @@
 // `Flat fraction` phi = 1 is the cap geometry exactly. `Flat geometry/Model = effective flat`.
 // The flat the rate law sees (its stress shape, a0/a) is the cap's flat, or with `Prepared flat
 // share` w < 1 a0_law^2 = a0_cap^2 - (1 - w) a0_start^2: a prepared flat counts with the share w
-// of its area, the dissolved area in full (w = 0.5 on the contact FEM: docs/calibration.md, "A
+// of its area, the dissolved area in full (w = 0.5 on the contact FEM: docs/calibrated_laws.md, "A
 // nonlinear film"; 1, the default: the cap's flat, bitwise).
 #pragma once
 
@@ -24,7 +24,7 @@ namespace pscreep::laws
   class EffectiveFlatGeometry final : public FlatGeometry
   {
   public:
-    static constexpr double default_flat_fraction = 0.69;  // measured: docs/calibration.md
+    static constexpr double default_flat_fraction = 0.69;  // measured: docs/calibrated_laws.md
     /// phi in (0, 1]; throws InputError otherwise.
     static constexpr double default_prepared_flat_share = 1.;
     /// phi in (0, 1], w in [0, 1]; throws InputError otherwise.

@@ -57,8 +57,8 @@ namespace pscreep::laws
     j["coefficients"] = {{"alpha", law.alpha}, {"beta", law.beta}, {"transition_exponent", law.transition_exponent}};
     const auto r = ranges_of(law.validity);
     for (std::size_t i = 0; i < r.size(); ++i) j["validity"][range_keys[i]] = {r[i][0], r[i][1]};
-    j["units"] = {{"temperature", "K"}, {"grain_radius", "m"}, {"contact_radius", "m"}, {"mean_stress", "Pa"},
-                  {"alpha", "1"}, {"beta", "1"}, {"film_retardation", "1"}};
+    j["units"] = {{"temperature", "K"}, {"grain_radius", "m"}, {"contact_radius", "m"},  {"mean_stress", "Pa"},
+                  {"alpha", "1"},       {"beta", "1"},         {"film_retardation", "1"}};
     j["provenance"] = law.provenance;
     if (!law.flat_geometry.is_null()) j["flat_geometry"] = law.flat_geometry;
     if (!law.rate_law.is_null())
@@ -84,8 +84,7 @@ namespace pscreep::laws
       throw InputError(what + ": the file holds a law of the form '" + c.model() + "'; set 'Rate law/Model' = '" +
                        c.model() + "' (the run's is '" + model + "')");
     std::unique_ptr<RateLaw> law;
-    if (c.rate_law.is_null())
-      law = std::make_unique<Eq7RateLaw>(c.alpha, c.beta, multiplier_F, c.transition_exponent);
+    if (c.rate_law.is_null()) law = std::make_unique<Eq7RateLaw>(c.alpha, c.beta, multiplier_F, c.transition_exponent);
     else
       {
         nlohmann::json form = c.rate_law;
@@ -135,8 +134,8 @@ namespace pscreep::laws
       }
     catch (const nlohmann::json::exception &e)
       {
-        throw InputError("parameter '" + parameter + "' = '" + path + "': not a calibrated law file (" +
-                         e.what() + ")");
+        throw InputError("parameter '" + parameter + "' = '" + path + "': not a calibrated law file (" + e.what() +
+                         ")");
       }
     return law;
   }

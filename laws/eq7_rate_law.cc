@@ -13,12 +13,12 @@
 namespace pscreep::laws
 {
   Eq7RateLaw::Eq7RateLaw(double alpha_, double beta_, double multiplier_F_, double q)
-    : alpha(alpha_), beta(beta_), multiplier_F(multiplier_F_), transition_exponent(q)
+      : alpha(alpha_), beta(beta_), multiplier_F(multiplier_F_), transition_exponent(q)
   {
     require_positive("Rate law/Transition exponent", transition_exponent, "");
     if (!(alpha >= 0.) || !(beta >= 0.) || !(alpha + beta > 0.))
-      throw InputError("eq. 7 coefficients alpha = " + format_number(alpha) + ", beta = " +
-                       format_number(beta) + ": both must be >= 0 and not both 0");
+      throw InputError("eq. 7 coefficients alpha = " + format_number(alpha) + ", beta = " + format_number(beta) +
+                       ": both must be >= 0 and not both 0");
     require_positive("Rate law/Rate multiplier F", multiplier_F, "");
   }
 
@@ -27,27 +27,23 @@ namespace pscreep::laws
     if (force <= 0. || radius <= 0.) return 0.;
     const double mean_stress = force / (pi * radius * radius);
     const double R_dissolution = alpha / k.dissolution_rate_Ks;
-    const double R_diffusion =
-      beta * k.solid_density * radius * radius / (k.fluid_density * k.interface_diffusivity_Z);
+    const double R_diffusion = beta * k.solid_density * radius * radius / (k.fluid_density * k.interface_diffusivity_Z);
     const double q = transition_exponent;
-    const double resistance = q == 1. ? R_dissolution + R_diffusion
-                                      : std::pow(std::pow(R_dissolution, q) + std::pow(R_diffusion, q), 1. / q);
+    const double resistance =
+      q == 1. ? R_dissolution + R_diffusion : std::pow(std::pow(R_dissolution, q) + std::pow(R_diffusion, q), 1. / q);
     return multiplier_F * k.stress_to_driving_force() * mean_stress / resistance;
   }
 
-  double Eq7RateLaw::dissolution_controlled_rate(const ContactKinetics &k, double force,
-                                                 double radius) const
+  double Eq7RateLaw::dissolution_controlled_rate(const ContactKinetics &k, double force, double radius) const
   {
     const double X = k.stress_to_driving_force() * force / (pi * radius * radius);
     return multiplier_F * k.dissolution_rate_Ks * X / alpha;
   }
 
-  double Eq7RateLaw::diffusion_controlled_rate(const ContactKinetics &k, double force,
-                                               double radius) const
+  double Eq7RateLaw::diffusion_controlled_rate(const ContactKinetics &k, double force, double radius) const
   {
     const double X = k.stress_to_driving_force() * force / (pi * radius * radius);
-    return multiplier_F * k.fluid_density * k.interface_diffusivity_Z * X /
-           (beta * k.solid_density * radius * radius);
+    return multiplier_F * k.fluid_density * k.interface_diffusivity_Z * X / (beta * k.solid_density * radius * radius);
   }
 
   bool Eq7RateLaw::has_default_coefficients() const
@@ -74,7 +70,9 @@ namespace pscreep::laws
 
   PluginParameterValues Eq7RateLaw::parameters() const
   {
-    return {{"Alpha", alpha}, {"Beta", beta}, {"Rate multiplier F", multiplier_F},
+    return {{"Alpha", alpha},
+            {"Beta", beta},
+            {"Rate multiplier F", multiplier_F},
             {"Transition exponent", transition_exponent}};
   }
 
@@ -86,7 +84,8 @@ namespace pscreep::laws
                   Double(0.));
     add_parameter(prm, "Rate multiplier F", multiplier_F, "-", "eq7: plain multiplier F.", Double(0.));
     add_parameter(prm, "Transition exponent", transition_exponent, "-",
-                  "eq7: optional shape parameter q: resistances combine as (R_d^q + R_f^q)^(1/q); 1 = eq. 7.", Double(0.));
+                  "eq7: optional shape parameter q: resistances combine as (R_d^q + R_f^q)^(1/q); 1 = eq. 7.",
+                  Double(0.));
     add_parameter(prm, "Coefficients file", coefficients_file, "path",
                   "eq7: a calibrated law file written by `pscreep calibrate` (JSON). When set, its "
                   "alpha, beta and q replace Alpha, Beta and Transition exponent, and its validity "

@@ -18,12 +18,10 @@ namespace pscreep::laws
     static constexpr double default_alpha = 1., default_beta = 0.125, default_multiplier_F = 1.,
                             default_transition_exponent = 1.;
 
-    Eq7RateLaw(double alpha = default_alpha, double beta = default_beta,
-               double multiplier_F = default_multiplier_F,
+    Eq7RateLaw(double alpha = default_alpha, double beta = default_beta, double multiplier_F = default_multiplier_F,
                double transition_exponent = default_transition_exponent);
     static constexpr const char *registered_name = "eq7";
-    double convergence_rate(const ContactKinetics &kinetics, double force,
-                            double radius) const override;
+    double convergence_rate(const ContactKinetics &kinetics, double force, double radius) const override;
     std::string description() const override;
     std::string name() const override { return registered_name; }
     /// Alpha, Beta, Rate multiplier F, Transition exponent.

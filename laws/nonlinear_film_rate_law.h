@@ -1,5 +1,5 @@
 // Eq. 7 with the film's own, nonlinear driving force (docs/physics.md, "Rate laws";
-// docs/calibration.md, "A nonlinear film"). Eq. 7 is the series combination of the interface
+// docs/calibrated_laws.md, "A nonlinear film"). Eq. 7 is the series combination of the interface
 // reaction and the film diffusion linearised in theta = ln(c/c0): both are driven by X = Omega_s
 // sigma / kT. Exactly, the reaction is driven by X - theta (eq. 3) but the diffusion by the excess
 // concentration c - c0 = c0 (e^theta - 1) (eq. 4 is linear in c). With one mean theta under the

@@ -9,7 +9,7 @@ namespace pscreep::laws
 {
   StressShapeNonlinearFilmRateLaw::StressShapeNonlinearFilmRateLaw(const Eq7RateLaw &eq7, double s_H, double k,
                                                                    double m, double w)
-    : film(eq7, w), shape(eq7, s_H, k, m)
+      : film(eq7, w), shape(eq7, s_H, k, m)
   {
     source = eq7.source;
   }
@@ -24,7 +24,8 @@ namespace pscreep::laws
 
   double StressShapeNonlinearFilmRateLaw::convergence_rate(const ContactKinetics &, double, double) const
   {
-    throw std::logic_error("the eq7 stress shape nonlinear film law needs the flat radius: call convergence_rate_at_flat");
+    throw std::logic_error(
+      "the eq7 stress shape nonlinear film law needs the flat radius: call convergence_rate_at_flat");
   }
 
   std::string StressShapeNonlinearFilmRateLaw::description() const

@@ -1,5 +1,5 @@
 // The nonlinear-film law (nonlinear_film_rate_law.h) driven by the stress on the axis instead of
-// the mean (docs/physics.md, "Rate laws"; docs/calibration.md, "A nonlinear film"): the driving
+// the mean (docs/physics.md, "Rate laws"; docs/calibrated_laws.md, "A nonlinear film"): the driving
 // force is s(a0/a) X, with the stress-shape factor s(x) = s_H + (1 - s_H) x^k of
 // stress_shape_rate_law.h (a young, Hertz-like contact carries s_H = 3/2 of its mean stress on the
 // axis, a flattened one its mean). Delta u is the dissolution on the axis, so both corrections

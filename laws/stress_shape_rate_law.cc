@@ -13,7 +13,7 @@
 namespace pscreep::laws
 {
   StressShapeRateLaw::StressShapeRateLaw(const Eq7RateLaw &eq7_, double s_H, double k, double m)
-    : eq7(eq7_), hertz_shape_factor(s_H), shape_exponent(k), shape_decay_exponent(m)
+      : eq7(eq7_), hertz_shape_factor(s_H), shape_exponent(k), shape_decay_exponent(m)
   {
     require_positive("Rate law/Hertz shape factor", hertz_shape_factor, "");
     require_positive("Rate law/Shape exponent", shape_exponent, "");
@@ -69,7 +69,8 @@ namespace pscreep::laws
     PluginParameterValues p = eq7.parameters();
     p.emplace_back("Hertz shape factor", hertz_shape_factor);
     p.emplace_back("Shape exponent", shape_exponent);
-    if (shape_decay_exponent != default_shape_decay_exponent) p.emplace_back("Shape decay exponent", shape_decay_exponent);
+    if (shape_decay_exponent != default_shape_decay_exponent)
+      p.emplace_back("Shape decay exponent", shape_decay_exponent);
     return p;
   }
 
@@ -101,8 +102,7 @@ namespace pscreep::laws
   std::unique_ptr<RateLaw> StressShapeRateLaw::create(const Parameters &p)
   {
     return create_eq7_form(p, registered_name, [&](const Eq7RateLaw &eq7) {
-      return std::make_unique<StressShapeRateLaw>(eq7, p.hertz_shape_factor, p.shape_exponent,
-                                                  p.shape_decay_exponent);
+      return std::make_unique<StressShapeRateLaw>(eq7, p.hertz_shape_factor, p.shape_exponent, p.shape_decay_exponent);
     });
   }
 

@@ -1,5 +1,5 @@
 // Eq. 7 with a stress-shape factor that depends on the flat a0 of the stressed radius a
-// (docs/physics.md, "Rate laws"; docs/calibration.md, "A stress-shape factor"):
+// (docs/physics.md, "Rate laws"; docs/calibrated_laws.md, "A stress-shape factor"):
 //   d(Delta u)/dt = s(a0/a) x eq. 7,   s(x) = s_H + (1 - s_H) x^k.
 // Delta u is the dissolution on the axis. Eq. 7 takes the stress of the contact as uniform, at
 // its mean N/(pi a^2); a young (Hertz-like, a0 << a) contact carries s_H = 3/2 of the mean on
@@ -10,7 +10,7 @@
 //   s(x) = 1 + (s_H - 1) (1 - x^k)^m,
 // how the excess over the mean decays as the flat takes over: the factor the contact FEM asks for
 // falls faster than 1 - x^2 at first and reaches 1 smoothly, with zero slope, before the flat
-// covers the disc (k = 2, m = 3: docs/calibration.md, "A nonlinear film"). s_H (Hertz shape
+// covers the disc (k = 2, m = 3: docs/calibrated_laws.md, "A nonlinear film"). s_H (Hertz shape
 // factor) is the one coefficient the calibration fits with alpha and beta. Registered as
 // `Rate law/Model = eq7 stress shape`; Alpha, Beta, Rate multiplier F, Transition exponent and
 // Coefficients file are eq7's entries (shared).

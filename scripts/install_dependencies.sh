@@ -5,6 +5,7 @@ set -euo pipefail
 
 packages=(
   build-essential cmake pkg-config git
+  clang-format              # the C++ style (scripts/format.sh; CI checks it)
   libdeal.ii-dev            # deal.II 9.4: contact_fem
   libeigen3-dev             # sparse Newton of the DEM
   libsuitesparse-dev libtbb-dev   # CHOLMOD and threads of the DEM (also pulled in by deal.II)

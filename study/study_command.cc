@@ -22,12 +22,17 @@ namespace pscreep::study
 
     nlohmann::json run_json(const PlannedRun &p, const StudyRecord &r)
     {
-      nlohmann::json j = {{"name", p.name}, {"status", to_string(r.status)}, {"wall_seconds", r.seconds},
-                          {"rank", r.rank}, {"expected_cost", p.cost}};
+      nlohmann::json j = {{"name", p.name},
+                          {"status", to_string(r.status)},
+                          {"wall_seconds", r.seconds},
+                          {"rank", r.rank},
+                          {"expected_cost", p.cost}};
       if (p.is_pack) j["geometry"] = "pack preparation";
       else
-        j.update({{"geometry", p.run.geometry}, {"temperature_K", p.run.temperature},
-                  {"pressure_Pa", p.run.pressure}, {"film_retardation", p.run.retardation},
+        j.update({{"geometry", p.run.geometry},
+                  {"temperature_K", p.run.temperature},
+                  {"pressure_Pa", p.run.pressure},
+                  {"film_retardation", p.run.retardation},
                   {"mean_radius_m", p.run.radius}});
       return j;
     }
@@ -113,8 +118,8 @@ namespace pscreep::study
           }
         std::string names;
         for (const auto &f : failed) names += (names.empty() ? "" : ", ") + f;
-        std::cerr << "pscreep study: error: " << failed.size() << " of " << runs.size()
-                  << " failed: " << names << " (the others are complete; run the study again to retry)\n";
+        std::cerr << "pscreep study: error: " << failed.size() << " of " << runs.size() << " failed: " << names
+                  << " (the others are complete; run the study again to retry)\n";
         return 3;
       }
 

@@ -45,8 +45,8 @@ namespace pscreep::study
     add_parameter(prm, "Reference pressure", reference_pressure, "Pa",
                   "p of the temperature and grain-size series: p_c (3d, 1d_isostatic) or p_x (1d_oedometric).",
                   dealii::Patterns::Double(0.));
-    add_parameter(prm, "Temperatures", temperatures, "K", "Temperature series at the reference pressure (may be empty).",
-                  Anything());
+    add_parameter(prm, "Temperatures", temperatures, "K",
+                  "Temperature series at the reference pressure (may be empty).", Anything());
     add_parameter(prm, "Pressures", pressures, "Pa", "Pressure series at the reference temperature (may be empty).",
                   Anything());
     add_parameter(prm, "Film retardations", retardations, "-", "Every series is run at each f_r.", Anything());

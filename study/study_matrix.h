@@ -16,9 +16,9 @@ namespace pscreep::study
 {
   struct StudyRun
   {
-    std::string geometry;  // "3d", "1d_isostatic", "1d_oedometric"
+    std::string geometry;                                                   // "3d", "1d_isostatic", "1d_oedometric"
     double temperature = 0., pressure = 0., retardation = 0., radius = 0.;  // K, Pa, -, m
-    double cost = 0.;      // expected work (study_cost_model.h)
+    double cost = 0.;                                                       // expected work (study_cost_model.h)
     /// The run directory's name, e.g. "3d_fr1_T873_p80MPa_r40um" (6 significant digits).
     std::string name() const;
     bool is_3d() const { return geometry == "3d"; }
@@ -28,10 +28,10 @@ namespace pscreep::study
   {
     std::string geometry_list = "3d, 1d_isostatic, 1d_oedometric";
     double reference_temperature = 873., reference_pressure = 80e6;  // K, Pa
-    NumberList temperatures{"773, 873, 973"};    // K, at the reference pressure
-    NumberList pressures{"40e6, 80e6, 120e6"};   // Pa, at the reference temperature
+    NumberList temperatures{"773, 873, 973"};                        // K, at the reference pressure
+    NumberList pressures{"40e6, 80e6, 120e6"};                       // Pa, at the reference temperature
     NumberList retardations{"1, 1e-3"};
-    NumberList radii{"20e-6, 40e-6, 80e-6"};     // m, at the reference T and p
+    NumberList radii{"20e-6, 40e-6, 80e-6"};  // m, at the reference T and p
 
     /// Section "Study" (the matrix), bound to the members.
     void add_parameters(dealii::ParameterHandler &prm);

@@ -26,11 +26,16 @@ namespace pscreep::study
 
     /// Entries the matrix sets in every run: the study file must leave them alone.
     const std::vector<std::pair<std::string, std::string>> matrix_entries = {
-      {"Aggregate/Task", "the study"}, {"Pack/Prepared pack file", "the study (its pack/ run)"},
-      {"Pack/Grain size scaling", "Study/Mean radii"}, {"Creep/Temperature", "Study/Temperatures"},
-      {"Creep/Confining pressure", "Study/Pressures"}, {"Creep/Film retardation f_r", "Study/Film retardations"},
-      {"Compaction/Pressures", "Study/Pressures"}, {"Conditions/Temperature", "Study/Temperatures"},
-      {"Conditions/Pressure", "Study/Pressures"}, {"Conditions/Film retardation f_r", "Study/Film retardations"},
+      {"Aggregate/Task", "the study"},
+      {"Pack/Prepared pack file", "the study (its pack/ run)"},
+      {"Pack/Grain size scaling", "Study/Mean radii"},
+      {"Creep/Temperature", "Study/Temperatures"},
+      {"Creep/Confining pressure", "Study/Pressures"},
+      {"Creep/Film retardation f_r", "Study/Film retardations"},
+      {"Compaction/Pressures", "Study/Pressures"},
+      {"Conditions/Temperature", "Study/Temperatures"},
+      {"Conditions/Pressure", "Study/Pressures"},
+      {"Conditions/Film retardation f_r", "Study/Film retardations"},
       {"Chain/Loading mode", "Study/Geometries"}};
 
     /// Every entry `to` declares gets the value `from` holds (from declares them all).
@@ -39,7 +44,7 @@ namespace pscreep::study
       std::ostringstream json;
       to.print_parameters(json, ParameterHandler::OutputStyle::ShortJSON);
       std::function<void(const nlohmann::json &, const std::string &)> walk = [&](const nlohmann::json &n,
-                                                                                 const std::string &path) {
+                                                                                  const std::string &path) {
         for (auto it = n.begin(); it != n.end(); ++it)
           {
             const std::string name = path.empty() ? it.key() : path + "/" + it.key();
@@ -63,7 +68,7 @@ namespace pscreep::study
 
   /// parameters.prm without its comments (code version, time stamp, "# default: ..."
   /// after a changed value, which the saved testing aids keep) and blank lines.
-std::string saved_settings(const std::string &text)
+  std::string saved_settings(const std::string &text)
   {
     std::istringstream in(text);
     std::string out;
@@ -76,7 +81,10 @@ std::string saved_settings(const std::string &text)
     return out;
   }
 
-  StudyPlanner::StudyPlanner() : aggregate_(aggregate_dem::make_aggregate_command(false)), chain_(chain::make_chain_command()) {}
+  StudyPlanner::StudyPlanner()
+      : aggregate_(aggregate_dem::make_aggregate_command(false)), chain_(chain::make_chain_command())
+  {
+  }
 
   void StudyPlanner::declare_parameters(ParameterHandler &prm)
   {
@@ -194,8 +202,8 @@ std::string saved_settings(const std::string &text)
       }
     for (const StudyRun &r : matrix_runs)
       {
-        PlannedRun p = new_run(r.is_3d() ? aggregate_dem::make_aggregate_command(false) : chain::make_chain_command(), r.name(), study,
-                               study_directory);
+        PlannedRun p = new_run(r.is_3d() ? aggregate_dem::make_aggregate_command(false) : chain::make_chain_command(),
+                               r.name(), study, study_directory);
         p.run = r;
         p.cost = expected_cost(r, n_spheres, n_grains);
         p.needs_pack = r.is_3d();

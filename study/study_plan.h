@@ -23,7 +23,7 @@ namespace pscreep::study
     bool is_pack = false;     // the pack preparation (`pscreep aggregate`, Task = prepare)
     bool needs_pack = false;  // a 3-D creep run (reads the prepared pack)
     double cost = 0.;
-    StudyRun run;             // the conditions (not for the pack)
+    StudyRun run;  // the conditions (not for the pack)
   };
 
   class StudyPlanner

@@ -124,8 +124,9 @@ namespace pscreep::study
           error = e.what();
         }
       rec.seconds = elapsed();
-      rec.status = !error.empty() ? RunStatus::failed : state == RunState::resumable ? RunStatus::resumed
-                                                                                      : RunStatus::computed;
+      rec.status = !error.empty()                 ? RunStatus::failed
+                   : state == RunState::resumable ? RunStatus::resumed
+                                                  : RunStatus::computed;
       std::ostringstream line;
       line << who << (error.empty() ? "finished " : "FAILED ") << p.name << " in " << std::setprecision(3)
            << rec.seconds << " s";
@@ -177,8 +178,8 @@ namespace pscreep::study
       std::vector<unsigned int> order;
     };
 
-    RankWork assign_runs(const std::vector<PlannedRun> &runs, const std::vector<RunState> &states, int rank,
-                         int size, std::ostream &log, const std::string &who)
+    RankWork assign_runs(const std::vector<PlannedRun> &runs, const std::vector<RunState> &states, int rank, int size,
+                         std::ostream &log, const std::string &who)
     {
       RankWork w;
       w.records.resize(runs.size());
@@ -190,10 +191,8 @@ namespace pscreep::study
             w.records[i] = {RunStatus::cached, 0., -1};
             if (rank == 0) log << who << "cached " << runs[i].name << std::endl;
           }
-        else if (runs[i].is_pack)
-          w.pack_pending = true;
-        else
-          pending.push_back(i), costs.push_back(runs[i].cost);
+        else if (runs[i].is_pack) w.pack_pending = true;
+        else pending.push_back(i), costs.push_back(runs[i].cost);
       std::vector<double> initial(size, 0.);
       if (w.pack_pending) initial[0] = runs[0].cost;
       const auto plan = longest_first_assignment(costs, size, initial);
@@ -255,7 +254,8 @@ namespace pscreep::study
   {
     const int rank = dealii::Utilities::MPI::this_mpi_process(comm);
     const int size = dealii::Utilities::MPI::n_mpi_processes(comm);
-    const std::string who = "pscreep study" + (size > 1 ? " [rank " + std::to_string(rank) + "]" : std::string()) + ": ";
+    const std::string who =
+      "pscreep study" + (size > 1 ? " [rank " + std::to_string(rank) + "]" : std::string()) + ": ";
     const std::vector<RunState> states = survey_all(runs);
     MPI_Barrier(comm);  // every rank has seen the directories as they were before any run
     RankWork work = assign_runs(runs, states, rank, size, log, who);

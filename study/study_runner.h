@@ -17,8 +17,21 @@
 
 namespace pscreep::study
 {
-  enum class RunState { fresh, stale, resumable, complete };
-  enum class RunStatus { none = 0, cached = 1, computed = 2, resumed = 3, failed = 4 };
+  enum class RunState
+  {
+    fresh,
+    stale,
+    resumable,
+    complete
+  };
+  enum class RunStatus
+  {
+    none = 0,
+    cached = 1,
+    computed = 2,
+    resumed = 3,
+    failed = 4
+  };
   std::string to_string(RunStatus s);
 
   struct StudyRecord

@@ -31,8 +31,7 @@ namespace pscreep_test
   /// Runs `pscreep <args>` (through the shell: quote as in a terminal), with `prefix` before
   /// the executable (e.g. "mpirun -np 2 " or "timeout 60 "). `tag` names the files that keep
   /// stdout and stderr, so tests in one directory do not overwrite each other's.
-  inline CliResult run_pscreep(const std::string &args, const std::string &prefix = "",
-                               const std::string &tag = "cli")
+  inline CliResult run_pscreep(const std::string &args, const std::string &prefix = "", const std::string &tag = "cli")
   {
     const std::string err = tag + "_stderr.txt", out = tag + "_stdout.txt";
     const std::string cmd = prefix + std::string(PSCREEP_BINARY) + " " + args + " 2> " + err + " > " + out;
@@ -41,10 +40,7 @@ namespace pscreep_test
     return {status, slurp(err), slurp(out)};
   }
 
-  inline std::string example(const std::string &name)
-  {
-    return std::string(PSCREEP_SOURCE_DIR) + "/examples/" + name;
-  }
+  inline std::string example(const std::string &name) { return std::string(PSCREEP_SOURCE_DIR) + "/examples/" + name; }
 
   /// Every file below `directory` (relative path -> content).
   inline std::map<std::string, std::string> snapshot(const std::string &directory)

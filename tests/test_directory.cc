@@ -34,7 +34,7 @@ namespace pscreep_test
   }  // namespace
 
   TemporaryWorkingDirectory::TemporaryWorkingDirectory(const char *argv0, bool collective)
-    : previous_(fs::current_path().string()), collective_(collective)
+      : previous_(fs::current_path().string()), collective_(collective)
   {
     if (is_rank_zero(collective)) path_ = make_directory(argv0);
     if (collective) path_ = dealii::Utilities::MPI::broadcast(MPI_COMM_WORLD, path_, 0);
@@ -43,8 +43,7 @@ namespace pscreep_test
 
   void TemporaryWorkingDirectory::finish(bool passed)
   {
-    if (collective_)
-      passed = dealii::Utilities::MPI::min(passed ? 1 : 0, MPI_COMM_WORLD) == 1;
+    if (collective_) passed = dealii::Utilities::MPI::min(passed ? 1 : 0, MPI_COMM_WORLD) == 1;
     fs::current_path(previous_);
     if (collective_) MPI_Barrier(MPI_COMM_WORLD);
     if (!is_rank_zero(collective_)) return;
@@ -53,7 +52,6 @@ namespace pscreep_test
         std::error_code ec;
         fs::remove_all(path_, ec);
       }
-    else
-      std::cerr << "test outputs kept in " << path_ << "\n";
+    else std::cerr << "test outputs kept in " << path_ << "\n";
   }
 }  // namespace pscreep_test

@@ -26,7 +26,8 @@ namespace
     return v;
   }
 
-  void write_cloud(const pscreep::aggregate_dem::SpherePack &pack, const pscreep::aggregate_dem::PackParameters &s, const std::string &file)
+  void write_cloud(const pscreep::aggregate_dem::SpherePack &pack, const pscreep::aggregate_dem::PackParameters &s,
+                   const std::string &file)
   {
     std::ofstream out(file);
     if (!out) throw pscreep::InputError("cannot write '" + file + "'");
@@ -36,8 +37,8 @@ namespace
         << ", initial_porosity = " << s.initial_porosity << "\n";
     out << "x,y,z,r\n";
     for (std::size_t i = 0; i < pack.size(); ++i)
-      out << pack.position[i][0] << ',' << pack.position[i][1] << ',' << pack.position[i][2] << ','
-          << pack.radius[i] << '\n';
+      out << pack.position[i][0] << ',' << pack.position[i][1] << ',' << pack.position[i][2] << ',' << pack.radius[i]
+          << '\n';
     if (!out) throw pscreep::InputError("writing '" + file + "' failed");
   }
 }  // namespace
@@ -65,8 +66,8 @@ int main(int argc, char **argv)
       s.initial_porosity = parse_number(argv[5], "initial porosity");
       const pscreep::aggregate_dem::SpherePack pack = pscreep::aggregate_dem::generate_random_pack(s);
       write_cloud(pack, s, argv[6]);
-      std::cerr << "pscreep_export_cloud: " << pack.size() << " spheres, L = " << pack.box_side << " m -> "
-                << argv[6] << "\n";
+      std::cerr << "pscreep_export_cloud: " << pack.size() << " spheres, L = " << pack.box_side << " m -> " << argv[6]
+                << "\n";
       return 0;
     }
   catch (const std::exception &e)

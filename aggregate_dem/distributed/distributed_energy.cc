@@ -8,7 +8,7 @@
 namespace pscreep::aggregate_dem
 {
   DistributedEnergy::DistributedEnergy(DistributedPack &pack, const ContactLaw &law, double skin)
-    : pack_(pack), law_(law), skin_(skin * pack.mean_radius())
+      : pack_(pack), law_(law), skin_(skin * pack.mean_radius())
   {
     rebuild();
   }
@@ -156,7 +156,8 @@ namespace pscreep::aggregate_dem
     const auto &e = energy_->evaluations();
     const unsigned int n_local = pack_.local().size();
     for (unsigned int w = 0; w < n_walls; ++w)
-      f[w] = counted_sum([&](unsigned int k) { return candidates[k].wall && candidates[k].j - n_local == w ? e[k].force : 0.; });
+      f[w] = counted_sum(
+        [&](unsigned int k) { return candidates[k].wall && candidates[k].j - n_local == w ? e[k].force : 0.; });
     return f;
   }
 
@@ -245,8 +246,7 @@ namespace pscreep::aggregate_dem
     // As in the serial Hessian: 1e-9 of the largest stiffness keeps rattlers regular.
     const double regular = std::max(1e-9 * stiffness_scale_, 1e-30) + shift;
     for (unsigned int i = 0; i < n_owned; ++i)
-      add_block(pack_.global_index(i), pack_.global_index(i),
-                diagonal[i] + regular * Eigen::Matrix3d::Identity());
+      add_block(pack_.global_index(i), pack_.global_index(i), diagonal[i] + regular * Eigen::Matrix3d::Identity());
     H.compress(dealii::VectorOperation::add);
     if (!stress) return;
     box_column.reinit(pack_.owned_dofs(), pack_.communicator());
@@ -260,7 +260,8 @@ namespace pscreep::aggregate_dem
     const auto &stiffness = energy_->stiffnesses();
     k.assign(pack_.n_owned(), 0.);
     for (unsigned int i = 0; i < pack_.n_owned(); ++i)
-      for (unsigned int m = incident_begin_[i]; m < incident_begin_[i + 1]; ++m) k[i] += stiffness[incident_[m].candidate];
+      for (unsigned int m = incident_begin_[i]; m < incident_begin_[i + 1]; ++m)
+        k[i] += stiffness[incident_[m].candidate];
   }
 
   double DistributedEnergy::affine_stiffness() const

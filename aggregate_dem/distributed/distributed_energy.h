@@ -72,7 +72,7 @@ namespace pscreep::aggregate_dem
     ContactLaw law_;
     double skin_;  // m
     std::unique_ptr<PackEnergy> energy_;
-    std::vector<char> counted_;  // per local candidate
+    std::vector<char> counted_;        // per local candidate
     std::vector<std::uint64_t> keys_;  // the local candidates in global indices
     unsigned long pattern_version_ = 0, hessian_pattern_ = ~0ul;
     double stiffness_scale_ = 1.;

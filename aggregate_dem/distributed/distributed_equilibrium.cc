@@ -15,8 +15,9 @@ namespace pscreep::aggregate_dem
     {
     public:
       DistributedFireSystem(DistributedEnergy &energy, const ContactLaw &law, bool stress, double p_c)
-        : energy_(energy), pack_(energy.pack()), law_(law), stress_(stress), p_c_(p_c)
-      {}
+          : energy_(energy), pack_(energy.pack()), law_(law), stress_(stress), p_c_(p_c)
+      {
+      }
       unsigned int n() const { return pack_.n_owned(); }
       std::vector<Eigen::Vector3d> &positions() { return pack_.local().position; }
       double &box_side() { return pack_.local().box_side; }
@@ -27,10 +28,7 @@ namespace pscreep::aggregate_dem
         energy_.gradient(stress_, p_c_, g);
       }
       void sphere_stiffness(std::vector<double> &k) const { energy_.sphere_stiffness(k); }
-      double sum(double first, const std::vector<double> &terms) const
-      {
-        return first + pack_.sum_over_spheres(terms);
-      }
+      double sum(double first, const std::vector<double> &terms) const { return first + pack_.sum_over_spheres(terms); }
       double max(double local) const { return pack_.max(local); }
       double affine_stiffness() { return energy_.affine_stiffness(); }
       double first_contact_stiffness() const
@@ -65,11 +63,12 @@ namespace pscreep::aggregate_dem
 
   DistributedEquilibrium::DistributedEquilibrium(MPI_Comm comm, const ContactLaw &law,
                                                  const EquilibriumParameters &settings)
-    : comm_(comm), law_(law), settings_(settings),
-      // Multigrid CG converges in tens of iterations on a positive definite Hessian; hundreds
-      // mean it is (nearly) indefinite, which a shift settles faster than more iterations.
-      krylov_(settings.linear_solver.relative_tolerance, std::min(settings.linear_solver.max_iterations, 500u))
-  {}
+      : comm_(comm), law_(law), settings_(settings),
+        // Multigrid CG converges in tens of iterations on a positive definite Hessian; hundreds
+        // mean it is (nearly) indefinite, which a shift settles faster than more iterations.
+        krylov_(settings.linear_solver.relative_tolerance, std::min(settings.linear_solver.max_iterations, 500u))
+  {
+  }
 
   void DistributedEquilibrium::start_progress(const SpherePack &pack)
   {
@@ -193,7 +192,8 @@ namespace pscreep::aggregate_dem
     // As QuasiStaticEquilibrium::relax_then_newton: FIRE to the handover force, a few Newton
     // iterations, and FIRE to a tenth of the force whenever Newton has not converged by then.
     const FireParameters fire_settings = settings_.fire();
-    for (double target = handover_force(energy, stress, p_c);; target = std::max(settings_.force_tolerance, 0.1 * target))
+    for (double target = handover_force(energy, stress, p_c);;
+         target = std::max(settings_.force_tolerance, 0.1 * target))
       {
         DistributedFireSystem system(energy, law_, stress, p_c);
         const FireReport fire =
@@ -216,7 +216,8 @@ namespace pscreep::aggregate_dem
                                               EquilibriumReport &report, unsigned int budget)
   {
     DistributedPack &pack = energy.pack();
-    const std::vector<Eigen::Vector3d> start(pack.local().position.begin(), pack.local().position.begin() + pack.n_owned());
+    const std::vector<Eigen::Vector3d> start(pack.local().position.begin(),
+                                             pack.local().position.begin() + pack.n_owned());
     const double start_box = pack.local().box_side;
     if (newton(energy, stress, p_c, report, budget)) return true;
     std::copy(start.begin(), start.end(), pack.local().position.begin());
@@ -251,7 +252,8 @@ namespace pscreep::aggregate_dem
         if (budget > 0 && it >= budget) return false;
         if (it >= settings_.max_iterations)
           {
-            throw ConvergenceError(report.not_converged_message("distributed equilibrium", it, settings_.force_tolerance));
+            throw ConvergenceError(
+              report.not_converged_message("distributed equilibrium", it, settings_.force_tolerance));
           }
         ++report.iterations;
         newton_direction(energy, stress, p_c, g, step, report);
@@ -339,9 +341,8 @@ namespace pscreep::aggregate_dem
     step *= scale;
   }
 
-  bool DistributedEquilibrium::line_search(DistributedEnergy &energy, bool stress, double p_c,
-                                           const Eigen::VectorXd &g, const Eigen::VectorXd &step,
-                                           double energy_value)
+  bool DistributedEquilibrium::line_search(DistributedEnergy &energy, bool stress, double p_c, const Eigen::VectorXd &g,
+                                           const Eigen::VectorXd &step, double energy_value)
   {
     DistributedPack &pack = energy.pack();
     const unsigned int n = pack.n_owned();

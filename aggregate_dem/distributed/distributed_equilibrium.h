@@ -33,8 +33,8 @@ namespace pscreep::aggregate_dem
     EquilibriumReport solve_strain_controlled(SpherePack &pack, const ContactMemoryMap &memory);
     EquilibriumReport solve_stress_controlled(SpherePack &pack, const ContactMemoryMap &memory,
                                               double confining_pressure) override;
-    EquilibriumReport relax_strain_controlled(SpherePack &pack, const ContactMemoryMap &memory,
-                                              double force_target, unsigned int max_iterations) override;
+    EquilibriumReport relax_strain_controlled(SpherePack &pack, const ContactMemoryMap &memory, double force_target,
+                                              unsigned int max_iterations) override;
     void set_reference_state(const SpherePack &pack, const ContactMemoryMap &memory,
                              double confining_pressure) override;
     EquilibriumReport solve_from_reference(SpherePack &pack, const ContactMemoryMap &memory) override;
@@ -44,10 +44,10 @@ namespace pscreep::aggregate_dem
     struct Counters
     {
       unsigned long newton_iterations = 0, relaxation_iterations = 0;
-      unsigned long preconditioners = 0;  // multigrid set-ups (one per Newton iteration and shift)
-      unsigned long krylov_iterations = 0;  // CG iterations, all solves
-      unsigned long stages_by_newton = 0;   // creep stages converged by Newton from the reference
-      unsigned long stages_relaxed = 0;     // creep stages that needed FIRE
+      unsigned long preconditioners = 0;             // multigrid set-ups (one per Newton iteration and shift)
+      unsigned long krylov_iterations = 0;           // CG iterations, all solves
+      unsigned long stages_by_newton = 0;            // creep stages converged by Newton from the reference
+      unsigned long stages_relaxed = 0;              // creep stages that needed FIRE
       DistributedPack::Communication communication;  // of this rank, all solves
     };
     const Counters &counters() const { return counters_; }

@@ -24,20 +24,17 @@ namespace pscreep::aggregate_dem
     return b;
   }
 
-  DistributedPack::DistributedPack(MPI_Comm comm, const SpherePack &pack, const ContactMemoryMap &memory,
-                                   double skin)
-    : comm_(comm), rank_(dealii::Utilities::MPI::this_mpi_process(comm)),
-      n_ranks_(dealii::Utilities::MPI::n_mpi_processes(comm)), n_global_(pack.size()),
-      block_(block_size(pack.size())), skin_(skin),
-      r_min_(pack.min_radius()), r_max_(pack.max_radius()), r_mean_(pack.mean_radius()),
-      geometry_(&memory.flat_geometry()), n_input_(pack.size())
+  DistributedPack::DistributedPack(MPI_Comm comm, const SpherePack &pack, const ContactMemoryMap &memory, double skin)
+      : comm_(comm), rank_(dealii::Utilities::MPI::this_mpi_process(comm)),
+        n_ranks_(dealii::Utilities::MPI::n_mpi_processes(comm)), n_global_(pack.size()),
+        block_(block_size(pack.size())), skin_(skin), r_min_(pack.min_radius()), r_max_(pack.max_radius()),
+        r_mean_(pack.mean_radius()), geometry_(&memory.flat_geometry()), n_input_(pack.size())
   {
     // Numbering along x, ties by input index: the same on every rank.
     original_.resize(n_global_);
     std::iota(original_.begin(), original_.end(), 0u);
-    std::stable_sort(original_.begin(), original_.end(), [&](unsigned int a, unsigned int b) {
-      return pack.position[a].x() < pack.position[b].x();
-    });
+    std::stable_sort(original_.begin(), original_.end(),
+                     [&](unsigned int a, unsigned int b) { return pack.position[a].x() < pack.position[b].x(); });
     first_ = slab_begin(n_global_, rank_, n_ranks_);
     n_owned_ = slab_begin(n_global_, rank_ + 1, n_ranks_) - first_;
     std::vector<unsigned int> global_of_input(n_global_);
@@ -60,7 +57,8 @@ namespace pscreep::aggregate_dem
     block_counts_.resize(n_ranks_);
     block_offsets_.assign(n_ranks_, 0);
     for (unsigned int r = 0; r < n_ranks_; ++r)
-      block_counts_[r] = (slab_begin(n_global_, r + 1, n_ranks_) - slab_begin(n_global_, r, n_ranks_) + block_ - 1) / block_;
+      block_counts_[r] =
+        (slab_begin(n_global_, r + 1, n_ranks_) - slab_begin(n_global_, r, n_ranks_) + block_ - 1) / block_;
     for (unsigned int r = 1; r < n_ranks_; ++r) block_offsets_[r] = block_offsets_[r - 1] + block_counts_[r - 1];
     owned_dofs_.set_size(3ull * n_global_);
     owned_dofs_.add_range(3ull * first_, 3ull * (first_ + n_owned_));
@@ -133,8 +131,7 @@ namespace pscreep::aggregate_dem
         const unsigned int i = ContactMemoryMap::first(key), j = ContactMemoryMap::second(key);
         unsigned int a = local_index(i), b;
         if (a == absent) continue;  // a pair of a ghost that is out of reach now
-        if (j >= n_input_)
-          b = n_local + (j - n_input_);
+        if (j >= n_input_) b = n_local + (j - n_input_);
         else
           {
             b = local_index(j);

@@ -95,8 +95,8 @@ namespace pscreep::aggregate_dem
     double skin_, r_min_, r_max_, r_mean_;
     SpherePack local_;
     ContactMemoryMap local_memory_;
-    std::vector<unsigned int> global_;        // local index -> global index
-    std::vector<unsigned int> original_;      // global index -> index in the input pack
+    std::vector<unsigned int> global_;          // local index -> global index
+    std::vector<unsigned int> original_;        // global index -> index in the input pack
     std::vector<unsigned int> owned_original_;  // owned local index -> index in the input pack
     // The memories of the owned spheres' contacts (pairs and walls), keyed by input indices,
     // kept to build the local map after each selection. A pair of two ghosts gets none: it only
@@ -113,7 +113,11 @@ namespace pscreep::aggregate_dem
     {
       unsigned int global = 0, original = 0;
       double radius = 0., x = 0., y = 0., z = 0.;
-      template <class Archive> void serialize(Archive &ar, const unsigned int) { ar &global &original &radius &x &y &z; }
+      template <class Archive>
+      void serialize(Archive &ar, const unsigned int)
+      {
+        ar &global &original &radius &x &y &z;
+      }
     };
     void build_local(const std::vector<Ghost> &ghosts);
     void build_exchange();

@@ -22,7 +22,8 @@ namespace pscreep::aggregate_dem
   namespace
   {
     struct NegativeCurvature
-    {};
+    {
+    };
   }  // namespace
 
   bool AmgConjugateGradient::solve(const dealii::TrilinosWrappers::MPI::Vector &b,

@@ -15,8 +15,9 @@ namespace pscreep::aggregate_dem
   {
   public:
     AmgConjugateGradient(double relative_tolerance, unsigned int max_iterations)
-      : relative_tolerance_(relative_tolerance), max_iterations_(max_iterations)
-    {}
+        : relative_tolerance_(relative_tolerance), max_iterations_(max_iterations)
+    {
+    }
     /// Builds the multigrid hierarchy of H (3 unknowns per sphere, x y z in turn).
     void initialize(const dealii::TrilinosWrappers::SparseMatrix &H);
     /// x = H^-1 b; false on negative curvature or no convergence.

@@ -48,8 +48,8 @@ TEST(Bench, Prepare240AndCompact)
   const double t_comp = since(t1);
   std::printf("BENCH prepare240: preparation %.2f s (%lu iterations, %u jamming increments), compaction %.2f s "
               "(%lu iterations); total %.2f s = %.2f x the 5 s target\n",
-              t_prep, r.equilibrium_iterations, r.jamming_increments, t_comp, eq.total_iterations(),
-              t_prep + t_comp, (t_prep + t_comp) / 5.);
+              t_prep, r.equilibrium_iterations, r.jamming_increments, t_comp, eq.total_iterations(), t_prep + t_comp,
+              (t_prep + t_comp) / 5.);
   for (const auto &c : records)
     std::printf("BENCH   p_c = %5.0f MPa  porosity %.4f  contacts %u  Z %.3f  Z_nr %.3f  rattlers %u\n",
                 c.target_pressure / 1e6, c.statistics.porosity, c.statistics.n_contacts, c.statistics.coordination,
@@ -75,7 +75,8 @@ TEST(Bench, OneSolveScaling)
       ContactMemoryMap memory(pack.size());
       const ContactLaw law = quartz(0.2e-6);
       for (const ContactForce &f : find_contacts(pack, memory, quartz(0.)))
-        memory.remember(pack, f.i, f.j, 2e-6, f.j >= pack.size() ? std::sqrt(r * r - 4e-12) : 2. * std::sqrt(r * r - 4e-12));
+        memory.remember(pack, f.i, f.j, 2e-6,
+                        f.j >= pack.size() ? std::sqrt(r * r - 4e-12) : 2. * std::sqrt(r * r - 4e-12));
       QuasiStaticEquilibrium eq(law, EquilibriumParameters());
       eq.solve_stress_controlled(pack, memory, 40e6);
       const auto t0 = std::chrono::steady_clock::now();

@@ -51,7 +51,8 @@ namespace
     const double scale = energy.stiffness_scale();
     // A fixed, smooth-free right-hand side: sin of the global unknown's index (N).
     b.reinit(slab.owned_dofs(), slab.communicator());
-    for (unsigned int r = 0; r < 3 * slab.n_owned(); ++r) b[3 * slab.first_owned() + r] = std::sin(1. + 3 * slab.first_owned() + r);
+    for (unsigned int r = 0; r < 3 * slab.n_owned(); ++r)
+      b[3 * slab.first_owned() + r] = std::sin(1. + 3 * slab.first_owned() + r);
     b.compress(dealii::VectorOperation::insert);
     x.reinit(b);
 
@@ -74,9 +75,9 @@ namespace
       }
     if (print)
       std::cout << std::setw(8) << pack.size() << std::setw(4) << slab.n_ranks() << std::setw(10)
-                << std::setprecision(1) << std::scientific << mu / scale << std::defaultfloat << "   "
-                << std::setw(28) << std::left << attempts.str() << std::right << std::setprecision(3) << std::setw(8)
-                << setup << std::setw(8) << solve << std::setw(8) << slab.n_ghosts() << "\n";
+                << std::setprecision(1) << std::scientific << mu / scale << std::defaultfloat << "   " << std::setw(28)
+                << std::left << attempts.str() << std::right << std::setprecision(3) << std::setw(8) << setup
+                << std::setw(8) << solve << std::setw(8) << slab.n_ghosts() << "\n";
     return ok;
   }
 }  // namespace

@@ -23,8 +23,9 @@ namespace pscreep_test
       const pscreep::Material q;
       pscreep::aggregate_dem::PreparationParameters ps;
       ps.cycles = 1;
-      pscreep::aggregate_dem::PackPreparation prep(ps, {q.contact_modulus_grain_grain(), q.contact_modulus_grain_wall(), 0.},
-                                    pscreep::aggregate_dem::EquilibriumParameters());
+      pscreep::aggregate_dem::PackPreparation prep(
+        ps, {q.contact_modulus_grain_grain(), q.contact_modulus_grain_wall(), 0.},
+        pscreep::aggregate_dem::EquilibriumParameters());
       prep.run(pack, memory);
       law = prep.law_after_preparation();
     }

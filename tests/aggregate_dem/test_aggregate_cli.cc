@@ -34,10 +34,9 @@ namespace
 TEST(AggregateCli, PrepareCompactAndReload)
 {
   fs::remove_all("cli_prepare");
-  ASSERT_EQ(run_pscreep(example + " --output cli_prepare" + small), 0)
-    << text("cli.log");
-  for (const char *f : {"parameters.prm", "summary.json", "results.h5", "prepared_pack.h5",
-                        "spheres_prepared.vtp", "contacts_compacted.vtp"})
+  ASSERT_EQ(run_pscreep(example + " --output cli_prepare" + small), 0) << text("cli.log");
+  for (const char *f : {"parameters.prm", "summary.json", "results.h5", "prepared_pack.h5", "spheres_prepared.vtp",
+                        "contacts_compacted.vtp"})
     EXPECT_TRUE(fs::exists(fs::path("cli_prepare") / f)) << f;
   const auto s = nlohmann::json::parse(text("cli_prepare/summary.json"));
   ASSERT_EQ(s["dry_compaction"].size(), 4u);
@@ -52,12 +51,12 @@ TEST(AggregateCli, PrepareCompactAndReload)
   fs::remove_all("cli_reload");
   // Two threads: the run really gets them (main's one-thread default is raised), same table.
   ASSERT_EQ(run_pscreep(example + " --output cli_reload --set 'Pack/Prepared pack file=cli_prepare/prepared_pack.h5'"
-                                  " --set 'Equilibrium/Threads=2'"), 0)
+                                  " --set 'Equilibrium/Threads=2'"),
+            0)
     << text("cli.log");
   const auto r = nlohmann::json::parse(text("cli_reload/summary.json"));
   EXPECT_EQ(r["threads"], 2);
-  for (int k = 0; k < 4; ++k)
-    EXPECT_EQ(r["dry_compaction"][k]["porosity"], s["dry_compaction"][k]["porosity"]);
+  for (int k = 0; k < 4; ++k) EXPECT_EQ(r["dry_compaction"][k]["porosity"], s["dry_compaction"][k]["porosity"]);
 }
 
 TEST(AggregateCli, BadInputNothingOverwritten)
@@ -84,14 +83,19 @@ TEST(AggregateCli, BadInputNothingOverwritten)
 TEST(AggregateCli, KilledCreepResumesToTheSameAnswer)
 {
   fs::remove_all("cli_pack30");
-  ASSERT_EQ(run_pscreep(example + " --output cli_pack30 --set 'Pack/Number of spheres=30' --set 'Preparation/Number of cycles=1'"
-                    " --set 'Compaction/Pressures=0'"), 0) << text("cli.log");
-  const std::string creep = example + " --set 'Aggregate/Task=creep' --set 'Pack/Prepared pack file=cli_pack30/prepared_pack.h5'"
-                            " --set 'Creep/Stop porosity=0.3' --set 'Creep/Checkpoint interval=5' --set 'Output/Write VTP=false'";
+  ASSERT_EQ(run_pscreep(example +
+                        " --output cli_pack30 --set 'Pack/Number of spheres=30' --set 'Preparation/Number of cycles=1'"
+                        " --set 'Compaction/Pressures=0'"),
+            0)
+    << text("cli.log");
+  const std::string creep =
+    example + " --set 'Aggregate/Task=creep' --set 'Pack/Prepared pack file=cli_pack30/prepared_pack.h5'"
+              " --set 'Creep/Stop porosity=0.3' --set 'Creep/Checkpoint interval=5' --set 'Output/Write VTP=false'";
   fs::remove_all("cli_creep_full");
   fs::remove_all("cli_creep_killed");
   ASSERT_EQ(run_pscreep(creep + " --output cli_creep_full"), 0) << text("cli.log");
-  const int killed = run_pscreep(creep + " --output cli_creep_killed", "killed.log", "PSCREEP_TEST_KILL_AFTER_STEPS=12");
+  const int killed =
+    run_pscreep(creep + " --output cli_creep_killed", "killed.log", "PSCREEP_TEST_KILL_AFTER_STEPS=12");
   EXPECT_NE(killed, 0);  // killed by the signal: no normal exit
   ASSERT_TRUE(fs::exists("cli_creep_killed/checkpoint.h5"));
   EXPECT_FALSE(fs::exists("cli_creep_killed/summary.json"));
@@ -100,8 +104,8 @@ TEST(AggregateCli, KilledCreepResumesToTheSameAnswer)
 
   const pscreep::HDF5File a("cli_creep_full/results.h5", pscreep::HDF5File::Mode::read_only);
   const pscreep::HDF5File b("cli_creep_killed/results.h5", pscreep::HDF5File::Mode::read_only);
-  for (const char *c : {"time", "strain", "porosity", "box_side", "time_step", "equilibrium_iterations",
-                        "contacts", "new_contacts", "grain_grain/N_mean", "grain_wall/a_mean", "p_x"})
+  for (const char *c : {"time", "strain", "porosity", "box_side", "time_step", "equilibrium_iterations", "contacts",
+                        "new_contacts", "grain_grain/N_mean", "grain_wall/a_mean", "p_x"})
     EXPECT_EQ(a.read(std::string("/time_series/") + c), b.read(std::string("/time_series/") + c)) << c;
   EXPECT_GT(a.read("/time_series/time").size(), 13u);
   std::size_t r1, c1, r2, c2;
@@ -135,11 +139,12 @@ TEST(AggregateCli, MirrorTilingOfTheSavedPack)
   const auto t = nlohmann::json::parse(text("cli_tiled/summary.json"));
   EXPECT_EQ(t["n_spheres"].get<long>(), 8 * s["n_spheres"].get<long>());
   EXPECT_TRUE(fs::equivalent(t["prepared_pack_file"].get<std::string>(), "cli_tiled/prepared_pack.h5"));
-  EXPECT_NEAR(t["dry_compaction"][0]["porosity"].get<double>(), s["dry_compaction"][0]["porosity"].get<double>(), 1e-12);
+  EXPECT_NEAR(t["dry_compaction"][0]["porosity"].get<double>(), s["dry_compaction"][0]["porosity"].get<double>(),
+              1e-12);
   EXPECT_EQ(t["dry_compaction"][0]["contacts"], 0);  // exactly stress-free, as the original
-  for (const std::string &bad : {tiled + " --set 'Pack/Mirror copies per axis=0'",
-                                example + small + " --set 'Pack/Mirror copies per axis=2'",
-                                tiled + " --set 'Pack/Mirror copies per axis=1000'"})
+  for (const std::string &bad :
+       {tiled + " --set 'Pack/Mirror copies per axis=0'", example + small + " --set 'Pack/Mirror copies per axis=2'",
+        tiled + " --set 'Pack/Mirror copies per axis=1000'"})
     {
       EXPECT_EQ(run_pscreep(bad + " --output cli_tiled_bad", "bad.log"), 2) << bad;
       const std::string log = text("bad.log");
@@ -157,12 +162,14 @@ TEST(AggregateCli, TwoRanksCompactAndCreepAPreparedPackAsOneRankDoes)
   const std::string mpirun = "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun --oversubscribe -np 2";
   fs::remove_all("cli_mpi_pack");
   ASSERT_EQ(run_pscreep(example + " --output cli_mpi_pack --set 'Pack/Number of spheres=120'"
-                                  " --set 'Preparation/Number of cycles=1'"), 0)
+                                  " --set 'Preparation/Number of cycles=1'"),
+            0)
     << text("cli.log");
   const auto serial = nlohmann::json::parse(text("cli_mpi_pack/summary.json"));
   fs::remove_all("cli_mpi_two");
   ASSERT_EQ(run_pscreep(example + " --output cli_mpi_two --set 'Pack/Prepared pack file=cli_mpi_pack/prepared_pack.h5'",
-                        "cli_mpi.log", mpirun), 0)
+                        "cli_mpi.log", mpirun),
+            0)
     << text("cli_mpi.log");
   const auto two = nlohmann::json::parse(text("cli_mpi_two/summary.json"));
   EXPECT_EQ(two["mpi_ranks"], 2);
@@ -177,9 +184,12 @@ TEST(AggregateCli, TwoRanksCompactAndCreepAPreparedPackAsOneRankDoes)
     }
   // Messages come from rank 0 alone: the mirror tiling's line once, not once per rank.
   fs::remove_all("cli_mpi_tiled");
-  ASSERT_EQ(run_pscreep(example + " --output cli_mpi_tiled --set 'Pack/Prepared pack file=cli_mpi_pack/prepared_pack.h5'"
-                                  " --set 'Pack/Mirror copies per axis=2' --set 'Compaction/Pressures=0'"
-                                  " --set 'Output/Write VTP=false'", "cli_mpi_tiled.log", mpirun), 0)
+  ASSERT_EQ(run_pscreep(example +
+                          " --output cli_mpi_tiled --set 'Pack/Prepared pack file=cli_mpi_pack/prepared_pack.h5'"
+                          " --set 'Pack/Mirror copies per axis=2' --set 'Compaction/Pressures=0'"
+                          " --set 'Output/Write VTP=false'",
+                        "cli_mpi_tiled.log", mpirun),
+            0)
     << text("cli_mpi_tiled.log");
   const std::string tiled_log = text("cli_mpi_tiled.log");
   const std::string tiling_line = "mirror tiling 2^3 of 120 spheres: 960 spheres";
@@ -187,13 +197,17 @@ TEST(AggregateCli, TwoRanksCompactAndCreepAPreparedPackAsOneRankDoes)
   EXPECT_EQ(tiled_log.find(tiling_line, tiled_log.find(tiling_line) + 1), std::string::npos) << tiled_log;
   // The creep of the prepared pack on two ranks is the serial run's to the force tolerance, and
   // its checkpoint resumes on one rank (docs/distributed.md).
-  const std::string creep = std::string(PSCREEP_SOURCE_DIR) + "/examples/creep_3d_873K_80MPa_fast.prm"
-                            " --set 'Pack/Prepared pack file=cli_mpi_pack/prepared_pack.h5' --set 'Output/Write VTP=false'"
-                            " --set 'Creep/Maximum number of steps=6' --set 'Creep/Checkpoint interval=3'";
+  const std::string creep =
+    std::string(PSCREEP_SOURCE_DIR) +
+    "/examples/creep_3d_873K_80MPa_fast.prm"
+    " --set 'Pack/Prepared pack file=cli_mpi_pack/prepared_pack.h5' --set 'Output/Write VTP=false'"
+    " --set 'Creep/Maximum number of steps=6' --set 'Creep/Checkpoint interval=3'";
   fs::remove_all("cli_mpi_creep");
   fs::remove_all("cli_serial_creep");
-  ASSERT_EQ(run_pscreep(creep + " --output cli_mpi_creep", "cli_mpi_creep.log", mpirun), 0) << text("cli_mpi_creep.log");
-  ASSERT_EQ(run_pscreep(creep + " --output cli_serial_creep", "cli_serial_creep.log"), 0) << text("cli_serial_creep.log");
+  ASSERT_EQ(run_pscreep(creep + " --output cli_mpi_creep", "cli_mpi_creep.log", mpirun), 0)
+    << text("cli_mpi_creep.log");
+  ASSERT_EQ(run_pscreep(creep + " --output cli_serial_creep", "cli_serial_creep.log"), 0)
+    << text("cli_serial_creep.log");
   const auto c2 = nlohmann::json::parse(text("cli_mpi_creep/summary.json"));
   const auto c1 = nlohmann::json::parse(text("cli_serial_creep/summary.json"));
   EXPECT_EQ(c2["mpi_ranks"], 2);
@@ -202,8 +216,10 @@ TEST(AggregateCli, TwoRanksCompactAndCreepAPreparedPackAsOneRankDoes)
   EXPECT_GT(c2["stages_converged_by_newton"].get<long>(), 0);
   // The stages agree to the force tolerance (1e-6 N), which the step-size control feels: seen
   // 1e-6 in t and 2e-5 in the strain (2e-4 after 6 steps) between the two runs.
-  for (const auto &[k, tolerance] : {std::pair<const char *, double>{"time", 1e-5}, {"porosity", 1e-6}, {"strain", 1e-4}})
-    EXPECT_NEAR(c2["final"][k].get<double>(), c1["final"][k].get<double>(), tolerance * c1["final"][k].get<double>()) << k;
+  for (const auto &[k, tolerance] :
+       {std::pair<const char *, double>{"time", 1e-5}, {"porosity", 1e-6}, {"strain", 1e-4}})
+    EXPECT_NEAR(c2["final"][k].get<double>(), c1["final"][k].get<double>(), tolerance * c1["final"][k].get<double>())
+      << k;
   ASSERT_EQ(run_pscreep("--resume cli_mpi_creep --set 'Creep/Maximum number of steps=8'", "cli_mpi_resume.log"), 0)
     << text("cli_mpi_resume.log");
   EXPECT_NE(text("cli_mpi_resume.log").find("resuming"), std::string::npos);
@@ -212,14 +228,18 @@ TEST(AggregateCli, TwoRanksCompactAndCreepAPreparedPackAsOneRankDoes)
   // A new pack prepared on two ranks: the pack it saved is the one it compacted (exactly).
   fs::remove_all("cli_mpi_prep");
   ASSERT_EQ(run_pscreep(example + " --output cli_mpi_prep --set 'Pack/Number of spheres=120' --set 'Preparation/Number "
-                                  "of cycles=1' --set 'Output/Write VTP=false'", "cli_mpi_prep.log", mpirun), 0)
+                                  "of cycles=1' --set 'Output/Write VTP=false'",
+                        "cli_mpi_prep.log", mpirun),
+            0)
     << text("cli_mpi_prep.log");
   const auto p2 = nlohmann::json::parse(text("cli_mpi_prep/summary.json"));
   EXPECT_EQ(p2["mpi_ranks"], 2);
   EXPECT_GT(p2["preparation"]["flats_assigned"].get<long>(), 0);
   fs::remove_all("cli_mpi_prep_reload");
-  ASSERT_EQ(run_pscreep(example + " --output cli_mpi_prep_reload --set 'Pack/Prepared pack file=cli_mpi_prep/prepared_pack.h5'"
-                                  " --set 'Compaction/Pressures=0' --set 'Output/Write VTP=false'"), 0)
+  ASSERT_EQ(run_pscreep(example +
+                        " --output cli_mpi_prep_reload --set 'Pack/Prepared pack file=cli_mpi_prep/prepared_pack.h5'"
+                        " --set 'Compaction/Pressures=0' --set 'Output/Write VTP=false'"),
+            0)
     << text("cli.log");
   const auto reload = nlohmann::json::parse(text("cli_mpi_prep_reload/summary.json"));
   EXPECT_EQ(reload["dry_compaction"][0]["porosity"], p2["dry_compaction"][0]["porosity"]);

@@ -36,8 +36,8 @@ namespace
     creep->setup();
     creep->run("", nullptr, [](const std::string &) {});
     const double t = creep->series().last("time");
-    std::cout << "rtol " << rtol << ": " << creep->summary()["steps"] << " steps, t(phi = " << phi_stop
-              << ") = " << t << " s, stop: " << creep->stop_reason() << "\n";
+    std::cout << "rtol " << rtol << ": " << creep->summary()["steps"] << " steps, t(phi = " << phi_stop << ") = " << t
+              << " s, stop: " << creep->stop_reason() << "\n";
     if (keep) *keep = creep;
     else delete creep;
     return t;

@@ -38,9 +38,9 @@ namespace
   const Tiled &tiled()
   {
     static const Tiled t = [] {
-      Tiled t;
-      mirror_tiling(prepared().pack, prepared().memory, 2, t.pack, t.memory);
-      return t;
+      Tiled tiling;
+      mirror_tiling(prepared().pack, prepared().memory, 2, tiling.pack, tiling.memory);
+      return tiling;
     }();
     return t;
   }
@@ -123,8 +123,10 @@ namespace
                                           const ContactLaw &law, double p_c)
   {
     SpherePack one = start, two = start;
-    const EquilibriumReport r1 = DistributedEquilibrium(MPI_COMM_SELF, law, tight_settings()).solve_stress_controlled(one, memory, p_c);
-    const EquilibriumReport r2 = DistributedEquilibrium(MPI_COMM_WORLD, law, tight_settings()).solve_stress_controlled(two, memory, p_c);
+    const EquilibriumReport r1 =
+      DistributedEquilibrium(MPI_COMM_SELF, law, tight_settings()).solve_stress_controlled(one, memory, p_c);
+    const EquilibriumReport r2 =
+      DistributedEquilibrium(MPI_COMM_WORLD, law, tight_settings()).solve_stress_controlled(two, memory, p_c);
     for (const EquilibriumReport *r : {&r1, &r2})
       {
         EXPECT_LE(r->max_unbalanced_force, 1e-9);
@@ -160,8 +162,10 @@ TEST(DistributedEquilibrium, Tiling2000AfterASmallStrainOnTwoRanksIsTheOneRankEq
   const auto &m = tiled().memory;
   const auto &law = prepared().law;
   const EquilibriumReport rs = QuasiStaticEquilibrium(law, tight_settings()).solve_strain_controlled(serial, m);
-  const EquilibriumReport r1 = DistributedEquilibrium(MPI_COMM_SELF, law, tight_settings()).solve_strain_controlled(one, m);
-  const EquilibriumReport r2 = DistributedEquilibrium(MPI_COMM_WORLD, law, tight_settings()).solve_strain_controlled(two, m);
+  const EquilibriumReport r1 =
+    DistributedEquilibrium(MPI_COMM_SELF, law, tight_settings()).solve_strain_controlled(one, m);
+  const EquilibriumReport r2 =
+    DistributedEquilibrium(MPI_COMM_WORLD, law, tight_settings()).solve_strain_controlled(two, m);
   for (const EquilibriumReport *r : {&rs, &r1, &r2}) EXPECT_LE(r->max_unbalanced_force, 1e-9);
   EXPECT_EQ(r1.relaxation_iterations, r2.relaxation_iterations);
   EXPECT_GT(r2.pressure, 1e4);
@@ -176,9 +180,12 @@ TEST(DistributedEquilibrium, StrainControlledAgreesWithOneRankAndTheSerialSolver
   const auto &p = prepared();
   SpherePack serial = p.pack, one = p.pack, two = p.pack;
   for (SpherePack *pack : {&serial, &one, &two}) pack->strain_affinely(1. - 1e-4);
-  const EquilibriumReport rs = QuasiStaticEquilibrium(p.law, tight_settings()).solve_strain_controlled(serial, p.memory);
-  const EquilibriumReport r1 = DistributedEquilibrium(MPI_COMM_SELF, p.law, tight_settings()).solve_strain_controlled(one, p.memory);
-  const EquilibriumReport r2 = DistributedEquilibrium(MPI_COMM_WORLD, p.law, tight_settings()).solve_strain_controlled(two, p.memory);
+  const EquilibriumReport rs =
+    QuasiStaticEquilibrium(p.law, tight_settings()).solve_strain_controlled(serial, p.memory);
+  const EquilibriumReport r1 =
+    DistributedEquilibrium(MPI_COMM_SELF, p.law, tight_settings()).solve_strain_controlled(one, p.memory);
+  const EquilibriumReport r2 =
+    DistributedEquilibrium(MPI_COMM_WORLD, p.law, tight_settings()).solve_strain_controlled(two, p.memory);
   for (const EquilibriumReport *r : {&rs, &r1, &r2}) EXPECT_LE(r->max_unbalanced_force, 1e-9);
   EXPECT_GT(r2.pressure, 0.);
   expect_same_statistics(two, one, p.memory, p.law, 1e-8);
@@ -198,8 +205,9 @@ namespace
     ps.cycles = 1;
     const EquilibriumParameters es = tight_settings();
     const Material q;
-    PackPreparation prep(ps, {q.contact_modulus_grain_grain(), q.contact_modulus_grain_wall(), 0.}, es,
-                         [&](const ContactLaw &law) { return std::make_unique<DistributedEquilibrium>(comm, law, es); });
+    PackPreparation prep(
+      ps, {q.contact_modulus_grain_grain(), q.contact_modulus_grain_wall(), 0.}, es,
+      [&](const ContactLaw &law) { return std::make_unique<DistributedEquilibrium>(comm, law, es); });
     const PreparationResult r = prep.run(pack, memory);
     law_after = prep.law_after_preparation();
     return r;
@@ -237,10 +245,12 @@ TEST(DistributedEquilibrium, TheFirstRankAloneReportsProgressAndTheSolveIsUnchan
   SpherePack quiet = p.pack, verbose = p.pack;
   EquilibriumParameters s = tight_settings();
   s.progress_interval = 0.;
-  const EquilibriumReport rq = DistributedEquilibrium(MPI_COMM_WORLD, p.law, s).solve_stress_controlled(quiet, p.memory, 40e6);
+  const EquilibriumReport rq =
+    DistributedEquilibrium(MPI_COMM_WORLD, p.law, s).solve_stress_controlled(quiet, p.memory, 40e6);
   s.progress_interval = 1e-12;
   testing::internal::CaptureStderr();
-  const EquilibriumReport rv = DistributedEquilibrium(MPI_COMM_WORLD, p.law, s).solve_stress_controlled(verbose, p.memory, 40e6);
+  const EquilibriumReport rv =
+    DistributedEquilibrium(MPI_COMM_WORLD, p.law, s).solve_stress_controlled(verbose, p.memory, 40e6);
   const std::string printed = testing::internal::GetCapturedStderr();
   const unsigned int ranks = dealii::Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD);
   if (dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0)
@@ -249,8 +259,7 @@ TEST(DistributedEquilibrium, TheFirstRankAloneReportsProgressAndTheSolveIsUnchan
       EXPECT_NE(printed.find(label + "FIRE iteration 1 "), std::string::npos) << printed.substr(0, 400);
       EXPECT_NE(printed.find("Newton iteration 0 "), std::string::npos);
     }
-  else
-    EXPECT_EQ(printed, "");
+  else EXPECT_EQ(printed, "");
   EXPECT_EQ(rq.relaxation_iterations, rv.relaxation_iterations);
   EXPECT_EQ(rq.iterations, rv.iterations);
   EXPECT_EQ(quiet.box_side, verbose.box_side);

@@ -128,8 +128,8 @@ TEST(EquilibriumSolvers, ProgressLinesLeaveTheEquilibriumBitwiseUnchanged)
   EXPECT_EQ(reports[0].relaxation_iterations, reports[1].relaxation_iterations);
   EXPECT_EQ(reports[0].iterations, reports[1].iterations);
   EXPECT_EQ(packs[0].box_side, packs[1].box_side);
-  EXPECT_EQ(0, std::memcmp(packs[0].position.data(), packs[1].position.data(),
-                           packs[0].size() * sizeof(Eigen::Vector3d)));
+  EXPECT_EQ(0,
+            std::memcmp(packs[0].position.data(), packs[1].position.data(), packs[0].size() * sizeof(Eigen::Vector3d)));
 }
 
 TEST(EquilibriumSolvers, OneAndTwoThreadsAreBitwiseIdentical)
@@ -155,8 +155,8 @@ TEST(EquilibriumSolvers, OneAndTwoThreadsAreBitwiseIdentical)
   EXPECT_EQ(fire[0], fire[1]);
   EXPECT_GT(fire[0], 0u);
   EXPECT_EQ(packs[0].box_side, packs[1].box_side);
-  EXPECT_EQ(0, std::memcmp(packs[0].position.data(), packs[1].position.data(),
-                           packs[0].size() * sizeof(Eigen::Vector3d)));
+  EXPECT_EQ(0,
+            std::memcmp(packs[0].position.data(), packs[1].position.data(), packs[0].size() * sizeof(Eigen::Vector3d)));
 }
 
 TEST(EquilibriumSolvers, OneAndTwoThreadsAreBitwiseIdenticalWithCholmod)
@@ -194,8 +194,8 @@ TEST(EquilibriumSolvers, OneAndTwoThreadsAreBitwiseIdenticalWithCholmod)
   EXPECT_EQ(reports[0].iterations, reports[1].iterations);
   EXPECT_EQ(reports[0].relaxation_iterations, reports[1].relaxation_iterations);
   EXPECT_EQ(packs[0].box_side, packs[1].box_side);
-  EXPECT_EQ(0, std::memcmp(packs[0].position.data(), packs[1].position.data(),
-                           packs[0].size() * sizeof(Eigen::Vector3d)));
+  EXPECT_EQ(0,
+            std::memcmp(packs[0].position.data(), packs[1].position.data(), packs[0].size() * sizeof(Eigen::Vector3d)));
 }
 
 TEST(EquilibriumSolvers, CreepPredictorReachesTheNewtonEquilibrium)
@@ -231,7 +231,7 @@ TEST(EquilibriumSolvers, CreepPredictorReachesTheNewtonEquilibrium)
   // sphere residuals on the ~40 upper-wall spheres (each up to 1e-6 N, the predictor stops
   // at 5e-7 N) up to ~40 x 1e-6 N / 2e7 N/m = 2e-12 m; measured 9e-14 m.
   EXPECT_NEAR(predicted.box_side, newton.box_side, 1e-9 * newton.box_side);  // 4e-13 m
-  EXPECT_LT(predicted.box_side, loaded.box_side);  // dissolution compacts
+  EXPECT_LT(predicted.box_side, loaded.box_side);                            // dissolution compacts
 }
 
 TEST(EquilibriumSolvers, AdoptedNeighbourListEvaluatesAsARebuiltOne)
@@ -272,7 +272,7 @@ TEST(EquilibriumSolvers, IncipientContactsStiffenTheReferenceHessian)
   pack.radius = {r};
   ContactMemoryMap memory(1);
   const ContactMemory m = memory.new_contact(pack, 0, 1, law);  // j = n + 0: the lower x wall
-  pack.position = {Eigen::Vector3d(m.h0, 0.5e-3, 0.5e-3)};  // centre at h0 from the wall: zero approach
+  pack.position = {Eigen::Vector3d(m.h0, 0.5e-3, 0.5e-3)};      // centre at h0 from the wall: zero approach
   PackEnergy energy(law, 0.1);
   energy.rebuild(pack, memory);
   energy.evaluate(pack, false);
@@ -331,8 +331,9 @@ TEST(EquilibriumSolvers, HoldingBlasAtOneThreadStopsItsWorkers)
   // of CPU in every pscreep process (0.7 s in a contact FEM run). Start a pool of two, then hold.
   using SetThreads = void (*)(int);
   using GetThreads = int (*)();
-  using Dgemm = void (*)(const char *, const char *, const int *, const int *, const int *, const double *,
-                         const double *, const int *, const double *, const int *, const double *, double *, const int *);
+  using Dgemm =
+    void (*)(const char *, const char *, const int *, const int *, const int *, const double *, const double *,
+             const int *, const double *, const int *, const double *, double *, const int *);
   const auto set = reinterpret_cast<SetThreads>(dlsym(RTLD_DEFAULT, "openblas_set_num_threads"));
   const auto get = reinterpret_cast<GetThreads>(dlsym(RTLD_DEFAULT, "openblas_get_num_threads"));
   const auto dgemm = reinterpret_cast<Dgemm>(dlsym(RTLD_DEFAULT, "dgemm_"));

@@ -184,15 +184,16 @@ TEST(FlatGeometryInTheAggregate, TwoGrainChainFollowsTheCalibrationsConvergenceP
 TEST(FlatGeometryInTheAggregate, ARunUsesTheGeometryOfItsLawFileAndRefusesAnother)
 {
   // The shipped law file records no geometry: fitted with the cap.
-  const Eq7RateLaw shipped =
-    Eq7RateLaw::from_calibrated_file(PSCREEP_SOURCE_DIR "/examples/calibrated/quartz_eq7.json", "Rate law/Coefficients file");
+  const Eq7RateLaw shipped = Eq7RateLaw::from_calibrated_file(PSCREEP_SOURCE_DIR "/examples/calibrated/quartz_eq7.json",
+                                                              "Rate law/Coefficients file");
   ASSERT_TRUE(shipped.flat_geometry);
   EXPECT_EQ(shipped.flat_geometry->description(), CapFlatGeometry().description());
   // A file that records the effective flat.
   CalibratedEq7Law recorded = read_calibrated_law_file(PSCREEP_SOURCE_DIR "/examples/calibrated/quartz_eq7.json", "x");
   recorded.flat_geometry = flat_geometry_json(phi_measured);
   std::ofstream("law_effective_flat.json") << calibrated_law_file_json(recorded).dump(2);
-  const Eq7RateLaw effective = Eq7RateLaw::from_calibrated_file("law_effective_flat.json", "Rate law/Coefficients file");
+  const Eq7RateLaw effective =
+    Eq7RateLaw::from_calibrated_file("law_effective_flat.json", "Rate law/Coefficients file");
   EXPECT_EQ(effective.flat_geometry->description(), phi_measured.description());
 
   auto input = [](const std::string &text) {
@@ -206,7 +207,8 @@ TEST(FlatGeometryInTheAggregate, ARunUsesTheGeometryOfItsLawFileAndRefusesAnothe
   EXPECT_EQ(run_flat_geometry(*input(""), effective.flat_geometry, effective.source)->description(),
             phi_measured.description());
   EXPECT_EQ(run_flat_geometry(*input(" set Model = effective flat\n set Flat fraction = 0.69\n"),
-                              effective.flat_geometry, effective.source)->description(),
+                              effective.flat_geometry, effective.source)
+              ->description(),
             phi_measured.description());
   EXPECT_THROW(run_flat_geometry(*input(" set Model = effective flat\n set Flat fraction = 0.5\n"),
                                  effective.flat_geometry, effective.source),
@@ -221,9 +223,9 @@ TEST(FlatGeometryInTheAggregate, ARunUsesTheGeometryOfItsLawFileAndRefusesAnothe
   EXPECT_EQ(run_flat_geometry(*input(" set Model = auto\n"), effective.flat_geometry, effective.source)->description(),
             phi_measured.description());
   // Coefficients from the input: no law geometry, the input's is used.
-  EXPECT_EQ(run_flat_geometry(*input(" set Model = effective flat\n set Flat fraction = 0.5\n"), nullptr, "")
-              ->description(),
-            EffectiveFlatGeometry(0.5).description());
+  EXPECT_EQ(
+    run_flat_geometry(*input(" set Model = effective flat\n set Flat fraction = 0.5\n"), nullptr, "")->description(),
+    EffectiveFlatGeometry(0.5).description());
   try
     {
       run_flat_geometry(*input(" set Model = effective flat\n set Flat fraction = 0.5\n"), effective.flat_geometry,

@@ -62,18 +62,11 @@ namespace
             }
       memory = ContactMemoryMap(pack.size());
       for (const ContactForce &c : find_contacts(pack, memory, law))
-        memory.remember(pack, c.i, c.j, c.j >= pack.size() ? a0_gw : a0_gg,
-                        c.j >= pack.size() ? h0_gw : h0_gg);
+        memory.remember(pack, c.i, c.j, c.j >= pack.size() ? a0_gw : a0_gg, c.j >= pack.size() ? h0_gw : h0_gg);
     }
 
-    double N_gg(double d) const
-    {
-      return digby::contact_force(law.E_grain_grain, r, a0_gg, h0_gg - d);
-    }
-    double N_gw(double h) const
-    {
-      return digby::contact_force(law.E_grain_wall, 2. * r, a0_gw, h0_gw - h);
-    }
+    double N_gg(double d) const { return digby::contact_force(law.E_grain_grain, r, a0_gg, h0_gg - d); }
+    double N_gw(double h) const { return digby::contact_force(law.E_grain_wall, 2. * r, a0_gw, h0_gw - h); }
     // Spacing d in a box L: 2 h + (m - 1) d = L with N_gg(d) = N_gw(h).
     double spacing(double L) const
     {
@@ -81,8 +74,8 @@ namespace
     }
   };
 
-  void expect_lattice_state(const SpherePack &pack, const ContactMemoryMap &memory, const ContactLaw &law,
-                            double d, double N)
+  void expect_lattice_state(const SpherePack &pack, const ContactMemoryMap &memory, const ContactLaw &law, double d,
+                            double N)
   {
     const auto contacts = find_contacts(pack, memory, law);
     ASSERT_EQ(contacts.size(), 3u * m * m * (m - 1) + 6u * m * m);
@@ -135,8 +128,7 @@ protected:
         EXPECT_EQ(rep.iterations, 0u);
         EXPECT_GT(rep.relaxation_iterations, 0u);
       }
-    else
-      EXPECT_GT(rep.iterations, 0u);
+    else EXPECT_GT(rep.iterations, 0u);
   }
 };
 
@@ -171,7 +163,7 @@ TEST_P(LatticeTest, StressControl)
   EXPECT_LE(rep.box_force_residual, 1e-6);
   EXPECT_LT(rep.pressure_error, 1e-6);
   // Hand solution: the box side L at which m^2 N(L) / L^2 = p_c.
-  const double L = bisect([&](double L) { return m * m * lat.N_gg(lat.spacing(L)) / (L * L) - p_c; },
+  const double L = bisect([&](double side) { return m * m * lat.N_gg(lat.spacing(side)) / (side * side) - p_c; },
                           m * 2. * r * 0.97, m * 2. * r);
   std::cout << "hand solution: L = " << L << " m\n";
   EXPECT_NEAR(lat.pack.box_side, L, 1e-11);

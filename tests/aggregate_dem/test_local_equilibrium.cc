@@ -77,8 +77,7 @@ TEST(LocalEquilibrium, PushedSphereReturnsToItsEquilibrium)
   ASSERT_GT(pushed_force, 1e-2);  // N: far from the tolerance
 
   LocalEquilibrium local({});
-  const LocalEquilibrium::Result r =
-    local.solve(energy, pushed, L.memory, g, 1e-7, 0.25 * pushed.min_radius());
+  const LocalEquilibrium::Result r = local.solve(energy, pushed, L.memory, g, 1e-7, 0.25 * pushed.min_radius());
   std::cout << "local: " << r.spheres << " spheres, " << r.iterations << " Newton iterations, largest force "
             << r.largest_force << " N (pushed: " << pushed_force << " N)\n";
   EXPECT_TRUE(r.converged);

@@ -99,9 +99,8 @@ TEST(MirrorTiling, TiledEquilibriumIsTheSameStateWithoutASolve)
       const PackStatistics s = pack_statistics(tiled, tm, tc);
       const Residual r = residual(tiled, tm, L.law);
       std::cout << k << "^3 tiling: max unbalanced force " << r.sphere << " N (original " << r0.sphere
-                << "), box residual " << r.box << " N (original " << r0.box << "), p_x/p_y/p_z "
-                << s.p_x << " " << s.p_y << " " << s.p_z << " (original " << s0.p_x << " " << s0.p_y << " "
-                << s0.p_z << ")\n";
+                << "), box residual " << r.box << " N (original " << r0.box << "), p_x/p_y/p_z " << s.p_x << " "
+                << s.p_y << " " << s.p_z << " (original " << s0.p_x << " " << s0.p_y << " " << s0.p_z << ")\n";
       // Every sphere balanced as its original (rounding of the positions only), the box with
       // k^2 times the original's residual (k odd; k even: the lower walls on both faces,
       // whose force differs from the upper by the net residual force of the spheres).
@@ -156,7 +155,7 @@ TEST(MirrorTiling, MirrorPairCarriesTheWallForce)
             EXPECT_NEAR(m.state.radius, c.state.radius, 1e-10 * c.state.radius);
             EXPECT_NEAR(m.a0, c.a0, 1e-12 * c.state.radius);
             EXPECT_NEAR(m.distance, 2. * c.distance, 1e-14 * tiled.box_side);
-            EXPECT_DOUBLE_EQ(m.r_ij, 0.5 * c.r_ij);    // r against 2 r
+            EXPECT_DOUBLE_EQ(m.r_ij, 0.5 * c.r_ij);      // r against 2 r
             EXPECT_DOUBLE_EQ(m.E_star, 0.5 * c.E_star);  // E_Y/(1 - nu^2) against twice that
             ++checked;
           }

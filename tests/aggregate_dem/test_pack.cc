@@ -43,10 +43,8 @@ namespace
     for (const ContactForce &c : contacts)
       {
         net[c.i] -= c.state.force * c.normal;
-        if (c.j < pack.size())
-          net[c.j] += c.state.force * c.normal;
-        else
-          wall[c.j - pack.size()] += c.state.force;
+        if (c.j < pack.size()) net[c.j] += c.state.force * c.normal;
+        else wall[c.j - pack.size()] += c.state.force;
       }
   }
 
@@ -207,15 +205,15 @@ TEST(Preparation, StressFreeAfterAssignmentAndRigid)
 {
   const Prepared &P = prepared();
   std::cout << "60 spheres prepared (1 cycle) in " << P.seconds << " s, " << P.result.jamming_increments
-            << " jamming increments, " << P.result.equilibrium_iterations << " iterations, "
-            << P.result.flats_assigned << " flats at p = " << P.result.final_pressure << " Pa\n";
+            << " jamming increments, " << P.result.equilibrium_iterations << " iterations, " << P.result.flats_assigned
+            << " flats at p = " << P.result.final_pressure << " Pa\n";
   EXPECT_GT(P.result.flats_assigned, 100u);
   EXPECT_EQ(P.memory.size(), P.result.flats_assigned);
   // Exactly stress-free: every remembered contact sits at approach 0.
   for (const auto &e : P.memory.entries())
     {
-      const ContactForce c = evaluate_contact(P.pack, P.memory, P.law, ContactMemoryMap::first(e.first),
-                                              ContactMemoryMap::second(e.first));
+      const ContactForce c =
+        evaluate_contact(P.pack, P.memory, P.law, ContactMemoryMap::first(e.first), ContactMemoryMap::second(e.first));
       EXPECT_LE(c.state.force, 1e-6);
       EXPECT_GT(c.a0, 0.);
     }

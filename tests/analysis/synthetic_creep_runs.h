@@ -24,7 +24,7 @@ namespace synthetic
 {
   struct Truth
   {
-    double n = 1.7, H = 150e3, m = 2.6;  // H in J/mol
+    double n = 1.7, H = 150e3, m = 2.6;                              // H in J/mol
     double p_ref = 80e6, T_ref = 873., r_ref = 40e-6, k_ref = 1e-3;  // k_ref in 1/s
     double rate_constant(double p, double T, double r) const
     {
@@ -55,10 +55,7 @@ namespace synthetic
       }
   }
 
-  inline void write_text(const std::filesystem::path &p, const std::string &text)
-  {
-    std::ofstream(p) << text;
-  }
+  inline void write_text(const std::filesystem::path &p, const std::string &text) { std::ofstream(p) << text; }
 
   /// summary.json as the run commands write it: the command, the task and the conditions.
   inline std::string summary_text(const Run &run)

@@ -40,7 +40,8 @@ namespace
 TEST(SmoothCreepCurve, PowerLawRateIsExact)
 {
   synthetic::Run r;
-  synthetic::sample(r, [](double s) { return 0.01 * std::pow(s, 0.4); }, 1., 1e-4, 0.14, 8);  // chain-like density
+  synthetic::sample(
+    r, [](double s) { return 0.01 * std::pow(s, 0.4); }, 1., 1e-4, 0.14, 8);  // chain-like density
   const SmoothCreepCurve c(r.time, r.strain, {}, SmoothingParameters{});
   for (double t : {1e-3, 1., 300.})
     {
@@ -54,7 +55,8 @@ TEST(SmoothCreepCurve, RunStoppedAtAStrainLevelReachesIt)
 {
   // Real runs stop at the stop strain to rounding (0.1399999999999998 for 0.14).
   synthetic::Run r;
-  synthetic::sample(r, [](double s) { return 0.01 * std::pow(s, 0.4); }, 1., 1e-4, 0.1);
+  synthetic::sample(
+    r, [](double s) { return 0.01 * std::pow(s, 0.4); }, 1., 1e-4, 0.1);
   r.time.push_back(std::pow(14., 2.5));
   r.strain.push_back(0.1399999999999998);
   const SmoothCreepCurve c(r.time, r.strain, {}, SmoothingParameters{});
@@ -94,7 +96,8 @@ TEST(CreepExponents, PowerLawGivesXiAndTheConsistencyChecks)
 {
   const fs::path d = fresh("analysis_power_law");
   synthetic::Run r;
-  synthetic::sample(r, [](double s) { return 0.01 * std::pow(s, 0.4); }, 1., 1e-4, 0.14);
+  synthetic::sample(
+    r, [](double s) { return 0.01 * std::pow(s, 0.4); }, 1., 1e-4, 0.14);
   synthetic::write_run(d / "run", r);
   const StudyAnalysis a(d.string(), "", default_settings());
   ASSERT_EQ(a.runs().size(), 1u);
@@ -172,14 +175,17 @@ namespace
 {
   /// The paper's matrix: T = 773, 873, 973 K at 80 MPa; p = 40, 80, 120 MPa at 873 K;
   /// r = 20, 40, 80 um at 873 K, 80 MPa (7 runs, the reference run shared).
-  fs::path write_matrix(const std::string &name, const synthetic::Truth &truth, const std::string &geometry,
-                        double fr, bool with_pressures = true,
+  fs::path write_matrix(const std::string &name, const synthetic::Truth &truth, const std::string &geometry, double fr,
+                        bool with_pressures = true,
                         const std::function<double(double)> &shape = crossover(2e-3, 0.6, 0.25))
   {
     const fs::path d = fresh(name);
-    struct C { double T, p, r; };
-    std::vector<C> cs = {{773, 80e6, 40e-6}, {873, 80e6, 40e-6}, {973, 80e6, 40e-6},
-                         {873, 80e6, 20e-6}, {873, 80e6, 80e-6}};
+    struct C
+    {
+      double T, p, r;
+    };
+    std::vector<C> cs = {
+      {773, 80e6, 40e-6}, {873, 80e6, 40e-6}, {973, 80e6, 40e-6}, {873, 80e6, 20e-6}, {873, 80e6, 80e-6}};
     if (with_pressures) cs.insert(cs.end(), {{873, 40e6, 40e-6}, {873, 120e6, 40e-6}});
     int i = 0;
     for (const C &c : cs)
@@ -209,10 +215,13 @@ TEST(ApparentParameters, RecoversNHAndMAtEveryStrainLevel)
   const StudyAnalysis a(d.string(), "", default_settings());
   ASSERT_EQ(a.runs().size(), 7u);
   ASSERT_EQ(a.families().size(), 3u);  // one family per quantity
-  const struct { ApparentQuantity q; double truth; } cases[] = {
-    {ApparentQuantity::stress_exponent, truth.n},
-    {ApparentQuantity::activation_enthalpy, truth.H / 1e3},
-    {ApparentQuantity::grain_size_exponent, truth.m}};
+  const struct
+  {
+    ApparentQuantity q;
+    double truth;
+  } cases[] = {{ApparentQuantity::stress_exponent, truth.n},
+               {ApparentQuantity::activation_enthalpy, truth.H / 1e3},
+               {ApparentQuantity::grain_size_exponent, truth.m}};
   for (const auto &c : cases)
     {
       const ApparentFamily &f = family(a, c.q);
@@ -253,8 +262,8 @@ TEST(Table2Paper, LatePrefactorGivesXiTimesNAndH)
   // fixed-strain n and H (exact at every strain for runs of one shape).
   const synthetic::Truth truth;
   const double xi = 0.4;
-  const fs::path d = write_matrix("analysis_paper", truth, "3d", 1., true,
-                                  [xi](double s) { return 2e-3 * std::pow(s, xi); });
+  const fs::path d =
+    write_matrix("analysis_paper", truth, "3d", 1., true, [xi](double s) { return 2e-3 * std::pow(s, xi); });
   const StudyAnalysis a(d.string(), "", default_settings());
   ASSERT_EQ(a.table2_paper().size(), 1u);
   const Table2Record &t = a.table2_paper()[0];
@@ -290,15 +299,19 @@ TEST(Table2Paper, SharedLateXiMakesTheSlopesIndependentOfTheTimeUnit)
   const auto write = [](const std::string &name, double speed) {
     const fs::path d = fresh(name);
     const synthetic::Truth truth;
-    struct C { double T, p, xi; };
+    struct C
+    {
+      double T, p, xi;
+    };
     const C cs[] = {{773, 80e6, 0.36}, {873, 80e6, 0.40}, {973, 80e6, 0.44}, {873, 40e6, 0.42}, {873, 120e6, 0.38}};
     int i = 0;
     for (const C &c : cs)
       {
         synthetic::Run r;
         r.T = c.T, r.p = c.p;
-        synthetic::sample(r, [xi = c.xi](double s) { return 2e-3 * std::pow(s, xi); },
-                          speed * truth.rate_constant(c.p, c.T, r.r), 1e-2, 0.15);
+        synthetic::sample(
+          r, [xi = c.xi](double s) { return 2e-3 * std::pow(s, xi); }, speed * truth.rate_constant(c.p, c.T, r.r), 1e-2,
+          0.15);
         synthetic::write_run(d / ("run_" + std::to_string(i++)), r);
       }
     return d.string();
@@ -344,12 +357,13 @@ TEST(ClassicLaw, Equation9RunIsFittedExactlyAndAPowerLawIsNot)
   const double q = 20., phi0 = 0.4, K = 1e-4;
   const fs::path d = fresh("analysis_classic");
   synthetic::Run r;
-  synthetic::sample(r, [&](double t) { return (phi0 + std::log(K * q * t + std::exp(-q * phi0)) / q) / 3.; }, 1.,
-                    1e-2, 0.12);
+  synthetic::sample(
+    r, [&](double t) { return (phi0 + std::log(K * q * t + std::exp(-q * phi0)) / q) / 3.; }, 1., 1e-2, 0.12);
   for (double e : r.strain) r.porosity.push_back(phi0 - 3. * e);
   synthetic::write_run(d / "eq9", r);
   synthetic::Run p;
-  synthetic::sample(p, [](double s) { return 0.01 * std::pow(s, 0.4); }, 1., 1e-4, 0.12);
+  synthetic::sample(
+    p, [](double s) { return 0.01 * std::pow(s, 0.4); }, 1., 1e-4, 0.12);
   for (double e : p.strain) p.porosity.push_back(phi0 - 3. * e);
   synthetic::write_run(d / "power_law", p);
   const StudyAnalysis a(d.string(), "", default_settings());
@@ -390,7 +404,8 @@ TEST(AnalysisInput, RunWithoutStrainIsSkippedWithItsReason)
 {
   const fs::path d = fresh("analysis_missing_dataset");
   synthetic::Run r;
-  synthetic::sample(r, [](double s) { return 0.01 * std::pow(s, 0.4); }, 1., 1e-4, 0.14);
+  synthetic::sample(
+    r, [](double s) { return 0.01 * std::pow(s, 0.4); }, 1., 1e-4, 0.14);
   synthetic::write_run(d / "good", r);
   synthetic::write_run(d / "no_strain", r, false);
   fs::create_directories(d / "garbage");
@@ -418,7 +433,8 @@ TEST(AnalysisInput, TooShortRunIsSkipped)
   r.strain = {0., 1e-3, 2e-3, 3e-3};
   synthetic::write_run(d / "short", r);
   synthetic::Run good;
-  synthetic::sample(good, [](double s) { return 0.01 * std::pow(s, 0.4); }, 1., 1e-4, 0.14);
+  synthetic::sample(
+    good, [](double s) { return 0.01 * std::pow(s, 0.4); }, 1., 1e-4, 0.14);
   synthetic::write_run(d / "good", good);
   const StudyAnalysis a(d.string(), "", default_settings());
   ASSERT_EQ(a.runs().size(), 1u);
@@ -439,7 +455,8 @@ TEST(AnalysisTables, CurvesCarryTheMicrostructureRatios)
   // curves/<run>.csv holds N/N_0, sigma_N/N_0, z_c and a/r (r = 40 um) at every state.
   const fs::path d = fresh("analysis_tables");
   synthetic::Run r;
-  synthetic::sample(r, [](double s) { return 0.01 * std::pow(s, 0.4); }, 1., 1e-3, 0.1);
+  synthetic::sample(
+    r, [](double s) { return 0.01 * std::pow(s, 0.4); }, 1., 1e-3, 0.1);
   for (double e : r.strain)
     {
       r.porosity.push_back(0.4 - 3 * e);
@@ -468,7 +485,10 @@ TEST(AnalysisTables, CurvesCarryTheMicrostructureRatios)
       EXPECT_NEAR(v[7], 1 - e, 1e-5);
       EXPECT_NEAR(v[8], 0.6, 1e-5);
       EXPECT_NEAR(v[9], 0.25 * (1 + e), 1e-5);
-      if (e > 0) { EXPECT_NEAR(v[4] / (0.4 * e / v[0]), 1., 1e-6); }  // rate = xi eps / t
+      if (e > 0)
+        {
+          EXPECT_NEAR(v[4] / (0.4 * e / v[0]), 1., 1e-6);
+        }  // rate = xi eps / t
     }
   EXPECT_EQ(rows, r.time.size());
   for (const char *f : {"analysis.json", "table2.md", "runs.csv", "apparent_parameters.csv", "classic_law.csv"})
@@ -485,17 +505,21 @@ TEST(PaperComparison, EntriesCarryPaperOursAndTheDifference)
     {
       synthetic::Run r;
       r.geometry = geometry;
-      synthetic::sample(r, [](double s) { return 0.01 * std::pow(s, 0.4); }, k, 1e-2, 0.15);
+      synthetic::sample(
+        r, [](double s) { return 0.01 * std::pow(s, 0.4); }, k, 1e-2, 0.15);
       synthetic::write_run(d / geometry, r);
     }
   fs::create_directories(d / "pack");
-  const nlohmann::json record = {{"target_pressure", 80e6}, {"porosity", 0.3934}, {"contacts", 871},
+  const nlohmann::json record = {{"target_pressure", 80e6},
+                                 {"porosity", 0.3934},
+                                 {"contacts", 871},
                                  {"coordination", 6.483},
                                  {"a_grain_grain", {{"mean", 4.642e-6}, {"std", 1.358e-6}}},
                                  {"a_grain_wall", {{"mean", 5.252e-6}, {"std", 1.613e-6}}},
                                  {"N", {{"mean", 0.4331}, {"std", 0.3285}}}};
-  synthetic::write_text(d / "pack" / "summary.json",
-                        nlohmann::json({{"command", "aggregate"}, {"task", "prepare"}, {"dry_compaction", {record}}}).dump());
+  synthetic::write_text(
+    d / "pack" / "summary.json",
+    nlohmann::json({{"command", "aggregate"}, {"task", "prepare"}, {"dry_compaction", {record}}}).dump());
   pscreep::HDF5File((d / "pack" / "results.h5").string(), pscreep::HDF5File::Mode::create).write("/x", {1.}, "1");
 
   const StudyAnalysis a(d.string(), "", default_settings());
@@ -512,7 +536,9 @@ TEST(PaperComparison, EntriesCarryPaperOursAndTheDifference)
         EXPECT_TRUE(e["within_uncertainty"].get<bool>());  // |-0.03| <= hypot(0.05, ~0)
       }
     else if (e["geometry"] == "1d_oedometric")
-      EXPECT_TRUE(e["ours"].is_null());  // no such run
+      {
+        EXPECT_TRUE(e["ours"].is_null());  // no such run
+      }
   bool ratio_seen = false;
   for (const auto &e : c["time_to_14_percent_ratios"])
     if (e["ratio"] == "3d / 1d_isostatic (f_r = 1)")
@@ -522,7 +548,9 @@ TEST(PaperComparison, EntriesCarryPaperOursAndTheDifference)
         EXPECT_NEAR(e["ours"].get<double>(), 2., 2e-3);
       }
     else if (e["ratio"] == "3d / 1d_isostatic (f_r = 0.001)")
-      EXPECT_NE(e["note"].get<std::string>().find("no run"), std::string::npos);
+      {
+        EXPECT_NE(e["note"].get<std::string>().find("no run"), std::string::npos);
+      }
   EXPECT_TRUE(ratio_seen);
   // Table 1 at 80 MPa: 7 quantities; a in um.
   ASSERT_EQ(c["table1"].size(), 7u);
@@ -536,7 +564,10 @@ TEST(PaperComparison, EntriesCarryPaperOursAndTheDifference)
           EXPECT_DOUBLE_EQ(e["paper"].get<double>(), 9.4);
           EXPECT_NEAR(e["difference"].get<double>(), 5.252 - 9.4, 1e-9);
         }
-      if (e["quantity"] == "N_std") EXPECT_NEAR(e["ours"].get<double>(), 0.3285, 1e-12);
+      if (e["quantity"] == "N_std")
+        {
+          EXPECT_NEAR(e["ours"].get<double>(), 0.3285, 1e-12);
+        }
     }
   // The Markdown of table2.md holds the three tables.
   const std::string md = paper_comparison_markdown(c);

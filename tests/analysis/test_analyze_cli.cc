@@ -45,8 +45,8 @@ TEST(AnalyzeCli, SyntheticStudyGivesTheTruthInAllFiles)
       {
         synthetic::Run r;
         r.T = T, r.p = p;
-        synthetic::sample(r, [](double s) { return 0.01 * std::pow(s, 0.35); }, truth.rate_constant(p, T, r.r), 1e-2,
-                          0.15);
+        synthetic::sample(
+          r, [](double s) { return 0.01 * std::pow(s, 0.35); }, truth.rate_constant(p, T, r.r), 1e-2, 0.15);
         for (double e : r.strain)
           {
             r.porosity.push_back(0.4 - 3 * e);
@@ -78,7 +78,8 @@ TEST(AnalyzeCli, SyntheticStudyGivesTheTruthInAllFiles)
   // Units in the CSV headers; the Markdown table on stdout and in table2.md.
   EXPECT_NE(first_line((out / "runs.csv").string()).find("temperature [K]"), std::string::npos);
   EXPECT_NE(first_line((out / "curves/runs_run_0.csv").string()).find("strain_rate [1/s]"), std::string::npos);
-  EXPECT_NE(text((out / "table2.md").string()).find("| 3d | 1 | 0.35"), std::string::npos) << text((out / "table2.md").string());
+  EXPECT_NE(text((out / "table2.md").string()).find("| 3d | 1 | 0.35"), std::string::npos)
+    << text((out / "table2.md").string());
   EXPECT_NE(text("analyze_cli.log").find("| geometry |"), std::string::npos);
 }
 
@@ -98,15 +99,15 @@ TEST(AnalyzeCli, RealChainRunsGiveConsistentExponents)
   const auto j = nlohmann::json::parse(text("cli_chains/analyze/analysis.json"));
   ASSERT_EQ(j["runs"].size(), 4u);
   ASSERT_EQ(j["table2"].size(), 1u);
-  const auto &t = j["table2"][0];
-  EXPECT_EQ(t["geometry"], "1d_oedometric");
-  std::cout << "MEASURED chains: " << t.dump() << "\n";
+  const auto &table2 = j["table2"][0];
+  EXPECT_EQ(table2["geometry"], "1d_oedometric");
+  std::cout << "MEASURED chains: " << table2.dump() << "\n";
   for (const char *k : {"xi_late", "H0_kJ_per_mol", "H_inf_kJ_per_mol", "n0", "n_inf"})
-    ASSERT_TRUE(t[k].is_number()) << k << ": " << t.dump();
-  EXPECT_GT(t["xi_late"].get<double>(), 0.);
-  EXPECT_LT(t["xi_late"].get<double>(), 1.);
-  EXPECT_GT(t["H0_kJ_per_mol"].get<double>(), 0.);
-  EXPECT_GT(t["n0"].get<double>(), 0.);
+    ASSERT_TRUE(table2[k].is_number()) << k << ": " << table2.dump();
+  EXPECT_GT(table2["xi_late"].get<double>(), 0.);
+  EXPECT_LT(table2["xi_late"].get<double>(), 1.);
+  EXPECT_GT(table2["H0_kJ_per_mol"].get<double>(), 0.);
+  EXPECT_GT(table2["n0"].get<double>(), 0.);
   // Against an independent estimate from the raw states of the late decade [t_end/10, t_end]:
   // xi by least squares of ln eps on ln t, a from central differences of the steps. (The
   // chain is not a power law there: the local exponent falls from ~0.70 to ~0.57 across the
@@ -128,7 +129,8 @@ TEST(AnalyzeCli, RealChainRunsGiveConsistentExponents)
       const auto slope = [&](const std::vector<double> &y) {
         double mx = 0, my = 0, sxy = 0, sxx = 0;
         for (std::size_t i = 0; i < lt.size(); ++i) mx += lt[i] / lt.size(), my += y[i] / lt.size();
-        for (std::size_t i = 0; i < lt.size(); ++i) sxy += (lt[i] - mx) * (y[i] - my), sxx += (lt[i] - mx) * (lt[i] - mx);
+        for (std::size_t i = 0; i < lt.size(); ++i)
+          sxy += (lt[i] - mx) * (y[i] - my), sxx += (lt[i] - mx) * (lt[i] - mx);
         return sxy / sxx;
       };
       const auto &late = r["exponents"]["late"];
@@ -167,20 +169,26 @@ TEST(AnalyzeCli, RealAggregateStudyIsInvariantToAGlobalRateFactor)
   // every rate at a strain level must be 4 times larger.
   const std::string example = std::string(PSCREEP_SOURCE_DIR) + "/examples/pack_240.prm";
   fs::remove_all("cli_agg");
-  ASSERT_EQ(run_pscreep("aggregate " + example + " --output cli_agg/F1/pack --set 'Pack/Number of spheres=30'"
-                        " --set 'Preparation/Number of cycles=1' --set 'Compaction/Pressures=0'", "agg.log"), 0)
+  ASSERT_EQ(run_pscreep("aggregate " + example +
+                          " --output cli_agg/F1/pack --set 'Pack/Number of spheres=30'"
+                          " --set 'Preparation/Number of cycles=1' --set 'Compaction/Pressures=0'",
+                        "agg.log"),
+            0)
     << text("agg.log");
-  const struct { const char *name, *T, *p; } runs[] = {{"T823_p80", "823", "80e6"}, {"T873_p40", "873", "40e6"},
-                                                      {"T873_p80", "873", "80e6"}};
+  const struct
+  {
+    const char *name, *T, *p;
+  } runs[] = {{"T823_p80", "823", "80e6"}, {"T873_p40", "873", "40e6"}, {"T873_p80", "873", "80e6"}};
   for (const char *F : {"1", "4"})
     for (const auto &c : runs)
-      ASSERT_EQ(run_pscreep("aggregate " + example + " --output cli_agg/F" + F + "/" + c.name +
-                              " --set 'Aggregate/Task=creep' --set 'Pack/Prepared pack file=cli_agg/F1/pack/prepared_pack.h5'"
-                              " --set 'Creep/Stop porosity=0.3' --set 'Output/Write VTP=false'" +
-                              " --set 'Rate law/Rate multiplier F=" + F + "' --set 'Creep/Temperature=" + c.T +
-                              "' --set 'Creep/Confining pressure=" + c.p + "'",
-                            "agg.log"),
-                0)
+      ASSERT_EQ(
+        run_pscreep("aggregate " + example + " --output cli_agg/F" + F + "/" + c.name +
+                      " --set 'Aggregate/Task=creep' --set 'Pack/Prepared pack file=cli_agg/F1/pack/prepared_pack.h5'"
+                      " --set 'Creep/Stop porosity=0.3' --set 'Output/Write VTP=false'" +
+                      " --set 'Rate law/Rate multiplier F=" + F + "' --set 'Creep/Temperature=" + c.T +
+                      "' --set 'Creep/Confining pressure=" + c.p + "'",
+                    "agg.log"),
+        0)
         << text("agg.log");
   for (const char *F : {"1", "4"})
     ASSERT_EQ(run_pscreep(std::string("analyze cli_agg/F") + F + " --set Analysis/Figures=false"), 0)

@@ -92,7 +92,8 @@ namespace
     EXPECT_EQ(tail.rfind("pscreep " + c.command + ": error: ", 0), 0u) << what << "\n" << r.err;
     EXPECT_EQ(r.err.back(), '\n') << what;
     std::size_t errors = 0;
-    for (std::size_t at = r.err.find(": error: "); at != std::string::npos; at = r.err.find(": error: ", at + 1)) ++errors;
+    for (std::size_t at = r.err.find(": error: "); at != std::string::npos; at = r.err.find(": error: ", at + 1))
+      ++errors;
     EXPECT_EQ(errors, 1u) << what << "\n" << r.err;
     EXPECT_NE(tail.find(c.expected), std::string::npos) << what << "\nexpected '" << c.expected << "' in: " << r.err;
     EXPECT_EQ(r.err.find("Stacktrace"), std::string::npos) << what;
@@ -161,8 +162,7 @@ TEST_F(BadInput, NonFiniteAndSubnormalValuesOfEveryParameter)
           const std::string value = bad[k % bad.size()];
           if (k++ % 2 == 0)
             check({command, pscreep_test::example(example) + " --set '" + name + "=" + value + "'", name});
-          else
-            check({command, write("fuzz_value.prm", example_text(example) + prm_entry(name, value)), leaf(name)});
+          else check({command, write("fuzz_value.prm", example_text(example) + prm_entry(name, value)), leaf(name)});
         }
     }
 }
@@ -175,12 +175,15 @@ TEST_F(BadInput, MutatedParameterFiles)
       const std::vector<std::pair<std::string, std::string>> files = {
         {base + "set Nonsense key = 1\n", "Nonsense key"},
         {base + "subsection Nonsense section\nend\n", "Nonsense section"},
-        {base + "subsection Conditions\n", "fuzz_file.prm"},       // not closed
-        {base + "end\n", "fuzz_file.prm"},                         // one end too many
+        {base + "subsection Conditions\n", "fuzz_file.prm"},                  // not closed
+        {base + "end\n", "fuzz_file.prm"},                                    // one end too many
         {base + "subsection Rate law\n  set Alpha\nend\n", "fuzz_file.prm"},  // no '='
         {base + std::string("set Seed = \x01\x02\xff\xfe\n", 17), "fuzz_file.prm"},
-        {std::string("\x7f" "ELF\x02\x01\x01\0\0\0garbage", 17), "fuzz_file.prm"},
-        {"", "fuzz_file.prm"},                                     // empty
+        {std::string("\x7f"
+                     "ELF\x02\x01\x01\0\0\0garbage",
+                     17),
+         "fuzz_file.prm"},
+        {"", "fuzz_file.prm"},  // empty
         {"# only a comment\n\n", "fuzz_file.prm"},
         {"\xEF\xBB\xBF" + base + "set Nonsense key = 1\r\n", "Nonsense key"},  // BOM and CRLF still parse
       };
@@ -338,7 +341,8 @@ TEST_F(BadInput, AnalyzeSettingsAndRunDirectories)
 {
   fs::remove_all("fuzz_analyze");
   synthetic::Run run;
-  synthetic::sample(run, [](double s) { return 0.01 * std::pow(s, 0.35); }, 1e-3, 1e-2, 0.05);
+  synthetic::sample(
+    run, [](double s) { return 0.01 * std::pow(s, 0.35); }, 1e-3, 1e-2, 0.05);
   synthetic::write_run("fuzz_analyze/good/runs/run_0", run);
   fs::create_directories("fuzz_analyze/empty");
   synthetic::write_run("fuzz_analyze/corrupt/runs/run_0", run);
@@ -430,17 +434,32 @@ protected:
   {
     const std::string aggregate = pscreep_test::example("pack_240.prm");
     fs::remove_all("fuzz_pack");
-    ASSERT_EQ(run_pscreep("aggregate " + aggregate + " --output fuzz_pack --set 'Pack/Number of spheres=30'"
-                          " --set 'Preparation/Number of cycles=1' --set 'Compaction/Pressures=0' --set 'Output/Write VTP=false'",
-                          "", "fuzz_setup").status, 0);
+    ASSERT_EQ(
+      run_pscreep(
+        "aggregate " + aggregate +
+          " --output fuzz_pack --set 'Pack/Number of spheres=30'"
+          " --set 'Preparation/Number of cycles=1' --set 'Compaction/Pressures=0' --set 'Output/Write VTP=false'",
+        "", "fuzz_setup")
+        .status,
+      0);
     fs::remove_all("fuzz_creep");
-    ASSERT_EQ(run_pscreep("aggregate " + aggregate + " --output fuzz_creep --set 'Aggregate/Task=creep'"
-                          " --set 'Pack/Prepared pack file=fuzz_pack/prepared_pack.h5' --set 'Creep/Maximum number of steps=4'"
-                          " --set 'Creep/Checkpoint interval=2' --set 'Output/Write VTP=false'", "", "fuzz_setup").status, 0);
+    ASSERT_EQ(run_pscreep(
+                "aggregate " + aggregate +
+                  " --output fuzz_creep --set 'Aggregate/Task=creep'"
+                  " --set 'Pack/Prepared pack file=fuzz_pack/prepared_pack.h5' --set 'Creep/Maximum number of steps=4'"
+                  " --set 'Creep/Checkpoint interval=2' --set 'Output/Write VTP=false'",
+                "", "fuzz_setup")
+                .status,
+              0);
     fs::remove_all("fuzz_contact");
-    ASSERT_EQ(run_pscreep("contact " + pscreep_test::example("contact_evolution_873K_fast.prm") +
-                          " --output fuzz_contact --set 'Time stepping/Maximum number of steps=3' --set 'Output/Write VTU=false'"
-                          " --set 'Output/Profile Delta u=0'", "", "fuzz_setup").status, 0);
+    ASSERT_EQ(
+      run_pscreep(
+        "contact " + pscreep_test::example("contact_evolution_873K_fast.prm") +
+          " --output fuzz_contact --set 'Time stepping/Maximum number of steps=3' --set 'Output/Write VTU=false'"
+          " --set 'Output/Profile Delta u=0'",
+        "", "fuzz_setup")
+        .status,
+      0);
     make_calibration_directory("fuzz_calibration");
   }
 
@@ -452,8 +471,9 @@ protected:
     using namespace pscreep::calibration;
     fs::remove_all(dir);
     fs::create_directories(dir + "/cases");
-    const std::string prm_text = "subsection Calibration\n  set Contact families = grain-grain\n  set Temperatures = 873\n"
-                                 "  set Film retardations = 1\nend\nsubsection Report\n  set Convergence levels = 0.01\nend\n";
+    const std::string prm_text =
+      "subsection Calibration\n  set Contact families = grain-grain\n  set Temperatures = 873\n"
+      "  set Film retardations = 1\nend\nsubsection Report\n  set Convergence levels = 0.01\nend\n";
     write(dir + "/parameters.prm", prm_text);
     CalibrationInput in;
     dealii::ParameterHandler prm;
@@ -475,7 +495,12 @@ protected:
       "coefficients": {"alpha": 1.4, "beta": 0.09}})");
   }
 
-  enum Damage { truncated, signature, flipped_value };
+  enum Damage
+  {
+    truncated,
+    signature,
+    flipped_value
+  };
 
   // Damaged copies of `file`: truncated, the signature broken, one bit flipped in a value of
   // each of `datasets` (a flip in unused bytes of the file would change nothing), empty, garbage.
@@ -513,7 +538,8 @@ protected:
 TEST_F(CorruptedFiles, PreparedPack)
 {
   make_protected_directory();
-  const std::string args = pscreep_test::example("pack_240.prm") + " --set 'Pack/Prepared pack file=fuzz_copy/prepared_pack.h5'";
+  const std::string args =
+    pscreep_test::example("pack_240.prm") + " --set 'Pack/Prepared pack file=fuzz_copy/prepared_pack.h5'";
   for (const std::string &bytes : damaged("fuzz_pack/prepared_pack.h5", {"/pack/radius", "/pack/position"}))
     {
       fs::create_directories("fuzz_copy");
@@ -523,7 +549,7 @@ TEST_F(CorruptedFiles, PreparedPack)
   // A valid HDF5 file that is not a prepared pack.
   if (full_sweep())
     check({"aggregate", pscreep_test::example("pack_240.prm") + " --set 'Pack/Prepared pack file=fuzz_pack/results.h5'",
-         "fuzz_pack/results.h5"});
+           "fuzz_pack/results.h5"});
 }
 
 TEST_F(CorruptedFiles, Checkpoints)
@@ -537,7 +563,8 @@ TEST_F(CorruptedFiles, Checkpoints)
       write("fuzz_copy/checkpoint.h5", bytes);
       check({"aggregate", "--resume fuzz_copy", full_sweep() ? "checkpoint" : checksum_mismatch}, "fuzz_copy");
     }
-  for (const std::string &bytes : damaged("fuzz_contact/checkpoint.h5", {"/state/scalars", "/time_series/delta_u"}, truncated))
+  for (const std::string &bytes :
+       damaged("fuzz_contact/checkpoint.h5", {"/state/scalars", "/time_series/delta_u"}, truncated))
     {
       fs::remove_all("fuzz_copy");
       fs::copy("fuzz_contact", "fuzz_copy", fs::copy_options::recursive);

@@ -50,7 +50,8 @@ namespace
 }  // namespace
 
 class Reference : public ::testing::TestWithParam<std::string>
-{};
+{
+};
 
 TEST_P(Reference, SummaryMatches)
 {
@@ -60,13 +61,14 @@ TEST_P(Reference, SummaryMatches)
   fs::remove_all(output);
   const std::string args = std::regex_replace(ref.at("arguments").get<std::string>(), std::regex("(^| )examples/"),
                                               "$1" + std::string(PSCREEP_SOURCE_DIR) + "/examples/");
-  const auto r = pscreep_test::run_pscreep(ref.at("command").get<std::string>() + " " + args + " --output " + output,
-                                           "", output);
+  const auto r =
+    pscreep_test::run_pscreep(ref.at("command").get<std::string>() + " " + args + " --output " + output, "", output);
   ASSERT_EQ(r.status, 0) << r.err;
   const auto summary = nlohmann::json::parse(pscreep_test::slurp(output + "/summary.json"));
   const std::string regenerate = "; if this change of the result is deliberate, regenerate with "
-                                 "'scripts/update_references.sh build " + GetParam().substr(0, GetParam().find(".json")) +
-                                 "' and commit " + file.substr(file.find("tests/reference")) + " with it";
+                                 "'scripts/update_references.sh build " +
+                                 GetParam().substr(0, GetParam().find(".json")) + "' and commit " +
+                                 file.substr(file.find("tests/reference")) + " with it";
   ASSERT_FALSE(ref.at("quantities").empty());
   for (const auto &[key, q] : ref.at("quantities").items())
     {

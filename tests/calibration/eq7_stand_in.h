@@ -11,14 +11,14 @@ namespace pscreep_test
 {
   /// The series of case `c` under `law` up to Delta u = delta_u_end_fraction R (relative
   /// tolerance `tolerance` of the integration).
-  inline pscreep::calibration::ContactRunSeries eq7_stand_in(const pscreep::calibration::CalibrationCase &c, const pscreep::Material &material,
-                                                const pscreep::RateLaw &law, double delta_u_end_fraction,
-                                                double tolerance,
-                                                const pscreep::FlatGeometry &geometry = pscreep::default_flat_geometry())
+  inline pscreep::calibration::ContactRunSeries
+  eq7_stand_in(const pscreep::calibration::CalibrationCase &c, const pscreep::Material &material,
+               const pscreep::RateLaw &law, double delta_u_end_fraction, double tolerance,
+               const pscreep::FlatGeometry &geometry = pscreep::default_flat_geometry())
   {
-    const pscreep::calibration::Eq7Trajectory t =
-      pscreep::calibration::integrate_eq7_trajectory(c.conditions, material, law, delta_u_end_fraction * c.conditions.grain_radius,
-                                        tolerance, pscreep::default_contact_law(), geometry);
+    const pscreep::calibration::Eq7Trajectory t = pscreep::calibration::integrate_eq7_trajectory(
+      c.conditions, material, law, delta_u_end_fraction * c.conditions.grain_radius, tolerance,
+      pscreep::default_contact_law(), geometry);
     pscreep::calibration::ContactRunSeries s;
     s.time = t.time;
     s.delta_u = t.delta_u;

@@ -19,7 +19,10 @@ namespace
 {
   using Result = pscreep_test::CliResult;
 
-  Result run(const std::string &prefix, const std::string &args) { return pscreep_test::run_pscreep(args, prefix, "cal"); }
+  Result run(const std::string &prefix, const std::string &args)
+  {
+    return pscreep_test::run_pscreep(args, prefix, "cal");
+  }
 
   const std::string tiny = std::string(PSCREEP_SOURCE_DIR) + "/examples/calibration_quartz.prm" +
                            " --set 'Calibration/Contact families=grain-grain' --set 'Calibration/Temperatures=873'" +
@@ -106,7 +109,8 @@ TEST(CalibrateCli, TinyMatrixLawReportAndUse)
   const auto compared_law = json_of("cal_report/compared_laws/" + compared + ".json");
   EXPECT_FALSE(compared_law.contains("rate_law"));  // eq. 7
   EXPECT_EQ(compared_law["flat_geometry"]["model"], "effective flat");
-  for (const char *c : {"alpha", "beta"}) EXPECT_EQ(again["laws"][2]["coefficients"][c], compared_law["coefficients"][c]);
+  for (const char *c : {"alpha", "beta"})
+    EXPECT_EQ(again["laws"][2]["coefficients"][c], compared_law["coefficients"][c]);
   // the effective flat removes the cap's early lag: the young tiny contacts are fitted closer
   EXPECT_LT(again["matrix"][compared]["max_abs_time_error"].get<double>(),
             again["matrix"]["eq7_calibrated"]["max_abs_time_error"].get<double>());
@@ -145,11 +149,12 @@ TEST(CalibrateCli, TinyMatrixLawReportAndUse)
   EXPECT_NE(r.err.find("temperature"), std::string::npos) << r.err;
 
   // the same for a (tiny) aggregate creep: warned and recorded, or refused before any output
-  const std::string creep = "aggregate " + std::string(PSCREEP_SOURCE_DIR) +
-                            "/examples/creep_3d_873K_80MPa_fast.prm --set 'Rate law/Coefficients file=cal_tiny/calibrated_law.json' "
-                            "--set 'Creep/Temperature=823' --set 'Pack/Number of spheres=40' "
-                            "--set 'Preparation/Number of cycles=1' --set 'Creep/Stop strain=0.001' "
-                            "--set 'Creep/Checkpoint interval=0' --set 'Output/Write VTP=false'";
+  const std::string creep =
+    "aggregate " + std::string(PSCREEP_SOURCE_DIR) +
+    "/examples/creep_3d_873K_80MPa_fast.prm --set 'Rate law/Coefficients file=cal_tiny/calibrated_law.json' "
+    "--set 'Creep/Temperature=823' --set 'Pack/Number of spheres=40' "
+    "--set 'Preparation/Number of cycles=1' --set 'Creep/Stop strain=0.001' "
+    "--set 'Creep/Checkpoint interval=0' --set 'Output/Write VTP=false'";
   fs::remove_all("cal_creep");
   r = run("", creep + " --output cal_creep");
   ASSERT_EQ(r.status, 0) << r.err;

@@ -38,8 +38,8 @@ namespace
 
   std::vector<CalibrationCase> matrix()
   {
-    return case_matrix({ContactFamily::grain_grain, ContactFamily::grain_wall}, {40e-6}, {0.5}, {1e-6},
-                       {773., 873.}, {1., 1e-3});
+    return case_matrix({ContactFamily::grain_grain, ContactFamily::grain_wall}, {40e-6}, {0.5}, {1e-6}, {773., 873.},
+                       {1., 1e-3});
   }
 }  // namespace
 
@@ -111,7 +111,6 @@ TEST(CalibrationSweep, CachesResumesAndFits)
   EXPECT_THROW(read_cached_cases(cases, "sweep_cache"), InputError);
 }
 
-
 TEST(CalibrationSweep, RateOfChange)
 {
   // exact for a linear function on a non-uniform grid; second order for a quadratic on a uniform one
@@ -127,8 +126,8 @@ TEST(CalibrationSweep, LongestFirstHandOut)
   // Grain-grain and grain-wall, fast and slow film, on 2 ranks: costs 1, 2, 2.5, 5; longest
   // first gives rank 0 the case {3} (load 5) and rank 1 {2, 1, 0} (load 5.5); round-robin
   // would give 3.5 and 7.
-  const auto cases = case_matrix({ContactFamily::grain_grain, ContactFamily::grain_wall}, {40e-6}, {0.5}, {0.}, {873.},
-                                 {1., 1e-3});
+  const auto cases =
+    case_matrix({ContactFamily::grain_grain, ContactFamily::grain_wall}, {40e-6}, {0.5}, {0.}, {873.}, {1., 1e-3});
   std::vector<double> costs;
   for (const auto &c : cases) costs.push_back(expected_case_cost(c));
   EXPECT_EQ(costs, (std::vector<double>{1., 2., 2.5, 5.}));

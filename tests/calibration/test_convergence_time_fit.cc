@@ -84,7 +84,9 @@ TEST(ConvergenceTimeFit, FlagsCoefficientsTheDataDoNotDetermine)
   ASSERT_EQ(r.undetermined.size(), 1u);
   EXPECT_EQ(r.undetermined.front(), "Beta");
   solution.covariance[3] = std::nan("");
-  EXPECT_EQ(convergence_time_fit_result(solution, unknowns, std::make_shared<Eq7RateLaw>(1., 1e8), false).undetermined.size(), 1u);
+  EXPECT_EQ(
+    convergence_time_fit_result(solution, unknowns, std::make_shared<Eq7RateLaw>(1., 1e8), false).undetermined.size(),
+    1u);
 }
 
 TEST(ConvergenceTimeFit, StandardErrorsScaleWithTheNoise)
@@ -95,7 +97,8 @@ TEST(ConvergenceTimeFit, StandardErrorsScaleWithTheNoise)
   for (const CalibrationCase &c : matrix())
     {
       data.push_back(convergence_times(c, pscreep_test::eq7_stand_in(c, quartz, truth, 0.05, 1e-9), quartz, 20));
-      for (std::size_t j = 0; j < data.back().fem_times.size(); ++j) data.back().fem_times[j] *= j % 2 ? 1.02 : 1. / 1.02;
+      for (std::size_t j = 0; j < data.back().fem_times.size(); ++j)
+        data.back().fem_times[j] *= j % 2 ? 1.02 : 1. / 1.02;
     }
   const Eq7FitResult r = fit_eq7_to_convergence_times(data, Eq7FitParameters());
   EXPECT_NEAR(r.rms_residual, std::log(1.02), 2e-3);
@@ -110,8 +113,8 @@ TEST(CalibrationFit, ValidationCasesAreNeverFitted)
   // coefficients would move far from the truth of the calibration cases.
   CalibrationParameters s;
   s.samples_per_case = 20;
-  s.cases = case_matrix({ContactFamily::grain_grain, ContactFamily::grain_wall}, {40e-6}, {0.5}, {0.}, {873.},
-                        {1., 1e-3});
+  s.cases =
+    case_matrix({ContactFamily::grain_grain, ContactFamily::grain_wall}, {40e-6}, {0.5}, {0.}, {873.}, {1., 1e-3});
   s.validation_cases = case_matrix({ContactFamily::grain_grain}, {40e-6}, {0.2}, {0.}, {873.}, {1., 1e-3});
   s.report_convergence_fractions = {0.01, 0.03};
   const Eq7RateLaw other(0.3, 0.5);

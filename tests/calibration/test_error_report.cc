@@ -37,15 +37,16 @@ namespace
 TEST(ErrorReport, KnownErrorsOfTheDefaultAndCalibratedLaws)
 {
   CalibrationParameters s;
-  s.cases = case_matrix({ContactFamily::grain_grain, ContactFamily::grain_wall}, {40e-6}, {0.5}, {0.}, {873.}, {1., 1e-3});
+  s.cases =
+    case_matrix({ContactFamily::grain_grain, ContactFamily::grain_wall}, {40e-6}, {0.5}, {0.}, {873.}, {1., 1e-3});
   s.report_convergence_fractions = {0.01, 0.03, 0.5};  // of the centre convergence / R
   std::vector<ContactRunSeries> series;
   for (const auto &c : s.cases) series.push_back(stand_in(c));
   const Eq7RateLaw default_law;
-  const ErrorReport r = make_error_report(
-    s.cases, series, {}, {}, quartz,
-    {reported_law("eq7_default", default_law, default_flat_geometry()), reported_law("eq7_calibrated", truth, default_flat_geometry())},
-    s.report_convergence_fractions);
+  const ErrorReport r = make_error_report(s.cases, series, {}, {}, quartz,
+                                          {reported_law("eq7_default", default_law, default_flat_geometry()),
+                                           reported_law("eq7_calibrated", truth, default_flat_geometry())},
+                                          s.report_convergence_fractions);
   ASSERT_EQ(r.cases.size(), 4u);
   for (const CaseReport &c : r.cases)
     {
@@ -112,9 +113,9 @@ TEST(ErrorReport, ComparedLawsInEveryBlockWithTheirKnownErrors)
   const StressShapeRateLaw shape(truth, 1.5, 2.);
   const EffectiveFlatGeometry flat(0.7);
   const FlatGeometry &cap = default_flat_geometry();
-  const std::vector<ReportedLaw> laws = {reported_law("eq7_default", default_law, cap), reported_law("eq7_calibrated", truth, cap),
-                                         reported_law("slow", slow, cap), reported_law("shape", shape, cap),
-                                         reported_law("flat", truth, flat)};
+  const std::vector<ReportedLaw> laws = {reported_law("eq7_default", default_law, cap),
+                                         reported_law("eq7_calibrated", truth, cap), reported_law("slow", slow, cap),
+                                         reported_law("shape", shape, cap), reported_law("flat", truth, flat)};
   const ErrorReport r =
     make_error_report(s.cases, series, s.validation_cases, validation, quartz, laws, s.report_convergence_fractions);
   ASSERT_EQ(r.validation.size(), 1u);
@@ -153,8 +154,8 @@ TEST(ErrorReport, ComparedLawsInEveryBlockWithTheirKnownErrors)
       ASSERT_EQ(m.size(), 5u) << block;
       for (const ReportedLaw &law : laws)
         {
-          for (const char *key : {"max_abs_time_error", "median_abs_time_error", "worst_time_case", "max_abs_rate_error",
-                                  "median_abs_rate_error", "worst_rate_case", "per_level"})
+          for (const char *key : {"max_abs_time_error", "median_abs_time_error", "worst_time_case",
+                                  "max_abs_rate_error", "median_abs_rate_error", "worst_rate_case", "per_level"})
             EXPECT_TRUE(m[law.key].contains(key)) << block << " " << law.key << " " << key;
           ASSERT_EQ(m[law.key]["per_level"].size(), 3u);
           EXPECT_TRUE(m[law.key]["per_level"][2]["max_abs_time_error"].is_null());  // no case reaches 0.5 R
@@ -187,8 +188,9 @@ TEST(ErrorReport, ComparedLawsInEveryBlockWithTheirKnownErrors)
   }
   HDF5File h5("report_compared/report.h5", HDF5File::Mode::read_only);
   for (const ReportedLaw &law : laws)
-    EXPECT_EQ(h5.read("/validation_cases/" + s.validation_cases[0].id() + "/" + law.key + "/relative_rate_error").size(),
-              validation[0].time.size());
+    EXPECT_EQ(
+      h5.read("/validation_cases/" + s.validation_cases[0].id() + "/" + law.key + "/relative_rate_error").size(),
+      validation[0].time.size());
   const std::string md = error_report_markdown(r, summary);
   const std::vector<std::string> blocks = {"## Summary over the fitted matrix", "## Summary over the held-out",
                                            "## Fitted cases", "## Held-out validation cases", "## Figures"};
@@ -227,7 +229,8 @@ TEST(ErrorReport, ComparedLawSettingsAndAFittedForm)
   EXPECT_THROW(compared_law_settings("no_such_law.json", geometry), InputError);
 
   CalibrationParameters s;
-  s.cases = case_matrix({ContactFamily::grain_grain, ContactFamily::grain_wall}, {40e-6}, {0.5}, {0.}, {873.}, {1., 1e-3});
+  s.cases =
+    case_matrix({ContactFamily::grain_grain, ContactFamily::grain_wall}, {40e-6}, {0.5}, {0.}, {873.}, {1., 1e-3});
   s.report_convergence_fractions = {0.01, 0.03};
   s.samples_per_case = 12;
   s.compared_laws = {c[1]};
@@ -272,7 +275,8 @@ TEST(ErrorReport, AComparedFormTakesFixedParametersInParentheses)
   EXPECT_EQ(flat_geometry_parameter(*c[0].geometry, "Flat fraction"), EffectiveFlatGeometry::default_flat_fraction);
   ASSERT_NE(c[1].law, nullptr);  // eq7 with a parameter is no longer the fit's own start
   EXPECT_EQ(rate_law_parameter(*c[1].law, "Transition exponent"), 1.5);
-  EXPECT_EQ(rate_law_json(*c[2].law), rate_law_json(*rate_law_from_json({{"model", "eq7 stress shape nonlinear film"}}, "t")));
+  EXPECT_EQ(rate_law_json(*c[2].law),
+            rate_law_json(*rate_law_from_json({{"model", "eq7 stress shape nonlinear film"}}, "t")));
   for (const char *bad : {"eq7 stress shape (Shape exponent)", "eq7 stress shape (Shape exponent = two)",
                           "eq7 stress shape (Shape exponent = inf)", "eq7 stress shape (Shape exponent = 2 m)",
                           "eq7 stress shape (No such entry = 1)", "eq7 stress shape (Shape exponent = 1",

@@ -26,10 +26,12 @@ using namespace pscreep::calibration;
 namespace
 {
   // The matrix the aggregate meets (examples/calibration_quartz.prm).
-  const std::vector<std::string> quartz_matrix = {
-    "Calibration/Contact families=grain-grain, grain-wall", "Calibration/Grain radii=20e-6, 40e-6, 80e-6",
-    "Calibration/Forces=0.05, 0.2, 0.5, 2",                 "Calibration/Initial flat fractions=0, 0.5",
-    "Calibration/Temperatures=773, 873, 973",               "Calibration/Film retardations=1e-3, 1e-2, 0.1, 1"};
+  const std::vector<std::string> quartz_matrix = {"Calibration/Contact families=grain-grain, grain-wall",
+                                                  "Calibration/Grain radii=20e-6, 40e-6, 80e-6",
+                                                  "Calibration/Forces=0.05, 0.2, 0.5, 2",
+                                                  "Calibration/Initial flat fractions=0, 0.5",
+                                                  "Calibration/Temperatures=773, 873, 973",
+                                                  "Calibration/Film retardations=1e-3, 1e-2, 0.1, 1"};
 
   CalibrationParameters parse(std::vector<std::string> overrides)
   {
@@ -90,8 +92,7 @@ TEST(MatrixDesign, PairwiseCoversEveryPairOfTheQuartzMatrix)
   EXPECT_LT(pairwise.cases.size(), 60u);
   // every design case is a case of the full product
   const std::vector<std::string> all = ids(full.cases);
-  for (const std::string &id : ids(pairwise.cases))
-    EXPECT_NE(std::find(all.begin(), all.end(), id), all.end()) << id;
+  for (const std::string &id : ids(pairwise.cases)) EXPECT_NE(std::find(all.begin(), all.end(), id), all.end()) << id;
   // every pair of values of every two factors of the full product is in some design case
   std::size_t pairs = 0;
   for (std::size_t i = 0; i < 6; ++i)
@@ -177,11 +178,12 @@ TEST(MatrixDesign, EveryCaseOfThePairwiseDesignIsNeeded)
 
 TEST(MatrixDesign, FullFactorialIsTheCartesianProductAsBefore)
 {
-  EXPECT_EQ(full_factorial({2, 3}),
-            (std::vector<LevelCombination>{{0, 0}, {0, 1}, {0, 2}, {1, 0}, {1, 1}, {1, 2}}));
+  EXPECT_EQ(full_factorial({2, 3}), (std::vector<LevelCombination>{{0, 0}, {0, 1}, {0, 2}, {1, 0}, {1, 1}, {1, 2}}));
   const std::vector<std::string> lists = {"Calibration/Contact families=grain-grain, grain-wall",
-                                          "Calibration/Grain radii=30e-6, 50e-6", "Calibration/Forces=0.1, 1.5",
-                                          "Calibration/Initial flat radii=0, 1e-6", "Calibration/Temperatures=823, 873",
+                                          "Calibration/Grain radii=30e-6, 50e-6",
+                                          "Calibration/Forces=0.1, 1.5",
+                                          "Calibration/Initial flat radii=0, 1e-6",
+                                          "Calibration/Temperatures=823, 873",
                                           "Calibration/Film retardations=1, 1e-3"};
   const auto product = case_matrix({ContactFamily::grain_grain, ContactFamily::grain_wall}, {30e-6, 50e-6}, {0.1, 1.5},
                                    {0., 1e-6}, {823., 873.}, {1., 1e-3});
@@ -194,9 +196,9 @@ TEST(MatrixDesign, FullFactorialIsTheCartesianProductAsBefore)
 
 TEST(MatrixDesign, InitialFlatsRelativeToTheHertzRadius)
 {
-  const CalibrationParameters s =
-    parse({"Calibration/Contact families=grain-grain, grain-wall", "Calibration/Grain radii=20e-6, 80e-6",
-           "Calibration/Forces=0.05, 2", "Calibration/Initial flat fractions=0, 0.5", "Calibration/Film retardations=1"});
+  const CalibrationParameters s = parse(
+    {"Calibration/Contact families=grain-grain, grain-wall", "Calibration/Grain radii=20e-6, 80e-6",
+     "Calibration/Forces=0.05, 2", "Calibration/Initial flat fractions=0, 0.5", "Calibration/Film retardations=1"});
   ASSERT_EQ(s.cases.size(), 16u);
   std::set<std::string> distinct;
   for (const CalibrationCase &c : s.cases)
@@ -208,8 +210,9 @@ TEST(MatrixDesign, InitialFlatsRelativeToTheHertzRadius)
       distinct.insert(c.id());
     }
   EXPECT_EQ(distinct.size(), 16u);  // the case ids (the cache names) tell the flats apart
-  EXPECT_EQ(std::count_if(s.cases.begin(), s.cases.end(), [](const auto &c) { return c.conditions.initial_flat_radius > 0.; }),
-            8);
+  EXPECT_EQ(
+    std::count_if(s.cases.begin(), s.cases.end(), [](const auto &c) { return c.conditions.initial_flat_radius > 0.; }),
+    8);
   // Validation inherits the fractions (a held-out force gets the flats of its own Hertz radius)
   const CalibrationParameters v = parse({"Calibration/Initial flat fractions=0.5", "Validation/Forces=0.2"});
   ASSERT_EQ(v.validation_cases.size(), 2u);
@@ -256,11 +259,11 @@ TEST(MatrixDesign, PairwiseValidationStaysApartFromTheFittedCases)
     t << std::setprecision(17) << x;
     return t.str();
   };
-  EXPECT_THROW(parse(with(design, {"Validation/Contact families=" + family_name(k.family),
-                                   "Validation/Grain radii=" + exactly(k.grain_radius),
-                                   "Validation/Forces=" + exactly(k.force),
-                                   "Validation/Initial flat radii=" + exactly(k.initial_flat_radius),
-                                   "Validation/Temperatures=" + exactly(k.temperature),
-                                   "Validation/Film retardations=" + exactly(k.film_retardation)})),
-               InputError);
+  EXPECT_THROW(
+    parse(with(design, {"Validation/Contact families=" + family_name(k.family),
+                        "Validation/Grain radii=" + exactly(k.grain_radius), "Validation/Forces=" + exactly(k.force),
+                        "Validation/Initial flat radii=" + exactly(k.initial_flat_radius),
+                        "Validation/Temperatures=" + exactly(k.temperature),
+                        "Validation/Film retardations=" + exactly(k.film_retardation)})),
+    InputError);
 }

@@ -46,8 +46,7 @@ TEST(ChainCli, OedometricExampleWritesTheContract)
   // parameters.prm is complete: re-running from it reproduces the run.
   fs::remove_all("cli_rerun");
   ASSERT_EQ(run_pscreep("chain cli_oedo/parameters.prm --output cli_rerun").status, 0);
-  EXPECT_EQ(nlohmann::json::parse(std::ifstream("cli_rerun/summary.json"))["final_time"],
-            j["final_time"]);
+  EXPECT_EQ(nlohmann::json::parse(std::ifstream("cli_rerun/summary.json"))["final_time"], j["final_time"]);
 }
 
 TEST(ChainCli, IsostaticExampleIsSlowerThanOedometric)
@@ -61,7 +60,8 @@ TEST(ChainCli, IsostaticExampleIsSlowerThanOedometric)
   const auto oedo = nlohmann::json::parse(std::ifstream("cli_oedo2/summary.json"));
   EXPECT_GT(iso["final_time"].get<double>(), oedo["final_time"].get<double>());
   const double eps = iso["final_strain"];
-  EXPECT_NEAR(iso["final_grain_grain"]["N"].get<double>() / (4. * 40e-6 * 40e-6 * (1 - eps) * (1 - eps) * 80e6), 1., 1e-9);
+  EXPECT_NEAR(iso["final_grain_grain"]["N"].get<double>() / (4. * 40e-6 * 40e-6 * (1 - eps) * (1 - eps) * 80e6), 1.,
+              1e-9);
 }
 
 TEST(ChainCli, HelpListsParametersWithDefaultsAndUnits)
@@ -121,7 +121,8 @@ TEST(ChainCli, BadInputIsOneClearLineAndKeepsResults)
 TEST(ChainCli, ALawFileRunsWithItsFlatGeometryAndRefusesAnother)
 {
   // The law fitted with the effective flat: the default input takes its geometry.
-  const std::string eff = " --set 'Rate law/Coefficients file=" + example("calibrated/quartz_eq7_effective_flat.json") + "'";
+  const std::string eff =
+    " --set 'Rate law/Coefficients file=" + example("calibrated/quartz_eq7_effective_flat.json") + "'";
   fs::remove_all("cli_eff");
   Result r = run_pscreep("chain " + example("chain_oedometric.prm") + eff + " --output cli_eff");
   ASSERT_EQ(r.status, 0) << r.err;
@@ -133,14 +134,13 @@ TEST(ChainCli, ALawFileRunsWithItsFlatGeometryAndRefusesAnother)
   // and an explicit `Model = cap` under the effective-flat law.
   const std::string other = " --set 'Flat geometry/Model=effective flat' --set 'Flat geometry/Flat fraction=0.5'";
   const std::string cap_law = " --set 'Rate law/Coefficients file=" + example("calibrated/quartz_eq7.json") + "'";
-  for (const std::string &cmd : {"chain " + example("chain_oedometric.prm") + eff + other,
-                                 "aggregate " + example("creep_3d_873K_80MPa_fast.prm") + eff + other,
-                                 "chain " + example("chain_oedometric.prm") + cap_law +
-                                   " --set 'Flat geometry/Model=effective flat'",
-                                 // an explicit cap is told from the default (auto) and refused too
-                                 "chain " + example("chain_oedometric.prm") + eff + " --set 'Flat geometry/Model=cap'",
-                                 "aggregate " + example("creep_3d_873K_80MPa_fast.prm") + eff +
-                                   " --set 'Flat geometry/Model=cap'"})
+  for (const std::string &cmd :
+       {"chain " + example("chain_oedometric.prm") + eff + other,
+        "aggregate " + example("creep_3d_873K_80MPa_fast.prm") + eff + other,
+        "chain " + example("chain_oedometric.prm") + cap_law + " --set 'Flat geometry/Model=effective flat'",
+        // an explicit cap is told from the default (auto) and refused too
+        "chain " + example("chain_oedometric.prm") + eff + " --set 'Flat geometry/Model=cap'",
+        "aggregate " + example("creep_3d_873K_80MPa_fast.prm") + eff + " --set 'Flat geometry/Model=cap'"})
     {
       fs::remove_all("cli_eff_refused");
       r = run_pscreep(cmd + " --output cli_eff_refused");
@@ -155,8 +155,8 @@ TEST(ChainCli, AStressShapeLawFileRunsOnlyUnderItsModel)
 {
   // The shipped effective-flat law with a shape factor: a law file of the form eq7 stress shape.
   nlohmann::json law = nlohmann::json::parse(std::ifstream(example("calibrated/quartz_eq7_effective_flat.json")));
-  law["rate_law"] = {{"model", "eq7 stress shape"}, {"alpha", 1.1}, {"beta", 0.05}, {"transition_exponent", 1.},
-                     {"hertz_shape_factor", 1.5}, {"shape_exponent", 2.}};
+  law["rate_law"] = {{"model", "eq7 stress shape"}, {"alpha", 1.1},        {"beta", 0.05}, {"transition_exponent", 1.},
+                     {"hertz_shape_factor", 1.5},   {"shape_exponent", 2.}};
   std::ofstream("cli_shape_law.json") << law.dump(2);
   const std::string file = " --set 'Rate law/Coefficients file=cli_shape_law.json'";
   fs::remove_all("cli_shape");

@@ -53,7 +53,8 @@ TEST(GrainChain, InitialEquilibriumByHand)
   const double dh_gw = digby::state_from_force(2. * quartz.contact_modulus_grain_grain(), 2. * r, 9.4e-6, N).approach;
   EXPECT_NEAR(s.wall_distance / (9. * (h_gg - dh_gg) + 2. * (h_gw - dh_gw)), 1., 1e-14);
   EXPECT_NEAR(s.strain, 0., 1e-15);
-  EXPECT_NEAR(digby::contact_force(quartz.contact_modulus_grain_grain(), r, 2.5e-6, s.contacts[3].approach) / N, 1., 1e-12);
+  EXPECT_NEAR(digby::contact_force(quartz.contact_modulus_grain_grain(), r, 2.5e-6, s.contacts[3].approach) / N, 1.,
+              1e-12);
 }
 
 TEST(GrainChain, DissolutionShortensTheChainByTheCapGeometry)

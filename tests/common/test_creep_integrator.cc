@@ -46,9 +46,11 @@ TEST(CreepIntegrator, RmsNormControlsTheErrorOfManyComponents)
     s.absolute_tolerance = 1e-12;
     s.error_norm = norm;
     const std::size_t n = 100;
-    CreepIntegrator integ([](const std::vector<double> &y, std::vector<double> &f) {
-      for (std::size_t k = 0; k < y.size(); ++k) f[k] = (1. + k) / y[k];
-    }, s);
+    CreepIntegrator integ(
+      [](const std::vector<double> &y, std::vector<double> &f) {
+        for (std::size_t k = 0; k < y.size(); ++k) f[k] = (1. + k) / y[k];
+      },
+      s);
     integ.initialize(0., std::vector<double>(n, 1e-3));
     const double t_end = 1e4;
     while (integ.time() < t_end) integ.step(t_end);
@@ -107,10 +109,12 @@ TEST(CreepIntegrator, DenseOutputIsAccurate)
 TEST(CreepIntegrator, FailingRateIsReported)
 {
   CreepIntegrator::Parameters s;
-  CreepIntegrator integ([](const std::vector<double> &y, std::vector<double> &f) {
-                          if (y[0] > 1.5) throw ConvergenceError("equilibrium failed");
-                          f[0] = 1.;
-                        }, s);
+  CreepIntegrator integ(
+    [](const std::vector<double> &y, std::vector<double> &f) {
+      if (y[0] > 1.5) throw ConvergenceError("equilibrium failed");
+      f[0] = 1.;
+    },
+    s);
   integ.initialize(0., {1.});
   EXPECT_THROW(while (true) integ.step(), ConvergenceError);
   EXPECT_THROW(CreepIntegrator([](const std::vector<double> &, std::vector<double> &) {},

@@ -55,8 +55,7 @@ TEST(Material, EveryValueIsAParameter)
   Material m;
   dealii::ParameterHandler prm;
   m.add_parameters(prm);
-  read_parameters(prm, "", {"Material/Youngs modulus=70e9", "Material/Ks prefactor=1",
-                            "Material/Film thickness=2e-8"});
+  read_parameters(prm, "", {"Material/Youngs modulus=70e9", "Material/Ks prefactor=1", "Material/Film thickness=2e-8"});
   m.validate();
   EXPECT_EQ(m.youngs_modulus, 70e9);
   EXPECT_EQ(m.Ks_prefactor, 1.);

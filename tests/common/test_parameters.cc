@@ -40,8 +40,7 @@ namespace
     return name;
   }
 
-  std::string message_of(dealii::ParameterHandler &prm, const std::string &file,
-                         const std::vector<std::string> &sets)
+  std::string message_of(dealii::ParameterHandler &prm, const std::string &file, const std::vector<std::string> &sets)
   {
     try
       {
@@ -148,7 +147,8 @@ TEST(Parameters, IncludesAreCheckedAndExpanded)
   read_parameters(prm, write("inc_outer.prm", "subsection Chain\n  include inc_inner.prm\nend\n"), {});
   EXPECT_EQ(grain_radius(prm), 3e-5);
   write("inc_inner_bad.prm", "# a comment\n set Grain radiuss = 3e-5\n");
-  const std::string m = message_of(prm, write("inc_outer_bad.prm", "subsection Chain\n  include inc_inner_bad.prm\nend\n"), {});
+  const std::string m =
+    message_of(prm, write("inc_outer_bad.prm", "subsection Chain\n  include inc_inner_bad.prm\nend\n"), {});
   EXPECT_NE(m.find("line 2 of file 'inc_inner_bad.prm'"), std::string::npos) << m;
 }
 
@@ -156,14 +156,19 @@ TEST(Parameters, ControlBytesAreRejectedWithoutEcho)
 {
   dealii::ParameterHandler prm;
   declare(prm);
-  const std::string m = message_of(prm, write("binary.prm", std::string("subsection Chain\n set Grain radius = \x01\x02\nend\n")), {});
+  const std::string m =
+    message_of(prm, write("binary.prm", std::string("subsection Chain\n set Grain radius = \x01\x02\nend\n")), {});
   EXPECT_NE(m.find("binary.prm"), std::string::npos) << m;
   EXPECT_EQ(m.find('\x01'), std::string::npos);
 }
 
 namespace
 {
-  enum class Mode { slow, fast };
+  enum class Mode
+  {
+    slow,
+    fast
+  };
 
   // One member of each kind the idiom binds.
   struct Section
@@ -239,7 +244,7 @@ TEST(Parameters, BadListItemsAreNamedByCheck)
     {
       EXPECT_NE(std::string(e.what()).find("'S/Levels': empty item"), std::string::npos) << e.what();
     }
-  EXPECT_THROW(read_parameters(prm, "", {"S/Count=0"}), InputError);   // below the pattern's bound
+  EXPECT_THROW(read_parameters(prm, "", {"S/Count=0"}), InputError);      // below the pattern's bound
   EXPECT_THROW(read_parameters(prm, "", {"S/Mode=medium"}), InputError);  // not a name of the selection
   EXPECT_EQ(s.mode, Mode::fast);
 }

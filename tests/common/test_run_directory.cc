@@ -53,9 +53,9 @@ TEST(RunDirectory, AFailedWriteKeepsTheGoodFile)
   RunDirectory out("rd_keep", "test");
   out.write_results([](HDF5File &h5) { h5.write("/a", {1.}, "m"); });
   EXPECT_THROW(out.write_results([](HDF5File &h5) {
-                 h5.write("/a", {2.}, "m");
-                 throw std::runtime_error("crash while writing");
-               }),
+    h5.write("/a", {2.}, "m");
+    throw std::runtime_error("crash while writing");
+  }),
                std::runtime_error);
   HDF5File h5("rd_keep/results.h5", HDF5File::Mode::read_only);
   EXPECT_EQ(h5.read("/a")[0], 1.);
@@ -89,11 +89,17 @@ TEST(RunDirectory, UndoAfterBadInputRestoresTheDirectory)
   EXPECT_EQ(s.str(), "old parameters");
 
   fs::remove_all("rd_new");
-  { RunDirectory out("rd_new", "test"); out.write_summary({{"x", 1.}}); }
+  {
+    RunDirectory out("rd_new", "test");
+    out.write_summary({{"x", 1.}});
+  }
   undo_run_directory_changes();
   EXPECT_FALSE(fs::exists("rd_new")) << "a directory the rejected run created is removed";
 
-  { RunDirectory out("rd_undo", "test"); out.write_summary({{"x", 1.}}); }
+  {
+    RunDirectory out("rd_undo", "test");
+    out.write_summary({{"x", 1.}});
+  }
   keep_run_directory_changes();
   EXPECT_FALSE(fs::exists("rd_undo/.pscreep-undo"));
   EXPECT_NE(nlohmann::json::parse(std::ifstream("rd_undo/summary.json"))["x"], nullptr);
@@ -142,7 +148,9 @@ TEST(RunDirectory, ResultsCarryAContentChecksum)
   bytes[at + 6] ^= 0x01;
   std::ofstream("rd_sum/flipped.h5", std::ios::binary) << bytes;
   EXPECT_THROW(verify_hdf5_content_checksum("rd_sum/flipped.h5", "flipped"), InputError);
-  { HDF5File plain("rd_sum/plain.h5", HDF5File::Mode::create); }
+  {
+    HDF5File plain("rd_sum/plain.h5", HDF5File::Mode::create);
+  }
   EXPECT_THROW(verify_hdf5_content_checksum("rd_sum/plain.h5", "plain"), InputError);
 }
 
@@ -154,7 +162,9 @@ TEST(RunDirectory, TemporaryFilesOfAKilledRunAreRemoved)
   fs::create_directories("rd_tmp");
   std::ofstream("rd_tmp/evolution_profile_0.vtu.tmp") << "partial";
   std::ofstream("rd_tmp/checkpoint.h5") << "kept";
-  { RunDirectory out("rd_tmp", "test"); }
+  {
+    RunDirectory out("rd_tmp", "test");
+  }
   keep_run_directory_changes();
   EXPECT_FALSE(fs::exists("rd_tmp/evolution_profile_0.vtu.tmp"));
   EXPECT_TRUE(fs::exists("rd_tmp/checkpoint.h5"));

@@ -20,8 +20,7 @@ namespace contact_test
     return g;
   }
 
-  inline MeshParameters mesh(double elements_per_radius = 50., double grading = 0.15,
-                             double body_radius_factor = 1.)
+  inline MeshParameters mesh(double elements_per_radius = 50., double grading = 0.15, double body_radius_factor = 1.)
   {
     MeshParameters m;
     m.elements_per_contact_radius = elements_per_radius;
@@ -56,8 +55,8 @@ namespace contact_test
 
   inline Errors errors(const ElasticLoadResult &r)
   {
-    return {r.contact_radius / r.digby.radius - 1., r.force / r.digby_force_at_approach - 1.,
-            hertz_stress_error(r), r.pressure_integral / r.force - 1.};
+    return {r.contact_radius / r.digby.radius - 1., r.force / r.digby_force_at_approach - 1., hertz_stress_error(r),
+            r.pressure_integral / r.force - 1.};
   }
 
   inline void print(const char *label, double a_over_R, const ElasticLoadResult &r, const Errors &e)

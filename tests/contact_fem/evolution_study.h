@@ -23,8 +23,8 @@ namespace evolution_study
   {
     for (std::size_t i = 1; i < s.size(); ++i)
       if (s.convergence[i] >= level)
-        return s.time[i - 1] + (s.time[i] - s.time[i - 1]) * (level - s.convergence[i - 1]) /
-                                 (s.convergence[i] - s.convergence[i - 1]);
+        return s.time[i - 1] +
+               (s.time[i] - s.time[i - 1]) * (level - s.convergence[i - 1]) / (s.convergence[i] - s.convergence[i - 1]);
     return -1.;
   }
 

@@ -46,9 +46,8 @@ TEST(ContactBadInput, NonPositiveLoad)
 TEST(ContactBadInput, FlatNotSmallerThanGrain)
 {
   const Material q;
-  const std::string m = input_error([&] {
-    ElasticContact c(geometry(ContactFamily::grain_grain, 40e-6), q, mesh(), ContactSolverParameters());
-  });
+  const std::string m = input_error(
+    [&] { ElasticContact c(geometry(ContactFamily::grain_grain, 40e-6), q, mesh(), ContactSolverParameters()); });
   EXPECT_NE(m.find("Initial flat radius"), std::string::npos) << m;
 }
 
@@ -71,15 +70,22 @@ TEST(ContactBadInput, MeshTooCoarseForTheContact)
   // Mesh settings that cannot describe a zone.
   MeshRefinement bad = m;
   bad.surface_element_size = 5e-6;
-  EXPECT_NE(input_error([&] { ElasticGrain g(40e-6, 94.5e9, 0.074, bad); }).find("surface element size"), std::string::npos);
+  EXPECT_NE(input_error([&] { ElasticGrain g(40e-6, 94.5e9, 0.074, bad); }).find("surface element size"),
+            std::string::npos);
 }
 
 TEST(ContactBadInput, ProfileTable)
 {
   ElasticGrain grain(40e-6, 94.5e9, 0.074, small_zone());
   grain.run();
-  EXPECT_NE(input_error([&] { tabulated_profile(grain, {0., 5e-6, 20e-6}, {0., 1e-7, 5e-8}); }).find("monoton"), std::string::npos);
-  EXPECT_NE(input_error([&] { tabulated_profile(grain, {0., 5e-6, 4e-6}, {0., 1e-7, 2e-7}); }).find("increasing"), std::string::npos);
+  EXPECT_NE(input_error([&] {
+              tabulated_profile(grain, {0., 5e-6, 20e-6}, {0., 1e-7, 5e-8});
+            }).find("monoton"),
+            std::string::npos);
+  EXPECT_NE(input_error([&] {
+              tabulated_profile(grain, {0., 5e-6, 4e-6}, {0., 1e-7, 2e-7});
+            }).find("increasing"),
+            std::string::npos);
   EXPECT_NE(input_error([&] { tabulated_profile(grain, {0., 5e-6}, {0., 1e-7}); }).find("zone"), std::string::npos);
   // A valid table equal to the sphere gives the sphere.
   std::vector<double> r, z;

@@ -30,14 +30,14 @@ TEST(ContactCli, ElasticHertzExample)
 {
   fs::remove_all("cli_contact_hertz");
   const Result r = run_pscreep("contact " + example("contact_elastic_hertz.prm") +
-                           " --set \"Elastic/Loads=0.01, 1\" --output cli_contact_hertz");
+                               " --set \"Elastic/Loads=0.01, 1\" --output cli_contact_hertz");
   ASSERT_EQ(r.status, 0) << r.err;
   const auto j = nlohmann::json::parse(std::ifstream("cli_contact_hertz/summary.json"));
   EXPECT_EQ(j["mode"], "elastic");
   ASSERT_EQ(j["loads"].size(), 2u);
   pscreep::HDF5File h5("cli_contact_hertz/results.h5", pscreep::HDF5File::Mode::read_only);
-  const auto N = h5.read("/elastic/force"), a = h5.read("/elastic/contact_radius"),
-             dh = h5.read("/elastic/approach"), integral = h5.read("/elastic/pressure_integral");
+  const auto N = h5.read("/elastic/force"), a = h5.read("/elastic/contact_radius"), dh = h5.read("/elastic/approach"),
+             integral = h5.read("/elastic/pressure_integral");
   EXPECT_EQ(h5.read_attribute("/elastic/contact_radius", "units"), "m");
   EXPECT_EQ(h5.read_attribute("/elastic/max_stress", "units"), "Pa");
   EXPECT_EQ(h5.read_attribute("/elastic/profiles/load_1/sigma_n", "units"), "Pa");
@@ -57,11 +57,11 @@ TEST(ContactCli, ElasticHertzExample)
 TEST(ContactCli, BadInputIsOneClearLine)
 {
   fs::remove_all("cli_contact_bad");
-  for (const std::string set : {"Elastic/Loads=0", "Contact geometry/Initial flat radius=40e-6",
-                                "Contact geometry/Grain radius=-1"})
+  for (const std::string set :
+       {"Elastic/Loads=0", "Contact geometry/Initial flat radius=40e-6", "Contact geometry/Grain radius=-1"})
     {
       const Result r = run_pscreep("contact " + example("contact_elastic_hertz.prm") + " --set \"" + set +
-                               "\" --output cli_contact_bad");
+                                   "\" --output cli_contact_bad");
       EXPECT_EQ(r.status, 2) << set << ": " << r.err;
       EXPECT_NE(r.err.find("error"), std::string::npos) << r.err;
       EXPECT_FALSE(fs::exists("cli_contact_bad")) << set;
@@ -75,7 +75,8 @@ TEST(ContactCli, EvolutionExampleAndResume)
   Result r = run_pscreep("contact " + example("contact_evolution_873K_slow.prm") + short_run +
                          " --set \"Time stepping/Maximum number of steps=20\" --output cli_contact_evo");
   ASSERT_EQ(r.status, 0) << r.err;
-  EXPECT_EQ(nlohmann::json::parse(std::ifstream("cli_contact_evo/summary.json"))["stop_reason"], "maximum number of steps");
+  EXPECT_EQ(nlohmann::json::parse(std::ifstream("cli_contact_evo/summary.json"))["stop_reason"],
+            "maximum number of steps");
   r = run_pscreep("contact --resume cli_contact_evo --set \"Time stepping/Maximum number of steps=100000\"");
   ASSERT_EQ(r.status, 0) << r.err;
   const auto j = nlohmann::json::parse(std::ifstream("cli_contact_evo/summary.json"));
@@ -106,7 +107,8 @@ TEST(ContactCli, KilledEvolutionResumesToTheSameAnswer)
   fs::remove_all("cli_contact_killed");
   ASSERT_EQ(run_pscreep(run + "cli_contact_full").status, 0);
   const std::string kill_after_first_checkpoint =
-    "(" + std::string(PSCREEP_BINARY) + " " + run + "cli_contact_killed > contact_killed.log 2>&1 & pid=$!; "
+    "(" + std::string(PSCREEP_BINARY) + " " + run +
+    "cli_contact_killed > contact_killed.log 2>&1 & pid=$!; "
     "while [ ! -f cli_contact_killed/checkpoint.h5 ] && kill -0 $pid 2>/dev/null; do sleep 0.01; done; "
     "kill -9 $pid; wait $pid)";
   EXPECT_NE(std::system(kill_after_first_checkpoint.c_str()), 0);
@@ -116,8 +118,8 @@ TEST(ContactCli, KilledEvolutionResumesToTheSameAnswer)
   ASSERT_EQ(r.status, 0) << r.err;
   const pscreep::HDF5File a("cli_contact_full/results.h5", pscreep::HDF5File::Mode::read_only);
   const pscreep::HDF5File b("cli_contact_killed/results.h5", pscreep::HDF5File::Mode::read_only);
-  for (const char *name : {"time", "time_step", "delta_u", "convergence", "contact_radius", "fem_rate",
-                           "fixed_point_iterations"})
+  for (const char *name :
+       {"time", "time_step", "delta_u", "convergence", "contact_radius", "fem_rate", "fixed_point_iterations"})
     EXPECT_EQ(a.read(std::string("/time_series/") + name), b.read(std::string("/time_series/") + name)) << name;
   const auto s1 = nlohmann::json::parse(std::ifstream("cli_contact_full/summary.json"));
   const auto s2 = nlohmann::json::parse(std::ifstream("cli_contact_killed/summary.json"));

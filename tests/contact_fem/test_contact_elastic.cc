@@ -19,7 +19,7 @@ namespace
 // The grain itself (body = half sphere R): a(N) within 1%, sigma_n within 3%, N(approach)
 // within 2% while the finite-sphere term is small (a/R <= 0.05). At a/R = 0.1 the centre
 // approach of a finite grain is smaller than the half-space approach of Hertz (N(approach)
-// +3.5%, mesh-converged: physics, not discretisation; see docs/contact_fem.md): bounded here.
+// +3.5%, mesh-converged: physics, not discretisation; see docs/contact_fem_validation.md): bounded here.
 TEST(ContactElastic, HertzGrainGrain)
 {
   const ContactGeometry g = geometry(ContactFamily::grain_grain, 0.);
@@ -38,7 +38,7 @@ TEST(ContactElastic, HertzGrainGrain)
 }
 
 // The same solver with an elastic body of radius 50 R (a half-space for the contact, the
-// profile still the sphere R): Hertz theory exactly applies, all tolerances of docs/contact_fem.md.
+// profile still the sphere R): Hertz theory exactly applies, all tolerances of docs/contact_fem_validation.md.
 TEST(ContactElastic, HertzHalfSpace)
 {
   const ContactGeometry g = geometry(ContactFamily::grain_grain, 0.);
@@ -82,7 +82,7 @@ TEST(ContactElastic, DigbyFlat)
               EXPECT_LT(std::abs(e.radius), 0.02);
               EXPECT_LT(std::abs(e.pressure_integral), 0.01);
               // The grain's centre approach carries the finite-sphere term (as for Hertz):
-              // 2.3% at a/R = 0.075, 10% at 0.2 (docs/contact_fem.md).
+              // 2.3% at a/R = 0.075, 10% at 0.2 (docs/contact_fem_validation.md).
               if (body > 1.)
                 {
                   EXPECT_LT(std::abs(e.force_at_approach), 0.02);
@@ -125,7 +125,8 @@ TEST(ContactElastic, DissolvedSurfaceMeshIsTheTruncatedGrain)
   EXPECT_EQ((grain.surface_compliance() - sphere).cwiseAbs().maxCoeff(), 0.);
 
   std::vector<double> cap(r.size());
-  for (std::size_t i = 0; i < r.size(); ++i) cap[i] = std::max(0., sphere_cap_height(R, a0) - sphere_cap_height(R, r[i]));
+  for (std::size_t i = 0; i < r.size(); ++i)
+    cap[i] = std::max(0., sphere_cap_height(R, a0) - sphere_cap_height(R, r[i]));
   grain.follow_dissolved_surface(cap);
   const Eigen::MatrixXd truncated = grain.surface_compliance();
   EXPECT_LT((truncated - truncated.transpose()).cwiseAbs().maxCoeff(), 1e-12 * truncated.cwiseAbs().maxCoeff());

@@ -1,6 +1,6 @@
 // Part 1, full study (label heavy): mesh convergence toward Hertz, the finite-sphere
 // difference over a/R = 0.01 ... 0.5, and sigma_n at the rim of a Digby flat. Prints the
-// tables of docs/contact_fem.md.
+// tables of docs/contact_fem_validation.md.
 #include "contact_test_utils.h"
 
 #include <gtest/gtest.h>
@@ -79,8 +79,8 @@ TEST(ContactElasticConvergence, DigbyRimOfTheFlat)
         if (r.sigma_n[i] > peak) peak = r.sigma_n[i], r_peak = r.r[i];
       std::printf("Digby a0/R = 0.1, a = 1.5 a0, %3.0f el/a: err a %+.3f%%, err N(approach) %+.3f%%, "
                   "max sigma_n %.4g Pa at r/a0 = %.3f, sigma(0) %.4g Pa, mean %.4g Pa\n",
-                  n, 100. * e.radius, 100. * e.force_at_approach, peak, r_peak / g.initial_flat_radius,
-                  r.sigma_n[0], r.mean_stress);
+                  n, 100. * e.radius, 100. * e.force_at_approach, peak, r_peak / g.initial_flat_radius, r.sigma_n[0],
+                  r.mean_stress);
       EXPECT_NEAR(r_peak / g.initial_flat_radius, 1., 0.05);
       EXPECT_LT(std::abs(e.force_at_approach), 0.02);
     }

@@ -59,7 +59,8 @@ TEST(ContactEvolution, ShortRunConvergesInTimeStepAndMesh)
       // thickness both contribute to the convergence of the centres.
       EXPECT_GT(s.contact_radius.back(), s.contact_radius.front());
       EXPECT_LT(s.mean_stress.back(), s.mean_stress.front());
-      EXPECT_NEAR(s.convergence.back(), s.delta_u.back() + s.elastic_approach.back() - s.elastic_approach.front(), 1e-18);
+      EXPECT_NEAR(s.convergence.back(), s.delta_u.back() + s.elastic_approach.back() - s.elastic_approach.front(),
+                  1e-18);
       for (std::size_t i = 0; i < s.size(); ++i) EXPECT_GT(s.rate_ratio[i], 0.);
       ASSERT_EQ(ref.profiles.size(), 2u);
 

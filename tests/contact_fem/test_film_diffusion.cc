@@ -63,7 +63,9 @@ TEST(FilmDiffusion, BesselUniformStressLinearised)
           const double rate_error = std::abs(sol.mean_thickness_rate(k.solid_density) / exact_rate - 1.);
           double theta_error = 0.;
           for (std::size_t i = 0; i < r.size(); ++i)
-            theta_error = std::max(theta_error, std::abs(sol.theta[i] - X * (1. - gsl_sf_bessel_I0(ka * r[i] / a) / gsl_sf_bessel_I0(ka))) / X);
+            theta_error =
+              std::max(theta_error,
+                       std::abs(sol.theta[i] - X * (1. - gsl_sf_bessel_I0(ka * r[i] / a) / gsl_sf_bessel_I0(ka))) / X);
           std::printf("ka = %3.1f  nodes %4u  mean-rate error %.3e  max theta error / X %.3e  Newton %u\n", ka, n,
                       rate_error, theta_error, sol.newton_iterations);
           EXPECT_LT(rate_error, previous);  // converges with the mesh
@@ -127,16 +129,17 @@ TEST(FilmDiffusion, FastAndSlowDiffusionLimits)
   for (const bool linearised : {false, true})
     {
       const double X0 = linearised ? 20. : 0.5;
-      const std::vector<double> r = nodes(4000);  // resolves the rim layer of width a/(ka)
-      const std::vector<double> X = driving(r, X0, true);
+      const std::vector<double> fine = nodes(4000);  // resolves the rim layer of width a/(ka)
+      const std::vector<double> X = driving(fine, X0, true);
       FilmTransportParameters s;
       s.linearised = linearised;
       double previous = 1.;
       for (const double ka : {10., 100., 1000.})
         {
           const ContactKinetics k = kinetics_with_ka(ka);
-          const double rate = FilmDiffusion(k, s).solve(r, X).mean_thickness_rate(k.solid_density);
-          const double diffusion_controlled = 8. * k.fluid_density * k.interface_diffusivity_Z * (X0 / 2.) / (k.solid_density * a * a);
+          const double rate = FilmDiffusion(k, s).solve(fine, X).mean_thickness_rate(k.solid_density);
+          const double diffusion_controlled =
+            8. * k.fluid_density * k.interface_diffusivity_Z * (X0 / 2.) / (k.solid_density * a * a);
           const double e = std::abs(rate / diffusion_controlled - 1.);
           std::printf("slow (%s, X0 = %g): ka = %g: rate / (8 rho_f Z <X> / rho_s a^2) - 1 = %.3e\n",
                       linearised ? "linearised" : "nonlinear", X0, ka, e);

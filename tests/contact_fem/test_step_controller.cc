@@ -53,7 +53,8 @@ TEST(StepController, ContractionBoundRemembersTheStiffestRecentAttempt)
   // A step with no active-set change measures C = 0.02 /s; the bound keeps C = 0.2 /s.
   EXPECT_NEAR(c.after_accept(2., 2., converged(0.01, 1e-6, 0.04)), 2., 1e-12);
   // After stiffness_memory attempts the stiff one is forgotten: 0.4 / (0.02 x 2) = 10, growth 2.
-  for (unsigned int k = 1; k < StepController::stiffness_memory; ++k) c.after_accept(2., 2., converged(0.01, 1e-6, 0.04));
+  for (unsigned int k = 1; k < StepController::stiffness_memory; ++k)
+    c.after_accept(2., 2., converged(0.01, 1e-6, 0.04));
   EXPECT_NEAR(c.after_accept(2., 2., converged(0.01, 1e-6, 0.04)), 4., 1e-12);
 }
 

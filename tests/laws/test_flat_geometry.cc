@@ -25,7 +25,8 @@ namespace
 
   std::vector<FamilyContact> contacts()
   {
-    return {{ContactFamily::grain_grain, 40e-6, 40e-6}, {ContactFamily::grain_grain, 30e-6, 50e-6},
+    return {{ContactFamily::grain_grain, 40e-6, 40e-6},
+            {ContactFamily::grain_grain, 30e-6, 50e-6},
             {ContactFamily::grain_wall, 40e-6, 0.}};
   }
 
@@ -217,8 +218,8 @@ TEST(FlatFractionFit, RecoversAlphaBetaAndThePhiOfAStandIn)
   for (const CalibrationCase &c :
        case_matrix({ContactFamily::grain_grain, ContactFamily::grain_wall}, {40e-6}, {0.5}, {0.}, {873.}, {1., 1e-3}))
     {
-      data.push_back(convergence_times(c, pscreep_test::eq7_stand_in(c, quartz, truth, 0.05, 1e-9, stand_in_geometry),
-                                       quartz, 12));
+      data.push_back(
+        convergence_times(c, pscreep_test::eq7_stand_in(c, quartz, truth, 0.05, 1e-9, stand_in_geometry), quartz, 12));
       // At the first level (1 % of the final convergence) the stand-in's ODE output, interpolated
       // between its first few steps, errs by up to 1.2 % in time: not a property of the fit.
       data.back().levels.erase(data.back().levels.begin());
@@ -255,7 +256,10 @@ TEST(FlatGeometry, TheRateLawsFlatCountsAPreparedFlatWithItsShare)
             const double law = g->law_flat_radius(a0_cap, a0_start), w = g->prepared_flat_share;
             EXPECT_NEAR(law * law, a0_cap * a0_cap - (1. - w) * a0_start * a0_start, 1e-12 * a0_cap * a0_cap + 1e-30);
             EXPECT_LE(law, a0_cap);
-            if (a0_start == 0.) { EXPECT_EQ(law, a0_cap); }
+            if (a0_start == 0.)
+              {
+                EXPECT_EQ(law, a0_cap);
+              }
           }
       }
   EXPECT_NEAR(half.law_flat_radius(2e-6 * (1. + 1e-12), 2e-6) / (std::sqrt(0.5) * 2e-6), 1., 1e-9);
@@ -269,7 +273,8 @@ TEST(FlatGeometry, TheRateLawsFlatCountsAPreparedFlatWithItsShare)
   // the one-contact model gives the law that flat, the contact law the stressed one
   Eq7TrajectoryCase c = hertz_case(ContactFamily::grain_grain);
   c.initial_flat_radius = 2e-6;
-  const ContactAtConstantForce with_half(c, quartz, default_contact_law(), half), with_full(c, quartz, default_contact_law(), full);
+  const ContactAtConstantForce with_half(c, quartz, default_contact_law(), half),
+    with_full(c, quartz, default_contact_law(), full);
   for (double du : {1e-9, 1e-7, 1e-6})
     {
       EXPECT_EQ(with_half.state(du).radius, with_full.state(du).radius);

@@ -48,8 +48,8 @@ TEST(LawPlugins, RateLawChosenByName)
   EXPECT_EQ(law->description(), "linear stress, C = 2.5");
   const ContactKinetics k = Material().kinetics(873., 1.);
   const double N = 0.5, a = 10e-6;
-  const double expected = 2.5 * k.dissolution_rate_Ks * k.molecular_volume / (boltzmann_constant * 873.) * N /
-                          (pi * a * a);
+  const double expected =
+    2.5 * k.dissolution_rate_Ks * k.molecular_volume / (boltzmann_constant * 873.) * N / (pi * a * a);
   EXPECT_NEAR(law->convergence_rate(k, N, a) / expected, 1., 1e-14);
   // The built-in laws are still there.
   EXPECT_TRUE(RateLawRegistry::instance().has("eq7"));

@@ -73,7 +73,8 @@ TEST(NonlinearFilmLaw, DissolutionAndDiffusionControlledLimits)
   for (const double X : {0.5, 4., 12.})
     {
       const double n = force_for_driving_force(slow, X, a);
-      const double expected = slow.fluid_density * slow.interface_diffusivity_Z * std::expm1(X) / (0.2 * slow.solid_density * a * a);
+      const double expected =
+        slow.fluid_density * slow.interface_diffusivity_Z * std::expm1(X) / (0.2 * slow.solid_density * a * a);
       EXPECT_NEAR(law.convergence_rate(slow, n, a) / expected, 1., 1e-6) << X;
     }
   EXPECT_EQ(law.convergence_rate(slow, 0., a), 0.);
@@ -101,7 +102,8 @@ TEST(NonlinearFilmLaw, IsChosenByNameWithEq7sEntriesAndItsLawFileRoundTrips)
   fit.law = std::make_shared<NonlinearFilmRateLaw>(Eq7RateLaw(1.1, 0.02));
   fit.coefficients = {{"Alpha", 1.1}, {"Beta", 0.02}};
   fit.coefficient_errors = {{"Alpha", 0.01}, {"Beta", 0.001}};
-  const nlohmann::json j = calibrated_law_json(fit, ValidityRanges(), nlohmann::json::object(), EffectiveFlatGeometry(0.69));
+  const nlohmann::json j =
+    calibrated_law_json(fit, ValidityRanges(), nlohmann::json::object(), EffectiveFlatGeometry(0.69));
   EXPECT_EQ(j["rate_law"]["model"], "eq7 nonlinear film");
   std::ofstream("nonlinear_film_law.json") << j.dump(2);
   const auto read = read_fitted_law("nonlinear_film_law.json");
@@ -149,7 +151,8 @@ TEST(NonlinearFilmLaw, TheDiscFilmIsTheUniformDiscsBesselRateAndGrowsAsTheRadius
   for (const double fr : {1., 1e-2, 1e-3})
     {
       const ContactKinetics k = quartz.kinetics(873., fr);
-      const double wavenumber = std::sqrt(k.solid_density * k.dissolution_rate_Ks / (k.fluid_density * k.interface_diffusivity_Z));
+      const double wavenumber =
+        std::sqrt(k.solid_density * k.dissolution_rate_Ks / (k.fluid_density * k.interface_diffusivity_Z));
       for (const double a : {1e-7, 1e-6, 5e-6, 2e-5, 4e-5})
         {
           const double ka = wavenumber * a, K = k.dissolution_rate_Ks * X;
@@ -159,7 +162,8 @@ TEST(NonlinearFilmLaw, TheDiscFilmIsTheUniformDiscsBesselRateAndGrowsAsTheRadius
           // the mix lies between, w = 0 is eq. 7's film bitwise
           EXPECT_GE(mixed.rate_at_driving_force(k, X, a), pade.rate_at_driving_force(k, X, a) * (1. - 1e-12));
           EXPECT_LE(mixed.rate_at_driving_force(k, X, a), disc.rate_at_driving_force(k, X, a) * (1. + 1e-12));
-          EXPECT_EQ(NonlinearFilmRateLaw(eq7, 0.).rate_at_driving_force(k, 3., a), pade.rate_at_driving_force(k, 3., a));
+          EXPECT_EQ(NonlinearFilmRateLaw(eq7, 0.).rate_at_driving_force(k, 3., a),
+                    pade.rate_at_driving_force(k, 3., a));
         }
     }
   // the rim layer: once ka >> 1 the film resistance grows as a (the rate at a fixed X falls as
@@ -171,7 +175,8 @@ TEST(NonlinearFilmLaw, TheDiscFilmIsTheUniformDiscsBesselRateAndGrowsAsTheRadius
   EXPECT_NEAR(pade.rate_at_driving_force(slow, 2., 2e-5) / pade.rate_at_driving_force(slow, 2., 4e-5), 4., 4e-3);
   // continuous where the series (kappa < 0.1) and the asymptotic form (kappa > 700) take over
   const ContactKinetics k = quartz.kinetics(873., 1e-3);
-  const double wavenumber = std::sqrt(k.solid_density * k.dissolution_rate_Ks / (k.fluid_density * k.interface_diffusivity_Z));
+  const double wavenumber =
+    std::sqrt(k.solid_density * k.dissolution_rate_Ks / (k.fluid_density * k.interface_diffusivity_Z));
   for (const double kappa : {0.1, 700.})
     {
       const double a = kappa / wavenumber;  // kappa^2 = 8 R_f/R_d = (ka)^2 at alpha = 1, beta = 1/8

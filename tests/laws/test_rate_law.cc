@@ -18,7 +18,7 @@ namespace
 {
   const Material quartz;
   const double N = 0.5, a = 10e-6;
-}
+}  // namespace
 
 TEST(Eq7, DissolutionControlledLimit)
 {
@@ -74,7 +74,8 @@ TEST(Eq7, CoefficientsFile)
   const std::string file = "calibrated_law_test.json";
   {
     std::ofstream out(file);
-    out << R"({"format": "pscreep calibrated eq. 7 law", "format_version": 1, "coefficients": {"alpha": 1.7, "beta": 0.09}, "standard_errors": {}})";
+    out << R"({"format": "pscreep calibrated eq. 7 law", "format_version": 1, )"
+        << R"("coefficients": {"alpha": 1.7, "beta": 0.09}, "standard_errors": {}})";
   }
   RateLawParameters parameters;
   dealii::ParameterHandler prm;
@@ -89,7 +90,10 @@ TEST(Eq7, CoefficientsFile)
   EXPECT_FALSE(law->validity.known);
   EXPECT_NE(law->description().find(file), std::string::npos);
 
-  { std::ofstream out(file); out << "{\"alpha\": 1}"; }
+  {
+    std::ofstream out(file);
+    out << "{\"alpha\": 1}";
+  }
   EXPECT_THROW(create_rate_law(parameters), InputError);
   std::remove(file.c_str());
   EXPECT_THROW(create_rate_law(parameters), InputError);  // missing file
@@ -109,7 +113,8 @@ TEST(Eq7, TransitionExponent)
 TEST(Eq7, ValidityRangesWarnOrRefuse)
 {
   const std::string file = "calibrated_law_validity.json";
-  std::ofstream(file) << R"({"format": "pscreep calibrated eq. 7 law", "format_version": 1, "coefficients": {"alpha": 1.1, "beta": 0.1},
+  std::ofstream(file)
+    << R"({"format": "pscreep calibrated eq. 7 law", "format_version": 1, "coefficients": {"alpha": 1.1, "beta": 0.1},
     "validity": {"temperature": [773, 873], "film_retardation": [0.001, 1],
                  "grain_radius": [2e-5, 8e-5], "contact_radius": [1e-6, 3e-5],
                  "mean_stress": [1e7, 5e9]}})";
@@ -131,8 +136,7 @@ TEST(Eq7, ValidityRangesWarnOrRefuse)
           ASSERT_EQ(v.size(), 1u);
           EXPECT_NE(v[0].find("temperature"), std::string::npos);
         }
-      else
-        EXPECT_THROW(check_rate_law_validity(*law, 973., 0.01, 4e-5), InputError);
+      else EXPECT_THROW(check_rate_law_validity(*law, 973., 0.01, 4e-5), InputError);
     }
   std::remove(file.c_str());
 }

@@ -84,7 +84,9 @@ TEST(StressShapeLaw, LawFileRoundTripAndRefusalUnderAnotherModel)
   EXPECT_EQ(j["rate_law"]["model"], "eq7 stress shape");
   EXPECT_EQ(j["fitted_transition_exponent"], false);
   fit.coefficients.emplace_back("Transition exponent", 1.2);
-  EXPECT_EQ(calibrated_law_json(fit, v, nlohmann::json::object(), EffectiveFlatGeometry(0.69))["fitted_transition_exponent"], true);
+  EXPECT_EQ(
+    calibrated_law_json(fit, v, nlohmann::json::object(), EffectiveFlatGeometry(0.69))["fitted_transition_exponent"],
+    true);
   fit.coefficients.pop_back();
   EXPECT_EQ(j["coefficients"]["hertz_shape_factor"], 1.4);
   EXPECT_EQ(j["standard_errors"]["hertz_shape_factor"], 0.02);
@@ -118,7 +120,8 @@ TEST(StressShapeLaw, TrajectoryFitRecoversItsThreeCoefficientsFromAStandIn)
     {
       data.push_back(convergence_times(c, pscreep_test::eq7_stand_in(c, quartz, truth, 0.05, 1e-9, geometry), quartz,
                                        12, false, default_contact_law(), geometry));
-      data.back().levels.erase(data.back().levels.begin());  // the stand-in's interpolation at 1 % (see test_flat_geometry)
+      data.back().levels.erase(
+        data.back().levels.begin());  // the stand-in's interpolation at 1 % (see test_flat_geometry)
       data.back().fem_times.erase(data.back().fem_times.begin());
     }
   Eq7FitParameters s;

@@ -99,7 +99,7 @@ TEST(StudyCli, SmallStudyRunsInTheAnalysedLayout)
       std::cout << "MEASURED study table2: " << t.dump() << "\n";
       for (const char *k : {"n0", "n_inf", "H0_kJ_per_mol", "H_inf_kJ_per_mol", "xi_late"})
         ASSERT_TRUE(t[k].is_number()) << k << ": " << t.dump();
-      EXPECT_GT(t["H0_kJ_per_mol"].get<double>(), 10.);   // the eq. 7 kinetics: tens of kJ/mol
+      EXPECT_GT(t["H0_kJ_per_mol"].get<double>(), 10.);  // the eq. 7 kinetics: tens of kJ/mol
       EXPECT_LT(t["H0_kJ_per_mol"].get<double>(), 200.);
       EXPECT_GT(t["n0"].get<double>(), 0.);
       EXPECT_LT(t["n0"].get<double>(), 5.);
@@ -127,8 +127,8 @@ TEST(StudyCli, KilledStudyResumesToTheSameResults)
   const fs::path dir = "study_killed";
   fs::remove_all(dir);
   // The first 3-D run kills the whole study after its 12th step (checkpoint at step 10).
-  const auto killed = run_pscreep("study " + study + " --output " + dir.string(), "PSCREEP_TEST_KILL_AFTER_STEPS=12 ",
-                                  "study_killed");
+  const auto killed =
+    run_pscreep("study " + study + " --output " + dir.string(), "PSCREEP_TEST_KILL_AFTER_STEPS=12 ", "study_killed");
   ASSERT_EQ(killed.status, 128 + 9) << killed.err;
   EXPECT_FALSE(fs::exists(dir / "analyze"));
   const auto resumed = run_pscreep("study " + study + " --output " + dir.string(), "", "study_resumed");
@@ -145,9 +145,9 @@ TEST(StudyCli, TwoRanksGiveTheSameResultsAsOne)
   if (std::system("command -v mpirun > /dev/null 2>&1") != 0) GTEST_SKIP() << "no mpirun";
   const fs::path dir = "study_mpi";
   fs::remove_all(dir);
-  const auto r = run_pscreep("study " + study + " --output " + dir.string(),
-                             "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun --oversubscribe -np 2 ",
-                             "study_mpi");
+  const auto r =
+    run_pscreep("study " + study + " --output " + dir.string(),
+                "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun --oversubscribe -np 2 ", "study_mpi");
   ASSERT_EQ(r.status, 0) << r.err;
   const auto s = json_file(dir / "summary.json");
   EXPECT_EQ(s["ranks"], 2);
