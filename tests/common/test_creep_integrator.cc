@@ -88,10 +88,33 @@ TEST(CreepIntegrator, AccurateAcrossAJumpOfTheRate)
 
 TEST(CreepIntegrator, StepGrowsByOrdersOfMagnitude)
 {
-  unsigned long steps = 0;
-  integrate_to(1e8, 1e-5, &steps);
-  // 11 decades of time from a 1e-9 s first step: geometric growth keeps this to a few hundred steps.
-  EXPECT_LT(steps, 600u);
+  // y' = 1/y from y0 = 1e-3 to t = 1e8 s: once y ~ sqrt(2t) the solution is self-similar, so an
+  // error-controlled step must grow in proportion to t (h/t constant), over 11 decades of time,
+  // never faster than the controller's factor 5 per step, and keep the solution accurate.
+  CreepIntegrator::Parameters s;
+  s.relative_tolerance = 1e-5;
+  s.absolute_tolerance = 1e-12;
+  CreepIntegrator integ([](const std::vector<double> &y, std::vector<double> &f) { f[0] = 1. / y[0]; }, s);
+  integ.initialize(0., {1e-3});
+  double first = 0., previous = 0., largest_growth = 0., h_over_t_1e4 = 0., h_over_t_1e7 = 0.;
+  while (integ.time() < 1e8)
+    {
+      integ.step(1e8);
+      const double h = integ.time() - integ.previous_time();
+      if (first == 0.) first = h;
+      if (previous > 0.) largest_growth = std::max(largest_growth, h / previous);
+      previous = h;
+      if (h_over_t_1e4 == 0. && integ.time() > 1e4) h_over_t_1e4 = h / integ.time();
+      if (h_over_t_1e7 == 0. && integ.time() > 1e7) h_over_t_1e7 = h / integ.time();
+    }
+  std::cout << "MEASURED first step " << first << " s, h/t " << h_over_t_1e4 << " at 1e4 s and " << h_over_t_1e7
+            << " at 1e7 s, largest growth " << largest_growth << ", " << integ.accepted_steps() << " steps\n";
+  EXPECT_LT(first, 1e-6);                             // the start resolves the fast early rate
+  EXPECT_GT(h_over_t_1e4, 0.01);                      // steps of a fair share of t ...
+  EXPECT_NEAR(h_over_t_1e7 / h_over_t_1e4, 1., 0.5);  // ... the same share 3 decades later
+  EXPECT_LE(largest_growth, 5. * (1. + 1e-12));       // the controller's cap
+  EXPECT_LT(integ.accepted_steps(), 600u);            // hence a few hundred steps in all
+  EXPECT_NEAR(integ.state()[0] / std::sqrt(1e-6 + 2e8), 1., 1e-4);
 }
 
 TEST(CreepIntegrator, DenseOutputIsAccurate)
