@@ -1,5 +1,5 @@
 #!/bin/bash
-# The measured inputs of the scaling model of one pack over MPI ranks (docs/distributed.md,
+# The measured inputs of the scaling model of one pack over MPI ranks (docs/distributed_scaling.md,
 # "Scaling model"): one stress-controlled equilibrium of k^3 mirror tilings of a prepared pack,
 # contracted by 1e-4, at the wall pressure of that contraction, on P ranks.
 #   bash scripts/distributed_scaling.sh [-b BINARY] [-k "K ..."] [-P "P ..."] [-r "K:P ..."]

@@ -70,7 +70,7 @@ namespace pscreep::aggregate_dem
       return dealii::Utilities::MPI::max(local, comm_);
     }
 
-    /// What this rank sent and received since construction (docs/distributed.md, "Communication").
+    /// What this rank sent and received since construction (docs/distributed_scaling.md, "Communication").
     struct Communication
     {
       unsigned long ghost_updates = 0;     // ghost exchanges (one per energy evaluation)

@@ -1,4 +1,4 @@
-// Multigrid CG iterations of Newton's linear solve against the pack size (docs/distributed.md,
+// Multigrid CG iterations of Newton's linear solve against the pack size (docs/distributed_scaling.md,
 // "Scaling model"): for k^3 mirror tilings of a prepared 250-sphere pack, contracted by 1e-4
 // and brought to equilibrium (strain control), the Hessian (Newton's, with the geometric terms)
 // is solved for a fixed right-hand side with AmgConjugateGradient, unshifted first and then with
