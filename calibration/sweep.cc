@@ -49,6 +49,31 @@ namespace pscreep::calibration
 
   namespace
   {
+    /// One progress line of a rank, written in one piece when it goes out of scope: the ranks
+    /// share stderr, and a line written piecewise interleaves with another rank's.
+    class RankLine
+    {
+    public:
+      RankLine(std::ostream &log, unsigned int rank) : log_(log) { line_ << "calibrate [rank " << rank << "]: "; }
+      ~RankLine()
+      {
+        line_ << '\n';
+        log_ << line_.str() << std::flush;
+      }
+      template <typename T>
+      RankLine &operator<<(const T &x)
+      {
+        line_ << x;
+        return *this;
+      }
+
+    private:
+      std::ostream &log_;
+      std::ostringstream line_;
+    };
+
+    RankLine say(std::ostream &log, unsigned int rank) { return RankLine(log, rank); }
+
     bool cached(const std::string &file, const std::string &fem_key)
     {
       if (!fs::exists(file)) return false;
@@ -109,8 +134,7 @@ namespace pscreep::calibration
             ++reused;
             continue;
           }
-        log << "calibrate [rank " << rank << "]: case " << i + 1 << "/" << cases.size() << " " << cases[i].id()
-            << std::endl;
+        say(log, rank) << "case " << i + 1 << "/" << cases.size() << " " << cases[i].id();
         const auto start = std::chrono::steady_clock::now();
         const std::clock_t cpu_start = std::clock();
         try
@@ -120,15 +144,15 @@ namespace pscreep::calibration
             const double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
             const double cpu = double(std::clock() - cpu_start) / CLOCKS_PER_SEC;
             write_case(file, cases[i], s, fem_key, sec, cpu);
-            log << "calibrate [rank " << rank << "]: case " << cases[i].id() << " done in " << sec << " s (" << cpu
-                << " s CPU, " << s.time.size() << " steps)" << std::endl;
+            say(log, rank) << "case " << cases[i].id() << " done in " << sec << " s (" << cpu << " s CPU, "
+                           << s.time.size() << " steps)";
             ++computed;
           }
         catch (const std::exception &e)
           {
             ++failed;
             if (first_failure.empty()) first_failure = cases[i].id() + ": " + e.what();
-            log << "calibrate [rank " << rank << "]: case " << cases[i].id() << " FAILED: " << e.what() << std::endl;
+            say(log, rank) << "case " << cases[i].id() << " FAILED: " << e.what();
           }
       }
     SweepResult result;

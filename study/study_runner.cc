@@ -92,7 +92,7 @@ namespace pscreep::study
           std::error_code ec;
           if (state == RunState::stale) fs::remove_all(p.directory, ec);
           fs::create_directories(p.directory);
-          log << who << (state == RunState::resumable ? "resumed " : "started ") << p.name << std::endl;
+          log << who + (state == RunState::resumable ? "resumed " : "started ") + p.name + "\n" << std::flush;
           CommandOptions o;
           o.output_directory = p.directory;
           if (state == RunState::resumable) o.resume_directory = p.directory;
@@ -131,7 +131,8 @@ namespace pscreep::study
       line << who << (error.empty() ? "finished " : "FAILED ") << p.name << " in " << std::setprecision(3)
            << rec.seconds << " s";
       if (!error.empty()) line << ": " << one_line(error) << " (log: " << p.directory << "/run.log)";
-      log << line.str() << std::endl;
+      line << '\n';
+      log << line.str() << std::flush;  // one piece: the ranks share stderr
       return rec;
     }
   }  // namespace
@@ -189,7 +190,7 @@ namespace pscreep::study
         if (states[i] == RunState::complete)
           {
             w.records[i] = {RunStatus::cached, 0., -1};
-            if (rank == 0) log << who << "cached " << runs[i].name << std::endl;
+            if (rank == 0) log << who + "cached " + runs[i].name + "\n" << std::flush;
           }
         else if (runs[i].is_pack) w.pack_pending = true;
         else pending.push_back(i), costs.push_back(runs[i].cost);
@@ -225,8 +226,9 @@ namespace pscreep::study
           if (runs[i].needs_pack && !pack_ok)
             {
               w.records[i] = {RunStatus::failed, 0., rank};
-              log << who << "FAILED " << runs[i].name << ": the pack preparation failed (log: " << runs[0].directory
-                  << "/run.log)" << std::endl;
+              log << who + "FAILED " + runs[i].name + ": the pack preparation failed (log: " + runs[0].directory +
+                       "/run.log)\n"
+                  << std::flush;
               continue;
             }
           w.records[i] = execute(runs[i], states[i], rank, log, who);
