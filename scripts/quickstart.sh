@@ -1,16 +1,17 @@
 #!/usr/bin/env bash
 # Set-up and the main job: installs the Debian packages, builds pscreep, and runs a miniature of
 # the whole workflow (a few minutes on 2 cores after the build):
-#   1. calibrate: eq. 7 against the contact FEM on a small matrix (2 evolutions to
-#      Delta u = 0.02 R), and its eq. 7 error report;
+#   1. calibrate: the form and geometry of the shipped law (eq. 7 with the stress shape and the
+#      nonlinear film, on the effective flat) against the contact FEM on a small matrix (4
+#      evolutions to Delta u = 0.02 R: 2 forces, 2 film retardations), and its error report;
 #   2. study: prepare the default 240-sphere pack, creep it (3-D) and 10-grain chains at two
 #      temperatures and two pressures with the shipped calibrated quartz law
 #      (examples/calibrated/quartz_extended.json: eq. 7 with the stress shape and the nonlinear
 #      film on the effective flat, fitted by examples/calibration_quartz.prm), kept inside that
 #      law's calibrated range; then the constitutive analysis (n, H, xi).
 # The small calibration of step 1 shows the calibration and its report; it covers too little
-# (one radius, one force, Delta u <= 0.02 R) to drive the creep runs, which is why step 2 uses
-# the shipped law.
+# (one radius, one temperature, Delta u <= 0.02 R) to drive the creep runs, which is why step 2
+# uses the shipped law.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install_dependencies.sh
@@ -22,8 +23,10 @@ echo "== 1. pscreep calibrate (small matrix) and the eq. 7 error report"
 $P calibrate examples/calibration_quartz.prm --output $out/calibration \
    --set "Calibration/Contact families=grain-grain" --set "Calibration/Temperatures=873" \
    --set "Time stepping/Stop Delta u=0.02" --set "Report/Convergence levels=0.005, 0.01, 0.02" \
-   --set "Calibration/Design=full factorial" --set "Calibration/Grain radii=40e-6" --set "Calibration/Forces=0.5" \
-   --set "Calibration/Initial flat fractions=0" --set "Calibration/Film retardations=1, 1e-3" --set "Report/Compared laws="
+   --set "Calibration/Design=full factorial" --set "Calibration/Grain radii=40e-6" --set "Calibration/Forces=0.2, 0.5" \
+   --set "Calibration/Initial flat fractions=0" --set "Calibration/Film retardations=1, 1e-3" --set "Report/Compared laws=" \
+   --set "Calibration/Rate law=eq7 stress shape nonlinear film" --set "Flat geometry/Model=effective flat" \
+   --set "Flat geometry/Prepared flat share=0.5"
 $P report $out/calibration --output $out/report
 echo "== 2. pscreep study with the shipped calibrated law ($law)"
 $P study examples/study_quickstart.prm --output $out/study --set "Rate law/Model=eq7 stress shape nonlinear film" \
@@ -33,9 +36,14 @@ import json, os, sys
 out, law_file = sys.argv[1], sys.argv[2]
 law = json.load(open(f"{out}/calibration/calibrated_law.json"))
 c, e = law["coefficients"], law["standard_errors"]
-print(f"small calibration: alpha = {c['alpha']:.4g} +- {e['alpha']:.2g}, beta = {c['beta']:.4g} +- {e['beta']:.2g}")
+print(f"small calibration (the shipped law's form and geometry): alpha = {c['alpha']:.4g} +- {e['alpha']:.2g}, "
+      f"beta = {c['beta']:.4g} +- {e['beta']:.2g}, Hertz shape factor = {c['hertz_shape_factor']:.4g}")
+rep = json.load(open(f"{out}/report/summary.json"))
+errs = [abs(x) for case in rep["cases"] for x in case["eq7_calibrated"]["time_error"] if x is not None]
+print(f"  its time errors on its {len(rep['cases'])} cases: at most {max(errs):.1%} (report: {out}/report/report.html)")
 shipped = json.load(open(law_file))["coefficients"]
-print(f"shipped law ({law_file}): alpha = {shipped['alpha']:.4g}, beta = {shipped['beta']:.4g}")
+print(f"shipped law ({law_file}): alpha = {shipped['alpha']:.4g}, beta = {shipped['beta']:.4g}, "
+      f"Hertz shape factor = {shipped['hertz_shape_factor']:.4g}")
 for run in sorted(os.listdir(f"{out}/study")):
     summary = f"{out}/study/{run}/summary.json"
     if run in ("pack", "analyze") or not os.path.isfile(summary):
