@@ -56,6 +56,30 @@ def legend(ax, **kw):
         ax.legend(**kw)
 
 
+def paper(ax, text):
+    """The paper's reported value or trend (docs/physics.md cites the paper), written on a panel."""
+    title = ax.get_title()
+    ax.set_title((title + "\n" if title else "") + "paper: " + text.replace("\n", " "), fontsize=6, color="0.2")
+
+
+def no_data(ax, why):
+    """A panel without data says why, instead of showing empty axes."""
+    ax.text(0.5, 0.5, "no data: " + why, transform=ax.transAxes, ha="center", va="center", fontsize=8,
+            color="0.4", wrap=True)
+    ax.set_xticks([]); ax.set_yticks([])
+
+
+def reference_runs(analysis):
+    """The runs at 873 K, 80 MPa and a mean radius within 10 % of 40 um, by (geometry, f_r)."""
+    out = {}
+    for r in analysis["runs"]:
+        c = r["conditions"]
+        if (abs(c["temperature_K"] - 873) < 1e-6 and abs(c["pressure_Pa"] / 80e6 - 1) < 1e-6
+                and abs(c["mean_radius_m"] / 40e-6 - 1) < 0.1):
+            out[(c["geometry"], c["film_retardation"])] = r
+    return out
+
+
 def figure(name, directory, figures, title):
     path = os.path.join(directory, name)
     plt.suptitle(title, fontsize=9)
@@ -76,6 +100,7 @@ def curve_figures(analysis, curves, directory, figures):
     ax[0].set_xlabel("t (s)"); ax[0].set_ylabel("strain (%)")
     ax[1].set_xlabel("t (s)"); ax[1].set_ylabel("strain")
     legend(ax[0], fontsize=5)
+    paper(ax[1], "two power laws: early eps ~ t, late xi < 1\n(0.3 in 3-D to 0.6 in 1-D oedometric)")
     figure("strain_time.png", directory, figures, "Strain against time (linear, log-log)")
 
     fig, ax = plt.subplots(1, 3, figsize=(14, 4))
@@ -91,14 +116,24 @@ def curve_figures(analysis, curves, directory, figures):
     ax[1].set_xlabel("porosity"); ax[1].set_ylabel("d eps/dt (1/s)"); ax[1].invert_xaxis()
     ax[2].set_xlabel("t (s)"); ax[2].set_ylabel("1/(d eps/dt) (s)")
     legend(ax[0], fontsize=5)
+    paper(ax[0], "late rate ~ t^-alpha, alpha about 0.6-0.7")
+    paper(ax[1], "eq. 9 (ln rate linear in phi) not supported")
+    paper(ax[2], "eq. 11 (1/rate linear in t) not supported")
+    if not any(pairs(curves[r["name"]]["porosity"], curves[r["name"]]["strain_rate"])[0] for r in analysis["runs"]):
+        no_data(ax[1], "no run records its porosity (chains only)")
     figure("rate.png", directory, figures, "Strain rate against t; against phi (eq. 9: a line); 1/rate against t (eq. 11: a line)")
+
+
+WHY_NO_FAMILY = {"n": "no two runs differ only in the pressure", "H": "no two runs differ only in the temperature",
+                 "m": "no two runs differ only in the grain radius"}
+PAPER_TREND = {"n": "n about 0.3 below 1 % strain, about 1 near 15 %",
+               "H": "H 43.3 kJ/mol at f_r = 1; 41.5 to 31 kJ/mol at f_r = 0.001",
+               "m": "m about 1 at f_r = 1; 1.3 to about 3 at f_r = 0.001"}
 
 
 def family_figures(analysis, directory, figures):
     runs = {r["name"]: r for r in analysis["runs"]}
     families = analysis["apparent_parameters"]
-    if not families:
-        return
     fig, ax = plt.subplots(1, 3, figsize=(14, 4))
     axes = {"n": ax[0], "H": ax[1], "m": ax[2]}
     for f in families:
@@ -118,6 +153,9 @@ def family_figures(analysis, directory, figures):
                 axes[q].plot([xs[i] for i in order], [ys[i] for i in order], "o-", ms=3,
                              label="%s, %g %%" % (family_label(f), 100 * level))
     for q, a in axes.items():
+        if not any(f["quantity"] == q for f in families):
+            no_data(a, WHY_NO_FAMILY[q])
+            continue
         a.set_yscale("log")
         if q != "H":
             a.set_xscale("log")
@@ -136,8 +174,53 @@ def family_figures(analysis, directory, figures):
                                          label=family_label(f))
     for q, a in axes.items():
         a.set_xlabel("strain (%)"); legend(a, fontsize=6)
+        paper(a, PAPER_TREND[q])
+        if not any(f["quantity"] == q for f in families):
+            no_data(a, WHY_NO_FAMILY[q])
     ax[0].set_ylabel("n"); ax[1].set_ylabel("H (kJ/mol)"); ax[2].set_ylabel("m")
-    figure("n_H_m.png", directory, figures, "Apparent n, H and m against strain")
+    figure("n_H_m.png", directory, figures, "Apparent n, H and m against strain (Figs. 9-11 of the paper)")
+
+
+def geometry_figure(analysis, curves, directory, figures):
+    """Fig. 4 of the paper: 3-D against 1-D at 873 K, 80 MPa, 40 um, both film retardations."""
+    ref = reference_runs(analysis)
+    fig, ax = plt.subplots(1, 2, figsize=(11, 4))
+    for k, fr in enumerate((1.0, 0.001)):
+        drawn = False
+        for g in ("3d", "1d_isostatic", "1d_oedometric"):
+            run = ref.get((g, fr))
+            if run is None:
+                continue
+            t, e = pairs(curves[run["name"]]["time"], curves[run["name"]]["strain_smoothed"])
+            ax[k].loglog(t, e, lw=1, label=g)
+            drawn = True
+        ax[k].set_title("f_r = %g" % fr, fontsize=8)
+        ax[k].set_xlabel("t (s)"); ax[k].set_ylabel("strain")
+        if drawn:
+            legend(ax[k], fontsize=6)
+            paper(ax[k], "1-D slightly faster: t(14 %%) 3-D / 1-D iso %s" % ("1.14" if fr == 1.0 else "1.19"))
+        else:
+            no_data(ax[k], "no run at 873 K, 80 MPa, 40 um with f_r = %g" % fr)
+    figure("geometry.png", directory, figures, "3-D against 1-D at 873 K, 80 MPa, 40 um (Fig. 4 of the paper)")
+
+
+def grain_size_figure(analysis, curves, directory, figures):
+    """Fig. 5 of the paper: the grain-radius family at 873 K, 80 MPa."""
+    fams = [f for f in analysis["apparent_parameters"] if f["quantity"] == "m"]
+    fig, ax = plt.subplots(1, 1, figsize=(6, 4))
+    runs = {r["name"]: r for r in analysis["runs"]}
+    for f in fams:
+        for name in sorted(f["runs"], key=lambda n: runs[n]["conditions"]["mean_radius_m"]):
+            t, e = pairs(curves[name]["time"], curves[name]["strain_smoothed"])
+            ax.loglog(t, e, lw=1, label="%s f_r=%g r=%.3g um" % (f["geometry"], f["film_retardation"],
+                                                                 runs[name]["conditions"]["mean_radius_m"] * 1e6))
+    ax.set_xlabel("t (s)"); ax.set_ylabel("strain")
+    if fams:
+        legend(ax, fontsize=5)
+        paper(ax, "larger grains creep more slowly; the early-late transition\ncomes later; alpha unchanged")
+    else:
+        no_data(ax, WHY_NO_FAMILY["m"])
+    figure("grain_size.png", directory, figures, "Grain-size scaling (Fig. 5 of the paper)")
 
 
 def microstructure_figures(analysis, curves, directory, figures):
@@ -156,6 +239,8 @@ def microstructure_figures(analysis, curves, directory, figures):
     ax[1].set_xlabel("strain (%)"); ax[1].set_ylabel("N/N_0 (solid), sigma_N/N_0 (dashed)")
     ax[2].set_xlabel("strain (%)"); ax[2].set_ylabel("mean a/r (grain-grain)")
     legend(ax[0], fontsize=5)
+    paper(ax[0], "one z_c(phi) relation for every T, p_c, f_r and pack")
+    paper(ax[1], "mean contact force falls by 50 %;\nits standard deviation falls strongly")
     figure("microstructure.png", directory, figures, "Coordination against porosity; force statistics and contact size against strain")
 
 
@@ -260,6 +345,8 @@ def main():
         curves[run["name"]] = read_curve(os.path.join(directory, "curves", name))
     figures = []
     curve_figures(analysis, curves, directory, figures)
+    geometry_figure(analysis, curves, directory, figures)
+    grain_size_figure(analysis, curves, directory, figures)
     family_figures(analysis, directory, figures)
     microstructure_figures(analysis, curves, directory, figures)
     write_html(analysis, directory, figures)

@@ -59,10 +59,15 @@ TEST(AnalyzeCli, SyntheticStudyGivesTheTruthInAllFiles)
       }
   ASSERT_EQ(run_pscreep("analyze cli_study"), 0) << text("analyze_cli.log");
   const fs::path out = "cli_study/analyze";
-  for (const char *f : {"analysis.json", "table2.md", "runs.csv", "apparent_parameters.csv", "classic_law.csv",
-                        "summary.json", "parameters.prm", "curves/runs_run_0.csv", "analysis.html", "strain_time.png",
-                        "rate.png", "rate_conditions.png", "n_H_m.png", "microstructure.png"})
+  for (const char *f :
+       {"analysis.json", "table2.md", "runs.csv", "apparent_parameters.csv", "classic_law.csv", "summary.json",
+        "parameters.prm", "curves/runs_run_0.csv", "analysis.html", "strain_time.png", "rate.png",
+        "rate_conditions.png", "n_H_m.png", "microstructure.png", "geometry.png", "grain_size.png"})
     EXPECT_TRUE(fs::exists(out / f)) << f;
+  // The page sets the paper's Table 2 beside ours, and a panel without data says why.
+  const std::string page = text((out / "analysis.html").string());
+  EXPECT_NE(page.find("Against the paper"), std::string::npos);
+  EXPECT_NE(page.find("table2_paper"), std::string::npos);
   const auto j = nlohmann::json::parse(text((out / "analysis.json").string()));
   ASSERT_EQ(j["runs"].size(), 6u);
   ASSERT_EQ(j["table2"].size(), 1u);
