@@ -2,6 +2,7 @@
 
 #include "../common/input_error.h"
 #include "../common/parameters.h"
+#include "../common/physical_ranges.h"
 
 #include <deal.II/base/parameter_handler.h>
 
@@ -29,6 +30,7 @@ namespace pscreep::aggregate_dem
     for (std::size_t k = 0; k < pressures.size(); ++k)
       {
         if (!(pressures[k] >= 0.)) throw_out_of_range("Compaction/Pressures", pressures[k], ">= 0 Pa");
+        if (pressures[k] > 0.) require_pressure("Compaction/Pressures", pressures[k]);
         if (k > 0 && !(pressures[k] > pressures[k - 1]))
           throw_out_of_range("Compaction/Pressures", pressures[k], "ascending (each larger than the one before)");
       }

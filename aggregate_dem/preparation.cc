@@ -49,7 +49,7 @@ namespace pscreep::aggregate_dem
     require_count("Preparation/Jamming iterations per increment", jamming_iterations, 10000);
     require_positive("Preparation/Jamming pressure", jamming_pressure, "Pa");
     require_positive("Preparation/Jamming force tolerance", jamming_force_tolerance, "N");
-    require_positive("Preparation/Maximum pressure", max_pressure, "Pa");
+    require_pressure("Preparation/Maximum pressure", max_pressure);
     require_positive("Preparation/Unload pressure", unload_pressure, "Pa");
     if (!(unload_pressure < max_pressure))
       throw_out_of_range("Preparation/Unload pressure", unload_pressure,

@@ -90,9 +90,11 @@ namespace pscreep::calibration
     std::vector<ContactFamily> family_list(const std::string &text, const std::string &section)
     {
       std::vector<ContactFamily> families;
-      for (const std::string &f : split_list(text))
+      if (trim(text).empty()) return families;
+      for (const std::string &f : split_list(text + ","))  // a trailing comma leaves an empty last item
         {
-          if (f.empty()) continue;
+          if (f.empty())
+            throw InputError("parameter '" + section + "/Contact families': empty item in the list '" + text + "'");
           const ContactFamily family = parse_family(section + "/Contact families", f);
           if (std::find(families.begin(), families.end(), family) != families.end())
             throw InputError("parameter '" + section + "/Contact families': '" + f + "' is listed twice");
@@ -118,6 +120,7 @@ namespace pscreep::calibration
       if (!fractions.empty()) m.flats = fractions, m.flats_are_fractions = true;
       m.temperatures = positive_list(lists.temperatures, section, "Temperatures", "K");
       m.retardations = positive_list(lists.retardations, section, "Film retardations", "");
+      for (double r : m.radii) require_grain_radius(section + "/Grain radii", r);
       for (double T : m.temperatures) require_temperature(section + "/Temperatures", T);
       for (double fr : m.retardations) require_retardation(section + "/Film retardations", fr);
       return m;

@@ -18,6 +18,11 @@ namespace pscreep
     if (!(p > 0. && p <= 2e9)) throw_out_of_range(name, p, "in (0, 2e9] Pa (grains crush far below 2 GPa)");
   }
 
+  void require_grain_radius(const std::string &name, double r)
+  {
+    require_range(name, r, 1e-7, 1e-2, "in [1e-7, 1e-2] m (0.1 um to 1 cm: a grain)");
+  }
+
   void require_retardation(const std::string &name, double fr)
   {
     if (!(fr >= 1e-12 && fr <= 1.)) throw_out_of_range(name, fr, "in [1e-12, 1] (D = f_r D_m, a retardation)");

@@ -12,6 +12,8 @@ namespace pscreep
   /// An effective pressure of at most 2 GPa: quartz grains crush at a few hundred MPa, and
   /// the small-strain contact theory fails long before.
   void require_pressure(const std::string &name, double p);
+  /// A grain radius of 0.1 um to 1 cm: sand and silt grains, the scale of the contact model.
+  void require_grain_radius(const std::string &name, double r);
   /// D = f_r D_m in the film: a retardation, 0 < f_r <= 1.
   void require_retardation(const std::string &name, double fr);
   /// A count that sets the work of a loop: 1 <= n <= max (a bound on the run time).

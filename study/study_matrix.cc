@@ -73,13 +73,21 @@ namespace pscreep::study
     require_distinct(radii, "Mean radii", "radius");
     if (geometries().empty())
       throw InputError("Study/Geometries is empty: name at least one of 3d, 1d_isostatic, 1d_oedometric");
+    const std::vector<std::string> items = split_list(geometry_list + ",");  // a trailing comma: an empty item
+    for (std::size_t i = 0; i < items.size(); ++i)
+      {
+        if (items[i].empty())
+          throw InputError("parameter 'Study/Geometries': empty item in the list '" + geometry_list + "'");
+        if (std::find(items.begin(), items.begin() + i, items[i]) != items.begin() + i)
+          throw InputError("parameter 'Study/Geometries': '" + items[i] + "' is listed twice");
+      }
     if (retardations.empty()) throw InputError("Study/Film retardations is empty: give at least one f_r");
     require_temperature("Study/Reference temperature", reference_temperature);
     require_pressure("Study/Reference pressure", reference_pressure);
     for (double T : temperatures) require_temperature("Study/Temperatures", T);
     for (double p : pressures) require_pressure("Study/Pressures", p);
     for (double fr : retardations) require_retardation("Study/Film retardations", fr);
-    for (double r : radii) require_range("Study/Mean radii", r, 1e-7, 1e-2, "in [1e-7, 1e-2] m");
+    for (double r : radii) require_grain_radius("Study/Mean radii", r);
   }
 
   std::vector<StudyRun> study_matrix(const StudyMatrixParameters &s, double reference_radius_3d,

@@ -294,11 +294,15 @@ TEST_F(BadInput, NonsenseValuesAndLateChecksWriteNothing)
     {"calibrate", calibrate + " --set 'Calibration/Initial flat radii=1e-6'", "Initial flat fractions"},  // both lists
     {"calibrate", calibrate + " --set 'Calibration/Contact families=grain-grain, grain-grain'", "Contact families"},
     {"calibrate", calibrate + " --set 'Calibration/Fit flat fraction=true'", "Fit flat fraction"},  // with the cap
+    {"aggregate", aggregate + " --set 'Compaction/Pressures=0, 3e9'", "Compaction/Pressures"},
+    {"aggregate", aggregate + " --set 'Preparation/Maximum pressure=1e308'", "Preparation/Maximum pressure"},
+    {"calibrate", calibrate + " --set 'Calibration/Grain radii=0.2'", "Grain radii"},
+    {"calibrate", calibrate + " --set 'Calibration/Contact families=grain-grain,'", "Contact families"},
   };
   // Default set: NaN results, the HDF5 attribute limit, a late check of the contact, an
   // aggregate temperature outside physics, and calibrate's late HDF5 error (empty list items:
   // parser unit tests).
-  for (const Case &c : pick(cases, {0, 7, 8, 13, 15})) check(c);
+  for (const Case &c : pick(cases, {0, 7, 8, 13, 15, 21, 22, 23, 24})) check(c);
 }
 
 // The study: entries its matrix owns, duplicated or unphysical matrix lists, an empty list, a
@@ -314,6 +318,8 @@ TEST_F(BadInput, StudyMatrixRunsAndAnalysis)
     {"study", study + " --set 'Study/Geometries='", "Study/Geometries"},
     {"study", study + " --set 'Time stepping/Final time=0'", "Time stepping/Final time"},
     {"study", study + " --set 'Analysis/Strain levels=0.01, 2'", "Analysis/Strain levels"},
+    {"study", study + " --set 'Study/Geometries=3d,'", "Study/Geometries"},
+    {"study", study + " --set 'Study/Geometries=3d, 3d'", "Study/Geometries"},
   };
   for (const Case &c : cases) check(c);
 }
