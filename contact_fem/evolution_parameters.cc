@@ -71,6 +71,13 @@ namespace pscreep
       material.validate();
       profile_times.check("Output/Profile times");
       profile_delta_u.check("Output/Profile Delta u");
+      // Profiles are written once per target: a target listed twice has no step of its own.
+      for (const auto &[list, name] :
+           {std::pair<const NumberList *, const char *>{&profile_times, "Output/Profile times"},
+            {&profile_delta_u, "Output/Profile Delta u"}})
+        for (std::size_t i = 0; i < list->size(); ++i)
+          for (std::size_t k = 0; k < i; ++k)
+            if ((*list)[i] == (*list)[k]) throw_out_of_range(name, (*list)[i], "listed once (it appears twice)");
       require_positive("Evolution/Normal force", normal_force, "N");
       require_temperature("Evolution/Temperature", temperature);
       require_retardation("Evolution/Film retardation f_r", retardation_fr);

@@ -281,6 +281,7 @@ TEST_F(BadInput, NonsenseValuesAndLateChecksWriteNothing)
     {"contact", contact + " --set 'Evolution/Normal force=1e6'", "Normal force"},
     {"contact", contact + " --set 'Evolution/Temperature=1e300'", "Evolution/Temperature"},
     {"contact", contact + " --set 'Output/Profile Delta u=0.01,,0.03'", "Profile Delta u"},
+    {"contact", contact + " --set 'Output/Profile times=100, 100'", "Profile times"},
     {"contact", contact + " --set 'Mode=elastic' --set 'Elastic/Loads=1e6'", "Elastic/Loads"},
     {"aggregate", aggregate + " --set 'Compaction/Pressures=0, 40e6,'", "Compaction/Pressures"},
     {"aggregate", aggregate + " --set 'Creep/Temperature=1e-300'", "Creep/Temperature"},
@@ -302,7 +303,7 @@ TEST_F(BadInput, NonsenseValuesAndLateChecksWriteNothing)
   // Default set: NaN results, the HDF5 attribute limit, a late check of the contact, an
   // aggregate temperature outside physics, and calibrate's late HDF5 error (empty list items:
   // parser unit tests).
-  for (const Case &c : pick(cases, {0, 7, 8, 13, 15, 21, 22, 23, 24})) check(c);
+  for (const Case &c : pick(cases, {0, 7, 8, 11, 14, 16, 22, 23, 24, 25})) check(c);
 }
 
 // The study: entries its matrix owns, duplicated or unphysical matrix lists, an empty list, a
