@@ -251,6 +251,9 @@ namespace pscreep::aggregate_dem
     snapshot("initial");
     double e0 = series_.last("strain"), phi0 = series_.last("porosity");
     const double phi_start = series_.columns.at("porosity").front();
+    // A criterion met by the loaded pack itself: a clean stop, not a step to a crossing behind it.
+    if (stop_reason_.empty() && phi0 <= settings_.stop_porosity)
+      stop_reason_ = "stop porosity already reached at the start";
     while (stop_reason_.empty())
       {
         if (integrator_.accepted_steps() >= settings_.max_steps)

@@ -128,6 +128,23 @@ TEST(AggregateCli, KilledCreepResumesToTheSameAnswer)
 // or too many for the memory: exit status 2. (A solve from the tiled pack that rearranges need
 // not stay mirror-symmetric: compacted to 40 MPa, this tiling ends 0.065 denser than the
 // 40-sphere original, so the equilibrium itself is checked in aggregate_mirror_tiling.)
+TEST(AggregateCli, StopPorosityMetAtTheStartStopsCleanly)
+{
+  // The 30-sphere pack of KilledCreepResumesToTheSameAnswer starts its creep near porosity 0.4:
+  // a stop porosity above that ends the run at once, with its reason, and no step.
+  ASSERT_TRUE(fs::exists("cli_pack30/prepared_pack.h5"));
+  fs::remove_all("cli_creep_met");
+  ASSERT_EQ(run_pscreep(example +
+                        " --set 'Aggregate/Task=creep' --set 'Pack/Prepared pack file=cli_pack30/prepared_pack.h5'"
+                        " --set 'Creep/Stop porosity=0.6' --set 'Output/Write VTP=false' --output cli_creep_met"),
+            0)
+    << text("cli.log");
+  const auto s = nlohmann::json::parse(text("cli_creep_met/summary.json"));
+  EXPECT_EQ(s["stop_reason"], "stop porosity already reached at the start");
+  EXPECT_EQ(s["steps"].get<long>(), 0);
+  EXPECT_DOUBLE_EQ(s["final"]["strain"].get<double>(), 0.);
+}
+
 TEST(AggregateCli, MirrorTilingOfTheSavedPack)
 {
   ASSERT_TRUE(fs::exists("cli_prepare/prepared_pack.h5"));  // from PrepareCompactAndReload
