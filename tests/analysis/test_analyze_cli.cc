@@ -88,6 +88,22 @@ TEST(AnalyzeCli, SyntheticStudyGivesTheTruthInAllFiles)
   EXPECT_NE(text("analyze_cli.log").find("| geometry |"), std::string::npos);
 }
 
+TEST(AnalyzeCli, FiguresOfADirectoryWithShellCharactersInItsName)
+{
+  // The plotting script is started with an argument vector, not through a shell: an output
+  // directory named with quotes, $(...) and spaces gets its figures, and nothing else runs.
+  ASSERT_TRUE(fs::exists("cli_study/runs"));  // from the test above
+  const std::string name = "cli out $(touch pwned) \"x\" 'q'";
+  fs::remove_all(name);
+  fs::remove("pwned");
+  // The test's own command line goes through a shell: the name in single quotes, each ' as '\''.
+  ASSERT_EQ(run_pscreep("analyze cli_study --output 'cli out $(touch pwned) \"x\" '\\''q'\\'''"), 0)
+    << text("analyze_cli.log");
+  EXPECT_TRUE(fs::exists(fs::path(name) / "strain_time.png"));
+  EXPECT_TRUE(fs::exists(fs::path(name) / "analysis.html"));
+  EXPECT_FALSE(fs::exists("pwned"));
+}
+
 TEST(AnalyzeCli, RealChainRunsGiveConsistentExponents)
 {
   fs::remove_all("cli_chains");
