@@ -91,7 +91,7 @@ namespace pscreep::calibration
     {
       std::vector<ContactFamily> families;
       if (trim(text).empty()) return families;
-      for (const std::string &f : split_list(text + ","))  // a trailing comma leaves an empty last item
+      for (const std::string &f : split_list(text))
         {
           if (f.empty())
             throw InputError("parameter '" + section + "/Contact families': empty item in the list '" + text + "'");

@@ -168,10 +168,8 @@ namespace pscreep::calibration
   std::vector<ComparedLawSetting> compared_law_settings(const std::string &list, const FlatGeometryParameters &geometry)
   {
     std::vector<ComparedLawSetting> out;
-    std::istringstream in(list);
-    for (std::string entry; std::getline(in, entry, ',');)
+    for (const std::string &entry : split_list(list))
       {
-        entry = trim(entry);
         if (entry.empty()) continue;
         const bool file = std::filesystem::path(entry).extension() == ".json";
         out.push_back(file ? law_file_setting(entry) : form_setting(entry, geometry));

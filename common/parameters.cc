@@ -381,10 +381,8 @@ namespace pscreep
   {
     std::vector<double> values;
     if (trim(text).empty()) return values;
-    std::istringstream in(text + ",");  // a trailing comma leaves an empty last item
-    for (std::string item; std::getline(in, item, ',');)
+    for (const std::string &item : split_list(text))
       {
-        item = trim(item);
         if (item.empty())
           throw InputError("parameter '" + name + "': empty item in the list '" + printable(text) + "'");
         double v = 0.;

@@ -24,9 +24,14 @@ namespace pscreep
   std::vector<std::string> split_list(const std::string &text, char separator)
   {
     std::vector<std::string> items;
-    std::istringstream in(text);
-    for (std::string item; std::getline(in, item, separator);) items.push_back(trim(item));
-    return items;
+    if (text.empty()) return items;
+    for (std::size_t begin = 0;;)
+      {
+        const std::size_t end = text.find(separator, begin);
+        items.push_back(trim(text.substr(begin, end == std::string::npos ? std::string::npos : end - begin)));
+        if (end == std::string::npos) return items;
+        begin = end + 1;
+      }
   }
 
   std::string read_text_file(const std::string &path)

@@ -9,8 +9,9 @@ namespace pscreep
 {
   /// `s` without the blanks (spaces, tabs, carriage returns) at its ends.
   std::string trim(const std::string &s);
-  /// The items of a `separator`-separated list, each trimmed. Empty items are kept: whether
-  /// "a,,b" or a trailing comma is an error is the caller's rule.
+  /// The items of a `separator`-separated list, each trimmed; no items for an empty text. Empty
+  /// items are kept, a trailing one too ("a," is "a" and ""): whether they are errors is the
+  /// caller's rule.
   std::vector<std::string> split_list(const std::string &text, char separator = ',');
 
   /// The full contents of a file (throws InputError if it cannot be read).

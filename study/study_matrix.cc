@@ -73,7 +73,7 @@ namespace pscreep::study
     require_distinct(radii, "Mean radii", "radius");
     if (geometries().empty())
       throw InputError("Study/Geometries is empty: name at least one of 3d, 1d_isostatic, 1d_oedometric");
-    const std::vector<std::string> items = split_list(geometry_list + ",");  // a trailing comma: an empty item
+    const std::vector<std::string> items = split_list(geometry_list);
     for (std::size_t i = 0; i < items.size(); ++i)
       {
         if (items[i].empty())
