@@ -142,14 +142,15 @@ namespace pscreep::analysis
             << " | " << with_uncertainty(t.n0, t.n0_uncertainty, 3) << " | "
             << with_uncertainty(t.n_inf, t.n_inf_uncertainty, 3) << " | " << t.reference_run << " |\n";
     }
-  }  // namespace
 
-  std::string late_window_text(const ExponentWindowParameters &w)
-  {
-    if (w.late_window == ExponentWindowParameters::LateWindow::after_crossover)
-      return "from " + num(w.crossover_factor) + " times the early-late crossover time to the end of each run";
-    return "over the last " + num(w.late_decades) + " decade(s) of each run";
-  }
+    /// "over the last 1 decade(s) of each run", or where the after-crossover window starts.
+    std::string late_window_text(const ExponentWindowParameters &w)
+    {
+      if (w.late_window == ExponentWindowParameters::LateWindow::after_crossover)
+        return "from " + num(w.crossover_factor) + " times the early-late crossover time to the end of each run";
+      return "over the last " + num(w.late_decades) + " decade(s) of each run";
+    }
+  }  // namespace
 
   std::string table2_markdown(const StudyAnalysis &a)
   {

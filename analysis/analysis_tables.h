@@ -16,6 +16,4 @@ namespace pscreep::analysis
 
   /// The Table-2 Markdown table (also printed by the command).
   std::string table2_markdown(const StudyAnalysis &analysis);
-  /// "over the last 1 decade(s) of each run", or where the after-crossover window starts.
-  std::string late_window_text(const ExponentWindowParameters &windows);
 }  // namespace pscreep::analysis

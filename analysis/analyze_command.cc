@@ -120,11 +120,12 @@ namespace pscreep::analysis
     for (const auto &[run, why] : analysis.skipped())
       if (!analysis.is_preparation(run))
         std::cerr << "pscreep analyze: warning: skipped " << run << ": " << why << "\n";
+    const nlohmann::json tables = analysis.to_json();
     out.write_summary({{"study_directory", study_directory},
                        {"runs", analysis.runs().size()},
                        {"skipped_runs", analysis.skipped().size()},
-                       {"table2", analysis.to_json()["table2"]},
-                       {"table2_paper", analysis.to_json()["table2_paper"]},
+                       {"table2", tables["table2"]},
+                       {"table2_paper", tables["table2_paper"]},
                        {"files",
                         {"analysis.json", "table2.md", "runs.csv", "apparent_parameters.csv", "classic_law.csv",
                          "curves/", "analysis.html", "*.png"}}});

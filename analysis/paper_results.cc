@@ -12,7 +12,6 @@ namespace pscreep::analysis
 {
   namespace
   {
-    nlohmann::json number_or_null(double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr); }
 
     const char *geometries[] = {"3d", "1d_isostatic", "1d_oedometric"};
     const double retardations[] = {1., 1e-3};
@@ -103,9 +102,9 @@ namespace pscreep::analysis
 
     bool same(double a, double b) { return std::abs(a / b - 1.) < 1e-6; }
 
-    /// The smoothed time to 14 % strain of the run at 873 K, 80 MPa and the mean radius nearest
-    /// 40 um (a 3-D pack's mean radius is that of its random radii: 40 um within 10 %), or NaN.
-    double time_to_14_percent(const StudyAnalysis &a, const std::string &geometry, double fr, std::string &note)
+    /// The run at 873 K, 80 MPa and the mean radius nearest 40 um (a 3-D pack's mean radius is
+    /// that of its random radii: 40 um within 10 %) of a geometry and f_r, or null.
+    const AnalysedRun *reference_run(const StudyAnalysis &a, const std::string &geometry, double fr)
     {
       const AnalysedRun *best = nullptr;
       for (const auto &r : a.runs())
@@ -116,6 +115,13 @@ namespace pscreep::analysis
               (!best || std::abs(c.mean_radius - 40e-6) < std::abs(best->run.conditions.mean_radius - 40e-6)))
             best = &r;
         }
+      return best;
+    }
+
+    /// The smoothed time to 14 % strain of that run, or NaN with the reason in `note`.
+    double time_to_14_percent(const StudyAnalysis &a, const std::string &geometry, double fr, std::string &note)
+    {
+      const AnalysedRun *best = reference_run(a, geometry, fr);
       if (!best)
         {
           note = "no run at 873 K, 80 MPa, R = 40 um";
@@ -125,6 +131,17 @@ namespace pscreep::analysis
       if (t > 0.) return t;
       note = "run " + best->run.name + " ends at strain " + format_number(best->run.strain.back()) + ", before 14 %";
       return NAN;
+    }
+
+    /// The runs the ratios compare, for the figures: [{geometry, film_retardation, run}].
+    nlohmann::json reference_runs(const StudyAnalysis &a)
+    {
+      nlohmann::json list = nlohmann::json::array();
+      for (const char *g : geometries)
+        for (double fr : retardations)
+          if (const AnalysedRun *r = reference_run(a, g, fr))
+            list.push_back({{"geometry", g}, {"film_retardation", fr}, {"run", r->run.name}});
+      return list;
     }
 
     nlohmann::json time_ratio_comparison(const StudyAnalysis &a)
@@ -217,6 +234,7 @@ namespace pscreep::analysis
                  "(docs/physics.md); Table 1, times to 14 % strain (as ratios), Table 2"},
       {"table2", table2_comparison(a)},
       {"time_to_14_percent_ratios", time_ratio_comparison(a)},
+      {"reference_runs", reference_runs(a)},
       {"table1", table1},
       {"notes",
        {"table2 compares with table2_paper (the paper's convention: late values from the prefactor of the late "

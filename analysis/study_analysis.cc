@@ -15,7 +15,6 @@ namespace pscreep::analysis
 {
   namespace
   {
-    nlohmann::json number_or_null(double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr); }
 
     /// The family of quantity q for (geometry, f_r) with the most runs, or nullptr.
     const ApparentFamily *main_family(const std::vector<ApparentFamily> &families, ApparentQuantity q,
@@ -47,6 +46,8 @@ namespace pscreep::analysis
       return g == "3d" ? 0 : g == "1d_isostatic" ? 1 : g == "1d_oedometric" ? 2 : 3;
     }
   }  // namespace
+
+  nlohmann::json number_or_null(double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr); }
 
   nlohmann::json Table2Record::to_json() const
   {
@@ -186,19 +187,18 @@ namespace pscreep::analysis
           rec.notes.push_back("H not available: the temperature runs share no strain level");
         set_reference_run(rec, nf, hf);
         table2_.push_back(rec);
-        table2_paper_.push_back(paper_record(geometry, fr, early_families));
+        table2_paper_.push_back(paper_record(geometry, fr, nf, hf, early_families));
       }
   }
 
-  Table2Record StudyAnalysis::paper_record(const std::string &geometry, double fr,
+  Table2Record StudyAnalysis::paper_record(const std::string &geometry, double fr, const ApparentFamily *nf,
+                                           const ApparentFamily *hf,
                                            const std::vector<ApparentFamily> &early_families) const
   {
     Table2Record rec;
     rec.geometry = geometry;
     rec.film_retardation = fr;
     rec.details = nlohmann::json::object();
-    const ApparentFamily *nf = main_family(families_, ApparentQuantity::stress_exponent, geometry, fr);
-    const ApparentFamily *hf = main_family(families_, ApparentQuantity::activation_enthalpy, geometry, fr);
     // Early: the fixed-strain values at the early strain (the early families have the same members).
     end_value(main_family(early_families, ApparentQuantity::stress_exponent, geometry, fr), false, rec.n0,
               rec.n0_uncertainty, rec.n0_strain);

@@ -38,6 +38,9 @@ namespace pscreep::analysis
     double paper_early_strain = 2e-3;  // H_0, n_0 of table2_paper
   };
 
+  /// x as JSON, or null where it is not a finite number (not available).
+  nlohmann::json number_or_null(double x);
+
   struct Table2Record
   {
     std::string geometry;
@@ -93,7 +96,8 @@ namespace pscreep::analysis
     std::vector<std::pair<std::string, double>> table2_groups() const;
     /// The run whose xi_late both tables report, and its xi in `rec`.
     void set_reference_run(Table2Record &rec, const ApparentFamily *nf, const ApparentFamily *hf) const;
-    Table2Record paper_record(const std::string &geometry, double fr,
-                              const std::vector<ApparentFamily> &early_families) const;
+    /// table2_paper's record, from the same n and H families (nf, hf: null if none).
+    Table2Record paper_record(const std::string &geometry, double fr, const ApparentFamily *nf,
+                              const ApparentFamily *hf, const std::vector<ApparentFamily> &early_families) const;
   };
 }  // namespace pscreep::analysis

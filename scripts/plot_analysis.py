@@ -70,14 +70,10 @@ def no_data(ax, why):
 
 
 def reference_runs(analysis):
-    """The runs at 873 K, 80 MPa and a mean radius within 10 % of 40 um, by (geometry, f_r)."""
-    out = {}
-    for r in analysis["runs"]:
-        c = r["conditions"]
-        if (abs(c["temperature_K"] - 873) < 1e-6 and abs(c["pressure_Pa"] / 80e6 - 1) < 1e-6
-                and abs(c["mean_radius_m"] / 40e-6 - 1) < 0.1):
-            out[(c["geometry"], c["film_retardation"])] = r
-    return out
+    """The runs at 873 K, 80 MPa, 40 um by (geometry, f_r), as pscreep analyze chose them."""
+    runs = {r["name"]: r for r in analysis["runs"]}
+    return {(e["geometry"], e["film_retardation"]): runs[e["run"]]
+            for e in analysis.get("paper_comparison", {}).get("reference_runs", []) if e["run"] in runs}
 
 
 def figure(name, directory, figures, title):
