@@ -30,6 +30,8 @@ namespace pscreep::calibration
         << p.mesh.elements_per_contact_radius << " elements per contact radius, grading " << p.mesh.grading
         << "; time stepping max increment " << p.max_increment << " a^2/R, error tolerance " << p.error_tolerance
         << " a^2/R, stop at Delta u = " << p.stop_delta_u << " R";
+      if (p.stop_contact_radius < 0.75) s << " or a = " << p.stop_contact_radius << " R";
+      if (p.final_time < 1e16) s << " or t = " << p.final_time << " s";
       return s.str();
     }
 
@@ -95,10 +97,12 @@ namespace pscreep::calibration
       const EvolutionParameters p = case_parameters(base, c);
       const Eq7TrajectoryCase &k = c.conditions;
       const contact_fem::EvolutionResult r = contact_fem::run_contact_evolution(p);
-      if (r.stop_reason.find("Delta u") == std::string::npos)
-        throw ConvergenceError("case " + c.id() + " stopped by '" + r.stop_reason +
-                               "' before the stop Delta u; raise 'Time stepping/Maximum number of steps' or "
-                               "'Time stepping/Final time'");
+      // A case ends at its stop Delta u, its stop contact radius or the final time (the longest
+      // time an aggregate run lasts); the step limit cuts it short.
+      if (r.stop_reason == "maximum number of steps")
+        throw ConvergenceError("case " + c.id() +
+                               " stopped by the step limit before its stop Delta u, contact "
+                               "radius or final time; raise 'Time stepping/Maximum number of steps'");
       ContactRunSeries s;
       s.time = r.series.time;
       s.delta_u = r.series.delta_u;

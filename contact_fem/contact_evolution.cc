@@ -145,8 +145,9 @@ namespace pscreep
       const double a_mesh = 1.25 * a, R = p.geometry.grain_radius;
       const MeshRefinement s = p.mesh.for_contact_radius(R, a_mesh);
       if (s.zone_radius < 1.05 * a)
-        throw ConvergenceError("the contact (a = " + std::to_string(a) +
-                               " m) outgrew the largest refined zone (0.8 R)");
+        throw ConvergenceError(
+          "the contact (a = " + std::to_string(a) +
+          " m) outgrew the largest refined zone (0.8 R): lower 'Time stepping/Stop contact radius'");
       const std::vector<double> old_r = grain ? grain->node_radii() : std::vector<double>(), old_w = w;
       build_grain(s.zone_radius, s.surface_element_size);
       w.assign(grain->node_radii().size(), 0.);
@@ -439,7 +440,10 @@ namespace pscreep
 
     bool ContactEvolution::Implementation::stop_criterion_reached()
     {
-      if (result.series.delta_u.back() >= p.stop_delta_u * p.geometry.grain_radius) result.stop_reason = "stop Delta u";
+      const double R = p.geometry.grain_radius;
+      if (result.series.delta_u.back() >= p.stop_delta_u * R) result.stop_reason = "stop Delta u";
+      else if (result.series.contact_radius.back() >= p.stop_contact_radius * R)
+        result.stop_reason = "stop contact radius";
       else if (t >= p.final_time * (1. - 1e-14)) result.stop_reason = "final time";
       else if (result.steps >= p.max_steps) result.stop_reason = "maximum number of steps";
       return !result.stop_reason.empty();
@@ -583,8 +587,13 @@ namespace pscreep
 
     void ContactEvolution::Implementation::remesh_if_needed(Evaluation &current)
     {
-      if (current.contact.radius <= p.remesh_fraction * zone_radius) return;
-      remesh_for(current.contact.radius);
+      const double a = current.contact.radius;
+      if (a <= p.remesh_fraction * zone_radius) return;
+      // At the largest zone a new mesh has the same zone and coarser elements: keep this one.
+      const bool zone_at_largest =
+        p.mesh.for_contact_radius(p.geometry.grain_radius, 1.25 * a).zone_radius <= zone_radius;
+      if (zone_at_largest && a < zone_radius / 1.05) return;
+      remesh_for(a);
       if (p.mesh.follow_dissolved_surface) follow_surface(w);
       current = evaluate(w, nullptr);
     }

@@ -46,11 +46,12 @@ namespace pscreep
       double temperature = 873.;   // K
       double retardation_fr = 1.;  // f_r
 
-      double max_increment = 2e-3;    // largest local dissolved increment per step / (a^2 / R)
-      double error_tolerance = 2e-4;  // BE local error per step / (a^2 / R)
-      double initial_time_step = 0.;  // s (0: from the increment bound)
-      double stop_delta_u = 0.1;      // stop when Delta u / R reaches this
-      double final_time = 1e16;       // s
+      double max_increment = 2e-3;        // largest local dissolved increment per step / (a^2 / R)
+      double error_tolerance = 2e-4;      // BE local error per step / (a^2 / R)
+      double initial_time_step = 0.;      // s (0: from the increment bound)
+      double stop_delta_u = 0.1;          // stop when Delta u / R reaches this
+      double stop_contact_radius = 0.75;  // or when a / R reaches this (the refined zone ends at 0.8 R)
+      double final_time = 1e16;           // s
       unsigned int max_steps = 20000;
       unsigned int max_fixed_point_iterations = 30;
       double fixed_point_tolerance = 1e-8;               // change of w between iterations / (a^2/R)

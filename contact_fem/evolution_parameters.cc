@@ -41,6 +41,10 @@ namespace pscreep
                     "First time step (0: chosen from the increment bound).", Double(0.));
       add_parameter(prm, "Stop Delta u", stop_delta_u, "-",
                     "The run stops when the dissolved convergence Delta u reaches this fraction of R.", Double(0.));
+      add_parameter(prm, "Stop contact radius", stop_contact_radius, "-",
+                    "The run stops when the contact radius a reaches this fraction of R (at most 0.75: "
+                    "the refined zone ends at 0.8 R).",
+                    Double(0.));
       add_parameter(prm, "Final time", final_time, "s", "The run stops at this time otherwise.", Double(0.));
       add_parameter(prm, "Maximum number of steps", max_steps, "-",
                     "Accepted steps before the run stops (with a checkpoint; continue with --resume).", Integer(1));
@@ -95,6 +99,8 @@ namespace pscreep
         throw_out_of_range("Time stepping/Error tolerance", error_tolerance, "in (0, 0.05] (fraction of a^2/R)");
       if (!(stop_delta_u > 0. && stop_delta_u <= 0.5))
         throw_out_of_range("Time stepping/Stop Delta u", stop_delta_u, "in (0, 0.5] (fraction of R)");
+      if (!(stop_contact_radius > 0. && stop_contact_radius <= 0.75))
+        throw_out_of_range("Time stepping/Stop contact radius", stop_contact_radius, "in (0, 0.75] (fraction of R)");
       require_positive("Time stepping/Final time", final_time, "s");
       require_positive("Time stepping/Fixed-point tolerance", fixed_point_tolerance, "");
     }

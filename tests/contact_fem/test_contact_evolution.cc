@@ -2,7 +2,8 @@
 // step and the mesh changes Delta u at the end by < 1%; --resume from a checkpoint gives the
 // same result as an uninterrupted run, bitwise, with rejected steps before the checkpoint (also
 // with the mesh that follows the dissolved surface, whose checkpoints resume only with that
-// setting); bad input is refused.
+// setting); a large flat stops at the stop contact radius without re-meshing at every step;
+// bad input is refused.
 #include "../../contact_fem/contact_evolution.h"
 #include "../../common/input_error.h"
 
@@ -150,6 +151,26 @@ TEST(ContactEvolution, ResumeWithTheDissolvedSurfaceMeshGivesTheUninterruptedRes
   EXPECT_THROW(other.run(), InputError);
 }
 
+// Near the largest refined zone (0.8 R) a re-mesh cannot enlarge the zone: the run keeps its
+// mesh (it re-meshed at every step before) and stops at 'Stop contact radius'.
+TEST(ContactEvolution, LargeFlatStopsAtTheContactRadius)
+{
+  EvolutionParameters p;
+  p.geometry.family = ContactFamily::grain_wall;
+  p.geometry.initial_flat_radius = 0.45 * p.geometry.grain_radius;
+  p.stop_contact_radius = 0.58;  // re-meshes are due from a = 0.7 x 0.8 R = 0.56 R
+  p.profile_delta_u = {};
+  const EvolutionResult r = run_contact_evolution(p);
+  print("a0 = 0.45 R, stop a = 0.58 R", r);
+  EXPECT_EQ(r.stop_reason, "stop contact radius");
+  EXPECT_GE(r.series.contact_radius.back(), 0.58 * p.geometry.grain_radius);
+  EXPECT_LT(r.series.contact_radius.back(), 0.59 * p.geometry.grain_radius);
+  std::size_t beyond = 0;  // steps at a > 0.56 R
+  for (const double a : r.series.contact_radius) beyond += a > 0.56 * p.geometry.grain_radius;
+  EXPECT_GT(beyond, 3u);
+  EXPECT_EQ(r.remeshes, 0u);
+}
+
 TEST(ContactEvolution, BadInput)
 {
   EvolutionParameters p;
@@ -163,5 +184,8 @@ TEST(ContactEvolution, BadInput)
   EXPECT_THROW(ContactEvolution e(p), InputError);
   p = EvolutionParameters();
   p.max_increment = 0.;
+  EXPECT_THROW(ContactEvolution e(p), InputError);
+  p = EvolutionParameters();
+  p.stop_contact_radius = 0.8;  // beyond the largest refined zone
   EXPECT_THROW(ContactEvolution e(p), InputError);
 }
