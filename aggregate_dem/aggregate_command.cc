@@ -14,6 +14,7 @@
 #include "../common/parameters.h"
 #include "../common/physical_ranges.h"
 #include "../common/progress.h"
+#include "../common/resume.h"
 #include "../common/run_directory.h"
 
 #include <deal.II/base/mpi.h>
@@ -32,6 +33,10 @@ namespace pscreep::aggregate_dem
     {
       return dealii::Utilities::MPI::job_supports_mpi() ? dealii::Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD) : 1;
     }
+
+    /// What a --resume may change: the creep's stops and its step limit.
+    const std::vector<std::string> continuations = {"Creep/Stop porosity", "Creep/Stop strain", "Creep/Final time",
+                                                    "Creep/Maximum number of steps"};
 
     /// Contacts whose stressed radius or mean stress leave the law's calibrated ranges.
     std::size_t contacts_outside(const RateLaw &law, const std::vector<ContactForce> &contacts)
@@ -280,6 +285,7 @@ namespace pscreep::aggregate_dem
       bool runs_in_parallel() const override { return true; }
       bool starts_mpi() const override { return false; }
       bool supports_resume() const override { return true; }
+      std::vector<std::string> resume_continuations() const override { return continuations; }
 
       void declare_parameters(ParameterHandler &prm) override { in_.add_parameters(prm); }
 
@@ -291,7 +297,8 @@ namespace pscreep::aggregate_dem
         const ContactLaw law = in_.law();
         const auto rate_law = create_rate_law(in_.rate_law);
         geometry_ = run_flat_geometry(in_.flat_geometry, rate_law->flat_geometry, rate_law->source);
-        const std::string checkpoint = checkpoint_file(options);
+        const std::string key = parameters_key(prm, continuations);
+        const std::string checkpoint = checkpoint_file(options, key);
         const unsigned int ranks = over_the_ranks_ ? mpi_ranks() : 1;
         // Under several ranks every rank runs the same algorithm on the same whole pack and only
         // the equilibria are spread (docs/distributed.md); rank 0 alone writes and reports.
@@ -321,12 +328,12 @@ namespace pscreep::aggregate_dem
         if (writer)
           {
             out.emplace(options.output_directory, name());
-            if (checkpoint.empty()) out->write_parameters(prm);
+            out->write_parameters(prm, options.resume_notes);
           }
         RunDirectory *writer_out = writer ? &*out : nullptr;
         if (in_.task == "prepare")
           return ranks > 1 ? compact_distributed(law, pack, memory, writer_out) : prepare(law, pack, memory, *out);
-        return creep(law, *rate_law, pack, memory, checkpoint, conditions_outside, ranks, writer_out);
+        return creep(law, *rate_law, pack, memory, checkpoint, key, conditions_outside, ranks, writer_out);
       }
 
     private:
@@ -334,13 +341,14 @@ namespace pscreep::aggregate_dem
       AggregateInput in_;
       std::shared_ptr<const FlatGeometry> geometry_;  // of the creep's contacts
 
-      /// The checkpoint a --resume continues from (empty: a new run).
-      std::string checkpoint_file(const CommandOptions &options) const
+      /// The checkpoint a --resume continues from (empty: a new run), made with these parameters.
+      std::string checkpoint_file(const CommandOptions &options, const std::string &key) const
       {
         if (options.resume_directory.empty()) return "";
         const std::string checkpoint = (std::filesystem::path(options.resume_directory) / "checkpoint.h5").string();
         if (in_.task != "creep" || !std::filesystem::exists(checkpoint))
           throw InputError("--resume " + options.resume_directory + ": no creep checkpoint there (" + checkpoint + ")");
+        require_checkpoint_of(checkpoint, key);
         return checkpoint;
       }
 
@@ -385,8 +393,8 @@ namespace pscreep::aggregate_dem
       /// The creep of the prepared pack (or of a checkpoint's state) on `ranks` ranks; `out`
       /// is null on the ranks that do not write.
       int creep(const ContactLaw &law_unscaled, const RateLaw &rate_law, SpherePack &pack, ContactMemoryMap &memory,
-                const std::string &checkpoint, const std::vector<std::string> &conditions_outside, unsigned int ranks,
-                const RunDirectory *out) const
+                const std::string &checkpoint, const std::string &key,
+                const std::vector<std::string> &conditions_outside, unsigned int ranks, const RunDirectory *out) const
       {
         const auto t0 = std::chrono::steady_clock::now();
         nlohmann::json summary;
@@ -407,7 +415,16 @@ namespace pscreep::aggregate_dem
                     << " K, f_r = " << in_.creep.retardation << "; " << rate_law.description() << "; flat geometry "
                     << geometry_->description() << (ranks > 1 ? "; on " + std::to_string(ranks) + " MPI ranks" : "")
                     << "\n";
-        const std::size_t outside_initial = contacts_outside(rate_law, creep.contacts());
+        // The run's facts from before the creep travel in its checkpoints.
+        nlohmann::json record = creep.run_record();
+        if (!creep.resumed())
+          {
+            record = {{"contacts_outside_at_start", contacts_outside(rate_law, creep.contacts())}};
+            if (summary.contains("preparation")) record["preparation"] = summary["preparation"];
+          }
+        else if (record.contains("preparation")) summary["preparation"] = record["preparation"];
+        creep.set_run_record(key, record);
+        const std::size_t outside_initial = record.value("contacts_outside_at_start", std::size_t(0));
         const auto t1 = std::chrono::steady_clock::now();
         std::optional<ProgressReporter> progress;
         if (out) progress.emplace("aggregate creep");

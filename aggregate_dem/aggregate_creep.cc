@@ -8,6 +8,7 @@
 #include "../common/physical_ranges.h"
 #include "../common/parameters.h"
 #include "../common/progress.h"
+#include "../common/resume.h"
 #include "../common/run_directory.h"
 #include "../common/test_hooks.h"
 
@@ -23,8 +24,9 @@ namespace pscreep::aggregate_dem
 {
   namespace
   {
-    // Version 2 adds the equilibrium counters (summary.json reports the same counts after a resume).
-    constexpr const char *checkpoint_format = "pscreep aggregate creep checkpoint 2";
+    // Version 2 adds the equilibrium counters (summary.json reports the same counts after a
+    // resume), 3 the parameters key and the run record.
+    constexpr const char *checkpoint_format = "pscreep aggregate creep checkpoint 3";
   }  // namespace
 
   CreepParameters::CreepParameters()
@@ -248,12 +250,15 @@ namespace pscreep::aggregate_dem
   void AggregateCreep::run(const std::string &checkpoint_file, ProgressReporter *progress,
                            const std::function<void(const std::string &)> &snapshot)
   {
-    snapshot("initial");
+    // A resumed run's initial snapshot is the earlier run's, written at its start.
+    if (!resumed_) snapshot("initial");
     double e0 = series_.last("strain"), phi0 = series_.last("porosity");
     const double phi_start = series_.columns.at("porosity").front();
-    // A criterion met by the loaded pack itself: a clean stop, not a step to a crossing behind it.
-    if (stop_reason_.empty() && phi0 <= settings_.stop_porosity)
-      stop_reason_ = "stop porosity already reached at the start";
+    // A criterion met by the loaded pack itself (or at a resume): a clean stop, not a step to
+    // a crossing behind it.
+    const std::string when = resumed_ ? " at the resume" : " at the start";
+    if (stop_reason_.empty() && phi0 <= settings_.stop_porosity) stop_reason_ = "stop porosity already reached" + when;
+    if (stop_reason_.empty() && e0 >= settings_.stop_strain) stop_reason_ = "stop strain already reached" + when;
     while (stop_reason_.empty())
       {
         if (integrator_.accepted_steps() >= settings_.max_steps)
@@ -380,6 +385,8 @@ namespace pscreep::aggregate_dem
     {
       HDF5File h5(tmp, HDF5File::Mode::create);
       h5.write_attribute("/", "format", checkpoint_format);
+      write_checkpoint_identity(h5, parameters_key_, integrator_.accepted_steps());
+      h5.write_attribute("/", "run_record", run_record_.dump());
       write_pack(h5, "/pack", pack_, memory_);
       h5.write("/integrator/time", {integrator_.time()}, "s");
       h5.write("/integrator/state", integrator_.state(), "m");
@@ -422,6 +429,9 @@ namespace pscreep::aggregate_dem
           throw InputError(what + " has an unknown format (expected '" + std::string(checkpoint_format) +
                            "'; a checkpoint of another version cannot be resumed)");
         read_pack(h5, "/pack", what, pack_, memory_);
+        run_record_ = nlohmann::json::parse(h5.read_attribute("/", "run_record"), nullptr, false);
+        if (!run_record_.is_object()) throw InputError(what + " is inconsistent (run record)");
+        resumed_ = true;
         const auto y = h5.read("/integrator/state"), f = h5.read("/integrator/rate");
         const auto c = h5.read_integers("/integrator/counters");
         if (y.size() != memory_.size() || f.size() != y.size() || c.size() != 4)

@@ -87,6 +87,16 @@ namespace pscreep::aggregate_dem
     void setup();
     /// Continues from a checkpoint file instead of setup().
     void restore(const std::string &checkpoint_file);
+    /// What every checkpoint carries besides the state: the key of the run's parameters
+    /// (common/resume.h) and `record`, the run's facts from before the creep that its summary
+    /// reports (restored with the checkpoint).
+    void set_run_record(const std::string &parameters_key, const nlohmann::json &record)
+    {
+      parameters_key_ = parameters_key;
+      run_record_ = record;
+    }
+    const nlohmann::json &run_record() const { return run_record_; }
+    bool resumed() const { return resumed_; }
     /// Steps until a stop criterion; checkpoints go to `checkpoint_file` (if not empty),
     /// snapshots to `snapshot` (a callback given the step number).
     void run(const std::string &checkpoint_file, ProgressReporter *progress,
@@ -121,6 +131,9 @@ namespace pscreep::aggregate_dem
     CreepSeries series_;
     std::map<double, double> time_at_strain_, time_at_porosity_;
     std::string stop_reason_;
+    std::string parameters_key_;
+    nlohmann::json run_record_ = nlohmann::json::object();
+    bool resumed_ = false;  // restored from a checkpoint: the initial state is the earlier run's
 
     void rates(const std::vector<double> &delta_u, std::vector<double> &dydt);
     /// d(Delta u)/dt of every remembered contact at the equilibrium `p` (eq. 7).

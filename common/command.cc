@@ -3,13 +3,16 @@
 #include "blas_threads.h"
 #include "input_error.h"
 #include "parameters.h"
+#include "resume.h"
 #include "run_directory.h"
+#include "text.h"
 
 #include <deal.II/base/exceptions.h>
 #include <deal.II/base/mpi.h>
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <functional>
@@ -216,6 +219,53 @@ namespace pscreep
                                      : "output-" + std::filesystem::path(options.input_file).stem().string();
     }
 
+    // --resume continues DIR with its own parameters.prm: --set only for the command's
+    // continuations, each recorded (with the checkpoint's step) in the lines the run adds to
+    // parameters.prm. Returns false if the run there finished and nothing continues it.
+    bool read_resume_parameters(const Command &command, dealii::ParameterHandler &prm, CommandOptions &options)
+    {
+      namespace fs = std::filesystem;
+      const fs::path dir(options.resume_directory);
+      read_parameters(prm, options.input_file, {});
+      const std::vector<std::string> allowed = command.resume_continuations();
+      std::string allowed_text;
+      for (const std::string &a : allowed) allowed_text += (allowed_text.empty() ? "'" : ", '") + a + "'";
+      std::vector<std::pair<std::string, std::string>> before;
+      for (const std::string &o : options.overrides)
+        {
+          const std::string path = override_path(o);
+          if (std::find(allowed.begin(), allowed.end(), path) == allowed.end())
+            throw InputError("--resume continues the run in '" + dir.string() + "' with its own parameters: '" + path +
+                             "' cannot change (a resume may set " +
+                             (allowed_text.empty() ? std::string("nothing") : allowed_text) +
+                             "); start a new run with --output");
+          before.emplace_back(path, get_entry(prm, path));
+        }
+      read_parameters(prm, "", options.overrides);
+      std::string changes;
+      for (const auto &[path, old_value] : before)
+        {
+          const std::string value = get_entry(prm, path);
+          if (value != old_value)
+            changes += (changes.empty() ? "" : "; ") + path + " = " + value + " (was " + old_value + ")";
+        }
+      for (const std::string &line : split_list(read_text_file(options.input_file), '\n'))
+        if (line.rfind("# Resumed", 0) == 0) options.resume_notes.push_back(line);
+      if (fs::exists(dir / "summary.json") && changes.empty())
+        {
+          if (!dealii::Utilities::MPI::job_supports_mpi() ||
+              dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0)
+            std::cerr << "pscreep " << command.name() << ": the run in '" << dir.string()
+                      << "' has finished (summary.json); nothing to resume"
+                      << (allowed_text.empty() ? std::string() : " (a resume may set " + allowed_text + ")") << "\n";
+          return false;
+        }
+      const std::string step = checkpoint_step((dir / "checkpoint.h5").string());
+      options.resume_notes.push_back("# Resumed " + utc_timestamp() + (step.empty() ? "" : " at step " + step) +
+                                     (changes.empty() ? "" : ": " + changes));
+      return true;
+    }
+
     // Declares, reads and runs: the steps of one command line after the command's name.
     int parse_and_run(Command &command, const std::vector<std::string> &args,
                       const std::vector<std::unique_ptr<Command>> &commands)
@@ -230,8 +280,12 @@ namespace pscreep
           print_command_help(command, prm);
           return 0;
         }
+      if (!options.resume_directory.empty() && !options.input_file.empty())
+        throw InputError("--resume continues '" + options.resume_directory +
+                         "' with its own parameters.prm: give no input file ('" + options.input_file + "')");
       resolve_files(options, command);
-      read_parameters(prm, options.input_file, options.overrides);
+      if (options.resume_directory.empty()) read_parameters(prm, options.input_file, options.overrides);
+      else if (!read_resume_parameters(command, prm, options)) return 0;
       check_parameters_size(prm, command.name());
       choose_output_directory(options);
       const int status = command.run(prm, options);

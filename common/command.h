@@ -13,12 +13,13 @@ namespace pscreep
 {
   struct CommandOptions
   {
-    std::string input_file;              // may be empty: all defaults
-    std::vector<std::string> overrides;  // "--set" values, in order
-    std::string output_directory;        // --output (default: output-<input name>)
-    std::string resume_directory;        // --resume DIR (commands that support it)
-    std::string run_directory;           // the directory argument of commands that take one
-    bool check_only = false;             // validate the inputs, return 0 before touching any directory
+    std::string input_file;                 // may be empty: all defaults
+    std::vector<std::string> overrides;     // "--set" values, in order
+    std::string output_directory;           // --output (default: output-<input name>)
+    std::string resume_directory;           // --resume DIR (commands that support it)
+    std::string run_directory;              // the directory argument of commands that take one
+    std::vector<std::string> resume_notes;  // "# Resumed ..." lines for parameters.prm (--resume)
+    bool check_only = false;                // validate the inputs, return 0 before touching any directory
   };
 
   class Command
@@ -35,6 +36,9 @@ namespace pscreep
     /// parameters.prm), runs, writes outputs. Returns the process exit status.
     virtual int run(dealii::ParameterHandler &prm, const CommandOptions &options) = 0;
     virtual bool supports_resume() const { return false; }
+    /// The entries ("Section/Name") a --resume may change: later stops, a longer final time,
+    /// more steps. Every other parameter is the checkpoint's (common/resume.h).
+    virtual std::vector<std::string> resume_continuations() const { return {}; }
     /// Under mpirun with more than one rank, only commands that return true here may run.
     virtual bool runs_in_parallel() const { return false; }
     /// Whether the command starts MPI on one rank without a launcher (it distributes work

@@ -164,9 +164,11 @@ namespace pscreep
 
   std::string RunDirectory::file(const std::string &name) const { return (fs::path(directory_) / name).string(); }
 
-  void RunDirectory::write_parameters(const dealii::ParameterHandler &prm) const
+  void RunDirectory::write_parameters(const dealii::ParameterHandler &prm, const std::vector<std::string> &notes) const
   {
-    const std::string text = parameters_text(prm, command_);
+    std::string text = parameters_text(prm, command_), lines;
+    for (const std::string &n : notes) lines += n + "\n";
+    text.insert(text.find('\n') + 1, lines);
     const_cast<RunDirectory *>(this)->parameters_text_ = text;
     atomic_write_text(file("parameters.prm"), text);
   }

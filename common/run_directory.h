@@ -12,6 +12,7 @@
 
 #include <functional>
 #include <string>
+#include <vector>
 
 namespace dealii
 {
@@ -49,7 +50,9 @@ namespace pscreep
     const std::string &directory() const { return directory_; }
     std::string file(const std::string &name) const;
 
-    void write_parameters(const dealii::ParameterHandler &prm) const;
+    /// parameters.prm (and the `parameters` attribute of results.h5): its header line, then
+    /// `notes` (the "# Resumed ..." lines of a resumed run), then every parameter.
+    void write_parameters(const dealii::ParameterHandler &prm, const std::vector<std::string> &notes = {}) const;
     /// Adds "command", "code_version" and "finished_utc" to the summary, then writes it.
     void write_summary(nlohmann::json summary) const;
     /// Calls `fill` on a fresh HDF5 file at results.h5.tmp (with provenance attributes on "/")

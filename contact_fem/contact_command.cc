@@ -7,8 +7,9 @@
 #include "../common/input_error.h"
 #include "../common/parameters.h"
 #include "../common/progress.h"
-#include "../laws/eq7_rate_law.h"
+#include "../common/resume.h"
 #include "../common/run_directory.h"
+#include "../laws/eq7_rate_law.h"
 
 #include <deal.II/base/parameter_handler.h>
 
@@ -22,6 +23,11 @@ namespace pscreep::contact_fem
   {
     using dealii::ParameterHandler;
     using dealii::Patterns::Selection;
+
+    /// What a --resume may change: the stops and the step limit.
+    const std::vector<std::string> continuations = {"Time stepping/Stop Delta u", "Time stepping/Stop contact radius",
+                                                    "Time stepping/Final time",
+                                                    "Time stepping/Maximum number of steps"};
 
     /// Section "Elastic": the load table of Mode = elastic.
     struct ElasticParameters
@@ -198,21 +204,22 @@ namespace pscreep::contact_fem
     {
       p.validate();
       const std::string from = (std::filesystem::path(options.resume_directory) / "checkpoint.h5").string();
+      const std::string key = parameters_key(prm, continuations);
       if (!options.resume_directory.empty())
         {
           if (!std::filesystem::exists(from))
             throw InputError("--resume: no checkpoint.h5 in '" + options.resume_directory + "'");
-          verify_hdf5_content_checksum(from, "checkpoint '" + from + "'");
+          require_checkpoint_of(from, key);
         }
       RunDirectory out(options.output_directory, "contact");
-      if (options.resume_directory.empty()) out.write_parameters(prm);
+      out.write_parameters(prm, options.resume_notes);
       const std::string checkpoint = out.file("checkpoint.h5");
       std::cerr << "pscreep contact (evolution): " << p.geometry.family_name() << ", R = " << p.geometry.grain_radius
                 << " m, a0 = " << p.geometry.initial_flat_radius << " m, N = " << p.normal_force
                 << " N, T = " << p.temperature << " K, f_r = " << p.retardation_fr
                 << (options.resume_directory.empty() ? "" : ", resumed from " + checkpoint) << "\n";
       ContactEvolution evolution(p);
-      evolution.set_checkpoint_file(checkpoint);
+      evolution.set_checkpoint_file(checkpoint, key);
       if (!options.resume_directory.empty()) evolution.resume_from(from);
       if (write_vtu)
         evolution.set_snapshot_callback([&](unsigned int k, const std::function<void(const std::string &)> &write) {
@@ -268,6 +275,7 @@ namespace pscreep::contact_fem
         return "finite-element grain contact: elastic (Hertz/Digby) or pressure-solution evolution";
       }
       bool supports_resume() const override { return true; }
+      std::vector<std::string> resume_continuations() const override { return continuations; }
 
       void declare_parameters(ParameterHandler &prm) override { in_.add_parameters(prm); }
 

@@ -7,6 +7,7 @@
 #include "../common/hdf5_file.h"
 #include "../common/input_error.h"
 #include "../common/progress.h"
+#include "../common/resume.h"
 #include "../laws/eq7_rate_law.h"
 
 #include <deal.II/base/timer.h>
@@ -276,6 +277,7 @@ namespace pscreep
           }
         write_evolution_datasets(h5, const_cast<EvolutionResult &>(result));
         h5.write("/profiles/count", {double(result.profiles.size())}, "1");
+        if (!owner.parameters_key.empty()) write_checkpoint_identity(h5, owner.parameters_key, result.steps);
       }
       add_hdf5_content_checksum(tmp);
       std::rename(tmp.c_str(), owner.checkpoint_file.c_str());

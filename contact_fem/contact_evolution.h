@@ -115,8 +115,13 @@ namespace pscreep
       explicit ContactEvolution(const EvolutionParameters &parameters);
       ~ContactEvolution();
 
-      /// Writes a checkpoint (HDF5) every few steps and before a ConvergenceError is thrown.
-      void set_checkpoint_file(const std::string &file) { checkpoint_file = file; }
+      /// Writes a checkpoint (HDF5) every few steps and before a ConvergenceError is thrown,
+      /// carrying `key`, the parameters' (common/resume.h).
+      void set_checkpoint_file(const std::string &file, const std::string &key = "")
+      {
+        checkpoint_file = file;
+        parameters_key = key;
+      }
       /// Continue from this checkpoint instead of the initial contact.
       void resume_from(const std::string &file) { resume_file = file; }
       /// Called at each profile snapshot with the snapshot index and a VTU file writer.
@@ -131,7 +136,7 @@ namespace pscreep
     private:
       class Implementation;
       const EvolutionParameters parameters;
-      std::string checkpoint_file, resume_file;
+      std::string checkpoint_file, parameters_key, resume_file;
       std::function<void(unsigned int, const std::function<void(const std::string &)> &)> snapshot_callback;
       ProgressReporter *progress = nullptr;
     };

@@ -1,8 +1,10 @@
 // `pscreep aggregate` end to end on a small pack: prepare + dry compaction writes the
 // documented outputs; the saved pack is loaded by a second run and gives the same table;
-// bad input fails with one line, exit status 2 and nothing overwritten.
+// bad input fails with one line, exit status 2 and nothing overwritten; a killed creep resumes
+// to the uninterrupted run's outputs, file by file, and a resume keeps its promises.
 #include "../../common/hdf5_file.h"
 #include "../cli_helpers.h"
+#include "../same_outputs.h"
 
 #include <gtest/gtest.h>
 
@@ -121,6 +123,71 @@ TEST(AggregateCli, KilledCreepResumesToTheSameAnswer)
     EXPECT_EQ(s1[k], s2[k]) << k;
   EXPECT_GT(s1["factorizations"].get<long>(), 0);
   EXPECT_GT(s1["local_corrections"].get<long>(), 0);  // the resumed stages include local corrections
+}
+
+// A creep that prepares its own pack, killed and resumed: every output file is the
+// uninterrupted run's (snapshot_initial.h5 and its VTP are not rewritten from the resumed
+// state; results.h5 keeps its `parameters`, summary.json its `preparation`).
+TEST(AggregateCli, KilledCreepWithItsPreparationResumesToTheSameOutputs)
+{
+  const std::string creep = example + " --set 'Aggregate/Task=creep' --set 'Pack/Number of spheres=30'"
+                                      " --set 'Preparation/Number of cycles=1' --set 'Creep/Stop porosity=0.3'"
+                                      " --set 'Creep/Checkpoint interval=5'";
+  fs::remove_all("cli_prep_creep_full");
+  fs::remove_all("cli_prep_creep_killed");
+  ASSERT_EQ(run_pscreep(creep + " --output cli_prep_creep_full"), 0) << text("cli.log");
+  EXPECT_NE(run_pscreep(creep + " --output cli_prep_creep_killed", "killed.log", "PSCREEP_TEST_KILL_AFTER_STEPS=12"),
+            0);
+  ASSERT_TRUE(fs::exists("cli_prep_creep_killed/checkpoint.h5"));
+  ASSERT_EQ(run_pscreep("--resume cli_prep_creep_killed", "resume.log"), 0) << text("resume.log");
+  pscreep_test::expect_same_outputs("cli_prep_creep_full", "cli_prep_creep_killed", {"seconds", "finished_utc"});
+  const auto s = nlohmann::json::parse(text("cli_prep_creep_killed/summary.json"));
+  EXPECT_TRUE(s.contains("preparation"));
+  const pscreep::HDF5File h5("cli_prep_creep_killed/results.h5", pscreep::HDF5File::Mode::read_only);
+  EXPECT_NE(h5.read_attribute("/", "parameters").find("Stop porosity"), std::string::npos);
+  EXPECT_NE(text("cli_prep_creep_killed/parameters.prm").find("# Resumed"), std::string::npos);
+}
+
+// --resume continues the run with its own parameters: another parameter, an input file or a
+// checkpoint of another run is refused (exit 2, the directory unchanged); a finished run is
+// not run again; a continuation is recorded in parameters.prm with its step.
+TEST(AggregateCli, ResumeKeepsItsPromises)
+{
+  ASSERT_TRUE(fs::exists("cli_creep_full/summary.json"));  // from KilledCreepResumesToTheSameAnswer
+  ASSERT_TRUE(fs::exists("cli_creep_killed/checkpoint.h5"));
+  const auto before = pscreep_test::snapshot("cli_creep_full");
+  EXPECT_EQ(run_pscreep("--resume cli_creep_full --set 'Creep/Temperature=823'", "refused.log"), 2);
+  EXPECT_NE(text("refused.log").find("'Creep/Temperature' cannot change"), std::string::npos) << text("refused.log");
+  EXPECT_EQ(run_pscreep(example + " --resume cli_creep_full", "refused.log"), 2);
+  EXPECT_NE(text("refused.log").find("give no input file"), std::string::npos) << text("refused.log");
+  EXPECT_EQ(run_pscreep("--resume cli_creep_full", "noop.log"), 0) << text("noop.log");
+  EXPECT_NE(text("noop.log").find("nothing to resume"), std::string::npos) << text("noop.log");
+  EXPECT_EQ(pscreep_test::snapshot("cli_creep_full"), before);
+
+  // The checkpoint of a run at 823 K swapped into an 873 K run.
+  const std::string other = example +
+                            " --set 'Aggregate/Task=creep' --set 'Pack/Prepared pack file=cli_pack30/prepared_pack.h5'"
+                            " --set 'Creep/Stop porosity=0.3' --set 'Creep/Checkpoint interval=5'"
+                            " --set 'Output/Write VTP=false' --set 'Creep/Temperature=823' --set "
+                            "'Creep/Maximum number of steps=6' --output cli_creep_823";
+  fs::remove_all("cli_creep_823");
+  ASSERT_EQ(run_pscreep(other), 0) << text("cli.log");
+  fs::remove_all("cli_creep_swapped");
+  fs::copy("cli_creep_killed", "cli_creep_swapped", fs::copy_options::recursive);
+  fs::copy_file("cli_creep_823/checkpoint.h5", "cli_creep_swapped/checkpoint.h5", fs::copy_options::overwrite_existing);
+  fs::remove("cli_creep_swapped/summary.json");  // as if killed
+  const auto swapped = pscreep_test::snapshot("cli_creep_swapped");
+  EXPECT_EQ(run_pscreep("--resume cli_creep_swapped", "refused.log"), 2);
+  EXPECT_NE(text("refused.log").find("other parameters"), std::string::npos) << text("refused.log");
+  EXPECT_EQ(pscreep_test::snapshot("cli_creep_swapped"), swapped);
+
+  // A continuation: more steps for the run that stopped at its step limit.
+  ASSERT_EQ(run_pscreep("--resume cli_creep_823 --set 'Creep/Maximum number of steps=8'", "more.log"), 0)
+    << text("more.log");
+  EXPECT_EQ(nlohmann::json::parse(text("cli_creep_823/summary.json"))["steps"], 8);
+  const std::string prm = text("cli_creep_823/parameters.prm");
+  EXPECT_NE(prm.find("# Resumed"), std::string::npos) << prm;
+  EXPECT_NE(prm.find("at step 5: Creep/Maximum number of steps = 8 (was 6)"), std::string::npos) << prm;
 }
 
 // The 2^3 mirror tiling of the saved 40-sphere pack (docs/aggregate_dem.md): 320 spheres at the

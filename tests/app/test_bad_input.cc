@@ -567,6 +567,7 @@ TEST_F(CorruptedFiles, Checkpoints)
     {
       fs::remove_all("fuzz_copy");
       fs::copy("fuzz_creep", "fuzz_copy", fs::copy_options::recursive);
+      fs::remove("fuzz_copy/summary.json");  // as if killed: a finished run is not resumed
       write("fuzz_copy/checkpoint.h5", bytes);
       check({"aggregate", "--resume fuzz_copy", full_sweep() ? "checkpoint" : checksum_mismatch}, "fuzz_copy");
     }
@@ -575,6 +576,7 @@ TEST_F(CorruptedFiles, Checkpoints)
     {
       fs::remove_all("fuzz_copy");
       fs::copy("fuzz_contact", "fuzz_copy", fs::copy_options::recursive);
+      fs::remove("fuzz_copy/summary.json");
       write("fuzz_copy/checkpoint.h5", bytes);
       check({"contact", "--resume fuzz_copy", "checkpoint"}, "fuzz_copy");
     }

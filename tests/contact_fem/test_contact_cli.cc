@@ -5,6 +5,7 @@
 #include "../../common/hdf5_file.h"
 #include "../../common/material.h"
 #include "../cli_helpers.h"
+#include "../same_outputs.h"
 
 #include <nlohmann/json.hpp>
 
@@ -125,4 +126,27 @@ TEST(ContactCli, KilledEvolutionResumesToTheSameAnswer)
   const auto s2 = nlohmann::json::parse(std::ifstream("cli_contact_killed/summary.json"));
   EXPECT_EQ(s1["steps"], s2["steps"]);
   EXPECT_EQ(s1["rejected_steps"], s2["rejected_steps"]);
+  pscreep_test::expect_same_outputs("cli_contact_full", "cli_contact_killed", {"wall_seconds", "finished_utc"});
+
+  // A resume continues with the run's own parameters: others are refused, the directory unchanged.
+  const auto before = pscreep_test::snapshot("cli_contact_killed");
+  Result refused = run_pscreep("contact --resume cli_contact_killed --set \"Evolution/Temperature=823\"");
+  EXPECT_EQ(refused.status, 2);
+  EXPECT_NE(refused.err.find("'Evolution/Temperature' cannot change"), std::string::npos) << refused.err;
+  refused = run_pscreep("contact " + example("contact_evolution_873K_slow.prm") + " --resume cli_contact_killed");
+  EXPECT_EQ(refused.status, 2);
+  EXPECT_NE(refused.err.find("give no input file"), std::string::npos) << refused.err;
+  const Result noop = run_pscreep("contact --resume cli_contact_killed");
+  EXPECT_EQ(noop.status, 0);
+  EXPECT_NE(noop.err.find("nothing to resume"), std::string::npos) << noop.err;
+  EXPECT_EQ(pscreep_test::snapshot("cli_contact_killed"), before);
+
+  // The checkpoint of a run at 823 K in place of this one's (as if killed): refused.
+  ASSERT_EQ(run_pscreep(run + "cli_contact_823 --set \"Evolution/Temperature=823\"").status, 0);
+  fs::copy_file("cli_contact_823/checkpoint.h5", "cli_contact_killed/checkpoint.h5",
+                fs::copy_options::overwrite_existing);
+  fs::remove("cli_contact_killed/summary.json");
+  refused = run_pscreep("contact --resume cli_contact_killed");
+  EXPECT_EQ(refused.status, 2);
+  EXPECT_NE(refused.err.find("other parameters"), std::string::npos) << refused.err;
 }
