@@ -1,6 +1,7 @@
 #include "hdf5_checksum.h"
 
 #include "input_error.h"
+#include "text.h"
 
 #include <hdf5.h>
 
@@ -101,6 +102,7 @@ namespace pscreep
   std::uint64_t hdf5_content_checksum(const std::string &path)
   {
     H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+    require_regular_file(path, "HDF5 file");
     const hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
     if (file < 0) throw std::runtime_error("HDF5: cannot open file (missing or not HDF5) ('" + path + "')");
     Visit v;
@@ -146,6 +148,10 @@ namespace pscreep
             stored.resize(stored.find('\0') == std::string::npos ? stored.size() : stored.find('\0'));
           }
         H5Fclose(file);
+      }
+    catch (const InputError &e)
+      {
+        throw InputError(what + " cannot be read: " + e.what());
       }
     catch (const std::exception &)
       {

@@ -1,5 +1,7 @@
 #include "hdf5_file.h"
 
+#include "text.h"
+
 #include <stdexcept>
 
 namespace pscreep
@@ -23,6 +25,7 @@ namespace pscreep
   HDF5File::HDF5File(const std::string &path, Mode mode) : path_(path)
   {
     H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // our own errors, no HDF5 stack dumps
+    if (mode == Mode::read_only) require_regular_file(path, "HDF5 file");
     if (mode == Mode::create) file_ = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
     else file_ = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
     if (file_ < 0) fail(mode == Mode::create ? "cannot create file" : "cannot open file (missing or not HDF5)", path);

@@ -1,6 +1,7 @@
 #include "parameters.h"
 
 #include "input_error.h"
+#include "text.h"
 
 #include <deal.II/base/exceptions.h>
 
@@ -189,9 +190,7 @@ namespace pscreep
         if (f == key) throw InputError("input file '" + file + "' includes itself (through " + stack.back() + ")");
       if (stack.size() >= max_include_depth)
         throw InputError("input file '" + file + "': includes nested deeper than " + std::to_string(max_include_depth));
-      if (fs::is_directory(file, ec)) throw InputError("cannot read input file '" + file + "': it is a directory");
-      if (fs::exists(file, ec) && fs::file_size(file, ec) > max_input_bytes)
-        throw InputError("input file '" + file + "' is larger than 16 MiB: not a parameter file");
+      require_regular_file(file, "input file", max_input_bytes);
       std::ifstream in(file, std::ios::binary);
       if (!in) throw InputError("cannot open input file '" + file + "'");
       std::ostringstream raw;

@@ -34,10 +34,24 @@ namespace pscreep
       }
   }
 
+  void require_regular_file(const std::string &path, const std::string &what, unsigned long long max_bytes)
+  {
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    const fs::file_status status = fs::status(path, ec);
+    if (ec || !fs::exists(status)) throw InputError(what + " '" + path + "' does not exist");
+    if (fs::is_directory(status)) throw InputError("cannot read " + what + " '" + path + "': it is a directory");
+    if (!fs::is_regular_file(status))
+      throw InputError("cannot read " + what + " '" + path + "': not a regular file (a FIFO, socket or device)");
+    const auto size = fs::file_size(path, ec);
+    if (!ec && size > max_bytes)
+      throw InputError(what + " '" + path + "' has " + std::to_string(size) + " bytes, more than the " +
+                       std::to_string(max_bytes) + " such a file can have");
+  }
+
   std::string read_text_file(const std::string &path)
   {
-    std::error_code ec;
-    if (std::filesystem::is_directory(path, ec)) throw InputError("cannot read file '" + path + "': it is a directory");
+    require_regular_file(path, "file", 16ull << 20);
     std::ifstream in(path, std::ios::binary);
     if (!in) throw InputError("cannot open file '" + path + "' for reading");
     std::ostringstream s;

@@ -14,7 +14,11 @@ namespace pscreep
   /// caller's rule.
   std::vector<std::string> split_list(const std::string &text, char separator = ',');
 
-  /// The full contents of a file (throws InputError if it cannot be read).
+  /// Throws InputError naming `what` unless `path` is a regular file (after symbolic links) of
+  /// at most `max_bytes`: a FIFO, a device or a directory is refused before it is opened, so
+  /// that reading it can neither hang nor run on without end.
+  void require_regular_file(const std::string &path, const std::string &what, unsigned long long max_bytes = ~0ull);
+  /// The full contents of a regular text file of at most 16 MiB (throws InputError otherwise).
   std::string read_text_file(const std::string &path);
 
   /// A number as a user means it: true if the whole text (blanks around it aside) is one finite

@@ -20,6 +20,8 @@
 
 #include <gtest/gtest.h>
 
+#include <sys/stat.h>
+
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -304,6 +306,24 @@ TEST_F(BadInput, NonsenseValuesAndLateChecksWriteNothing)
   // aggregate temperature outside physics, and calibrate's late HDF5 error (empty list items:
   // parser unit tests).
   for (const Case &c : pick(cases, {0, 7, 8, 11, 14, 16, 22, 23, 24, 25})) check(c);
+}
+
+// Files read back that are not regular files (a FIFO would hang the reader, /dev/zero would
+// be read without end) are refused before they are opened.
+TEST_F(BadInput, FilesThatAreNotRegularFiles)
+{
+  fs::remove("fuzz_fifo.h5");
+  ASSERT_EQ(mkfifo("fuzz_fifo.h5", 0600), 0);
+  const std::string aggregate = pscreep_test::example("pack_240.prm");
+  const std::string creep = aggregate + " --set 'Aggregate/Task=creep'";
+  const std::vector<Case> cases = {
+    {"aggregate", aggregate + " --set 'Pack/Prepared pack file=fuzz_fifo.h5'", "not a regular file"},
+    {"aggregate", creep + " --set 'Rate law/Coefficients file=/dev/zero'", "not a regular file"},
+    {"aggregate", creep + " --set 'Rate law/Coefficients file=fuzz_fifo.h5'", "not a regular file"},
+    {"contact", "fuzz_fifo.h5", "not a regular file"},
+  };
+  for (const Case &c : cases) check(c);
+  fs::remove("fuzz_fifo.h5");
 }
 
 // The study: entries its matrix owns, duplicated or unphysical matrix lists, an empty list, a
