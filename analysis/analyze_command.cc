@@ -40,12 +40,13 @@ namespace pscreep::analysis
       }
       bool takes_run_directory() const override { return true; }
       bool reads_run_parameters() const override { return false; }
+      bool can_skip_damaged() const override { return true; }
 
       void declare_parameters(ParameterHandler &prm) override { in_.add_parameters(prm); }
 
       int run(ParameterHandler &prm, const CommandOptions &options) override
       {
-        analyze_study(prm, in_, options.run_directory, options.output_directory);
+        analyze_study(prm, in_, options.run_directory, options.output_directory, options.skip_damaged);
         return 0;
       }
 
@@ -109,9 +110,10 @@ namespace pscreep::analysis
   }
 
   void analyze_study(const ParameterHandler &prm, const AnalysisInput &in, const std::string &study_directory,
-                     const std::string &output_directory)
+                     const std::string &output_directory, bool skip_damaged)
   {
-    const StudyAnalysisParameters settings = in.validated();
+    StudyAnalysisParameters settings = in.validated();
+    settings.skip_damaged = skip_damaged;
     const StudyAnalysis analysis(study_directory, output_directory, settings);
     RunDirectory out(output_directory, "analyze");
     out.write_parameters(prm);

@@ -30,7 +30,7 @@ namespace pscreep::analysis
   /// Analyses every creep run under `study_directory` with the settings `in` and writes the
   /// tables, figures and page into `output_directory` (docs/analysis.md), with `prm` as its
   /// parameters.prm. Throws InputError (nothing written) if there is no usable run or a
-  /// setting is invalid.
+  /// setting is invalid, or at a damaged run unless `skip_damaged` (then it is listed).
   void analyze_study(const dealii::ParameterHandler &prm, const AnalysisInput &in, const std::string &study_directory,
-                     const std::string &output_directory);
+                     const std::string &output_directory, bool skip_damaged = false);
 }  // namespace pscreep::analysis

@@ -1,5 +1,6 @@
 #include "creep_run.h"
 
+#include "../common/hdf5_checksum.h"
 #include "../common/hdf5_file.h"
 #include "../common/input_error.h"
 #include "../common/parameters.h"
@@ -7,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <numeric>
 #include <sstream>
@@ -19,7 +21,7 @@ namespace pscreep::analysis
   {
     std::vector<double> dataset(const HDF5File &h5, const std::string &name, const std::string &directory)
     {
-      if (!h5.exists(name)) throw InputError("run " + directory + ": results.h5 has no dataset " + name);
+      if (!h5.exists(name)) throw DamagedRun("run " + directory + ": results.h5 has no dataset " + name);
       return h5.read(name);
     }
 
@@ -27,15 +29,34 @@ namespace pscreep::analysis
     {
       const std::string &d = run.directory;
       if (run.time.size() != run.strain.size() || (!run.porosity.empty() && run.porosity.size() != run.time.size()))
-        throw InputError("run " + d + ": time, strain and porosity series differ in length");
-      for (std::size_t i = 1; i < run.time.size(); ++i)
-        if (!(run.time[i] >= run.time[i - 1]))
-          throw InputError("run " + d + ": /time_series/time decreases (or is not a number) at state " +
+        throw DamagedRun("run " + d + ": time, strain and porosity series differ in length");
+      for (std::size_t i = 0; i < run.time.size(); ++i)
+        if (!std::isfinite(run.time[i]) || !std::isfinite(run.strain[i]) ||
+            (i > 0 && !(run.time[i] >= run.time[i - 1])))
+          throw DamagedRun("run " + d + ": /time_series/time decreases, or time or strain is not a number, at state " +
                            std::to_string(i));
       const auto positive = std::count_if(run.strain.begin(), run.strain.end(), [](double e) { return e > 0.; });
       if (positive < 8)
         throw InputError("run " + d + ": fewer than 8 recorded states with positive strain (" +
                          std::to_string(positive) + "): too short to analyse");
+    }
+    // A run directory: results.h5 beside summary.json, or either of them where the other is
+    // missing or summary.json names a creep command (a damaged run, reported as such).
+    bool holds_creep_run(const fs::path &d)
+    {
+      const bool summary = fs::exists(d / "summary.json"), results = fs::exists(d / "results.h5");
+      if (results) return true;
+      if (!summary) return false;
+      try
+        {
+          const auto s = nlohmann::json::parse(read_text_file((d / "summary.json").string()));
+          const std::string command = s.value("command", std::string());
+          return command == "aggregate" || command == "chain";
+        }
+      catch (const std::exception &)
+        {
+          return true;  // unreadable: damaged
+        }
     }
   }  // namespace
 
@@ -43,15 +64,15 @@ namespace pscreep::analysis
   {
     const fs::path d(directory);
     for (const char *f : {"summary.json", "results.h5"})
-      if (!fs::exists(d / f)) throw InputError("run " + directory + ": no " + f);
+      if (!fs::exists(d / f)) throw DamagedRun("run " + directory + ": no " + f);
     nlohmann::json summary;
     try
       {
         summary = nlohmann::json::parse(read_text_file((d / "summary.json").string()));
       }
-    catch (const nlohmann::json::exception &e)
+    catch (const std::exception &e)
       {
-        throw InputError("run " + directory + ": summary.json is not valid JSON");
+        throw DamagedRun("run " + directory + ": summary.json is not valid JSON");
       }
     const std::string command = summary.value("command", std::string());
     if (command != "aggregate" && command != "chain")
@@ -65,6 +86,14 @@ namespace pscreep::analysis
     run.directory = directory;
     run.conditions =
       read_conditions(summary.value("conditions", nlohmann::json()), "run " + directory + ": summary.json");
+    try
+      {
+        verify_hdf5_content_checksum((d / "results.h5").string(), "results.h5");
+      }
+    catch (const InputError &e)
+      {
+        throw DamagedRun("run " + directory + ": " + e.what());
+      }
     try
       {
         const HDF5File h5((d / "results.h5").string(), HDF5File::Mode::read_only);
@@ -84,7 +113,7 @@ namespace pscreep::analysis
       }
     catch (const std::exception &e)
       {
-        throw InputError("run " + directory + ": cannot read results.h5 (" + e.what() + ")");
+        throw DamagedRun("run " + directory + ": cannot read results.h5 (" + e.what() + ")");
       }
     check_series(run);
     return run;
@@ -103,11 +132,9 @@ namespace pscreep::analysis
             continue;
           }
         if (it.depth() >= 2) it.disable_recursion_pending();
-        if (fs::exists(it->path() / "summary.json") && fs::exists(it->path() / "results.h5"))
-          found.push_back(it->path().string());
+        if (holds_creep_run(it->path())) found.push_back(it->path().string());
       }
-    if (fs::exists(fs::path(study_directory) / "summary.json") && fs::exists(fs::path(study_directory) / "results.h5"))
-      found.push_back(study_directory);
+    if (holds_creep_run(study_directory)) found.push_back(study_directory);
     std::sort(found.begin(), found.end());
     return found;
   }

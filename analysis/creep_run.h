@@ -31,8 +31,16 @@ namespace pscreep::analysis
     using InputError::InputError;
   };
 
-  /// Reads a run directory; throws InputError with one line naming the directory and what is
-  /// missing (no summary.json, not a creep run, a missing dataset, too short a series, ...).
+  /// A creep run whose files are damaged: summary.json or results.h5 missing, unreadable or
+  /// failing its checksum, a dataset missing, series of unequal length, a time that decreases
+  /// or is not a number. The analysis stops at it unless told to skip damaged runs.
+  struct DamagedRun : InputError
+  {
+    using InputError::InputError;
+  };
+
+  /// Reads a run directory; throws DamagedRun (see above), NotACreepRun, or InputError for a
+  /// run that is intact but cannot be analysed (another command's run, too short a series).
   CreepRun read_creep_run(const std::string &directory, const std::string &name);
 
   /// Every directory under `study_directory` (depth <= 3, sorted) that holds summary.json and

@@ -117,6 +117,15 @@ namespace pscreep::analysis
             skipped_.emplace_back(name, e.what());
             preparations_.push_back(name);
           }
+        catch (const DamagedRun &e)
+          {
+            if (!settings_.skip_damaged)
+              throw InputError(std::string(e.what()) +
+                               ": run it again ('pscreep study' reruns damaged runs), or analyse without it "
+                               "with --skip-damaged");
+            skipped_.emplace_back(name, e.what());
+            damaged_.emplace_back(name, e.what());
+          }
         catch (const InputError &e)
           {
             skipped_.emplace_back(name, e.what());
@@ -262,11 +271,14 @@ namespace pscreep::analysis
     for (const auto &t : table2_paper_) paper_table.push_back(t.to_json());
     nlohmann::json skipped = nlohmann::json::array();
     for (const auto &[d, why] : skipped_) skipped.push_back({{"run", d}, {"reason", why}});
+    nlohmann::json damaged = nlohmann::json::array();
+    for (const auto &[d, why] : damaged_) damaged.push_back({{"run", d}, {"reason", why}});
     return {{"runs", runs},
             {"apparent_parameters", families},
             {"table2", table},
             {"table2_paper", paper_table},
             {"skipped_runs", skipped},
+            {"damaged_runs", damaged},
             {"strain_levels", settings_.strain_levels},
             {"settings",
              {{"smoothing_half_width_decades", settings_.smoothing.half_width_decades},

@@ -36,6 +36,7 @@ namespace pscreep::analysis
     ClassicLawParameters classic_law;
     std::vector<double> strain_levels = {0.005, 0.01, 0.02, 0.05, 0.1, 0.14};
     double paper_early_strain = 2e-3;  // H_0, n_0 of table2_paper
+    bool skip_damaged = false;         // --skip-damaged: a damaged run is skipped and listed, not an error
   };
 
   /// x as JSON, or null where it is not a finite number (not available).
@@ -59,7 +60,8 @@ namespace pscreep::analysis
   {
   public:
     /// Reads every run under `study_directory` (except `excluded`, the output directory).
-    /// Unreadable runs are skipped and listed; no readable run at all is an InputError.
+    /// A damaged run is an InputError (or, with skip_damaged, skipped and listed); runs that
+    /// cannot be analysed are skipped and listed; no readable run at all is an InputError.
     StudyAnalysis(const std::string &study_directory, const std::string &excluded,
                   const StudyAnalysisParameters &settings);
 
@@ -72,6 +74,8 @@ namespace pscreep::analysis
     const std::vector<Table2Record> &table2_paper() const { return table2_paper_; }
     /// (run directory, reason) of every run that could not be analysed.
     const std::vector<std::pair<std::string, std::string>> &skipped() const { return skipped_; }
+    /// (run directory, what is damaged) of the damaged runs skipped (skip_damaged).
+    const std::vector<std::pair<std::string, std::string>> &damaged() const { return damaged_; }
     /// Whether a skipped run is an aggregate run of another task (a pack preparation).
     bool is_preparation(const std::string &run) const;
     /// The full paths of those pack preparations (their dry compaction is the paper's Table 1).
@@ -87,7 +91,7 @@ namespace pscreep::analysis
     std::vector<ClassicLawTest> classic_;
     std::vector<ApparentFamily> families_;
     std::vector<Table2Record> table2_, table2_paper_;
-    std::vector<std::pair<std::string, std::string>> skipped_;
+    std::vector<std::pair<std::string, std::string>> skipped_, damaged_;
     std::vector<std::string> preparations_;
 
     void read_runs(const std::string &study_directory, const std::string &excluded);

@@ -48,6 +48,7 @@ namespace pscreep
     {
       out << "pscreep " << code_version() << ": pressure-solution creep, one contact to an aggregate\n\n"
           << "usage: pscreep <command> [<input.prm>] [--set \"Section/Name=value\"]... [--output DIR]\n"
+          << "       (contact, aggregate: --resume DIR; analyze, study: --skip-damaged)\n"
           << "       pscreep <command> --help     (every parameter with default, range and [unit])\n"
           << "       pscreep --version\n\n"
           << "commands:\n";
@@ -161,6 +162,7 @@ namespace pscreep
               if (options.output_directory.empty()) throw InputError(a + " needs a directory name (got \"\")");
             }
           else if (a == "--resume" && command.supports_resume()) options.resume_directory = value(a);
+          else if (a == "--skip-damaged" && command.can_skip_damaged()) options.skip_damaged = true;
           else if (!a.empty() && a[0] == '-') throw InputError("unknown option '" + a + "'");
           else if (options.input_file.empty()) options.input_file = a;
           else throw InputError("more than one input file given ('" + options.input_file + "', '" + a + "')");

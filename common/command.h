@@ -20,6 +20,7 @@ namespace pscreep
     std::string run_directory;              // the directory argument of commands that take one
     std::vector<std::string> resume_notes;  // "# Resumed ..." lines for parameters.prm (--resume)
     bool check_only = false;                // validate the inputs, return 0 before touching any directory
+    bool skip_damaged = false;              // --skip-damaged (commands that read earlier runs)
   };
 
   class Command
@@ -36,6 +37,9 @@ namespace pscreep
     /// parameters.prm), runs, writes outputs. Returns the process exit status.
     virtual int run(dealii::ParameterHandler &prm, const CommandOptions &options) = 0;
     virtual bool supports_resume() const { return false; }
+    /// Whether the command reads earlier runs and takes --skip-damaged (leave out, and list,
+    /// the damaged ones instead of stopping at the first).
+    virtual bool can_skip_damaged() const { return false; }
     /// The entries ("Section/Name") a --resume may change: later stops, a longer final time,
     /// more steps. Every other parameter is the checkpoint's (common/resume.h).
     virtual std::vector<std::string> resume_continuations() const { return {}; }

@@ -307,10 +307,16 @@ def write_html(analysis, directory, figures):
         for r in analysis["runs"])
     imgs = "".join('<h3>%s</h3><img src="%s" style="max-width:100%%">' % (html.escape(t), n) for n, t in figures)
     skipped = "".join("<li>%s: %s</li>" % (html.escape(s["run"]), html.escape(s["reason"])) for s in analysis["skipped_runs"])
+    damaged = "".join("<li>%s: %s</li>" % (html.escape(s["run"]), html.escape(s["reason"]))
+                      for s in analysis.get("damaged_runs", []))
+    if damaged:
+        damaged = ('<div style="border:2px solid #c00;padding:4px 12px"><h2>Damaged runs, left out (--skip-damaged)</h2>'
+                   "<ul>%s</ul><p>Every table and figure below is without them.</p></div>" % damaged)
     page = """<!DOCTYPE html><html><head><meta charset="utf-8"><title>pscreep analyze</title>
 <style>body{font-family:sans-serif;max-width:1200px;margin:auto} td,th{border:1px solid #999;padding:2px 6px}
 table{border-collapse:collapse}</style></head><body>
 <h1>Constitutive analysis (%d runs)</h1>
+%s
 <h2>Table 2: fixed-strain sensitivities (table2)</h2><table>%s%s</table>
 <p>H and n from the strain rates at fixed strain: H_0, n_0 at the smallest strain level where available, H_inf,
 n_inf at the largest (analysis.json, keys *_strain); xi late %s.</p>
@@ -321,7 +327,7 @@ eps = A t^xi (one xi per family, %s): about xi times the fixed-strain values.</p
 <h2>Classic law (eq. 9: ln rate linear in phi; eq. 11: 1/rate linear in t)</h2>
 <table><tr><th>run</th><th>q</th><th>R^2 eq. 9</th><th>R^2 1/rate vs t</th></tr>%s</table>
 %s<h2>Figures</h2>%s</body></html>
-""" % (len(analysis["runs"]), TABLE2_HEAD, rows, late, TABLE2_HEAD, paper_rows,
+""" % (len(analysis["runs"]), damaged, TABLE2_HEAD, rows, late, TABLE2_HEAD, paper_rows,
        analysis["settings"].get("paper_early_strain", float("nan")), late,
        comparison_html(analysis.get("paper_comparison")), classic, ("<h2>Skipped runs</h2><ul>%s</ul>" % skipped) if skipped else "", imgs)
     with open(os.path.join(directory, "analysis.html.tmp"), "w") as f:

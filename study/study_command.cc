@@ -46,6 +46,7 @@ namespace pscreep::study
         return "a matrix of aggregate and chain creep runs (cached, resumable, MPI), then their analysis";
       }
       bool runs_in_parallel() const override { return true; }
+      bool can_skip_damaged() const override { return true; }
 
       void declare_parameters(ParameterHandler &prm) override
       {
@@ -69,6 +70,7 @@ namespace pscreep::study
         const bool analyze = analyze_;
         const std::string rate_law = create_rate_law(rate_law_)->description();
         const std::vector<PlannedRun> runs = planner_.plan(prm, dir);
+        require_intact_pack(runs);
         if (root)
           {
             RunDirectory out(dir, name());
@@ -90,7 +92,8 @@ namespace pscreep::study
           {
             try
               {
-                analysis::analyze_study(prm, analysis_, dir, (std::filesystem::path(dir) / "analyze").string());
+                analysis::analyze_study(prm, analysis_, dir, (std::filesystem::path(dir) / "analyze").string(),
+                                        options.skip_damaged);
                 keep_run_directory_changes();
                 summary["analysis_directory"] = "analyze";
               }

@@ -1,5 +1,6 @@
 #include "study_runner.h"
 
+#include "../common/hdf5_checksum.h"
 #include "../common/input_error.h"
 #include "../common/run_directory.h"
 #include "../common/text.h"
@@ -27,7 +28,8 @@ namespace pscreep::study
 {
   namespace
   {
-    RunState survey(const PlannedRun &p)
+    /// The state of a planned run's directory; `damage`: what is damaged, if it is.
+    RunState survey(const PlannedRun &p, std::string *damage = nullptr)
     {
       const fs::path d(p.directory);
       if (!fs::exists(d / "parameters.prm")) return fs::exists(d) ? RunState::stale : RunState::fresh;
@@ -42,7 +44,20 @@ namespace pscreep::study
         {
           complete = false;
         }
-      if (complete) return RunState::complete;
+      if (complete)
+        {
+          try
+            {
+              verify_hdf5_content_checksum((d / "results.h5").string(), "results.h5");
+              if (p.is_pack) verify_hdf5_content_checksum((d / "prepared_pack.h5").string(), "prepared_pack.h5");
+            }
+          catch (const InputError &e)
+            {
+              if (damage) *damage = e.what();
+              return RunState::damaged;
+            }
+          return RunState::complete;
+        }
       return p.needs_pack && fs::exists(d / "checkpoint.h5") ? RunState::resumable : RunState::stale;
     }
 
@@ -90,9 +105,14 @@ namespace pscreep::study
       try
         {
           std::error_code ec;
-          if (state == RunState::stale) fs::remove_all(p.directory, ec);
+          if (state == RunState::stale || state == RunState::damaged) fs::remove_all(p.directory, ec);
           fs::create_directories(p.directory);
-          log << who + (state == RunState::resumable ? "resumed " : "started ") + p.name + "\n" << std::flush;
+          log << who +
+                   (state == RunState::resumable ? "resumed "
+                    : state == RunState::damaged ? "started again (damaged) "
+                                                 : "started ") +
+                   p.name + "\n"
+              << std::flush;
           CommandOptions o;
           o.output_directory = p.directory;
           if (state == RunState::resumable) o.resume_directory = p.directory;
@@ -251,6 +271,19 @@ namespace pscreep::study
       return all;
     }
   }  // namespace
+
+  void require_intact_pack(const std::vector<PlannedRun> &runs)
+  {
+    // The runs that used a damaged pack cannot be told from those a new one would give.
+    for (const PlannedRun &p : runs)
+      {
+        std::string damage;
+        if (p.is_pack && survey(p, &damage) == RunState::damaged)
+          throw InputError("the study's prepared pack in '" + p.directory + "' is damaged (" + damage +
+                           "), and its creep runs depend on it: remove '" + p.directory +
+                           "' and the 3-D runs to prepare it again; no run was touched");
+      }
+  }
 
   std::vector<StudyRecord> run_study(const std::vector<PlannedRun> &runs, MPI_Comm comm, std::ostream &log)
   {

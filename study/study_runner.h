@@ -22,7 +22,8 @@ namespace pscreep::study
     fresh,
     stale,
     resumable,
-    complete
+    complete,
+    damaged  // finished, but a file fails its checksum: run again (a damaged pack is an error)
   };
   enum class RunStatus
   {
@@ -45,4 +46,8 @@ namespace pscreep::study
   /// (longest first, the pack on rank 0 first), runs them (a failed run is reported by name
   /// in one line and does not stop the others) and gathers every run's record on every rank.
   std::vector<StudyRecord> run_study(const std::vector<PlannedRun> &runs, MPI_Comm comm, std::ostream &log);
+
+  /// Throws InputError if the study's pack preparation finished but its files are damaged:
+  /// the 3-D runs made from it could not be told from those of a new one.
+  void require_intact_pack(const std::vector<PlannedRun> &runs);
 }  // namespace pscreep::study

@@ -8,6 +8,7 @@
 #pragma once
 
 #include "../../common/creep_conditions.h"
+#include "../../common/hdf5_checksum.h"
 #include "../../common/hdf5_file.h"
 
 #include <nlohmann/json.hpp>
@@ -71,10 +72,13 @@ namespace synthetic
   {
     std::filesystem::create_directories(dir);
     write_text(dir / "summary.json", summary_text(run));
-    pscreep::HDF5File h5((dir / "results.h5").string(), pscreep::HDF5File::Mode::create);
-    h5.write("/time_series/time", run.time, "s");
-    if (with_strain) h5.write("/time_series/strain", run.strain, "1");
-    if (!run.porosity.empty()) h5.write("/time_series/porosity", run.porosity, "1");
-    for (const auto &[name, values] : run.extra) h5.write("/time_series/" + name, values, "1");
+    {
+      pscreep::HDF5File h5((dir / "results.h5").string(), pscreep::HDF5File::Mode::create);
+      h5.write("/time_series/time", run.time, "s");
+      if (with_strain) h5.write("/time_series/strain", run.strain, "1");
+      if (!run.porosity.empty()) h5.write("/time_series/porosity", run.porosity, "1");
+      for (const auto &[name, values] : run.extra) h5.write("/time_series/" + name, values, "1");
+    }
+    pscreep::add_hdf5_content_checksum((dir / "results.h5").string());  // as every run's results.h5
   }
 }  // namespace synthetic

@@ -400,7 +400,9 @@ TEST(AnalysisInput, DirectoryWithoutRunsIsAnInputError)
     }
 }
 
-TEST(AnalysisInput, RunWithoutStrainIsSkippedWithItsReason)
+// A damaged run (results.h5 not HDF5, or without its strain series) stops the analysis,
+// naming it; with skip_damaged (--skip-damaged) it is skipped and listed with its reason.
+TEST(AnalysisInput, DamagedRunsStopTheAnalysisOrAreSkippedWhenAsked)
 {
   const fs::path d = fresh("analysis_missing_dataset");
   synthetic::Run r;
@@ -411,18 +413,32 @@ TEST(AnalysisInput, RunWithoutStrainIsSkippedWithItsReason)
   fs::create_directories(d / "garbage");
   synthetic::write_text(d / "garbage" / "summary.json", synthetic::summary_text(r));
   synthetic::write_text(d / "garbage" / "results.h5", "not HDF5");
-  const StudyAnalysis a(d.string(), "", default_settings());
+  try
+    {
+      const StudyAnalysis a(d.string(), "", default_settings());
+      FAIL() << "a damaged run was analysed";
+    }
+  catch (const InputError &e)
+    {
+      EXPECT_NE(std::string(e.what()).find("garbage"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("--skip-damaged"), std::string::npos) << e.what();
+    }
+  StudyAnalysisParameters skip = default_settings();
+  skip.skip_damaged = true;
+  const StudyAnalysis a(d.string(), "", skip);
   ASSERT_EQ(a.runs().size(), 1u);
   ASSERT_EQ(a.skipped().size(), 2u);
-  EXPECT_EQ(a.skipped()[0].first, "garbage");
-  EXPECT_NE(a.skipped()[0].second.find("cannot read results.h5"), std::string::npos) << a.skipped()[0].second;
-  EXPECT_EQ(a.skipped()[1].first, "no_strain");
-  EXPECT_NE(a.skipped()[1].second.find("/time_series/strain"), std::string::npos) << a.skipped()[1].second;
+  ASSERT_EQ(a.damaged().size(), 2u);
+  EXPECT_EQ(a.damaged()[0].first, "garbage");
+  EXPECT_NE(a.damaged()[0].second.find("results.h5 cannot be read"), std::string::npos) << a.damaged()[0].second;
+  EXPECT_EQ(a.damaged()[1].first, "no_strain");
+  EXPECT_NE(a.damaged()[1].second.find("/time_series/strain"), std::string::npos) << a.damaged()[1].second;
+  EXPECT_EQ(a.to_json()["damaged_runs"].size(), 2u);
   EXPECT_EQ(a.to_json()["skipped_runs"].size(), 2u);
   // Alone, the broken run gives a one-line error.
   fs::remove_all(d / "good");
   fs::remove_all(d / "garbage");
-  EXPECT_THROW(StudyAnalysis(d.string(), "", default_settings()), InputError);
+  EXPECT_THROW(StudyAnalysis(d.string(), "", skip), InputError);
 }
 
 TEST(AnalysisInput, TooShortRunIsSkipped)

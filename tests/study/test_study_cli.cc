@@ -157,6 +157,48 @@ TEST(StudyCli, TwoRanksGiveTheSameResultsAsOne)
   expect_same_results(reference_study(), dir);
 }
 
+// A run whose results.h5 is damaged (here truncated) stops the analysis, naming it, unless
+// --skip-damaged lists it; a second start of the study runs it again, to the same results.
+// A damaged shared pack stops the study before any run is touched.
+TEST(StudyCli, DamagedRunsAreRunAgainAndADamagedPackStopsTheStudy)
+{
+  const fs::path dir = "study_damaged";  // a study of its own: a copied one's 3-D runs name another pack
+  fs::remove_all(dir);
+  ASSERT_EQ(run_pscreep("study " + study + " --output " + dir.string(), "", "damaged_first").status, 0);
+  const std::string run = "1d_oedometric_fr1_T873_p80MPa_r40um";
+  const fs::path results = dir / run / "results.h5";
+  fs::resize_file(results, fs::file_size(results) / 2);
+
+  auto r = run_pscreep("analyze " + dir.string() + " --output study_damaged_analysis", "", "damaged_analyze");
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_NE(r.err.find(run), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("--skip-damaged"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists("study_damaged_analysis"));
+  r = run_pscreep("analyze " + dir.string() +
+                    " --output study_damaged_analysis --skip-damaged --set "
+                    "'Analysis/Figures=false'",
+                  "", "damaged_analyze");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto a = json_file("study_damaged_analysis/analysis.json");
+  ASSERT_EQ(a["damaged_runs"].size(), 1u) << a["damaged_runs"];
+  EXPECT_EQ(a["damaged_runs"][0]["run"], run);
+
+  r = run_pscreep("study " + study + " --output " + dir.string(), "", "damaged_study");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(count(r.err, ": started again (damaged) " + run), 1u) << r.err;
+  EXPECT_EQ(count(r.err, ": cached "), 6u) << r.err;
+  expect_same_results(reference_study(), dir);
+
+  const fs::path pack = dir / "pack/prepared_pack.h5";
+  fs::resize_file(pack, fs::file_size(pack) / 2);
+  const auto before = pscreep_test::snapshot(dir.string());
+  r = run_pscreep("study " + study + " --output " + dir.string(), "", "damaged_pack");
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_NE(r.err.find("prepared pack"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("damaged"), std::string::npos) << r.err;
+  EXPECT_TRUE(pscreep_test::snapshot(dir.string()) == before) << "a run was touched";
+}
+
 TEST(StudyCli, AFailedRunIsNamedAndDoesNotStopTheOthers)
 {
   // An equilibrium allowed one iteration cannot prepare the pack (ConvergenceError): the pack
