@@ -113,6 +113,27 @@ TEST(NonlinearFilmLaw, IsChosenByNameWithEq7sEntriesAndItsLawFileRoundTrips)
   EXPECT_THROW(Eq7RateLaw::from_calibrated_file("nonlinear_film_law.json", "Rate law/Coefficients file"), InputError);
 }
 
+// The shipped law of the paper's study reads as its form, and its ranges cover the study: its
+// conditions and the extreme contacts of its 3-D packs at the start and at 14 % strain
+// (docs/calibrated_laws.md, "The law of the paper's study").
+TEST(NonlinearFilmLaw, ShippedStudyLawCoversTheStudy)
+{
+  const auto law = read_fitted_law(PSCREEP_SOURCE_DIR "/examples/calibrated/quartz_study.json");
+  EXPECT_EQ(law->name(), "eq7 stress shape nonlinear film");
+  const ValidityRanges &v = law->validity;
+  ASSERT_TRUE(v.known);
+  for (const double T : {773., 873., 973.})
+    for (const double fr : {1e-3, 1.})
+      for (const double R : {19.92e-6, 39.83e-6, 79.7e-6})
+        EXPECT_TRUE(v.conditions_outside(T, fr, R).empty()) << T << " K, f_r " << fr << ", R " << R;
+  // (N, a) of the smallest start contact (20 um pack), the largest wall flat (80 um pack at
+  // 14 %) and the lowest end stress (40 MPa).
+  EXPECT_FALSE(v.contact_outside(1e-4, 0.378e-6));
+  EXPECT_FALSE(v.contact_outside(3.17, 63.1e-6));
+  EXPECT_FALSE(v.contact_outside(2.73e7 * pi * 30e-6 * 30e-6, 30e-6));
+  EXPECT_TRUE(v.contact_outside(3.17, 70e-6));  // a flat beyond the FEM's
+}
+
 TEST(NonlinearFilmLaw, TrajectoryFitRecoversItsCoefficientsFromAStandIn)
 {
   // "FEM" = the law itself (alpha 1.1, beta 0.02) along Digby and the effective flat, to
