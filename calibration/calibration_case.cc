@@ -3,6 +3,7 @@
 #include "../common/hdf5_file.h"
 #include "../common/input_error.h"
 
+#include <cmath>
 #include <sstream>
 
 namespace pscreep::calibration
@@ -58,8 +59,16 @@ namespace pscreep::calibration
         elastic_approach.size() != n || dissolution_rate.size() != n || mean_dissolution_rate.size() != n)
       throw InputError(what + ": incomplete time series (" + std::to_string(n) + " steps)");
     for (std::size_t i = 0; i < n; ++i)
-      if (!(dissolution_rate[i] > 0.) || !(contact_radius[i] > 0.))
-        throw InputError(what + ": non-positive rate or contact radius at step " + std::to_string(i));
+      {
+        if (!(dissolution_rate[i] > 0.) || !(contact_radius[i] > 0.))
+          throw InputError(what + ": non-positive rate or contact radius at step " + std::to_string(i));
+        for (const double x : {time[i], delta_u[i], contact_radius[i], flat_radius[i], elastic_approach[i],
+                               dissolution_rate[i], mean_dissolution_rate[i]})
+          if (!std::isfinite(x))
+            throw InputError(what + ": a value that is not a finite number at step " + std::to_string(i));
+        if (i > 0 && !(time[i] > time[i - 1]))
+          throw InputError(what + ": the time does not increase at step " + std::to_string(i));
+      }
     if (!(force > 0.)) throw InputError(what + ": non-positive force");
   }
 

@@ -111,6 +111,28 @@ TEST(CalibrationSweep, CachesResumesAndFits)
   EXPECT_THROW(read_cached_cases(cases, "sweep_cache"), InputError);
 }
 
+// A cached case read back must be a usable series: NaN values and a time that runs backwards
+// are refused (a report would otherwise fit them).
+TEST(CalibrationSweep, SeriesWithNaNOrReversedTimeAreRefused)
+{
+  ContactRunSeries s;
+  s.time = {0., 1., 2.};
+  s.delta_u = {0., 1e-9, 2e-9};
+  s.contact_radius = {1e-6, 1.1e-6, 1.2e-6};
+  s.flat_radius = {0., 1e-7, 2e-7};
+  s.elastic_approach = {1e-8, 1e-8, 1e-8};
+  s.dissolution_rate = {1e-9, 1e-9, 1e-9};
+  s.mean_dissolution_rate = s.dissolution_rate;
+  s.force = 0.5;
+  EXPECT_NO_THROW(s.validate("case"));
+  ContactRunSeries bad = s;
+  bad.delta_u[1] = std::nan("");
+  EXPECT_THROW(bad.validate("case"), InputError);
+  bad = s;
+  bad.time = {0., 2., 1.};
+  EXPECT_THROW(bad.validate("case"), InputError);
+}
+
 TEST(CalibrationSweep, RateOfChange)
 {
   // exact for a linear function on a non-uniform grid; second order for a quadratic on a uniform one
