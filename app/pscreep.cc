@@ -12,11 +12,21 @@
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/multithread_info.h>
 
+#include <cstdio>
 #include <cstdlib>
 #include <optional>
 
 int main(int argc, char **argv)
 {
+  // Under too small an address-space limit OpenBLAS would wait forever for its buffer; its
+  // worker threads may already be waiting, so end at once, without exit handlers that join them.
+  if (!pscreep::blas_buffer_fits())
+    {
+      std::fputs("pscreep: error: the address-space limit (ulimit -v) leaves less than the 256 MB that "
+                 "OpenBLAS needs for its buffers (it would wait for them without end): raise the limit\n",
+                 stderr);
+      std::_Exit(4);
+    }
   std::vector<std::unique_ptr<pscreep::Command>> commands;
   commands.push_back(pscreep::chain::make_chain_command());
   commands.push_back(pscreep::aggregate_dem::make_aggregate_command());

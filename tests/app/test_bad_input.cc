@@ -244,6 +244,15 @@ TEST_F(BadInput, SetMisuseAndCommandLine)
   for (const Case &c : pick(cases, {7, 9, 12})) check(c);
 }
 
+// Under an address-space limit too small for OpenBLAS's buffer every command used to hang at
+// start-up (OpenBLAS retries the allocation without end): now one line and exit status 4.
+TEST(CommandLine, TooSmallAddressSpaceEndsWithAMessage)
+{
+  const auto r = run_pscreep("--version", "ulimit -v 600000; timeout -s KILL 60 ", "small_limit");
+  EXPECT_EQ(r.status, 4) << r.err;
+  EXPECT_NE(r.err.find("ulimit -v"), std::string::npos) << r.err;
+}
+
 TEST(CommandLine, VersionHelpAndNoCommand)
 {
   const auto version = run_pscreep("--version", "", "version");
