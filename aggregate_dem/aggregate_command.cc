@@ -324,13 +324,12 @@ namespace pscreep::aggregate_dem
             ? check_rate_law_validity(*rate_law, in_.creep.temperature, in_.creep.retardation, mean_radius, writer)
             : std::vector<std::string>();
         if (options.check_only) return 0;
-        std::optional<RunDirectory> out;
-        if (writer)
-          {
-            out.emplace(options.output_directory, name());
-            out->write_parameters(prm, options.resume_notes);
-          }
-        RunDirectory *writer_out = writer ? &*out : nullptr;
+        // Under several ranks rank 0 opens the directory for all (its lock may be taken).
+        std::unique_ptr<RunDirectory> out = ranks > 1 ? open_on_rank_zero(options.output_directory, name())
+                                            : writer  ? std::make_unique<RunDirectory>(options.output_directory, name())
+                                                      : nullptr;
+        if (writer) out->write_parameters(prm, options.resume_notes);
+        RunDirectory *writer_out = out.get();
         if (in_.task == "prepare")
           return ranks > 1 ? compact_distributed(law, pack, memory, writer_out) : prepare(law, pack, memory, *out);
         return creep(law, *rate_law, pack, memory, checkpoint, key, conditions_outside, ranks, writer_out);

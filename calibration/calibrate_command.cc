@@ -63,10 +63,9 @@ namespace pscreep::calibration
         const CaseRunner runner = make_fem_case_runner(prm, in_.fem, all);
         const bool root = dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0;
         const std::string dir = options.output_directory;
-        std::unique_ptr<RunDirectory> out;
+        const std::unique_ptr<RunDirectory> out = open_on_rank_zero(dir, name());
         if (root)
           {
-            out = std::make_unique<RunDirectory>(dir, name());
             out->write_parameters(prm);
             std::cerr << "pscreep calibrate: " << s.cases.size() << " cases to fit and " << s.validation_cases.size()
                       << " held-out validation cases on " << dealii::Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD)

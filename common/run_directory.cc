@@ -3,7 +3,12 @@
 #include "hdf5_checksum.h"
 #include "input_error.h"
 
+#include <deal.II/base/mpi.h>
 #include <deal.II/base/parameter_handler.h>
+
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
@@ -18,6 +23,60 @@
 namespace pscreep
 {
   namespace fs = std::filesystem;
+
+  namespace
+  {
+    // The run directories this process holds the lock of: path, descriptor, RunDirectory
+    // objects using it (a second one of the same directory in the process shares the lock;
+    // the last one to go releases it).
+    struct HeldLock
+    {
+      fs::path directory;
+      int fd;
+      int users;
+    };
+    std::vector<HeldLock> held_locks;
+    const char *const lock_name = ".pscreep-lock";
+
+    /// Takes the directory's lock (InputError if another process holds it); true if this
+    /// created the lock file.
+    bool lock_directory(const std::string &directory)
+    {
+      std::error_code ec;
+      const fs::path key = fs::weakly_canonical(directory, ec);
+      for (HeldLock &held : held_locks)
+        if (held.directory == key)
+          {
+            ++held.users;
+            return false;
+          }
+      const std::string path = (fs::path(directory) / lock_name).string();
+      const bool created = !fs::exists(path, ec);
+      const int fd = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+      if (fd < 0) throw InputError("cannot create the lock file '" + path + "'");
+      if (::flock(fd, LOCK_EX | LOCK_NB) != 0)
+        {
+          ::close(fd);
+          throw InputError("another pscreep run is writing into '" + directory + "' (it holds " + path +
+                           "): wait for it to end, or choose another --output");
+        }
+      held_locks.push_back({key, fd, 1});
+      return created;
+    }
+
+    void unlock_directory(const std::string &directory)
+    {
+      std::error_code ec;
+      const fs::path key = fs::weakly_canonical(directory, ec);
+      for (auto it = held_locks.begin(); it != held_locks.end(); ++it)
+        if (it->directory == key && --it->users == 0)
+          {
+            ::close(it->fd);  // releases the flock
+            held_locks.erase(it);
+            return;
+          }
+    }
+  }  // namespace
 
   void atomic_write_text(const std::string &path, const std::string &content)
   {
@@ -67,15 +126,16 @@ namespace pscreep
     struct Journal
     {
       fs::path directory, backup;
-      bool created = false;  // the run created the directory
+      bool created = false;       // the run created the directory
+      bool created_lock = false;  // ... or its lock file (removed by an undo, kept otherwise)
       std::vector<std::string> originals;
     };
     std::vector<Journal> journals;
     const char *const undo_name = ".pscreep-undo";
 
-    void open_journal(const fs::path &directory, bool created)
+    void open_journal(const fs::path &directory, bool created, bool created_lock)
     {
-      Journal j{directory, directory / undo_name, created, {}};
+      Journal j{directory, directory / undo_name, created, created_lock, {}};
       std::error_code ec;
       fs::remove_all(j.backup, ec);  // left by a killed run
       if (!created)
@@ -85,7 +145,7 @@ namespace pscreep
           for (const auto &e : fs::directory_iterator(directory, ec))
             {
               const std::string name = e.path().filename().string();
-              if (name == undo_name || !e.is_regular_file()) continue;
+              if (name == undo_name || name == lock_name || !e.is_regular_file()) continue;
               fs::create_hard_link(e.path(), j.backup / name, ec);
               if (ec)
                 {
@@ -108,7 +168,9 @@ namespace pscreep
         }
       std::vector<fs::path> now;
       for (const auto &e : fs::directory_iterator(j.directory, ec))
-        if (e.is_regular_file() && e.path().filename() != undo_name) now.push_back(e.path());
+        if (e.is_regular_file() && e.path().filename() != undo_name &&
+            (j.created_lock || e.path().filename() != lock_name))
+          now.push_back(e.path());
       for (const fs::path &f : now)
         if (std::find(j.originals.begin(), j.originals.end(), f.filename().string()) == j.originals.end())
           fs::remove(f, ec);
@@ -156,11 +218,38 @@ namespace pscreep
       if (!out) throw InputError("output directory '" + directory_ + "' is not writable");
     }
     fs::remove(probe, ec);
+    const bool created_lock = lock_directory(directory_);
     // Temporary files of a killed run are incomplete by definition.
     for (const auto &e : fs::directory_iterator(directory_, ec))
       if (e.is_regular_file() && e.path().extension() == ".tmp") fs::remove(e.path(), ec);
-    open_journal(directory_, created);
+    open_journal(directory_, created, created_lock);
   }
+
+  std::unique_ptr<RunDirectory> open_on_rank_zero(const std::string &directory, const std::string &command)
+  {
+    const bool parallel = dealii::Utilities::MPI::job_supports_mpi();
+    const bool root = !parallel || dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0;
+    std::unique_ptr<RunDirectory> out;
+    std::string error;
+    if (root)
+      {
+        try
+          {
+            out = std::make_unique<RunDirectory>(directory, command);
+          }
+        catch (const InputError &e)
+          {
+            error = e.what();
+          }
+      }
+    int failed = error.empty() ? 0 : 1;
+    if (parallel) MPI_Bcast(&failed, 1, MPI_INT, 0, MPI_COMM_WORLD);
+    if (failed)
+      throw InputError(root ? error : "the output directory '" + directory + "' could not be opened on rank 0");
+    return out;
+  }
+
+  RunDirectory::~RunDirectory() { unlock_directory(directory_); }
 
   std::string RunDirectory::file(const std::string &name) const { return (fs::path(directory_) / name).string(); }
 

@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -41,11 +42,22 @@ namespace pscreep
   /// The run ended (successfully, or with a solver failure whose checkpoint is kept).
   void keep_run_directory_changes();
 
+  class RunDirectory;
+  /// The run directory of a command whose ranks of MPI_COMM_WORLD run together: opened by rank
+  /// 0 alone (the others get none). If it cannot be opened (another run holds its lock, it is
+  /// not writable) every rank throws InputError, so that no rank goes on alone.
+  std::unique_ptr<RunDirectory> open_on_rank_zero(const std::string &directory, const std::string &command);
+
+  /// One run's output directory, locked for this process (a second process that opens it fails
+  /// at once with InputError: flock on DIR/.pscreep-lock).
   class RunDirectory
   {
   public:
     /// Creates the directory if needed (throws InputError if it cannot be created or written).
     RunDirectory(const std::string &directory, const std::string &command);
+    ~RunDirectory();
+    RunDirectory(const RunDirectory &) = delete;
+    RunDirectory &operator=(const RunDirectory &) = delete;
 
     const std::string &directory() const { return directory_; }
     std::string file(const std::string &name) const;

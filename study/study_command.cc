@@ -71,10 +71,10 @@ namespace pscreep::study
         const std::string rate_law = create_rate_law(rate_law_)->description();
         const std::vector<PlannedRun> runs = planner_.plan(prm, dir);
         require_intact_pack(runs);
+        const std::unique_ptr<RunDirectory> out = open_on_rank_zero(dir, name());
         if (root)
           {
-            RunDirectory out(dir, name());
-            out.write_parameters(prm);
+            out->write_parameters(prm);
             keep_run_directory_changes();  // the runs below open their own directories
             std::cerr << "pscreep study: " << runs.size() << " runs in " << dir << "/ on "
                       << dealii::Utilities::MPI::n_mpi_processes(comm) << " rank(s); " << rate_law << std::endl;

@@ -20,7 +20,10 @@
 
 #include <gtest/gtest.h>
 
+#include <fcntl.h>
+#include <sys/file.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
@@ -333,6 +336,24 @@ TEST_F(BadInput, FilesThatAreNotRegularFiles)
   };
   for (const Case &c : cases) check(c);
   fs::remove("fuzz_fifo.h5");
+}
+
+// A run into a directory whose lock another process holds (a run still writing there) fails
+// at once with exit status 2 and leaves the directory as it was; once the lock is free it runs.
+TEST_F(BadInput, DirectoryLockedByAnotherRun)
+{
+  fs::remove_all("fuzz_locked");
+  fs::create_directories("fuzz_locked");
+  const int fd = ::open("fuzz_locked/.pscreep-lock", O_RDWR | O_CREAT, 0644);
+  ASSERT_GE(fd, 0);
+  ASSERT_EQ(::flock(fd, LOCK_EX | LOCK_NB), 0);
+  check({"contact", pscreep_test::example("contact_elastic_hertz.prm"), "another pscreep run is writing"},
+        "fuzz_locked");
+  ::close(fd);
+  EXPECT_EQ(
+    run_pscreep("contact " + pscreep_test::example("contact_elastic_hertz.prm") + " --output fuzz_locked", "", "fuzz")
+      .status,
+    0);
 }
 
 // The study: entries its matrix owns, duplicated or unphysical matrix lists, an empty list, a
