@@ -131,21 +131,32 @@ namespace pscreep
       std::vector<std::string> originals;
     };
     std::vector<Journal> journals;
-    const char *const undo_name = ".pscreep-undo";
+    // The journal of process P is DIR/.pscreep-undo-P, marked as pscreep's by the file
+    // .pscreep-journal in it: a folder of the user's, whatever its name, is never removed.
+    const std::string undo_prefix = ".pscreep-undo-", journal_marker = ".pscreep-journal";
+
+    bool is_journal(const fs::directory_entry &e)
+    {
+      std::error_code ec;
+      return e.is_directory(ec) && e.path().filename().string().rfind(undo_prefix, 0) == 0 &&
+             fs::exists(e.path() / journal_marker, ec);
+    }
 
     void open_journal(const fs::path &directory, bool created, bool created_lock)
     {
-      Journal j{directory, directory / undo_name, created, created_lock, {}};
+      Journal j{directory, directory / (undo_prefix + std::to_string(::getpid())), created, created_lock, {}};
       std::error_code ec;
-      fs::remove_all(j.backup, ec);  // left by a killed run
+      for (const auto &e : fs::directory_iterator(directory, ec))
+        if (is_journal(e)) fs::remove_all(e.path(), ec);  // left by a killed run (the lock is ours)
       if (!created)
         {
           fs::create_directory(j.backup, ec);
           if (ec) return;
+          std::ofstream(j.backup / journal_marker) << "undo journal of a pscreep run\n";
           for (const auto &e : fs::directory_iterator(directory, ec))
             {
               const std::string name = e.path().filename().string();
-              if (name == undo_name || name == lock_name || !e.is_regular_file()) continue;
+              if (name == lock_name || !e.is_regular_file()) continue;
               fs::create_hard_link(e.path(), j.backup / name, ec);
               if (ec)
                 {
@@ -168,9 +179,7 @@ namespace pscreep
         }
       std::vector<fs::path> now;
       for (const auto &e : fs::directory_iterator(j.directory, ec))
-        if (e.is_regular_file() && e.path().filename() != undo_name &&
-            (j.created_lock || e.path().filename() != lock_name))
-          now.push_back(e.path());
+        if (e.is_regular_file() && (j.created_lock || e.path().filename() != lock_name)) now.push_back(e.path());
       for (const fs::path &f : now)
         if (std::find(j.originals.begin(), j.originals.end(), f.filename().string()) == j.originals.end())
           fs::remove(f, ec);
@@ -178,6 +187,17 @@ namespace pscreep
         if (!fs::exists(j.directory / name) || !fs::equivalent(j.directory / name, j.backup / name, ec))
           fs::rename(j.backup / name, j.directory / name, ec);
       fs::remove_all(j.backup, ec);
+    }
+  }  // namespace
+
+  namespace
+  {
+    bool is_output_kind(const fs::path &name)
+    {
+      const std::string ext = name.extension().string();
+      for (const char *k : {".prm", ".json", ".h5", ".vtp", ".vtu", ".pvd", ".html", ".md", ".csv", ".png", ".txt"})
+        if (ext == k) return true;
+      return false;
     }
   }  // namespace
 
@@ -219,9 +239,11 @@ namespace pscreep
     }
     fs::remove(probe, ec);
     const bool created_lock = lock_directory(directory_);
-    // Temporary files of a killed run are incomplete by definition.
+    // Temporary files of a killed run are incomplete by definition: <name>.tmp beside a kind of
+    // file pscreep writes (a user's notes.tmp stays).
     for (const auto &e : fs::directory_iterator(directory_, ec))
-      if (e.is_regular_file() && e.path().extension() == ".tmp") fs::remove(e.path(), ec);
+      if (e.is_regular_file() && e.path().extension() == ".tmp" && is_output_kind(e.path().stem()))
+        fs::remove(e.path(), ec);
     open_journal(directory_, created, created_lock);
   }
 

@@ -101,7 +101,8 @@ TEST(RunDirectory, UndoAfterBadInputRestoresTheDirectory)
     out.write_summary({{"x", 1.}});
   }
   keep_run_directory_changes();
-  EXPECT_FALSE(fs::exists("rd_undo/.pscreep-undo"));
+  for (const auto &e : fs::directory_iterator("rd_undo"))
+    EXPECT_NE(e.path().filename().string().rfind(".pscreep-undo", 0), 0u) << e.path() << ": the journal is kept";
   EXPECT_NE(nlohmann::json::parse(std::ifstream("rd_undo/summary.json"))["x"], nullptr);
 }
 
@@ -162,10 +163,19 @@ TEST(RunDirectory, TemporaryFilesOfAKilledRunAreRemoved)
   fs::create_directories("rd_tmp");
   std::ofstream("rd_tmp/evolution_profile_0.vtu.tmp") << "partial";
   std::ofstream("rd_tmp/checkpoint.h5") << "kept";
+  // The user's files are not a run's leftovers: a notes.tmp, a folder named like the journal.
+  std::ofstream("rd_tmp/notes.tmp") << "mine";
+  fs::create_directories("rd_tmp/.pscreep-undo");
+  std::ofstream("rd_tmp/.pscreep-undo/mine.txt") << "mine";
+  fs::create_directories("rd_tmp/.pscreep-undo-99999");  // a killed run's journal
+  std::ofstream("rd_tmp/.pscreep-undo-99999/.pscreep-journal") << "undo journal";
   {
     RunDirectory out("rd_tmp", "test");
   }
   keep_run_directory_changes();
   EXPECT_FALSE(fs::exists("rd_tmp/evolution_profile_0.vtu.tmp"));
   EXPECT_TRUE(fs::exists("rd_tmp/checkpoint.h5"));
+  EXPECT_TRUE(fs::exists("rd_tmp/notes.tmp"));
+  EXPECT_TRUE(fs::exists("rd_tmp/.pscreep-undo/mine.txt"));
+  EXPECT_FALSE(fs::exists("rd_tmp/.pscreep-undo-99999"));
 }
