@@ -99,6 +99,13 @@ namespace pscreep
     }
   }  // namespace
 
+  std::string fnv1a_hex(const std::string &bytes)
+  {
+    Fnv1a f;
+    f.add(bytes.data(), bytes.size());
+    return hex(f.h);
+  }
+
   std::uint64_t hdf5_content_checksum(const std::string &path)
   {
     H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);

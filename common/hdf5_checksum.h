@@ -9,6 +9,8 @@
 
 namespace pscreep
 {
+  /// FNV-1a (64 bit) of `bytes` as 16 hex digits: the hash of these checksums, for other keys too.
+  std::string fnv1a_hex(const std::string &bytes);
   /// FNV-1a (64 bit) of the file's content in a fixed order; the checksum attribute excluded.
   std::uint64_t hdf5_content_checksum(const std::string &path);
   /// Computes the checksum of the closed file at `path` and stores it in the file.

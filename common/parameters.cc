@@ -361,6 +361,14 @@ namespace pscreep
     return v;
   }
 
+  std::string override_path(const std::string &override_text)
+  {
+    std::string path;
+    for (const std::string &part : split_list(override_text.substr(0, override_text.find('=')), '/'))
+      path += (path.empty() ? "" : "/") + part;  // split_list trims each part
+    return path;
+  }
+
   void set_entry(dealii::ParameterHandler &prm, const std::string &path, const std::string &value)
   {
     const auto parts = split_path(path);

@@ -110,6 +110,8 @@ namespace pscreep
   /// The value of the entry at `path` ("Section/Subsection/Name"), for code that sets up the
   /// parameters of another command (a study's runs, the calibration's aggregate check).
   std::string get_entry(dealii::ParameterHandler &prm, const std::string &path);
+  /// "Section/Name" of a --set override "Section / Name = value", its parts trimmed.
+  std::string override_path(const std::string &override_text);
   /// Sets the entry at `path` (its pattern checks the value; deal.II throws if it does not fit).
   void set_entry(dealii::ParameterHandler &prm, const std::string &path, const std::string &value);
   /// A list as the text of a list entry, each number by exact_text: "0, 4e+07, 8e+07".

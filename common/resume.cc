@@ -6,8 +6,6 @@
 
 #include <nlohmann/json.hpp>
 
-#include <cstdint>
-#include <cstdio>
 #include <sstream>
 
 namespace pscreep
@@ -35,15 +33,7 @@ namespace pscreep
     prm.print_parameters(json, dealii::ParameterHandler::OutputStyle::ShortJSON);
     nlohmann::json tree = nlohmann::json::parse(json.str());
     for (const std::string &c : continuations) erase_entry(tree, c);
-    std::uint64_t h = 1469598103934665603ull;
-    for (const unsigned char c : tree.dump())
-      {
-        h ^= c;
-        h *= 1099511628211ull;
-      }
-    char hex[17];
-    std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
-    return hex;
+    return fnv1a_hex(tree.dump());
   }
 
   void write_checkpoint_identity(HDF5File &h5, const std::string &key, unsigned long step)
@@ -76,13 +66,5 @@ namespace pscreep
       {
         return "";
       }
-  }
-
-  std::string override_path(const std::string &o)
-  {
-    std::string path;
-    for (const std::string &part : split_list(o.substr(0, o.find('=')), '/'))
-      path += (path.empty() ? "" : "/") + trim(part);
-    return path;
   }
 }  // namespace pscreep

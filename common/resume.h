@@ -21,7 +21,4 @@ namespace pscreep
   void require_checkpoint_of(const std::string &path, const std::string &parameters_key);
   /// The accepted step count a checkpoint was written at (empty if it does not say).
   std::string checkpoint_step(const std::string &path);
-
-  /// "Section/Name" of an override "Section / Name = value", its parts trimmed.
-  std::string override_path(const std::string &override_text);
 }  // namespace pscreep

@@ -31,6 +31,10 @@ namespace
   std::string text(const std::string &path) { return pscreep_test::slurp(path); }
   const std::string example = std::string(PSCREEP_SOURCE_DIR) + "/examples/pack_240.prm";
   const std::string small = " --set 'Pack/Number of spheres=40' --set 'Preparation/Number of cycles=1'";
+  // The creep of the 30-sphere pack that KilledCreepResumesToTheSameAnswer prepares.
+  const std::string pack30_creep =
+    example + " --set 'Aggregate/Task=creep' --set 'Pack/Prepared pack file=cli_pack30/prepared_pack.h5'"
+              " --set 'Creep/Stop porosity=0.3' --set 'Creep/Checkpoint interval=5' --set 'Output/Write VTP=false'";
 }  // namespace
 
 TEST(AggregateCli, PrepareCompactAndReload)
@@ -90,9 +94,7 @@ TEST(AggregateCli, KilledCreepResumesToTheSameAnswer)
                         " --set 'Compaction/Pressures=0'"),
             0)
     << text("cli.log");
-  const std::string creep =
-    example + " --set 'Aggregate/Task=creep' --set 'Pack/Prepared pack file=cli_pack30/prepared_pack.h5'"
-              " --set 'Creep/Stop porosity=0.3' --set 'Creep/Checkpoint interval=5' --set 'Output/Write VTP=false'";
+  const std::string &creep = pack30_creep;
   fs::remove_all("cli_creep_full");
   fs::remove_all("cli_creep_killed");
   ASSERT_EQ(run_pscreep(creep + " --output cli_creep_full"), 0) << text("cli.log");
@@ -165,11 +167,8 @@ TEST(AggregateCli, ResumeKeepsItsPromises)
   EXPECT_EQ(pscreep_test::snapshot("cli_creep_full"), before);
 
   // The checkpoint of a run at 823 K swapped into an 873 K run.
-  const std::string other = example +
-                            " --set 'Aggregate/Task=creep' --set 'Pack/Prepared pack file=cli_pack30/prepared_pack.h5'"
-                            " --set 'Creep/Stop porosity=0.3' --set 'Creep/Checkpoint interval=5'"
-                            " --set 'Output/Write VTP=false' --set 'Creep/Temperature=823' --set "
-                            "'Creep/Maximum number of steps=6' --output cli_creep_823";
+  const std::string other =
+    pack30_creep + " --set 'Creep/Temperature=823' --set 'Creep/Maximum number of steps=6' --output cli_creep_823";
   fs::remove_all("cli_creep_823");
   ASSERT_EQ(run_pscreep(other), 0) << text("cli.log");
   fs::remove_all("cli_creep_swapped");
