@@ -325,9 +325,11 @@ namespace pscreep::aggregate_dem
             : std::vector<std::string>();
         if (options.check_only) return 0;
         // Under several ranks rank 0 opens the directory for all (its lock may be taken).
-        std::unique_ptr<RunDirectory> out = ranks > 1 ? open_on_rank_zero(options.output_directory, name())
-                                            : writer  ? std::make_unique<RunDirectory>(options.output_directory, name())
-                                                      : nullptr;
+        const RunClaim claim = run_claim(prm, options);
+        std::unique_ptr<RunDirectory> out = ranks > 1 ? open_on_rank_zero(options.output_directory, name(), claim)
+                                            : writer
+                                              ? std::make_unique<RunDirectory>(options.output_directory, name(), claim)
+                                              : nullptr;
         if (writer) out->write_parameters(prm, options.resume_notes);
         RunDirectory *writer_out = out.get();
         if (in_.task == "prepare")

@@ -46,7 +46,8 @@ namespace pscreep::analysis
 
       int run(ParameterHandler &prm, const CommandOptions &options) override
       {
-        analyze_study(prm, in_, options.run_directory, options.output_directory, options.skip_damaged);
+        analyze_study(prm, in_, options.run_directory, options.output_directory, options.skip_damaged,
+                      options.overwrite);
         return 0;
       }
 
@@ -110,12 +111,19 @@ namespace pscreep::analysis
   }
 
   void analyze_study(const ParameterHandler &prm, const AnalysisInput &in, const std::string &study_directory,
-                     const std::string &output_directory, bool skip_damaged)
+                     const std::string &output_directory, bool skip_damaged, bool overwrite,
+                     const std::vector<std::string> &only_runs)
   {
     StudyAnalysisParameters settings = in.validated();
     settings.skip_damaged = skip_damaged;
+    settings.only_runs = only_runs;
     const StudyAnalysis analysis(study_directory, output_directory, settings);
-    RunDirectory out(output_directory, "analyze");
+    // The analysis is the same run whatever command made it: only its own settings count.
+    CommandOptions options;
+    options.overwrite = overwrite;
+    RunClaim claim = run_claim(prm, options);
+    claim.parameters = {{"Analysis", claim.parameters["Analysis"]}};
+    RunDirectory out(output_directory, "analyze", claim);
     out.write_parameters(prm);
     write_analysis_tables(analysis, out.directory());
     if (in.figures) plot(out.directory());

@@ -31,6 +31,9 @@ namespace pscreep::analysis
   /// tables, figures and page into `output_directory` (docs/analysis.md), with `prm` as its
   /// parameters.prm. Throws InputError (nothing written) if there is no usable run or a
   /// setting is invalid, or at a damaged run unless `skip_damaged` (then it is listed).
+  /// `overwrite`: --overwrite for the output directory; `only_runs`: the runs (names relative to
+  /// the study) to analyse, if not all.
   void analyze_study(const dealii::ParameterHandler &prm, const AnalysisInput &in, const std::string &study_directory,
-                     const std::string &output_directory, bool skip_damaged = false);
+                     const std::string &output_directory, bool skip_damaged = false, bool overwrite = false,
+                     const std::vector<std::string> &only_runs = {});
 }  // namespace pscreep::analysis

@@ -106,6 +106,9 @@ namespace pscreep::analysis
     for (const auto &d : directories)
       {
         const std::string name = fs::relative(d, study_directory).string();
+        if (!settings_.only_runs.empty() &&
+            std::find(settings_.only_runs.begin(), settings_.only_runs.end(), name) == settings_.only_runs.end())
+          continue;
         try
           {
             CreepRun run = read_creep_run(d, name);

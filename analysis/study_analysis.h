@@ -35,8 +35,9 @@ namespace pscreep::analysis
     ExponentWindowParameters windows;
     ClassicLawParameters classic_law;
     std::vector<double> strain_levels = {0.005, 0.01, 0.02, 0.05, 0.1, 0.14};
-    double paper_early_strain = 2e-3;  // H_0, n_0 of table2_paper
-    bool skip_damaged = false;         // --skip-damaged: a damaged run is skipped and listed, not an error
+    double paper_early_strain = 2e-3;    // H_0, n_0 of table2_paper
+    bool skip_damaged = false;           // --skip-damaged: a damaged run is skipped and listed, not an error
+    std::vector<std::string> only_runs;  // names relative to the study (a study's own plan); empty: all
   };
 
   /// x as JSON, or null where it is not a finite number (not available).

@@ -12,8 +12,10 @@
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/multithread_info.h>
 
+#include <csignal>
 #include <cstdio>
 #include <cstdlib>
+#include <iostream>
 #include <optional>
 
 int main(int argc, char **argv)
@@ -27,6 +29,9 @@ int main(int argc, char **argv)
                  stderr);
       std::_Exit(4);
     }
+  // Past a file-size limit (ulimit -f) a write then fails (EFBIG) as on a full disk, and the
+  // run ends with exit status 4, the directory put back, instead of dying of SIGXFSZ.
+  std::signal(SIGXFSZ, SIG_IGN);
   std::vector<std::unique_ptr<pscreep::Command>> commands;
   commands.push_back(pscreep::chain::make_chain_command());
   commands.push_back(pscreep::aggregate_dem::make_aggregate_command());
@@ -46,5 +51,15 @@ int main(int argc, char **argv)
   // also stops the OpenBLAS workers that would otherwise spin on the other core for 0.1 s of
   // CPU in every run. The aggregate model's CHOLMOD solver holds one thread in any case.
   if (!std::getenv("OPENBLAS_NUM_THREADS")) pscreep::hold_blas_at_one_thread();
-  return pscreep::pscreep_main(argc, argv, commands);
+  const int status = pscreep::pscreep_main(argc, argv, commands);
+  if (status == 4)
+    {
+      // A write that failed (full disk, file-size limit) can leave an HDF5 file that HDF5's own
+      // exit handler then crashes on: end without the library exit handlers.
+      mpi.reset();
+      std::cout.flush();
+      std::fflush(nullptr);
+      std::_Exit(status);
+    }
+  return status;
 }

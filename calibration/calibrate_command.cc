@@ -63,7 +63,7 @@ namespace pscreep::calibration
         const CaseRunner runner = make_fem_case_runner(prm, in_.fem, all);
         const bool root = dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0;
         const std::string dir = options.output_directory;
-        const std::unique_ptr<RunDirectory> out = open_on_rank_zero(dir, name());
+        const std::unique_ptr<RunDirectory> out = open_on_rank_zero(dir, name(), run_claim(prm, options, {"cases/"}));
         if (root)
           {
             out->write_parameters(prm);
@@ -88,6 +88,8 @@ namespace pscreep::calibration
         out->write_results([&](HDF5File &h5) { write_fit_data(s, calibration, h5); });
 
         const std::unique_ptr<RateLaw> calibrated = read_fitted_law(law_file);
+        // The report is a run of its own in report/ (`pscreep report` makes it again).
+        const RunDirectory report_directory(out->file("report"), "report", run_claim(prm, options));
         const nlohmann::json aggregate = aggregate_check(prm, in_.aggregate_check, law_file, out->file("report"));
         const nlohmann::json report =
           write_error_report(out->file("report"), with_fitted_geometry(s, law_file), sweep.series, *calibrated,
@@ -158,6 +160,7 @@ namespace pscreep::calibration
           throw InputError("'" + dir + "' holds no calibrated_law.json: run 'pscreep calibrate' to the end first");
         const std::unique_ptr<RateLaw> calibrated = read_fitted_law(law_file);
         const auto series = read_cached_cases(s.all_cases(), (fs::path(dir) / "cases").string());
+        const RunDirectory out(options.output_directory, "report", run_claim(prm, options));
         const nlohmann::json aggregate = aggregate_check(prm, in_.aggregate_check, law_file, options.output_directory);
         write_error_report(options.output_directory, with_fitted_geometry(s, law_file), series, *calibrated, aggregate,
                            provenance(prm, s, series));

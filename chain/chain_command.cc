@@ -196,7 +196,7 @@ namespace pscreep::chain
 
         // 2. Run.
         if (options.check_only) return 0;
-        RunDirectory out(options.output_directory, name());
+        RunDirectory out(options.output_directory, name(), run_claim(prm, options));
         out.write_parameters(prm);
         std::cerr << "pscreep chain: " << setup.n_grains << " grains, "
                   << (setup.loading == ChainLoading::isostatic ? "isostatic" : "oedometric")

@@ -48,7 +48,8 @@ namespace pscreep
     {
       out << "pscreep " << code_version() << ": pressure-solution creep, one contact to an aggregate\n\n"
           << "usage: pscreep <command> [<input.prm>] [--set \"Section/Name=value\"]... [--output DIR]\n"
-          << "       (contact, aggregate: --resume DIR; analyze, study: --skip-damaged)\n"
+          << "       (contact, aggregate: --resume DIR; analyze, study: --skip-damaged;\n"
+          << "        every command: --overwrite, to replace another run in DIR)\n"
           << "       pscreep <command> --help     (every parameter with default, range and [unit])\n"
           << "       pscreep --version\n\n"
           << "commands:\n";
@@ -163,6 +164,7 @@ namespace pscreep
             }
           else if (a == "--resume" && command.supports_resume()) options.resume_directory = value(a);
           else if (a == "--skip-damaged" && command.can_skip_damaged()) options.skip_damaged = true;
+          else if (a == "--overwrite") options.overwrite = true;
           else if (!a.empty() && a[0] == '-') throw InputError("unknown option '" + a + "'");
           else if (options.input_file.empty()) options.input_file = a;
           else throw InputError("more than one input file given ('" + options.input_file + "', '" + a + "')");
@@ -291,10 +293,24 @@ namespace pscreep
       check_parameters_size(prm, command.name());
       choose_output_directory(options);
       const int status = command.run(prm, options);
-      keep_run_directory_changes();
+      keep_run_directory_changes(status == 0 ? RunEnd::finished : RunEnd::failed);
       return status;
     }
   }  // namespace
+
+  RunClaim run_claim(const dealii::ParameterHandler &prm, const CommandOptions &options,
+                     const std::vector<std::string> &kept)
+  {
+    std::ostringstream json;
+    prm.print_parameters(json, dealii::ParameterHandler::OutputStyle::ShortJSON);
+    RunClaim claim;
+    claim.parameters = nlohmann::json::parse(json.str());
+    claim.resume = !options.resume_directory.empty();
+    claim.overwrite = options.overwrite;
+    claim.kept = kept;
+    claim.kept.insert(claim.kept.end(), options.caller_files.begin(), options.caller_files.end());
+    return claim;
+  }
 
   bool needs_mpi(int argc, char **argv, const std::vector<std::unique_ptr<Command>> &commands)
   {
@@ -347,22 +363,22 @@ namespace pscreep
       }
     catch (const ConvergenceError &e)
       {
-        keep_run_directory_changes();
+        keep_run_directory_changes(RunEnd::failed);
         return fail(3, std::string("solver did not converge: ") + e.what());
       }
     catch (const dealii::ExceptionBase &e)
       {
-        keep_run_directory_changes();
+        keep_run_directory_changes(RunEnd::failed);
         return fail(4, dealii_message(e));
       }
     catch (const std::bad_alloc &)
       {
-        keep_run_directory_changes();
+        keep_run_directory_changes(RunEnd::failed);
         return fail(4, "out of memory (std::bad_alloc): reduce the problem size");
       }
     catch (const std::exception &e)
       {
-        keep_run_directory_changes();
+        keep_run_directory_changes(RunEnd::failed);
         return fail(4, e.what());
       }
   }

@@ -3,6 +3,8 @@
 // it touches the output directory), then runs.
 #pragma once
 
+#include "run_directory.h"
+
 #include <deal.II/base/parameter_handler.h>
 
 #include <memory>
@@ -21,7 +23,14 @@ namespace pscreep
     std::vector<std::string> resume_notes;  // "# Resumed ..." lines for parameters.prm (--resume)
     bool check_only = false;                // validate the inputs, return 0 before touching any directory
     bool skip_damaged = false;              // --skip-damaged (commands that read earlier runs)
+    bool overwrite = false;                 // --overwrite: replace another run in the output directory
+    std::vector<std::string> caller_files;  // written into the output directory by the caller (a study's run.log)
   };
+
+  /// The claim of a run on its output directory (common/run_directory.h): the ShortJSON tree of
+  /// `prm`, --resume and --overwrite; `kept`: the command's caches (and the caller's files).
+  RunClaim run_claim(const dealii::ParameterHandler &prm, const CommandOptions &options,
+                     const std::vector<std::string> &kept = {});
 
   class Command
   {

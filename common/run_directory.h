@@ -12,6 +12,7 @@
 
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -39,14 +40,36 @@ namespace pscreep
   /// Bad input found after a run opened its directory: put back every file it replaced or
   /// added (the run directories keep an undo journal of hard links until the run ends).
   void undo_run_directory_changes();
-  /// The run ended (successfully, or with a solver failure whose checkpoint is kept).
-  void keep_run_directory_changes();
+  /// How a run's use of its directories ends.
+  enum class RunEnd
+  {
+    running,   // not yet: what is written so far stays (the runs of a study open their own)
+    finished,  // successfully
+    failed     // a solver failure, a full disk, ...: a finished run that was there is put back;
+               // in a directory without one the files stay (a checkpoint to resume from)
+  };
+  /// Ends the journals, and writes each claimed directory's manifest with the state `end`.
+  void keep_run_directory_changes(RunEnd end = RunEnd::finished);
+
+  /// What a new run claims of its output directory (common/run_manifest.h): a directory that
+  /// holds another run (other command, other parameters) or files no manifest names is refused
+  /// with InputError unless `overwrite`; then, or if it holds the same run, the earlier run's
+  /// files are removed (put back if the new run does not finish). `kept` entries (files,
+  /// "dir/" for a folder or nested run) are the command's caches, kept and reused.
+  struct RunClaim
+  {
+    nlohmann::json parameters;  // the ShortJSON tree of the run's parameters; null: none
+    bool resume = false;        // --resume: the directory's files are the run's own
+    bool overwrite = false;     // --overwrite
+    std::vector<std::string> kept;
+  };
 
   class RunDirectory;
   /// The run directory of a command whose ranks of MPI_COMM_WORLD run together: opened by rank
   /// 0 alone (the others get none). If it cannot be opened (another run holds its lock, it is
   /// not writable) every rank throws InputError, so that no rank goes on alone.
-  std::unique_ptr<RunDirectory> open_on_rank_zero(const std::string &directory, const std::string &command);
+  std::unique_ptr<RunDirectory> open_on_rank_zero(const std::string &directory, const std::string &command,
+                                                  const std::optional<RunClaim> &claim = std::nullopt);
 
   /// One run's output directory, locked for this process (a second process that opens it fails
   /// at once with InputError: flock on DIR/.pscreep-lock).
@@ -54,7 +77,10 @@ namespace pscreep
   {
   public:
     /// Creates the directory if needed (throws InputError if it cannot be created or written).
-    RunDirectory(const std::string &directory, const std::string &command);
+    /// With a `claim`, checks and takes the directory for a new run (RunClaim); without, it is
+    /// a directory this process holds already, or one outside the run contract (tests).
+    RunDirectory(const std::string &directory, const std::string &command,
+                 const std::optional<RunClaim> &claim = std::nullopt);
     ~RunDirectory();
     RunDirectory(const RunDirectory &) = delete;
     RunDirectory &operator=(const RunDirectory &) = delete;

@@ -187,7 +187,7 @@ namespace pscreep::contact_fem
       const Material &material = in.evolution.material;
       in.elastic.validate(geometry, material);
 
-      RunDirectory out(options.output_directory, "contact");
+      RunDirectory out(options.output_directory, "contact", run_claim(prm, options));
       out.write_parameters(prm);
       std::cerr << "pscreep contact (elastic): " << geometry.family_name() << ", R = " << geometry.grain_radius
                 << " m, a0 = " << geometry.initial_flat_radius << " m, " << in.elastic.loads.size() << " load(s)\n";
@@ -211,7 +211,7 @@ namespace pscreep::contact_fem
             throw InputError("--resume: no checkpoint.h5 in '" + options.resume_directory + "'");
           require_checkpoint_of(from, key);
         }
-      RunDirectory out(options.output_directory, "contact");
+      RunDirectory out(options.output_directory, "contact", run_claim(prm, options));
       out.write_parameters(prm, options.resume_notes);
       const std::string checkpoint = out.file("checkpoint.h5");
       std::cerr << "pscreep contact (evolution): " << p.geometry.family_name() << ", R = " << p.geometry.grain_radius

@@ -71,16 +71,24 @@ namespace pscreep::study
         const std::string rate_law = create_rate_law(rate_law_)->description();
         const std::vector<PlannedRun> runs = planner_.plan(prm, dir);
         require_intact_pack(runs);
-        const std::unique_ptr<RunDirectory> out = open_on_rank_zero(dir, name());
+        // The planned runs are the study's caches: kept through a rerun or --overwrite.
+        std::vector<std::string> planned, analysed;
+        for (const PlannedRun &p : runs)
+          {
+            planned.push_back(std::filesystem::relative(p.directory, dir).generic_string() + "/");
+            analysed.push_back(std::filesystem::relative(p.directory, dir).string());
+          }
+        const std::unique_ptr<RunDirectory> out = open_on_rank_zero(dir, name(), run_claim(prm, options, planned));
+        require_no_replaced_runs(runs, options.overwrite);
         if (root)
           {
             out->write_parameters(prm);
-            keep_run_directory_changes();  // the runs below open their own directories
+            keep_run_directory_changes(RunEnd::running);  // the runs below open their own directories
             std::cerr << "pscreep study: " << runs.size() << " runs in " << dir << "/ on "
                       << dealii::Utilities::MPI::n_mpi_processes(comm) << " rank(s); " << rate_law << std::endl;
           }
         // 2. The runs.
-        const std::vector<StudyRecord> records = run_study(runs, comm, std::cerr);
+        const std::vector<StudyRecord> records = run_study(runs, comm, std::cerr, options.overwrite);
         std::vector<std::string> failed;
         for (std::size_t i = 0; i < runs.size(); ++i)
           if (records[i].status == RunStatus::failed) failed.push_back(runs[i].name);
@@ -93,7 +101,7 @@ namespace pscreep::study
             try
               {
                 analysis::analyze_study(prm, analysis_, dir, (std::filesystem::path(dir) / "analyze").string(),
-                                        options.skip_damaged);
+                                        options.skip_damaged, options.overwrite, analysed);
                 keep_run_directory_changes();
                 summary["analysis_directory"] = "analyze";
               }

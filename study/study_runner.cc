@@ -3,6 +3,7 @@
 #include "../common/hdf5_checksum.h"
 #include "../common/input_error.h"
 #include "../common/run_directory.h"
+#include "../common/run_manifest.h"
 #include "../common/text.h"
 #include "../common/work_distribution.h"
 
@@ -95,7 +96,8 @@ namespace pscreep::study
     }
 
     /// Runs one planned run in its directory; never throws.
-    StudyRecord execute(const PlannedRun &p, RunState state, int rank, std::ostream &log, const std::string &who)
+    StudyRecord execute(const PlannedRun &p, RunState state, int rank, std::ostream &log, const std::string &who,
+                        bool overwrite)
     {
       StudyRecord rec;
       rec.rank = rank;
@@ -104,8 +106,6 @@ namespace pscreep::study
       std::string error;
       try
         {
-          std::error_code ec;
-          if (state == RunState::stale || state == RunState::damaged) fs::remove_all(p.directory, ec);
           fs::create_directories(p.directory);
           log << who +
                    (state == RunState::resumable ? "resumed "
@@ -116,11 +116,15 @@ namespace pscreep::study
           CommandOptions o;
           o.output_directory = p.directory;
           if (state == RunState::resumable) o.resume_directory = p.directory;
+          // A damaged run is this run's own to replace; one of other settings only with --overwrite
+          // (require_no_replaced_runs).
+          o.overwrite = state == RunState::damaged || (state == RunState::stale && overwrite);
+          o.caller_files = {"run.log"};
           RedirectedErrors redirect((fs::path(p.directory) / "run.log").string());
           try
             {
               if (p.command->run(*p.prm, o) != 0) error = "the command returned a non-zero status";
-              keep_run_directory_changes();
+              keep_run_directory_changes(error.empty() ? RunEnd::finished : RunEnd::failed);
             }
           catch (const InputError &e)
             {
@@ -129,12 +133,12 @@ namespace pscreep::study
             }
           catch (const ConvergenceError &e)
             {
-              keep_run_directory_changes();
+              keep_run_directory_changes(RunEnd::failed);
               error = std::string("solver did not converge: ") + e.what();
             }
           catch (const std::exception &e)
             {
-              keep_run_directory_changes();
+              keep_run_directory_changes(RunEnd::failed);
               error = e.what();
             }
           if (!error.empty()) std::cerr << "pscreep study: run failed: " << one_line(error) << "\n";
@@ -171,20 +175,22 @@ namespace pscreep::study
 
   namespace
   {
+    RunState survey_or_stale(const PlannedRun &p)
+    {
+      try
+        {
+          return survey(p);
+        }
+      catch (const std::exception &)  // an unreadable directory: run it again
+        {
+          return RunState::stale;
+        }
+    }
+
     std::vector<RunState> survey_all(const std::vector<PlannedRun> &runs)
     {
       std::vector<RunState> states;
-      for (const PlannedRun &p : runs)
-        {
-          try
-            {
-              states.push_back(survey(p));
-            }
-          catch (const std::exception &)  // an unreadable directory: run it again
-            {
-              states.push_back(RunState::stale);
-            }
-        }
+      for (const PlannedRun &p : runs) states.push_back(survey_or_stale(p));
       return states;
     }
 
@@ -224,13 +230,13 @@ namespace pscreep::study
 
     /// Runs this rank's share; a run that needs the pack waits for rank 0 to have written it.
     void execute_assigned(const std::vector<PlannedRun> &runs, const std::vector<RunState> &states, RankWork &w,
-                          MPI_Comm comm, int rank, std::ostream &log, const std::string &who)
+                          MPI_Comm comm, int rank, std::ostream &log, const std::string &who, bool overwrite)
     {
       MPI_Request pack_ready = MPI_REQUEST_NULL;
       bool pack_ok = true;
       if (w.pack_pending && rank == 0)
         {
-          w.records[0] = execute(runs[0], states[0], rank, log, who);
+          w.records[0] = execute(runs[0], states[0], rank, log, who, overwrite);
           pack_ok = w.records[0].status != RunStatus::failed;
         }
       if (w.pack_pending) MPI_Ibarrier(comm, &pack_ready);  // rank 0 posts it once the pack is written
@@ -251,7 +257,7 @@ namespace pscreep::study
                   << std::flush;
               continue;
             }
-          w.records[i] = execute(runs[i], states[i], rank, log, who);
+          w.records[i] = execute(runs[i], states[i], rank, log, who, overwrite);
         }
       if (pack_ready != MPI_REQUEST_NULL) MPI_Wait(&pack_ready, MPI_STATUS_IGNORE);
     }
@@ -285,7 +291,27 @@ namespace pscreep::study
       }
   }
 
-  std::vector<StudyRecord> run_study(const std::vector<PlannedRun> &runs, MPI_Comm comm, std::ostream &log)
+  void require_no_replaced_runs(const std::vector<PlannedRun> &runs, bool overwrite)
+  {
+    if (overwrite) return;
+    std::vector<std::string> replaced;
+    for (const PlannedRun &p : runs)
+      {
+        std::error_code ec;
+        if (fs::exists(p.directory, ec) && !directory_entries(p.directory).empty() &&
+            survey_or_stale(p) == RunState::stale)
+          replaced.push_back(p.name);
+      }
+    if (replaced.empty()) return;
+    std::string names;
+    for (std::size_t i = 0; i < replaced.size() && i < 3; ++i) names += (i ? ", " : "") + replaced[i];
+    throw InputError(std::to_string(replaced.size()) + " planned run(s) hold a run made with other settings (" + names +
+                     (replaced.size() > 3 ? ", ..." : "") +
+                     "): give --overwrite to replace them, or choose another --output; no run was touched");
+  }
+
+  std::vector<StudyRecord> run_study(const std::vector<PlannedRun> &runs, MPI_Comm comm, std::ostream &log,
+                                     bool overwrite)
   {
     const int rank = dealii::Utilities::MPI::this_mpi_process(comm);
     const int size = dealii::Utilities::MPI::n_mpi_processes(comm);
@@ -294,7 +320,7 @@ namespace pscreep::study
     const std::vector<RunState> states = survey_all(runs);
     MPI_Barrier(comm);  // every rank has seen the directories as they were before any run
     RankWork work = assign_runs(runs, states, rank, size, log, who);
-    execute_assigned(runs, states, work, comm, rank, log, who);
+    execute_assigned(runs, states, work, comm, rank, log, who, overwrite);
     return gather_records(work.records, comm);
   }
 }  // namespace pscreep::study

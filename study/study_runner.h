@@ -45,9 +45,14 @@ namespace pscreep::study
   /// Surveys every run's directory, hands the pending runs out over the ranks of `comm`
   /// (longest first, the pack on rank 0 first), runs them (a failed run is reported by name
   /// in one line and does not stop the others) and gathers every run's record on every rank.
-  std::vector<StudyRecord> run_study(const std::vector<PlannedRun> &runs, MPI_Comm comm, std::ostream &log);
+  std::vector<StudyRecord> run_study(const std::vector<PlannedRun> &runs, MPI_Comm comm, std::ostream &log,
+                                     bool overwrite = false);
 
   /// Throws InputError if the study's pack preparation finished but its files are damaged:
   /// the 3-D runs made from it could not be told from those of a new one.
   void require_intact_pack(const std::vector<PlannedRun> &runs);
+  /// Throws InputError, before any run is touched, if a planned run's directory holds a run made
+  /// with other settings (a study never deletes a finished run), unless `overwrite`: then such
+  /// runs are replaced (their manifest's files removed, docs/outputs.md).
+  void require_no_replaced_runs(const std::vector<PlannedRun> &runs, bool overwrite);
 }  // namespace pscreep::study

@@ -661,3 +661,55 @@ TEST_F(CorruptedFiles, CalibrationCasesAndLaw)
   write("fuzz_copy/calibrated_law.json", R"({"format": "pscreep calibrated eq. 7 law", "format_version": 7})");
   check({"report", "fuzz_copy", "calibrated_law.json"}, "fuzz_report");
 }
+
+// One directory, one run (docs/outputs.md): a run into a directory that holds another run, or
+// files no manifest names, is refused with nothing touched; --overwrite removes only the
+// earlier run's files; a run that fails (solver, file-size limit) where a finished run was
+// leaves that run byte for byte.
+TEST(OutputDirectory, OneDirectoryOneRun)
+{
+  const std::string dir = "dir_rule";
+  const std::string chain = "chain " + pscreep_test::example("chain_oedometric.prm");
+  const std::string pack = "aggregate " + pscreep_test::example("pack_240.prm") +
+                           " --set 'Pack/Number of spheres=30' --set 'Output/Write VTP=false'";
+  fs::remove_all(dir);
+  auto r = run_pscreep(pack + " --output " + dir, "", "dir_rule");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto finished = snapshot(dir);
+  const auto refused = [&](const std::string &args, const std::string &expected) {
+    const auto before = snapshot(dir);
+    const auto f = run_pscreep(args + " --output " + dir, "timeout -s KILL 60 ", "dir_rule");
+    EXPECT_EQ(f.status, 2) << args << "\n" << f.err;
+    EXPECT_NE(f.err.find(expected), std::string::npos) << args << "\nexpected '" << expected << "' in " << f.err;
+    EXPECT_TRUE(snapshot(dir) == before) << args << ": the directory changed";
+  };
+  refused(chain, "holds a finished run of 'pscreep aggregate'");
+  refused(pack + " --set 'Pack/Seed=2'", "Pack/Seed = 1 there, 2 here");
+  std::ofstream(dir + "/notes.txt") << "mine";
+  refused(pack, "no pscreep manifest names ('notes.txt')");
+
+  // --overwrite with a run that fails in the solver (exit 3): the finished run stays.
+  r = run_pscreep(pack +
+                    " --set 'Equilibrium/Maximum relaxation iterations=1' --set 'Equilibrium/Maximum iterations=1'"
+                    " --overwrite --output " +
+                    dir,
+                  "", "dir_rule");
+  EXPECT_EQ(r.status, 3) << r.err;
+  fs::remove(dir + "/notes.txt");
+  EXPECT_TRUE(snapshot(dir) == finished) << "a failed run changed the finished one";
+
+  // The same run again, past a file-size limit (exit 4): the finished run stays.
+  r = run_pscreep(pack + " --output " + dir, "ulimit -f 8; ", "dir_rule");
+  EXPECT_EQ(r.status, 4) << r.err;
+  EXPECT_NE(r.err.find("file-size limit"), std::string::npos) << r.err;
+  EXPECT_TRUE(snapshot(dir) == finished) << "a run stopped by a full disk changed the finished one";
+
+  // --overwrite: the pack run's files go, a user's file stays.
+  std::ofstream(dir + "/notes.txt") << "mine";
+  r = run_pscreep(chain + " --overwrite --output " + dir, "", "dir_rule");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_FALSE(fs::exists(dir + "/prepared_pack.h5"));
+  EXPECT_TRUE(fs::exists(dir + "/results.h5"));
+  EXPECT_EQ(slurp(dir + "/notes.txt"), "mine");
+  EXPECT_EQ(nlohmann::json::parse(slurp(dir + "/summary.json"))["command"], "chain");
+}

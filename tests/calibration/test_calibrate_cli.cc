@@ -212,8 +212,14 @@ TEST(CalibrateCli, AggregateCheck)
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(json_of("cal_agg_direct/summary.json")["time_at_strain"], def["time_at_strain"]);
 
-  // another pack for the check: the FEM cases still come from the cache
+  // another pack for the check is another run: refused over the first, which stays as it was
+  const std::string before = pscreep_test::slurp("cal_agg/summary.json");
   r = run("", "calibrate " + tiny + check + " --set 'Aggregate check/Seed=2' --output cal_agg");
+  ASSERT_EQ(r.status, 2) << r.err;
+  EXPECT_NE(r.err.find("Aggregate check/Seed = 1 there, 2 here"), std::string::npos) << r.err;
+  EXPECT_EQ(pscreep_test::slurp("cal_agg/summary.json"), before);
+  // ... and replaced with --overwrite, the FEM cases still coming from the cache (kept)
+  r = run("", "calibrate " + tiny + check + " --set 'Aggregate check/Seed=2' --output cal_agg --overwrite");
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(json_of("cal_agg/summary.json")["cases_cached"], 2);
 }

@@ -2,6 +2,7 @@
 #include "../../common/hdf5_checksum.h"
 #include "../../common/input_error.h"
 #include "../../common/run_directory.h"
+#include "../../common/run_manifest.h"
 #include "../../common/test_hooks.h"
 
 #include <deal.II/base/parameter_handler.h>
@@ -12,6 +13,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 using namespace pscreep;
@@ -178,4 +180,190 @@ TEST(RunDirectory, TemporaryFilesOfAKilledRunAreRemoved)
   EXPECT_TRUE(fs::exists("rd_tmp/notes.tmp"));
   EXPECT_TRUE(fs::exists("rd_tmp/.pscreep-undo/mine.txt"));
   EXPECT_FALSE(fs::exists("rd_tmp/.pscreep-undo-99999"));
+}
+
+namespace
+{
+  std::string text_of(const std::string &path)
+  {
+    std::ostringstream s;
+    s << std::ifstream(path, std::ios::binary).rdbuf();
+    return s.str();
+  }
+
+  // Every file below `directory` (relative path -> content).
+  std::map<std::string, std::string> snapshot(const std::string &directory)
+  {
+    std::map<std::string, std::string> files;
+    for (const auto &e : fs::recursive_directory_iterator(directory))
+      if (e.is_regular_file()) files[fs::relative(e.path(), directory).string()] = text_of(e.path().string());
+    return files;
+  }
+
+  RunClaim claim_of(double x, bool overwrite = false, std::vector<std::string> kept = {})
+  {
+    RunClaim c;
+    c.parameters = {{"Section", {{"X", std::to_string(x)}}}};
+    c.overwrite = overwrite;
+    c.kept = std::move(kept);
+    return c;
+  }
+
+  // A finished run of `command` with X = x: its three files and a cached case in cases/.
+  void finished_run(const std::string &dir, const std::string &command, double x)
+  {
+    {
+      RunDirectory out(dir, command, claim_of(x, false, {"cases/"}));
+      out.write_summary({{"x", x}});
+      fs::create_directories(dir + "/cases");
+      std::ofstream(dir + "/cases/c.h5") << "case of " << x;
+      std::ofstream(dir + "/snapshot_" + std::to_string(int(x)) + ".h5") << "snapshot";
+    }
+    keep_run_directory_changes(RunEnd::finished);
+  }
+}  // namespace
+
+// One directory, one run: another command, other parameters or files no manifest names are
+// refused (nothing touched); --overwrite removes only the earlier run's files.
+TEST(RunDirectory, AnotherRunIsRefusedUnlessOverwrite)
+{
+  fs::remove_all("rd_one");
+  finished_run("rd_one", "aggregate", 1.);
+  const auto manifest = read_manifest("rd_one");
+  ASSERT_TRUE(manifest);
+  EXPECT_EQ(manifest->state, "finished");
+  EXPECT_EQ(manifest->entries, (std::vector<std::string>{"cases/", "cases/c.h5", "snapshot_1.h5", "summary.json"}));
+
+  std::ofstream("rd_one/notes.txt") << "mine";
+  const std::string summary = text_of("rd_one/summary.json");
+  try
+    {
+      RunDirectory out("rd_one", "chain", claim_of(1.));
+      FAIL() << "another command was accepted";
+    }
+  catch (const InputError &e)
+    {
+      const std::string m = e.what();
+      EXPECT_NE(m.find("a finished run of 'pscreep aggregate'"), std::string::npos) << m;
+      EXPECT_NE(m.find("'notes.txt'"), std::string::npos) << m;
+      EXPECT_NE(m.find("--overwrite"), std::string::npos) << m;
+    }
+  undo_run_directory_changes();
+  EXPECT_EQ(text_of("rd_one/summary.json"), summary);
+  fs::remove("rd_one/notes.txt");
+
+  try
+    {
+      RunDirectory out("rd_one", "aggregate", claim_of(2.));
+      FAIL() << "other parameters were accepted";
+    }
+  catch (const InputError &e)
+    {
+      EXPECT_NE(std::string(e.what()).find("Section/X = 1.000000 there, 2.000000 here"), std::string::npos) << e.what();
+    }
+  undo_run_directory_changes();
+
+  // --overwrite: the earlier run's files go (but the kept cache), a user's file stays.
+  std::ofstream("rd_one/notes.txt") << "mine";
+  {
+    RunDirectory out("rd_one", "chain", claim_of(2., true, {"cases/"}));
+    EXPECT_FALSE(fs::exists("rd_one/summary.json"));
+    EXPECT_FALSE(fs::exists("rd_one/snapshot_1.h5"));
+    EXPECT_TRUE(fs::exists("rd_one/cases/c.h5"));
+    out.write_summary({{"y", 1.}});
+  }
+  keep_run_directory_changes();
+  EXPECT_EQ(text_of("rd_one/notes.txt"), "mine");
+  const auto now = read_manifest("rd_one");
+  ASSERT_TRUE(now);
+  EXPECT_EQ(now->command, "chain");
+  EXPECT_EQ(std::count(now->entries.begin(), now->entries.end(), "notes.txt"), 0) << "a user's file is not the run's";
+
+  // The same run again is a rerun: it replaces the earlier run's files.
+  fs::remove_all("rd_one");
+  finished_run("rd_one", "aggregate", 3.);
+  std::ofstream("rd_one/snapshot_9.h5") << "x";
+  EXPECT_THROW(RunDirectory("rd_one", "aggregate", claim_of(3.)), InputError) << "snapshot_9.h5 is no run's";
+  undo_run_directory_changes();
+  fs::remove("rd_one/snapshot_9.h5");
+  {
+    RunDirectory out("rd_one", "aggregate", claim_of(3., false, {"cases/"}));
+    EXPECT_FALSE(fs::exists("rd_one/snapshot_3.h5"));
+  }
+  keep_run_directory_changes();
+}
+
+// A run that fails where a finished run was puts that run back byte for byte, sub-directories
+// included; where none was, its files stay (a checkpoint to resume from).
+TEST(RunDirectory, AFailedRunLeavesTheFinishedRunAsItWas)
+{
+  fs::remove_all("rd_fail");
+  finished_run("rd_fail", "aggregate", 1.);
+  const auto before = snapshot("rd_fail");
+  {
+    RunDirectory out("rd_fail", "aggregate", claim_of(1., false, {"cases/"}));
+    std::ofstream("rd_fail/cases/c.h5.tmp") << "a new case";  // pscreep replaces through a rename
+    fs::rename("rd_fail/cases/c.h5.tmp", "rd_fail/cases/c.h5");
+    std::ofstream("rd_fail/cases/d.h5") << "another";
+    out.write_summary({{"x", 2.}});
+    std::ofstream("rd_fail/checkpoint.h5") << "checkpoint";
+  }
+  keep_run_directory_changes(RunEnd::failed);
+  EXPECT_TRUE(snapshot("rd_fail") == before);
+  EXPECT_EQ(read_manifest("rd_fail")->state, "finished");
+
+  fs::remove_all("rd_fail_new");
+  {
+    RunDirectory out("rd_fail_new", "aggregate", claim_of(1.));
+    std::ofstream("rd_fail_new/checkpoint.h5") << "checkpoint";
+  }
+  keep_run_directory_changes(RunEnd::failed);
+  EXPECT_TRUE(fs::exists("rd_fail_new/checkpoint.h5"));
+  EXPECT_EQ(read_manifest("rd_fail_new")->state, "failed");
+  EXPECT_EQ(read_manifest("rd_fail_new")->entries, (std::vector<std::string>{"checkpoint.h5"}));
+
+  // Bad input found late: files written in sub-directories go too.
+  {
+    RunDirectory out("rd_fail", "aggregate", claim_of(1., false, {"cases/"}));
+    fs::create_directories("rd_fail/cases/deeper");
+    std::ofstream("rd_fail/cases/deeper/e.h5") << "e";
+  }
+  undo_run_directory_changes();
+  EXPECT_TRUE(snapshot("rd_fail") == before);
+  EXPECT_FALSE(fs::exists("rd_fail/cases/deeper"));
+}
+
+// A run killed while it replaced a finished run (its journal left behind): the next run that
+// opens the directory first puts the finished run back. A killed run in an empty directory:
+// its files are that run's for the next one.
+TEST(RunDirectory, AKilledRunIsSettledByTheNextOne)
+{
+  fs::remove_all("rd_kill");
+  finished_run("rd_kill", "aggregate", 1.);
+  const auto before = snapshot("rd_kill");
+  const fs::path journal = "rd_kill/.pscreep-undo-999999";
+  fs::create_directories(journal / "cases");
+  std::ofstream(journal / ".pscreep-journal") << "undo journal of a pscreep run\nheld a finished run\n";
+  for (const char *f : {"summary.json", "cases/c.h5", "snapshot_1.h5"})
+    fs::create_hard_link(fs::path("rd_kill") / f, journal / f);
+  fs::remove("rd_kill/summary.json");
+  std::ofstream("rd_kill/cases/c.h5.new") << "half";
+  fs::rename("rd_kill/cases/c.h5.new", "rd_kill/cases/c.h5");
+  std::ofstream("rd_kill/checkpoint.h5") << "the killed run's";
+  {
+    RunDirectory out("rd_kill", "aggregate");
+  }
+  keep_run_directory_changes();
+  EXPECT_TRUE(snapshot("rd_kill") == before);
+
+  fs::remove_all("rd_kill_new");
+  fs::create_directories("rd_kill_new/.pscreep-undo-999999");
+  std::ofstream("rd_kill_new/.pscreep-undo-999999/.pscreep-journal") << "undo journal of a pscreep run\n";
+  write_manifest("rd_kill_new",
+                 {"aggregate", fnv1a_hex(claim_of(1.).parameters.dump()), "running", claim_of(1.).parameters, {}});
+  std::ofstream("rd_kill_new/checkpoint.h5") << "the killed run's";
+  EXPECT_NO_THROW(RunDirectory("rd_kill_new", "aggregate", claim_of(1.))) << "the same run may start again";
+  undo_run_directory_changes();
+  EXPECT_EQ(read_manifest("rd_kill_new")->state, "interrupted");
+  EXPECT_EQ(read_manifest("rd_kill_new")->entries, (std::vector<std::string>{"checkpoint.h5"}));
 }

@@ -251,3 +251,37 @@ TEST(StudyCli, GrainSizeSeriesScalesThePackAndTheChains)
       }
   EXPECT_EQ(m_families, 2u) << a["apparent_parameters"].dump();
 }
+
+// A study never deletes a finished run: another matrix in the same directory, or a run made
+// with other settings, is refused before any run is touched; with --overwrite the runs both
+// plan are reused and only the earlier study's other runs are removed.
+TEST(StudyCli, AnotherMatrixIsRefusedUnlessOverwrite)
+{
+  const fs::path dir = "study_other";
+  fs::remove_all(dir);
+  auto r = run_pscreep("study " + study + " --output " + dir.string(), "", "study_other");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto before = pscreep_test::snapshot(dir.string());
+  const std::string other = "study " + study + " --set 'Study/Temperatures=873' --output " + dir.string();
+  r = run_pscreep(other, "", "study_other");
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_NE(r.err.find("Study/Temperatures = 823, 873 there, 873 here"), std::string::npos) << r.err;
+  EXPECT_TRUE(pscreep_test::snapshot(dir.string()) == before) << "a refused study changed the directory";
+
+  // A run whose parameters.prm says other settings (an edited or older run): refused too.
+  const fs::path edited = dir / "1d_oedometric_fr1_T873_p40MPa_r40um/parameters.prm";
+  const std::string prm = slurp(edited.string());
+  std::ofstream(edited) << prm << "\nsubsection Chain\n  set Number of grains = 11\nend\n";
+  r = run_pscreep("study " + study + " --output " + dir.string(), "", "study_other");
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_NE(r.err.find("1d_oedometric_fr1_T873_p40MPa_r40um"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("--overwrite"), std::string::npos) << r.err;
+  std::ofstream(edited) << prm;
+
+  r = run_pscreep(other + " --overwrite", "", "study_other");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(count(r.err, ": cached "), 5u) << r.err;
+  EXPECT_EQ(count(r.err, ": started "), 0u) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "3d_fr1_T823_p80MPa_r40um"));
+  EXPECT_EQ(json_file(dir / "analyze/analysis.json")["runs"].size(), 4u);
+}
