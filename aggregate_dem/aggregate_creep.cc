@@ -440,8 +440,8 @@ namespace pscreep::aggregate_dem
         if (!(std::isfinite(t) && t >= 0. && std::isfinite(h) && h > 0.) || c[0] < 0 || c[1] < 0 || c[2] < 0 ||
             c[3] < 0)
           throw InputError(what + " is inconsistent (time, step size or counters out of range)");
-        for (std::size_t k = 0; k < y.size(); ++k)
-          if (!std::isfinite(y[k]) || !std::isfinite(f[k])) throw InputError(what + " holds a non-finite state");
+        require_finite_field(y, what, "/integrator/state (Delta u, m)", 0.);
+        require_finite_field(f, what, "/integrator/rate");
         integrator_.restore(t, y, f, h, c[0], c[1]);
         new_contacts_ = c[2];
         equilibrium_iterations_ = c[3];
@@ -455,8 +455,13 @@ namespace pscreep::aggregate_dem
           series_.columns[col.first] = h5.read("/time_series/" + col.first);
         const std::size_t n = series_.columns.at("time").size();
         for (const auto &col : series_.columns)
-          if (col.second.size() != n || n == 0)
-            throw InputError(what + " is inconsistent (time series of unequal length)");
+          {
+            if (col.second.size() != n || n == 0)
+              throw InputError(what + " is inconsistent (time series of unequal length)");
+            require_finite_field(col.second, what, "/time_series/" + col.first);
+          }
+        require_finite_field({L0_}, what, "/creep/initial_box_side", std::numeric_limits<double>::min());
+        for (const auto *v : {&ts, &tt, &ps, &pt}) require_finite_field(*v, what, "/creep report tables", 0.);
         if (series_.columns.at("time").back() != t)
           throw InputError(what + " is inconsistent (series and integrator times differ)");
         if (ts.size() != tt.size() || ps.size() != pt.size())

@@ -92,7 +92,8 @@ namespace pscreep::aggregate_dem
             if (i[k] < 0 || i[k] >= (long long)n || j[k] <= i[k] || j[k] >= (long long)(n + n_walls))
               bad("contact " + std::to_string(k) + " has invalid sphere indices");
             const double r = pack.radius[i[k]];
-            if (!(a0[k] >= 0. && a0[k] < r) || !(h0[k] > 0.) || !(du[k] >= 0.) || !std::isfinite(h0[k]))
+            if (!(a0[k] >= 0. && a0[k] < r) || !(h0[k] > 0.) || !(du[k] >= 0.) || !std::isfinite(h0[k]) ||
+                !std::isfinite(du[k]))
               bad("contact " + std::to_string(k) + " has a non-physical flat radius, distance or dissolution");
             memory.remember(pack, i[k], j[k], a0[k], h0[k]);
           }

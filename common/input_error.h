@@ -4,7 +4,9 @@
 
 #include <sstream>
 #include <stdexcept>
+#include <limits>
 #include <string>
+#include <vector>
 
 namespace pscreep
 {
@@ -35,4 +37,9 @@ namespace pscreep
   {
     if (!(value >= lo && value <= hi)) throw_out_of_range(name, value, allowed);
   }
+
+  /// A field read back from a file (`what`: the file, `field`: the dataset): throws InputError
+  /// naming both at the first value that is not finite or is below `lower`.
+  void require_finite_field(const std::vector<double> &values, const std::string &what, const std::string &field,
+                            double lower = -std::numeric_limits<double>::infinity());
 }  // namespace pscreep

@@ -186,6 +186,7 @@ namespace pscreep::contact_fem
       const ContactGeometry &geometry = in.evolution.geometry;
       const Material &material = in.evolution.material;
       in.elastic.validate(geometry, material);
+      in.evolution.mesh.require_memory_fits();
 
       RunDirectory out(options.output_directory, "contact", run_claim(prm, options));
       out.write_parameters(prm);

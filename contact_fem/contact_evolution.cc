@@ -318,6 +318,7 @@ namespace pscreep
       next_time_target = s[9], next_du_target = s[10];
       controller.set_state(std::vector<double>(s.begin() + 11, s.end()));
       w = h5.read("/state/dissolved");
+      require_finite_field(w, what, "/state/dissolved");
       if (w.size() != grain->node_radii().size() ||
           max_abs_difference(h5.read("/state/r"), grain->node_radii()) > 1e-12 * p.geometry.grain_radius)
         throw InputError("checkpoint '" + file +
@@ -325,8 +326,11 @@ namespace pscreep
       read_followed_surface(h5, what);
       for (auto &[name, v] : result.series.columns()) *v = h5.read("/time_series/" + name);
       for (auto &[name, v] : result.series.columns())
-        if (v->size() != result.series.time.size() || v->empty())
-          throw InputError(what + " is inconsistent (time series of unequal length)");
+        {
+          if (v->size() != result.series.time.size() || v->empty())
+            throw InputError(what + " is inconsistent (time series of unequal length)");
+          require_finite_field(*v, what, "/time_series/" + std::string(name));
+        }
       if (result.series.time.back() != t) throw InputError(what + " is inconsistent (series and state times differ)");
       const double count = h5.read("/profiles/count").at(0);
       if (!(count >= 0. && count <= 1e4 && count == std::floor(count)))
@@ -344,6 +348,9 @@ namespace pscreep
           sn.J = h5.read(g + "/J");
           sn.surface_profile = h5.read(g + "/surface_profile");
           sn.dissolved = h5.read(g + "/dissolved");
+          for (const auto *v : {&sn.r, &sn.sigma_n, &sn.c, &sn.J, &sn.surface_profile, &sn.dissolved})
+            require_finite_field(*v, what, g);
+          require_finite_field({sn.time, sn.delta_u}, what, g);
           result.profiles.push_back(sn);
         }
     }
@@ -356,6 +363,7 @@ namespace pscreep
                          " 'Mesh/Follow dissolved surface'; resume it with the same setting");
       if (!followed) return;
       const std::vector<double> shape = h5.read("/state/mesh_dissolved");
+      require_finite_field(shape, what, "/state/mesh_dissolved");
       if (shape.size() != w.size()) throw InputError(what + " is inconsistent (dissolved shape of the mesh)");
       follow_surface(shape);
       result.surface_updates = h5.read("/state/surface_updates").at(0);

@@ -2,6 +2,7 @@
 
 #include "../common/input_error.h"
 #include "../common/parameters.h"
+#include "../common/physical_ranges.h"
 
 #include <deal.II/base/parameter_handler.h>
 
@@ -46,6 +47,13 @@ namespace pscreep
       m.surface_element_size = a / elements_per_contact_radius;
       m.grading = grading;
       return m;
+    }
+
+    void MeshParameters::require_memory_fits() const
+    {
+      const double surface_nodes = 2. * zone_radius_factor * elements_per_contact_radius;
+      require_memory("Mesh/Elements per contact radius", elements_per_contact_radius,
+                     2e8 + 24. * surface_nodes * surface_nodes);
     }
 
     void MeshParameters::add_parameters(dealii::ParameterHandler &prm)

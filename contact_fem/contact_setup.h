@@ -60,6 +60,11 @@ namespace pscreep
       double surface_update = 0.05;
 
       MeshRefinement for_contact_radius(double grain_radius, double contact_radius) const;
+      /// Refuses (InputError, the figure and the machine's) a mesh whose estimated memory
+      /// exceeds the physical memory: the dense surface compliance of the zone's
+      /// 2 x zone_radius_factor x elements_per_contact_radius Q2 surface nodes dominates, about
+      /// 24 (that number)^2 bytes (measured: 0.52 GB at 1600 elements per contact radius).
+      void require_memory_fits() const;
 
       /// Section "Mesh".
       void add_parameters(dealii::ParameterHandler &prm);

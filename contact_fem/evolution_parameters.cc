@@ -73,6 +73,7 @@ namespace pscreep
     {
       geometry.validate();
       material.validate();
+      mesh.require_memory_fits();
       profile_times.check("Output/Profile times");
       profile_delta_u.check("Output/Profile Delta u");
       // Profiles are written once per target: a target listed twice has no step of its own.

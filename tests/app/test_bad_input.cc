@@ -19,6 +19,7 @@
 #include "../cli_helpers.h"
 
 #include <gtest/gtest.h>
+#include <hdf5.h>
 
 #include <fcntl.h>
 #include <sys/file.h>
@@ -443,10 +444,15 @@ TEST_F(BadInput, HugeCountsAndSizesFailAtOnce)
     {"chain", pscreep_test::example("chain_oedometric.prm") + " --set 'Chain/Number of grains=1000000000'", "GB"},
     {"calibrate", pscreep_test::example("calibration_quartz.prm") + " --set 'Calibration/Samples per case=1000000000'",
      "Samples per case"},
+    {"contact",
+     pscreep_test::example("contact_evolution_873K_fast.prm") + " --set 'Mesh/Elements per contact radius=1e6'",
+     "GB of memory, more than the"},
+    {"calibrate", pscreep_test::example("calibration_quartz.prm") + " --set 'Mesh/Elements per contact radius=1e6'",
+     "Mesh/Elements per contact radius"},
   };
-  // Default set: a count at the largest int, the calibration's sample count, and (below) the
-  // sphere count, into a new directory.
-  for (const Case &c : pick(cases, {0, 8})) check(c);
+  // Default set: a count at the largest int, the calibration's sample count, the FEM mesh, and
+  // (below) the sphere count, into a new directory.
+  for (const Case &c : pick(cases, {0, 8, 9})) check(c);
   fs::remove_all("fuzz_new");
   check({"aggregate", aggregate + " --set 'Pack/Number of spheres=1000000000'", "GB"}, "fuzz_new");
   const std::string err = slurp("fuzz_stderr.txt");
@@ -636,6 +642,69 @@ TEST_F(CorruptedFiles, Checkpoints)
   fs::remove_all("fuzz_copy");
   fs::copy("fuzz_creep", "fuzz_copy", fs::copy_options::recursive);
   EXPECT_EQ(run_pscreep("aggregate --resume fuzz_copy --set 'Creep/Maximum number of steps=6'", "", "fuzz").status, 0);
+}
+
+namespace
+{
+  // Sets entry `k` of a double dataset of `file` to `value` and gives the file a valid checksum
+  // again: a forged file that only the field checks can refuse.
+  void forge(const std::string &file, const std::string &dataset, std::size_t k, double value)
+  {
+    const hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+    ASSERT_GE(f, 0) << file;
+    const hid_t d = H5Dopen2(f, dataset.c_str(), H5P_DEFAULT);
+    ASSERT_GE(d, 0) << dataset;
+    const hid_t space = H5Dget_space(d);
+    std::vector<double> v(H5Sget_simple_extent_npoints(space));
+    H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data());
+    ASSERT_LT(k, v.size()) << dataset;
+    v[k] = value;
+    H5Dwrite(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data());
+    H5Sclose(space);
+    H5Dclose(d);
+    if (H5Aexists(f, "content_checksum") > 0) H5Adelete(f, "content_checksum");
+    H5Fclose(f);
+    pscreep::add_hdf5_content_checksum(file);
+  }
+}  // namespace
+
+// Forged files (valid checksums): every state field is checked for finiteness and range.
+TEST_F(CorruptedFiles, ForgedStateFields)
+{
+  struct Forgery
+  {
+    std::string run, command, dataset;
+    std::size_t entry;
+    double value;
+    std::string expected = "";  // in the message; empty: the dataset
+  };
+  const double nan = std::nan("");
+  const std::vector<Forgery> forgeries = {
+    {"fuzz_creep", "aggregate", "/integrator/state", 0, -1e-9},
+    {"fuzz_creep", "aggregate", "/integrator/state", 1, nan},
+    {"fuzz_creep", "aggregate", "/time_series/strain", 1, nan},
+    {"fuzz_creep", "aggregate", "/pack/memory/dissolved", 0, HUGE_VAL, "non-physical flat radius"},
+    {"fuzz_contact", "contact", "/state/dissolved", 3, nan},
+    {"fuzz_contact", "contact", "/time_series/delta_u", 1, HUGE_VAL},
+  };
+  for (const Forgery &f : pick(forgeries, {0, 2, 4}))
+    {
+      fs::remove_all("fuzz_copy");
+      fs::copy(f.run, "fuzz_copy", fs::copy_options::recursive);
+      fs::remove("fuzz_copy/summary.json");  // as if killed: a finished run is not resumed
+      forge("fuzz_copy/checkpoint.h5", f.dataset, f.entry, f.value);
+      check({f.command, "--resume fuzz_copy", f.expected.empty() ? f.dataset : f.expected}, "fuzz_copy");
+    }
+  // A prepared pack whose contact memory holds an infinite dissolution.
+  fs::remove_all("fuzz_copy");
+  fs::create_directories("fuzz_copy");
+  fs::copy("fuzz_pack/prepared_pack.h5", "fuzz_copy/prepared_pack.h5");
+  forge("fuzz_copy/prepared_pack.h5", "/pack/memory/dissolved", 0, HUGE_VAL);
+  make_protected_directory();
+  check({"aggregate",
+         pscreep_test::example("pack_240.prm") + " --set 'Aggregate/Task=creep'" +
+           " --set 'Pack/Prepared pack file=fuzz_copy/prepared_pack.h5'",
+         "non-physical flat radius, distance or dissolution"});
 }
 
 TEST_F(CorruptedFiles, CalibrationCasesAndLaw)
