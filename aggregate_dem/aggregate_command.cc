@@ -65,6 +65,8 @@ namespace pscreep::aggregate_dem
       RateLawParameters rate_law;
       FlatGeometryParameters flat_geometry;
       Material material;
+      ContactLawParameters contact_law;
+      std::unique_ptr<NormalContactLaw> normal_law;  // built by law() from `contact_law`
 
       void add_parameters(ParameterHandler &prm)
       {
@@ -98,6 +100,7 @@ namespace pscreep::aggregate_dem
         rate_law.add_parameters(prm);
         flat_geometry.add_parameters(prm);
         material.add_parameters(prm);
+        contact_law.add_parameters(prm);
       }
 
       void validate() const
@@ -115,10 +118,12 @@ namespace pscreep::aggregate_dem
         material.validate();
       }
 
-      ContactLaw law() const
+      /// The contacts' law; Digby's (the default) goes inline (aggregate_dem/contacts.h).
+      ContactLaw law()
       {
+        normal_law = create_contact_law(contact_law);
         return {material.contact_modulus_grain_grain(), material.contact_modulus_grain_wall(),
-                preparation.new_contact_flat_radius};
+                preparation.new_contact_flat_radius, contact_law.law.model == "digby" ? nullptr : normal_law.get()};
       }
     };
 
@@ -388,6 +393,7 @@ namespace pscreep::aggregate_dem
           write_pack(h5, "/final", creep.pack(), creep.memory());
           write_contacts(h5, "/final", creep.contacts());
           h5.write_attribute("/", "rate_law", rate_law.description());
+          h5.write_attribute("/", "contact_law", in_.normal_law->description());
         });
       }
 
@@ -442,6 +448,7 @@ namespace pscreep::aggregate_dem
         summary["threads"] = thread_count();
         summary["grain_size_scaling"] = in_.grain_size_scaling;
         summary["flat_geometry"] = geometry_->description();
+        summary["contact_law"] = in_.normal_law->description();
         summary["seconds"] = {{"total", seconds_since(t0)}, {"creep", creep_seconds}};
         summary["rate_law_validity"] = creep_validity_json(rate_law, conditions_outside, outside_initial,
                                                            contacts_outside(rate_law, creep.contacts()));
@@ -486,7 +493,9 @@ namespace pscreep::aggregate_dem
                             const SpherePack &pack, const ContactMemoryMap &memory, const ContactLaw &law,
                             double prepared_seconds, double compaction_seconds) const
       {
+        summary["contact_law"] = in_.normal_law->description();
         out.write_results([&](HDF5File &h5) {
+          h5.write_attribute("/", "contact_law", in_.normal_law->description());
           write_compaction_table(h5, records);
           write_snapshot(out, h5, "prepared", prepared, memory, law, in_.write_vtp);
           write_snapshot(out, h5, "compacted", pack, memory, law, in_.write_vtp);

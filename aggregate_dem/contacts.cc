@@ -142,12 +142,12 @@ namespace pscreep::aggregate_dem
     if (!m) m = &fresh;
     c.a0 = m->a0;
     c.h0 = m->h0;
-    c.state = digby::state_from_approach(c.E_star, c.r_ij, c.a0, c.h0 - c.distance);
+    c.state = law.state_from_approach(c.E_star, c.r_ij, c.a0, c.h0 - c.distance);
     c.law_flat = memory.flat_geometry().law_flat_radius(m->a0_cap, m->a0_reference);
     if (c.active())
       c.state.radius =
         memory.flat_geometry().stressed_radius(m->a0_cap, m->a0_reference, c.a0, c.state.radius, [&](double flat) {
-          return digby::state_from_force(c.E_star, c.r_ij, flat, c.state.force).radius;
+          return law.state_from_force(c.E_star, c.r_ij, flat, c.state.force).radius;
         });
     return c;
   }

@@ -12,6 +12,7 @@
 
 #include "sphere_pack.h"
 
+#include "../common/contact_law.h"
 #include "../common/digby.h"
 #include "../common/flat_geometry.h"
 
@@ -35,13 +36,32 @@ namespace pscreep::aggregate_dem
     double a0 = 0., h0 = 0., a0_cap = 0.;
   };
 
-  /// The elastic law of every contact.
+  /// The elastic law of every contact: the moduli, the new-contact flat, and the normal law of
+  /// `Contact law/Model` (common/contact_law.h). Digby's, the default, is called inline (null
+  /// `normal`): the law is evaluated for every contact in every FIRE iteration.
   struct ContactLaw
   {
-    double E_grain_grain = 0.;            // E* = E_Y/(1 - nu^2), Pa
-    double E_grain_wall = 0.;             // 2 E_Y/(1 - nu^2), Pa
-    double new_contact_flat_radius = 0.;  // a0 of a pair without memory, m (0: Hertz)
+    double E_grain_grain = 0.;                 // E* = E_Y/(1 - nu^2), Pa
+    double E_grain_wall = 0.;                  // 2 E_Y/(1 - nu^2), Pa
+    double new_contact_flat_radius = 0.;       // a0 of a pair without memory, m (0: Hertz)
+    const NormalContactLaw *normal = nullptr;  // another registered law (owned elsewhere); null: Digby
     double modulus(bool wall) const { return wall ? E_grain_wall : E_grain_grain; }
+
+    ContactState state_from_approach(double E_star, double r_ij, double a0, double approach) const
+    {
+      return normal ? normal->state_from_approach(E_star, r_ij, a0, approach)
+                    : digby::state_from_approach(E_star, r_ij, a0, approach);
+    }
+    ContactState state_from_force(double E_star, double r_ij, double a0, double force) const
+    {
+      return normal ? normal->state_from_force(E_star, r_ij, a0, force)
+                    : digby::state_from_force(E_star, r_ij, a0, force);
+    }
+    double elastic_energy(double E_star, double r_ij, double a0, double approach) const
+    {
+      return normal ? normal->elastic_energy(E_star, r_ij, a0, approach)
+                    : digby::elastic_energy(E_star, r_ij, a0, approach);
+    }
   };
 
   /// r_ij of grain i with grain j, or with a wall (r_ij = 2 r_i).

@@ -157,10 +157,10 @@ namespace pscreep::aggregate_dem
     e.force = e.stiffness = e.energy = 0.;
     if (approach > 0.)
       {
-        const digby::ContactState s = digby::state_from_approach(c.E_star, c.r_ij, c.memory.a0, approach);
+        const ContactState s = law_.state_from_approach(c.E_star, c.r_ij, c.memory.a0, approach);
         e.force = s.force;
         e.stiffness = s.stiffness;
-        if (with_energy) e.energy = digby::elastic_energy(c.E_star, c.r_ij, c.memory.a0, approach);
+        if (with_energy) e.energy = law_.elastic_energy(c.E_star, c.r_ij, c.memory.a0, approach);
       }
     force_vectors_[k] = e.force > 0. ? Eigen::Vector3d(e.force * e.normal) : Eigen::Vector3d::Zero();
     stiffnesses_[k] = e.stiffness;
@@ -339,7 +339,7 @@ namespace pscreep::aggregate_dem
   {
     // The stiffness at first touch: E* a0 with a flat (dN/dDelta h = E* a, at an approach of
     // 1e-9 r_ij); nearly zero for a Hertz contact, which is also stiffness-free at touch.
-    return digby::state_from_approach(c.E_star, c.r_ij, c.memory.a0, 1e-9 * c.r_ij).stiffness;
+    return law_.state_from_approach(c.E_star, c.r_ij, c.memory.a0, 1e-9 * c.r_ij).stiffness;
   }
 
   std::array<double, n_walls> PackEnergy::wall_forces() const

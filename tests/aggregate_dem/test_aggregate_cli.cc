@@ -327,3 +327,31 @@ TEST(AggregateCli, TwoRanksCompactAndCreepAPreparedPackAsOneRankDoes)
   const auto reload = nlohmann::json::parse(text("cli_mpi_prep_reload/summary.json"));
   EXPECT_EQ(reload["dry_compaction"][0]["porosity"], p2["dry_compaction"][0]["porosity"]);
 }
+
+// `Contact law/Model` reaches the 3-D model: Hertz's law (the flats carry no load) prepares
+// the same pack as Digby's when new contacts have no flat (both are Hertz then), and then
+// compacts it more, since the prepared flats no longer stiffen the contacts.
+TEST(AggregateCli, TheContactLawOfTheInputIsUsed)
+{
+  const std::string args = example + small +
+                           " --set 'Preparation/New contact flat radius=0' --set 'Output/Write VTP=false'"
+                           " --set 'Contact law/Model=";
+  for (const char *law : {"digby", "hertz"})
+    {
+      fs::remove_all(std::string("cli_law_") + law);
+      ASSERT_EQ(run_pscreep(args + law + "' --output cli_law_" + law), 0) << text("cli.log");
+    }
+  const auto d = nlohmann::json::parse(text("cli_law_digby/summary.json"));
+  const auto h = nlohmann::json::parse(text("cli_law_hertz/summary.json"));
+  EXPECT_EQ(h["contact_law"].get<std::string>().rfind("hertz", 0), 0u) << h["contact_law"];
+  EXPECT_EQ(d["contact_law"].get<std::string>().rfind("digby", 0), 0u) << d["contact_law"];
+  auto hp = h["preparation"], dp = d["preparation"];
+  hp.erase("seconds");
+  dp.erase("seconds");
+  EXPECT_EQ(hp, dp);
+  for (int k = 1; k < 4; ++k)
+    EXPECT_LT(h["dry_compaction"][k]["box_side"].get<double>(), d["dry_compaction"][k]["box_side"].get<double>())
+      << "at pressure " << k;
+  const pscreep::HDF5File results("cli_law_hertz/results.h5", pscreep::HDF5File::Mode::read_only);
+  EXPECT_EQ(results.read_attribute("/", "contact_law"), h["contact_law"]);
+}

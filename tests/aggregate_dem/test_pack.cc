@@ -7,6 +7,8 @@
 #include "../../aggregate_dem/preparation.h"
 #include "../../common/input_error.h"
 #include "../../common/material.h"
+#include "../../laws/digby_contact_law.h"
+#include "../../laws/hertz_contact_law.h"
 
 #include <gtest/gtest.h>
 
@@ -319,4 +321,46 @@ TEST(Compaction, GrainSizeScalingLeavesPressureStrainUnchanged)
   EXPECT_NEAR(b.box_side / (2. * a.box_side), 1., 1e-8);
   EXPECT_NEAR(pack_statistics(b, mb, find_contacts(b, mb, law_b)).porosity,
               pack_statistics(a, P.memory, find_contacts(a, P.memory, P.law)).porosity, 1e-8);
+}
+
+// The contact law of `Contact law/Model` reaches every contact: Digby's inline path, the same
+// law through the interface (bitwise), and Hertz's, which ignores the flats a0 > 0.
+TEST(ContactLaws, TheChosenLawGivesEveryContactForce)
+{
+  const Prepared &P = prepared();
+  SpherePack pack = P.pack;
+  for (auto &x : pack.position) x *= 0.999;  // every remembered contact loaded
+  pack.box_side *= 0.999;
+  const laws::DigbyContactLaw digby_law;
+  const laws::HertzContactLaw hertz_law;
+  ContactLaw through_interface = P.law, hertz = P.law;
+  through_interface.normal = &digby_law;
+  hertz.normal = &hertz_law;
+  const auto inline_contacts = find_contacts(pack, P.memory, P.law);
+  const auto interface_contacts = find_contacts(pack, P.memory, through_interface);
+  const auto hertz_contacts = find_contacts(pack, P.memory, hertz);
+  ASSERT_EQ(inline_contacts.size(), interface_contacts.size());
+  ASSERT_EQ(inline_contacts.size(), hertz_contacts.size());
+  std::size_t with_flat = 0;
+  for (std::size_t k = 0; k < inline_contacts.size(); ++k)
+    {
+      const ContactForce &c = inline_contacts[k], &h = hertz_contacts[k];
+      EXPECT_EQ(c.state.force, interface_contacts[k].state.force);
+      const double approach = c.h0 - c.distance;
+      EXPECT_EQ(c.state.force, digby::contact_force(c.E_star, c.r_ij, c.a0, approach));
+      EXPECT_EQ(h.state.force, digby::contact_force(c.E_star, c.r_ij, 0., approach));
+      if (c.a0 > 0. && approach > 0.)
+        {
+          ++with_flat;
+          EXPECT_LT(h.state.force, c.state.force) << "a flat stiffens a Digby contact";
+        }
+    }
+  EXPECT_GT(with_flat, 50u);
+  // The energy minimiser sees the same law.
+  PackEnergy digby_energy(P.law, 0.1), hertz_energy(hertz, 0.1);
+  digby_energy.rebuild(pack, P.memory);
+  hertz_energy.rebuild(pack, P.memory);
+  digby_energy.evaluate(pack, true);
+  hertz_energy.evaluate(pack, true);
+  EXPECT_GT(digby_energy.energy(pack, false, 0.), hertz_energy.energy(pack, false, 0.));
 }
