@@ -20,16 +20,16 @@ P=./build/bin/pscreep
 out=output-quickstart
 law=examples/calibrated/quartz_extended.json
 echo "== 1. pscreep calibrate (small matrix) and the eq. 7 error report"
-$P calibrate examples/calibration_quartz.prm --output $out/calibration \
+$P calibrate examples/calibration_quartz.prm --output $out/calibration --overwrite \
    --set "Calibration/Contact families=grain-grain" --set "Calibration/Temperatures=873" \
    --set "Time stepping/Stop Delta u=0.02" --set "Report/Convergence levels=0.005, 0.01, 0.02" \
    --set "Calibration/Design=full factorial" --set "Calibration/Grain radii=40e-6" --set "Calibration/Forces=0.2, 0.5" \
    --set "Calibration/Initial flat fractions=0" --set "Calibration/Film retardations=1, 1e-3" --set "Report/Compared laws=" \
    --set "Calibration/Rate law=eq7 stress shape nonlinear film" --set "Flat geometry/Model=effective flat" \
    --set "Flat geometry/Prepared flat share=0.5"
-$P report $out/calibration --output $out/report
+$P report $out/calibration --output $out/report --overwrite
 echo "== 2. pscreep study with the shipped calibrated law ($law)"
-$P study examples/study_quickstart.prm --output $out/study --set "Rate law/Model=eq7 stress shape nonlinear film" \
+$P study examples/study_quickstart.prm --output $out/study --overwrite --set "Rate law/Model=eq7 stress shape nonlinear film" \
    --set "Rate law/Coefficients file=$law" --set "Rate law/Validity check=refuse"
 /usr/bin/env python3 - "$out" "$law" <<'PY'
 import json, os, sys
