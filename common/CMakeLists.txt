@@ -4,7 +4,7 @@
 add_library(pscreep_common STATIC
   blas_threads.cc cap_geometry.cc command.cc contact_family.cc flat_geometry.cc plugin_json.cc contact_law.cc creep_integrator.cc digby.cc
   hdf5_file.cc input_error.cc installation.cc material.cc parameters.cc physical_ranges.cc hdf5_checksum.cc
-  law_file_checks.cc progress.cc creep_conditions.cc rate_law.cc resume.cc run_directory.cc run_manifest.cc
+  law_file_checks.cc progress.cc creep_conditions.cc rate_law.cc resume.cc run_directory.cc run_journal.cc run_manifest.cc
   test_hooks.cc text.cc
   work_distribution.cc)
 target_link_libraries(pscreep_common PUBLIC nlohmann_json::nlohmann_json)

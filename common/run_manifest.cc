@@ -13,10 +13,11 @@ namespace pscreep
   namespace fs = std::filesystem;
 
   const char *const manifest_name = ".pscreep-manifest.json";
+  const char *const lock_name = ".pscreep-lock";
 
   bool is_bookkeeping(const std::string &name)
   {
-    return name == manifest_name || name == ".pscreep-lock" || name == ".pscreep-manifest.json.tmp" ||
+    return name == manifest_name || name == lock_name || name == ".pscreep-manifest.json.tmp" ||
            name.rfind(".pscreep-undo-", 0) == 0;
   }
 
