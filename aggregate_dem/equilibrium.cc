@@ -58,6 +58,11 @@ namespace pscreep::aggregate_dem
                   "unbalanced forces alone (the rest of the pack and the box held), then chord steps again; "
                   "at most this many times per stage before Newton on the whole pack (0: none).",
                   Integer(0, 100));
+    add_parameter(prm, "Stage Newton iterations", stage_newton_budget, "-",
+                  "Creep stages: Newton iterations on the whole pack after the chord steps and local corrections "
+                  "stalled; if Newton has not converged by then, FIRE relaxes the stage and Newton finishes "
+                  "(as in a stress-controlled solve).",
+                  Integer(1, 100000));
     add_parameter(prm, "Local correction layers", local_layers, "-",
                   "Neighbour layers (in the neighbour list) around the largest forces that a local correction moves.",
                   Integer(0, 100));
@@ -509,7 +514,9 @@ namespace pscreep::aggregate_dem
             pack = reference_->pack;
             energy_.adopt_list(reference_->energy, memory, pack);
           }
-        newton(pack, memory, true, p_c, report);
+        if (!settings_.relaxation) newton(pack, memory, true, p_c, report);
+        else if (!newton(pack, memory, true, p_c, report, settings_.stage_newton_budget))
+          relax_then_newton(pack, memory, true, p_c, report);
       }
     finish(pack, true, p_c, report);
     return report;

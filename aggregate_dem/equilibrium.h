@@ -53,6 +53,10 @@ namespace pscreep::aggregate_dem
     // (docs/performance.md, "The round budget of local corrections").
     unsigned int local_corrections = 60;
     unsigned int local_layers = 2;  // neighbour layers around the largest forces
+    // Newton iterations of a creep stage after its chord steps stalled, before FIRE relaxes the
+    // stage as `solve` does (a stage that rearranges: Newton alone ran 989 iterations, 470 s,
+    // in a 1e4-sphere run and failed; docs/measurements/study.md).
+    unsigned int stage_newton_budget = 100;
     LinearSolverParameters linear_solver;
     unsigned int threads = 0;        // for set_thread_count (0: all cores)
     double progress_interval = 10.;  // s of wall time between progress lines within one solve (0: none)

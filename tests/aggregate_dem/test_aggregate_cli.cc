@@ -355,3 +355,33 @@ TEST(AggregateCli, TheContactLawOfTheInputIsUsed)
   const pscreep::HDF5File results("cli_law_hertz/results.h5", pscreep::HDF5File::Mode::read_only);
   EXPECT_EQ(results.read_attribute("/", "contact_law"), h["contact_law"]);
 }
+
+// A creep stage that Newton does not finish within `Stage Newton iterations` is relaxed by
+// FIRE, Newton finishing: without local corrections and with a budget of 1 every stage whose
+// chord steps stall goes that way, and the creep is the default's to the tolerances (times to
+// strain within 1e-4).
+TEST(AggregateCli, StagesThatNewtonDoesNotFinishAreRelaxed)
+{
+  fs::remove_all("cli_stage_pack");
+  ASSERT_EQ(run_pscreep(example +
+                        " --output cli_stage_pack --set 'Pack/Number of spheres=30' --set 'Preparation/Number of "
+                        "cycles=1' --set 'Compaction/Pressures=0' --set 'Output/Write VTP=false'"),
+            0)
+    << text("cli.log");
+  const std::string creep =
+    example + " --set 'Aggregate/Task=creep' --set 'Pack/Prepared pack file=cli_stage_pack/prepared_pack.h5'"
+              " --set 'Creep/Stop porosity=0.3' --set 'Output/Write VTP=false'";
+  for (const char *d : {"cli_stage_default", "cli_stage_relaxed"}) fs::remove_all(d);
+  ASSERT_EQ(run_pscreep(creep + " --output cli_stage_default"), 0) << text("cli.log");
+  ASSERT_EQ(run_pscreep(creep +
+                        " --output cli_stage_relaxed"
+                        " --set 'Equilibrium/Local corrections=0' --set 'Equilibrium/Stage Newton iterations=1'"),
+            0)
+    << text("cli.log");
+  const auto a = nlohmann::json::parse(text("cli_stage_default/summary.json"));
+  const auto b = nlohmann::json::parse(text("cli_stage_relaxed/summary.json"));
+  ASSERT_FALSE(a["time_at_strain"].empty());
+  for (auto it = a["time_at_strain"].begin(); it != a["time_at_strain"].end(); ++it)
+    EXPECT_NEAR(b["time_at_strain"][it.key()].get<double>() / it.value().get<double>(), 1., 1e-4) << it.key();
+  EXPECT_GT(b["stages_finished_by_newton"].get<long>(), 0);
+}
