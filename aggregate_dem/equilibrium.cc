@@ -73,6 +73,12 @@ namespace pscreep::aggregate_dem
                   Selection("auto|cholmod|ldlt|pcg"));
     add_parameter(prm, "Iterative solver threshold", linear_solver.iterative_threshold, "unknowns",
                   "'Linear solver = auto' takes pcg above this many unknowns (3 per sphere).", Integer(1));
+    add_parameter(prm, "Distributed linear solver", distributed_solver, "-",
+                  "Newton's linear solve under mpirun with several ranks: gathered (the whole system on every rank, "
+                  "solved by 'Linear solver': the same result for any number of ranks) or multigrid (distributed "
+                  "CG with algebraic multigrid: less memory per rank for the largest packs, round-off that depends "
+                  "on the number of ranks).",
+                  Selection("gathered|multigrid"));
     add_parameter(prm, "Threads", threads, "-",
                   "Threads for contact detection, evaluation and relaxation (0: all cores; one per rank "
                   "under mpirun with several ranks). "
@@ -90,6 +96,9 @@ namespace pscreep::aggregate_dem
     require_positive("Equilibrium/Force tolerance", force_tolerance, "N");
     require_positive("Equilibrium/Neighbour skin", skin, "mean radii");
     require_positive("Equilibrium/Maximum displacement per iteration", max_displacement, "min radii");
+    if (distributed_solver != "gathered" && distributed_solver != "multigrid")
+      throw InputError("Equilibrium/Distributed linear solver is '" + distributed_solver +
+                       "'; it must be gathered or multigrid");
   }
 
   std::string EquilibriumReport::describe() const
@@ -303,20 +312,9 @@ namespace pscreep::aggregate_dem
     const unsigned long pattern = energy_.pattern_version() * 2 + (stress ? 1 : 0);
     const bool new_pattern = pattern != factorized_pattern_;
     factorized_pattern_ = pattern;
-    // Unshifted first; if indefinite, start from a tenth of the last shift that worked
-    // (consecutive iterations of a rearranging pack need similar shifts). Right after a
-    // shifted iteration the unshifted attempt is skipped: it fails again in most cases, and
-    // the shift shrinks tenfold per iteration once the Hessian is positive definite again.
-    double mu = last_shift_ > 1e-7 * energy_.stiffness_scale() ? last_shift_ : 0.;
-    for (bool first = true;; first = false)
-      {
-        mu = factorize_shifted(*solver_, H, energy_.stiffness_scale(), new_pattern && first, mu, report.factorizations,
-                               first ? last_shift_ : 0.);
-        if (solver_->solve(-g, step)) break;
-        // An iterative solve met negative curvature that the preconditioner did not reveal.
-        mu = next_shift(mu, energy_.stiffness_scale());
-      }
-    last_shift_ = 0.1 * mu;
+    unsigned int linear_iterations = 0;
+    const double mu = shifted_newton_step(*solver_, H, energy_.stiffness_scale(), new_pattern, last_shift_, g, step,
+                                          report.factorizations, linear_iterations);
     if (mu > 0.) ++report.shifted_steps;
   }
 

@@ -58,6 +58,10 @@ namespace pscreep::aggregate_dem
     // in a 1e4-sphere run and failed; docs/measurements/study.md).
     unsigned int stage_newton_budget = 100;
     LinearSolverParameters linear_solver;
+    // Newton's linear solve over several ranks: "gathered" (the whole system solved by
+    // `linear_solver` on every rank: the same bits for any number of ranks) or "multigrid"
+    // (distributed CG + algebraic multigrid: round-off that follows the partition).
+    std::string distributed_solver = "gathered";
     unsigned int threads = 0;        // for set_thread_count (0: all cores)
     double progress_interval = 10.;  // s of wall time between progress lines within one solve (0: none)
 

@@ -142,6 +142,24 @@ namespace pscreep::aggregate_dem
                            "the pack may have lost all contacts (check the pressures)");
   }
 
+  double shifted_newton_step(NewtonLinearSolver &solver, const Eigen::SparseMatrix<double> &H, double scale,
+                             bool new_pattern, double &last_shift, const Eigen::VectorXd &g, Eigen::VectorXd &step,
+                             unsigned int &factorizations, unsigned int &linear_iterations)
+  {
+    double mu = last_shift > 1e-7 * scale ? last_shift : 0.;
+    for (bool first = true;; first = false)
+      {
+        mu = factorize_shifted(solver, H, scale, new_pattern && first, mu, factorizations, first ? last_shift : 0.);
+        const bool solved = solver.solve(-g, step);
+        linear_iterations += solver.last_iterations();
+        if (solved) break;
+        // An iterative solve met negative curvature that the preconditioner did not reveal.
+        mu = next_shift(mu, scale);
+      }
+    last_shift = 0.1 * mu;
+    return mu;
+  }
+
   std::unique_ptr<NewtonLinearSolver> create_linear_solver(const LinearSolverParameters &s, unsigned int n_dofs)
   {
     std::string method = s.method;

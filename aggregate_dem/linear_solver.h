@@ -52,6 +52,14 @@ namespace pscreep::aggregate_dem
   double factorize_shifted(NewtonLinearSolver &solver, const Eigen::SparseMatrix<double> &H, double scale,
                            bool new_pattern, double mu_start, unsigned int &factorizations, double hint = 0.);
 
+  /// Newton's step -(H + mu I)^-1 g: unshifted first, or, right after a shifted iteration,
+  /// from `last_shift` (consecutive iterations of a rearranging pack need similar shifts; the
+  /// unshifted attempt fails again in most cases); mu grown until the solve succeeds. Returns mu
+  /// and sets `last_shift` to a tenth of it. Counts factorisations and linear iterations.
+  double shifted_newton_step(NewtonLinearSolver &solver, const Eigen::SparseMatrix<double> &H, double scale,
+                             bool new_pattern, double &last_shift, const Eigen::VectorXd &g, Eigen::VectorXd &step,
+                             unsigned int &factorizations, unsigned int &linear_iterations);
+
   /// The solver of `settings.method` for a system of n_dofs unknowns.
   std::unique_ptr<NewtonLinearSolver> create_linear_solver(const LinearSolverParameters &settings, unsigned int n_dofs);
 }  // namespace pscreep::aggregate_dem

@@ -255,6 +255,54 @@ namespace pscreep::aggregate_dem
     box_diagonal = pack_.sum(k_LL) + 6. * p_c * pack_.local().box_side + regular;
   }
 
+  void DistributedEnergy::hessian_entries(bool stress, double p_c, bool full, std::vector<HessianEntry> &entries)
+  {
+    const auto &candidates = energy_->candidates();
+    const auto &e = energy_->evaluations();
+    const unsigned int n_owned = pack_.n_owned(), n_local = pack_.local().size();
+    const unsigned int box_row = 3 * pack_.n_global();
+    entries.clear();
+    std::vector<Eigen::Matrix3d> diagonal(n_owned, Eigen::Matrix3d::Zero());
+    // Every candidate of the list enters the pattern (open ones as zeros), as in the serial
+    // Hessian: the pattern then changes only with the list.
+    for (unsigned int i = 0; i < n_owned; ++i)
+      {
+        const unsigned int gi = pack_.global_index(i);
+        for (unsigned int m = incident_begin_[i]; m < incident_begin_[i + 1]; ++m)
+          {
+            const unsigned int k = incident_[m].candidate;
+            const auto &c = candidates[k];
+            if (c.wall)
+              {
+                const unsigned int w = c.j - n_local, axis = w / 2;
+                diagonal[i](axis, axis) += e[k].stiffness;
+                if (stress && w % 2 == 1) entries.push_back({box_row, 3 * gi + axis, -e[k].stiffness});
+                continue;
+              }
+            const Eigen::Matrix3d K = PackEnergy::pair_block(e[k], e[k].stiffness, full);
+            diagonal[i] += K;
+            const unsigned int gj = pack_.global_index(c.i == i ? c.j : c.i);
+            if (gj < gi) continue;  // the partner's column holds it
+            for (unsigned int a = 0; a < 3; ++a)
+              for (unsigned int b = 0; b < 3; ++b) entries.push_back({3 * gj + b, 3 * gi + a, -K(b, a)});
+          }
+      }
+    double k_max = 0.;
+    for (const auto &d : diagonal) k_max = std::max(k_max, d.diagonal().maxCoeff());
+    stiffness_scale_ = std::max(pack_.max(k_max), 1e-30);
+    const double regular = std::max(1e-9 * stiffness_scale_, 1e-30);
+    for (unsigned int i = 0; i < n_owned; ++i)
+      {
+        const unsigned int g = 3 * pack_.global_index(i);
+        for (unsigned int a = 0; a < 3; ++a)
+          for (unsigned int b = a; b < 3; ++b)
+            entries.push_back({g + b, g + a, diagonal[i](b, a) + (a == b ? regular : 0.)});
+      }
+    if (!stress) return;
+    const double k_LL = sum_over(upper_wall_lists_, [&](unsigned int k) { return e[k].stiffness; });
+    if (pack_.rank() == 0) entries.push_back({box_row, box_row, k_LL + 6. * p_c * pack_.local().box_side + regular});
+  }
+
   void DistributedEnergy::sphere_stiffness(std::vector<double> &k) const
   {
     const auto &stiffness = energy_->stiffnesses();

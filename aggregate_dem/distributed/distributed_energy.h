@@ -53,6 +53,18 @@ namespace pscreep::aggregate_dem
     /// `box_column` = d^2 U / dx dL, and the global d^2(U + p_c L^3)/dL^2 (collective).
     void hessian(bool stress, double p_c, bool full, double shift, dealii::TrilinosWrappers::SparseMatrix &H,
                  dealii::TrilinosWrappers::MPI::Vector &box_column, double &box_diagonal);
+    /// One entry of the lower triangle of the Hessian, in the global numbering (3 g + c per
+    /// sphere, the box side L last under stress control).
+    struct HessianEntry
+    {
+      unsigned int row = 0, column = 0;
+      double value = 0.;
+    };
+    /// The lower-triangle entries of the owned spheres' columns: the same terms as hessian()
+    /// (without a shift), each sphere's diagonal block summed over its contacts in the order of
+    /// the partner's global index, so that every entry has the same bits for any number of
+    /// ranks. Under stress control the first rank adds the (L, L) entry (collective).
+    void hessian_entries(bool stress, double p_c, bool full, std::vector<HessianEntry> &entries);
     /// Largest diagonal stiffness of the owned rows over all ranks (N/m), of the last hessian().
     double stiffness_scale() const { return stiffness_scale_; }
 

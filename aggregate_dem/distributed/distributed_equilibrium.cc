@@ -66,7 +66,8 @@ namespace pscreep::aggregate_dem
       : comm_(comm), law_(law), settings_(settings),
         // Multigrid CG converges in tens of iterations on a positive definite Hessian; hundreds
         // mean it is (nearly) indefinite, which a shift settles faster than more iterations.
-        krylov_(settings.linear_solver.relative_tolerance, std::min(settings.linear_solver.max_iterations, 500u))
+        krylov_(settings.linear_solver.relative_tolerance, std::min(settings.linear_solver.max_iterations, 500u)),
+        gathered_(settings.linear_solver)
   {
   }
 
@@ -150,14 +151,14 @@ namespace pscreep::aggregate_dem
     EquilibriumReport report;
     report.stress_controlled = stress;
     report.target_pressure = p_c;
-    last_shift_ = 0.;
+    reset_shift();
     DistributedPack slab(comm_, pack, memory, settings_.skin * pack.mean_radius());
     DistributedEnergy energy(slab, law_, settings_.skin);
     start_progress(pack);
     if (!settings_.relaxation) newton(energy, stress, p_c, report, 0);
     else if (newton_first == 0 || !newton_or_undo(energy, stress, p_c, report, newton_first))
       {
-        last_shift_ = 0.;
+        reset_shift();
         relax_then_newton(energy, stress, p_c, report);
       }
     counters_.newton_iterations += report.iterations;
@@ -205,8 +206,7 @@ namespace pscreep::aggregate_dem
             return;
           }
         // A Newton attempt that does not converge within its budget is undone: FIRE resumes from
-        // its own state, so the relaxation path stays bitwise independent of the number of
-        // ranks (Newton's multigrid steps are not: the aggregates follow the partition).
+        // its own state (with the multigrid solver, Newton's round-off follows the partition).
         if (newton_or_undo(energy, stress, p_c, report, settings_.newton_budget_after_relaxation)) return;
         ++report.relaxation_restarts;
       }
@@ -256,9 +256,9 @@ namespace pscreep::aggregate_dem
               report.not_converged_message("distributed equilibrium", it, settings_.force_tolerance));
           }
         ++report.iterations;
-        newton_direction(energy, stress, p_c, g, step, report);
-        limit_step(energy.pack(), stress, step);
-        if (!line_search(energy, stress, p_c, g, step, value))
+        const double slope = newton_direction(energy, stress, p_c, g, step, report);
+        const double scale = limit_step(energy.pack(), stress, step);
+        if (!line_search(energy, stress, p_c, step, scale * slope, value))
           {
             if (budget > 0) return false;
             throw ConvergenceError("distributed equilibrium: line search failed (no decrease of the energy "
@@ -267,9 +267,44 @@ namespace pscreep::aggregate_dem
       }
   }
 
-  void DistributedEquilibrium::newton_direction(DistributedEnergy &energy, bool stress, double p_c,
-                                                const Eigen::VectorXd &g, Eigen::VectorXd &step,
-                                                EquilibriumReport &report)
+  void DistributedEquilibrium::reset_shift()
+  {
+    last_shift_ = 0.;
+    gathered_.reset_shift();
+  }
+
+  double DistributedEquilibrium::newton_direction(DistributedEnergy &energy, bool stress, double p_c,
+                                                  const Eigen::VectorXd &g, Eigen::VectorXd &step,
+                                                  EquilibriumReport &report)
+  {
+    return settings_.distributed_solver == "multigrid" ? multigrid_direction(energy, stress, p_c, g, step, report)
+                                                       : gathered_direction(energy, stress, p_c, g, step, report);
+  }
+
+  double DistributedEquilibrium::gathered_direction(DistributedEnergy &energy, bool stress, double p_c,
+                                                    const Eigen::VectorXd &g, Eigen::VectorXd &step,
+                                                    EquilibriumReport &report)
+  {
+    const DistributedPack &pack = energy.pack();
+    std::vector<DistributedEnergy::HessianEntry> entries;
+    energy.hessian_entries(stress, p_c, true, entries);
+    gathered_.assemble(energy, entries, stress);
+    Eigen::VectorXd g_whole, step_whole;
+    gathered_.gather(pack, g, stress, g_whole);
+    unsigned int linear_iterations = 0;
+    const double mu =
+      gathered_.solve(g_whole, energy.stiffness_scale(), step_whole, report.factorizations, linear_iterations);
+    counters_.krylov_iterations += linear_iterations;
+    if (mu > 0.) ++report.shifted_steps;
+    step.resize(g.size());
+    step.head(3 * pack.n_owned()) = step_whole.segment(3 * pack.first_owned(), 3 * pack.n_owned());
+    if (stress) step[step.size() - 1] = step_whole[step_whole.size() - 1];
+    return g_whole.dot(step_whole);
+  }
+
+  double DistributedEquilibrium::multigrid_direction(DistributedEnergy &energy, bool stress, double p_c,
+                                                     const Eigen::VectorXd &g, Eigen::VectorXd &step,
+                                                     EquilibriumReport &report)
   {
     // As the serial path: unshifted first unless the last iteration needed a shift, then a
     // tenfold growing shift until the solve meets no negative curvature.
@@ -286,6 +321,9 @@ namespace pscreep::aggregate_dem
       }
     last_shift_ = mu > 1e-7 * energy.stiffness_scale() ? 0.1 * mu : 0.;
     if (mu > 0.) ++report.shifted_steps;
+    const DistributedPack &pack = energy.pack();
+    return pack.sum(g.head(3 * pack.n_owned()).dot(step.head(3 * pack.n_owned()))) +
+           (stress ? g[g.size() - 1] * step[step.size() - 1] : 0.);
   }
 
   bool DistributedEquilibrium::shifted_step(DistributedEnergy &energy, bool stress, double p_c, double mu,
@@ -325,7 +363,7 @@ namespace pscreep::aggregate_dem
            0.;
   }
 
-  void DistributedEquilibrium::limit_step(const DistributedPack &pack, bool stress, Eigen::VectorXd &step) const
+  double DistributedEquilibrium::limit_step(const DistributedPack &pack, bool stress, Eigen::VectorXd &step) const
   {
     const unsigned int n = pack.n_owned();
     const SpherePack &local = pack.local();
@@ -339,17 +377,17 @@ namespace pscreep::aggregate_dem
     const double box_cap = max_move * std::max(1., local.box_side / (2. * pack.mean_radius()));
     if (std::abs(dL) > box_cap) scale = std::min(scale, box_cap / std::abs(dL));
     step *= scale;
+    return scale;
   }
 
-  bool DistributedEquilibrium::line_search(DistributedEnergy &energy, bool stress, double p_c, const Eigen::VectorXd &g,
-                                           const Eigen::VectorXd &step, double energy_value)
+  bool DistributedEquilibrium::line_search(DistributedEnergy &energy, bool stress, double p_c,
+                                           const Eigen::VectorXd &step, double slope, double energy_value)
   {
     DistributedPack &pack = energy.pack();
     const unsigned int n = pack.n_owned();
     SpherePack &local = pack.local();
     const std::vector<Eigen::Vector3d> start(local.position.begin(), local.position.begin() + n);
     const double start_box = local.box_side;
-    const double slope = pack.sum(g.head(3 * n).dot(step.head(3 * n))) + (stress ? g[3 * n] * step[3 * n] : 0.);
     // Near the solution the decrease drops below round-off: the Newton step is then taken.
     const double roundoff = 1e-13 * std::abs(energy_value) + 1e-300;
     double alpha = 1.;

@@ -1,13 +1,16 @@
 // Quasi-static equilibrium of one pack spread over the ranks of an MPI communicator
 // (docs/distributed.md): the algorithm of QuasiStaticEquilibrium (FIRE to the handover force,
 // then Newton with a capped step and a backtracking line search, FIRE again if Newton does not
-// converge within its budget) on a DistributedPack. Newton's linear solve is distributed CG
-// with algebraic multigrid (AmgConjugateGradient) on the sphere block of the Hessian; under
-// stress control the box side L is eliminated by its Schur complement (two solves with one
-// preconditioner), which keeps the one dense-ish row of L out of the multigrid.
+// converge within its budget) on a DistributedPack. Newton's linear system is gathered on
+// every rank and solved there by the serial solver (GatheredNewtonSystem), so that the whole
+// solve has the same bits for any number of ranks; 'Distributed linear solver = multigrid'
+// takes distributed CG with algebraic multigrid instead (AmgConjugateGradient; under stress
+// control the box side L is eliminated by its Schur complement), whose round-off follows the
+// partition.
 //
 // The pack goes in and comes out whole on every rank (every rank passes the same pack); during
-// the solve each rank holds only its slab and ghosts.
+// the solve each rank holds only its slab and ghosts (and, with the gathered solve, the
+// whole Newton system).
 //
 // Creep stages (CreepEquilibrium) start from the reference state with Newton (its first step is
 // the first-order predictor of the serial path); if Newton has not converged within 'Newton
@@ -16,6 +19,7 @@
 #pragma once
 
 #include "distributed_energy.h"
+#include "gathered_system.h"
 #include "krylov_solver.h"
 
 #include "../creep_equilibrium.h"
@@ -40,12 +44,14 @@ namespace pscreep::aggregate_dem
     EquilibriumReport solve_from_reference(SpherePack &pack, const ContactMemoryMap &memory) override;
 
     const ContactLaw &law() const { return law_; }
+    /// The serial solver of the gathered system ("" before the first Newton step).
+    std::string gathered_solver_name() const { return gathered_.solver_name(); }
     /// Work since construction.
     struct Counters
     {
       unsigned long newton_iterations = 0, relaxation_iterations = 0;
-      unsigned long preconditioners = 0;             // multigrid set-ups (one per Newton iteration and shift)
-      unsigned long krylov_iterations = 0;           // CG iterations, all solves
+      unsigned long preconditioners = 0;             // factorisations or multigrid set-ups (per iteration and shift)
+      unsigned long krylov_iterations = 0;           // linear iterations, all solves (1 per direct solve)
       unsigned long stages_by_newton = 0;            // creep stages converged by Newton from the reference
       unsigned long stages_relaxed = 0;              // creep stages that needed FIRE
       DistributedPack::Communication communication;  // of this rank, all solves
@@ -60,7 +66,8 @@ namespace pscreep::aggregate_dem
     EquilibriumParameters settings_;
     Counters counters_;
     AmgConjugateGradient krylov_;
-    double last_shift_ = 0.;
+    GatheredNewtonSystem gathered_;
+    double last_shift_ = 0.;  // of the multigrid path
     struct Reference
     {
       SpherePack pack;
@@ -81,7 +88,7 @@ namespace pscreep::aggregate_dem
     void finish(DistributedPack &slab, DistributedEnergy &energy, SpherePack &pack, EquilibriumReport &report);
     void relax_then_newton(DistributedEnergy &energy, bool stress, double p_c, EquilibriumReport &report);
     /// Newton within `budget`; if it does not converge, its iterates are undone (FIRE then
-    /// resumes from the start: Newton's multigrid steps follow the partition, FIRE's path must not).
+    /// resumes from the start, so that its path does not depend on the Newton solver).
     bool newton_or_undo(DistributedEnergy &energy, bool stress, double p_c, EquilibriumReport &report,
                         unsigned int budget);
     /// Newton to convergence (true); with a `budget` > 0 false once it is spent or the line
@@ -89,16 +96,25 @@ namespace pscreep::aggregate_dem
     bool newton(DistributedEnergy &energy, bool stress, double p_c, EquilibriumReport &report, unsigned int budget);
     bool converged(const DistributedEnergy &energy, const Eigen::VectorXd &g, bool stress,
                    EquilibriumReport &report) const;
-    /// -(H + mu I)^-1 g, mu grown from 0 (or the last shift) until CG meets no negative curvature
+    /// -(H + mu I)^-1 g with the solver of 'Distributed linear solver'; returns g . step.
+    double newton_direction(DistributedEnergy &energy, bool stress, double p_c, const Eigen::VectorXd &g,
+                            Eigen::VectorXd &step, EquilibriumReport &report);
+    /// The gathered system solved on every rank (the same bits for any number of ranks).
+    double gathered_direction(DistributedEnergy &energy, bool stress, double p_c, const Eigen::VectorXd &g,
+                              Eigen::VectorXd &step, EquilibriumReport &report);
+    /// Multigrid CG, mu grown from 0 (or the last shift) until CG meets no negative curvature
     /// and the step is a descent direction.
-    void newton_direction(DistributedEnergy &energy, bool stress, double p_c, const Eigen::VectorXd &g,
-                          Eigen::VectorXd &step, EquilibriumReport &report);
+    double multigrid_direction(DistributedEnergy &energy, bool stress, double p_c, const Eigen::VectorXd &g,
+                               Eigen::VectorXd &step, EquilibriumReport &report);
+    void reset_shift();
     /// The step of (H + mu I) for gradient g; false if indefinite.
     bool shifted_step(DistributedEnergy &energy, bool stress, double p_c, double mu, const Eigen::VectorXd &g,
                       Eigen::VectorXd &step);
-    void limit_step(const DistributedPack &pack, bool stress, Eigen::VectorXd &step) const;
-    bool line_search(DistributedEnergy &energy, bool stress, double p_c, const Eigen::VectorXd &g,
-                     const Eigen::VectorXd &step, double energy_value);
+    /// Scales `step` to the largest move; returns the factor.
+    double limit_step(const DistributedPack &pack, bool stress, Eigen::VectorXd &step) const;
+    /// Backtracking along `step`, whose directional derivative is `slope`.
+    bool line_search(DistributedEnergy &energy, bool stress, double p_c, const Eigen::VectorXd &step, double slope,
+                     double energy_value);
     double handover_force(const DistributedEnergy &energy, bool stress, double p_c) const;
   };
 }  // namespace pscreep::aggregate_dem

@@ -1,12 +1,11 @@
 // The 3-D creep of a small prepared pack with its equilibria spread over MPI ranks
 // (DistributedEquilibrium), run with two ranks, against the same creep on one rank and with
-// the one-process solver (QuasiStaticEquilibrium): every stage is an equilibrium to the force
-// tolerance (1e-9 N here), so the runs agree to what that tolerance leaves: the same steps, and
-// times, strains, porosities and mean forces to 1e-9 of their range between 1 and 2 ranks (seen:
-// 5e-13), to 1e-6 against the one-process solver, whose chord steps stop at another point inside
-// the tolerance (seen: 3e-8). Checkpoints: a run resumed on the same
-// ranks is bitwise the uninterrupted one; one written on 2 ranks and resumed on 1, or written
-// on 1 and resumed on 2, continues the same run to the tolerance.
+// the one-process solver (QuasiStaticEquilibrium). Over the ranks FIRE's sums and Newton's
+// gathered solves do not depend on the number of ranks, so 1 and 2 ranks take the same steps
+// to the same bits. The one-process solver stops its chord steps at another point inside the
+// force tolerance (1e-9 N here): times, strains, porosities and mean forces to 1e-6 of their
+// range (seen: 3e-8). Checkpoints: a run resumed on the same ranks or on another number of
+// ranks is bitwise the uninterrupted one.
 #include "prepared_test_pack.h"
 
 #include "../../aggregate_dem/aggregate_creep.h"
@@ -120,7 +119,7 @@ TEST_F(DistributedCreep, TwoRanksCreepAsOneRankAndAsOneProcess)
   EXPECT_EQ(two.summary()["steps"], 8);
   EXPECT_GT(two.series().last("strain"), 0.002);
   EXPECT_GT(two.summary()["stages_converged_by_newton"].get<long>(), 0);
-  expect_same_run(two, *creep(MPI_COMM_SELF, 8), 1e-9);
+  expect_same_run(two, *creep(MPI_COMM_SELF, 8), 0.);  // bitwise
   expect_same_run(two, *creep(MPI_COMM_NULL, 8), 1e-6);
 }
 
@@ -135,8 +134,8 @@ TEST_F(DistributedCreep, CheckpointsMoveBetweenRankCounts)
   expect_same_run(*resumed, on_all_ranks(), 0.);  // bitwise
   // The work counters continue across the restart (and those of another solver start at 0).
   EXPECT_EQ(resumed->summary()["newton_iterations"], on_all_ranks().summary()["newton_iterations"]);
-  expect_same_run(*creep(MPI_COMM_SELF, 8, on_two), on_all_ranks(), 1e-9);
-  expect_same_run(*creep(MPI_COMM_WORLD, 8, on_one), on_all_ranks(), 1e-9);
+  expect_same_run(*creep(MPI_COMM_SELF, 8, on_two), on_all_ranks(), 0.);
+  expect_same_run(*creep(MPI_COMM_WORLD, 8, on_one), on_all_ranks(), 0.);
   MPI_Barrier(MPI_COMM_WORLD);
   if (dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0)
     for (const std::string &f : {on_two, on_one}) std::remove(f.c_str());

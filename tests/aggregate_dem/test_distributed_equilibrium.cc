@@ -73,6 +73,17 @@ namespace
       if (!rattler[i]) largest = std::max(largest, (a.position[i] - b.position[i]).norm());
     EXPECT_LT(largest, 1e-7 * a.mean_radius());
   }
+
+  /// The same bits: every position and the box side (Newton's gathered solve and FIRE do not
+  /// depend on the number of ranks).
+  void expect_bitwise_equal(const SpherePack &a, const SpherePack &b)
+  {
+    ASSERT_EQ(a.size(), b.size());
+    EXPECT_EQ(a.box_side, b.box_side);
+    unsigned int differ = 0;
+    for (std::size_t i = 0; i < a.size(); ++i) differ += a.position[i] != b.position[i];
+    EXPECT_EQ(differ, 0u) << "spheres whose positions differ";
+  }
 }  // namespace
 
 TEST(DistributedPack, EnergyGradientAndWallForcesAreTheSerialOnes)
@@ -133,9 +144,11 @@ namespace
         EXPECT_LE(r->box_force_residual, 1e-9);
         EXPECT_LT(r->pressure_error, 1e-6);
       }
-    // FIRE's path is bitwise the same on any number of ranks: the same iterations.
+    // FIRE's path and Newton's gathered solves are bitwise the same on any number of ranks.
     EXPECT_EQ(r1.relaxation_iterations, r2.relaxation_iterations);
+    EXPECT_EQ(r1.iterations, r2.iterations);
     EXPECT_GT(r2.iterations, 0u);
+    expect_bitwise_equal(two, one);
     expect_same_statistics(two, one, memory, law, 1e-8);
   }
 }  // namespace
@@ -143,6 +156,24 @@ namespace
 TEST(DistributedEquilibrium, StressControlledOnTwoRanksIsTheOneRankEquilibrium)
 {
   expect_stress_controlled_agreement(prepared().pack, prepared().memory, prepared().law, 40e6);
+}
+
+TEST(DistributedEquilibrium, TheMultigridSolverFindsTheSameEquilibrium)
+{
+  // 'Distributed linear solver = multigrid': the same FIRE path, a Newton finish whose
+  // round-off follows the partition, the same equilibrium to the tolerance.
+  const auto &p = prepared();
+  EquilibriumParameters multigrid = tight_settings();
+  multigrid.distributed_solver = "multigrid";
+  SpherePack gathered = p.pack, by_multigrid = p.pack;
+  const EquilibriumReport rg =
+    DistributedEquilibrium(MPI_COMM_WORLD, p.law, tight_settings()).solve_stress_controlled(gathered, p.memory, 40e6);
+  DistributedEquilibrium amg(MPI_COMM_WORLD, p.law, multigrid);
+  const EquilibriumReport rm = amg.solve_stress_controlled(by_multigrid, p.memory, 40e6);
+  EXPECT_LE(rm.max_unbalanced_force, 1e-9);
+  EXPECT_EQ(rm.relaxation_iterations, rg.relaxation_iterations);
+  EXPECT_GT(amg.counters().krylov_iterations, rm.iterations);  // CG: several per Newton step
+  expect_same_statistics(by_multigrid, gathered, p.memory, p.law, 1e-8);
 }
 
 TEST(DistributedEquilibrium, TwoThousandSpheresOnTwoRanksAreTheOneRankEquilibrium)
@@ -216,8 +247,8 @@ namespace
 
 TEST(DistributedPreparation, TwoRanksPrepareThePackOneRankPrepares)
 {
-  // FIRE's path is the same on any number of ranks; the Newton finish of each stage differs by
-  // round-off, which the next stage starts from.
+  // FIRE's path and the Newton finish of each stage are the same on any number of ranks, so the
+  // whole protocol (jamming, cycles, flats) gives the same bits.
   SpherePack one, two;
   ContactMemoryMap m1, m2;
   ContactLaw law;
@@ -232,6 +263,7 @@ TEST(DistributedPreparation, TwoRanksPrepareThePackOneRankPrepares)
   EXPECT_EQ(r2.flats_assigned, r1.flats_assigned);
   EXPECT_GT(r2.flats_assigned, 0u);
   EXPECT_EQ(m2.size(), m1.size());
+  expect_bitwise_equal(two, one);
   expect_same_statistics(two, one, m1, law, 1e-8);
 }
 
