@@ -30,3 +30,12 @@ pscreep_add_test(NAME aggregate_bench_distributed_amg SOURCES bench_distributed_
 # moved between rank counts.
 pscreep_add_test(NAME aggregate_distributed_creep SOURCES test_distributed_creep.cc LIBS pscreep_aggregate_dem
                  LABELS mpi TIMEOUT 300 OWN_MAIN MPI_RANKS 2)
+# `mpirun -np 2` and `-np 3 pscreep aggregate`: the same outputs (preparation, compaction, creep,
+# a resume on another count); the 2000-sphere case is heavy. Each run starts its own mpirun, so
+# the test asks ctest for 3 processors (it then runs alone on a 2-core machine).
+pscreep_add_test(NAME aggregate_rank_independence SOURCES test_rank_independence.cc LIBS pscreep_common
+                 LABELS mpi cli TIMEOUT 600 ARGS "--gtest_filter=-*TwoThousand*")
+add_dependencies(aggregate_rank_independence pscreep)
+pscreep_add_test_run(NAME aggregate_rank_independence_2000 EXECUTABLE aggregate_rank_independence
+                     LABELS heavy mpi TIMEOUT 1200 ARGS "--gtest_filter=*TwoThousand*")
+set_tests_properties(aggregate_rank_independence aggregate_rank_independence_2000 PROPERTIES PROCESSORS 3)
