@@ -1,21 +1,33 @@
 #include "gathered_system.h"
 
+#include "../../common/input_error.h"
+
 #include <mpi.h>
 
 #include <algorithm>
+#include <limits>
+#include <string>
 
 namespace pscreep::aggregate_dem
 {
   namespace
   {
-    /// Counts and offsets (in elements) of one contiguous share per rank.
-    void shares(MPI_Comm comm, int mine, std::vector<int> &counts, std::vector<int> &offsets)
+    /// Counts and offsets (in elements) of one contiguous share per rank. MPI counts them in
+    /// int: a system beyond that is refused with what to change (collective).
+    void shares(MPI_Comm comm, std::size_t mine, std::vector<int> &counts, std::vector<int> &offsets)
     {
       int size = 1;
       MPI_Comm_size(comm, &size);
+      unsigned long long total = mine;
+      MPI_Allreduce(MPI_IN_PLACE, &total, 1, MPI_UNSIGNED_LONG_LONG, MPI_SUM, comm);
+      if (total > static_cast<unsigned long long>(std::numeric_limits<int>::max()))
+        throw ConvergenceError("distributed equilibrium: the gathered Newton system (" + std::to_string(total) +
+                               " bytes or values) exceeds what one MPI message holds; set 'Equilibrium/Distributed "
+                               "linear solver = multigrid' for a pack this large");
+      const int m = static_cast<int>(mine);
       counts.resize(size);
       offsets.assign(size, 0);
-      MPI_Allgather(&mine, 1, MPI_INT, counts.data(), 1, MPI_INT, comm);
+      MPI_Allgather(&m, 1, MPI_INT, counts.data(), 1, MPI_INT, comm);
       for (int r = 1; r < size; ++r) offsets[r] = offsets[r - 1] + counts[r - 1];
     }
   }  // namespace
@@ -26,7 +38,7 @@ namespace pscreep::aggregate_dem
     using Entry = DistributedEnergy::HessianEntry;
     const DistributedPack &pack = energy.pack();
     std::vector<int> counts, offsets;
-    shares(pack.communicator(), static_cast<int>(owned.size() * sizeof(Entry)), counts, offsets);
+    shares(pack.communicator(), owned.size() * sizeof(Entry), counts, offsets);
     std::vector<Entry> all((offsets.back() + counts.back()) / sizeof(Entry));
     MPI_Allgatherv(owned.data(), counts[pack.rank()], MPI_BYTE, all.data(), counts.data(), offsets.data(), MPI_BYTE,
                    pack.communicator());
@@ -61,7 +73,7 @@ namespace pscreep::aggregate_dem
                                     Eigen::VectorXd &whole) const
   {
     std::vector<int> counts, offsets;
-    shares(pack.communicator(), static_cast<int>(3 * pack.n_owned()), counts, offsets);
+    shares(pack.communicator(), 3 * std::size_t(pack.n_owned()), counts, offsets);
     whole.resize(3 * pack.n_global() + (stress ? 1 : 0));
     MPI_Allgatherv(g.data(), counts[pack.rank()], MPI_DOUBLE, whole.data(), counts.data(), offsets.data(), MPI_DOUBLE,
                    pack.communicator());
