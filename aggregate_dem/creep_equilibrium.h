@@ -3,7 +3,7 @@
 // last accepted state (the "reference") so that a stage depends only on its inputs (bitwise
 // restarts). Two solvers implement it: QuasiStaticEquilibrium (one process; predictor, chord
 // steps, local corrections, Newton) and DistributedEquilibrium (one pack over MPI ranks;
-// Newton-Krylov from the reference, FIRE if that fails).
+// Newton from the reference, FIRE if that fails).
 #pragma once
 
 #include "equilibrium_solver.h"
