@@ -160,16 +160,22 @@ namespace pscreep::analysis
 
   void StudyAnalysis::set_reference_run(Table2Record &rec, const ApparentFamily *nf, const ApparentFamily *hf) const
   {
-    // In both families if possible, else the first run of the group.
+    // In both the n and the H family if possible (873 K, 80 MPa in the paper's matrix), else
+    // in the most of the n, H and m families (80 MPa, 40 um in a matrix of one temperature),
+    // else the first run of the group.
+    const ApparentFamily *mf =
+      main_family(families_, ApparentQuantity::grain_size_exponent, rec.geometry, rec.film_retardation);
+    const auto in = [](const ApparentFamily *f, std::size_t i) {
+      return f && std::count(f->members.begin(), f->members.end(), i) > 0;
+    };
     std::size_t ref = runs_.size();
+    int best = -1;
     for (std::size_t i = 0; i < runs_.size(); ++i)
       {
         const auto &c = runs_[i].run.conditions;
         if (c.geometry != rec.geometry || c.film_retardation != rec.film_retardation) continue;
-        const bool in_n = nf && std::count(nf->members.begin(), nf->members.end(), i);
-        const bool in_h = hf && std::count(hf->members.begin(), hf->members.end(), i);
-        if (ref == runs_.size() || (in_n && in_h)) ref = i;
-        if (in_n && in_h) break;
+        const int score = 4 * (in(nf, i) && in(hf, i)) + in(nf, i) + in(hf, i) + in(mf, i);
+        if (score > best) ref = i, best = score;
       }
     rec.reference_run = runs_[ref].run.name;
     const ExponentFit &xi = exponents_[ref].late.xi;

@@ -175,20 +175,18 @@ namespace
 {
   /// The paper's matrix: T = 773, 873, 973 K at 80 MPa; p = 40, 80, 120 MPa at 873 K;
   /// r = 20, 40, 80 um at 873 K, 80 MPa (7 runs, the reference run shared).
-  fs::path write_matrix(const std::string &name, const synthetic::Truth &truth, const std::string &geometry, double fr,
-                        bool with_pressures = true,
-                        const std::function<double(double)> &shape = crossover(2e-3, 0.6, 0.25))
+  struct Conditions
+  {
+    double T, p, r;
+  };
+
+  /// The runs of `cs` (run_0, run_1, ... in that order) with the truth's rates.
+  fs::path write_runs(const std::string &name, const synthetic::Truth &truth, const std::string &geometry, double fr,
+                      const std::vector<Conditions> &cs, const std::function<double(double)> &shape)
   {
     const fs::path d = fresh(name);
-    struct C
-    {
-      double T, p, r;
-    };
-    std::vector<C> cs = {
-      {773, 80e6, 40e-6}, {873, 80e6, 40e-6}, {973, 80e6, 40e-6}, {873, 80e6, 20e-6}, {873, 80e6, 80e-6}};
-    if (with_pressures) cs.insert(cs.end(), {{873, 40e6, 40e-6}, {873, 120e6, 40e-6}});
     int i = 0;
-    for (const C &c : cs)
+    for (const Conditions &c : cs)
       {
         synthetic::Run r;
         r.geometry = geometry;
@@ -198,6 +196,16 @@ namespace
         synthetic::write_run(d / ("run_" + std::to_string(i++)), r);
       }
     return d;
+  }
+
+  fs::path write_matrix(const std::string &name, const synthetic::Truth &truth, const std::string &geometry, double fr,
+                        bool with_pressures = true,
+                        const std::function<double(double)> &shape = crossover(2e-3, 0.6, 0.25))
+  {
+    std::vector<Conditions> cs = {
+      {773, 80e6, 40e-6}, {873, 80e6, 40e-6}, {973, 80e6, 40e-6}, {873, 80e6, 20e-6}, {873, 80e6, 80e-6}};
+    if (with_pressures) cs.insert(cs.end(), {{873, 40e6, 40e-6}, {873, 120e6, 40e-6}});
+    return write_runs(name, truth, geometry, fr, cs, shape);
   }
 
   const ApparentFamily &family(const StudyAnalysis &a, ApparentQuantity q)
@@ -253,6 +261,23 @@ TEST(ApparentParameters, RecoversNHAndMAtEveryStrainLevel)
   for (const char *k : {"geometry", "film_retardation", "xi_late", "xi_late_uncertainty", "H0_kJ_per_mol",
                         "H_inf_kJ_per_mol", "n0", "n_inf"})
     EXPECT_TRUE(j.contains(k)) << k;
+}
+
+TEST(Table2, WithoutTemperaturesTheReferenceRunIsInTheNAndTheMFamily)
+{
+  // One temperature (as the 1e4-sphere study): pressures at 40 um, radii at 80 MPa. The
+  // reference run is 80 MPa, 40 um (run_4, in both families), not the first run of the group.
+  const synthetic::Truth truth;
+  const fs::path d =
+    write_runs("analysis_one_temperature", truth, "3d", 1.,
+               {{873, 40e6, 40e-6}, {873, 120e6, 40e-6}, {873, 80e6, 20e-6}, {873, 80e6, 80e-6}, {873, 80e6, 40e-6}},
+               crossover(2e-3, 0.6, 0.25));
+  const StudyAnalysis a(d.string(), "", default_settings());
+  ASSERT_EQ(a.table2().size(), 1u);
+  EXPECT_EQ(a.table2()[0].reference_run, "run_4");
+  EXPECT_EQ(a.table2_paper()[0].reference_run, "run_4");
+  EXPECT_FALSE(std::isfinite(a.table2()[0].H0));  // no temperature family
+  EXPECT_TRUE(std::isfinite(a.table2()[0].n0));
 }
 
 TEST(Table2Paper, LatePrefactorGivesXiTimesNAndH)
