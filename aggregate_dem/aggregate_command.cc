@@ -567,11 +567,7 @@ namespace pscreep::aggregate_dem
         const auto &c = eq.counters();
         summary["mpi_ranks"] = dealii::Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD);
         summary["equilibrium_iterations_compaction"] = c.newton_iterations;
-        summary["linear_solver"] =
-          in_.equilibrium.distributed_solver == "multigrid"
-            ? "distributed CG + algebraic multigrid (Trilinos ML)"
-            : "gathered on every rank: " +
-                (eq.gathered_solver_name().empty() ? std::string("no Newton step") : eq.gathered_solver_name());
+        summary["linear_solver"] = eq.linear_solver_description();
         summary["krylov_iterations_compaction"] = c.krylov_iterations;
         const auto &m = c.communication;
         summary["communication_compaction"] = {{"rank", 0},

@@ -3,6 +3,7 @@
 #include "hdf5_checksum.h"
 #include "input_error.h"
 #include "run_manifest.h"
+#include "text.h"
 
 #include <unistd.h>
 
@@ -42,7 +43,7 @@ namespace pscreep
 
     // The journal of process P is DIR/.pscreep-undo-P, marked as pscreep's by the file
     // .pscreep-journal in it: a folder of the user's, whatever its name, is never removed.
-    const std::string undo_prefix = ".pscreep-undo-", journal_marker = ".pscreep-journal";
+    const std::string journal_marker = ".pscreep-journal";
     const std::string finished_mark = "held a finished run";
 
     bool is_journal_directory(const fs::path &p)
@@ -255,13 +256,6 @@ namespace pscreep
 
   namespace
   {
-    std::string list_some(const std::vector<std::string> &names)
-    {
-      std::string out;
-      for (std::size_t i = 0; i < names.size() && i < 3; ++i) out += (i ? ", '" : "'") + names[i] + "'";
-      return names.size() > 3 ? out + ", ..." : out;
-    }
-
     // The checks of a new run in a directory (--resume continues what is there): a directory
     // that holds another run, or files no manifest names, is refused unless --overwrite. Then
     // the earlier run's files go, but for the caches the command keeps.

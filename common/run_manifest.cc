@@ -14,11 +14,12 @@ namespace pscreep
 
   const char *const manifest_name = ".pscreep-manifest.json";
   const char *const lock_name = ".pscreep-lock";
+  const char *const undo_prefix = ".pscreep-undo-";
 
   bool is_bookkeeping(const std::string &name)
   {
     return name == manifest_name || name == lock_name || name == ".pscreep-manifest.json.tmp" ||
-           name.rfind(".pscreep-undo-", 0) == 0;
+           name.rfind(undo_prefix, 0) == 0;
   }
 
   std::optional<RunManifest> read_manifest(const fs::path &directory)

@@ -23,6 +23,7 @@ namespace pscreep
 
   extern const char *const manifest_name;  // ".pscreep-manifest.json"
   extern const char *const lock_name;      // ".pscreep-lock" (common/run_directory.h)
+  extern const char *const undo_prefix;    // ".pscreep-undo-": the undo journals (common/run_journal.h)
 
   /// The manifest of `directory`; nullopt if there is none. A manifest that cannot be read is
   /// nullopt too (its run's files then count as files no manifest names).

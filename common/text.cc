@@ -86,4 +86,11 @@ namespace pscreep
         if (std::stod(s.str()) == x || digits == 17) return s.str();
       }
   }
+
+  std::string list_some(const std::vector<std::string> &names)
+  {
+    std::string out;
+    for (std::size_t i = 0; i < names.size() && i < 3; ++i) out += (i ? ", '" : "'") + names[i] + "'";
+    return names.size() > 3 ? out + ", ..." : out;
+  }
 }  // namespace pscreep

@@ -28,4 +28,7 @@ namespace pscreep
   double parse_double(const std::string &what, const std::string &text);
   /// x as the shortest text that reads back as x (20e-6 -> "2e-05", not 2.0000000000000002e-05).
   std::string exact_text(double x);
+  /// The first three of `names`, quoted and comma-separated, with ", ..." if there are more:
+  /// for messages that name what they refuse.
+  std::string list_some(const std::vector<std::string> &names);
 }  // namespace pscreep

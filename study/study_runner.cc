@@ -303,10 +303,8 @@ namespace pscreep::study
           replaced.push_back(p.name);
       }
     if (replaced.empty()) return;
-    std::string names;
-    for (std::size_t i = 0; i < replaced.size() && i < 3; ++i) names += (i ? ", " : "") + replaced[i];
-    throw InputError(std::to_string(replaced.size()) + " planned run(s) hold a run made with other settings (" + names +
-                     (replaced.size() > 3 ? ", ..." : "") +
+    throw InputError(std::to_string(replaced.size()) + " planned run(s) hold a run made with other settings (" +
+                     list_some(replaced) +
                      "): give --overwrite to replace them, or choose another --output; no run was touched");
   }
 

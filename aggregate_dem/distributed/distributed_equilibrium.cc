@@ -71,6 +71,13 @@ namespace pscreep::aggregate_dem
   {
   }
 
+  std::string DistributedEquilibrium::linear_solver_description() const
+  {
+    if (settings_.distributed_solver == "multigrid") return "distributed CG + algebraic multigrid (Trilinos ML)";
+    const std::string name = gathered_.solver_name();
+    return "gathered on every rank: " + (name.empty() ? std::string("no Newton step") : name);
+  }
+
   void DistributedEquilibrium::start_progress(const SpherePack &pack)
   {
     // Every rank has the same global residuals; the first prints them.

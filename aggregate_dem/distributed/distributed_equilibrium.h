@@ -44,8 +44,8 @@ namespace pscreep::aggregate_dem
     EquilibriumReport solve_from_reference(SpherePack &pack, const ContactMemoryMap &memory) override;
 
     const ContactLaw &law() const { return law_; }
-    /// The serial solver of the gathered system ("" before the first Newton step).
-    std::string gathered_solver_name() const { return gathered_.solver_name(); }
+    /// Newton's linear solver, for summary.json.
+    std::string linear_solver_description() const;
     /// Work since construction.
     struct Counters
     {
