@@ -4,6 +4,7 @@
 #include "../../common/run_directory.h"
 #include "../../common/run_manifest.h"
 #include "../../common/test_hooks.h"
+#include "../cli_helpers.h"
 
 #include <deal.II/base/parameter_handler.h>
 
@@ -184,21 +185,8 @@ TEST(RunDirectory, TemporaryFilesOfAKilledRunAreRemoved)
 
 namespace
 {
-  std::string text_of(const std::string &path)
-  {
-    std::ostringstream s;
-    s << std::ifstream(path, std::ios::binary).rdbuf();
-    return s.str();
-  }
-
-  // Every file below `directory` (relative path -> content).
-  std::map<std::string, std::string> snapshot(const std::string &directory)
-  {
-    std::map<std::string, std::string> files;
-    for (const auto &e : fs::recursive_directory_iterator(directory))
-      if (e.is_regular_file()) files[fs::relative(e.path(), directory).string()] = text_of(e.path().string());
-    return files;
-  }
+  using pscreep_test::snapshot;
+  std::string text_of(const std::string &path) { return pscreep_test::slurp(path); }
 
   RunClaim claim_of(double x, bool overwrite = false, std::vector<std::string> kept = {})
   {
