@@ -140,12 +140,14 @@ namespace pscreep::aggregate_dem
       return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     }
 
-    /// ParaView files of the spheres and of the contact network of one state.
+    /// ParaView files of the spheres and of the contact network of one state (and the edges
+    /// of a periodic cell).
     void write_vtp(const RunDirectory &out, const std::string &name, const SpherePack &pack,
                    const std::vector<ContactForce> &contacts)
     {
       write_vtp_spheres(out.file("spheres_" + name + ".vtp"), pack, contacts);
       write_vtp_contacts(out.file("contacts_" + name + ".vtp"), pack, contacts);
+      if (pack.periodic()) write_vtp_cell(out.file("cell_" + name + ".vtp"), pack);
     }
 
     void write_snapshot(const RunDirectory &out, HDF5File &h5, const std::string &name, const SpherePack &pack,
@@ -305,6 +307,8 @@ namespace pscreep::aggregate_dem
         const std::string key = parameters_key(prm, continuations);
         const std::string checkpoint = checkpoint_file(options, key);
         const unsigned int ranks = over_the_ranks_ ? mpi_ranks() : 1;
+        if (ranks > 1 && in_.pack_file.empty() && in_.pack.boundary == Boundary::periodic)
+          throw InputError("Pack/Boundary = periodic runs on one process for now: run pscreep without mpirun");
         // Under several ranks every rank runs the same algorithm on the same whole pack and only
         // the equilibria are spread (docs/distributed.md); rank 0 alone writes and reports.
         const bool writer = ranks == 1 || dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0;
@@ -445,6 +449,7 @@ namespace pscreep::aggregate_dem
 
         summary.update(creep.summary());
         summary["n_spheres"] = creep.pack().size();
+        summary["boundary"] = boundary_name(creep.pack().boundary);
         summary["threads"] = thread_count();
         summary["grain_size_scaling"] = in_.grain_size_scaling;
         summary["flat_geometry"] = geometry_->description();
@@ -509,6 +514,7 @@ namespace pscreep::aggregate_dem
           }
         summary["dry_compaction"] = table;
         summary["n_spheres"] = pack.size();
+        summary["boundary"] = boundary_name(pack.boundary);
         summary["threads"] = thread_count();
         summary["grain_size_scaling"] = in_.grain_size_scaling;
         summary["seconds"] = {{"preparation", prepared_seconds}, {"compaction", compaction_seconds}};

@@ -2,13 +2,20 @@
 
 #include "parallel.h"
 
+#include "../common/input_error.h"
+
 #include <algorithm>
+#include <cmath>
 
 namespace pscreep::aggregate_dem
 {
   CellList::CellList(const SpherePack &pack, double skin) : pack_(pack), skin_(skin)
   {
     const double width = 2. * pack.max_radius() + skin;
+    if (pack.periodic() && pack.box_side < 2. * width)
+      throw InputError("the periodic cell (side " + std::to_string(pack.box_side) +
+                       " m) is narrower than two sphere diameters plus the skin (" + std::to_string(2. * width) +
+                       " m): a pair could touch through two images; use more spheres");
     m_ = std::clamp(static_cast<int>(pack.box_side / width), 1, 1000);
     cell_ = pack.box_side / m_;
     const std::size_t n = pack.size(), n_cells = static_cast<std::size_t>(m_) * m_ * m_;
@@ -26,26 +33,44 @@ namespace pscreep::aggregate_dem
     for (std::size_t i = 0; i < n; ++i) sphere_in_cell_[fill[cell[i]]++] = i;  // ascending i per cell
   }
 
-  int CellList::cell_of(double x) const { return std::clamp(static_cast<int>(x / cell_), 0, m_ - 1); }
+  int CellList::cell_of(double x) const
+  {
+    if (pack_.periodic()) x -= pack_.box_side * std::floor(x / pack_.box_side);
+    return std::clamp(static_cast<int>(x / cell_), 0, m_ - 1);
+  }
 
   void CellList::partners(unsigned int i, std::vector<unsigned int> &partners) const
   {
     partners.clear();
     const auto &x = pack_.position[i];
     const int cx = cell_of(x[0]), cy = cell_of(x[1]), cz = cell_of(x[2]);
-    for (int a = std::max(0, cx - 1); a <= std::min(m_ - 1, cx + 1); ++a)
-      for (int b = std::max(0, cy - 1); b <= std::min(m_ - 1, cy + 1); ++b)
-        for (int c = std::max(0, cz - 1); c <= std::min(m_ - 1, cz + 1); ++c)
-          {
-            const int k = (a * m_ + b) * m_ + c;
-            for (unsigned int s = cell_start_[k]; s < cell_start_[k + 1]; ++s)
-              {
-                const unsigned int j = sphere_in_cell_[s];
-                if (j <= i) continue;
-                const double cutoff = pack_.radius[i] + pack_.radius[j] + skin_;
-                if ((pack_.position[j] - x).squaredNorm() < cutoff * cutoff) partners.push_back(j);
-              }
-          }
+    auto visit = [&](int k) {
+      for (unsigned int s = cell_start_[k]; s < cell_start_[k + 1]; ++s)
+        {
+          const unsigned int j = sphere_in_cell_[s];
+          if (j <= i) continue;
+          const double cutoff = pack_.radius[i] + pack_.radius[j] + skin_;
+          if (pack_.separation(i, j).squaredNorm() < cutoff * cutoff) partners.push_back(j);
+        }
+    };
+    if (!pack_.periodic())
+      {
+        for (int a = std::max(0, cx - 1); a <= std::min(m_ - 1, cx + 1); ++a)
+          for (int b = std::max(0, cy - 1); b <= std::min(m_ - 1, cy + 1); ++b)
+            for (int c = std::max(0, cz - 1); c <= std::min(m_ - 1, cz + 1); ++c) visit((a * m_ + b) * m_ + c);
+      }
+    else
+      {
+        // Wrapped neighbours; with fewer than 3 cells per side some coincide: visit each once.
+        auto wrap = [&](int c) { return ((c % m_) + m_) % m_; };
+        std::vector<int> around;
+        for (int a = cx - 1; a <= cx + 1; ++a)
+          for (int b = cy - 1; b <= cy + 1; ++b)
+            for (int c = cz - 1; c <= cz + 1; ++c) around.push_back((wrap(a) * m_ + wrap(b)) * m_ + wrap(c));
+        std::sort(around.begin(), around.end());
+        around.erase(std::unique(around.begin(), around.end()), around.end());
+        for (int k : around) visit(k);
+      }
     std::sort(partners.begin(), partners.end());
   }
 

@@ -1,5 +1,6 @@
 // O(n) neighbour search: spheres binned into cubic cells of at least one largest diameter
-// plus the skin, so every pair closer than r_i + r_j + skin lies in neighbouring cells.
+// plus the skin, so every pair closer than r_i + r_j + skin lies in neighbouring cells (in a
+// periodic cell, through the faces, the centres binned by their wrapped coordinates).
 #pragma once
 
 #include "sphere_pack.h"
@@ -12,7 +13,9 @@ namespace pscreep::aggregate_dem
   class CellList
   {
   public:
-    /// Bins the spheres of `pack` (centres slightly outside [0, L] go to the border cells).
+    /// Bins the spheres of `pack` (with walls, centres slightly outside [0, L] go to the border
+    /// cells). InputError for a periodic cell narrower than two cutoffs: a pair could then
+    /// touch through two images.
     CellList(const SpherePack &pack, double skin);
     /// Every pair (i < j) with |x_i - x_j| < r_i + r_j + skin, sorted by (i, j): a
     /// deterministic order for bitwise reproducible assembly.

@@ -130,7 +130,7 @@ namespace pscreep::aggregate_dem
       }
     else
       {
-        const Eigen::Vector3d d = pack.position[j] - pack.position[i];
+        const Eigen::Vector3d d = pack.separation(i, j);
         c.distance = d.norm();
         c.normal = d / c.distance;
       }
@@ -166,7 +166,7 @@ namespace pscreep::aggregate_dem
             ContactForce c = evaluate_contact(pack, memory, law, i, j);
             if (c.active()) contacts.push_back(c);
           }
-        for (unsigned int w = 0; w < n_walls; ++w)
+        for (unsigned int w = 0; w < (pack.periodic() ? 0 : n_walls); ++w)
           if (wall_distance(pack, i, w, nullptr) < pack.radius[i])
             {
               ContactForce c = evaluate_contact(pack, memory, law, i, n + w);

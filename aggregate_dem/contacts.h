@@ -147,7 +147,7 @@ namespace pscreep::aggregate_dem
   struct ContactForce
   {
     unsigned int i = 0, j = 0;
-    Eigen::Vector3d normal = Eigen::Vector3d::Zero();  // unit vector from i towards j / the wall
+    Eigen::Vector3d normal = Eigen::Vector3d::Zero();  // unit vector from i towards (the image of) j / the wall
     double distance = 0.;                              // centre distance (grain) or centre-to-wall distance, m
     double r_ij = 0., E_star = 0., a0 = 0., h0 = 0.;   // a0: the elastic flat
     double law_flat = 0.;                              // the rate law's a0 (the flat geometry's law flat), m
@@ -164,8 +164,8 @@ namespace pscreep::aggregate_dem
   /// Distance from centre i to wall w (0..5) and the unit normal towards the wall.
   double wall_distance(const SpherePack &pack, unsigned int i, unsigned int w, Eigen::Vector3d *normal);
 
-  /// Every force-carrying contact (approach > 0), grain-grain through the cell list and
-  /// grain-wall directly, sorted by (i, j).
+  /// Every force-carrying contact (approach > 0), grain-grain through the cell list (nearest
+  /// images in a periodic cell) and grain-wall directly, sorted by (i, j).
   std::vector<ContactForce> find_contacts(const SpherePack &pack, const ContactMemoryMap &memory,
                                           const ContactLaw &law);
   /// Gives every force-carrying contact without memory its new-contact memory; returns how

@@ -210,12 +210,7 @@ namespace pscreep::aggregate_dem
   double QuasiStaticEquilibrium::handover_force(const SpherePack &pack, bool stress, double p_c) const
   {
     double p = p_c;
-    if (!stress)
-      {
-        double sum = 0.;
-        for (double f : energy_.wall_forces()) sum += f;
-        p = sum / (6. * pack.box_side * pack.box_side);
-      }
+    if (!stress) p = energy_.pressure(pack);
     const double r = pack.mean_radius();
     return std::max(settings_.force_tolerance, settings_.handover * p * r * r);
   }
@@ -372,9 +367,7 @@ namespace pscreep::aggregate_dem
   {
     total_iterations_ += report.iterations;
     counters_.factorizations += report.factorizations;
-    double sum = 0.;
-    for (double f : energy_.wall_forces()) sum += f;
-    report.pressure = sum / (6. * pack.box_side * pack.box_side);
+    report.pressure = energy_.pressure(pack);
     report.box_side = pack.box_side;
     if (stress) report.pressure_error = std::abs(report.pressure - p_c) / p_c;
   }

@@ -85,7 +85,7 @@ namespace pscreep::aggregate_dem
     double box_force_residual = 0.;         // N, d(U + p_c L^3)/dL (stress control)
     double box_side = 0.;                   // L, m
     double target_pressure = 0.;            // p_c, Pa (stress control)
-    double pressure = 0.;                   // (p_x + p_y + p_z)/3 from the wall forces, Pa
+    double pressure = 0.;                   // (p_x + p_y + p_z)/3, Pa: wall forces, or the virial (periodic)
     double pressure_error = 0.;             // |pressure - p_c| / p_c (stress control)
     std::string describe() const;
     /// The ConvergenceError text of a Newton solve that spent its `iterations` (says what to change).

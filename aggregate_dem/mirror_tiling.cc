@@ -38,7 +38,7 @@ namespace pscreep::aggregate_dem
     double contact_distance(const SpherePack &pack, unsigned int i, unsigned int j)
     {
       const unsigned int n = pack.size();
-      return j >= n ? wall_distance(pack, i, j - n, nullptr) : (pack.position[j] - pack.position[i]).norm();
+      return j >= n ? wall_distance(pack, i, j - n, nullptr) : pack.separation(i, j).norm();
     }
 
     void place_spheres(const SpherePack &pack, unsigned int k, SpherePack &tiled)
@@ -47,6 +47,7 @@ namespace pscreep::aggregate_dem
       const double L = pack.box_side;
       tiled = SpherePack();
       tiled.box_side = k * L;
+      tiled.boundary = pack.boundary;
       tiled.radius.resize(std::size_t(k) * k * k * n);
       tiled.position.resize(tiled.radius.size());
       for (const Copy &m : copies(k))
@@ -57,7 +58,8 @@ namespace pscreep::aggregate_dem
             for (unsigned int a = 0; a < 3; ++a)
               {
                 const double x = pack.position[i][a];
-                tiled.position[t][a] = m[a] * L + (m[a] % 2 == 1 ? L - x : x);
+                const bool mirrored = !pack.periodic() && m[a] % 2 == 1;  // periodic: translated copies
+                tiled.position[t][a] = m[a] * L + (mirrored ? L - x : x);
               }
           }
     }
@@ -93,6 +95,17 @@ namespace pscreep::aggregate_dem
         {
           const unsigned int i = ContactMemoryMap::first(key), j = ContactMemoryMap::second(key);
           const unsigned int a = mirror_tiling_index(n, k, m[0], m[1], m[2], i);
+          if (pack.periodic())
+            {
+              // The pair through image shift s: j of the copy m + s (modulo k).
+              const Eigen::Vector3d s = pack.image_shift(i, j);
+              Copy p;
+              for (unsigned int c = 0; c < 3; ++c) p[c] = (m[c] + k + static_cast<int>(s[c])) % k;
+              const unsigned int b = mirror_tiling_index(n, k, p[0], p[1], p[2], j);
+              if (a < b) remember(a, b, i, j, mem, 1.);
+              else remember(b, a, i, j, mem, 1.);
+              continue;
+            }
           if (!memory.is_wall(j))
             {
               remember(a, mirror_tiling_index(n, k, m[0], m[1], m[2], j), i, j, mem, 1.);

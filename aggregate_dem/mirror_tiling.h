@@ -9,6 +9,10 @@
 // of side k L in exactly the state of the original: every sphere carries the mirrored forces,
 // the walls the same pressure. Wall contacts on an interior face become the grain-grain
 // contacts of the mirror pairs; those on the outer faces stay wall contacts.
+//
+// A periodic cell is tiled by translated copies instead: the k^3 copies form a periodic cell of
+// side k L in the same state, and a pair through image shift s joins sphere i of copy m to
+// sphere j of copy m + s (modulo k).
 #pragma once
 
 #include "contacts.h"

@@ -31,7 +31,7 @@ namespace pscreep::aggregate_dem
         {
           cells.partners(i, partners);
           for (unsigned int j : partners) chunk[c].push_back(new_candidate(pack, memory, lookup, i, j));
-          for (unsigned int w = 0; w < n_walls; ++w)
+          for (unsigned int w = 0; w < (pack.periodic() ? 0 : n_walls); ++w)
             if (wall_distance(pack, i, w, nullptr) < pack.radius[i] + skin)
               chunk[c].push_back(new_candidate(pack, memory, lookup, i, n + w));
         }
@@ -63,6 +63,11 @@ namespace pscreep::aggregate_dem
     c.wall = j >= pack.size();
     c.E_star = law_.modulus(c.wall);
     c.r_ij = equivalent_radius(pack, i, j, c.wall);
+    if (!c.wall && pack.periodic())
+      {
+        c.shift = pack.image_shift(i, j);
+        c.crossing = !c.shift.isZero();
+      }
     const ContactMemory *m = lookup.find(i, j);
     c.memory = m ? *m : memory.new_contact(pack, i, j, law_);
     return c;
@@ -90,6 +95,9 @@ namespace pscreep::aggregate_dem
     upper_walls_.clear();
     for (unsigned int k = 0; k < candidates_.size(); ++k)
       if (candidates_[k].wall && (candidates_[k].j - n) % 2 == 1) upper_walls_.push_back(k);
+    crossing_.clear();
+    for (unsigned int k = 0; k < candidates_.size(); ++k)
+      if (candidates_[k].crossing) crossing_.push_back(k);
   }
 
   void PackEnergy::adopt_list(const PackEnergy &source, const ContactMemoryMap &memory, const SpherePack &pack)
@@ -108,6 +116,7 @@ namespace pscreep::aggregate_dem
     incident_begin_ = source.incident_begin_;
     incident_ = source.incident_;
     upper_walls_ = source.upper_walls_;
+    crossing_ = source.crossing_;
   }
 
   bool PackEnergy::stale(const SpherePack &pack) const
@@ -149,7 +158,8 @@ namespace pscreep::aggregate_dem
     if (c.wall) e.distance = wall_distance(pack, c.i, c.j - n, &e.normal);
     else
       {
-        const Eigen::Vector3d dx = pack.position[c.j] - pack.position[c.i];
+        Eigen::Vector3d dx = pack.position[c.j] - pack.position[c.i];
+        if (c.crossing) dx += pack.box_side * c.shift;
         e.distance = dx.norm();
         e.normal = dx / e.distance;
       }
@@ -204,6 +214,7 @@ namespace pscreep::aggregate_dem
     if (!stress) return;
     g[L_dof] = 0.;
     for (unsigned int k : upper_walls_) g[L_dof] -= evaluations_[k].force;
+    for (unsigned int k : crossing_) g[L_dof] -= force_vectors_[k].dot(candidates_[k].shift);
     g[L_dof] += 3. * p_c * pack.box_side * pack.box_side;
   }
 
@@ -251,6 +262,12 @@ namespace pscreep::aggregate_dem
           }
         for (int b = 0; b < 3; ++b)
           for (int a = 0; a < 3; ++a) t.emplace_back(3 * c.j + a, 3 * c.i + b, 0.);
+        if (stress && c.crossing)
+          for (int a = 0; a < 3; ++a)
+            {
+              t.emplace_back(L_dof, 3 * c.i + a, 0.);
+              t.emplace_back(L_dof, 3 * c.j + a, 0.);
+            }
       }
     if (stress) t.emplace_back(L_dof, L_dof, 0.);
     hessian_.resize(n_dofs, n_dofs);
@@ -279,6 +296,13 @@ namespace pscreep::aggregate_dem
         for (int b = 0; b < 3; ++b)
           for (int a = 0; a < 3; ++a) coupling_block_[k][3 * b + a] = offset(3 * c.j + a, 3 * c.i + b);
       }
+    crossing_coupling_.assign(stress ? crossing_.size() : 0, {});
+    for (std::size_t m = 0; m < crossing_coupling_.size(); ++m)
+      for (int a = 0; a < 3; ++a)
+        {
+          crossing_coupling_[m][a] = offset(L_dof, 3 * candidates_[crossing_[m]].i + a);
+          crossing_coupling_[m][3 + a] = offset(L_dof, 3 * candidates_[crossing_[m]].j + a);
+        }
     box_diagonal_ = stress ? offset(L_dof, L_dof) : -1;
     hessian_version_ = pattern_version_;
     hessian_stress_ = stress;
@@ -296,9 +320,7 @@ namespace pscreep::aggregate_dem
       {
         const Candidate &c = candidates_[k];
         const Evaluation &e = evaluations_[k];
-        double stiffness = e.stiffness;
-        if (stiffness == 0. && incipient_gap > 0. && c.memory.h0 - e.distance > -incipient_gap)
-          stiffness = incipient_stiffness(c);
+        const double stiffness = hessian_stiffness(k, incipient_gap);
         if (stiffness == 0. && e.force == 0.) continue;
         if (c.wall)
           {
@@ -323,6 +345,22 @@ namespace pscreep::aggregate_dem
               v[coupling_block_[k][3 * b + a]] -= K(a, b);
             }
       }
+    // A crossing pair's separation x_j - x_i + L s: its L row is (-K s, K s), s^T K s.
+    for (std::size_t m = 0; m < crossing_coupling_.size(); ++m)
+      {
+        const std::size_t k = crossing_[m];
+        const Candidate &c = candidates_[k];
+        const Evaluation &e = evaluations_[k];
+        const double stiffness = hessian_stiffness(k, incipient_gap);
+        if (stiffness == 0. && e.force == 0.) continue;
+        const Eigen::Vector3d Ks = pair_block(e, stiffness, full) * c.shift;
+        for (int a = 0; a < 3; ++a)
+          {
+            v[crossing_coupling_[m][a]] -= Ks[a];
+            v[crossing_coupling_[m][3 + a]] += Ks[a];
+          }
+        v[box_diagonal_] += c.shift.dot(Ks);
+      }
     if (stress) v[box_diagonal_] += 6. * p_c * pack.box_side;
     // A shift of 1e-9 of the largest stiffness on every unknown: rattlers stay put instead of
     // making the matrix singular; negligible for spheres in contact.
@@ -333,6 +371,15 @@ namespace pscreep::aggregate_dem
     const double shift = std::max(1e-9 * k_max, 1e-30);
     for (unsigned int c = 0; c < hessian_.cols(); ++c) v[hessian_.outerIndexPtr()[c]] += shift;
     return hessian_;
+  }
+
+  double PackEnergy::hessian_stiffness(std::size_t k, double incipient_gap) const
+  {
+    const Candidate &c = candidates_[k];
+    const Evaluation &e = evaluations_[k];
+    if (e.stiffness == 0. && incipient_gap > 0. && c.memory.h0 - e.distance > -incipient_gap)
+      return incipient_stiffness(c);
+    return e.stiffness;
   }
 
   double PackEnergy::incipient_stiffness(const Candidate &c) const
@@ -349,6 +396,18 @@ namespace pscreep::aggregate_dem
     for (std::size_t k = 0; k < candidates_.size(); ++k)
       if (candidates_[k].wall) f[candidates_[k].j - n] += evaluations_[k].force;
     return f;
+  }
+
+  double PackEnergy::pressure(const SpherePack &pack) const
+  {
+    double sum = 0.;
+    if (!pack.periodic())
+      {
+        for (double f : wall_forces()) sum += f;
+        return sum / (6. * pack.box_side * pack.box_side);
+      }
+    for (const Evaluation &e : evaluations_) sum += e.force * e.distance;
+    return sum / (3. * std::pow(pack.box_side, 3));
   }
 
   void PackEnergy::sphere_stiffness(std::vector<double> &k) const

@@ -3,6 +3,9 @@
 // wall). Equilibrium is a minimum of
 //   strain control (box side L given):          U(x)
 //   stress control (isostatic cube, p_c given): U(x, L) + p_c L^3   (L is the last unknown)
+// In a periodic cell a pair's separation is x_j - x_i + L s with the image shift s of the
+// list (fixed until the next rebuild), so U depends on L through the pairs that cross a face,
+// as it does through the upper walls in a box.
 // The contacts are evaluated in parallel, each into its own slot; every sum (energy,
 // gradient, Hessian) is then taken serially in candidate order, so the result does not depend
 // on the number of threads. The Hessian is assembled into a sparsity pattern built once per
@@ -30,6 +33,8 @@ namespace pscreep::aggregate_dem
     {
       unsigned int i = 0, j = 0;
       bool wall = false;
+      bool crossing = false;                            // periodic pair through a face: shift != 0
+      Eigen::Vector3d shift = Eigen::Vector3d::Zero();  // image shift s of the pair
       double E_star = 0., r_ij = 0.;
       ContactMemory memory;
     };
@@ -90,8 +95,11 @@ namespace pscreep::aggregate_dem
     /// Largest diagonal stiffness of the last Hessian (N/m): the scale of shifts.
     double stiffness_scale() const { return stiffness_scale_; }
 
-    /// Total force on each wall (N), from the last evaluation.
+    /// Total force on each wall (N), from the last evaluation (zero in a periodic cell).
     std::array<double, n_walls> wall_forces() const;
+    /// The mean normal stress (Pa, compression positive), from the last evaluation: the wall
+    /// forces over the six faces, or in a periodic cell the contact virial sum N d / (3 L^3).
+    double pressure(const SpherePack &pack) const;
     /// Sum of the contact stiffnesses of each sphere (N/m), from the last evaluation, into `k`.
     void sphere_stiffness(std::vector<double> &k) const;
 
@@ -105,6 +113,8 @@ namespace pscreep::aggregate_dem
 
   private:
     double incipient_stiffness(const Candidate &c) const;
+    /// Candidate k's stiffness in the Hessian: its own, or the incipient one within the gap.
+    double hessian_stiffness(std::size_t k, double incipient_gap) const;
     void evaluate_candidate(const SpherePack &pack, std::size_t k, bool with_energy);
     Candidate new_candidate(const SpherePack &pack, const ContactMemoryMap &memory,
                             ContactMemoryMap::AscendingLookup &lookup, unsigned int i, unsigned int j) const;
@@ -130,6 +140,7 @@ namespace pscreep::aggregate_dem
     std::vector<unsigned int> incident_begin_;
     std::vector<Incidence> incident_;
     std::vector<unsigned int> upper_walls_;  // the candidates on an upper wall, in order: dH/dL
+    std::vector<unsigned int> crossing_;     // the periodic pairs through a face, in order: dH/dL
     void build_incidence(unsigned int n);
     unsigned long pattern_version_ = 0;
 
@@ -137,9 +148,10 @@ namespace pscreep::aggregate_dem
     Eigen::SparseMatrix<double> hessian_;
     unsigned long hessian_version_ = ~0ul;
     bool hessian_stress_ = false;
-    std::vector<std::array<int, 6>> diagonal_block_;  // per sphere: lower entries (a >= b)
-    std::vector<std::array<int, 9>> coupling_block_;  // per candidate pair: rows j, columns i
-    std::vector<int> box_coupling_;                   // per candidate: (L, upper-wall dof), or -1
+    std::vector<std::array<int, 6>> diagonal_block_;     // per sphere: lower entries (a >= b)
+    std::vector<std::array<int, 9>> coupling_block_;     // per candidate pair: rows j, columns i
+    std::vector<int> box_coupling_;                      // per candidate: (L, upper-wall dof), or -1
+    std::vector<std::array<int, 6>> crossing_coupling_;  // per crossing_ entry: (L, dofs of i then j)
     int box_diagonal_ = -1;
     double stiffness_scale_ = 1.;
     void build_pattern(const SpherePack &pack, bool stress);

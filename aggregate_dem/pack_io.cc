@@ -17,6 +17,7 @@ namespace pscreep::aggregate_dem
     for (const auto &p : pack.position) x.insert(x.end(), {p[0], p[1], p[2]});
     h5.write_matrix(g + "/position", x, pack.size(), 3, "m");
     h5.write(g + "/box_side", {pack.box_side}, "m");
+    h5.write_attribute(g + "/box_side", "boundary", boundary_name(pack.boundary));
     std::vector<long long> i, j;
     std::vector<double> a0, h0, du;
     for (const auto &e : memory.entries())
@@ -71,13 +72,20 @@ namespace pscreep::aggregate_dem
         if (rows != n || cols != 3) bad("position is not an n x 3 array for n = " + std::to_string(n) + " radii");
         if (L.size() != 1 || !(L[0] > 0.) || !std::isfinite(L[0])) bad("box_side missing or not > 0");
         pack.box_side = L[0];
+        // Files without the attribute predate periodic cells: walls.
+        const std::string boundary =
+          h5.has_attribute(g + "/box_side", "boundary") ? h5.read_attribute(g + "/box_side", "boundary") : "walls";
+        if (boundary != "walls" && boundary != "periodic") bad("unknown boundary '" + boundary + "'");
+        pack.boundary = boundary == "periodic" ? Boundary::periodic : Boundary::walls;
         for (std::size_t k = 0; k < n; ++k)
           {
             const double r = pack.radius[k];
             if (!(r > 0.) || !std::isfinite(r)) bad("radius " + std::to_string(k) + " is not > 0");
             pack.position.emplace_back(x[3 * k], x[3 * k + 1], x[3 * k + 2]);
+            // A periodic centre may have left [0, L) through a face, but not by a cell side.
+            const double lo = pack.periodic() ? -pack.box_side : -r, hi = pack.box_side - lo;
             for (int c = 0; c < 3; ++c)
-              if (!(x[3 * k + c] > -r && x[3 * k + c] < pack.box_side + r))
+              if (!(x[3 * k + c] > lo && x[3 * k + c] < hi))
                 bad("sphere " + std::to_string(k) + " lies outside the box");
           }
         const auto i = h5.read_integers(g + "/memory/i"), j = h5.read_integers(g + "/memory/j");
@@ -89,8 +97,9 @@ namespace pscreep::aggregate_dem
         memory = ContactMemoryMap(n, memory.flat_geometry());  // keeps the flat geometry
         for (std::size_t k = 0; k < m; ++k)
           {
-            if (i[k] < 0 || i[k] >= (long long)n || j[k] <= i[k] || j[k] >= (long long)(n + n_walls))
-              bad("contact " + std::to_string(k) + " has invalid sphere indices");
+            const long long j_end = n + (pack.periodic() ? 0 : n_walls);
+            if (i[k] < 0 || i[k] >= (long long)n || j[k] <= i[k] || j[k] >= j_end)
+              bad("contact " + std::to_string(k) + " has invalid sphere indices (or a wall in a periodic cell)");
             const double r = pack.radius[i[k]];
             if (!(a0[k] >= 0. && a0[k] < r) || !(h0[k] > 0.) || !(du[k] >= 0.) || !std::isfinite(h0[k]) ||
                 !std::isfinite(du[k]))
@@ -171,6 +180,14 @@ namespace pscreep::aggregate_dem
     }
   }  // namespace
 
+  Eigen::Vector3d wrapped_position(const SpherePack &pack, unsigned int i)
+  {
+    Eigen::Vector3d x = pack.position[i];
+    if (pack.periodic())
+      for (int c = 0; c < 3; ++c) x[c] -= pack.box_side * std::floor(x[c] / pack.box_side);
+    return x;
+  }
+
   void write_vtp_spheres(const std::string &path, const SpherePack &pack, const std::vector<ContactForce> &contacts)
   {
     const std::size_t n = pack.size();
@@ -188,19 +205,89 @@ namespace pscreep::aggregate_dem
             net[c.j] += c.state.force * c.normal;
           }
       }
-    std::vector<double> unbalanced;
-    for (const auto &f : net) unbalanced.push_back(f.norm());
+    // Periodic: the centres wrapped into the cell, then the images of the spheres that cross
+    // a face (one per combination of crossed faces), flagged image = 1.
+    std::vector<Eigen::Vector3d> x;
+    std::vector<unsigned int> sphere;
+    std::vector<double> image;
+    for (unsigned int i = 0; i < n; ++i)
+      {
+        x.push_back(wrapped_position(pack, i));
+        sphere.push_back(i);
+        image.push_back(0.);
+      }
+    if (pack.periodic())
+      for (unsigned int i = 0; i < n; ++i)
+        {
+          const Eigen::Vector3d xi = x[i];
+          Eigen::Vector3d shift = Eigen::Vector3d::Zero();  // per axis: the image's move, or 0
+          for (int c = 0; c < 3; ++c)
+            shift[c] =
+              xi[c] < pack.radius[i] ? pack.box_side : (xi[c] > pack.box_side - pack.radius[i] ? -pack.box_side : 0.);
+          for (int mask = 1; mask < 8; ++mask)
+            {
+              bool crosses = true;
+              Eigen::Vector3d y = xi;
+              for (int c = 0; c < 3; ++c)
+                if (mask & (1 << c))
+                  {
+                    crosses = crosses && shift[c] != 0.;
+                    y[c] += shift[c];
+                  }
+              if (!crosses) continue;
+              x.push_back(y);
+              sphere.push_back(i);
+              image.push_back(1.);
+            }
+        }
+    std::vector<double> radius, coord, fsum, unbalanced, index;
+    for (unsigned int i : sphere)
+      {
+        radius.push_back(pack.radius[i]);
+        coord.push_back(coordination[i]);
+        fsum.push_back(force_sum[i]);
+        unbalanced.push_back(net[i].norm());
+        index.push_back(i);
+      }
     std::ostringstream s;
     s.precision(12);
     s << "<PointData Scalars=\"radius\">\n";
-    data_array(s, "radius", pack.radius);
-    data_array(s, "coordination", coordination);
-    data_array(s, "force_sum", force_sum);
+    data_array(s, "radius", radius);
+    data_array(s, "coordination", coord);
+    data_array(s, "force_sum", fsum);
     data_array(s, "unbalanced_force", unbalanced);
+    if (pack.periodic())
+      {
+        data_array(s, "sphere", index);
+        data_array(s, "image", image);
+      }
     s << "</PointData>\n";
-    points(s, pack.position);
-    cells(s, "Verts", n, 1);
-    atomic_write_text(path, polydata(n, 0, s.str()));
+    points(s, x);
+    cells(s, "Verts", x.size(), 1);
+    atomic_write_text(path, polydata(x.size(), 0, s.str()));
+  }
+
+  void write_vtp_cell(const std::string &path, const SpherePack &pack)
+  {
+    // The twelve edges of [0, L]^3, two points each.
+    std::vector<Eigen::Vector3d> ends;
+    const double L = pack.box_side;
+    for (int axis = 0; axis < 3; ++axis)
+      for (int corner = 0; corner < 4; ++corner)
+        {
+          Eigen::Vector3d a = Eigen::Vector3d::Zero();
+          a[(axis + 1) % 3] = corner & 1 ? L : 0.;
+          a[(axis + 2) % 3] = corner & 2 ? L : 0.;
+          Eigen::Vector3d b = a;
+          b[axis] = L;
+          ends.push_back(a);
+          ends.push_back(b);
+        }
+    std::ostringstream s;
+    s.precision(12);
+    points(s, ends);
+    cells(s, "Lines", 12, 2);
+    atomic_write_text(path, polydata(ends.size(), 12, s.str()));
   }
 
   void write_vtp_contacts(const std::string &path, const SpherePack &pack, const std::vector<ContactForce> &contacts)
@@ -209,9 +296,10 @@ namespace pscreep::aggregate_dem
     std::vector<double> N, a, a0, wall;
     for (const ContactForce &c : contacts)
       {
-        const Eigen::Vector3d &xi = pack.position[c.i];
+        const Eigen::Vector3d xi = wrapped_position(pack, c.i);  // a crossing line leaves the cell
         ends.push_back(xi);
-        ends.push_back(c.j < pack.size() ? pack.position[c.j] : Eigen::Vector3d(xi + c.distance * c.normal));
+        ends.push_back(c.j < pack.size() && !pack.periodic() ? pack.position[c.j]
+                                                             : Eigen::Vector3d(xi + c.distance * c.normal));
         N.push_back(c.state.force);
         a.push_back(c.state.radius);
         a0.push_back(c.a0);

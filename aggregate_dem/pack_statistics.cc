@@ -60,6 +60,13 @@ namespace pscreep::aggregate_dem
     return rattler;
   }
 
+  Eigen::Vector3d virial_stress(const std::vector<ContactForce> &contacts, double volume)
+  {
+    Eigen::Vector3d sigma = Eigen::Vector3d::Zero();
+    for (const ContactForce &c : contacts) sigma += (c.state.force * c.distance) * c.normal.cwiseProduct(c.normal);
+    return sigma / volume;
+  }
+
   PackStatistics pack_statistics(const SpherePack &pack, const ContactMemoryMap &memory,
                                  const std::vector<ContactForce> &contacts)
   {
@@ -88,10 +95,20 @@ namespace pscreep::aggregate_dem
     s.N_grain_grain = MeanAndStd::of(N_gg);
     s.N_grain_wall = MeanAndStd::of(N_gw);
     s.N_all = MeanAndStd::of(N_all);
-    const double area = pack.box_side * pack.box_side;
-    s.p_x = (wall_force[0] + wall_force[1]) / (2. * area);
-    s.p_y = (wall_force[2] + wall_force[3]) / (2. * area);
-    s.p_z = (wall_force[4] + wall_force[5]) / (2. * area);
+    if (pack.periodic())
+      {
+        const Eigen::Vector3d sigma = virial_stress(contacts, std::pow(pack.box_side, 3));
+        s.p_x = sigma[0];
+        s.p_y = sigma[1];
+        s.p_z = sigma[2];
+      }
+    else
+      {
+        const double area = pack.box_side * pack.box_side;
+        s.p_x = (wall_force[0] + wall_force[1]) / (2. * area);
+        s.p_y = (wall_force[2] + wall_force[3]) / (2. * area);
+        s.p_z = (wall_force[4] + wall_force[5]) / (2. * area);
+      }
     s.pressure = (s.p_x + s.p_y + s.p_z) / 3.;
 
     s.coordination = n ? (2. * s.n_grain_grain + s.n_grain_wall) / n : 0.;

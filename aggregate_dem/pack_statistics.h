@@ -32,7 +32,9 @@ namespace pscreep::aggregate_dem
     double coordination = 0.;                   // mean over all spheres
     double coordination_without_rattlers = 0.;  // mean over non-rattlers, counting non-rattler partners
     MeanAndStd a_grain_grain, a_grain_wall, N_grain_grain, N_grain_wall, N_all;  // m, N
-    double p_x = 0., p_y = 0., p_z = 0., pressure = 0.;  // Pa; wall force / face area, mean of both walls
+    // Pa, compression positive: walls: wall force / face area, mean of both walls; periodic:
+    // the diagonal of the contact virial (virial_stress).
+    double p_x = 0., p_y = 0., p_z = 0., pressure = 0.;
     nlohmann::json to_json() const;
   };
 
@@ -41,6 +43,10 @@ namespace pscreep::aggregate_dem
   /// Rattler flags (fewer than `min_contacts` contacts with non-rattlers or walls), iterated.
   std::vector<bool> find_rattlers(unsigned int n_spheres, const std::vector<ContactForce> &contacts,
                                   unsigned int min_contacts = 4);
+  /// The diagonal of the contact virial (1/V) sum N d n n (Pa, compression positive), d the
+  /// centre distance (centre-to-wall for a wall contact). At force equilibrium in a box it
+  /// equals the wall force per face area, in a periodic cell the stress of the cell.
+  Eigen::Vector3d virial_stress(const std::vector<ContactForce> &contacts, double volume);
   PackStatistics pack_statistics(const SpherePack &pack, const ContactMemoryMap &memory,
                                  const std::vector<ContactForce> &contacts);
 }  // namespace pscreep::aggregate_dem

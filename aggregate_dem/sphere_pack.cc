@@ -13,6 +13,15 @@
 
 namespace pscreep::aggregate_dem
 {
+  const char *boundary_name(Boundary b) { return b == Boundary::periodic ? "periodic" : "walls"; }
+
+  Eigen::Vector3d SpherePack::image_shift(unsigned int i, unsigned int j) const
+  {
+    if (!periodic()) return Eigen::Vector3d::Zero();
+    const Eigen::Vector3d d = position[j] - position[i];
+    return Eigen::Vector3d(-std::round(d[0] / box_side), -std::round(d[1] / box_side), -std::round(d[2] / box_side));
+  }
+
   double SpherePack::sphere_volume() const
   {
     double v = 0.;
@@ -65,6 +74,9 @@ namespace pscreep::aggregate_dem
                   "Porosity 1 - V_spheres/L^3 of the loose random cloud the preparation starts from "
                   "(random sequential addition cannot go below about 0.65).",
                   Double());
+    add_parameter(prm, "Boundary", boundary, {{"walls", Boundary::walls}, {"periodic", Boundary::periodic}}, "-",
+                  "walls: a box of six rigid frictionless walls; periodic: a periodic cell (nearest-image "
+                  "contacts, no walls, the stress is the contact virial over the cell volume).");
     add_parameter(prm, "Maximum placement attempts", max_attempts, "-",
                   "Random trials per sphere before the initial porosity is declared unreachable.", Integer(1));
     prm.leave_subsection();
@@ -108,11 +120,31 @@ namespace pscreep::aggregate_dem
                          "larger: the box would be smaller than one sphere");
 
     // A uniform grid of cells of one largest diameter; each placed sphere is checked against
-    // the spheres of the 27 cells around it.
+    // the spheres of the 27 cells around it (through the faces in a periodic cell).
+    const bool periodic = s.boundary == Boundary::periodic;
+    pack.boundary = s.boundary;
     const int m = std::max(1, static_cast<int>(L / (2. * r_max)));
     const double cell = L / m;
     std::vector<std::vector<unsigned int>> cells(m * m * m);
     auto cell_of = [&](double x) { return std::clamp(static_cast<int>(x / cell), 0, m - 1); };
+    std::vector<int> near;  // the cells around one cell, each once
+    auto cells_around = [&](int cx, int cy, int cz) {
+      near.clear();
+      auto axis = [&](int c, int &lo, int &hi) {
+        lo = periodic ? c - 1 : std::max(0, c - 1);
+        hi = periodic ? c + 1 : std::min(m - 1, c + 1);
+      };
+      int a0, a1, b0, b1, c0, c1;
+      axis(cx, a0, a1);
+      axis(cy, b0, b1);
+      axis(cz, c0, c1);
+      auto wrap = [&](int c) { return ((c % m) + m) % m; };
+      for (int a = a0; a <= a1; ++a)
+        for (int b = b0; b <= b1; ++b)
+          for (int c = c0; c <= c1; ++c) near.push_back((wrap(a) * m + wrap(b)) * m + wrap(c));
+      std::sort(near.begin(), near.end());
+      near.erase(std::unique(near.begin(), near.end()), near.end());
+    };
     for (unsigned int i = 0; i < static_cast<unsigned int>(s.n_spheres); ++i)
       {
         const double r = pack.radius[i];
@@ -120,18 +152,25 @@ namespace pscreep::aggregate_dem
         for (unsigned int attempt = 0; attempt < s.max_attempts && !placed; ++attempt)
           {
             Eigen::Vector3d x;
-            for (int c = 0; c < 3; ++c) x[c] = r + (L - 2. * r) * uniform();
+            for (int c = 0; c < 3; ++c) x[c] = periodic ? L * uniform() : r + (L - 2. * r) * uniform();
             const int cx = cell_of(x[0]), cy = cell_of(x[1]), cz = cell_of(x[2]);
+            cells_around(cx, cy, cz);
             bool overlap = false;
-            for (int a = std::max(0, cx - 1); a <= std::min(m - 1, cx + 1) && !overlap; ++a)
-              for (int b = std::max(0, cy - 1); b <= std::min(m - 1, cy + 1) && !overlap; ++b)
-                for (int c = std::max(0, cz - 1); c <= std::min(m - 1, cz + 1) && !overlap; ++c)
-                  for (unsigned int j : cells[(a * m + b) * m + c])
-                    if ((pack.position[j] - x).norm() < r + pack.radius[j])
+            for (int k : near)
+              {
+                for (unsigned int j : cells[k])
+                  {
+                    Eigen::Vector3d d = pack.position[j] - x;
+                    if (periodic)
+                      for (int c = 0; c < 3; ++c) d[c] -= L * std::round(d[c] / L);
+                    if (d.norm() < r + pack.radius[j])
                       {
                         overlap = true;
                         break;
                       }
+                  }
+                if (overlap) break;
+              }
             if (!overlap)
               {
                 pack.position.push_back(x);

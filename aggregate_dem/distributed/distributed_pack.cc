@@ -1,5 +1,7 @@
 #include "distributed_pack.h"
 
+#include "../../common/input_error.h"
+
 #include <algorithm>
 #include <limits>
 #include <map>
@@ -30,6 +32,9 @@ namespace pscreep::aggregate_dem
         block_(block_size(pack.size())), skin_(skin), r_min_(pack.min_radius()), r_max_(pack.max_radius()),
         r_mean_(pack.mean_radius()), geometry_(&memory.flat_geometry()), n_input_(pack.size())
   {
+    if (pack.periodic())
+      throw InputError("a periodic cell (Pack/Boundary = periodic) runs on one process for now: run pscreep "
+                       "without mpirun, or use Pack/Boundary = walls under mpirun");
     // Numbering along x, ties by input index: the same on every rank.
     original_.resize(n_global_);
     std::iota(original_.begin(), original_.end(), 0u);
