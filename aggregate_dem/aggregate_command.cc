@@ -542,7 +542,7 @@ namespace pscreep::aggregate_dem
         const auto records = dry_compaction(pack, memory, eq, in_.compaction, true);
         const double compaction_seconds = seconds_since(t1);
         summary["equilibrium_iterations_compaction"] = eq.total_iterations();
-        summary["linear_solver"] = eq.linear_solver_name(PackEnergy::n_dofs(pack, true));
+        summary["linear_solver"] = eq.linear_solver_name(PackEnergy::n_dofs(pack, true), pack.periodic());
         write_compaction(out, summary, records, prepared, pack, memory, law, prepared_seconds, compaction_seconds);
         return 0;
       }

@@ -69,7 +69,7 @@ namespace pscreep::aggregate_dem
     add_parameter(prm, "Linear solver", linear_solver.method, "-",
                   "Newton's linear solve: supernodal Cholesky (cholmod), simplicial LDL^T (ldlt), "
                   "incomplete-Cholesky CG (pcg), or auto (ldlt below 3000 unknowns, pcg above 'Iterative solver "
-                  "threshold', cholmod between).",
+                  "threshold', cholmod between; a periodic cell: cholmod up to the threshold).",
                   Selection("auto|cholmod|ldlt|pcg"));
     add_parameter(prm, "Iterative solver threshold", linear_solver.iterative_threshold, "unknowns",
                   "'Linear solver = auto' takes pcg above this many unknowns (3 per sphere).", Integer(1));
@@ -153,9 +153,9 @@ namespace pscreep::aggregate_dem
     progress_.emplace("equilibrium of " + std::to_string(pack.size()) + " spheres", settings_.progress_interval);
   }
 
-  std::string QuasiStaticEquilibrium::linear_solver_name(unsigned int n_dofs) const
+  std::string QuasiStaticEquilibrium::linear_solver_name(unsigned int n_dofs, bool periodic) const
   {
-    return create_linear_solver(settings_.linear_solver, n_dofs)->name();
+    return create_linear_solver(settings_.linear_solver, n_dofs, periodic)->name();
   }
 
   EquilibriumReport QuasiStaticEquilibrium::solve_strain_controlled(SpherePack &pack, const ContactMemoryMap &memory)
@@ -289,11 +289,11 @@ namespace pscreep::aggregate_dem
       }
   }
 
-  void QuasiStaticEquilibrium::ensure_solver(unsigned int n_dofs)
+  void QuasiStaticEquilibrium::ensure_solver(unsigned int n_dofs, bool periodic)
   {
-    if (!solver_ || solver_->name() != linear_solver_name(n_dofs))
+    if (!solver_ || solver_->name() != linear_solver_name(n_dofs, periodic))
       {
-        solver_ = create_linear_solver(settings_.linear_solver, n_dofs);
+        solver_ = create_linear_solver(settings_.linear_solver, n_dofs, periodic);
         factorized_pattern_ = ~0ul;
       }
   }
@@ -303,7 +303,7 @@ namespace pscreep::aggregate_dem
                                                 EquilibriumReport &report)
   {
     const Eigen::SparseMatrix<double> &H = energy_.hessian(pack, stress, p_c, true);
-    ensure_solver(H.rows());
+    ensure_solver(H.rows(), pack.periodic());
     const unsigned long pattern = energy_.pattern_version() * 2 + (stress ? 1 : 0);
     const bool new_pattern = pattern != factorized_pattern_;
     factorized_pattern_ = pattern;
@@ -393,8 +393,8 @@ namespace pscreep::aggregate_dem
     // pattern, so it is kept while the reference's neighbour list has the same pairs: the
     // factorisation is then bitwise the one a fresh solver gives (restarts stay bitwise).
     const bool new_pattern = !ref.solver || ref.analyzed_pattern != ref.energy.pattern_version() ||
-                             ref.solver->name() != linear_solver_name(H.rows());
-    if (new_pattern) ref.solver = create_linear_solver(settings_.linear_solver, H.rows());
+                             ref.solver->name() != linear_solver_name(H.rows(), pack.periodic());
+    if (new_pattern) ref.solver = create_linear_solver(settings_.linear_solver, H.rows(), pack.periodic());
     ref.analyzed_pattern = ref.energy.pattern_version();
     unsigned int factorizations = 0;
     try

@@ -134,7 +134,7 @@ namespace pscreep::aggregate_dem
     static const std::vector<std::string> &work_counter_names();
     WorkCounters work_counters() const override;
     void restore_work_counters(const std::vector<unsigned long> &values) override;
-    std::string linear_solver_name(unsigned int n_dofs) const;
+    std::string linear_solver_name(unsigned int n_dofs, bool periodic = false) const;
 
   private:
     ContactLaw law_;
@@ -192,6 +192,6 @@ namespace pscreep::aggregate_dem
                      const Eigen::VectorXd &g, const Eigen::VectorXd &step, double energy);
     void finish(const SpherePack &pack, bool stress, double p_c, EquilibriumReport &report);
     double handover_force(const SpherePack &pack, bool stress, double p_c) const;
-    void ensure_solver(unsigned int n_dofs);
+    void ensure_solver(unsigned int n_dofs, bool periodic);
   };
 }  // namespace pscreep::aggregate_dem

@@ -160,11 +160,12 @@ namespace pscreep::aggregate_dem
     return mu;
   }
 
-  std::unique_ptr<NewtonLinearSolver> create_linear_solver(const LinearSolverParameters &s, unsigned int n_dofs)
+  std::unique_ptr<NewtonLinearSolver> create_linear_solver(const LinearSolverParameters &s, unsigned int n_dofs,
+                                                           bool periodic)
   {
     std::string method = s.method;
     if (method == "auto")
-      method = n_dofs > s.iterative_threshold ? "pcg" : (n_dofs < s.direct_threshold ? "ldlt" : "cholmod");
+      method = n_dofs > s.iterative_threshold ? "pcg" : !periodic && n_dofs < s.direct_threshold ? "ldlt" : "cholmod";
     if (method == "cholmod") return std::make_unique<CholmodSolver>();
     if (method == "ldlt") return std::make_unique<SimplicialSolver>();
     if (method == "pcg") return std::make_unique<PcgSolver>(s);

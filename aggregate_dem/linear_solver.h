@@ -8,7 +8,8 @@
 //                for large packs. Negative curvature (p^T H p <= 0) reports the matrix as
 //                indefinite, exactly as a failed Cholesky does, so the caller shifts it.
 //  - "auto":     ldlt below 3000 unknowns (supernodes do not pay off there), cholmod up to
-//                `Iterative solver threshold` unknowns, pcg above.
+//                `Iterative solver threshold` unknowns, pcg above; in a periodic cell cholmod
+//                from the smallest cell (at 1000 spheres: 8.4 s against ldlt's 19.4 s).
 #pragma once
 
 #include <Eigen/SparseCore>
@@ -60,6 +61,8 @@ namespace pscreep::aggregate_dem
                              bool new_pattern, double &last_shift, const Eigen::VectorXd &g, Eigen::VectorXd &step,
                              unsigned int &factorizations, unsigned int &linear_iterations);
 
-  /// The solver of `settings.method` for a system of n_dofs unknowns.
-  std::unique_ptr<NewtonLinearSolver> create_linear_solver(const LinearSolverParameters &settings, unsigned int n_dofs);
+  /// The solver of `settings.method` for a system of n_dofs unknowns (of a periodic cell: "auto"
+  /// skips ldlt, whose factor of the cell's wrapped contact graph fills too much).
+  std::unique_ptr<NewtonLinearSolver> create_linear_solver(const LinearSolverParameters &settings, unsigned int n_dofs,
+                                                           bool periodic = false);
 }  // namespace pscreep::aggregate_dem
