@@ -153,6 +153,33 @@ TEST(AggregateCli, KilledCreepWithItsPreparationResumesToTheSameOutputs)
 // --resume continues the run with its own parameters: another parameter, an input file or a
 // checkpoint of another run is refused (exit 2, the directory unchanged); a finished run is
 // not run again; a continuation is recorded in parameters.prm with its step.
+// A periodic cell end to end: it prepares, creeps, is killed and resumes to the uninterrupted
+// run's outputs file by file; summary.json says so, the cell's edges and the images of the
+// spheres that cross a face are in the VTP files, and the virial stress stays at p_c.
+TEST(AggregateCli, APeriodicCellCreepsAndResumesToTheSameOutputs)
+{
+  const std::string creep = example + " --set 'Aggregate/Task=creep' --set 'Pack/Number of spheres=80'"
+                                      " --set 'Pack/Boundary=periodic' --set 'Preparation/Number of cycles=1'"
+                                      " --set 'Creep/Stop strain=0.03' --set 'Creep/Checkpoint interval=5'";
+  fs::remove_all("cli_periodic_full");
+  fs::remove_all("cli_periodic_killed");
+  ASSERT_EQ(run_pscreep(creep + " --output cli_periodic_full"), 0) << text("cli.log");
+  EXPECT_NE(run_pscreep(creep + " --output cli_periodic_killed", "killed.log", "PSCREEP_TEST_KILL_AFTER_STEPS=12"), 0);
+  ASSERT_TRUE(fs::exists("cli_periodic_killed/checkpoint.h5"));
+  ASSERT_EQ(run_pscreep("--resume cli_periodic_killed", "resume.log"), 0) << text("resume.log");
+  pscreep_test::expect_same_outputs("cli_periodic_full", "cli_periodic_killed", {"seconds", "finished_utc"});
+  const auto s = nlohmann::json::parse(text("cli_periodic_full/summary.json"));
+  EXPECT_EQ(s["boundary"], "periodic");
+  EXPECT_EQ(s["final"]["grain_wall_contacts"], 0);
+  EXPECT_NEAR(s["final"]["pressure"].get<double>(), 80e6, 1e-4 * 80e6);
+  EXPECT_GT(s["steps"].get<int>(), 12);
+  const std::string cell = text("cli_periodic_full/cell_final.vtp");
+  EXPECT_NE(cell.find("NumberOfLines=\"12\""), std::string::npos);
+  const std::string spheres = text("cli_periodic_full/spheres_final.vtp");
+  EXPECT_NE(spheres.find("Name=\"image\""), std::string::npos);
+  EXPECT_EQ(spheres.find("NumberOfPoints=\"80\""), std::string::npos);  // images added to the 80 centres
+}
+
 TEST(AggregateCli, ResumeKeepsItsPromises)
 {
   ASSERT_TRUE(fs::exists("cli_creep_full/summary.json"));  // from KilledCreepResumesToTheSameAnswer

@@ -80,3 +80,16 @@ TEST(RankIndependence, TwoThousandSpheresOnTwoAndThreeRanks)
   if (!have_mpirun()) GTEST_SKIP() << "no mpirun";
   expect_same_preparation(2000, "0, 80e6");
 }
+
+TEST(RankIndependence, APeriodicCellIsRefusedOverSeveralRanksForNow)
+{
+  // The distributed path has walls only: an input error before anything is written.
+  if (!have_mpirun()) GTEST_SKIP() << "no mpirun";
+  fs::remove_all("ranks_periodic");
+  const auto r = pscreep_test::run_pscreep("aggregate " + pscreep_test::example("pack_240.prm") +
+                                             " --set 'Pack/Boundary=periodic' --output ranks_periodic",
+                                           mpirun(2), "ranks_periodic");
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_NE(r.err.find("one process"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists("ranks_periodic/summary.json"));
+}
