@@ -35,6 +35,20 @@ namespace
   const std::string pack30_creep =
     example + " --set 'Aggregate/Task=creep' --set 'Pack/Prepared pack file=cli_pack30/prepared_pack.h5'"
               " --set 'Creep/Stop porosity=0.3' --set 'Creep/Checkpoint interval=5' --set 'Output/Write VTP=false'";
+
+  // The creep `args` run whole into <name>_full, and killed after 12 steps into <name>_killed
+  // and resumed: the same output files.
+  void expect_killed_run_resumes_to_the_same_outputs(const std::string &args, const std::string &name)
+  {
+    const std::string full = name + "_full", killed = name + "_killed";
+    fs::remove_all(full);
+    fs::remove_all(killed);
+    ASSERT_EQ(run_pscreep(args + " --output " + full), 0) << text("cli.log");
+    EXPECT_NE(run_pscreep(args + " --output " + killed, "killed.log", "PSCREEP_TEST_KILL_AFTER_STEPS=12"), 0);
+    ASSERT_TRUE(fs::exists(killed + "/checkpoint.h5"));
+    ASSERT_EQ(run_pscreep("--resume " + killed, "resume.log"), 0) << text("resume.log");
+    pscreep_test::expect_same_outputs(full, killed, {"seconds", "finished_utc"});
+  }
 }  // namespace
 
 TEST(AggregateCli, PrepareCompactAndReload)
@@ -135,14 +149,8 @@ TEST(AggregateCli, KilledCreepWithItsPreparationResumesToTheSameOutputs)
   const std::string creep = example + " --set 'Aggregate/Task=creep' --set 'Pack/Number of spheres=30'"
                                       " --set 'Preparation/Number of cycles=1' --set 'Creep/Stop porosity=0.3'"
                                       " --set 'Creep/Checkpoint interval=5'";
-  fs::remove_all("cli_prep_creep_full");
-  fs::remove_all("cli_prep_creep_killed");
-  ASSERT_EQ(run_pscreep(creep + " --output cli_prep_creep_full"), 0) << text("cli.log");
-  EXPECT_NE(run_pscreep(creep + " --output cli_prep_creep_killed", "killed.log", "PSCREEP_TEST_KILL_AFTER_STEPS=12"),
-            0);
-  ASSERT_TRUE(fs::exists("cli_prep_creep_killed/checkpoint.h5"));
-  ASSERT_EQ(run_pscreep("--resume cli_prep_creep_killed", "resume.log"), 0) << text("resume.log");
-  pscreep_test::expect_same_outputs("cli_prep_creep_full", "cli_prep_creep_killed", {"seconds", "finished_utc"});
+  expect_killed_run_resumes_to_the_same_outputs(creep, "cli_prep_creep");
+  if (HasFatalFailure()) return;
   const auto s = nlohmann::json::parse(text("cli_prep_creep_killed/summary.json"));
   EXPECT_TRUE(s.contains("preparation"));
   const pscreep::HDF5File h5("cli_prep_creep_killed/results.h5", pscreep::HDF5File::Mode::read_only);
@@ -150,9 +158,6 @@ TEST(AggregateCli, KilledCreepWithItsPreparationResumesToTheSameOutputs)
   EXPECT_NE(text("cli_prep_creep_killed/parameters.prm").find("# Resumed"), std::string::npos);
 }
 
-// --resume continues the run with its own parameters: another parameter, an input file or a
-// checkpoint of another run is refused (exit 2, the directory unchanged); a finished run is
-// not run again; a continuation is recorded in parameters.prm with its step.
 // A periodic cell end to end: it prepares, creeps, is killed and resumes to the uninterrupted
 // run's outputs file by file; summary.json says so, the cell's edges and the images of the
 // spheres that cross a face are in the VTP files, and the virial stress stays at p_c.
@@ -161,13 +166,8 @@ TEST(AggregateCli, APeriodicCellCreepsAndResumesToTheSameOutputs)
   const std::string creep = example + " --set 'Aggregate/Task=creep' --set 'Pack/Number of spheres=80'"
                                       " --set 'Pack/Boundary=periodic' --set 'Preparation/Number of cycles=1'"
                                       " --set 'Creep/Stop strain=0.03' --set 'Creep/Checkpoint interval=5'";
-  fs::remove_all("cli_periodic_full");
-  fs::remove_all("cli_periodic_killed");
-  ASSERT_EQ(run_pscreep(creep + " --output cli_periodic_full"), 0) << text("cli.log");
-  EXPECT_NE(run_pscreep(creep + " --output cli_periodic_killed", "killed.log", "PSCREEP_TEST_KILL_AFTER_STEPS=12"), 0);
-  ASSERT_TRUE(fs::exists("cli_periodic_killed/checkpoint.h5"));
-  ASSERT_EQ(run_pscreep("--resume cli_periodic_killed", "resume.log"), 0) << text("resume.log");
-  pscreep_test::expect_same_outputs("cli_periodic_full", "cli_periodic_killed", {"seconds", "finished_utc"});
+  expect_killed_run_resumes_to_the_same_outputs(creep, "cli_periodic");
+  if (HasFatalFailure()) return;
   const auto s = nlohmann::json::parse(text("cli_periodic_full/summary.json"));
   EXPECT_EQ(s["boundary"], "periodic");
   EXPECT_EQ(s["final"]["grain_wall_contacts"], 0);
@@ -180,6 +180,9 @@ TEST(AggregateCli, APeriodicCellCreepsAndResumesToTheSameOutputs)
   EXPECT_EQ(spheres.find("NumberOfPoints=\"80\""), std::string::npos);  // images added to the 80 centres
 }
 
+// --resume continues the run with its own parameters: another parameter, an input file or a
+// checkpoint of another run is refused (exit 2, the directory unchanged); a finished run is
+// not run again; a continuation is recorded in parameters.prm with its step.
 TEST(AggregateCli, ResumeKeepsItsPromises)
 {
   ASSERT_TRUE(fs::exists("cli_creep_full/summary.json"));  // from KilledCreepResumesToTheSameAnswer
