@@ -307,8 +307,6 @@ namespace pscreep::aggregate_dem
         const std::string key = parameters_key(prm, continuations);
         const std::string checkpoint = checkpoint_file(options, key);
         const unsigned int ranks = over_the_ranks_ ? mpi_ranks() : 1;
-        if (ranks > 1 && in_.pack_file.empty() && in_.pack.boundary == Boundary::periodic)
-          throw InputError("Pack/Boundary = periodic runs on one process for now: run pscreep without mpirun");
         // Under several ranks every rank runs the same algorithm on the same whole pack and only
         // the equilibria are spread (docs/distributed.md); rank 0 alone writes and reports.
         const bool writer = ranks == 1 || dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0;

@@ -64,6 +64,7 @@ namespace pscreep::aggregate_dem
     incident_.clear();
     counted_lists_.clear();
     upper_wall_lists_.clear();
+    crossing_lists_.clear();
     for (auto &list : per_sphere)
       {
         std::sort(list.begin(), list.end(), [](const Entry &a, const Entry &b) { return a.partner < b.partner; });
@@ -74,10 +75,12 @@ namespace pscreep::aggregate_dem
             if (!entry.counter) continue;
             counted_lists_.candidates.push_back(k);
             if (candidates[k].wall && (candidates[k].j - n_local) % 2 == 1) upper_wall_lists_.candidates.push_back(k);
+            if (candidates[k].crossing) crossing_lists_.candidates.push_back(k);
           }
         incident_begin_.push_back(incident_.size());
         counted_lists_.close_sphere();
         upper_wall_lists_.close_sphere();
+        crossing_lists_.close_sphere();
       }
   }
 
@@ -133,7 +136,36 @@ namespace pscreep::aggregate_dem
       }
     if (!stress) return;
     const double L = pack_.local().box_side;
-    g[3 * n] = -upper_wall_force() + 3. * p_c * L * L;
+    g[3 * n] = box_derivative() + 3. * p_c * L * L;
+  }
+
+  double DistributedEnergy::box_derivative() const
+  {
+    if (!pack_.local().periodic()) return -upper_wall_force();
+    const auto &candidates = energy_->candidates();
+    const auto &force = energy_->force_vectors();
+    // N n.s has the same bits in either orientation of the pair (both vectors change sign).
+    return sum_over(crossing_lists_, [&](unsigned int k) { return -force[k].dot(candidates[k].shift); });
+  }
+
+  std::vector<double> DistributedEnergy::crossing_column(bool full, std::vector<char> *crosses) const
+  {
+    const auto &candidates = energy_->candidates();
+    const auto &e = energy_->evaluations();
+    std::vector<double> column(3 * pack_.n_owned(), 0.);
+    if (crosses) crosses->assign(pack_.n_owned(), 0);
+    if (!pack_.local().periodic()) return column;
+    for (unsigned int i = 0; i < pack_.n_owned(); ++i)
+      for (unsigned int m = incident_begin_[i]; m < incident_begin_[i + 1]; ++m)
+        {
+          const Incidence &r = incident_[m];
+          const auto &c = candidates[r.candidate];
+          if (!c.crossing) continue;
+          if (crosses) (*crosses)[i] = 1;
+          const Eigen::Vector3d Ks = PackEnergy::pair_block(e[r.candidate], e[r.candidate].stiffness, full) * c.shift;
+          for (unsigned int a = 0; a < 3; ++a) column[3 * i + a] -= r.sign * Ks[a];
+        }
+    return column;
   }
 
   double DistributedEnergy::upper_wall_force() const
@@ -161,11 +193,16 @@ namespace pscreep::aggregate_dem
     return f;
   }
 
-  double DistributedEnergy::wall_pressure() const
+  double DistributedEnergy::pressure() const
   {
+    const double L = pack_.local().box_side;
+    if (pack_.local().periodic())
+      {
+        const auto &e = energy_->evaluations();
+        return counted_sum([&](unsigned int k) { return e[k].force * e[k].distance; }) / (3. * L * L * L);
+      }
     double sum = 0.;
     for (double f : wall_forces()) sum += f;
-    const double L = pack_.local().box_side;
     return sum / (6. * L * L);
   }
 
@@ -249,10 +286,15 @@ namespace pscreep::aggregate_dem
       add_block(pack_.global_index(i), pack_.global_index(i), diagonal[i] + regular * Eigen::Matrix3d::Identity());
     H.compress(dealii::VectorOperation::add);
     if (!stress) return;
+    if (pack_.local().periodic())
+      {
+        box = crossing_column(full);
+        k_LL = crossing_curvature(full);
+      }
     box_column.reinit(pack_.owned_dofs(), pack_.communicator());
     for (unsigned int r = 0; r < 3 * n_owned; ++r) box_column[3 * pack_.first_owned() + r] = box[r];
     box_column.compress(dealii::VectorOperation::insert);
-    box_diagonal = pack_.sum(k_LL) + 6. * p_c * pack_.local().box_side + regular;
+    box_diagonal = (pack_.local().periodic() ? k_LL : pack_.sum(k_LL)) + 6. * p_c * pack_.local().box_side + regular;
   }
 
   void DistributedEnergy::hessian_entries(bool stress, double p_c, bool full, std::vector<HessianEntry> &entries)
@@ -299,8 +341,29 @@ namespace pscreep::aggregate_dem
             entries.push_back({g + b, g + a, diagonal[i](b, a) + (a == b ? regular : 0.)});
       }
     if (!stress) return;
-    const double k_LL = sum_over(upper_wall_lists_, [&](unsigned int k) { return e[k].stiffness; });
+    double k_LL;
+    if (pack_.local().periodic())
+      {
+        // Every sphere with a pair through a face enters the pattern, open pairs as zeros.
+        std::vector<char> crosses;
+        const std::vector<double> column = crossing_column(full, &crosses);
+        for (unsigned int i = 0; i < n_owned; ++i)
+          for (unsigned int a = 0; a < 3 && crosses[i]; ++a)
+            entries.push_back({box_row, 3 * pack_.global_index(i) + a, column[3 * i + a]});
+        k_LL = crossing_curvature(full);
+      }
+    else k_LL = sum_over(upper_wall_lists_, [&](unsigned int k) { return e[k].stiffness; });
     if (pack_.rank() == 0) entries.push_back({box_row, box_row, k_LL + 6. * p_c * pack_.local().box_side + regular});
+  }
+
+  double DistributedEnergy::crossing_curvature(bool full) const
+  {
+    const auto &candidates = energy_->candidates();
+    const auto &e = energy_->evaluations();
+    return sum_over(crossing_lists_, [&](unsigned int k) {
+      const Eigen::Vector3d &s = candidates[k].shift;
+      return s.dot(PackEnergy::pair_block(e[k], e[k].stiffness, full) * s);
+    });
   }
 
   void DistributedEnergy::sphere_stiffness(std::vector<double> &k) const

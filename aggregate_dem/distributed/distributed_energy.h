@@ -44,8 +44,9 @@ namespace pscreep::aggregate_dem
     double max_sphere_force(const Eigen::VectorXd &g) const;
     /// Total force on each wall (collective).
     std::array<double, n_walls> wall_forces() const;
-    /// The wall pressure (p_x + p_y + p_z)/3 (collective).
-    double wall_pressure() const;
+    /// The mean normal stress (collective): the wall pressure (p_x + p_y + p_z)/3, or in a
+    /// periodic cell the contact virial sum N d / (3 L^3).
+    double pressure() const;
 
     /// The Hessian rows of the owned spheres (pairs: k n n^T, minus (N/d)(I - n n^T) if
     /// `full`; walls), plus `shift` on the diagonal, into `H` (pattern rebuilt when the list
@@ -108,6 +109,7 @@ namespace pscreep::aggregate_dem
     };
     SphereLists counted_lists_;     // the candidates each sphere counts in the global sums
     SphereLists upper_wall_lists_;  // the counted ones on an upper wall (dH/dL)
+    SphereLists crossing_lists_;    // the counted periodic pairs through a face (dH/dL)
     /// sum_over_spheres of terms[i] = the sum of term(k) over `lists` of owned sphere i, in order.
     template <typename Term>
     double sum_over(const SphereLists &lists, const Term &term) const;
@@ -119,6 +121,15 @@ namespace pscreep::aggregate_dem
     /// The upper walls' force: counted_sum of the force of the candidates on an upper wall,
     /// over their own lists (bitwise: the other candidates would add +0 to each sphere's term).
     double upper_wall_force() const;
+    /// dU/dL at fixed x: minus the upper walls' force, or in a periodic cell the sum of
+    /// -N n.s over the pairs through a face (collective).
+    double box_derivative() const;
+    /// The L row of the owned rows: per owned sphere, the sum over its pairs through a face of
+    /// -K s (as c.i) or +K s (as c.j), in partner order; zero in a box. `crosses`, if given:
+    /// per owned sphere, whether it has such a pair.
+    std::vector<double> crossing_column(bool full, std::vector<char> *crosses = nullptr) const;
+    /// The global sum of s^T K s over the pairs through a face (collective).
+    double crossing_curvature(bool full) const;
     /// The sparsity pattern of the owned rows.
     void build_pattern(dealii::TrilinosWrappers::SparseMatrix &H) const;
   };

@@ -181,7 +181,7 @@ namespace pscreep::aggregate_dem
   {
     energy.update();
     energy.evaluate(false);
-    report.pressure = energy.wall_pressure();
+    report.pressure = energy.pressure();
     report.box_side = slab.local().box_side;
     slab.gather(pack);
     counters_.communication += slab.communication();
@@ -189,7 +189,7 @@ namespace pscreep::aggregate_dem
 
   double DistributedEquilibrium::handover_force(const DistributedEnergy &energy, bool stress, double p_c) const
   {
-    const double p = stress ? p_c : energy.wall_pressure();
+    const double p = stress ? p_c : energy.pressure();
     const double r = energy.pack().mean_radius();
     return std::max(settings_.force_tolerance, settings_.handover * p * r * r);
   }

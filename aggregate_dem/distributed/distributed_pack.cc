@@ -1,7 +1,5 @@
 #include "distributed_pack.h"
 
-#include "../../common/input_error.h"
-
 #include <algorithm>
 #include <limits>
 #include <map>
@@ -32,9 +30,6 @@ namespace pscreep::aggregate_dem
         block_(block_size(pack.size())), skin_(skin), r_min_(pack.min_radius()), r_max_(pack.max_radius()),
         r_mean_(pack.mean_radius()), geometry_(&memory.flat_geometry()), n_input_(pack.size())
   {
-    if (pack.periodic())
-      throw InputError("a periodic cell (Pack/Boundary = periodic) runs on one process for now: run pscreep "
-                       "without mpirun, or use Pack/Boundary = walls under mpirun");
     // Numbering along x, ties by input index: the same on every rank.
     original_.resize(n_global_);
     std::iota(original_.begin(), original_.end(), 0u);
@@ -47,6 +42,7 @@ namespace pscreep::aggregate_dem
     auto mine = [&](unsigned int input) { return global_of_input[input] - first_ < n_owned_; };
 
     local_.box_side = pack.box_side;
+    local_.boundary = pack.boundary;
     for (unsigned int k = 0; k < n_owned_; ++k)
       {
         const unsigned int input = original_[first_ + k];
@@ -81,7 +77,11 @@ namespace pscreep::aggregate_dem
       }
     const auto extents = dealii::Utilities::MPI::all_gather(comm_, std::make_pair(lo, hi));
     // A pair can enter the neighbour list if its centres are closer than r_i + r_j + skin.
-    const double reach = 2. * r_max_ + skin_;
+    // In a periodic cell also through the x faces: the slabs at both ends are neighbours.
+    const double reach = 2. * r_max_ + skin_, L = local_.box_side;
+    auto near = [&](double x, unsigned int q) {
+      return x >= extents[q].first - reach && x <= extents[q].second + reach;
+    };
     std::map<unsigned int, std::vector<Ghost>> send;
     for (unsigned int q = 0; q < n_ranks_; ++q)
       {
@@ -89,7 +89,7 @@ namespace pscreep::aggregate_dem
         for (unsigned int i = 0; i < n_owned_; ++i)
           {
             const Eigen::Vector3d &x = local_.position[i];
-            if (x.x() >= extents[q].first - reach && x.x() <= extents[q].second + reach)
+            if (near(x.x(), q) || (local_.periodic() && (near(x.x() - L, q) || near(x.x() + L, q))))
               send[q].push_back({first_ + i, owned_original_[i], local_.radius[i], x.x(), x.y(), x.z()});
           }
       }

@@ -4,7 +4,9 @@
 // tolerance and their dry-compaction statistics to 1e-8 relative, on a prepared 250-sphere pack
 // and on its 2 x 2 x 2 mirror tiling (2000 spheres) loaded to 40 MPa; a small strain that does
 // not rearrange gives the serial solver's equilibrium as well.
-// Progress lines come from the first rank only and leave the solve unchanged.
+// Progress lines come from the first rank only and leave the solve unchanged. A periodic cell
+// (pairs through the faces, ghosts through the x faces) is the serial one at the same
+// positions and its equilibrium bitwise the one-rank one.
 #include "prepared_test_pack.h"
 
 #include "../../aggregate_dem/distributed/distributed_equilibrium.h"
@@ -156,6 +158,75 @@ namespace
 TEST(DistributedEquilibrium, StressControlledOnTwoRanksIsTheOneRankEquilibrium)
 {
   expect_stress_controlled_agreement(prepared().pack, prepared().memory, prepared().law, 40e6);
+}
+
+namespace
+{
+  const pscreep_test::PreparedTestPack &prepared_cell()
+  {
+    static const pscreep_test::PreparedTestPack p(250, 3, Boundary::periodic);
+    return p;
+  }
+}  // namespace
+
+TEST(DistributedPack, APeriodicCellHasTheSerialGradientAndBoxTerms)
+{
+  const auto &p = prepared_cell();
+  SpherePack pack = p.pack;
+  pack.strain_affinely(1. - 2e-3);
+  const double p_c = 1e7;
+  PackEnergy serial(p.law, 0.1);
+  serial.rebuild(pack, p.memory);
+  serial.evaluate(pack, true);
+  Eigen::VectorXd g_serial;
+  serial.gradient(pack, true, p_c, g_serial);
+  const Eigen::MatrixXd H_serial =
+    Eigen::MatrixXd(serial.hessian(pack, true, p_c, true)).selfadjointView<Eigen::Lower>();
+
+  DistributedPack slab(MPI_COMM_WORLD, pack, p.memory, 0.1 * pack.mean_radius());
+  DistributedEnergy energy(slab, p.law, 0.1);
+  energy.update();
+  energy.evaluate(true);
+  Eigen::VectorXd g;
+  energy.gradient(true, p_c, g);
+  const unsigned int L_dof = 3 * pack.size();
+  EXPECT_LT(relative(energy.energy(true, p_c), serial.energy(pack, true, p_c)), 1e-12);
+  EXPECT_LT(std::abs(g[g.size() - 1] - g_serial[L_dof]), 1e-9 * std::abs(g_serial[L_dof]));
+  EXPECT_LT(relative(energy.pressure(), serial.pressure(pack)), 1e-12);
+  // The L row of the gathered entries against the serial Hessian's, by input index.
+  std::vector<DistributedEnergy::HessianEntry> entries;
+  energy.hessian_entries(true, p_c, true, entries);
+  double worst = 0., scale = 0.;
+  unsigned int box_entries = 0;
+  for (const auto &e : entries)
+    if (e.row == L_dof)
+      {
+        unsigned int k = 0;  // the input index of the entry's sphere, by position
+        const unsigned int i = e.column / 3 - slab.first_owned();
+        if (e.column == L_dof)
+          {
+            // The serial regularising shift is 1e-9 of its largest diagonal, this one.
+            EXPECT_LT(relative(e.value, H_serial(L_dof, L_dof)), 2e-9);
+            continue;
+          }
+        while ((pack.position[k] - slab.local().position[i]).norm() > 0.) ++k;
+        worst = std::max(worst, std::abs(e.value - H_serial(L_dof, 3 * k + e.column % 3)));
+        scale = std::max(scale, std::abs(H_serial(L_dof, 3 * k + e.column % 3)));
+        ++box_entries;
+      }
+  EXPECT_GT(slab.sum(box_entries), 30.);
+  EXPECT_LT(slab.max(worst), 1e-9 * slab.max(scale));
+}
+
+TEST(DistributedEquilibrium, APeriodicCellOnTwoRanksIsTheOneRankEquilibrium)
+{
+  const auto &p = prepared_cell();
+  expect_stress_controlled_agreement(p.pack, p.memory, p.law, 40e6);
+  // And the serial solver's equilibrium, to the force tolerance.
+  SpherePack serial = p.pack, two = p.pack;
+  QuasiStaticEquilibrium(p.law, tight_settings()).solve_stress_controlled(serial, p.memory, 40e6);
+  DistributedEquilibrium(MPI_COMM_WORLD, p.law, tight_settings()).solve_stress_controlled(two, p.memory, 40e6);
+  expect_same_statistics(two, serial, p.memory, p.law, 1e-7);
 }
 
 TEST(DistributedEquilibrium, TheMultigridSolverFindsTheSameEquilibrium)

@@ -34,17 +34,31 @@ namespace
     return r.status;
   }
 
-  /// Preparation and compaction of `spheres` spheres on 2 and 3 ranks: the same outputs.
-  void expect_same_preparation(unsigned int spheres, const std::string &pressures)
+  /// Preparation and compaction of `spheres` spheres (and the `extra` settings) on 2 and 3
+  /// ranks: the same outputs, in ranks_prepare<P>_<tag><spheres>.
+  void expect_same_preparation(unsigned int spheres, const std::string &pressures, const std::string &extra = "",
+                               const std::string &tag = "")
   {
     const std::string prepare = pscreep_test::example("pack_240.prm") +
                                 " --set 'Pack/Number of spheres=" + std::to_string(spheres) +
-                                "' --set 'Compaction/Pressures=" + pressures + "'";
-    const std::string two = "ranks_prepare2_" + std::to_string(spheres),
-                      three = "ranks_prepare3_" + std::to_string(spheres);
+                                "' --set 'Compaction/Pressures=" + pressures + "'" + extra;
+    const std::string two = "ranks_prepare2_" + tag + std::to_string(spheres),
+                      three = "ranks_prepare3_" + tag + std::to_string(spheres);
     ASSERT_EQ(on_ranks(2, prepare, two), 0);
     ASSERT_EQ(on_ranks(3, prepare, three), 0);
     pscreep_test::expect_same_outputs(two, three, per_run);
+  }
+
+  /// The creep of <prepared>/prepared_pack.h5 (6 steps, and the `extra` settings) on 2 and 3
+  /// ranks, into <out>2 and <out>3: the same outputs. Returns the creep's arguments.
+  std::string expect_same_creep(const std::string &prepared, const std::string &out, const std::string &extra = "")
+  {
+    const std::string creep = pscreep_test::example("creep_3d_873K_80MPa_fast.prm") +
+                              " --set 'Pack/Prepared pack file=" + prepared + "/prepared_pack.h5'" +
+                              " --set 'Creep/Maximum number of steps=6'" + extra;
+    if (on_ranks(2, creep, out + "2") == 0 && on_ranks(3, creep, out + "3") == 0)
+      pscreep_test::expect_same_outputs(out + "2", out + "3", per_run);
+    return creep;
   }
 
   bool have_mpirun() { return std::system("command -v mpirun > /dev/null 2>&1") == 0; }
@@ -56,12 +70,8 @@ TEST(RankIndependence, PreparationCompactionAndCreepOnTwoAndThreeRanks)
   expect_same_preparation(250, "0, 40e6, 80e6, 120e6");
   // The creep of that prepared pack, and the same creep killed after 3 steps on 2 ranks and
   // resumed on 3.
-  const std::string creep = pscreep_test::example("creep_3d_873K_80MPa_fast.prm") +
-                            " --set 'Pack/Prepared pack file=ranks_prepare2_250/prepared_pack.h5'"
-                            " --set 'Creep/Maximum number of steps=6' --set 'Creep/Checkpoint interval=3'";
-  ASSERT_EQ(on_ranks(2, creep, "ranks_creep2"), 0);
-  ASSERT_EQ(on_ranks(3, creep, "ranks_creep3"), 0);
-  pscreep_test::expect_same_outputs("ranks_creep2", "ranks_creep3", per_run);
+  const std::string creep =
+    expect_same_creep("ranks_prepare2_250", "ranks_creep", " --set 'Creep/Checkpoint interval=3'");
   fs::remove_all("ranks_creep_killed");
   const auto killed = pscreep_test::run_pscreep("aggregate " + creep + " --output ranks_creep_killed",
                                                 mpirun(2, "PSCREEP_TEST_KILL_AFTER_STEPS=3"), "ranks_creep_killed");
@@ -81,15 +91,11 @@ TEST(RankIndependence, TwoThousandSpheresOnTwoAndThreeRanks)
   expect_same_preparation(2000, "0, 80e6");
 }
 
-TEST(RankIndependence, APeriodicCellIsRefusedOverSeveralRanksForNow)
+TEST(RankIndependence, APeriodicCellOnTwoAndThreeRanks)
 {
-  // The distributed path has walls only: an input error before anything is written.
+  // Ghosts through the x faces and the box terms of the pairs through a face.
   if (!have_mpirun()) GTEST_SKIP() << "no mpirun";
-  fs::remove_all("ranks_periodic");
-  const auto r = pscreep_test::run_pscreep("aggregate " + pscreep_test::example("pack_240.prm") +
-                                             " --set 'Pack/Boundary=periodic' --output ranks_periodic",
-                                           mpirun(2), "ranks_periodic");
-  EXPECT_EQ(r.status, 2) << r.err;
-  EXPECT_NE(r.err.find("one process"), std::string::npos) << r.err;
-  EXPECT_FALSE(fs::exists("ranks_periodic/summary.json"));
+  expect_same_preparation(250, "0, 80e6", " --set 'Pack/Boundary=periodic'", "periodic_");
+  expect_same_creep("ranks_prepare2_periodic_250", "ranks_periodic_creep");
+  EXPECT_NE(pscreep_test::slurp("ranks_periodic_creep3/summary.json").find("\"periodic\""), std::string::npos);
 }
