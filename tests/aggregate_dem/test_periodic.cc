@@ -192,6 +192,14 @@ TEST(Periodic, TheFileKeepsTheBoundaryAndACellTooSmallIsRefused)
   read_pack(HDF5File(path, HDF5File::Mode::read_only), "/pack", "test file", read, memory);
   EXPECT_TRUE(read.periodic());
   EXPECT_EQ(memory.size(), l.memory.size());
+  // A wall contact in a periodic cell is a corrupt file.
+  ContactMemoryMap with_wall = l.memory;
+  with_wall.insert(0, l.pack.size() + 1, l.memory.entries().begin()->second);
+  {
+    HDF5File h5(path, HDF5File::Mode::create);
+    write_pack(h5, "/pack", l.pack, with_wall);
+  }
+  EXPECT_THROW(read_pack(HDF5File(path, HDF5File::Mode::read_only), "/pack", "test file", read, memory), InputError);
   std::remove(path.c_str());
   SpherePack small = two_spheres(true, r, 3. * r, 3.5 * r);
   ContactMemoryMap m(2);
