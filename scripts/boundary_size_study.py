@@ -2,7 +2,8 @@
 """Does a pack represent the bulk? Prepares and dry-compacts packs of n spheres (the protocol of
 examples/pack_240.prm) in a walled box and in a periodic cell, several seeds each, and tabulates
 porosity, coordination Z and mean contact force N at 40 / 80 / 120 MPa as mean +- std over the
-seeds, with the first n from which each stays within the seed spread of its largest-n value.
+seeds, with the first n from which each stays within the seed spread of its largest-n value
+(the spread of the difference, sqrt(std_n^2 + std_large^2)).
 
   scripts/boundary_size_study.py --work WORK [--sizes 250,500,1000,2000,4000,10000] [--seeds 5]
                                  [--boundaries walls,periodic] [--jobs 1] [--pscreep build/bin/pscreep]
@@ -27,7 +28,7 @@ QUANTITIES = (("porosity", "porosity", "{:.4f}"), ("Z", "coordination", "{:.3f}"
 def run_one(pscreep, work, boundary, n, seed):
     out = os.path.join(work, f"{boundary}_{n}_{seed}")
     if os.path.exists(os.path.join(out, "summary.json")):
-        return out, 0.0
+        return out, float(open(out + ".cpu").read()) if os.path.exists(out + ".cpu") else 0.0
     cmd = [pscreep, "aggregate", os.path.join(ROOT, "examples", "pack_240.prm"), "-o", out,
            "--set", f"Pack/Number of spheres={n}", "--set", f"Pack/Seed={seed}",
            "--set", f"Pack/Boundary={boundary}", "--set", "Output/Write VTP=false",
@@ -37,7 +38,9 @@ def run_one(pscreep, work, boundary, n, seed):
         _, status, usage = os.wait4(child.pid, 0)  # this child's own CPU time, also with --jobs > 1
     if os.waitstatus_to_exitcode(status) != 0:
         raise RuntimeError(f"{' '.join(cmd)} failed ({status}); see {out}.log")
-    return out, usage.ru_utime + usage.ru_stime
+    cpu = usage.ru_utime + usage.ru_stime
+    open(out + ".cpu", "w").write(f"{cpu!r}\n")  # kept for the table when the run is reused
+    return out, cpu
 
 
 def records(out):
@@ -60,13 +63,14 @@ def mean_std(values):
 
 
 def converged_from(sizes, stats):
-    """The smallest n from which every larger n's mean is within the seed spread of the largest n's
-    (|m_n - m_large| <= max(std_n, std_large)); None if only the largest n is."""
+    """The smallest n from which every larger n's mean is within the seed spread of its difference
+    from the largest n's mean (|m_n - m_large| <= sqrt(std_n^2 + std_large^2)); None if only the
+    largest n is."""
     m_large, s_large = stats[sizes[-1]]
     first = None
     for n in reversed(sizes[:-1]):
         m, s = stats[n]
-        if abs(m - m_large) <= max(s, s_large):
+        if abs(m - m_large) <= math.hypot(s, s_large):
             first = n
         else:
             break
@@ -96,7 +100,7 @@ def main():
             out, seconds = f.result()
             cpu[c] = seconds
             print(f"boundary_size_study: {done}/{len(cases)} {c[0]} n = {c[1]} seed {c[2]}"
-                  f" ({seconds:.1f} s CPU{'' if seconds else ', reused'})", file=sys.stderr, flush=True)
+                  f" ({seconds:.1f} s CPU)", file=sys.stderr, flush=True)
 
     data = {c: records(os.path.join(a.work, f"{c[0]}_{c[1]}_{c[2]}")) for c in cases}
     stats = {}  # (boundary, p, key) -> {n: (mean, std)}
@@ -126,7 +130,8 @@ def main():
                     cells.append(f"{fmt.format(m)} +- {fmt.format(s)}")
             lines.append(f"| {n} | " + " | ".join(cells) + " |")
         lines.append("")
-    lines.append(f"Smallest n from which the mean stays within the seed spread of the n = {sizes[-1]} value:")
+    lines.append(f"Smallest n from which the mean stays within the seed spread (sqrt(std_n^2 + std_large^2)) "
+                 f"of the n = {sizes[-1]} value:")
     lines.append("")
     lines += ["| quantity | " + " | ".join(f"{b} {p / 1e6:.0f} MPa" for b in boundaries for p in PRESSURES) + " |",
               "|" + "---|" * (1 + len(boundaries) * len(PRESSURES))]
@@ -138,7 +143,7 @@ def main():
                 cells.append(str(first) if first else f"only {sizes[-1]}")
         lines.append(f"| {label} | " + " | ".join(cells) + " |")
     lines.append("")
-    lines.append("CPU per run (s, mean over seeds, runs made now): " + ", ".join(
+    lines.append("CPU per run (s, user + system, mean over seeds): " + ", ".join(
         f"{b} {n}: {sum(cpu[(b, n, s)] for s in range(1, a.seeds + 1)) / a.seeds:.1f}"
         for n in sizes for b in boundaries if all(cpu[(b, n, s)] > 0 for s in range(1, a.seeds + 1))))
     text = "\n".join(lines) + "\n"
