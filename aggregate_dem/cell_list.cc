@@ -14,8 +14,8 @@ namespace pscreep::aggregate_dem
     const double width = 2. * pack.max_radius() + skin;
     if (pack.periodic() && pack.box_side < 2. * width)
       throw InputError("the periodic cell (side " + std::to_string(pack.box_side) +
-                       " m) is narrower than two sphere diameters plus the skin (" + std::to_string(2. * width) +
-                       " m): a pair could touch through two images; use more spheres");
+                       " m) is narrower than 2 (largest diameter + skin) = " + std::to_string(2. * width) +
+                       " m: a pair could touch through two images; use more spheres or a smaller skin");
     m_ = std::clamp(static_cast<int>(pack.box_side / width), 1, 1000);
     cell_ = pack.box_side / m_;
     const std::size_t n = pack.size(), n_cells = static_cast<std::size_t>(m_) * m_ * m_;

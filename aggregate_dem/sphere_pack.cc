@@ -95,6 +95,19 @@ namespace pscreep::aggregate_dem
       throw_out_of_range("Pack/Initial porosity", initial_porosity,
                          "in [0.65, 1) (random sequential addition jams near 0.62)");
     require_count("Pack/Maximum placement attempts", max_attempts, 1000000);
+    if (boundary == Boundary::periodic)
+      {
+        // A pair must touch through one image only: the cell, even fully dense, stays wider
+        // than 2 (2 r_max + skin), for a skin up to half a mean radius (the cell list checks
+        // the actual skin on every rebuild).
+        const double r_max = mean_radius + std::sqrt(3.) * radius_std, width = 2. * (2. * r_max + 0.5 * mean_radius);
+        const double volume_per_sphere = 4. / 3. * pi * std::pow(mean_radius, 3);
+        const long needed = static_cast<long>(std::ceil(std::pow(width, 3) / volume_per_sphere));
+        if (n_spheres < needed)
+          throw_out_of_range("Pack/Number of spheres", n_spheres,
+                             ">= " + std::to_string(needed) +
+                               " in a periodic cell (so that a pair touches through one image only)");
+      }
     // Neighbour lists, the sparse Newton Hessian of the equilibrium (3 x 3 blocks per contact)
     // and its factorisation: about 20 kB per sphere.
     require_memory("Pack/Number of spheres", n_spheres, 2e4 * n_spheres);

@@ -201,6 +201,12 @@ TEST(Periodic, TheFileKeepsTheBoundaryAndACellTooSmallIsRefused)
   }
   EXPECT_THROW(read_pack(HDF5File(path, HDF5File::Mode::read_only), "/pack", "test file", read, memory), InputError);
   std::remove(path.c_str());
+  PackParameters few;  // too few spheres for a cell are refused before anything runs
+  few.boundary = Boundary::periodic;
+  few.n_spheres = 12;
+  EXPECT_THROW(few.validate(), InputError);
+  few.n_spheres = 40;
+  EXPECT_NO_THROW(few.validate());
   SpherePack small = two_spheres(true, r, 3. * r, 3.5 * r);
   ContactMemoryMap m(2);
   EXPECT_THROW(find_contacts(small, m, hertz()), InputError);
