@@ -9,6 +9,26 @@
 
 namespace pscreep::aggregate_dem
 {
+  void cells_around(int cx, int cy, int cz, int m, bool periodic, std::vector<int> &out)
+  {
+    out.clear();
+    auto range = [&](int c, int &lo, int &hi) {
+      lo = periodic ? c - 1 : std::max(0, c - 1);
+      hi = periodic ? c + 1 : std::min(m - 1, c + 1);
+    };
+    auto wrap = [&](int c) { return ((c % m) + m) % m; };
+    int a0, a1, b0, b1, c0, c1;
+    range(cx, a0, a1);
+    range(cy, b0, b1);
+    range(cz, c0, c1);
+    for (int a = a0; a <= a1; ++a)
+      for (int b = b0; b <= b1; ++b)
+        for (int c = c0; c <= c1; ++c) out.push_back((wrap(a) * m + wrap(b)) * m + wrap(c));
+    // With fewer than 3 cells per side some wrapped neighbours coincide.
+    std::sort(out.begin(), out.end());
+    out.erase(std::unique(out.begin(), out.end()), out.end());
+  }
+
   CellList::CellList(const SpherePack &pack, double skin) : pack_(pack), skin_(skin)
   {
     const double width = 2. * pack.max_radius() + skin;
@@ -61,14 +81,8 @@ namespace pscreep::aggregate_dem
       }
     else
       {
-        // Wrapped neighbours; with fewer than 3 cells per side some coincide: visit each once.
-        auto wrap = [&](int c) { return ((c % m_) + m_) % m_; };
         std::vector<int> around;
-        for (int a = cx - 1; a <= cx + 1; ++a)
-          for (int b = cy - 1; b <= cy + 1; ++b)
-            for (int c = cz - 1; c <= cz + 1; ++c) around.push_back((wrap(a) * m_ + wrap(b)) * m_ + wrap(c));
-        std::sort(around.begin(), around.end());
-        around.erase(std::unique(around.begin(), around.end()), around.end());
+        cells_around(cx, cy, cz, m_, true, around);
         for (int k : around) visit(k);
       }
     std::sort(partners.begin(), partners.end());

@@ -10,6 +10,10 @@
 
 namespace pscreep::aggregate_dem
 {
+  /// The cells around cell (cx, cy, cz) of an m x m x m grid, itself included, each once, into
+  /// `out` (ascending): clamped at the faces of a box, wrapped through those of a periodic cell.
+  void cells_around(int cx, int cy, int cz, int m, bool periodic, std::vector<int> &out);
+
   class CellList
   {
   public:

@@ -1,5 +1,7 @@
 #include "sphere_pack.h"
 
+#include "cell_list.h"
+
 #include "../common/input_error.h"
 #include "../common/physical_ranges.h"
 #include "../common/material.h"
@@ -141,23 +143,6 @@ namespace pscreep::aggregate_dem
     std::vector<std::vector<unsigned int>> cells(m * m * m);
     auto cell_of = [&](double x) { return std::clamp(static_cast<int>(x / cell), 0, m - 1); };
     std::vector<int> near;  // the cells around one cell, each once
-    auto cells_around = [&](int cx, int cy, int cz) {
-      near.clear();
-      auto axis = [&](int c, int &lo, int &hi) {
-        lo = periodic ? c - 1 : std::max(0, c - 1);
-        hi = periodic ? c + 1 : std::min(m - 1, c + 1);
-      };
-      int a0, a1, b0, b1, c0, c1;
-      axis(cx, a0, a1);
-      axis(cy, b0, b1);
-      axis(cz, c0, c1);
-      auto wrap = [&](int c) { return ((c % m) + m) % m; };
-      for (int a = a0; a <= a1; ++a)
-        for (int b = b0; b <= b1; ++b)
-          for (int c = c0; c <= c1; ++c) near.push_back((wrap(a) * m + wrap(b)) * m + wrap(c));
-      std::sort(near.begin(), near.end());
-      near.erase(std::unique(near.begin(), near.end()), near.end());
-    };
     for (unsigned int i = 0; i < static_cast<unsigned int>(s.n_spheres); ++i)
       {
         const double r = pack.radius[i];
@@ -167,7 +152,7 @@ namespace pscreep::aggregate_dem
             Eigen::Vector3d x;
             for (int c = 0; c < 3; ++c) x[c] = periodic ? L * uniform() : r + (L - 2. * r) * uniform();
             const int cx = cell_of(x[0]), cy = cell_of(x[1]), cz = cell_of(x[2]);
-            cells_around(cx, cy, cz);
+            cells_around(cx, cy, cz, m, periodic, near);
             bool overlap = false;
             for (int k : near)
               {
