@@ -316,11 +316,16 @@ namespace pscreep::aggregate_dem
     const unsigned int n = pack.size();
     double *v = hessian_.valuePtr();
     std::fill(v, v + hessian_.nonZeros(), 0.);
+    std::size_t crossing = 0;  // the next entry of crossing_coupling_ (crossing_ ascends)
     for (std::size_t k = 0; k < candidates_.size(); ++k)
       {
         const Candidate &c = candidates_[k];
         const Evaluation &e = evaluations_[k];
-        const double stiffness = hessian_stiffness(k, incipient_gap);
+        const std::array<int, 6> *L_row =
+          c.crossing && crossing < crossing_coupling_.size() ? &crossing_coupling_[crossing++] : nullptr;
+        double stiffness = e.stiffness;
+        if (stiffness == 0. && incipient_gap > 0. && c.memory.h0 - e.distance > -incipient_gap)
+          stiffness = incipient_stiffness(c);
         if (stiffness == 0. && e.force == 0.) continue;
         if (c.wall)
           {
@@ -344,20 +349,13 @@ namespace pscreep::aggregate_dem
                 }
               v[coupling_block_[k][3 * b + a]] -= K(a, b);
             }
-      }
-    // A crossing pair's separation x_j - x_i + L s: its L row is (-K s, K s), s^T K s.
-    for (std::size_t m = 0; m < crossing_coupling_.size(); ++m)
-      {
-        const std::size_t k = crossing_[m];
-        const Candidate &c = candidates_[k];
-        const Evaluation &e = evaluations_[k];
-        const double stiffness = hessian_stiffness(k, incipient_gap);
-        if (stiffness == 0. && e.force == 0.) continue;
-        const Eigen::Vector3d Ks = pair_block(e, stiffness, full) * c.shift;
+        if (!L_row) continue;
+        // A crossing pair's separation x_j - x_i + L s: its L row is (-K s, K s), s^T K s.
+        const Eigen::Vector3d Ks = K * c.shift;
         for (int a = 0; a < 3; ++a)
           {
-            v[crossing_coupling_[m][a]] -= Ks[a];
-            v[crossing_coupling_[m][3 + a]] += Ks[a];
+            v[(*L_row)[a]] -= Ks[a];
+            v[(*L_row)[3 + a]] += Ks[a];
           }
         v[box_diagonal_] += c.shift.dot(Ks);
       }
@@ -371,15 +369,6 @@ namespace pscreep::aggregate_dem
     const double shift = std::max(1e-9 * k_max, 1e-30);
     for (unsigned int c = 0; c < hessian_.cols(); ++c) v[hessian_.outerIndexPtr()[c]] += shift;
     return hessian_;
-  }
-
-  double PackEnergy::hessian_stiffness(std::size_t k, double incipient_gap) const
-  {
-    const Candidate &c = candidates_[k];
-    const Evaluation &e = evaluations_[k];
-    if (e.stiffness == 0. && incipient_gap > 0. && c.memory.h0 - e.distance > -incipient_gap)
-      return incipient_stiffness(c);
-    return e.stiffness;
   }
 
   double PackEnergy::incipient_stiffness(const Candidate &c) const

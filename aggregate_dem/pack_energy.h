@@ -113,8 +113,6 @@ namespace pscreep::aggregate_dem
 
   private:
     double incipient_stiffness(const Candidate &c) const;
-    /// Candidate k's stiffness in the Hessian: its own, or the incipient one within the gap.
-    double hessian_stiffness(std::size_t k, double incipient_gap) const;
     void evaluate_candidate(const SpherePack &pack, std::size_t k, bool with_energy);
     Candidate new_candidate(const SpherePack &pack, const ContactMemoryMap &memory,
                             ContactMemoryMap::AscendingLookup &lookup, unsigned int i, unsigned int j) const;

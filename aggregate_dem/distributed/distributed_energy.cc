@@ -148,26 +148,6 @@ namespace pscreep::aggregate_dem
     return sum_over(crossing_lists_, [&](unsigned int k) { return -force[k].dot(candidates[k].shift); });
   }
 
-  std::vector<double> DistributedEnergy::crossing_column(bool full, std::vector<char> *crosses) const
-  {
-    const auto &candidates = energy_->candidates();
-    const auto &e = energy_->evaluations();
-    std::vector<double> column(3 * pack_.n_owned(), 0.);
-    if (crosses) crosses->assign(pack_.n_owned(), 0);
-    if (!pack_.local().periodic()) return column;
-    for (unsigned int i = 0; i < pack_.n_owned(); ++i)
-      for (unsigned int m = incident_begin_[i]; m < incident_begin_[i + 1]; ++m)
-        {
-          const Incidence &r = incident_[m];
-          const auto &c = candidates[r.candidate];
-          if (!c.crossing) continue;
-          if (crosses) (*crosses)[i] = 1;
-          const Eigen::Vector3d Ks = PackEnergy::pair_block(e[r.candidate], e[r.candidate].stiffness, full) * c.shift;
-          for (unsigned int a = 0; a < 3; ++a) column[3 * i + a] -= r.sign * Ks[a];
-        }
-    return column;
-  }
-
   double DistributedEnergy::upper_wall_force() const
   {
     const auto &e = energy_->evaluations();
@@ -266,15 +246,21 @@ namespace pscreep::aggregate_dem
             continue;
           }
         const Eigen::Matrix3d K = PackEnergy::pair_block(e[k], e[k].stiffness, full);
+        // A pair through a face: its L row is -K s on i, +K s on j.
+        const Eigen::Vector3d Ks = stress && c.crossing ? Eigen::Vector3d(K * c.shift) : Eigen::Vector3d::Zero();
         if (pack_.owned(c.i))
           {
             diagonal[c.i] += K;
             add_block(pack_.global_index(c.i), pack_.global_index(c.j), -K);
+            if (c.crossing)
+              for (unsigned int a = 0; a < 3; ++a) box[3 * c.i + a] -= Ks[a];
           }
         if (pack_.owned(c.j))
           {
             diagonal[c.j] += K;
             add_block(pack_.global_index(c.j), pack_.global_index(c.i), -K);
+            if (c.crossing)
+              for (unsigned int a = 0; a < 3; ++a) box[3 * c.j + a] += Ks[a];
           }
       }
     double k_max = 0.;
@@ -286,11 +272,7 @@ namespace pscreep::aggregate_dem
       add_block(pack_.global_index(i), pack_.global_index(i), diagonal[i] + regular * Eigen::Matrix3d::Identity());
     H.compress(dealii::VectorOperation::add);
     if (!stress) return;
-    if (pack_.local().periodic())
-      {
-        box = crossing_column(full);
-        k_LL = crossing_curvature(full);
-      }
+    if (pack_.local().periodic()) k_LL = crossing_curvature(full);
     box_column.reinit(pack_.owned_dofs(), pack_.communicator());
     for (unsigned int r = 0; r < 3 * n_owned; ++r) box_column[3 * pack_.first_owned() + r] = box[r];
     box_column.compress(dealii::VectorOperation::insert);
@@ -305,6 +287,9 @@ namespace pscreep::aggregate_dem
     const unsigned int box_row = 3 * pack_.n_global();
     entries.clear();
     std::vector<Eigen::Matrix3d> diagonal(n_owned, Eigen::Matrix3d::Zero());
+    // The L row of the pairs through a face, per owned sphere in partner order.
+    std::vector<double> box_row_values(stress ? 3 * n_owned : 0, 0.);
+    std::vector<char> crosses(n_owned, 0);
     // Every candidate of the list enters the pattern (open ones as zeros), as in the serial
     // Hessian: the pattern then changes only with the list.
     for (unsigned int i = 0; i < n_owned; ++i)
@@ -323,6 +308,12 @@ namespace pscreep::aggregate_dem
               }
             const Eigen::Matrix3d K = PackEnergy::pair_block(e[k], e[k].stiffness, full);
             diagonal[i] += K;
+            if (stress && c.crossing)
+              {
+                crosses[i] = 1;
+                const Eigen::Vector3d Ks = K * c.shift;
+                for (unsigned int a = 0; a < 3; ++a) box_row_values[3 * i + a] -= incident_[m].sign * Ks[a];
+              }
             const unsigned int gj = pack_.global_index(c.i == i ? c.j : c.i);
             if (gj < gi) continue;  // the partner's column holds it
             for (unsigned int a = 0; a < 3; ++a)
@@ -345,11 +336,9 @@ namespace pscreep::aggregate_dem
     if (pack_.local().periodic())
       {
         // Every sphere with a pair through a face enters the pattern, open pairs as zeros.
-        std::vector<char> crosses;
-        const std::vector<double> column = crossing_column(full, &crosses);
         for (unsigned int i = 0; i < n_owned; ++i)
           for (unsigned int a = 0; a < 3 && crosses[i]; ++a)
-            entries.push_back({box_row, 3 * pack_.global_index(i) + a, column[3 * i + a]});
+            entries.push_back({box_row, 3 * pack_.global_index(i) + a, box_row_values[3 * i + a]});
         k_LL = crossing_curvature(full);
       }
     else k_LL = sum_over(upper_wall_lists_, [&](unsigned int k) { return e[k].stiffness; });

@@ -124,10 +124,6 @@ namespace pscreep::aggregate_dem
     /// dU/dL at fixed x: minus the upper walls' force, or in a periodic cell the sum of
     /// -N n.s over the pairs through a face (collective).
     double box_derivative() const;
-    /// The L row of the owned rows: per owned sphere, the sum over its pairs through a face of
-    /// -K s (as c.i) or +K s (as c.j), in partner order; zero in a box. `crosses`, if given:
-    /// per owned sphere, whether it has such a pair.
-    std::vector<double> crossing_column(bool full, std::vector<char> *crosses = nullptr) const;
     /// The global sum of s^T K s over the pairs through a face (collective).
     double crossing_curvature(bool full) const;
     /// The sparsity pattern of the owned rows.
