@@ -245,7 +245,7 @@ namespace pscreep::aggregate_dem
           const PackStatistics &s = r.statistics;
           p.push_back(r.target_pressure);
           phi.push_back(s.porosity);
-          L.push_back(s.box_side);
+          L.insert(L.end(), {s.box[0], s.box[1], s.box[2]});
           nc.push_back(s.n_contacts);
           z.push_back(s.coordination);
           znr.push_back(s.coordination_without_rattlers);
@@ -263,7 +263,7 @@ namespace pscreep::aggregate_dem
       const std::string g = "/dry_compaction/";
       h5.write(g + "confining_pressure", p, "Pa");
       h5.write(g + "porosity", phi, "1");
-      h5.write(g + "box_side", L, "m");
+      h5.write_matrix(g + "box_lengths", L, records.size(), 3, "m");
       h5.write(g + "contacts", nc, "1");
       h5.write(g + "coordination", z, "1");
       h5.write(g + "coordination_without_rattlers", znr, "1");
@@ -455,8 +455,9 @@ namespace pscreep::aggregate_dem
         summary["seconds"] = {{"total", seconds_since(t0)}, {"creep", creep_seconds}};
         summary["rate_law_validity"] = creep_validity_json(rate_law, conditions_outside, outside_initial,
                                                            contacts_outside(rate_law, creep.contacts()));
-        summary["units"] = {{"time", "s"}, {"pressure", "Pa"}, {"box_side", "m"}, {"a", "m"},
-                            {"N", "N"},    {"porosity", "1"},  {"strain", "1"},   {"seconds", "s (wall time)"}};
+        summary["units"] = {{"time", "s"},        {"pressure", "Pa"}, {"box_side", "m"},
+                            {"box_lengths", "m"}, {"a", "m"},         {"N", "N"},
+                            {"porosity", "1"},    {"strain", "1"},    {"seconds", "s (wall time)"}};
         out->write_summary(summary);
         std::cerr << "pscreep aggregate: " << creep.summary()["steps"] << " steps, stopped by " << creep.stop_reason()
                   << " at t = " << creep.series().last("time") << " s, porosity " << creep.series().last("porosity")
@@ -517,7 +518,7 @@ namespace pscreep::aggregate_dem
         summary["grain_size_scaling"] = in_.grain_size_scaling;
         summary["seconds"] = {{"preparation", prepared_seconds}, {"compaction", compaction_seconds}};
         summary["relaxation_iterations_compaction"] = fire;
-        summary["units"] = {{"pressure", "Pa"}, {"box_side", "m"}, {"a", "m"},
+        summary["units"] = {{"pressure", "Pa"}, {"box_side", "m"}, {"box_lengths", "m"},        {"a", "m"},
                             {"N", "N"},         {"porosity", "1"}, {"seconds", "s (wall time)"}};
         out.write_summary(summary);
         std::cerr << "pscreep aggregate: prepared in " << prepared_seconds << " s, compacted in " << compaction_seconds

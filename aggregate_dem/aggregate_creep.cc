@@ -26,7 +26,7 @@ namespace pscreep::aggregate_dem
   {
     // Version 2 adds the equilibrium counters (summary.json reports the same counts after a
     // resume), 3 the parameters key and the run record.
-    constexpr const char *checkpoint_format = "pscreep aggregate creep checkpoint 3";
+    constexpr const char *checkpoint_format = "pscreep aggregate creep checkpoint 4";
   }  // namespace
 
   CreepParameters::CreepParameters()
@@ -101,8 +101,13 @@ namespace pscreep::aggregate_dem
   {
     static const std::vector<std::pair<std::string, std::string>> n{{"time", "s"},
                                                                     {"strain", "1"},
+                                                                    {"strain_x", "1"},
+                                                                    {"strain_y", "1"},
+                                                                    {"volumetric_strain", "1"},
                                                                     {"porosity", "1"},
-                                                                    {"box_side", "m"},
+                                                                    {"box_x", "m"},
+                                                                    {"box_y", "m"},
+                                                                    {"box_z", "m"},
                                                                     {"time_step", "s"},
                                                                     {"equilibrium_iterations", "1"},
                                                                     {"coordination", "1"},
@@ -126,13 +131,18 @@ namespace pscreep::aggregate_dem
     return n;
   }
 
-  void CreepSeries::push(double t, double strain, double dt, unsigned int iterations, unsigned long new_contacts,
-                         const PackStatistics &s)
+  void CreepSeries::push(double t, const Eigen::Vector3d &strain, double volumetric_strain, double dt,
+                         unsigned int iterations, unsigned long new_contacts, const PackStatistics &s)
   {
     const double v[] = {t,
-                        strain,
+                        strain[2],
+                        strain[0],
+                        strain[1],
+                        volumetric_strain,
                         s.porosity,
-                        s.box_side,
+                        s.box[0],
+                        s.box[1],
+                        s.box[2],
                         dt,
                         double(iterations),
                         s.coordination,
@@ -175,10 +185,7 @@ namespace pscreep::aggregate_dem
     settings_.validate();
   }
 
-  double AggregateCreep::porosity_of(const SpherePack &p) const
-  {
-    return 1. - solid_volume(p, memory_) / std::pow(p.box_side, 3);
-  }
+  double AggregateCreep::porosity_of(const SpherePack &p) const { return 1. - solid_volume(p, memory_) / p.volume(); }
 
   SpherePack AggregateCreep::equilibrium_at(const std::vector<double> &delta_u)
   {
@@ -211,7 +218,7 @@ namespace pscreep::aggregate_dem
 
   void AggregateCreep::record(double t, double dt, const SpherePack &p)
   {
-    series_.push(t, strain_of(p), dt, step_iterations_, new_contacts_,
+    series_.push(t, axis_strain_of(p), 1. - p.volume() / box0_.prod(), dt, step_iterations_, new_contacts_,
                  pack_statistics(p, memory_, find_contacts(p, memory_, law_)));
   }
 
@@ -226,7 +233,7 @@ namespace pscreep::aggregate_dem
       }
     // Contacts formed by the loading get their memory now: they are part of the initial state.
     remember_new_contacts(pack_, memory_, law_);
-    L0_ = pack_.box_side;
+    box0_ = pack_.box;
     equilibrium_->set_reference_state(pack_, memory_, settings_.confining_pressure);
     integrator_.initialize(0., memory_.dissolved());
     record(0., 0., pack_);
@@ -364,7 +371,7 @@ namespace pscreep::aggregate_dem
     nlohmann::json s = {{"time_at_strain", times(settings_.report_strains.values, time_at_strain_)},
                         {"time_at_porosity", times(settings_.report_porosities.values, time_at_porosity_)},
                         {"initial_porosity", series_.columns.at("porosity").front()},
-                        {"initial_box_side", L0_},
+                        {"initial_box_lengths", {box0_[0], box0_[1], box0_[2]}},
                         {"final", final_state},
                         {"stop_reason", stop_reason_},
                         {"steps", integrator_.accepted_steps()},
@@ -374,6 +381,7 @@ namespace pscreep::aggregate_dem
                         {"first_time_step", series_.size() > 1 ? series_.columns.at("time_step")[1] : 0.},
                         {"conditions", conditions_json(conditions())},
                         {"rate_law", rate_law_.description()}};
+    if (box0_[0] == box0_[1] && box0_[1] == box0_[2]) s["initial_box_side"] = box0_[0];
     for (const auto &c : equilibrium_->work_counters()) s[c.first] = c.second;
     return s;
   }
@@ -404,7 +412,7 @@ namespace pscreep::aggregate_dem
         }
       h5.write_integers("/equilibrium/counters", counts);
       h5.write_attribute("/equilibrium/counters", "names", names);
-      h5.write("/creep/initial_box_side", {L0_}, "m");
+      h5.write("/creep/initial_box", {box0_[0], box0_[1], box0_[2]}, "m");
       std::vector<double> ts, tt, ps, pt;
       for (const auto &e : time_at_strain_) ts.push_back(e.first), tt.push_back(e.second);
       for (const auto &e : time_at_porosity_) ps.push_back(e.first), pt.push_back(e.second);
@@ -446,7 +454,9 @@ namespace pscreep::aggregate_dem
         new_contacts_ = c[2];
         equilibrium_iterations_ = c[3];
         restore_work_counters(h5, what);
-        L0_ = h5.read("/creep/initial_box_side").at(0);
+        const std::vector<double> box0 = h5.read("/creep/initial_box");
+        if (box0.size() != 3) throw InputError(what + " is inconsistent (/creep/initial_box)");
+        box0_ = Eigen::Vector3d(box0[0], box0[1], box0[2]);
         const auto ts = h5.read("/creep/time_at_strain/strain"), tt = h5.read("/creep/time_at_strain/time");
         const auto ps = h5.read("/creep/time_at_porosity/porosity"), pt = h5.read("/creep/time_at_porosity/time");
         for (std::size_t k = 0; k < ts.size(); ++k) time_at_strain_[ts[k]] = tt[k];
@@ -460,7 +470,7 @@ namespace pscreep::aggregate_dem
               throw InputError(what + " is inconsistent (time series of unequal length)");
             require_finite_field(col.second, what, "/time_series/" + col.first);
           }
-        require_finite_field({L0_}, what, "/creep/initial_box_side", std::numeric_limits<double>::min());
+        require_finite_field(box0, what, "/creep/initial_box", std::numeric_limits<double>::min());
         for (const auto *v : {&ts, &tt, &ps, &pt}) require_finite_field(*v, what, "/creep report tables", 0.);
         if (series_.columns.at("time").back() != t)
           throw InputError(what + " is inconsistent (series and integrator times differ)");

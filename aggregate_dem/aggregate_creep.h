@@ -63,8 +63,9 @@ namespace pscreep::aggregate_dem
   {
     std::map<std::string, std::vector<double>> columns;
     static const std::vector<std::pair<std::string, std::string>> &names_and_units();
-    void push(double t, double strain, double dt, unsigned int iterations, unsigned long new_contacts,
-              const PackStatistics &s);
+    /// `strain`: per axis; the axial one (z) is the "strain" column.
+    void push(double t, const Eigen::Vector3d &strain, double volumetric_strain, double dt, unsigned int iterations,
+              unsigned long new_contacts, const PackStatistics &s);
     std::size_t size() const { return columns.at("time").size(); }
     double last(const std::string &c) const { return columns.at(c).back(); }
   };
@@ -124,7 +125,7 @@ namespace pscreep::aggregate_dem
     unsigned long kill_after_steps_;  // test hook PSCREEP_TEST_KILL_AFTER_STEPS (0: never)
     CreepIntegrator integrator_;
 
-    double L0_ = 0.;  // box side at the start of the creep (loaded to p_c), m
+    Eigen::Vector3d box0_ = Eigen::Vector3d::Zero();  // box lengths at the start of the creep (loaded), m
     unsigned long new_contacts_ = 0, equilibrium_iterations_ = 0;
     unsigned int step_iterations_ = 0;
     SpherePack stage_pack_;  // equilibrium of the last rate evaluation
@@ -140,7 +141,13 @@ namespace pscreep::aggregate_dem
     void contact_rates(const SpherePack &p, std::vector<double> &dydt) const;
     /// Equilibrium at Delta u from the accepted state; returns its pack.
     SpherePack equilibrium_at(const std::vector<double> &delta_u);
-    double strain_of(const SpherePack &p) const { return 1. - p.box_side / L0_; }
+    /// The axial strain 1 - L_z / L_z0 (the cube's linear strain; compression positive).
+    double strain_of(const SpherePack &p) const { return 1. - p.box[2] / box0_[2]; }
+    /// 1 - L_a / L_a0 per axis.
+    Eigen::Vector3d axis_strain_of(const SpherePack &p) const
+    {
+      return Eigen::Vector3d::Ones() - p.box.cwiseQuotient(box0_);
+    }
     double porosity_of(const SpherePack &p) const;
     void record(double t, double dt, const SpherePack &p);
     void locate_reports(double e0, double phi0, double e1, double phi1);

@@ -9,21 +9,21 @@
 
 namespace pscreep::aggregate_dem
 {
-  void cells_around(int cx, int cy, int cz, int m, bool periodic, std::vector<int> &out)
+  void cells_around(int cx, int cy, int cz, const GridSize &m, bool periodic, std::vector<int> &out)
   {
     out.clear();
-    auto range = [&](int c, int &lo, int &hi) {
+    auto range = [&](int c, int axis, int &lo, int &hi) {
       lo = periodic ? c - 1 : std::max(0, c - 1);
-      hi = periodic ? c + 1 : std::min(m - 1, c + 1);
+      hi = periodic ? c + 1 : std::min(m[axis] - 1, c + 1);
     };
-    auto wrap = [&](int c) { return ((c % m) + m) % m; };
+    auto wrap = [&](int c, int axis) { return ((c % m[axis]) + m[axis]) % m[axis]; };
     int a0, a1, b0, b1, c0, c1;
-    range(cx, a0, a1);
-    range(cy, b0, b1);
-    range(cz, c0, c1);
+    range(cx, 0, a0, a1);
+    range(cy, 1, b0, b1);
+    range(cz, 2, c0, c1);
     for (int a = a0; a <= a1; ++a)
       for (int b = b0; b <= b1; ++b)
-        for (int c = c0; c <= c1; ++c) out.push_back((wrap(a) * m + wrap(b)) * m + wrap(c));
+        for (int c = c0; c <= c1; ++c) out.push_back((wrap(a, 0) * m[1] + wrap(b, 1)) * m[2] + wrap(c, 2));
     // With fewer than 3 cells per side some wrapped neighbours coincide.
     std::sort(out.begin(), out.end());
     out.erase(std::unique(out.begin(), out.end()), out.end());
@@ -32,19 +32,22 @@ namespace pscreep::aggregate_dem
   CellList::CellList(const SpherePack &pack, double skin) : pack_(pack), skin_(skin)
   {
     const double width = 2. * pack.max_radius() + skin;
-    if (pack.periodic() && pack.box_side < 2. * width)
-      throw InputError("the periodic cell (side " + std::to_string(pack.box_side) +
+    if (pack.periodic() && pack.box.minCoeff() < 2. * width)
+      throw InputError("the periodic cell (shortest side " + std::to_string(pack.box.minCoeff()) +
                        " m) is narrower than 2 (largest diameter + skin) = " + std::to_string(2. * width) +
                        " m: a pair could touch through two images; use more spheres or a smaller skin");
-    m_ = std::clamp(static_cast<int>(pack.box_side / width), 1, 1000);
-    cell_ = pack.box_side / m_;
-    const std::size_t n = pack.size(), n_cells = static_cast<std::size_t>(m_) * m_ * m_;
+    for (int a = 0; a < 3; ++a)
+      {
+        m_[a] = std::clamp(static_cast<int>(pack.box[a] / width), 1, 1000);
+        cell_[a] = pack.box[a] / m_[a];
+      }
+    const std::size_t n = pack.size(), n_cells = static_cast<std::size_t>(m_[0]) * m_[1] * m_[2];
     std::vector<unsigned int> cell(n);
     cell_start_.assign(n_cells + 1, 0);
     for (std::size_t i = 0; i < n; ++i)
       {
         const auto &x = pack.position[i];
-        cell[i] = (cell_of(x[0]) * m_ + cell_of(x[1])) * m_ + cell_of(x[2]);
+        cell[i] = index(cell_of(x[0], 0), cell_of(x[1], 1), cell_of(x[2], 2));
         ++cell_start_[cell[i] + 1];
       }
     for (std::size_t c = 0; c < n_cells; ++c) cell_start_[c + 1] += cell_start_[c];
@@ -53,17 +56,18 @@ namespace pscreep::aggregate_dem
     for (std::size_t i = 0; i < n; ++i) sphere_in_cell_[fill[cell[i]]++] = i;  // ascending i per cell
   }
 
-  int CellList::cell_of(double x) const
+  int CellList::cell_of(double x, int axis) const
   {
-    if (pack_.periodic()) x -= pack_.box_side * std::floor(x / pack_.box_side);
-    return std::clamp(static_cast<int>(x / cell_), 0, m_ - 1);
+    const double L = pack_.box[axis];
+    if (pack_.periodic()) x -= L * std::floor(x / L);
+    return std::clamp(static_cast<int>(x / cell_[axis]), 0, m_[axis] - 1);
   }
 
   void CellList::partners(unsigned int i, std::vector<unsigned int> &partners) const
   {
     partners.clear();
     const auto &x = pack_.position[i];
-    const int cx = cell_of(x[0]), cy = cell_of(x[1]), cz = cell_of(x[2]);
+    const int cx = cell_of(x[0], 0), cy = cell_of(x[1], 1), cz = cell_of(x[2], 2);
     auto visit = [&](int k) {
       for (unsigned int s = cell_start_[k]; s < cell_start_[k + 1]; ++s)
         {
@@ -75,9 +79,9 @@ namespace pscreep::aggregate_dem
     };
     if (!pack_.periodic())
       {
-        for (int a = std::max(0, cx - 1); a <= std::min(m_ - 1, cx + 1); ++a)
-          for (int b = std::max(0, cy - 1); b <= std::min(m_ - 1, cy + 1); ++b)
-            for (int c = std::max(0, cz - 1); c <= std::min(m_ - 1, cz + 1); ++c) visit((a * m_ + b) * m_ + c);
+        for (int a = std::max(0, cx - 1); a <= std::min(m_[0] - 1, cx + 1); ++a)
+          for (int b = std::max(0, cy - 1); b <= std::min(m_[1] - 1, cy + 1); ++b)
+            for (int c = std::max(0, cz - 1); c <= std::min(m_[2] - 1, cz + 1); ++c) visit(index(a, b, c));
       }
     else
       {

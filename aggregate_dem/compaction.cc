@@ -82,7 +82,11 @@ namespace pscreep::aggregate_dem
         CompactionRecord r;
         r.target_pressure = p;
         if (p > 0.) r.equilibrium = solve(pack, memory, p);
-        else r.equilibrium.box_side = pack.box_side;
+        else
+          {
+            r.equilibrium.box_side = pack.box[0];
+            r.equilibrium.box = pack.box;
+          }
         r.statistics = pack_statistics(pack, memory, find_contacts(pack, memory, law));
         if (verbose)
           std::cerr << "pscreep aggregate: dry compaction p_c = " << p << " Pa: porosity " << r.statistics.porosity

@@ -114,7 +114,7 @@ namespace pscreep::aggregate_dem
         (*normal)[axis] = upper ? 1. : -1.;
       }
     const double x = pack.position[i][axis];
-    return upper ? pack.box_side - x : x;
+    return upper ? pack.box[axis] - x : x;
   }
 
   ContactForce evaluate_contact(const SpherePack &pack, const ContactMemoryMap &memory, const ContactLaw &law,

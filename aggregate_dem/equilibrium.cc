@@ -158,6 +158,12 @@ namespace pscreep::aggregate_dem
     return create_linear_solver(settings_.linear_solver, n_dofs, periodic)->name();
   }
 
+  void QuasiStaticEquilibrium::set_box_axes(const BoxAxes &axes)
+  {
+    energy_.set_box_axes(axes);
+    if (reference_) reference_->energy.set_box_axes(axes);
+  }
+
   EquilibriumReport QuasiStaticEquilibrium::solve_strain_controlled(SpherePack &pack, const ContactMemoryMap &memory)
   {
     return solve(pack, memory, false, 0.);
@@ -317,12 +323,13 @@ namespace pscreep::aggregate_dem
   {
     const unsigned int n = pack.size();
     const double max_move = settings_.max_displacement * pack.min_radius();
-    const double dL = stress ? step[3 * n] : 0.;
+    const double dL = stress ? step[3 * n] : 0., L = pack.box_coordinate(energy_.box_axes());
+    const Eigen::Vector3d affine = energy_.box_axes() * (dL / L);  // the box's affine strain per axis
     double largest = 0.;
     for (unsigned int i = 0; i < n; ++i)
-      largest = std::max(largest, (step.segment<3>(3 * i) - pack.position[i] * (dL / pack.box_side)).norm());
+      largest = std::max(largest, (step.segment<3>(3 * i) - pack.position[i].cwiseProduct(affine)).norm());
     double scale = largest > max_move ? max_move / largest : 1.;
-    const double box_cap = max_move * std::max(1., pack.box_side / (2. * pack.mean_radius()));
+    const double box_cap = max_move * std::max(1., L / (2. * pack.mean_radius()));
     if (std::abs(dL) > box_cap) scale = std::min(scale, box_cap / std::abs(dL));
     step *= scale;
   }
@@ -331,12 +338,14 @@ namespace pscreep::aggregate_dem
   {
     const unsigned int n = pack.size();
     const double max_move = settings_.max_displacement * pack.min_radius();
-    const double box_cap = max_move * std::max(1., pack.box_side / (2. * pack.mean_radius()));
+    const double L = pack.box_coordinate(energy_.box_axes());
+    const double box_cap = max_move * std::max(1., L / (2. * pack.mean_radius()));
     double &dL = step[3 * n];
     if (std::abs(dL) > box_cap) dL = std::copysign(box_cap, dL);
+    const Eigen::Vector3d strain = energy_.box_axes() * (dL / L);
     for (unsigned int i = 0; i < n; ++i)
       {
-        const Eigen::Vector3d affine = pack.position[i] * (dL / pack.box_side);
+        const Eigen::Vector3d affine = pack.position[i].cwiseProduct(strain);
         if ((step.segment<3>(3 * i) - affine).norm() > max_move) step.segment<3>(3 * i) = affine;
       }
   }
@@ -353,7 +362,8 @@ namespace pscreep::aggregate_dem
     for (int ls = 0; ls < 40; ++ls, alpha *= 0.5)
       {
         for (unsigned int i = 0; i < n; ++i) pack.position[i] = start.position[i] + alpha * step.segment<3>(3 * i);
-        if (stress) pack.box_side = start.box_side + alpha * step[3 * n];
+        if (stress)
+          pack.set_box_coordinate(energy_.box_axes(), start.box_coordinate(energy_.box_axes()) + alpha * step[3 * n]);
         energy_.update(pack, memory);
         energy_.evaluate(pack, true);
         const double trial = energy_.energy(pack, stress, p_c);
@@ -368,8 +378,10 @@ namespace pscreep::aggregate_dem
     total_iterations_ += report.iterations;
     counters_.factorizations += report.factorizations;
     report.pressure = energy_.pressure(pack);
-    report.box_side = pack.box_side;
-    if (stress) report.pressure_error = std::abs(report.pressure - p_c) / p_c;
+    report.box_side = pack.box_coordinate(energy_.box_axes());
+    report.box = pack.box;
+    report.axis_stress = energy_.axis_stress(pack);
+    if (stress) report.pressure_error = std::abs(energy_.box_stress(pack) - p_c) / p_c;
   }
 
   void QuasiStaticEquilibrium::set_reference_state(const SpherePack &pack, const ContactMemoryMap &memory, double p_c)
@@ -379,6 +391,7 @@ namespace pscreep::aggregate_dem
     ref.pack = pack;
     ref.p_c = p_c;
     ref.valid = false;
+    ref.energy.set_box_axes(energy_.box_axes());
     if (settings_.chord_steps == 0) return;
     ref.energy.rebuild(pack, memory);
     ref.energy.evaluate(pack, false);
@@ -427,7 +440,7 @@ namespace pscreep::aggregate_dem
         if (settings_.local_corrections > 0) hold_free_spheres(pack, step);
         else limit_step(pack, true, step);
         for (unsigned int i = 0; i < n; ++i) pack.position[i] += step.segment<3>(3 * i);
-        pack.box_side += step[3 * n];
+        pack.set_box_coordinate(energy_.box_axes(), pack.box_coordinate(energy_.box_axes()) + step[3 * n]);
         energy_.update(pack, memory);
         energy_.evaluate(pack, false);
         energy_.gradient(pack, true, reference_->p_c, g);

@@ -78,15 +78,17 @@ namespace pscreep::aggregate_dem
     unsigned int iterations = 0;             // Newton and chord iterations (linear solves)
     unsigned int relaxation_iterations = 0;  // FIRE iterations
     unsigned int factorizations = 0;
-    unsigned int local_factorizations = 0;  // of the small Hessians of local corrections
-    unsigned int shifted_steps = 0;         // steps where the Hessian was indefinite and shifted
-    unsigned int relaxation_restarts = 0;   // FIRE resumed because Newton did not converge after it
-    double max_unbalanced_force = 0.;       // N, max over spheres of |sum of contact forces|
-    double box_force_residual = 0.;         // N, d(U + p_c L^3)/dL (stress control)
-    double box_side = 0.;                   // L, m
-    double target_pressure = 0.;            // p_c, Pa (stress control)
-    double pressure = 0.;                   // (p_x + p_y + p_z)/3, Pa: wall forces, or the virial (periodic)
-    double pressure_error = 0.;             // |pressure - p_c| / p_c (stress control)
+    unsigned int local_factorizations = 0;          // of the small Hessians of local corrections
+    unsigned int shifted_steps = 0;                 // steps where the Hessian was indefinite and shifted
+    unsigned int relaxation_restarts = 0;           // FIRE resumed because Newton did not converge after it
+    double max_unbalanced_force = 0.;               // N, max over spheres of |sum of contact forces|
+    double box_force_residual = 0.;                 // N, d(U + p_c L^3)/dL (stress control)
+    double box_side = 0.;                           // the box unknown c (the cube's L), m
+    Eigen::Vector3d box = Eigen::Vector3d::Zero();  // L_x, L_y, L_z, m
+    double target_pressure = 0.;                    // p_c, Pa (stress control)
+    double pressure = 0.;                           // (p_x + p_y + p_z)/3, Pa: wall forces, or the virial (periodic)
+    Eigen::Vector3d axis_stress = Eigen::Vector3d::Zero();  // p_x, p_y, p_z, Pa
+    double pressure_error = 0.;  // |mean stress of the moved axes - p_c| / p_c (stress control)
     std::string describe() const;
     /// The ConvergenceError text of a Newton solve that spent its `iterations` (says what to change).
     std::string not_converged_message(const std::string &solver, unsigned int iterations, double tolerance) const;
@@ -98,9 +100,10 @@ namespace pscreep::aggregate_dem
     QuasiStaticEquilibrium(const ContactLaw &law, const EquilibriumParameters &settings);
     ~QuasiStaticEquilibrium() override;
 
-    /// Moves the spheres of `pack` to equilibrium in its box (L fixed).
+    /// Moves the spheres of `pack` to equilibrium in its box (the lengths fixed).
     EquilibriumReport solve_strain_controlled(SpherePack &pack, const ContactMemoryMap &memory);
-    /// Moves the spheres and the box side L to equilibrium under the confining pressure p_c.
+    void set_box_axes(const BoxAxes &axes) override;
+    /// Moves the spheres and the box unknown to equilibrium under the confining pressure p_c.
     EquilibriumReport solve_stress_controlled(SpherePack &pack, const ContactMemoryMap &memory,
                                               double confining_pressure) override;
     /// FIRE alone, under strain control, to `force_target` within `max_iterations` (loose

@@ -17,7 +17,11 @@ namespace pscreep::aggregate_dem
   public:
     virtual ~EquilibriumSolver() = default;
 
-    /// Moves the spheres and the box side L to equilibrium under the confining pressure p_c.
+    /// The box lengths that stress control moves (all_axes(): the isostatic cube, the
+    /// default). InputError from a solver that moves only the cube.
+    virtual void set_box_axes(const BoxAxes &axes) = 0;
+    /// Moves the spheres and the box unknown to equilibrium under the confining pressure p_c
+    /// (on the axes of set_box_axes: their mean normal stress equals p_c).
     virtual EquilibriumReport solve_stress_controlled(SpherePack &pack, const ContactMemoryMap &memory,
                                                       double confining_pressure) = 0;
     /// FIRE alone, under strain control, to `force_target` within `max_iterations` (loose

@@ -3,7 +3,10 @@
 // the pack spread over MPI ranks (distributed/distributed_equilibrium.cc). A System provides
 //   unsigned int n() const;                    the spheres this process moves
 //   std::vector<Eigen::Vector3d> &positions(); their centres (at least n() of them)
-//   double &box_side();
+//   const BoxAxes &box_axes() const;          the box lengths the box unknown moves
+//   double box_coordinate() const;             their common length c
+//   void scale_box(double f);                  c times f
+//   double volume() const;                     of the box
 //   void evaluate(Eigen::VectorXd &g);         g = dU/dx of the n() spheres (+ the box entry)
 //   void sphere_stiffness(std::vector<double> &k); per moved sphere
 //   double sum(double first, const std::vector<double> &terms) const;  over the whole pack
@@ -37,7 +40,8 @@ namespace pscreep::aggregate_dem
     }
 
     /// One FIRE 2.0 relaxation in mass-scaled coordinates: the spheres, and under stress
-    /// control the box log-strain eps = ln L as one more degree of freedom.
+    /// control the box log-strain eps = ln c as one more degree of freedom (an affine strain
+    /// of the moved axes).
     template <class System>
     class Dynamics
     {
@@ -46,19 +50,20 @@ namespace pscreep::aggregate_dem
           : sys_(system), stress_(stress), p_c_(p_c), s_(s), n_(system.n()), v_(n_, Eigen::Vector3d::Zero()),
             dt_(s.dt_start), alpha_(s.alpha_start),
             // No sphere moves farther than this per iteration, nor the box by as much per grain.
-            max_move_(s.max_move * system.r_min()), r_mean_(system.r_mean())
+            max_move_(s.max_move * system.r_min()), r_mean_(system.r_mean()), axes_(system.box_axes())
       {
       }
 
       /// The energy gradient g at the current state; returns the generalised force on
-      /// eps = ln L: -(sum x_i . g_i + L dH/dL at fixed x).
+      /// eps = ln c: -(sum x_i . g_i over the moved axes + c dH/dc at fixed x).
       double evaluate_forces()
       {
         sys_.evaluate(g_);
         if (!stress_) return 0.;
         const auto &x = sys_.positions();
-        form_terms(n_, sphere_grain, terms_, [&](std::size_t i) { return -x[i].dot(g_.segment<3>(3 * i)); });
-        return sys_.sum(0., terms_) - sys_.box_side() * g_[3 * n_];
+        form_terms(n_, sphere_grain, terms_,
+                   [&](std::size_t i) { return -x[i].cwiseProduct(axes_).dot(g_.segment<3>(3 * i)); });
+        return sys_.sum(0., terms_) - sys_.box_coordinate() * g_[3 * n_];
       }
 
       void report_forces(FireReport &report) const
@@ -71,8 +76,8 @@ namespace pscreep::aggregate_dem
 
       /// Masses: the contact stiffness of each sphere, floored by a floor that follows the
       /// stiffest sphere seen (a sphere whose contacts all opened keeps a mass); for the box
-      /// log-strain the stiffness of the affine mode, sum of k d^2, plus the curvature
-      /// 9 p_c L^3 of the p_c L^3 term.
+      /// log-strain the stiffness of the affine mode, sum of k d^2 (of the moved axes), plus
+      /// the curvature m^2 sigma V of the sigma V term (m moved axes; 9 p_c L^3 for the cube).
       void update_masses()
       {
         sys_.sphere_stiffness(mass_);
@@ -84,7 +89,8 @@ namespace pscreep::aggregate_dem
           for (std::size_t i = b; i < e; ++i) mass_[i] = std::max(mass_[i], k_floor_);
         });
         if (!stress_) return;
-        box_mass_ = std::max(sys_.affine_stiffness() + 9. * p_c_ * std::pow(sys_.box_side(), 3),
+        const double m = axes_.sum();
+        box_mass_ = std::max(sys_.affine_stiffness() + m * m * p_c_ * sys_.volume(),
                              k_floor_ * sys_.n_total() * r_mean_ * r_mean_);
       }
 
@@ -112,11 +118,12 @@ namespace pscreep::aggregate_dem
         if (it > s_.delay) dt_ = std::max(dt_ * s_.dt_shrink, s_.dt_min);
         alpha_ = s_.alpha_start;
         const double back = -0.5 * dt_ * v_box_;
+        const Eigen::Vector3d f = Eigen::Vector3d::Ones() + back * axes_;
         auto &x = sys_.positions();
         parallel_for(n_, sphere_grain, [&](std::size_t b, std::size_t e) {
-          for (std::size_t i = b; i < e; ++i) x[i] = x[i] * (1. + back) - 0.5 * dt_ * v_[i];
+          for (std::size_t i = b; i < e; ++i) x[i] = x[i].cwiseProduct(f) - 0.5 * dt_ * v_[i];
         });
-        sys_.box_side() *= 1. + back;
+        sys_.scale_box(1. + back);
         std::fill(v_.begin(), v_.end(), Eigen::Vector3d::Zero());
         v_box_ = 0.;
       }
@@ -157,7 +164,7 @@ namespace pscreep::aggregate_dem
       /// moves farther than the largest move.
       void move()
       {
-        const double L = sys_.box_side();
+        const double L = sys_.box_coordinate();
         double largest = std::abs(dt_ * v_box_) * 0.5 * L / std::max(1., L / (2. * r_mean_));
         // The root of the largest square: the same number as the largest root.
         const double v2_max =
@@ -165,11 +172,12 @@ namespace pscreep::aggregate_dem
         largest = std::max(largest, dt_ * std::sqrt(v2_max));
         const double h = largest > max_move_ ? dt_ * max_move_ / largest : dt_;
         const double strain = h * v_box_;
+        const Eigen::Vector3d f = Eigen::Vector3d::Ones() + strain * axes_;
         auto &x = sys_.positions();
         parallel_for(n_, sphere_grain, [&](std::size_t b, std::size_t e) {
-          for (std::size_t i = b; i < e; ++i) x[i] = x[i] * (1. + strain) + h * v_[i];
+          for (std::size_t i = b; i < e; ++i) x[i] = x[i].cwiseProduct(f) + h * v_[i];
         });
-        sys_.box_side() *= 1. + strain;
+        sys_.scale_box(1. + strain);
       }
 
     private:
@@ -185,6 +193,7 @@ namespace pscreep::aggregate_dem
       std::vector<double> terms_, a2_terms_;  // per-item terms of the sums, formed in parallel
       Eigen::VectorXd g_;
       const double max_move_, r_mean_;
+      const BoxAxes axes_;
       double k_floor_ = 0.;
     };
 

@@ -16,7 +16,10 @@ namespace pscreep::aggregate_dem
       }
       unsigned int n() const { return pack_.size(); }
       std::vector<Eigen::Vector3d> &positions() { return pack_.position; }
-      double &box_side() { return pack_.box_side; }
+      const BoxAxes &box_axes() const { return energy_.box_axes(); }
+      double box_coordinate() const { return pack_.box_coordinate(box_axes()); }
+      void scale_box(double f) { pack_.set_box_coordinate(box_axes(), box_coordinate() * f); }
+      double volume() const { return pack_.volume(); }
       void evaluate(Eigen::VectorXd &g)
       {
         energy_.update(pack_, memory_);
@@ -29,8 +32,14 @@ namespace pscreep::aggregate_dem
       double affine_stiffness()
       {
         const auto &e = energy_.evaluations();
-        fire::form_terms(e.size(), contact_grain, terms_,
-                         [&](std::size_t k) { return e[k].stiffness * e[k].distance * e[k].distance; });
+        // Of the affine strain of the moved axes: the normal stretch d (n . a n) of each contact,
+        // with a = the axes (n . a n = 1 for the cube, left out for its bits).
+        const bool cube = box_axes() == all_axes();
+        fire::form_terms(e.size(), contact_grain, terms_, [&](std::size_t k) {
+          const double stretch =
+            cube ? e[k].distance : e[k].distance * e[k].normal.cwiseProduct(box_axes()).dot(e[k].normal);
+          return e[k].stiffness * stretch * stretch;
+        });
         return ordered_sum(0., terms_);
       }
       double first_contact_stiffness() const

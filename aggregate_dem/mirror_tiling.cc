@@ -44,9 +44,8 @@ namespace pscreep::aggregate_dem
     void place_spheres(const SpherePack &pack, unsigned int k, SpherePack &tiled)
     {
       const unsigned int n = pack.size();
-      const double L = pack.box_side;
       tiled = SpherePack();
-      tiled.box_side = k * L;
+      tiled.box = k * pack.box;
       tiled.boundary = pack.boundary;
       tiled.radius.resize(std::size_t(k) * k * k * n);
       tiled.position.resize(tiled.radius.size());
@@ -57,7 +56,7 @@ namespace pscreep::aggregate_dem
             tiled.radius[t] = pack.radius[i];
             for (unsigned int a = 0; a < 3; ++a)
               {
-                const double x = pack.position[i][a];
+                const double x = pack.position[i][a], L = pack.box[a];
                 const bool mirrored = !pack.periodic() && m[a] % 2 == 1;  // periodic: translated copies
                 tiled.position[t][a] = m[a] * L + (mirrored ? L - x : x);
               }

@@ -16,6 +16,13 @@ namespace pscreep::aggregate_dem
 
   PackEnergy::PackEnergy(const ContactLaw &law, double skin) : law_(law), skin_(skin) {}
 
+  void PackEnergy::set_box_axes(const BoxAxes &axes)
+  {
+    if (axes == axes_) return;
+    axes_ = axes;
+    ++pattern_version_;  // the box row couples other walls and crossing pairs
+  }
+
   void PackEnergy::rebuild(const SpherePack &pack, const ContactMemoryMap &memory)
   {
     const unsigned int n = pack.size();
@@ -47,7 +54,7 @@ namespace pscreep::aggregate_dem
     force_vectors_.assign(candidates_.size(), Eigen::Vector3d::Zero());
     stiffnesses_.assign(candidates_.size(), 0.);
     built_at_ = pack.position;
-    built_box_ = pack.box_side;
+    built_box_ = pack.box;
     built_half_skin_ = 0.5 * skin;
     built_max_radius_ = n > 0 ? pack.max_radius() : 0.;
     build_incidence(n);
@@ -123,7 +130,7 @@ namespace pscreep::aggregate_dem
   {
     if (built_at_.size() != pack.size()) return true;
     if (affine_moves_) return stale_after_affine_map(pack);
-    const double box_move = std::abs(pack.box_side - built_box_);
+    const double box_move = (pack.box - built_box_).cwiseAbs().maxCoeff();
     // Some sphere's move + box_move > half the skin iff the largest one's is; the root of the
     // largest square is the largest root.
     const double largest = std::sqrt(parallel_max(
@@ -133,16 +140,18 @@ namespace pscreep::aggregate_dem
 
   bool PackEnergy::stale_after_affine_map(const SpherePack &pack) const
   {
-    // With lambda = L / L_built and d_i = x_i - lambda x_built,i, a pair outside the list
-    // (|x_built,j - x_built,i| >= r_i + r_j + s) is now at least lambda (r_i + r_j + s) - 2 max|d|
-    // apart: it cannot touch while max|d| + max(0, 1 - lambda) r_max <= lambda s / 2. A wall
-    // (gap >= s at the rebuild, walls at 0 and L) needs half as much. Under MPI every rank
-    // checks its own spheres against the same bound, so the sum over two ranks holds too.
-    const double lambda = pack.box_side / built_box_;
+    // With lambda = L / L_built (per axis, smallest lambda_min) and d_i = x_i - lambda x_built,i,
+    // a pair outside the list (|x_built,j - x_built,i| >= r_i + r_j + s) is now at least
+    // lambda_min (r_i + r_j + s) - 2 max|d| apart: it cannot touch while
+    // max|d| + max(0, 1 - lambda_min) r_max <= lambda_min s / 2. A wall (gap >= s at the
+    // rebuild, walls at 0 and L) needs half as much. Under MPI every rank checks its own
+    // spheres against the same bound, so the sum over two ranks holds too.
+    const Eigen::Vector3d lambda = pack.box.cwiseQuotient(built_box_);
+    const double lambda_min = lambda.minCoeff();
     const double largest = std::sqrt(parallel_max(pack.size(), sphere_grain, [&](std::size_t i) {
-      return (pack.position[i] - lambda * built_at_[i]).squaredNorm();
+      return (pack.position[i] - lambda.cwiseProduct(built_at_[i])).squaredNorm();
     }));
-    return largest + std::max(0., 1. - lambda) * built_max_radius_ > lambda * built_half_skin_;
+    return largest + std::max(0., 1. - lambda_min) * built_max_radius_ > lambda_min * built_half_skin_;
   }
 
   void PackEnergy::update(const SpherePack &pack, const ContactMemoryMap &memory)
@@ -159,7 +168,7 @@ namespace pscreep::aggregate_dem
     else
       {
         Eigen::Vector3d dx = pack.position[c.j] - pack.position[c.i];
-        if (c.crossing) dx += pack.box_side * c.shift;
+        if (c.crossing) dx += pack.box.cwiseProduct(c.shift);
         e.distance = dx.norm();
         e.normal = dx / e.distance;
       }
@@ -192,7 +201,7 @@ namespace pscreep::aggregate_dem
   {
     double u = 0.;
     for (const Evaluation &e : evaluations_) u += e.energy;
-    if (stress) u += p_c * std::pow(pack.box_side, 3);
+    if (stress) u += box_work(pack, axes_, p_c).work;
     return u;
   }
 
@@ -213,9 +222,10 @@ namespace pscreep::aggregate_dem
     });
     if (!stress) return;
     g[L_dof] = 0.;
-    for (unsigned int k : upper_walls_) g[L_dof] -= evaluations_[k].force;
-    for (unsigned int k : crossing_) g[L_dof] -= force_vectors_[k].dot(candidates_[k].shift);
-    g[L_dof] += 3. * p_c * pack.box_side * pack.box_side;
+    for (unsigned int k : upper_walls_)
+      if (moves_wall(candidates_[k].j - n)) g[L_dof] -= evaluations_[k].force;
+    for (unsigned int k : crossing_) g[L_dof] -= force_vectors_[k].dot(candidates_[k].shift.cwiseProduct(axes_));
+    g[L_dof] += box_work(pack, axes_, p_c).force;
   }
 
   Eigen::Vector3d PackEnergy::sphere_gradient(unsigned int i) const
@@ -257,7 +267,7 @@ namespace pscreep::aggregate_dem
       {
         if (c.wall)
           {
-            if (stress && (c.j - n) % 2 == 1) t.emplace_back(L_dof, 3 * c.i + (c.j - n) / 2, 0.);
+            if (stress && moves_wall(c.j - n)) t.emplace_back(L_dof, 3 * c.i + (c.j - n) / 2, 0.);
             continue;
           }
         for (int b = 0; b < 3; ++b)
@@ -290,7 +300,7 @@ namespace pscreep::aggregate_dem
         const Candidate &c = candidates_[k];
         if (c.wall)
           {
-            if (stress && (c.j - n) % 2 == 1) box_coupling_[k] = offset(L_dof, 3 * c.i + (c.j - n) / 2);
+            if (stress && moves_wall(c.j - n)) box_coupling_[k] = offset(L_dof, 3 * c.i + (c.j - n) / 2);
             continue;
           }
         for (int b = 0; b < 3; ++b)
@@ -350,16 +360,17 @@ namespace pscreep::aggregate_dem
               v[coupling_block_[k][3 * b + a]] -= K(a, b);
             }
         if (!L_row) continue;
-        // A crossing pair's separation x_j - x_i + L s: its L row is (-K s, K s), s^T K s.
-        const Eigen::Vector3d Ks = K * c.shift;
+        // A crossing pair's separation x_j - x_i + L s: its box row is (-K s, K s), s^T K s,
+        // with s on the moved axes.
+        const Eigen::Vector3d s = c.shift.cwiseProduct(axes_), Ks = K * s;
         for (int a = 0; a < 3; ++a)
           {
             v[(*L_row)[a]] -= Ks[a];
             v[(*L_row)[3 + a]] += Ks[a];
           }
-        v[box_diagonal_] += c.shift.dot(Ks);
+        v[box_diagonal_] += s.dot(Ks);
       }
-    if (stress) v[box_diagonal_] += 6. * p_c * pack.box_side;
+    if (stress) v[box_diagonal_] += box_work(pack, axes_, p_c).curvature;
     // A shift of 1e-9 of the largest stiffness on every unknown: rattlers stay put instead of
     // making the matrix singular; negligible for spheres in contact.
     double k_max = 0.;
@@ -389,14 +400,34 @@ namespace pscreep::aggregate_dem
 
   double PackEnergy::pressure(const SpherePack &pack) const
   {
+    if (!pack.cube()) return axis_stress(pack).mean();
     double sum = 0.;
     if (!pack.periodic())
       {
         for (double f : wall_forces()) sum += f;
-        return sum / (6. * pack.box_side * pack.box_side);
+        return sum / (6. * pack.box[0] * pack.box[0]);
       }
     for (const Evaluation &e : evaluations_) sum += e.force * e.distance;
-    return sum / (3. * std::pow(pack.box_side, 3));
+    return sum / (3. * pack.volume());
+  }
+
+  Eigen::Vector3d PackEnergy::axis_stress(const SpherePack &pack) const
+  {
+    Eigen::Vector3d sigma = Eigen::Vector3d::Zero();
+    if (!pack.periodic())
+      {
+        const std::array<double, n_walls> f = wall_forces();
+        for (int a = 0; a < 3; ++a) sigma[a] = (f[2 * a] + f[2 * a + 1]) * pack.box[a] / (2. * pack.volume());
+        return sigma;
+      }
+    for (const Evaluation &e : evaluations_) sigma += e.force * e.distance * e.normal.cwiseProduct(e.normal);
+    return sigma / pack.volume();
+  }
+
+  double PackEnergy::box_stress(const SpherePack &pack) const
+  {
+    if (axes_ == all_axes()) return pressure(pack);
+    return axis_stress(pack).cwiseProduct(axes_).sum() / axes_.sum();
   }
 
   void PackEnergy::sphere_stiffness(std::vector<double> &k) const

@@ -1,11 +1,13 @@
 // The elastic energy of a sphere pack and its derivatives, evaluated contact by contact over a
 // Verlet neighbour list (pairs closer than r_i + r_j + skin, spheres within r + skin of a
 // wall). Equilibrium is a minimum of
-//   strain control (box side L given):          U(x)
-//   stress control (isostatic cube, p_c given): U(x, L) + p_c L^3   (L is the last unknown)
-// In a periodic cell a pair's separation is x_j - x_i + L s with the image shift s of the
-// list (fixed until the next rebuild), so U depends on L through the pairs that cross a face,
-// as it does through the upper walls in a box.
+//   strain control (box lengths given):      U(x)
+//   stress control (sigma on the box axes):  U(x, c) + sigma V   (c is the last unknown)
+// where c is the common length of the box axes the solve moves (set_box_axes; the isostatic
+// cube by default: U(x, L) + p_c L^3) and V = L_x L_y L_z with the other lengths held.
+// In a periodic cell a pair's separation is x_j - x_i + L s (per axis) with the image shift s
+// of the list (fixed until the next rebuild), so U depends on c through the pairs that cross
+// a moved face, as it does through the upper walls in a box.
 // The contacts are evaluated in parallel, each into its own slot; every sum (energy,
 // gradient, Hessian) is then taken serially in candidate order, so the result does not depend
 // on the number of threads. The Hessian is assembled into a sparsity pattern built once per
@@ -45,6 +47,10 @@ namespace pscreep::aggregate_dem
       double distance = 0., force = 0., stiffness = 0., energy = 0.;
     };
 
+    /// The box axes that the unknown of stress control moves (default: all three, the cube).
+    void set_box_axes(const BoxAxes &axes);
+    const BoxAxes &box_axes() const { return axes_; }
+
     /// Rebuilds the neighbour list at the positions of `pack`.
     void rebuild(const SpherePack &pack, const ContactMemoryMap &memory);
     /// Takes the neighbour list of `source` (built at the same positions as `pack`) and only
@@ -71,11 +77,11 @@ namespace pscreep::aggregate_dem
     /// Evaluates only the candidates `which` (serially; the others keep their evaluation):
     /// the same numbers as evaluate() gives them.
     void evaluate(const SpherePack &pack, const std::vector<unsigned int> &which, bool with_energy);
-    /// U, plus p_c L^3 under stress control.
+    /// U, plus sigma V under stress control (sigma = p_c).
     double energy(const SpherePack &pack, bool stress, double p_c) const;
     /// The energy of the candidates `which`, added in that order.
     double energy_of(const std::vector<unsigned int> &which) const;
-    /// dU/dx (3 per sphere) and, under stress control, d(U + p_c L^3)/dL as the last entry.
+    /// dU/dx (3 per sphere) and, under stress control, d(U + sigma V)/dc as the last entry.
     void gradient(const SpherePack &pack, bool stress, double p_c, Eigen::VectorXd &g) const;
     /// dU/dx_i of one sphere (bitwise the entry of gradient()).
     Eigen::Vector3d sphere_gradient(unsigned int i) const;
@@ -98,8 +104,14 @@ namespace pscreep::aggregate_dem
     /// Total force on each wall (N), from the last evaluation (zero in a periodic cell).
     std::array<double, n_walls> wall_forces() const;
     /// The mean normal stress (Pa, compression positive), from the last evaluation: the wall
-    /// forces over the six faces, or in a periodic cell the contact virial sum N d / (3 L^3).
+    /// forces over the six faces, or in a periodic cell the contact virial sum N d / (3 V).
     double pressure(const SpherePack &pack) const;
+    /// The normal stresses sigma_xx, sigma_yy, sigma_zz (Pa): the wall forces on each pair of
+    /// faces over their area, or the virial's diagonal.
+    Eigen::Vector3d axis_stress(const SpherePack &pack) const;
+    /// The stress that balances sigma in stress control: the mean of axis_stress over the
+    /// moved axes (pressure() for the cube).
+    double box_stress(const SpherePack &pack) const;
     /// Sum of the contact stiffnesses of each sphere (N/m), from the last evaluation, into `k`.
     void sphere_stiffness(std::vector<double> &k) const;
 
@@ -113,6 +125,8 @@ namespace pscreep::aggregate_dem
 
   private:
     double incipient_stiffness(const Candidate &c) const;
+    /// Wall w is an upper wall on a moved axis: it follows the box unknown.
+    bool moves_wall(unsigned int w) const { return w % 2 == 1 && axes_[w / 2] != 0.; }
     void evaluate_candidate(const SpherePack &pack, std::size_t k, bool with_energy);
     Candidate new_candidate(const SpherePack &pack, const ContactMemoryMap &memory,
                             ContactMemoryMap::AscendingLookup &lookup, unsigned int i, unsigned int j) const;
@@ -122,7 +136,9 @@ namespace pscreep::aggregate_dem
     std::vector<Evaluation> evaluations_;
     std::vector<std::uint64_t> keys_;
     std::vector<Eigen::Vector3d> built_at_;
-    double built_box_ = 0., built_half_skin_ = 0., built_max_radius_ = 0.;
+    Eigen::Vector3d built_box_ = Eigen::Vector3d::Zero();
+    double built_half_skin_ = 0., built_max_radius_ = 0.;
+    BoxAxes axes_ = all_axes();
     bool affine_moves_ = false;
     bool stale_after_affine_map(const SpherePack &pack) const;
     // Per sphere, the candidates it belongs to (CSR, candidate order): parallel gathers.

@@ -16,7 +16,9 @@ namespace pscreep::aggregate_dem
     std::vector<double> x;
     for (const auto &p : pack.position) x.insert(x.end(), {p[0], p[1], p[2]});
     h5.write_matrix(g + "/position", x, pack.size(), 3, "m");
-    h5.write(g + "/box_side", {pack.box_side}, "m");
+    // One length for a cube (as before the lengths were per axis), else L_x, L_y, L_z.
+    if (pack.cube()) h5.write(g + "/box_side", {pack.box[0]}, "m");
+    else h5.write(g + "/box_side", {pack.box[0], pack.box[1], pack.box[2]}, "m");
     h5.write_attribute(g + "/box_side", "boundary", boundary_name(pack.boundary));
     std::vector<long long> i, j;
     std::vector<double> a0, h0, du;
@@ -70,8 +72,10 @@ namespace pscreep::aggregate_dem
         const std::size_t n = pack.radius.size();
         if (n == 0) bad("no spheres");
         if (rows != n || cols != 3) bad("position is not an n x 3 array for n = " + std::to_string(n) + " radii");
-        if (L.size() != 1 || !(L[0] > 0.) || !std::isfinite(L[0])) bad("box_side missing or not > 0");
-        pack.box_side = L[0];
+        if (L.size() != 1 && L.size() != 3) bad("box_side is not 1 (a cube) or 3 lengths");
+        for (double l : L)
+          if (!(l > 0.) || !std::isfinite(l)) bad("box_side missing or not > 0");
+        pack.box = L.size() == 1 ? Eigen::Vector3d::Constant(L[0]) : Eigen::Vector3d(L[0], L[1], L[2]);
         // Files without the attribute predate periodic cells: walls.
         const std::string boundary =
           h5.has_attribute(g + "/box_side", "boundary") ? h5.read_attribute(g + "/box_side", "boundary") : "walls";
@@ -83,9 +87,9 @@ namespace pscreep::aggregate_dem
             if (!(r > 0.) || !std::isfinite(r)) bad("radius " + std::to_string(k) + " is not > 0");
             pack.position.emplace_back(x[3 * k], x[3 * k + 1], x[3 * k + 2]);
             // A periodic centre may have left [0, L) through a face, but not by a cell side.
-            const double lo = pack.periodic() ? -pack.box_side : -r, hi = pack.box_side - lo;
             for (int c = 0; c < 3; ++c)
-              if (!(x[3 * k + c] > lo && x[3 * k + c] < hi))
+              if (const double lo = pack.periodic() ? -pack.box[c] : -r, hi = pack.box[c] - lo;
+                  !(x[3 * k + c] > lo && x[3 * k + c] < hi))
                 bad("sphere " + std::to_string(k) + " lies outside the box");
           }
         const auto i = h5.read_integers(g + "/memory/i"), j = h5.read_integers(g + "/memory/j");
@@ -184,7 +188,7 @@ namespace pscreep::aggregate_dem
   {
     Eigen::Vector3d x = pack.position[i];
     if (pack.periodic())
-      for (int c = 0; c < 3; ++c) x[c] -= pack.box_side * std::floor(x[c] / pack.box_side);
+      for (int c = 0; c < 3; ++c) x[c] -= pack.box[c] * std::floor(x[c] / pack.box[c]);
     return x;
   }
 
@@ -223,7 +227,7 @@ namespace pscreep::aggregate_dem
           Eigen::Vector3d shift = Eigen::Vector3d::Zero();  // per axis: the image's move, or 0
           for (int c = 0; c < 3; ++c)
             shift[c] =
-              xi[c] < pack.radius[i] ? pack.box_side : (xi[c] > pack.box_side - pack.radius[i] ? -pack.box_side : 0.);
+              xi[c] < pack.radius[i] ? pack.box[c] : (xi[c] > pack.box[c] - pack.radius[i] ? -pack.box[c] : 0.);
           for (int mask = 1; mask < 8; ++mask)
             {
               bool crosses = true;
@@ -269,17 +273,17 @@ namespace pscreep::aggregate_dem
 
   void write_vtp_cell(const std::string &path, const SpherePack &pack)
   {
-    // The twelve edges of [0, L]^3, two points each.
+    // The twelve edges of the box, two points each.
     std::vector<Eigen::Vector3d> ends;
-    const double L = pack.box_side;
+    const Eigen::Vector3d &L = pack.box;
     for (int axis = 0; axis < 3; ++axis)
       for (int corner = 0; corner < 4; ++corner)
         {
           Eigen::Vector3d a = Eigen::Vector3d::Zero();
-          a[(axis + 1) % 3] = corner & 1 ? L : 0.;
-          a[(axis + 2) % 3] = corner & 2 ? L : 0.;
+          a[(axis + 1) % 3] = corner & 1 ? L[(axis + 1) % 3] : 0.;
+          a[(axis + 2) % 3] = corner & 2 ? L[(axis + 2) % 3] : 0.;
           Eigen::Vector3d b = a;
-          b[axis] = L;
+          b[axis] = L[axis];
           ends.push_back(a);
           ends.push_back(b);
         }

@@ -4,7 +4,7 @@
 // into it and the images of those that cross a face).
 //
 // HDF5 layout of a pack under <group> (SI units in each dataset's `units` attribute):
-//   radius (n), position (n x 3), box_side (1, attribute boundary: walls or periodic)
+//   radius (n), position (n x 3), box_side (1 for a cube, else L_x L_y L_z; attribute boundary: walls or periodic)
 //   memory/i, memory/j (j >= n: wall j - n), memory/a0_reference, memory/h0_reference, memory/dissolved
 // and, in a snapshot, contacts/i, contacts/j, contacts/a0, contacts/a, contacts/N.
 #pragma once

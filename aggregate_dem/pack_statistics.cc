@@ -72,10 +72,10 @@ namespace pscreep::aggregate_dem
   {
     PackStatistics s;
     const unsigned int n = pack.size();
-    s.box_side = pack.box_side;
+    s.box = pack.box;
     s.n_remembered = memory.size();
     s.solid_volume = solid_volume(pack, memory);
-    s.porosity = 1. - s.solid_volume / std::pow(pack.box_side, 3);
+    s.porosity = 1. - s.solid_volume / pack.volume();
     std::vector<double> a_gg, a_gw, N_gg, N_gw, N_all;
     double wall_force[n_walls] = {0., 0., 0., 0., 0., 0.};
     for (const ContactForce &c : contacts)
@@ -97,17 +97,20 @@ namespace pscreep::aggregate_dem
     s.N_all = MeanAndStd::of(N_all);
     if (pack.periodic())
       {
-        const Eigen::Vector3d sigma = virial_stress(contacts, std::pow(pack.box_side, 3));
+        const Eigen::Vector3d sigma = virial_stress(contacts, pack.volume());
         s.p_x = sigma[0];
         s.p_y = sigma[1];
         s.p_z = sigma[2];
       }
     else
       {
-        const double area = pack.box_side * pack.box_side;
-        s.p_x = (wall_force[0] + wall_force[1]) / (2. * area);
-        s.p_y = (wall_force[2] + wall_force[3]) / (2. * area);
-        s.p_z = (wall_force[4] + wall_force[5]) / (2. * area);
+        // The face areas L_y L_z, L_z L_x, L_x L_y (a cube's as L^2, its bits).
+        const Eigen::Vector3d &L = pack.box;
+        const Eigen::Vector3d area =
+          pack.cube() ? Eigen::Vector3d::Constant(L[0] * L[0]) : Eigen::Vector3d(L[1] * L[2], L[2] * L[0], L[0] * L[1]);
+        s.p_x = (wall_force[0] + wall_force[1]) / (2. * area[0]);
+        s.p_y = (wall_force[2] + wall_force[3]) / (2. * area[1]);
+        s.p_z = (wall_force[4] + wall_force[5]) / (2. * area[2]);
       }
     s.pressure = (s.p_x + s.p_y + s.p_z) / 3.;
 
@@ -128,25 +131,27 @@ namespace pscreep::aggregate_dem
   nlohmann::json PackStatistics::to_json() const
   {
     auto ms = [](const MeanAndStd &m) { return nlohmann::json{{"count", m.count}, {"mean", m.mean}, {"std", m.std}}; };
-    return {{"box_side", box_side},
-            {"solid_volume", solid_volume},
-            {"porosity", porosity},
-            {"contacts", n_contacts},
-            {"grain_grain_contacts", n_grain_grain},
-            {"grain_wall_contacts", n_grain_wall},
-            {"new_contacts", n_new_contacts},
-            {"remembered_contacts", n_remembered},
-            {"coordination", coordination},
-            {"coordination_without_rattlers", coordination_without_rattlers},
-            {"rattlers", n_rattlers},
-            {"a_grain_grain", ms(a_grain_grain)},
-            {"a_grain_wall", ms(a_grain_wall)},
-            {"N_grain_grain", ms(N_grain_grain)},
-            {"N_grain_wall", ms(N_grain_wall)},
-            {"N", ms(N_all)},
-            {"p_x", p_x},
-            {"p_y", p_y},
-            {"p_z", p_z},
-            {"pressure", pressure}};
+    nlohmann::json j = {{"box_lengths", {box[0], box[1], box[2]}},
+                        {"solid_volume", solid_volume},
+                        {"porosity", porosity},
+                        {"contacts", n_contacts},
+                        {"grain_grain_contacts", n_grain_grain},
+                        {"grain_wall_contacts", n_grain_wall},
+                        {"new_contacts", n_new_contacts},
+                        {"remembered_contacts", n_remembered},
+                        {"coordination", coordination},
+                        {"coordination_without_rattlers", coordination_without_rattlers},
+                        {"rattlers", n_rattlers},
+                        {"a_grain_grain", ms(a_grain_grain)},
+                        {"a_grain_wall", ms(a_grain_wall)},
+                        {"N_grain_grain", ms(N_grain_grain)},
+                        {"N_grain_wall", ms(N_grain_wall)},
+                        {"N", ms(N_all)},
+                        {"p_x", p_x},
+                        {"p_y", p_y},
+                        {"p_z", p_z},
+                        {"pressure", pressure}};
+    if (box[0] == box[1] && box[1] == box[2]) j["box_side"] = box[0];
+    return j;
   }
 }  // namespace pscreep::aggregate_dem

@@ -1,5 +1,5 @@
 // The state of a pack in numbers (dry compaction table, creep time series).
-//   porosity phi = 1 - V_s / L^3, V_s = sum of the sphere volumes minus the volume dissolved
+//   porosity phi = 1 - V_s / V (V = L_x L_y L_z), V_s = sum of the sphere volumes minus the volume dissolved
 //   at the contacts since the flats were assigned (exact caps; elastic overlap is not volume).
 //   contacts: force-carrying (approach > 0); coordination of a sphere = its grain-grain plus
 //   grain-wall contacts; rattlers: spheres with fewer than 4 contacts, removed iteratively
@@ -23,8 +23,8 @@ namespace pscreep::aggregate_dem
 
   struct PackStatistics
   {
-    double box_side = 0.;      // L, m
-    double solid_volume = 0.;  // V_s, m^3
+    Eigen::Vector3d box = Eigen::Vector3d::Zero();  // L_x, L_y, L_z, m
+    double solid_volume = 0.;                       // V_s, m^3
     double porosity = 0.;
     unsigned int n_contacts = 0, n_grain_grain = 0, n_grain_wall = 0, n_rattlers = 0;
     unsigned int n_remembered = 0;              // contacts with a memory (touching at zero load after preparation)

@@ -109,8 +109,8 @@ namespace pscreep::aggregate_dem
     PreparationStage s;
     s.label = label;
     s.pressure = rep.pressure;
-    s.box_side = pack.box_side;
-    s.porosity = 1. - pack.sphere_volume() / std::pow(pack.box_side, 3);
+    s.box_side = pack.box[0];
+    s.porosity = 1. - pack.sphere_volume() / pack.volume();
     s.iterations = rep.iterations;
     s.contacts = find_contacts(pack, memory, hertz_).size();
     s.relaxation_iterations = rep.relaxation_iterations;
@@ -131,7 +131,7 @@ namespace pscreep::aggregate_dem
     const double factor = 1. - settings_.jamming_strain_increment;
     for (unsigned int k = 1;; ++k)
       {
-        if (1. - pack.sphere_volume() / std::pow(pack.box_side, 3) < 0.2)
+        if (1. - pack.sphere_volume() / pack.volume() < 0.2)
           throw ConvergenceError("preparation: the pack did not jam before porosity 0.2; "
                                  "check 'Preparation/Jamming pressure'");
         pack.strain_affinely(factor);
@@ -144,7 +144,7 @@ namespace pscreep::aggregate_dem
         if (rep.pressure > settings_.jamming_pressure)
           {
             record("jammed", pack, none, rep, result);
-            result.jammed_box_side = pack.box_side;
+            result.jammed_box_side = pack.box[0];
             return;
           }
       }

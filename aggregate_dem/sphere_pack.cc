@@ -21,7 +21,55 @@ namespace pscreep::aggregate_dem
   {
     if (!periodic()) return Eigen::Vector3d::Zero();
     const Eigen::Vector3d d = position[j] - position[i];
-    return Eigen::Vector3d(-std::round(d[0] / box_side), -std::round(d[1] / box_side), -std::round(d[2] / box_side));
+    return Eigen::Vector3d(-std::round(d[0] / box[0]), -std::round(d[1] / box[1]), -std::round(d[2] / box[2]));
+  }
+
+  double SpherePack::box_coordinate(const BoxAxes &axes) const
+  {
+    double c = 0.;
+    for (int a = 0; a < 3; ++a)
+      if (axes[a] != 0.)
+        {
+          if (c != 0. && box[a] != c)
+            throw InputError("the box lengths one stress-controlled unknown moves must be equal");
+          c = box[a];
+        }
+    return c;
+  }
+
+  void SpherePack::set_box_coordinate(const BoxAxes &axes, double c)
+  {
+    for (int a = 0; a < 3; ++a)
+      if (axes[a] != 0.) box[a] = c;
+  }
+
+  BoxWork box_work(const SpherePack &pack, const BoxAxes &axes, double sigma)
+  {
+    // sigma c^m times the held lengths; the cube's terms as p_c L^3, 3 p_c L^2 and 6 p_c L.
+    const double c = pack.box_coordinate(axes);
+    double held = 1.;
+    for (int a = 0; a < 3; ++a)
+      if (axes[a] == 0.) held *= pack.box[a];
+    BoxWork w;
+    switch (static_cast<int>(axes.sum()))
+      {
+        case 3:
+          w.work = sigma * std::pow(c, 3);
+          w.force = 3. * sigma * c * c;
+          w.curvature = 6. * sigma * c;
+          break;
+        case 2:
+          w.work = sigma * c * c * held;
+          w.force = 2. * sigma * c * held;
+          w.curvature = 2. * sigma * held;
+          break;
+        case 1:
+          w.work = sigma * c * held;
+          w.force = sigma * held;
+          break;
+        default: break;
+      }
+    return w;
   }
 
   double SpherePack::sphere_volume() const
@@ -52,13 +100,19 @@ namespace pscreep::aggregate_dem
   {
     for (double &r : radius) r *= s;
     for (auto &x : position) x *= s;
-    box_side *= s;
+    box *= s;
   }
 
   void SpherePack::strain_affinely(double f)
   {
     for (auto &x : position) x *= f;
-    box_side *= f;
+    box *= f;
+  }
+
+  void SpherePack::strain_affinely(const Eigen::Vector3d &f)
+  {
+    for (auto &x : position) x = x.cwiseProduct(f);
+    box = box.cwiseProduct(f);
   }
 
   void PackParameters::add_parameters(dealii::ParameterHandler &prm)
@@ -128,7 +182,7 @@ namespace pscreep::aggregate_dem
     for (unsigned int i = 0; i < static_cast<unsigned int>(s.n_spheres); ++i)
       pack.radius.push_back(s.mean_radius - half_width + 2. * half_width * uniform());
     const double L = std::cbrt(pack.sphere_volume() / (1. - s.initial_porosity));
-    pack.box_side = L;
+    pack.box.setConstant(L);
     const double r_max = pack.max_radius();
     if (2. * r_max >= L)
       throw_out_of_range("Pack/Initial porosity", s.initial_porosity,
@@ -152,7 +206,7 @@ namespace pscreep::aggregate_dem
             Eigen::Vector3d x;
             for (int c = 0; c < 3; ++c) x[c] = periodic ? L * uniform() : r + (L - 2. * r) * uniform();
             const int cx = cell_of(x[0]), cy = cell_of(x[1]), cz = cell_of(x[2]);
-            cells_around(cx, cy, cz, m, periodic, near);
+            cells_around(cx, cy, cz, {{m, m, m}}, periodic, near);
             bool overlap = false;
             for (int k : near)
               {

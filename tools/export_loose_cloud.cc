@@ -32,7 +32,7 @@ namespace
     std::ofstream out(file);
     if (!out) throw pscreep::InputError("cannot write '" + file + "'");
     out << std::setprecision(17);
-    out << "# box_side_m = " << pack.box_side << ", n = " << pack.size() << ", seed = " << s.seed
+    out << "# box_side_m = " << pack.box[0] << ", n = " << pack.size() << ", seed = " << s.seed
         << ", mean_radius_m = " << s.mean_radius << ", radius_std_m = " << s.radius_std
         << ", initial_porosity = " << s.initial_porosity << "\n";
     out << "x,y,z,r\n";
@@ -66,7 +66,7 @@ int main(int argc, char **argv)
       s.initial_porosity = parse_number(argv[5], "initial porosity");
       const pscreep::aggregate_dem::SpherePack pack = pscreep::aggregate_dem::generate_random_pack(s);
       write_cloud(pack, s, argv[6]);
-      std::cerr << "pscreep_export_cloud: " << pack.size() << " spheres, L = " << pack.box_side << " m -> " << argv[6]
+      std::cerr << "pscreep_export_cloud: " << pack.size() << " spheres, L = " << pack.box[0] << " m -> " << argv[6]
                 << "\n";
       return 0;
     }

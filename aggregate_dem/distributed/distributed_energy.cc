@@ -111,7 +111,7 @@ namespace pscreep::aggregate_dem
   {
     const auto &e = energy_->evaluations();
     double u = counted_sum([&](unsigned int k) { return e[k].energy; });
-    if (stress) u += p_c * std::pow(pack_.local().box_side, 3);
+    if (stress) u += box_work(pack_.local(), all_axes(), p_c).work;
     return u;
   }
 
@@ -135,7 +135,7 @@ namespace pscreep::aggregate_dem
         g.segment<3>(3 * i) = f;
       }
     if (!stress) return;
-    const double L = pack_.local().box_side;
+    const double L = pack_.local().box[0];  // a cube (DistributedPack)
     g[3 * n] = box_derivative() + 3. * p_c * L * L;
   }
 
@@ -175,7 +175,7 @@ namespace pscreep::aggregate_dem
 
   double DistributedEnergy::pressure() const
   {
-    const double L = pack_.local().box_side;
+    const double L = pack_.local().box[0];  // a cube (DistributedPack)
     if (pack_.local().periodic())
       {
         const auto &e = energy_->evaluations();
@@ -276,7 +276,7 @@ namespace pscreep::aggregate_dem
     box_column.reinit(pack_.owned_dofs(), pack_.communicator());
     for (unsigned int r = 0; r < 3 * n_owned; ++r) box_column[3 * pack_.first_owned() + r] = box[r];
     box_column.compress(dealii::VectorOperation::insert);
-    box_diagonal = (pack_.local().periodic() ? k_LL : pack_.sum(k_LL)) + 6. * p_c * pack_.local().box_side + regular;
+    box_diagonal = (pack_.local().periodic() ? k_LL : pack_.sum(k_LL)) + 6. * p_c * pack_.local().box[0] + regular;
   }
 
   void DistributedEnergy::hessian_entries(bool stress, double p_c, bool full, std::vector<HessianEntry> &entries)
@@ -342,7 +342,7 @@ namespace pscreep::aggregate_dem
         k_LL = crossing_curvature(full);
       }
     else k_LL = sum_over(upper_wall_lists_, [&](unsigned int k) { return e[k].stiffness; });
-    if (pack_.rank() == 0) entries.push_back({box_row, box_row, k_LL + 6. * p_c * pack_.local().box_side + regular});
+    if (pack_.rank() == 0) entries.push_back({box_row, box_row, k_LL + 6. * p_c * pack_.local().box[0] + regular});
   }
 
   double DistributedEnergy::crossing_curvature(bool full) const

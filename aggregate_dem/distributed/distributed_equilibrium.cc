@@ -20,7 +20,11 @@ namespace pscreep::aggregate_dem
       }
       unsigned int n() const { return pack_.n_owned(); }
       std::vector<Eigen::Vector3d> &positions() { return pack_.local().position; }
-      double &box_side() { return pack_.local().box_side; }
+      BoxAxes axes_ = all_axes();  // a cube (DistributedPack)
+      const BoxAxes &box_axes() const { return axes_; }
+      double box_coordinate() const { return pack_.local().box[0]; }
+      void scale_box(double f) { pack_.local().box *= f; }
+      double volume() const { return pack_.local().volume(); }
       void evaluate(Eigen::VectorXd &g)
       {
         energy_.update();
@@ -182,7 +186,8 @@ namespace pscreep::aggregate_dem
     energy.update();
     energy.evaluate(false);
     report.pressure = energy.pressure();
-    report.box_side = slab.local().box_side;
+    report.box_side = slab.local().box[0];
+    report.box = slab.local().box;
     slab.gather(pack);
     counters_.communication += slab.communication();
   }
@@ -219,16 +224,23 @@ namespace pscreep::aggregate_dem
       }
   }
 
+  void DistributedEquilibrium::set_box_axes(const BoxAxes &axes)
+  {
+    if (axes != all_axes())
+      throw InputError("the distributed solver moves the cubic box only: run a loading path other than "
+                       "isostatic without mpirun");
+  }
+
   bool DistributedEquilibrium::newton_or_undo(DistributedEnergy &energy, bool stress, double p_c,
                                               EquilibriumReport &report, unsigned int budget)
   {
     DistributedPack &pack = energy.pack();
     const std::vector<Eigen::Vector3d> start(pack.local().position.begin(),
                                              pack.local().position.begin() + pack.n_owned());
-    const double start_box = pack.local().box_side;
+    const Eigen::Vector3d start_box = pack.local().box;
     if (newton(energy, stress, p_c, report, budget)) return true;
     std::copy(start.begin(), start.end(), pack.local().position.begin());
-    pack.local().box_side = start_box;
+    pack.local().box = start_box;
     energy.update();
     return false;
   }
@@ -378,10 +390,10 @@ namespace pscreep::aggregate_dem
     const double dL = stress ? step[3 * n] : 0.;
     double largest = 0.;
     for (unsigned int i = 0; i < n; ++i)
-      largest = std::max(largest, (step.segment<3>(3 * i) - local.position[i] * (dL / local.box_side)).norm());
+      largest = std::max(largest, (step.segment<3>(3 * i) - local.position[i] * (dL / local.box[0])).norm());
     largest = pack.max(largest);
     double scale = largest > max_move ? max_move / largest : 1.;
-    const double box_cap = max_move * std::max(1., local.box_side / (2. * pack.mean_radius()));
+    const double box_cap = max_move * std::max(1., local.box[0] / (2. * pack.mean_radius()));
     if (std::abs(dL) > box_cap) scale = std::min(scale, box_cap / std::abs(dL));
     step *= scale;
     return scale;
@@ -394,21 +406,21 @@ namespace pscreep::aggregate_dem
     const unsigned int n = pack.n_owned();
     SpherePack &local = pack.local();
     const std::vector<Eigen::Vector3d> start(local.position.begin(), local.position.begin() + n);
-    const double start_box = local.box_side;
+    const double start_box = local.box[0];  // a cube (DistributedPack)
     // Near the solution the decrease drops below round-off: the Newton step is then taken.
     const double roundoff = 1e-13 * std::abs(energy_value) + 1e-300;
     double alpha = 1.;
     for (int ls = 0; ls < 40; ++ls, alpha *= 0.5)
       {
         for (unsigned int i = 0; i < n; ++i) local.position[i] = start[i] + alpha * step.segment<3>(3 * i);
-        if (stress) local.box_side = start_box + alpha * step[3 * n];
+        if (stress) local.box.setConstant(start_box + alpha * step[3 * n]);
         energy.update();
         energy.evaluate(true);
         const double trial = energy.energy(stress, p_c);
         if (trial <= energy_value + 1e-4 * alpha * slope || std::abs(alpha * slope) < roundoff) return true;
       }
     for (unsigned int i = 0; i < n; ++i) local.position[i] = start[i];
-    local.box_side = start_box;
+    local.box.setConstant(start_box);
     energy.update();
     return false;
   }

@@ -35,6 +35,8 @@ namespace pscreep::aggregate_dem
     DistributedEquilibrium(MPI_Comm comm, const ContactLaw &law, const EquilibriumParameters &settings);
 
     EquilibriumReport solve_strain_controlled(SpherePack &pack, const ContactMemoryMap &memory);
+    /// The cube only: InputError for other axes (loading paths run on one process).
+    void set_box_axes(const BoxAxes &axes) override;
     EquilibriumReport solve_stress_controlled(SpherePack &pack, const ContactMemoryMap &memory,
                                               double confining_pressure) override;
     EquilibriumReport relax_strain_controlled(SpherePack &pack, const ContactMemoryMap &memory, double force_target,

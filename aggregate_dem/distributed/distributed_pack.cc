@@ -1,5 +1,7 @@
 #include "distributed_pack.h"
 
+#include "../../common/input_error.h"
+
 #include <algorithm>
 #include <limits>
 #include <map>
@@ -41,7 +43,10 @@ namespace pscreep::aggregate_dem
     for (unsigned int g = 0; g < n_global_; ++g) global_of_input[original_[g]] = g;
     auto mine = [&](unsigned int input) { return global_of_input[input] - first_ < n_owned_; };
 
-    local_.box_side = pack.box_side;
+    if (!pack.cube())
+      throw InputError("the distributed solver takes a cubic box or cell only (a loading path other than "
+                       "isostatic runs without mpirun)");
+    local_.box = pack.box;
     local_.boundary = pack.boundary;
     for (unsigned int k = 0; k < n_owned_; ++k)
       {
@@ -78,7 +83,7 @@ namespace pscreep::aggregate_dem
     const auto extents = dealii::Utilities::MPI::all_gather(comm_, std::make_pair(lo, hi));
     // A pair can enter the neighbour list if its centres are closer than r_i + r_j + skin.
     // In a periodic cell also through the x faces: the slabs at both ends are neighbours.
-    const double reach = 2. * r_max_ + skin_, L = local_.box_side;
+    const double reach = 2. * r_max_ + skin_, L = local_.box[0];
     auto near = [&](double x, unsigned int q) {
       return x >= extents[q].first - reach && x <= extents[q].second + reach;
     };
@@ -229,6 +234,6 @@ namespace pscreep::aggregate_dem
         for (std::size_t k = 0; 3 * k < all[r].size(); ++k)
           pack.position[original_[begin + k]] = Eigen::Vector3d(all[r][3 * k], all[r][3 * k + 1], all[r][3 * k + 2]);
       }
-    pack.box_side = local_.box_side;
+    pack.box = local_.box;
   }
 }  // namespace pscreep::aggregate_dem

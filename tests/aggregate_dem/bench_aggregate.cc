@@ -62,8 +62,8 @@ TEST(Bench, OneSolveScaling)
     {
       const double r = 40e-6;
       SpherePack pack;
-      pack.box_side = m * 2. * r * (1. - 1e-3);
-      const double s = pack.box_side / m;
+      pack.box.setConstant(m * 2. * r * (1. - 1e-3));
+      const double s = pack.box[0] / m;
       for (unsigned int a = 0; a < m; ++a)
         for (unsigned int b = 0; b < m; ++b)
           for (unsigned int c = 0; c < m; ++c)

@@ -122,8 +122,9 @@ TEST(AggregateCli, KilledCreepResumesToTheSameAnswer)
 
   const pscreep::HDF5File a("cli_creep_full/results.h5", pscreep::HDF5File::Mode::read_only);
   const pscreep::HDF5File b("cli_creep_killed/results.h5", pscreep::HDF5File::Mode::read_only);
-  for (const char *c : {"time", "strain", "porosity", "box_side", "time_step", "equilibrium_iterations", "contacts",
-                        "new_contacts", "grain_grain/N_mean", "grain_wall/a_mean", "p_x"})
+  for (const char *c : {"time", "strain", "porosity", "box_x", "box_y", "box_z", "strain_x", "strain_y",
+                        "volumetric_strain", "time_step", "equilibrium_iterations", "contacts", "new_contacts",
+                        "grain_grain/N_mean", "grain_wall/a_mean", "p_x"})
     EXPECT_EQ(a.read(std::string("/time_series/") + c), b.read(std::string("/time_series/") + c)) << c;
   EXPECT_GT(a.read("/time_series/time").size(), 13u);
   std::size_t r1, c1, r2, c2;

@@ -84,7 +84,7 @@ namespace
     ASSERT_EQ(a.series().size(), b.series().size());
     EXPECT_EQ(a.summary()["rejected_steps"], b.summary()["rejected_steps"]);
     EXPECT_EQ(a.memory().size(), b.memory().size());
-    for (const char *column : {"time", "strain", "porosity", "box_side", "N_mean"})
+    for (const char *column : {"time", "strain", "porosity", "box_z", "N_mean"})
       {
         // Relative to the column's last value: the strain starts at 0.
         const auto &x = a.series().columns.at(column), &y = b.series().columns.at(column);

@@ -63,7 +63,7 @@ namespace
     const PackStatistics sa = pack_statistics(a, memory, find_contacts(a, memory, law));
     const PackStatistics sb = pack_statistics(b, memory, find_contacts(b, memory, law));
     EXPECT_LT(relative(sa.porosity, sb.porosity), tolerance);
-    EXPECT_LT(relative(sa.box_side, sb.box_side), tolerance);
+    EXPECT_LT(relative(sa.box[0], sb.box[0]), tolerance);
     EXPECT_EQ(sa.n_contacts, sb.n_contacts);
     EXPECT_LT(relative(sa.coordination_without_rattlers, sb.coordination_without_rattlers), tolerance);
     EXPECT_LT(relative(sa.N_all.mean, sb.N_all.mean), tolerance);
@@ -81,7 +81,7 @@ namespace
   void expect_bitwise_equal(const SpherePack &a, const SpherePack &b)
   {
     ASSERT_EQ(a.size(), b.size());
-    EXPECT_EQ(a.box_side, b.box_side);
+    EXPECT_EQ(a.box[0], b.box[0]);
     unsigned int differ = 0;
     for (std::size_t i = 0; i < a.size(); ++i) differ += a.position[i] != b.position[i];
     EXPECT_EQ(differ, 0u) << "spheres whose positions differ";
@@ -365,6 +365,6 @@ TEST(DistributedEquilibrium, TheFirstRankAloneReportsProgressAndTheSolveIsUnchan
   else EXPECT_EQ(printed, "");
   EXPECT_EQ(rq.relaxation_iterations, rv.relaxation_iterations);
   EXPECT_EQ(rq.iterations, rv.iterations);
-  EXPECT_EQ(quiet.box_side, verbose.box_side);
+  EXPECT_EQ(quiet.box[0], verbose.box[0]);
   for (std::size_t i = 0; i < quiet.size(); ++i) EXPECT_EQ(quiet.position[i], verbose.position[i]) << i;
 }

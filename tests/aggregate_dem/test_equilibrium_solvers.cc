@@ -100,7 +100,7 @@ TEST(EquilibriumSolvers, AllLinearSolversReachTheSameEquilibrium)
       // difference of positions at ~1e-11 m; 1e-9 m (2.5e-5 radii) would catch a wrong solve.
       EXPECT_LT(max_distance(pack, reference), 1e-9) << method;
       // The box: 1e-6 N over the stiffness of the ~40 upper-wall contacts (~2e7 N/m) is ~5e-14 m.
-      EXPECT_NEAR(pack.box_side, reference.box_side, 1e-10 * reference.box_side) << method;
+      EXPECT_NEAR(pack.box[0], reference.box[0], 1e-10 * reference.box[0]) << method;
     }
 }
 
@@ -127,7 +127,7 @@ TEST(EquilibriumSolvers, ProgressLinesLeaveTheEquilibriumBitwiseUnchanged)
   EXPECT_NE(printed[1].find("Newton iteration 0 "), std::string::npos);
   EXPECT_EQ(reports[0].relaxation_iterations, reports[1].relaxation_iterations);
   EXPECT_EQ(reports[0].iterations, reports[1].iterations);
-  EXPECT_EQ(packs[0].box_side, packs[1].box_side);
+  EXPECT_EQ(packs[0].box[0], packs[1].box[0]);
   EXPECT_EQ(0,
             std::memcmp(packs[0].position.data(), packs[1].position.data(), packs[0].size() * sizeof(Eigen::Vector3d)));
 }
@@ -154,7 +154,7 @@ TEST(EquilibriumSolvers, OneAndTwoThreadsAreBitwiseIdentical)
   set_thread_count(0);
   EXPECT_EQ(fire[0], fire[1]);
   EXPECT_GT(fire[0], 0u);
-  EXPECT_EQ(packs[0].box_side, packs[1].box_side);
+  EXPECT_EQ(packs[0].box[0], packs[1].box[0]);
   EXPECT_EQ(0,
             std::memcmp(packs[0].position.data(), packs[1].position.data(), packs[0].size() * sizeof(Eigen::Vector3d)));
 }
@@ -180,7 +180,7 @@ TEST(EquilibriumSolvers, OneAndTwoThreadsAreBitwiseIdenticalWithCholmod)
       ps.jamming_iterations = 300;
       PreparationResult jammed;
       PackPreparation(ps, quartz_law(0.), es).jam(pack, jammed);
-      pack.box_side *= 0.99;
+      pack.box *= 0.99;
       for (Eigen::Vector3d &x : pack.position) x *= 0.99;
       QuasiStaticEquilibrium eq(quartz_law(0.), es);
       EXPECT_EQ(eq.linear_solver_name(PackEnergy::n_dofs(pack, false)), "cholmod");
@@ -193,7 +193,7 @@ TEST(EquilibriumSolvers, OneAndTwoThreadsAreBitwiseIdenticalWithCholmod)
   EXPECT_GT(reports[0].relaxation_iterations, 0u);
   EXPECT_EQ(reports[0].iterations, reports[1].iterations);
   EXPECT_EQ(reports[0].relaxation_iterations, reports[1].relaxation_iterations);
-  EXPECT_EQ(packs[0].box_side, packs[1].box_side);
+  EXPECT_EQ(packs[0].box[0], packs[1].box[0]);
   EXPECT_EQ(0,
             std::memcmp(packs[0].position.data(), packs[1].position.data(), packs[0].size() * sizeof(Eigen::Vector3d)));
 }
@@ -230,8 +230,8 @@ TEST(EquilibriumSolvers, CreepPredictorReachesTheNewtonEquilibrium)
   // Both are equilibria to 1e-6 N: the box residual alone allows ~5e-14 m (as above), and the
   // sphere residuals on the ~40 upper-wall spheres (each up to 1e-6 N, the predictor stops
   // at 5e-7 N) up to ~40 x 1e-6 N / 2e7 N/m = 2e-12 m; measured 9e-14 m.
-  EXPECT_NEAR(predicted.box_side, newton.box_side, 1e-9 * newton.box_side);  // 4e-13 m
-  EXPECT_LT(predicted.box_side, loaded.box_side);                            // dissolution compacts
+  EXPECT_NEAR(predicted.box[0], newton.box[0], 1e-9 * newton.box[0]);  // 4e-13 m
+  EXPECT_LT(predicted.box[0], loaded.box[0]);                          // dissolution compacts
 }
 
 TEST(EquilibriumSolvers, AdoptedNeighbourListEvaluatesAsARebuiltOne)
@@ -268,7 +268,7 @@ TEST(EquilibriumSolvers, IncipientContactsStiffenTheReferenceHessian)
   const double a0 = 0.2e-6, r = 40e-6;
   const ContactLaw law = quartz_law(a0);
   SpherePack pack;
-  pack.box_side = 1e-3;
+  pack.box.setConstant(1e-3);
   pack.radius = {r};
   ContactMemoryMap memory(1);
   const ContactMemory m = memory.new_contact(pack, 0, 1, law);  // j = n + 0: the lower x wall

@@ -96,7 +96,7 @@ TEST(FlatGeometryInTheAggregate, ADemContactIsTheCalibrationsOneContactModel)
   // carries N, has the model's elastic flat and the model's stressed radius.
   const double R = 40e-6, N = 0.3, a0_start = 2.5e-6;
   SpherePack pack;
-  pack.box_side = 1e-3;
+  pack.box.setConstant(1e-3);
   pack.radius = {R, R};
   pack.position = {Eigen::Vector3d(R, 5e-4, 5e-4), Eigen::Vector3d(3. * R, 5e-4, 5e-4)};
   const ContactLaw law{quartz.contact_modulus_grain_grain(), quartz.contact_modulus_grain_wall(), 0.};

@@ -49,7 +49,7 @@ namespace
       law.E_grain_wall = q.contact_modulus_grain_wall();
       h0_gg = cap_geometry::centre_distance_grain_grain(r, r, a0_gg);
       h0_gw = cap_geometry::centre_distance_grain_wall(r, a0_gw);
-      pack.box_side = L;
+      pack.box.setConstant(L);
       const double spacing = L / m;
       for (unsigned int a = 0; a < m; ++a)
         for (unsigned int b = 0; b < m; ++b)
@@ -89,7 +89,7 @@ namespace
           }
       }
     const PackStatistics s = pack_statistics(pack, memory, contacts);
-    const double L = pack.box_side;
+    const double L = pack.box[0];
     // Wall forces are exact to the force tolerance of the contacts on a face.
     const double p_tol = m * m * 2e-6 / (L * L);
     EXPECT_NEAR(s.pressure, m * m * N / (L * L), p_tol);
@@ -137,7 +137,7 @@ TEST_P(LatticeTest, StrainControl)
   const auto [a0gg, a0gw] = std::get<0>(GetParam());
   const double L = m * 2. * r * (1. - 6e-3);  // 0.6 % strain from touching full spheres
   Lattice lat(L, a0gg, a0gw);
-  lat.pack.box_side = L;
+  lat.pack.box.setConstant(L);
   QuasiStaticEquilibrium eq(lat.law, settings());
   const EquilibriumReport rep = eq.solve_strain_controlled(lat.pack, lat.memory);
   std::cout << rep.describe() << "\n";
@@ -166,7 +166,7 @@ TEST_P(LatticeTest, StressControl)
   const double L = bisect([&](double side) { return m * m * lat.N_gg(lat.spacing(side)) / (side * side) - p_c; },
                           m * 2. * r * 0.97, m * 2. * r);
   std::cout << "hand solution: L = " << L << " m\n";
-  EXPECT_NEAR(lat.pack.box_side, L, 1e-11);
+  EXPECT_NEAR(lat.pack.box[0], L, 1e-11);
   const double d = lat.spacing(L);
   expect_lattice_state(lat.pack, lat.memory, lat.law, d, lat.N_gg(d));
 }

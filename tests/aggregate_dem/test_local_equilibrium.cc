@@ -167,5 +167,5 @@ TEST(LocalEquilibrium, CreepStageWithOneStrongContactChangeNeedsNoFullFactorisat
   // spheres (each up to 1e-6 N) over the wall stiffness (~2e7 N/m) allow ~2e-12 m (measured:
   // 8e-14 m).
   EXPECT_LT(max_distance(stage, newton), 1e-9);
-  EXPECT_NEAR(stage.box_side, newton.box_side, 1e-9 * newton.box_side);
+  EXPECT_NEAR(stage.box[0], newton.box[0], 1e-9 * newton.box[0]);
 }

@@ -88,7 +88,7 @@ TEST(MirrorTiling, TiledEquilibriumIsTheSameStateWithoutASolve)
   const PackStatistics s0 = pack_statistics(L.pack, L.memory, contacts);
   const Residual r0 = residual(L.pack, L.memory, L.law);
   const std::vector<double> sums0 = force_sums(n, contacts);
-  const double F = p_c * L.pack.box_side * L.pack.box_side;  // force on one wall
+  const double F = p_c * L.pack.box[0] * L.pack.box[0];  // force on one wall
   for (unsigned int k : {2u, 3u})
     {
       SpherePack tiled;
@@ -154,14 +154,14 @@ TEST(MirrorTiling, MirrorPairCarriesTheWallForce)
             EXPECT_NEAR(m.state.force, c.state.force, 1e-10 * c.state.force);
             EXPECT_NEAR(m.state.radius, c.state.radius, 1e-10 * c.state.radius);
             EXPECT_NEAR(m.a0, c.a0, 1e-12 * c.state.radius);
-            EXPECT_NEAR(m.distance, 2. * c.distance, 1e-14 * tiled.box_side);
+            EXPECT_NEAR(m.distance, 2. * c.distance, 1e-14 * tiled.box[0]);
             EXPECT_DOUBLE_EQ(m.r_ij, 0.5 * c.r_ij);      // r against 2 r
             EXPECT_DOUBLE_EQ(m.E_star, 0.5 * c.E_star);  // E_Y/(1 - nu^2) against twice that
             ++checked;
           }
       EXPECT_GT(checked, 0u);
-      EXPECT_NEAR(1. - solid_volume(tiled, tm) / std::pow(tiled.box_side, 3),
-                  1. - solid_volume(L.pack, memory) / std::pow(L.pack.box_side, 3), 1e-12);
+      EXPECT_NEAR(1. - solid_volume(tiled, tm) / std::pow(tiled.box[0], 3),
+                  1. - solid_volume(L.pack, memory) / std::pow(L.pack.box[0], 3), 1e-12);
     }
 }
 
@@ -172,7 +172,7 @@ TEST(MirrorTiling, OneCopyIsThePackAndBadInputIsRefused)
   ContactMemoryMap tm;
   mirror_tiling(L.pack, L.memory, 1, tiled, tm);
   EXPECT_EQ(tiled.position, L.pack.position);
-  EXPECT_EQ(tiled.box_side, L.pack.box_side);
+  EXPECT_EQ(tiled.box[0], L.pack.box[0]);
   EXPECT_EQ(tm.size(), L.memory.size());
   EXPECT_THROW(mirror_tiling(L.pack, L.memory, 0, tiled, tm), InputError);
   EXPECT_THROW(mirror_tiling(L.pack, ContactMemoryMap(L.pack.size()), 2, tiled, tm), InputError);

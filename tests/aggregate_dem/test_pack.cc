@@ -81,7 +81,7 @@ TEST(RandomPack, NoOverlapAndInsideTheBox)
 {
   const SpherePack p = generate_random_pack(small_pack(300));
   ASSERT_EQ(p.size(), 300u);
-  EXPECT_NEAR(1. - p.sphere_volume() / std::pow(p.box_side, 3), 0.8, 1e-12);
+  EXPECT_NEAR(1. - p.sphere_volume() / std::pow(p.box[0], 3), 0.8, 1e-12);
   double mean = 0., var = 0.;
   for (double r : p.radius) mean += r / p.size();
   for (double r : p.radius) var += (r - mean) * (r - mean) / p.size();
@@ -92,7 +92,7 @@ TEST(RandomPack, NoOverlapAndInsideTheBox)
       for (int c = 0; c < 3; ++c)
         {
           EXPECT_GE(p.position[i][c], p.radius[i]);
-          EXPECT_LE(p.position[i][c], p.box_side - p.radius[i]);
+          EXPECT_LE(p.position[i][c], p.box[0] - p.radius[i]);
         }
       for (std::size_t j = i + 1; j < p.size(); ++j)
         EXPECT_GE((p.position[i] - p.position[j]).norm(), p.radius[i] + p.radius[j]);
@@ -131,7 +131,7 @@ TEST(CellList, SameClosePairsAsAllPairs)
   SpherePack p = generate_random_pack(small_pack(400));
   p.scale(1.);
   for (auto &x : p.position) x *= 0.75;  // denser, with overlaps
-  p.box_side *= 0.75;
+  p.box *= 0.75;
   const double skin = 5e-6;
   std::vector<std::pair<unsigned int, unsigned int>> brute;
   for (unsigned int i = 0; i < p.size(); ++i)
@@ -148,7 +148,7 @@ TEST(PackEnergy, ListNotStaleAfterTheAffineMapHoldsEveryContact)
 {
   SpherePack built = generate_random_pack(small_pack(400));
   for (auto &x : built.position) x *= 0.8;  // dense, with overlaps
-  built.box_side *= 0.8;
+  built.box *= 0.8;
   const ContactLaw law = quartz_law();
   const double skin = 0.1;  // mean radii
   const double half_skin = 0.5 * skin * built.mean_radius();
@@ -162,8 +162,8 @@ TEST(PackEnergy, ListNotStaleAfterTheAffineMapHoldsEveryContact)
 
   SpherePack contracted = built;
   for (auto &x : contracted.position) x *= 0.99;
-  contracted.box_side *= 0.99;
-  EXPECT_GT(0.01 * built.box_side, 3. * half_skin);  // the far spheres move by three half skins
+  contracted.box *= 0.99;
+  EXPECT_GT(0.01 * built.box[0], 3. * half_skin);  // the far spheres move by three half skins
   EXPECT_FALSE(energy.stale(contracted));
   EXPECT_TRUE(absolute.stale(contracted));
 
@@ -175,7 +175,7 @@ TEST(PackEnergy, ListNotStaleAfterTheAffineMapHoldsEveryContact)
       const double lambda = 1. + 0.03 * unit(rng);
       const double reach = half_skin * (0.2 + 1.2 * std::abs(unit(rng)));  // about the bound
       SpherePack moved = built;
-      moved.box_side = lambda * built.box_side;
+      moved.box.setConstant(lambda * built.box[0]);
       for (auto &x : moved.position)
         {
           const Eigen::Vector3d d(unit(rng), unit(rng), unit(rng));
@@ -222,7 +222,7 @@ TEST(Preparation, StressFreeAfterAssignmentAndRigid)
   // Rigid: a small isotropic contraction loads most contacts.
   SpherePack q = P.pack;
   for (auto &x : q.position) x *= 1. - 1e-4;
-  q.box_side *= 1. - 1e-4;
+  q.box *= 1. - 1e-4;
   QuasiStaticEquilibrium eq(P.law, EquilibriumParameters());
   const EquilibriumReport rep = eq.solve_strain_controlled(q, P.memory);
   std::cout << "after 1e-4 contraction: " << rep.describe() << "\n";
@@ -275,9 +275,9 @@ TEST(Compaction, StressAndStrainControlAgree)
   const EquilibriumReport rs = eq.solve_stress_controlled(stress, P.memory, 60e6);
   // Strain control at the box side stress control found, from the affinely scaled start.
   SpherePack strain = P.pack;
-  const double s = rs.box_side / strain.box_side;
+  const double s = rs.box[0] / strain.box[0];
   for (auto &x : strain.position) x *= s;
-  strain.box_side = rs.box_side;
+  strain.box.setConstant(rs.box[0]);
   const EquilibriumReport re = eq.solve_strain_controlled(strain, P.memory);
   std::cout << rs.describe() << "\n" << re.describe() << "\n";
   EXPECT_NEAR(re.pressure, 60e6, 1e-5 * 60e6);
@@ -301,7 +301,7 @@ TEST(Compaction, BitwiseReproducible)
   };
   const SpherePack a = run(), b = run();
   EXPECT_EQ(a.position, b.position);
-  EXPECT_EQ(a.box_side, b.box_side);
+  EXPECT_EQ(a.box[0], b.box[0]);
 }
 
 TEST(Compaction, GrainSizeScalingLeavesPressureStrainUnchanged)
@@ -318,7 +318,7 @@ TEST(Compaction, GrainSizeScalingLeavesPressureStrainUnchanged)
   QuasiStaticEquilibrium ea(P.law, EquilibriumParameters()), eb(law_b, EquilibriumParameters());
   ea.solve_stress_controlled(a, P.memory, 80e6);
   eb.solve_stress_controlled(b, mb, 80e6);
-  EXPECT_NEAR(b.box_side / (2. * a.box_side), 1., 1e-8);
+  EXPECT_NEAR(b.box[0] / (2. * a.box[0]), 1., 1e-8);
   EXPECT_NEAR(pack_statistics(b, mb, find_contacts(b, mb, law_b)).porosity,
               pack_statistics(a, P.memory, find_contacts(a, P.memory, P.law)).porosity, 1e-8);
 }
@@ -330,7 +330,7 @@ TEST(ContactLaws, TheChosenLawGivesEveryContactForce)
   const Prepared &P = prepared();
   SpherePack pack = P.pack;
   for (auto &x : pack.position) x *= 0.999;  // every remembered contact loaded
-  pack.box_side *= 0.999;
+  pack.box *= 0.999;
   const laws::DigbyContactLaw digby_law;
   const laws::HertzContactLaw hertz_law;
   ContactLaw through_interface = P.law, hertz = P.law;

@@ -50,7 +50,7 @@ TEST(PreparedPackFile, RoundTripIsBitwise)
   read_prepared_pack("roundtrip.h5", back, mback);
   EXPECT_EQ(back.radius, pack.radius);
   EXPECT_EQ(back.position, pack.position);
-  EXPECT_EQ(back.box_side, pack.box_side);
+  EXPECT_EQ(back.box[0], pack.box[0]);
   ASSERT_EQ(mback.size(), 2u);
   EXPECT_EQ(mback.dissolved(), memory.dissolved());
   EXPECT_EQ(mback.find(0, 1)->a0, memory.find(0, 1)->a0);
@@ -68,11 +68,11 @@ TEST(PreparedPackFile, GrainSizeScaling)
   ContactMemoryMap ms = memory;
   scaled.scale(2.);
   ms.scale(2.);
-  EXPECT_DOUBLE_EQ(scaled.box_side, 2. * pack.box_side);
+  EXPECT_DOUBLE_EQ(scaled.box[0], 2. * pack.box[0]);
   EXPECT_DOUBLE_EQ(ms.find(0, 1)->a0, 2. * memory.find(0, 1)->a0);
   // Porosity is scale-free.
-  EXPECT_NEAR(1. - solid_volume(scaled, ms) / std::pow(scaled.box_side, 3),
-              1. - solid_volume(pack, memory) / std::pow(pack.box_side, 3), 1e-14);
+  EXPECT_NEAR(1. - solid_volume(scaled, ms) / std::pow(scaled.box[0], 3),
+              1. - solid_volume(pack, memory) / std::pow(pack.box[0], 3), 1e-14);
 }
 
 TEST(PreparedPackFile, CorruptOrIncompatibleFilesAreInputErrors)

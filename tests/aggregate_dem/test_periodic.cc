@@ -32,7 +32,7 @@ namespace
   {
     SpherePack p;
     p.boundary = periodic ? Boundary::periodic : Boundary::walls;
-    p.box_side = L;
+    p.box.setConstant(L);
     p.radius = {r, 0.9 * r};
     p.position = {Eigen::Vector3d(x0, 0.5 * L, 0.52 * L), Eigen::Vector3d(x1, 0.5 * L + 0.1 * r, 0.52 * L)};
     return p;
@@ -99,8 +99,8 @@ TEST(Periodic, GradientAndHessianInTheCellSideMatchFiniteDifferences)
   const double h = 1e-6 * r;
   // dH/dL and the L column of the Hessian, by central differences of H and of g.
   SpherePack plus = pack, minus = pack;
-  plus.box_side += h;
-  minus.box_side -= h;
+  plus.box.array() += h;
+  minus.box.array() -= h;
   const double dH_dL = (H_of(plus) - H_of(minus)) / (2. * h);
   EXPECT_NEAR(g[L_dof], dH_dL, 1e-6 * std::abs(dH_dL));
   Eigen::VectorXd g_plus, g_minus;
@@ -122,15 +122,15 @@ TEST(Periodic, ATranslatedCellHasTheSameEquilibrium)
   const Eigen::Vector3d t(0.37, -0.21, 0.55);
   for (auto &x : moved.position)
     {
-      x += t * moved.box_side;
-      for (int c = 0; c < 3; ++c) x[c] -= moved.box_side * std::floor(x[c] / moved.box_side);
+      x += t * moved.box[0];
+      for (int c = 0; c < 3; ++c) x[c] -= moved.box[0] * std::floor(x[c] / moved.box[0]);
     }
   EquilibriumParameters tight;
   tight.force_tolerance = 1e-9;
   QuasiStaticEquilibrium eq(l.law, tight);
   const EquilibriumReport rep = eq.solve_stress_controlled(moved, l.memory, p_c);
   ASSERT_LE(rep.max_unbalanced_force, 1e-9);  // (an unconverged solve throws)
-  EXPECT_NEAR(moved.box_side, l.pack.box_side, 1e-9 * l.pack.box_side);
+  EXPECT_NEAR(moved.box[0], l.pack.box[0], 1e-9 * l.pack.box[0]);
   const auto a = pack_statistics(l.pack, l.memory, find_contacts(l.pack, l.memory, l.law));
   const auto b = pack_statistics(moved, l.memory, find_contacts(moved, l.memory, l.law));
   EXPECT_EQ(a.n_contacts, b.n_contacts);
@@ -156,7 +156,7 @@ TEST(Periodic, TheVirialIsTheConfiningPressureOfACellAndTheWallStressOfABox)
   ASSERT_LE(eq.solve_stress_controlled(box.pack, box.memory, p_c).max_unbalanced_force, 1e-9);
   const auto contacts = find_contacts(box.pack, box.memory, box.law);
   const auto w = pack_statistics(box.pack, box.memory, contacts);
-  const Eigen::Vector3d virial = virial_stress(contacts, std::pow(box.pack.box_side, 3));
+  const Eigen::Vector3d virial = virial_stress(contacts, std::pow(box.pack.box[0], 3));
   EXPECT_NEAR(virial[0], w.p_x, 1e-6 * p_c);
   EXPECT_NEAR(virial[1], w.p_y, 1e-6 * p_c);
   EXPECT_NEAR(virial[2], w.p_z, 1e-6 * p_c);
