@@ -2,7 +2,7 @@
 add_library(pscreep_aggregate_dem STATIC
   parallel.cc
   pack_energy.cc linear_solver.cc fire_relaxation.cc
-  sphere_pack.cc cell_list.cc contacts.cc equilibrium.cc local_equilibrium.cc pack_statistics.cc
+  sphere_pack.cc loading_path.cc cell_list.cc contacts.cc equilibrium.cc local_equilibrium.cc pack_statistics.cc
   preparation.cc compaction.cc pack_io.cc mirror_tiling.cc aggregate_creep.cc aggregate_command.cc
   distributed/distributed_pack.cc distributed/distributed_energy.cc distributed/krylov_solver.cc distributed/gathered_system.cc
   distributed/distributed_equilibrium.cc)

@@ -61,6 +61,7 @@ namespace pscreep::aggregate_dem
       PreparationParameters preparation;
       CompactionParameters compaction;
       CreepParameters creep;
+      LoadingParameters loading;
       bool write_vtp = true;
       RateLawParameters rate_law;
       FlatGeometryParameters flat_geometry;
@@ -93,6 +94,7 @@ namespace pscreep::aggregate_dem
         preparation.add_parameters(prm);
         compaction.add_parameters(prm);
         creep.add_parameters(prm);
+        loading.add_parameters(prm);
         prm.enter_subsection("Output");
         add_parameter(prm, "Write VTP", write_vtp, "-",
                       "ParaView files of the spheres and the contact network at the main states.");
@@ -115,6 +117,7 @@ namespace pscreep::aggregate_dem
         preparation.validate();
         compaction.validate();
         creep.validate();
+        loading.validate();
         material.validate();
       }
 
@@ -416,7 +419,7 @@ namespace pscreep::aggregate_dem
         const ContactLaw law = scaled(law_unscaled, in_.grain_size_scaling);
         const ContactKinetics kinetics = in_.material.kinetics(in_.creep.temperature, in_.creep.retardation);
         AggregateCreep creep(pack, memory, law, equilibrium_solver(law, in_.equilibrium, ranks), rate_law, kinetics,
-                             in_.creep);
+                             in_.creep, in_.loading);
         start_creep(creep, checkpoint, out != nullptr);
         if (out)
           std::cerr << "pscreep aggregate: creep of " << creep.pack().size()
@@ -538,7 +541,7 @@ namespace pscreep::aggregate_dem
 
         QuasiStaticEquilibrium eq(law, in_.equilibrium);
         const auto t1 = std::chrono::steady_clock::now();
-        const auto records = dry_compaction(pack, memory, eq, in_.compaction, true);
+        const auto records = dry_compaction(pack, memory, eq, in_.compaction, true, in_.loading);
         const double compaction_seconds = seconds_since(t1);
         summary["equilibrium_iterations_compaction"] = eq.total_iterations();
         summary["linear_solver"] = eq.linear_solver_name(PackEnergy::n_dofs(pack, true), pack.periodic());
@@ -563,10 +566,7 @@ namespace pscreep::aggregate_dem
 
         DistributedEquilibrium eq(MPI_COMM_WORLD, law, in_.equilibrium);
         const auto t1 = std::chrono::steady_clock::now();
-        const auto records = dry_compaction(
-          pack, memory, law,
-          [&](SpherePack &p, const ContactMemoryMap &m, double p_c) { return eq.solve_stress_controlled(p, m, p_c); },
-          in_.compaction, out != nullptr);
+        const auto records = dry_compaction(pack, memory, law, eq, in_.compaction, out != nullptr, in_.loading);
         const double compaction_seconds = seconds_since(t1);
         if (!out) return 0;
         const auto &c = eq.counters();

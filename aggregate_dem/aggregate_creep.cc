@@ -127,7 +127,8 @@ namespace pscreep::aggregate_dem
                                                                     {"N_std", "N"},
                                                                     {"p_x", "Pa"},
                                                                     {"p_y", "Pa"},
-                                                                    {"p_z", "Pa"}};
+                                                                    {"p_z", "Pa"},
+                                                                    {"K0", "1"}};
     return n;
   }
 
@@ -162,27 +163,32 @@ namespace pscreep::aggregate_dem
                         s.N_all.std,
                         s.p_x,
                         s.p_y,
-                        s.p_z};
+                        s.p_z,
+                        0.5 * (s.p_x + s.p_y) / s.p_z};
     std::size_t k = 0;
     for (const auto &c : names_and_units()) columns[c.first].push_back(v[k++]);
   }
 
   AggregateCreep::AggregateCreep(const SpherePack &pack, const ContactMemoryMap &memory, const ContactLaw &law,
                                  const EquilibriumParameters &equilibrium, const RateLaw &rate_law,
-                                 const ContactKinetics &kinetics, const CreepParameters &settings)
+                                 const ContactKinetics &kinetics, const CreepParameters &settings,
+                                 const LoadingParameters &loading)
       : AggregateCreep(pack, memory, law, std::make_unique<QuasiStaticEquilibrium>(law, equilibrium), rate_law,
-                       kinetics, settings)
+                       kinetics, settings, loading)
   {
   }
 
   AggregateCreep::AggregateCreep(const SpherePack &pack, const ContactMemoryMap &memory, const ContactLaw &law,
                                  std::unique_ptr<CreepEquilibrium> equilibrium, const RateLaw &rate_law,
-                                 const ContactKinetics &kinetics, const CreepParameters &settings)
+                                 const ContactKinetics &kinetics, const CreepParameters &settings,
+                                 const LoadingParameters &loading)
       : pack_(pack), memory_(memory), law_(law), equilibrium_(std::move(equilibrium)), rate_law_(rate_law),
-        kinetics_(kinetics), settings_(settings), kill_after_steps_(test_kill_after_steps()),
+        kinetics_(kinetics), settings_(settings), loading_(loading), kill_after_steps_(test_kill_after_steps()),
         integrator_([this](const std::vector<double> &y, std::vector<double> &f) { rates(y, f); }, settings.integrator)
   {
     settings_.validate();
+    loading_.validate();
+    equilibrium_->set_box_axes(loading_.stress_axes());
   }
 
   double AggregateCreep::porosity_of(const SpherePack &p) const { return 1. - solid_volume(p, memory_) / p.volume(); }
@@ -191,7 +197,9 @@ namespace pscreep::aggregate_dem
   {
     memory_.set_dissolved(pack_, delta_u);
     SpherePack p;
-    const EquilibriumReport rep = equilibrium_->solve_from_reference(p, memory_);
+    const EquilibriumReport rep = on_path(p, settings_.confining_pressure, [&](SpherePack &q, double f) {
+      return equilibrium_->solve_from_reference(q, memory_, Eigen::Vector3d(1., 1., f));
+    });
     step_iterations_ += rep.iterations;
     equilibrium_iterations_ += rep.iterations;
     return p;
@@ -227,8 +235,13 @@ namespace pscreep::aggregate_dem
     const unsigned int m = settings_.loading_increments;
     for (unsigned int k = 1; k <= m; ++k)
       {
-        const EquilibriumReport rep =
-          equilibrium_->solve_stress_controlled(pack_, memory_, settings_.confining_pressure * k / m);
+        const double s = settings_.confining_pressure * k / m;
+        const SpherePack start = pack_;
+        const EquilibriumReport rep = on_path(pack_, s, [&](SpherePack &q, double f) {
+          q = start;
+          if (f != 1.) q.strain_affinely(Eigen::Vector3d(1., 1., f));
+          return equilibrium_->solve_stress_controlled(q, memory_, s);
+        });
         equilibrium_iterations_ += rep.iterations;
       }
     // Contacts formed by the loading get their memory now: they are part of the initial state.
@@ -368,11 +381,17 @@ namespace pscreep::aggregate_dem
     nlohmann::json final_state = pack_statistics(pack_, memory_, contacts()).to_json();
     final_state["time"] = series_.last("time");
     final_state["strain"] = series_.last("strain");
+    const Eigen::Vector3d e = axis_strain_of(pack_);
+    final_state["strain_per_axis"] = {e[0], e[1], e[2]};
+    final_state["volumetric_strain"] = series_.last("volumetric_strain");
+    final_state["stress_per_axis"] = {series_.last("p_x"), series_.last("p_y"), series_.last("p_z")};
+    if (loading_.path == LoadingPath::oedometric) final_state["K0"] = series_.last("K0");
     nlohmann::json s = {{"time_at_strain", times(settings_.report_strains.values, time_at_strain_)},
                         {"time_at_porosity", times(settings_.report_porosities.values, time_at_porosity_)},
                         {"initial_porosity", series_.columns.at("porosity").front()},
                         {"initial_box_lengths", {box0_[0], box0_[1], box0_[2]}},
                         {"final", final_state},
+                        {"loading_path", loading_path_name(loading_.path)},
                         {"stop_reason", stop_reason_},
                         {"steps", integrator_.accepted_steps()},
                         {"rejected_steps", integrator_.rejected_steps()},

@@ -1,5 +1,5 @@
-// Pressure-solution creep of a prepared pack at constant confining pressure and temperature
-// (docs/physics.md, section 6). The state is the dissolved thickness Delta u of every remembered contact;
+// Pressure-solution creep of a prepared pack at constant stress and temperature on a loading
+// path (isostatic by default; loading_path.h) (docs/physics.md, section 6). The state is the dissolved thickness Delta u of every remembered contact;
 // d(Delta u)/dt = RateLaw::convergence_rate_at_flat(N, a, a0) (eq. 7, the same code path as the chain)
 // with (N, a) from a stress-controlled equilibrium solved at every stage of the embedded
 // Bogacki-Shampine pair (CreepIntegrator), always from the last accepted state so that a
@@ -12,6 +12,7 @@
 #include "../common/creep_conditions.h"
 #include "../common/creep_integrator.h"
 #include "equilibrium.h"
+#include "loading_path.h"
 #include "pack_statistics.h"
 
 #include "../common/parameters.h"
@@ -77,12 +78,13 @@ namespace pscreep::aggregate_dem
     /// by QuasiStaticEquilibrium with `equilibrium`.
     AggregateCreep(const SpherePack &pack, const ContactMemoryMap &memory, const ContactLaw &law,
                    const EquilibriumParameters &equilibrium, const RateLaw &rate_law, const ContactKinetics &kinetics,
-                   const CreepParameters &settings);
+                   const CreepParameters &settings, const LoadingParameters &loading = {});
     /// The same with another equilibrium solver (e.g. DistributedEquilibrium: then every rank
     /// runs the same AggregateCreep on the same whole pack, and only the solves are spread).
     AggregateCreep(const SpherePack &pack, const ContactMemoryMap &memory, const ContactLaw &law,
                    std::unique_ptr<CreepEquilibrium> equilibrium, const RateLaw &rate_law,
-                   const ContactKinetics &kinetics, const CreepParameters &settings);
+                   const ContactKinetics &kinetics, const CreepParameters &settings,
+                   const LoadingParameters &loading = {});
 
     /// Loads the pack to p_c and records t = 0.
     void setup();
@@ -122,6 +124,7 @@ namespace pscreep::aggregate_dem
     const RateLaw &rate_law_;
     ContactKinetics kinetics_;
     CreepParameters settings_;
+    LoadingParameters loading_;
     unsigned long kill_after_steps_;  // test hook PSCREEP_TEST_KILL_AFTER_STEPS (0: never)
     CreepIntegrator integrator_;
 
@@ -137,6 +140,11 @@ namespace pscreep::aggregate_dem
     bool resumed_ = false;  // restored from a checkpoint: the initial state is the earlier run's
 
     void rates(const std::vector<double> &delta_u, std::vector<double> &dydt);
+    /// The equilibrium of `pack` on the loading path at stress s, each solve by `solve`.
+    EquilibriumReport on_path(SpherePack &pack, double s, const HeldAxialSolve &solve) const
+    {
+      return equilibrium_on_path(loading_, pack, s, equilibrium_->force_tolerance(), solve);
+    }
     /// d(Delta u)/dt of every remembered contact at the equilibrium `p` (eq. 7).
     void contact_rates(const SpherePack &p, std::vector<double> &dydt) const;
     /// Equilibrium at Delta u from the accepted state; returns its pack.

@@ -54,21 +54,27 @@ namespace pscreep::aggregate_dem
 
   std::vector<CompactionRecord> dry_compaction(SpherePack &pack, const ContactMemoryMap &memory,
                                                QuasiStaticEquilibrium &equilibrium,
-                                               const CompactionParameters &settings, bool verbose)
+                                               const CompactionParameters &settings, bool verbose,
+                                               const LoadingParameters &loading)
   {
-    return dry_compaction(
-      pack, memory, equilibrium.law(),
-      [&](SpherePack &p, const ContactMemoryMap &m, double p_c) {
-        return equilibrium.solve_stress_controlled(p, m, p_c);
-      },
-      settings, verbose);
+    return dry_compaction(pack, memory, equilibrium.law(), equilibrium, settings, verbose, loading);
   }
 
   std::vector<CompactionRecord> dry_compaction(SpherePack &pack, const ContactMemoryMap &memory, const ContactLaw &law,
-                                               const StressControlledSolve &solve, const CompactionParameters &settings,
-                                               bool verbose)
+                                               EquilibriumSolver &solver, const CompactionParameters &settings,
+                                               bool verbose, const LoadingParameters &loading)
   {
     settings.validate();
+    loading.validate();
+    solver.set_box_axes(loading.stress_axes());
+    auto solve = [&](double p) {
+      const SpherePack start = pack;
+      return equilibrium_on_path(loading, pack, p, solver.force_tolerance(), [&](SpherePack &q, double f) {
+        q = start;
+        if (f != 1.) q.strain_affinely(Eigen::Vector3d(1., 1., f));
+        return solver.solve_stress_controlled(q, memory, p);
+      });
+    };
     std::vector<CompactionRecord> records;
     if (settings.initial_strain > 0.)
       {
@@ -81,7 +87,7 @@ namespace pscreep::aggregate_dem
       {
         CompactionRecord r;
         r.target_pressure = p;
-        if (p > 0.) r.equilibrium = solve(pack, memory, p);
+        if (p > 0.) r.equilibrium = solve(p);
         else
           {
             r.equilibrium.box_side = pack.box[0];

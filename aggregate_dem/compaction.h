@@ -1,11 +1,13 @@
-// Dry isostatic compaction of a prepared (stress-free) pack: stress-controlled equilibrium at
-// each pressure of a list, in order, each from the previous state. Pressure 0 records the
-// stress-free pack itself (under p_c = 0 the box side is not determined by equilibrium).
+// Dry compaction of a prepared (stress-free) pack: stress-controlled equilibrium at each
+// pressure of a list, in order, each from the previous state, on a loading path (isostatic
+// by default; loading_path.h). Pressure 0 records the stress-free pack itself (under p = 0 the
+// box is not determined by equilibrium).
 // 'Initial strain' eps > 0 contracts the pack affinely by eps (centres and box times 1 - eps)
 // before the first equilibrium: every flat is then loaded, the start of a Newton solve.
 #pragma once
 
 #include "equilibrium.h"
+#include "loading_path.h"
 #include "pack_statistics.h"
 
 #include "../common/parameters.h"
@@ -37,16 +39,13 @@ namespace pscreep::aggregate_dem
     nlohmann::json to_json() const;
   };
 
-  /// A stress-controlled equilibrium solve of (pack, memory) at p_c (serial or distributed).
-  using StressControlledSolve =
-    std::function<EquilibriumReport(SpherePack &pack, const ContactMemoryMap &memory, double p_c)>;
-
   /// Compacts `pack` in place (it ends at the last pressure).
   std::vector<CompactionRecord> dry_compaction(SpherePack &pack, const ContactMemoryMap &memory,
                                                QuasiStaticEquilibrium &equilibrium,
-                                               const CompactionParameters &settings, bool verbose = false);
-  /// The same with any solver of the contact law `law`.
+                                               const CompactionParameters &settings, bool verbose = false,
+                                               const LoadingParameters &loading = {});
+  /// The same with any solver (serial or distributed) of the contact law `law`.
   std::vector<CompactionRecord> dry_compaction(SpherePack &pack, const ContactMemoryMap &memory, const ContactLaw &law,
-                                               const StressControlledSolve &solve, const CompactionParameters &settings,
-                                               bool verbose = false);
+                                               EquilibriumSolver &solver, const CompactionParameters &settings,
+                                               bool verbose = false, const LoadingParameters &loading = {});
 }  // namespace pscreep::aggregate_dem

@@ -21,8 +21,12 @@ namespace pscreep::aggregate_dem
     virtual void set_reference_state(const SpherePack &pack, const ContactMemoryMap &memory,
                                      double confining_pressure) = 0;
     /// The equilibrium for `memory` (a changed dissolution state) at the reference's p_c,
-    /// starting from the reference pack.
-    virtual EquilibriumReport solve_from_reference(SpherePack &pack, const ContactMemoryMap &memory) = 0;
+    /// starting from the reference pack strained affinely by `strain` (per axis: the held box
+    /// lengths of a loading path follow it).
+    virtual EquilibriumReport solve_from_reference(SpherePack &pack, const ContactMemoryMap &memory,
+                                                   const Eigen::Vector3d &strain) = 0;
+    /// The same, unstrained.
+    EquilibriumReport solve_from_reference(SpherePack &pack, const ContactMemoryMap &memory);
 
     /// The work done since construction, by name in a fixed order: summary.json reports
     /// them, and a checkpoint keeps them so that a resumed run continues the counts.

@@ -492,18 +492,31 @@ namespace pscreep::aggregate_dem
     return r.converged;
   }
 
-  EquilibriumReport QuasiStaticEquilibrium::solve_from_reference(SpherePack &pack, const ContactMemoryMap &memory)
+  EquilibriumReport CreepEquilibrium::solve_from_reference(SpherePack &pack, const ContactMemoryMap &memory)
+  {
+    return solve_from_reference(pack, memory, Eigen::Vector3d::Ones());
+  }
+
+  EquilibriumReport QuasiStaticEquilibrium::solve_from_reference(SpherePack &pack, const ContactMemoryMap &memory,
+                                                                 const Eigen::Vector3d &strain)
   {
     if (!reference_) throw std::logic_error("QuasiStaticEquilibrium::solve_from_reference without a reference");
     const double p_c = reference_->p_c;
-    pack = reference_->pack;
+    const bool strained = strain != Eigen::Vector3d::Ones();
+    auto start = [&]() {
+      pack = reference_->pack;
+      if (strained) pack.strain_affinely(strain);
+    };
+    start();
     if (!reference_->valid) return solve(pack, memory, true, p_c);
     EquilibriumReport report;
     report.stress_controlled = true;
     report.target_pressure = p_c;
     start_progress(pack);
-    // The reference's list at the reference's positions: as a rebuild, without the search.
+    // The reference's list at the reference's positions: as a rebuild, without the search
+    // (a strained start rebuilds it if the strain moved a sphere by half the skin).
     energy_.adopt_list(reference_->energy, memory, pack);
+    if (strained) energy_.update(pack, memory);
     double initial = 0., reached = 0.;
     bool corrected = false;
     if (chord(pack, memory, report, initial, reached, corrected))
@@ -515,8 +528,9 @@ namespace pscreep::aggregate_dem
         // state if they made things worse.
         if (!(reached < initial))
           {
-            pack = reference_->pack;
+            start();
             energy_.adopt_list(reference_->energy, memory, pack);
+            if (strained) energy_.update(pack, memory);
           }
         if (!settings_.relaxation) newton(pack, memory, true, p_c, report);
         else if (!newton(pack, memory, true, p_c, report, settings_.stage_newton_budget))

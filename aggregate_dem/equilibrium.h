@@ -103,6 +103,7 @@ namespace pscreep::aggregate_dem
     /// Moves the spheres of `pack` to equilibrium in its box (the lengths fixed).
     EquilibriumReport solve_strain_controlled(SpherePack &pack, const ContactMemoryMap &memory);
     void set_box_axes(const BoxAxes &axes) override;
+    double force_tolerance() const override { return settings_.force_tolerance; }
     /// Moves the spheres and the box unknown to equilibrium under the confining pressure p_c.
     EquilibriumReport solve_stress_controlled(SpherePack &pack, const ContactMemoryMap &memory,
                                               double confining_pressure) override;
@@ -116,8 +117,11 @@ namespace pscreep::aggregate_dem
     void set_reference_state(const SpherePack &pack, const ContactMemoryMap &memory,
                              double confining_pressure) override;
     /// The equilibrium for `memory` (a changed dissolution state), starting from the
-    /// reference pack with the predictor and chord steps, then Newton if needed.
-    EquilibriumReport solve_from_reference(SpherePack &pack, const ContactMemoryMap &memory) override;
+    /// reference pack (strained by `strain`) with the predictor and chord steps, then Newton
+    /// if needed.
+    EquilibriumReport solve_from_reference(SpherePack &pack, const ContactMemoryMap &memory,
+                                           const Eigen::Vector3d &strain) override;
+    using CreepEquilibrium::solve_from_reference;
 
     const ContactLaw &law() const { return law_; }
     const EquilibriumParameters &settings() const { return settings_; }

@@ -20,6 +20,8 @@ namespace pscreep::aggregate_dem
     /// The box lengths that stress control moves (all_axes(): the isostatic cube, the
     /// default). InputError from a solver that moves only the cube.
     virtual void set_box_axes(const BoxAxes &axes) = 0;
+    /// N: the largest unbalanced force a converged solve leaves on a sphere or the box.
+    virtual double force_tolerance() const = 0;
     /// Moves the spheres and the box unknown to equilibrium under the confining pressure p_c
     /// (on the axes of set_box_axes: their mean normal stress equals p_c).
     virtual EquilibriumReport solve_stress_controlled(SpherePack &pack, const ContactMemoryMap &memory,

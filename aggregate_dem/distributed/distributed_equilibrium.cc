@@ -125,8 +125,12 @@ namespace pscreep::aggregate_dem
     reference_ = Reference{pack, p_c};
   }
 
-  EquilibriumReport DistributedEquilibrium::solve_from_reference(SpherePack &pack, const ContactMemoryMap &memory)
+  EquilibriumReport DistributedEquilibrium::solve_from_reference(SpherePack &pack, const ContactMemoryMap &memory,
+                                                                 const Eigen::Vector3d &strain)
   {
+    if (strain != Eigen::Vector3d::Ones())
+      throw InputError("the distributed solver moves the cubic box only: run a loading path other than "
+                       "isostatic without mpirun");
     if (!reference_) throw std::logic_error("DistributedEquilibrium::solve_from_reference without a reference");
     pack = reference_->pack;
     const EquilibriumReport report =

@@ -43,7 +43,11 @@ namespace pscreep::aggregate_dem
                                               unsigned int max_iterations) override;
     void set_reference_state(const SpherePack &pack, const ContactMemoryMap &memory,
                              double confining_pressure) override;
-    EquilibriumReport solve_from_reference(SpherePack &pack, const ContactMemoryMap &memory) override;
+    /// `strain` must be ones (the cube only).
+    EquilibriumReport solve_from_reference(SpherePack &pack, const ContactMemoryMap &memory,
+                                           const Eigen::Vector3d &strain) override;
+    using CreepEquilibrium::solve_from_reference;
+    double force_tolerance() const override { return settings_.force_tolerance; }
 
     const ContactLaw &law() const { return law_; }
     /// Newton's linear solver, for summary.json.

@@ -4,6 +4,7 @@ pscreep_add_test(NAME aggregate_pack SOURCES test_pack.cc LIBS pscreep_aggregate
 pscreep_add_test(NAME aggregate_pack_io SOURCES test_pack_io.cc LIBS pscreep_aggregate_dem LABELS unit TIMEOUT 60)
 pscreep_add_test(NAME aggregate_mirror_tiling SOURCES test_mirror_tiling.cc LIBS pscreep_aggregate_dem LABELS unit TIMEOUT 60)
 pscreep_add_test(NAME aggregate_periodic SOURCES test_periodic.cc LIBS pscreep_aggregate_dem LABELS unit TIMEOUT 60)
+pscreep_add_test(NAME aggregate_loading_paths SOURCES test_loading_paths.cc LIBS pscreep_aggregate_dem LABELS validation TIMEOUT 300)
 pscreep_add_test(NAME aggregate_cli SOURCES test_aggregate_cli.cc LIBS pscreep_common LABELS cli TIMEOUT 300)
 add_dependencies(aggregate_cli pscreep)
 pscreep_add_test(NAME aggregate_creep SOURCES test_creep.cc LIBS pscreep_aggregate_dem LABELS validation TIMEOUT 300)

@@ -8,6 +8,7 @@
 #include "../../aggregate_dem/pack_io.h"
 #include "../../aggregate_dem/pack_statistics.h"
 #include "../../common/input_error.h"
+#include "box_derivative_check.h"
 #include "prepared_test_pack.h"
 
 #include <gtest/gtest.h>
@@ -87,32 +88,7 @@ TEST(Periodic, GradientAndHessianInTheCellSideMatchFiniteDifferences)
   unsigned int crossing = 0;
   for (const auto &c : energy.candidates()) crossing += c.crossing;
   ASSERT_GT(crossing, 10u);
-  auto H_of = [&](const SpherePack &p) {
-    energy.evaluate(p, true);
-    return energy.energy(p, true, p_c);
-  };
-  energy.evaluate(pack, true);
-  Eigen::VectorXd g;
-  energy.gradient(pack, true, p_c, g);
-  const Eigen::SparseMatrix<double> K = energy.hessian(pack, true, p_c, true);
-  const unsigned int L_dof = 3 * pack.size();
-  const double h = 1e-6 * r;
-  // dH/dL and the L column of the Hessian, by central differences of H and of g.
-  SpherePack plus = pack, minus = pack;
-  plus.box.array() += h;
-  minus.box.array() -= h;
-  const double dH_dL = (H_of(plus) - H_of(minus)) / (2. * h);
-  EXPECT_NEAR(g[L_dof], dH_dL, 1e-6 * std::abs(dH_dL));
-  Eigen::VectorXd g_plus, g_minus;
-  energy.evaluate(plus, false);
-  energy.gradient(plus, true, p_c, g_plus);
-  energy.evaluate(minus, false);
-  energy.gradient(minus, true, p_c, g_minus);
-  const Eigen::VectorXd column = (g_plus - g_minus) / (2. * h);
-  const Eigen::MatrixXd dense = Eigen::MatrixXd(K).selfadjointView<Eigen::Lower>();
-  const double scale = column.cwiseAbs().maxCoeff();
-  for (unsigned int d = 0; d <= L_dof; ++d)
-    EXPECT_NEAR(dense(d, L_dof), column[d], 1e-5 * scale + 1e-9 * energy.stiffness_scale()) << "dof " << d;
+  pscreep_test::expect_box_row_matches_differences(energy, pack, p_c, "cell side");
 }
 
 TEST(Periodic, ATranslatedCellHasTheSameEquilibrium)

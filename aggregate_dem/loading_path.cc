@@ -1,0 +1,119 @@
+#include "loading_path.h"
+
+#include "../common/input_error.h"
+#include "../common/parameters.h"
+
+#include <deal.II/base/parameter_handler.h>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+namespace pscreep::aggregate_dem
+{
+  const char *loading_path_name(LoadingPath p)
+  {
+    return p == LoadingPath::oedometric ? "oedometric" : (p == LoadingPath::triaxial ? "triaxial" : "isostatic");
+  }
+
+  void LoadingParameters::add_parameters(dealii::ParameterHandler &prm)
+  {
+    prm.enter_subsection("Loading");
+    add_parameter(prm, "Path", path,
+                  {{"isostatic", LoadingPath::isostatic},
+                   {"oedometric", LoadingPath::oedometric},
+                   {"triaxial", LoadingPath::triaxial}},
+                  "-",
+                  "Axial direction z. isostatic: the cube under the confining pressure (its mean normal stress). "
+                  "oedometric: L_x, L_y held (no lateral strain), sigma_zz = the pressure. triaxial: L_x = L_y under "
+                  "the mean lateral stress sigma_3 = the pressure, sigma_zz = 'Axial stress ratio' x sigma_3. "
+                  "The pressure: Compaction/Pressures and Creep/Confining pressure.");
+    add_parameter(prm, "Axial stress ratio", axial_stress_ratio, "-",
+                  "R = sigma_1 / sigma_3 of the triaxial path (1: equal stresses, the shape free).",
+                  dealii::Patterns::Double());
+    prm.leave_subsection();
+  }
+
+  void LoadingParameters::validate() const
+  {
+    if (!(axial_stress_ratio >= 0.2 && axial_stress_ratio <= 5.))
+      throw_out_of_range("Loading/Axial stress ratio", axial_stress_ratio,
+                         "in [0.2, 5] (a frictionless pack has no shear strength to carry more)");
+  }
+
+  BoxAxes LoadingParameters::stress_axes() const
+  {
+    switch (path)
+      {
+        case LoadingPath::oedometric: return BoxAxes(0., 0., 1.);
+        case LoadingPath::triaxial: return BoxAxes(1., 1., 0.);
+        default: return all_axes();
+      }
+  }
+
+  namespace
+  {
+    std::string yield_message(const LoadingParameters &path, double target, double reached, double e)
+    {
+      return "triaxial path: no equilibrium with sigma_zz = " + std::to_string(target) +
+             " Pa (R = " + std::to_string(path.axial_stress_ratio) + "): sigma_zz does not rise steadily to it (" +
+             std::to_string(reached) + " Pa at an axial strain of " + std::to_string(e) +
+             " from the start of the solve): the pack yields. A frictionless pack carries sigma_1 / sigma_3 "
+             "up to about 1.1 (docs/aggregate_dem.md, \"Loading paths\"); choose 'Loading/Axial stress ratio' "
+             "closer to 1";
+    }
+
+    void add_work(const EquilibriumReport &from, EquilibriumReport &to)
+    {
+      to.iterations += from.iterations;
+      to.relaxation_iterations += from.relaxation_iterations;
+      to.factorizations += from.factorizations;
+      to.local_factorizations += from.local_factorizations;
+      to.shifted_steps += from.shifted_steps;
+      to.relaxation_restarts += from.relaxation_restarts;
+    }
+  }  // namespace
+
+  EquilibriumReport equilibrium_on_path(const LoadingParameters &path, SpherePack &pack, double s,
+                                        double force_tolerance, const HeldAxialSolve &solve)
+  {
+    if (path.path != LoadingPath::triaxial) return solve(pack, 1.);
+    // The axial compression e = 1 - f, sigma_zz rising with e. The first step assumes an
+    // axial modulus of 100 sigma_1 (a Hertzian pack near 1 % strain); then secant steps,
+    // kept inside the bracket once the root is bracketed, and at most 2e-3 each.
+    const double target = path.axial_stress_ratio * s;
+    EquilibriumReport earlier, r;  // the work of the solves before the last one, and the last
+    double e = 0., e_prev = 0., res_prev = 0., lo = 0., hi = 0.;
+    bool below = false, above = false;  // a state with sigma_zz below (at lo) / above (at hi) the target
+    for (unsigned int k = 0; k < 40; ++k)
+      {
+        if (k > 0) add_work(r, earlier);
+        r = solve(pack, 1. - e);
+        const double residual = r.axis_stress[2] - target, area = pack.box[0] * pack.box[1];
+        if (std::abs(residual) * area <= force_tolerance)
+          {
+            add_work(earlier, r);
+            r.target_pressure = s;
+            r.pressure_error = std::max(r.pressure_error, std::abs(residual) / target);
+            return r;
+          }
+        // sigma_zz must rise with e: a state below the target at more compression than one
+        // above it (or a bracket closed on a jump) is the pack yielding.
+        if ((residual < 0. && above && e > hi) || (residual > 0. && below && e < lo) ||
+            (below && above && hi - lo < 1e-10))
+          throw ConvergenceError(yield_message(path, target, r.axis_stress[2], e));
+        if (residual < 0.) lo = below ? std::max(lo, e) : e, below = true;
+        else hi = above ? std::min(hi, e) : e, above = true;
+        double slope = 100. * target;  // Pa per unit strain
+        if (k > 0 && e != e_prev && (residual - res_prev) / (e - e_prev) > 0.)
+          slope = (residual - res_prev) / (e - e_prev);
+        double next = e - residual / slope;
+        next = std::clamp(next, e - 2e-3, e + 2e-3);
+        if (below && above && !(next > lo && next < hi)) next = 0.5 * (lo + hi);
+        e_prev = e;
+        res_prev = residual;
+        e = next;
+      }
+    throw ConvergenceError(yield_message(path, target, r.axis_stress[2], e) + " (40 solves)");
+  }
+}  // namespace pscreep::aggregate_dem
