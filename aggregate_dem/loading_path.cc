@@ -56,11 +56,12 @@ namespace pscreep::aggregate_dem
     std::string yield_message(const LoadingParameters &path, double target, double reached, double e)
     {
       return "triaxial path: no equilibrium with sigma_zz = " + std::to_string(target) +
-             " Pa (R = " + std::to_string(path.axial_stress_ratio) + "): sigma_zz does not rise steadily to it (" +
-             std::to_string(reached) + " Pa at an axial strain of " + std::to_string(e) +
-             " from the start of the solve): the pack yields. A frictionless pack carries sigma_1 / sigma_3 "
-             "up to about 1.1 (docs/aggregate_dem.md, \"Loading paths\"); choose 'Loading/Axial stress ratio' "
-             "closer to 1";
+             " Pa (R = " + std::to_string(path.axial_stress_ratio) +
+             ") found: sigma_zz jumps across it as L_z shortens (" + std::to_string(reached) +
+             " Pa at an axial strain of " + std::to_string(e) +
+             " from the start of the solve), the pack rearranging. Each iterate restarts from the same state, so "
+             "the iteration cannot follow a rearrangement (docs/aggregate_dem.md, \"Loading paths\"); try "
+             "'Loading/Axial stress ratio' a little different or more 'Creep/Loading increments'";
     }
 
     void add_work(const EquilibriumReport &from, EquilibriumReport &to)
@@ -98,7 +99,7 @@ namespace pscreep::aggregate_dem
             return r;
           }
         // sigma_zz must rise with e: a state below the target at more compression than one
-        // above it (or a bracket closed on a jump) is the pack yielding.
+        // above it, or a bracket closed on a jump, is a rearrangement between the iterates.
         if ((residual < 0. && above && e > hi) || (residual > 0. && below && e < lo) ||
             (below && above && hi - lo < 1e-10))
           throw ConvergenceError(yield_message(path, target, r.axis_stress[2], e));

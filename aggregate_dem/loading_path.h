@@ -46,8 +46,9 @@ namespace pscreep::aggregate_dem
   /// The equilibrium at the path's stress s: solve(pack, 1), and on the triaxial path the
   /// secant iteration on f until |sigma_zz - R s| L_x L_y <= `force_tolerance` (N), the
   /// tolerance of the box equation. The report sums the work of every solve, and its
-  /// pressure_error is the larger of the lateral and the axial one. ConvergenceError if the
-  /// iteration does not converge in 40 solves.
+  /// pressure_error is the larger of the lateral and the axial one. ConvergenceError if
+  /// sigma_zz jumps across the target between iterates (a rearrangement) or the iteration
+  /// does not converge in 40 solves.
   EquilibriumReport equilibrium_on_path(const LoadingParameters &path, SpherePack &pack, double s,
                                         double force_tolerance, const HeldAxialSolve &solve);
 }  // namespace pscreep::aggregate_dem

@@ -1,7 +1,7 @@
 // Loading paths (Loading/Path): the box row of a solve that moves some axes only agrees with
 // finite differences, in a box and in a cell; the oedometric path holds an isostatic state
 // and reports its lateral stresses; the triaxial path meets both stresses, and says so when
-// the pack yields instead; the oedometric creep of a periodic cell keeps its lateral lengths.
+// it cannot reach sigma_zz instead; the oedometric creep of a periodic cell keeps its lateral lengths.
 #include "../../aggregate_dem/aggregate_creep.h"
 #include "../../aggregate_dem/compaction.h"
 #include "../../aggregate_dem/loading_path.h"
@@ -147,7 +147,7 @@ TEST(LoadingPaths, TheTriaxialPathMeetsBothStresses)
       }
 }
 
-TEST(LoadingPaths, TheTriaxialPathSaysWhenThePackYields)
+TEST(LoadingPaths, TheTriaxialPathSaysWhenItCannotReachTheAxialStress)
 {
   const Loaded &l = loaded(Boundary::walls);
   SpherePack pack = l.pack;
@@ -162,11 +162,11 @@ TEST(LoadingPaths, TheTriaxialPathSaysWhenThePackYields)
         q.strain_affinely(Eigen::Vector3d(1., 1., f));
         return eq.solve_stress_controlled(q, l.memory, p_c);
       });
-      ADD_FAILURE() << "a frictionless pack carried sigma_1 = 2 sigma_3";
+      ADD_FAILURE() << "a frictionless pack under free lateral stress carried sigma_1 = 2 sigma_3";
     }
   catch (const ConvergenceError &e)
     {
-      EXPECT_NE(std::string(e.what()).find("the pack yields"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("the pack rearranging"), std::string::npos) << e.what();
     }
 }
 
