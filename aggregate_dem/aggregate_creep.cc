@@ -184,7 +184,8 @@ namespace pscreep::aggregate_dem
                                  const LoadingParameters &loading)
       : pack_(pack), memory_(memory), law_(law), equilibrium_(std::move(equilibrium)), rate_law_(rate_law),
         kinetics_(kinetics), settings_(settings), loading_(loading), kill_after_steps_(test_kill_after_steps()),
-        integrator_([this](const std::vector<double> &y, std::vector<double> &f) { rates(y, f); }, settings.integrator)
+        integrator_([this](double t, const std::vector<double> &y, std::vector<double> &f) { rates(t, y, f); },
+                    settings.integrator)
   {
     settings_.validate();
     loading_.validate();
@@ -193,21 +194,24 @@ namespace pscreep::aggregate_dem
 
   double AggregateCreep::porosity_of(const SpherePack &p) const { return 1. - solid_volume(p, memory_) / p.volume(); }
 
-  SpherePack AggregateCreep::equilibrium_at(const std::vector<double> &delta_u)
+  SpherePack AggregateCreep::equilibrium_at(const std::vector<double> &delta_u, double t)
   {
     memory_.set_dissolved(pack_, delta_u);
     SpherePack p;
     const EquilibriumReport rep = on_path(p, settings_.confining_pressure, [&](SpherePack &q, double f) {
-      return equilibrium_->solve_from_reference(q, memory_, Eigen::Vector3d(1., 1., f));
+      // On the strain-rate path L_z(t) is prescribed: the reference (at the accepted time)
+      // is strained to it; on the triaxial path f is the iterate.
+      const double held = loading_.path == LoadingPath::strain_rate ? axial_length_at(t) / pack_.box[2] : f;
+      return equilibrium_->solve_from_reference(q, memory_, Eigen::Vector3d(1., 1., held));
     });
     step_iterations_ += rep.iterations;
     equilibrium_iterations_ += rep.iterations;
     return p;
   }
 
-  void AggregateCreep::rates(const std::vector<double> &delta_u, std::vector<double> &dydt)
+  void AggregateCreep::rates(double t, const std::vector<double> &delta_u, std::vector<double> &dydt)
   {
-    stage_pack_ = equilibrium_at(delta_u);
+    stage_pack_ = equilibrium_at(delta_u, t);
     contact_rates(stage_pack_, dydt);
   }
 
@@ -232,6 +236,7 @@ namespace pscreep::aggregate_dem
 
   void AggregateCreep::setup()
   {
+    equilibrium_->set_box_axes(loading_.loading_axes());
     const unsigned int m = settings_.loading_increments;
     for (unsigned int k = 1; k <= m; ++k)
       {
@@ -247,6 +252,7 @@ namespace pscreep::aggregate_dem
     // Contacts formed by the loading get their memory now: they are part of the initial state.
     remember_new_contacts(pack_, memory_, law_);
     box0_ = pack_.box;
+    equilibrium_->set_box_axes(loading_.stress_axes());
     equilibrium_->set_reference_state(pack_, memory_, settings_.confining_pressure);
     integrator_.initialize(0., memory_.dissolved());
     record(0., 0., pack_);
@@ -256,7 +262,7 @@ namespace pscreep::aggregate_dem
   {
     const double t0 = integrator_.previous_time(), t1 = integrator_.time();
     const std::vector<double> accepted = integrator_.state();
-    auto at = [&](double t) { return equilibrium_at(integrator_.interpolate(t)); };
+    auto at = [&](double t) { return equilibrium_at(integrator_.interpolate(t), t); };
     for (double e : settings_.report_strains)
       if (!time_at_strain_.count(e) && e > e0 && e <= e1)
         time_at_strain_[e] = locate_crossing([&](double t) { return strain_of(at(t)) - e; }, t0, e0 - e, t1, e1 - e);
@@ -302,17 +308,18 @@ namespace pscreep::aggregate_dem
         if (stop_phi || stop_eps)
           {
             const double ts =
-              stop_phi ? locate_crossing(
-                           [&](double t) {
-                             return porosity_of(equilibrium_at(integrator_.interpolate(t))) - settings_.stop_porosity;
-                           },
-                           t0, phi0 - settings_.stop_porosity, t1, phi1 - settings_.stop_porosity)
-                       : locate_crossing(
-                           [&](double t) {
-                             return strain_of(equilibrium_at(integrator_.interpolate(t))) - settings_.stop_strain;
-                           },
-                           t0, e0 - settings_.stop_strain, t1, e1 - settings_.stop_strain);
-            pack_ = equilibrium_at(integrator_.interpolate(ts));
+              stop_phi
+                ? locate_crossing(
+                    [&](double t) {
+                      return porosity_of(equilibrium_at(integrator_.interpolate(t), t)) - settings_.stop_porosity;
+                    },
+                    t0, phi0 - settings_.stop_porosity, t1, phi1 - settings_.stop_porosity)
+                : locate_crossing(
+                    [&](double t) {
+                      return strain_of(equilibrium_at(integrator_.interpolate(t), t)) - settings_.stop_strain;
+                    },
+                    t0, e0 - settings_.stop_strain, t1, e1 - settings_.stop_strain);
+            pack_ = equilibrium_at(integrator_.interpolate(ts), ts);
             record(ts, ts - t0, pack_);
             stop_reason_ = stop_phi ? "stop porosity" : "stop strain";
             break;
@@ -373,7 +380,10 @@ namespace pscreep::aggregate_dem
   CreepConditions AggregateCreep::conditions() const
   {
     // The pack's own radii: dissolution truncates the spheres, it does not change r.
-    return {"3d", settings_.temperature, settings_.confining_pressure, settings_.retardation, pack_.mean_radius()};
+    // The isostatic path is the paper's "3d"; the others are named after their path.
+    const std::string geometry =
+      loading_.path == LoadingPath::isostatic ? "3d" : std::string("3d_") + loading_path_name(loading_.path);
+    return {geometry, settings_.temperature, settings_.confining_pressure, settings_.retardation, pack_.mean_radius()};
   }
 
   nlohmann::json AggregateCreep::summary() const

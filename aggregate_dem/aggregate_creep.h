@@ -139,7 +139,7 @@ namespace pscreep::aggregate_dem
     nlohmann::json run_record_ = nlohmann::json::object();
     bool resumed_ = false;  // restored from a checkpoint: the initial state is the earlier run's
 
-    void rates(const std::vector<double> &delta_u, std::vector<double> &dydt);
+    void rates(double t, const std::vector<double> &delta_u, std::vector<double> &dydt);
     /// The equilibrium of `pack` on the loading path at stress s, each solve by `solve`.
     EquilibriumReport on_path(SpherePack &pack, double s, const HeldAxialSolve &solve) const
     {
@@ -148,7 +148,9 @@ namespace pscreep::aggregate_dem
     /// d(Delta u)/dt of every remembered contact at the equilibrium `p` (eq. 7).
     void contact_rates(const SpherePack &p, std::vector<double> &dydt) const;
     /// Equilibrium at Delta u from the accepted state; returns its pack.
-    SpherePack equilibrium_at(const std::vector<double> &delta_u);
+    SpherePack equilibrium_at(const std::vector<double> &delta_u, double t);
+    /// L_z at time t on the strain-rate path: L_z0 (1 - rate t).
+    double axial_length_at(double t) const { return box0_[2] * (1. - loading_.axial_strain_rate * t); }
     /// The axial strain 1 - L_z / L_z0 (the cube's linear strain; compression positive).
     double strain_of(const SpherePack &p) const { return 1. - p.box[2] / box0_[2]; }
     /// 1 - L_a / L_a0 per axis.

@@ -66,7 +66,7 @@ namespace pscreep::aggregate_dem
   {
     settings.validate();
     loading.validate();
-    solver.set_box_axes(loading.stress_axes());
+    solver.set_box_axes(loading.loading_axes());
     auto solve = [&](double p) {
       const SpherePack start = pack;
       return equilibrium_on_path(loading, pack, p, solver.force_tolerance(), [&](SpherePack &q, double f) {

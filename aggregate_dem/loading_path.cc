@@ -13,7 +13,13 @@ namespace pscreep::aggregate_dem
 {
   const char *loading_path_name(LoadingPath p)
   {
-    return p == LoadingPath::oedometric ? "oedometric" : (p == LoadingPath::triaxial ? "triaxial" : "isostatic");
+    switch (p)
+      {
+        case LoadingPath::oedometric: return "oedometric";
+        case LoadingPath::triaxial: return "triaxial";
+        case LoadingPath::strain_rate: return "strain_rate";
+        default: return "isostatic";
+      }
   }
 
   void LoadingParameters::add_parameters(dealii::ParameterHandler &prm)
@@ -22,23 +28,29 @@ namespace pscreep::aggregate_dem
     add_parameter(prm, "Path", path,
                   {{"isostatic", LoadingPath::isostatic},
                    {"oedometric", LoadingPath::oedometric},
-                   {"triaxial", LoadingPath::triaxial}},
+                   {"triaxial", LoadingPath::triaxial},
+                   {"strain_rate", LoadingPath::strain_rate}},
                   "-",
                   "Axial direction z. isostatic: the cube under the confining pressure (its mean normal stress). "
                   "oedometric: L_x, L_y held (no lateral strain), sigma_zz = the pressure. triaxial: L_x = L_y under "
                   "the mean lateral stress sigma_3 = the pressure, sigma_zz = 'Axial stress ratio' x sigma_3. "
+                  "strain_rate (creep only; a dry compaction is isostatic): loaded as the isostatic cube, then L_z "
+                  "shortens at 'Axial strain rate' with L_x = L_y under sigma_3 = the pressure, and sigma_zz follows. "
                   "The pressure: Compaction/Pressures and Creep/Confining pressure.");
     add_parameter(prm, "Axial stress ratio", axial_stress_ratio, "-",
                   "R = sigma_1 / sigma_3 of the triaxial path (1: equal stresses, the shape free).",
                   dealii::Patterns::Double());
+    add_parameter(prm, "Axial strain rate", axial_strain_rate, "1/s",
+                  "d(1 - L_z/L_z0)/dt of the strain_rate path (> 0: shortening).", dealii::Patterns::Double());
     prm.leave_subsection();
   }
 
   void LoadingParameters::validate() const
   {
     if (!(axial_stress_ratio >= 0.2 && axial_stress_ratio <= 5.))
-      throw_out_of_range("Loading/Axial stress ratio", axial_stress_ratio,
-                         "in [0.2, 5] (a frictionless pack has no shear strength to carry more)");
+      throw_out_of_range("Loading/Axial stress ratio", axial_stress_ratio, "in [0.2, 5]");
+    if (path == LoadingPath::strain_rate && !(axial_strain_rate > 0. && axial_strain_rate < 1.))
+      throw_out_of_range("Loading/Axial strain rate", axial_strain_rate, "in (0, 1) 1/s");
   }
 
   BoxAxes LoadingParameters::stress_axes() const
@@ -46,7 +58,8 @@ namespace pscreep::aggregate_dem
     switch (path)
       {
         case LoadingPath::oedometric: return BoxAxes(0., 0., 1.);
-        case LoadingPath::triaxial: return BoxAxes(1., 1., 0.);
+        case LoadingPath::triaxial:
+        case LoadingPath::strain_rate: return BoxAxes(1., 1., 0.);
         default: return all_axes();
       }
   }

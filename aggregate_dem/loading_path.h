@@ -2,6 +2,8 @@
 //   isostatic:  the cube under p_c (one length: the mean normal stress is p_c), the paper's model
 //   oedometric: no lateral strain (L_x, L_y held), sigma_zz = sigma_v
 //   triaxial:   L_x = L_y under the mean lateral stress sigma_3, sigma_zz = sigma_1 = R sigma_3
+//   strain_rate (creep only): loaded as the isostatic cube, then L_z shortens at a constant
+//               rate, L_z = L_z0 (1 - rate t), with L_x = L_y under sigma_3; sigma_zz follows
 // A path has one stress s: p_c, sigma_v or sigma_3 (Compaction/Pressures, Creep/Confining
 // pressure). An equilibrium on it is a stress-controlled solve that moves the path's box axes
 // (each such solve minimises an exact enthalpy U + s V, the other lengths held); the triaxial
@@ -23,7 +25,8 @@ namespace pscreep::aggregate_dem
   {
     isostatic,
     oedometric,
-    triaxial
+    triaxial,
+    strain_rate
   };
   const char *loading_path_name(LoadingPath p);
 
@@ -31,12 +34,16 @@ namespace pscreep::aggregate_dem
   struct LoadingParameters
   {
     LoadingPath path = LoadingPath::isostatic;
-    double axial_stress_ratio = 1.;  // R = sigma_1 / sigma_3 (triaxial)
+    double axial_stress_ratio = 1.;   // R = sigma_1 / sigma_3 (triaxial)
+    double axial_strain_rate = 1e-6;  // 1/s, d(1 - L_z/L_z0)/dt (strain_rate)
 
     void add_parameters(dealii::ParameterHandler &prm);
     void validate() const;
-    /// The box lengths the stress unknown moves: all (isostatic), z (oedometric), x and y (triaxial).
+    /// The box lengths the stress unknown moves: all (isostatic), z (oedometric), x and y
+    /// (triaxial, strain_rate).
     BoxAxes stress_axes() const;
+    /// Those of the loading before a creep: the cube on the strain-rate path, else stress_axes().
+    BoxAxes loading_axes() const { return path == LoadingPath::strain_rate ? all_axes() : stress_axes(); }
   };
 
   /// A stress-controlled solve from the path's start state with L_z (and the z coordinates)

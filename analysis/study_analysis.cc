@@ -43,7 +43,7 @@ namespace pscreep::analysis
 
     int geometry_order(const std::string &g)
     {
-      return g == "3d" ? 0 : g == "1d_isostatic" ? 1 : g == "1d_oedometric" ? 2 : 3;
+      return g == "3d" ? 0 : g == "1d_isostatic" ? 1 : g == "1d_oedometric" ? 2 : g == "3d_oedometric" ? 3 : 4;
     }
   }  // namespace
 

@@ -48,7 +48,7 @@ namespace pscreep::calibration
     s.relative_tolerance = relative_tolerance;
     s.absolute_tolerance = 1e-14;
     CreepIntegrator integ(
-      [&](const std::vector<double> &y, std::vector<double> &f) {
+      [&](double, const std::vector<double> &y, std::vector<double> &f) {
         f[0] = law.convergence_rate_at_flat(kinetics, c.force, radius(y[0]), contact.law_flat_radius(y[0]));
       },
       s);

@@ -95,7 +95,7 @@ namespace pscreep::chain
                               const ChainRunParameters &settings, ProgressReporter *progress)
   {
     require_stop_criteria(settings);
-    auto rates_of = [&](const std::vector<double> &du, std::vector<double> &dydt) {
+    auto rates_of = [&](double, const std::vector<double> &du, std::vector<double> &dydt) {
       chain.convergence_rates(chain.equilibrium(du), kinetics, law, dydt);
     };
     CreepIntegrator integrator(rates_of, settings.integrator);

@@ -31,8 +31,13 @@ namespace pscreep
     if (!j.contains("geometry") || !j["geometry"].is_string())
       throw InputError(where + ": 'conditions' has no 'geometry'");
     c.geometry = j["geometry"].get<std::string>();
-    if (c.geometry != "3d" && c.geometry != "1d_isostatic" && c.geometry != "1d_oedometric")
-      throw InputError(where + ": unknown geometry '" + c.geometry + "' (3d, 1d_isostatic, 1d_oedometric)");
+    if (c.geometry == "3d_strain_rate")
+      throw InputError(where + ": a strain-rate run (geometry '3d_strain_rate') has its strain prescribed: "
+                               "there is no creep law to fit to it");
+    if (c.geometry != "3d" && c.geometry != "3d_oedometric" && c.geometry != "3d_triaxial" &&
+        c.geometry != "1d_isostatic" && c.geometry != "1d_oedometric")
+      throw InputError(where + ": unknown geometry '" + c.geometry +
+                       "' (3d, 3d_oedometric, 3d_triaxial, 1d_isostatic, 1d_oedometric)");
     c.temperature = positive("temperature_K");
     c.pressure = positive("pressure_Pa");
     c.film_retardation = positive("film_retardation");

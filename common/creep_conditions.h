@@ -10,9 +10,9 @@ namespace pscreep
 {
   struct CreepConditions
   {
-    std::string geometry;          // "3d", "1d_isostatic" or "1d_oedometric"
+    std::string geometry;          // "3d", "3d_oedometric", "3d_triaxial", "1d_isostatic" or "1d_oedometric"
     double temperature = 0.;       // K
-    double pressure = 0.;          // Pa: p_c (3-D, 1-D isostatic) or p_x (1-D oedometric)
+    double pressure = 0.;          // Pa: p_c (3-D, 1-D isostatic), p_x (1-D oedometric), sigma_v, sigma_3
     double film_retardation = 0.;  // f_r
     double mean_radius = 0.;       // m: the grains' mean radius, after any grain-size scaling
   };

@@ -14,10 +14,10 @@ namespace pscreep
     require_positive("Absolute tolerance", s_.absolute_tolerance, "m");
   }
 
-  void CreepIntegrator::eval(const std::vector<double> &y, std::vector<double> &dydt)
+  void CreepIntegrator::eval(double t, const std::vector<double> &y, std::vector<double> &dydt)
   {
     dydt.resize(y.size());
-    f_fn_(y, dydt);
+    f_fn_(t, y, dydt);
     ++evaluations_;
   }
 
@@ -25,7 +25,7 @@ namespace pscreep
   {
     t_ = t_prev_ = t0;
     y_ = y_prev_ = y0;
-    eval(y_, f_);
+    eval(t_, y_, f_);
     f_prev_ = f_;
     if (s_.initial_step > 0.) h_ = s_.initial_step;
     else
@@ -52,20 +52,20 @@ namespace pscreep
 
   namespace
   {
-    /// The stages k2, k3 and the 3rd-order solution y3 (with k4 = f(y3), first same as last)
-    /// of the Bogacki-Shampine 3(2) pair from (y, k1 = f) with step h.
+    /// The stages k2, k3 and the 3rd-order solution y3 (with k4 = f(t_end, y3), first same as
+    /// last) of the Bogacki-Shampine 3(2) pair from (t, y, k1 = f) with step h to t_end.
     template <class Eval>
-    void bogacki_shampine_stages(const Eval &eval, const std::vector<double> &y, const std::vector<double> &f, double h,
-                                 std::vector<double> &k2, std::vector<double> &k3, std::vector<double> &k4,
-                                 std::vector<double> &ytmp, std::vector<double> &y3)
+    void bogacki_shampine_stages(const Eval &eval, double t, const std::vector<double> &y, const std::vector<double> &f,
+                                 double h, double t_end, std::vector<double> &k2, std::vector<double> &k3,
+                                 std::vector<double> &k4, std::vector<double> &ytmp, std::vector<double> &y3)
     {
       const std::size_t n = y.size();
       for (std::size_t i = 0; i < n; ++i) ytmp[i] = y[i] + 0.5 * h * f[i];
-      eval(ytmp, k2);
+      eval(t + 0.5 * h, ytmp, k2);
       for (std::size_t i = 0; i < n; ++i) ytmp[i] = y[i] + 0.75 * h * k2[i];
-      eval(ytmp, k3);
+      eval(t + 0.75 * h, ytmp, k3);
       for (std::size_t i = 0; i < n; ++i) y3[i] = y[i] + h * (2. / 9. * f[i] + 1. / 3. * k2[i] + 4. / 9. * k3[i]);
-      eval(y3, k4);
+      eval(t_end, y3, k4);
     }
 
     /// The scaled local error y3 - y2 in the chosen norm, with the embedded 2nd-order solution
@@ -107,7 +107,9 @@ namespace pscreep
     const std::size_t n = y_.size();
     std::vector<double> k2(n), k3(n), k4(n), ytmp(n), y3(n);
     double rejected_err = 0., rejected_h = 0.;  // the last error rejection of this step
-    const auto eval = [this](const std::vector<double> &y, std::vector<double> &dydt) { this->eval(y, dydt); };
+    const auto eval = [this](double t, const std::vector<double> &y, std::vector<double> &dydt) {
+      this->eval(t, y, dydt);
+    };
     for (unsigned int attempt = 0;; ++attempt)
       {
         if (attempt >= s_.max_rejections_in_a_row)
@@ -120,9 +122,10 @@ namespace pscreep
         const double h = std::min(h_, t_limit - t_);
         if (!(h > 0.) || t_ + h == t_)
           throw ConvergenceError("creep time step underflow at t = " + std::to_string(t_) + " s");
+        const double t_end = (h == t_limit - t_) ? t_limit : t_ + h;
         try
           {
-            bogacki_shampine_stages(eval, y_, f_, h, k2, k3, k4, ytmp, y3);
+            bogacki_shampine_stages(eval, t_, y_, f_, h, t_end, k2, k3, k4, ytmp, y3);
           }
         catch (const ConvergenceError &)
           {
@@ -139,7 +142,7 @@ namespace pscreep
             t_prev_ = t_;
             y_prev_ = y_;
             f_prev_ = f_;
-            t_ = (h == t_limit - t_) ? t_limit : t_ + h;
+            t_ = t_end;
             y_ = y3;
             f_ = k4;
             ++accepted_;

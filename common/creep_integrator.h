@@ -13,7 +13,7 @@ namespace pscreep
   {
   public:
     /// dydt = f(t, y); may throw (e.g. ConvergenceError of an equilibrium solve).
-    using RateFunction = std::function<void(const std::vector<double> &y, std::vector<double> &dydt)>;
+    using RateFunction = std::function<void(double t, const std::vector<double> &y, std::vector<double> &dydt)>;
 
     struct Parameters
     {
@@ -60,7 +60,7 @@ namespace pscreep
     double t_ = 0., t_prev_ = 0., h_ = 0.;
     std::vector<double> y_, f_, y_prev_, f_prev_;
     unsigned long accepted_ = 0, rejected_ = 0, evaluations_ = 0;
-    void eval(const std::vector<double> &y, std::vector<double> &dydt);
+    void eval(double t, const std::vector<double> &y, std::vector<double> &dydt);
   };
 
   /// The time in [t0, t1] where g changes sign (g0 = g(t0), g1 = g(t1) of opposite signs or

@@ -38,12 +38,14 @@ namespace pscreep::study
     using dealii::Patterns::Anything;
     prm.enter_subsection("Study");
     add_parameter(prm, "Geometries", geometry_list, "-",
-                  "3d: `pscreep aggregate` creep of the prepared pack; 1d_*: `pscreep chain` in that loading mode.",
-                  dealii::Patterns::MultipleSelection("3d|1d_isostatic|1d_oedometric"));
+                  "3d: `pscreep aggregate` creep of the prepared pack (isostatic); 3d_oedometric, 3d_triaxial: the "
+                  "same on that Loading/Path; 1d_*: `pscreep chain` in that loading mode.",
+                  dealii::Patterns::MultipleSelection("3d|3d_oedometric|3d_triaxial|1d_isostatic|1d_oedometric"));
     add_parameter(prm, "Reference temperature", reference_temperature, "K",
                   "T of the pressure and grain-size series (and of the reference run).", dealii::Patterns::Double(0.));
     add_parameter(prm, "Reference pressure", reference_pressure, "Pa",
-                  "p of the temperature and grain-size series: p_c (3d, 1d_isostatic) or p_x (1d_oedometric).",
+                  "p of the temperature and grain-size series: p_c (3d, 1d_isostatic), p_x (1d_oedometric), sigma_v "
+                  "(3d_oedometric) or sigma_3 (3d_triaxial).",
                   dealii::Patterns::Double(0.));
     add_parameter(prm, "Temperatures", temperatures, "K",
                   "Temperature series at the reference pressure (may be empty).", Anything());
@@ -72,7 +74,8 @@ namespace pscreep::study
     require_distinct(retardations, "Film retardations", "film retardation");
     require_distinct(radii, "Mean radii", "radius");
     if (geometries().empty())
-      throw InputError("Study/Geometries is empty: name at least one of 3d, 1d_isostatic, 1d_oedometric");
+      throw InputError("Study/Geometries is empty: name at least one of 3d, 3d_oedometric, 3d_triaxial, "
+                       "1d_isostatic, 1d_oedometric");
     const std::vector<std::string> items = split_list(geometry_list);
     for (std::size_t i = 0; i < items.size(); ++i)
       {
@@ -103,7 +106,7 @@ namespace pscreep::study
     for (const std::string &g : s.geometries())
       for (const double fr : s.retardations)
         {
-          const double r0 = g == "3d" ? reference_radius_3d : reference_radius_chain;
+          const double r0 = g.rfind("3d", 0) == 0 ? reference_radius_3d : reference_radius_chain;
           add(g, s.reference_temperature, s.reference_pressure, fr, r0);
           for (const double T : s.temperatures) add(g, T, s.reference_pressure, fr, r0);
           for (const double p : s.pressures) add(g, s.reference_temperature, p, fr, r0);

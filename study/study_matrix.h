@@ -16,12 +16,14 @@ namespace pscreep::study
 {
   struct StudyRun
   {
-    std::string geometry;                                                   // "3d", "1d_isostatic", "1d_oedometric"
+    std::string geometry;  // "3d", "3d_oedometric", "3d_triaxial", "1d_isostatic", "1d_oedometric"
     double temperature = 0., pressure = 0., retardation = 0., radius = 0.;  // K, Pa, -, m
     double cost = 0.;                                                       // expected work (study_cost_model.h)
     /// The run directory's name, e.g. "3d_fr1_T873_p80MPa_r40um" (6 significant digits).
     std::string name() const;
-    bool is_3d() const { return geometry == "3d"; }
+    bool is_3d() const { return geometry.rfind("3d", 0) == 0; }
+    /// Loading/Path of a 3-D run: isostatic (3d), oedometric, triaxial.
+    std::string loading_path() const { return geometry == "3d" ? "isostatic" : geometry.substr(3); }
   };
 
   struct StudyMatrixParameters

@@ -142,6 +142,7 @@ namespace pscreep::study
           set_entry(q, "Creep/Temperature", exact_text(r.temperature));
           set_entry(q, "Creep/Confining pressure", exact_text(r.pressure));
           set_entry(q, "Creep/Film retardation f_r", exact_text(r.retardation));
+          set_entry(q, "Loading/Path", r.loading_path());
           return;
         }
       const double s = r.radius / r1d;

@@ -198,3 +198,44 @@ TEST(LoadingPaths, OedometricCreepOfACellKeepsItsLateralLengths)
   EXPECT_LT(summary["final"]["K0"].get<double>(), 1.);
   EXPECT_EQ(summary["final"]["strain_per_axis"][0].get<double>(), 0.);
 }
+
+TEST(LoadingPaths, AFasterStrainRateNeedsALargerAxialStress)
+{
+  // The strain-rate path: L_z follows the rate exactly, the lateral stress is sigma_3, and
+  // sigma_zz is what the creep needs: above sigma_3 for a rate faster than the pack's own
+  // creep at sigma_3 (about 1e-5 / s at 1 % strain, 873 K, 80 MPa), below it for a slower one.
+  const pscreep_test::PreparedTestPack pack(80, 3);
+  static laws::Eq7RateLaw law;
+  const Material q;
+  double final_stress[2] = {0., 0.};
+  for (int k = 0; k < 2; ++k)
+    {
+      const double rate = k == 0 ? 1e-6 : 1e-4;
+      LoadingParameters l = path(LoadingPath::strain_rate);
+      l.axial_strain_rate = rate;
+      CreepParameters s;
+      s.confining_pressure = 80e6;
+      s.stop_strain = 0.01;
+      s.report_strains = {0.005};
+      s.report_porosities = {};
+      AggregateCreep creep(pack.pack, pack.memory, pack.law, EquilibriumParameters(), law, q.kinetics(873., 1.), s, l);
+      creep.setup();
+      creep.run("", nullptr, [](const std::string &) {});
+      const auto &c = creep.series().columns;
+      for (std::size_t i = 0; i < c.at("time").size(); ++i)
+        {
+          EXPECT_NEAR(c.at("strain")[i], rate * c.at("time")[i], 1e-14) << i;
+          if (i > 0)  // (t = 0: the loaded cube, whose mean of the three stresses is sigma_3)
+            {
+              EXPECT_NEAR(0.5 * (c.at("p_x")[i] + c.at("p_y")[i]), 80e6, 1e-6 * 80e6) << i;
+            }
+        }
+      EXPECT_EQ(creep.stop_reason(), "stop strain");
+      EXPECT_NEAR(creep.summary()["time_at_strain"]["0.005"].get<double>(), 0.005 / rate, 1e-9 / rate);
+      final_stress[k] = c.at("p_z").back();
+      std::cout << "MEASURED rate " << rate << " 1/s: sigma_zz at 1 % strain " << final_stress[k] << " Pa, "
+                << creep.summary()["steps"] << " steps\n";
+    }
+  EXPECT_LT(final_stress[0], 80e6);
+  EXPECT_GT(final_stress[1], 80e6);
+}

@@ -17,7 +17,7 @@ namespace
     CreepIntegrator::Parameters s;
     s.relative_tolerance = rtol;
     s.absolute_tolerance = 1e-12;
-    CreepIntegrator integ([](const std::vector<double> &y, std::vector<double> &f) { f[0] = 1. / y[0]; }, s);
+    CreepIntegrator integ([](double, const std::vector<double> &y, std::vector<double> &f) { f[0] = 1. / y[0]; }, s);
     integ.initialize(0., {1e-3});
     while (integ.time() < t_end) integ.step(t_end);
     if (steps) *steps = integ.accepted_steps();
@@ -47,7 +47,7 @@ TEST(CreepIntegrator, RmsNormControlsTheErrorOfManyComponents)
     s.error_norm = norm;
     const std::size_t n = 100;
     CreepIntegrator integ(
-      [](const std::vector<double> &y, std::vector<double> &f) {
+      [](double, const std::vector<double> &y, std::vector<double> &f) {
         for (std::size_t k = 0; k < y.size(); ++k) f[k] = (1. + k) / y[k];
       },
       s);
@@ -78,7 +78,8 @@ TEST(CreepIntegrator, AccurateAcrossAJumpOfTheRate)
   CreepIntegrator::Parameters s;
   s.relative_tolerance = 1e-6;
   s.absolute_tolerance = 1e-12;
-  CreepIntegrator integ([](const std::vector<double> &y, std::vector<double> &f) { f[0] = y[0] < 1. ? 1. : 1.5; }, s);
+  CreepIntegrator integ(
+    [](double, const std::vector<double> &y, std::vector<double> &f) { f[0] = y[0] < 1. ? 1. : 1.5; }, s);
   integ.initialize(0., {0.});
   while (integ.time() < 4.) integ.step(4.);
   const double exact = 1. + 1.5 * 3.;  // y = 1 at t = 1, then 1.5 per second
@@ -94,7 +95,7 @@ TEST(CreepIntegrator, StepGrowsByOrdersOfMagnitude)
   CreepIntegrator::Parameters s;
   s.relative_tolerance = 1e-5;
   s.absolute_tolerance = 1e-12;
-  CreepIntegrator integ([](const std::vector<double> &y, std::vector<double> &f) { f[0] = 1. / y[0]; }, s);
+  CreepIntegrator integ([](double, const std::vector<double> &y, std::vector<double> &f) { f[0] = 1. / y[0]; }, s);
   integ.initialize(0., {1e-3});
   double first = 0., previous = 0., largest_growth = 0., h_over_t_1e4 = 0., h_over_t_1e7 = 0.;
   while (integ.time() < 1e8)
@@ -121,7 +122,7 @@ TEST(CreepIntegrator, DenseOutputIsAccurate)
 {
   CreepIntegrator::Parameters s;
   s.relative_tolerance = 1e-8;
-  CreepIntegrator integ([](const std::vector<double> &y, std::vector<double> &f) { f[0] = -y[0]; }, s);
+  CreepIntegrator integ([](double, const std::vector<double> &y, std::vector<double> &f) { f[0] = -y[0]; }, s);
   integ.initialize(0., {1.});
   integ.step(0.5);
   const double tm = 0.5 * (integ.previous_time() + integ.time());
@@ -129,18 +130,37 @@ TEST(CreepIntegrator, DenseOutputIsAccurate)
   EXPECT_EQ(integ.interpolate(integ.time())[0], integ.state()[0]);
 }
 
+TEST(CreepIntegrator, StagesSeeTheirTimes)
+{
+  // y' = t (a rate that depends on time only, as a prescribed strain rate makes it): the
+  // third-order pair is exact for it, so y = t^2 / 2 at every accepted step, which it is only
+  // if each stage is evaluated at its own time t + c h (a stage at t would give y = 0).
+  CreepIntegrator::Parameters s;
+  s.relative_tolerance = 1e-6;
+  s.absolute_tolerance = 1e-9;
+  CreepIntegrator integ([](double t, const std::vector<double> &, std::vector<double> &f) { f[0] = t; }, s);
+  integ.initialize(1., {0.5});
+  while (integ.time() < 100.)
+    {
+      integ.step(100.);
+      const double t = integ.time();
+      EXPECT_NEAR(integ.state()[0], 0.5 * t * t, 1e-12 * t * t) << t;
+    }
+  EXPECT_EQ(integ.time(), 100.);
+}
+
 TEST(CreepIntegrator, FailingRateIsReported)
 {
   CreepIntegrator::Parameters s;
   CreepIntegrator integ(
-    [](const std::vector<double> &y, std::vector<double> &f) {
+    [](double, const std::vector<double> &y, std::vector<double> &f) {
       if (y[0] > 1.5) throw ConvergenceError("equilibrium failed");
       f[0] = 1.;
     },
     s);
   integ.initialize(0., {1.});
   EXPECT_THROW(while (true) integ.step(), ConvergenceError);
-  EXPECT_THROW(CreepIntegrator([](const std::vector<double> &, std::vector<double> &) {},
+  EXPECT_THROW(CreepIntegrator([](double, const std::vector<double> &, std::vector<double> &) {},
                                CreepIntegrator::Parameters{-1., 1e-12, 0., 1e30, 50}),
                InputError);
 }

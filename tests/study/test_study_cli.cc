@@ -46,6 +46,13 @@ namespace
     return dir;
   }
 
+  /// The small study from scratch in `dir`, with the --set arguments `settings`.
+  pscreep_test::CliResult fresh_study(const fs::path &dir, const std::string &settings)
+  {
+    fs::remove_all(dir);
+    return run_pscreep("study " + study + " --output " + dir.string() + " " + settings, "", dir.string());
+  }
+
   /// What must not depend on how the study was run: the analysis and each run's results.
   void expect_same_results(const fs::path &a, const fs::path &b)
   {
@@ -221,11 +228,8 @@ TEST(StudyCli, GrainSizeSeriesScalesThePackAndTheChains)
   // s = 0.5 (same initial porosity: eqs. 5-6 leave p_c-strain unchanged), the chains get
   // r = 20 um and flats halved; the analysis fits m from each pair.
   const fs::path dir = "study_radii";
-  fs::remove_all(dir);
-  const auto r = run_pscreep("study " + study + " --output " + dir.string() +
-                               " --set 'Study/Geometries=3d, 1d_isostatic' --set 'Study/Temperatures='"
-                               " --set 'Study/Pressures=' --set 'Study/Mean radii=20e-6, 40e-6'",
-                             "", "study_radii");
+  const auto r = fresh_study(dir, "--set 'Study/Geometries=3d, 1d_isostatic' --set 'Study/Temperatures=' "
+                                  "--set 'Study/Pressures=' --set 'Study/Mean radii=20e-6, 40e-6'");
   ASSERT_EQ(r.status, 0) << r.err;
   const auto a = json_file(dir / "analyze/analysis.json");
   ASSERT_EQ(a["runs"].size(), 4u);
@@ -250,6 +254,30 @@ TEST(StudyCli, GrainSizeSeriesScalesThePackAndTheChains)
         EXPECT_LT(v["value"].get<double>(), 3.5);
       }
   EXPECT_EQ(m_families, 2u) << a["apparent_parameters"].dump();
+}
+
+TEST(StudyCli, LoadingPathsAreGeometriesOfTheMatrix)
+{
+  // 3d and 3d_oedometric at 40 and 80 MPa: the oedometric runs get Loading/Path = oedometric,
+  // their conditions say so, and the analysis fits n to each geometry apart.
+  const fs::path dir = "study_paths";
+  const auto r = fresh_study(
+    dir, "--set 'Study/Geometries=3d, 3d_oedometric' --set 'Study/Temperatures=' --set 'Study/Pressures=40e6, 80e6'");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto oed = json_file(dir / "3d_oedometric_fr1_T873_p80MPa_r40um/summary.json");
+  EXPECT_EQ(oed["loading_path"], "oedometric");
+  EXPECT_EQ(oed["conditions"]["geometry"], "3d_oedometric");
+  EXPECT_EQ(oed["final"]["strain_per_axis"][0].get<double>(), 0.);
+  EXPECT_EQ(json_file(dir / "3d_fr1_T873_p80MPa_r40um/summary.json")["loading_path"], "isostatic");
+  const std::string prm = slurp((dir / "3d_oedometric_fr1_T873_p80MPa_r40um/parameters.prm").string());
+  EXPECT_NE(prm.find("set Path"), std::string::npos) << prm;
+  EXPECT_NE(prm.find("oedometric"), std::string::npos) << prm;
+  const auto a = json_file(dir / "analyze/analysis.json");
+  ASSERT_EQ(a["runs"].size(), 4u);
+  std::set<std::string> with_n;
+  for (const auto &f : a["apparent_parameters"])
+    if (f["quantity"] == "n" && f["values"][0]["value"].is_number()) with_n.insert(f["geometry"].get<std::string>());
+  EXPECT_EQ(with_n, (std::set<std::string>{"3d", "3d_oedometric"})) << a["apparent_parameters"].dump();
 }
 
 // A study never deletes a finished run: another matrix in the same directory, or a run made
