@@ -423,7 +423,8 @@ namespace pscreep::aggregate_dem
         start_creep(creep, checkpoint, out != nullptr);
         if (out)
           std::cerr << "pscreep aggregate: creep of " << creep.pack().size()
-                    << " spheres at p_c = " << in_.creep.confining_pressure << " Pa, T = " << in_.creep.temperature
+                    << " spheres at p_c = " << in_.creep.confining_pressure << " Pa ("
+                    << loading_path_name(in_.loading.path) << " path), T = " << in_.creep.temperature
                     << " K, f_r = " << in_.creep.retardation << "; " << rate_law.description() << "; flat geometry "
                     << geometry_->description() << (ranks > 1 ? "; on " + std::to_string(ranks) + " MPI ranks" : "")
                     << "\n";
@@ -458,9 +459,19 @@ namespace pscreep::aggregate_dem
         summary["seconds"] = {{"total", seconds_since(t0)}, {"creep", creep_seconds}};
         summary["rate_law_validity"] = creep_validity_json(rate_law, conditions_outside, outside_initial,
                                                            contacts_outside(rate_law, creep.contacts()));
-        summary["units"] = {{"time", "s"},        {"pressure", "Pa"}, {"box_side", "m"},
-                            {"box_lengths", "m"}, {"a", "m"},         {"N", "N"},
-                            {"porosity", "1"},    {"strain", "1"},    {"seconds", "s (wall time)"}};
+        summary["units"] = {{"time", "s"},
+                            {"pressure", "Pa"},
+                            {"box_side", "m"},
+                            {"box_lengths", "m"},
+                            {"a", "m"},
+                            {"N", "N"},
+                            {"porosity", "1"},
+                            {"strain", "1 (axial: 1 - L_z/L_z0)"},
+                            {"strain_per_axis", "1"},
+                            {"volumetric_strain", "1"},
+                            {"stress_per_axis", "Pa"},
+                            {"K0", "1"},
+                            {"seconds", "s (wall time)"}};
         out->write_summary(summary);
         std::cerr << "pscreep aggregate: " << creep.summary()["steps"] << " steps, stopped by " << creep.stop_reason()
                   << " at t = " << creep.series().last("time") << " s, porosity " << creep.series().last("porosity")

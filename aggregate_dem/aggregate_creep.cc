@@ -43,7 +43,10 @@ namespace pscreep::aggregate_dem
     using dealii::Patterns::Double;
     using dealii::Patterns::Integer;
     prm.enter_subsection("Creep");
-    add_parameter(prm, "Confining pressure", confining_pressure, "Pa", "p_c, held constant (> 0).", Double());
+    add_parameter(prm, "Confining pressure", confining_pressure, "Pa",
+                  "p_c, held constant (> 0): on the oedometric path sigma_v, on the triaxial and strain_rate "
+                  "paths sigma_3 (Loading/Path).",
+                  Double());
     add_parameter(prm, "Temperature", temperature, "K", "T.", Double());
     add_parameter(prm, "Film retardation f_r", retardation, "-",
                   "D = f_r D_m in the contact film (1: fast diffusion, 1e-3: slow).", Double());

@@ -14,8 +14,8 @@ namespace pscreep::aggregate_dem
   {
     prm.enter_subsection("Compaction");
     add_parameter(prm, "Pressures", pressures, "Pa",
-                  "Confining pressures of the dry isostatic compaction, ascending, >= 0 "
-                  "(0: the stress-free prepared pack).",
+                  "Confining pressures of the dry compaction, ascending, >= 0 (0: the stress-free prepared "
+                  "pack); on the oedometric path sigma_v, on the triaxial path sigma_3 (Loading/Path).",
                   dealii::Patterns::Anything());
     add_parameter(prm, "Initial strain", initial_strain, "-",
                   "eps: before the first pressure the pack is contracted affinely by eps (centres and box "

@@ -114,7 +114,10 @@ namespace pscreep::aggregate_dem
       s << ", box force residual " << box_force_residual << " N, p = " << pressure << " Pa (target " << target_pressure
         << " Pa, relative error " << pressure_error << ")";
     else s << ", p = " << pressure << " Pa";
-    s << ", L = " << box_side << " m";
+    if (box[0] == box[1] && box[1] == box[2]) s << ", L = " << box_side << " m";
+    else
+      s << ", L = (" << box[0] << ", " << box[1] << ", " << box[2] << ") m, p per axis (" << axis_stress[0] << ", "
+        << axis_stress[1] << ", " << axis_stress[2] << ") Pa";
     return s.str();
   }
 

@@ -31,7 +31,10 @@ namespace pscreep::aggregate_dem
       if (axes[a] != 0.)
         {
           if (c != 0. && box[a] != c)
-            throw InputError("the box lengths one stress-controlled unknown moves must be equal");
+            throw InputError("the box lengths (" + std::to_string(box[0]) + ", " + std::to_string(box[1]) + ", " +
+                             std::to_string(box[2]) +
+                             " m) that one stress-controlled unknown moves must be equal: the isostatic path needs a "
+                             "cube, the triaxial and strain_rate paths L_x = L_y");
           c = box[a];
         }
     return c;
