@@ -2,8 +2,10 @@
 // contact carries the same force N_gg = N_gw (force balance along each row), so the state
 // follows from one scalar equation solved here by bisection with the Digby law of the
 // physics core. Checked under strain control (L given) and stress control (p_c given), for
-// Hertz contacts (a0 = 0) and for remembered flats a0 > 0 (Digby).
+// Hertz contacts (a0 = 0) and for remembered flats a0 > 0 (Digby); and on the oedometric and
+// triaxial loading paths, whose rows are independent on the lattice.
 #include "../../aggregate_dem/equilibrium.h"
+#include "../../aggregate_dem/loading_path.h"
 #include "../../aggregate_dem/pack_statistics.h"
 #include "../../common/cap_geometry.h"
 #include "../../common/material.h"
@@ -174,3 +176,64 @@ TEST_P(LatticeTest, StressControl)
 INSTANTIATE_TEST_SUITE_P(HertzAndDigby, LatticeTest,
                          ::testing::Combine(::testing::Values(std::make_pair(0., 0.), std::make_pair(3e-6, 6e-6)),
                                             ::testing::Values("cholmod", "ldlt", "pcg", "fire")));
+
+// The loading paths on the lattice, whose rows are independent: on the oedometric path the
+// lateral rows keep the force of the held spacing and the axial rows carry sigma_v over the
+// face L_x L_y; on the triaxial path with R = 1 the lattice stays a cube, the isostatic state.
+class LatticePathTest : public ::testing::TestWithParam<std::pair<double, double>>
+{
+};
+
+TEST_P(LatticePathTest, OedometricPathFollowsTheRows)
+{
+  const auto [a0gg, a0gw] = GetParam();
+  const double sigma_v = 80e6, L_h = m * 2. * r * (1. - 6e-3);  // every lateral row loaded, flats or not
+  Lattice lat(L_h, a0gg, a0gw);
+  QuasiStaticEquilibrium eq(lat.law, EquilibriumParameters());
+  eq.set_box_axes(BoxAxes(0., 0., 1.));
+  const EquilibriumReport rep = eq.solve_stress_controlled(lat.pack, lat.memory, sigma_v);
+  std::cout << rep.describe() << "\n";
+  EXPECT_EQ(lat.pack.box[0], L_h);
+  EXPECT_EQ(lat.pack.box[1], L_h);
+  // Hand solution: L_z with m^2 N(spacing(L_z)) = sigma_v L_h^2; the lateral rows at spacing(L_h).
+  const double L_z = bisect([&](double Lz) { return m * m * lat.N_gg(lat.spacing(Lz)) - sigma_v * L_h * L_h; },
+                            m * 2. * r * 0.97, m * 2. * r);
+  const double N_h = lat.N_gg(lat.spacing(L_h)), N_v = lat.N_gg(lat.spacing(L_z));
+  std::cout << "hand solution: L_z = " << L_z << " m, N lateral " << N_h << " N, axial " << N_v << " N\n";
+  EXPECT_NEAR(lat.pack.box[2], L_z, 1e-11);
+  const double p_tol = m * m * 2e-6 / (L_h * L_z);
+  EXPECT_NEAR(rep.axis_stress[2], sigma_v, p_tol);
+  EXPECT_NEAR(rep.axis_stress[0], m * m * N_h / (L_h * L_z), p_tol);
+  EXPECT_NEAR(rep.axis_stress[1], m * m * N_h / (L_h * L_z), p_tol);
+  const PackStatistics s = pack_statistics(lat.pack, lat.memory, find_contacts(lat.pack, lat.memory, lat.law));
+  EXPECT_NEAR(s.p_x, rep.axis_stress[0], p_tol);
+  EXPECT_NEAR(s.p_z, sigma_v, p_tol);
+  EXPECT_NEAR(s.porosity, 1. - m * m * m * 4. / 3. * pi * r * r * r / (L_h * L_h * L_z), 1e-10);
+}
+
+TEST_P(LatticePathTest, TriaxialPathWithEqualStressesIsTheIsostaticCube)
+{
+  const auto [a0gg, a0gw] = GetParam();
+  const double p = 80e6;
+  Lattice iso(m * 2. * r * (1. - 1e-3), a0gg, a0gw), tri = iso;
+  QuasiStaticEquilibrium eq_iso(iso.law, EquilibriumParameters()), eq_tri(tri.law, EquilibriumParameters());
+  eq_iso.solve_stress_controlled(iso.pack, iso.memory, p);
+  LoadingParameters path;
+  path.path = LoadingPath::triaxial;
+  eq_tri.set_box_axes(path.stress_axes());
+  const SpherePack start = tri.pack;
+  const EquilibriumReport rep =
+    equilibrium_on_path(path, tri.pack, p, eq_tri.force_tolerance(), [&](SpherePack &q, double f) {
+      q = start;
+      q.strain_affinely(Eigen::Vector3d(1., 1., f));
+      return eq_tri.solve_stress_controlled(q, tri.memory, p);
+    });
+  for (int a = 0; a < 3; ++a)
+    {
+      EXPECT_NEAR(tri.pack.box[a], iso.pack.box[0], 1e-11) << a;
+      EXPECT_NEAR(rep.axis_stress[a], p, 1e-6 * p) << a;
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(HertzAndDigby, LatticePathTest,
+                         ::testing::Values(std::make_pair(0., 0.), std::make_pair(3e-6, 6e-6)));
