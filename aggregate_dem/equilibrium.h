@@ -2,6 +2,7 @@
 // derive from a potential, so equilibrium is a minimum of
 //   strain control (box side L given):          U(x)
 //   stress control (isostatic cube, p_c given): U(x, L) + p_c L^3   (L is an unknown)
+//   (on the other loading paths the box unknown moves some axes only: set_box_axes, pack_energy.h)
 // (PackEnergy). A solve runs, each step only when it is needed:
 //   1. FIRE relaxation to a modest force (or first a few Newton iterations, if asked for);
 //   2. Newton on the sparse Hessian (NewtonLinearSolver: CHOLMOD, LDL^T or PCG), shifted by
