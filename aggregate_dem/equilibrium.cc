@@ -384,7 +384,8 @@ namespace pscreep::aggregate_dem
     report.box_side = pack.box_coordinate(energy_.box_axes());
     report.box = pack.box;
     report.axis_stress = energy_.axis_stress(pack);
-    if (stress) report.pressure_error = std::abs(energy_.box_stress(pack) - p_c) / p_c;
+    report.box_stress = energy_.box_stress(pack);
+    if (stress) report.pressure_error = std::abs(report.box_stress - p_c) / p_c;
   }
 
   void QuasiStaticEquilibrium::set_reference_state(const SpherePack &pack, const ContactMemoryMap &memory, double p_c)

@@ -89,7 +89,8 @@ namespace pscreep::aggregate_dem
     double target_pressure = 0.;                    // p_c, Pa (stress control)
     double pressure = 0.;                           // (p_x + p_y + p_z)/3, Pa: wall forces, or the virial (periodic)
     Eigen::Vector3d axis_stress = Eigen::Vector3d::Zero();  // p_x, p_y, p_z, Pa
-    double pressure_error = 0.;  // |mean stress of the moved axes - p_c| / p_c (stress control)
+    double box_stress = 0.;      // Pa: the mean normal stress of the moved axes (p_c at stress-controlled equilibrium)
+    double pressure_error = 0.;  // |box_stress - p_c| / p_c (stress control)
     std::string describe() const;
     /// The ConvergenceError text of a Newton solve that spent its `iterations` (says what to change).
     std::string not_converged_message(const std::string &solver, unsigned int iterations, double tolerance) const;

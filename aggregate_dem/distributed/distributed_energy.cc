@@ -111,7 +111,7 @@ namespace pscreep::aggregate_dem
   {
     const auto &e = energy_->evaluations();
     double u = counted_sum([&](unsigned int k) { return e[k].energy; });
-    if (stress) u += box_work(pack_.local(), all_axes(), p_c).work;
+    if (stress) u += box_work(pack_.local(), axes_, p_c).work;
     return u;
   }
 
@@ -135,8 +135,7 @@ namespace pscreep::aggregate_dem
         g.segment<3>(3 * i) = f;
       }
     if (!stress) return;
-    const double L = pack_.local().box[0];  // a cube (DistributedPack)
-    g[3 * n] = box_derivative() + 3. * p_c * L * L;
+    g[3 * n] = box_derivative() + box_work(pack_.local(), axes_, p_c).force;
   }
 
   double DistributedEnergy::box_derivative() const
@@ -145,13 +144,17 @@ namespace pscreep::aggregate_dem
     const auto &candidates = energy_->candidates();
     const auto &force = energy_->force_vectors();
     // N n.s has the same bits in either orientation of the pair (both vectors change sign).
-    return sum_over(crossing_lists_, [&](unsigned int k) { return -force[k].dot(candidates[k].shift); });
+    return sum_over(crossing_lists_,
+                    [&](unsigned int k) { return -force[k].dot(candidates[k].shift.cwiseProduct(axes_)); });
   }
 
   double DistributedEnergy::upper_wall_force() const
   {
+    const auto &candidates = energy_->candidates();
     const auto &e = energy_->evaluations();
-    return sum_over(upper_wall_lists_, [&](unsigned int k) { return e[k].force; });
+    const unsigned int n_local = pack_.local().size();
+    return sum_over(upper_wall_lists_,
+                    [&](unsigned int k) { return moves_wall(candidates[k].j - n_local) ? e[k].force : 0.; });
   }
 
   double DistributedEnergy::max_sphere_force(const Eigen::VectorXd &g) const
@@ -175,7 +178,8 @@ namespace pscreep::aggregate_dem
 
   double DistributedEnergy::pressure() const
   {
-    const double L = pack_.local().box[0];  // a cube (DistributedPack)
+    if (!pack_.local().cube()) return axis_stress().mean();
+    const double L = pack_.local().box[0];
     if (pack_.local().periodic())
       {
         const auto &e = energy_->evaluations();
@@ -184,6 +188,30 @@ namespace pscreep::aggregate_dem
     double sum = 0.;
     for (double f : wall_forces()) sum += f;
     return sum / (6. * L * L);
+  }
+
+  Eigen::Vector3d DistributedEnergy::axis_stress() const
+  {
+    const SpherePack &p = pack_.local();
+    Eigen::Vector3d sigma;
+    if (!p.periodic())
+      {
+        const std::array<double, n_walls> f = wall_forces();
+        for (int a = 0; a < 3; ++a) sigma[a] = (f[2 * a] + f[2 * a + 1]) * p.box[a] / (2. * p.volume());
+        return sigma;
+      }
+    const auto &e = energy_->evaluations();
+    for (int a = 0; a < 3; ++a)
+      sigma[a] =
+        counted_sum([&](unsigned int k) { return e[k].force * e[k].distance * e[k].normal[a] * e[k].normal[a]; }) /
+        p.volume();
+    return sigma;
+  }
+
+  double DistributedEnergy::box_stress() const
+  {
+    if (axes_ == all_axes()) return pressure();
+    return axis_stress().cwiseProduct(axes_).sum() / axes_.sum();
   }
 
   void DistributedEnergy::build_pattern(dealii::TrilinosWrappers::SparseMatrix &H) const
@@ -238,7 +266,7 @@ namespace pscreep::aggregate_dem
             if (!pack_.owned(c.i)) continue;
             const unsigned int w = c.j - n_local, axis = w / 2;
             diagonal[c.i](axis, axis) += e[k].stiffness;
-            if (stress && w % 2 == 1)
+            if (stress && moves_wall(w))
               {
                 box[3 * c.i + axis] -= e[k].stiffness;
                 if (counted_[k]) k_LL += e[k].stiffness;
@@ -247,7 +275,8 @@ namespace pscreep::aggregate_dem
           }
         const Eigen::Matrix3d K = PackEnergy::pair_block(e[k], e[k].stiffness, full);
         // A pair through a face: its L row is -K s on i, +K s on j.
-        const Eigen::Vector3d Ks = stress && c.crossing ? Eigen::Vector3d(K * c.shift) : Eigen::Vector3d::Zero();
+        const Eigen::Vector3d Ks =
+          stress && c.crossing ? Eigen::Vector3d(K * c.shift.cwiseProduct(axes_)) : Eigen::Vector3d::Zero();
         if (pack_.owned(c.i))
           {
             diagonal[c.i] += K;
@@ -276,7 +305,8 @@ namespace pscreep::aggregate_dem
     box_column.reinit(pack_.owned_dofs(), pack_.communicator());
     for (unsigned int r = 0; r < 3 * n_owned; ++r) box_column[3 * pack_.first_owned() + r] = box[r];
     box_column.compress(dealii::VectorOperation::insert);
-    box_diagonal = (pack_.local().periodic() ? k_LL : pack_.sum(k_LL)) + 6. * p_c * pack_.local().box[0] + regular;
+    box_diagonal =
+      (pack_.local().periodic() ? k_LL : pack_.sum(k_LL)) + box_work(pack_.local(), axes_, p_c).curvature + regular;
   }
 
   void DistributedEnergy::hessian_entries(bool stress, double p_c, bool full, std::vector<HessianEntry> &entries)
@@ -303,7 +333,7 @@ namespace pscreep::aggregate_dem
               {
                 const unsigned int w = c.j - n_local, axis = w / 2;
                 diagonal[i](axis, axis) += e[k].stiffness;
-                if (stress && w % 2 == 1) entries.push_back({box_row, 3 * gi + axis, -e[k].stiffness});
+                if (stress && moves_wall(w)) entries.push_back({box_row, 3 * gi + axis, -e[k].stiffness});
                 continue;
               }
             const Eigen::Matrix3d K = PackEnergy::pair_block(e[k], e[k].stiffness, full);
@@ -311,7 +341,7 @@ namespace pscreep::aggregate_dem
             if (stress && c.crossing)
               {
                 crosses[i] = 1;
-                const Eigen::Vector3d Ks = K * c.shift;
+                const Eigen::Vector3d Ks = K * c.shift.cwiseProduct(axes_);
                 for (unsigned int a = 0; a < 3; ++a) box_row_values[3 * i + a] -= incident_[m].sign * Ks[a];
               }
             const unsigned int gj = pack_.global_index(c.i == i ? c.j : c.i);
@@ -341,8 +371,11 @@ namespace pscreep::aggregate_dem
             entries.push_back({box_row, 3 * pack_.global_index(i) + a, box_row_values[3 * i + a]});
         k_LL = crossing_curvature(full);
       }
-    else k_LL = sum_over(upper_wall_lists_, [&](unsigned int k) { return e[k].stiffness; });
-    if (pack_.rank() == 0) entries.push_back({box_row, box_row, k_LL + 6. * p_c * pack_.local().box[0] + regular});
+    else
+      k_LL = sum_over(upper_wall_lists_,
+                      [&](unsigned int k) { return moves_wall(candidates[k].j - n_local) ? e[k].stiffness : 0.; });
+    if (pack_.rank() == 0)
+      entries.push_back({box_row, box_row, k_LL + box_work(pack_.local(), axes_, p_c).curvature + regular});
   }
 
   double DistributedEnergy::crossing_curvature(bool full) const
@@ -350,7 +383,7 @@ namespace pscreep::aggregate_dem
     const auto &candidates = energy_->candidates();
     const auto &e = energy_->evaluations();
     return sum_over(crossing_lists_, [&](unsigned int k) {
-      const Eigen::Vector3d &s = candidates[k].shift;
+      const Eigen::Vector3d s = candidates[k].shift.cwiseProduct(axes_);
       return s.dot(PackEnergy::pair_block(e[k], e[k].stiffness, full) * s);
     });
   }
@@ -367,6 +400,11 @@ namespace pscreep::aggregate_dem
   double DistributedEnergy::affine_stiffness() const
   {
     const auto &e = energy_->evaluations();
-    return counted_sum([&](unsigned int k) { return e[k].stiffness * e[k].distance * e[k].distance; });
+    // As the serial FIRE's: the stretch d (n . a n) of the moved axes a (1 for the cube, left out for its bits).
+    const bool cube = axes_ == all_axes();
+    return counted_sum([&](unsigned int k) {
+      const double stretch = cube ? e[k].distance : e[k].distance * e[k].normal.cwiseProduct(axes_).dot(e[k].normal);
+      return e[k].stiffness * stretch * stretch;
+    });
   }
 }  // namespace pscreep::aggregate_dem

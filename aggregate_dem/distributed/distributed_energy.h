@@ -35,7 +35,11 @@ namespace pscreep::aggregate_dem
     /// Evaluates the local candidates at the local positions.
     void evaluate(bool with_energy);
 
-    /// U (+ p_c L^3), the global sum (collective).
+    /// The box axes the unknown of stress control moves (default: all three, the cube).
+    void set_box_axes(const BoxAxes &axes) { axes_ = axes; }
+    const BoxAxes &box_axes() const { return axes_; }
+
+    /// U (+ p_c V), the global sum (collective).
     double energy(bool stress, double p_c) const;
     /// dU/dx of the owned spheres (3 each) and, under stress control, the global
     /// d(U + p_c L^3)/dL as the last entry (collective).
@@ -45,8 +49,12 @@ namespace pscreep::aggregate_dem
     /// Total force on each wall (collective).
     std::array<double, n_walls> wall_forces() const;
     /// The mean normal stress (collective): the wall pressure (p_x + p_y + p_z)/3, or in a
-    /// periodic cell the contact virial sum N d / (3 L^3).
+    /// periodic cell the contact virial sum N d / (3 V) (collective).
     double pressure() const;
+    /// sigma_xx, sigma_yy, sigma_zz (collective): the wall forces per face area, or the virial.
+    Eigen::Vector3d axis_stress() const;
+    /// The mean of axis_stress over the moved axes (pressure() for the cube; collective).
+    double box_stress() const;
 
     /// The Hessian rows of the owned spheres (pairs: k n n^T, minus (N/d)(I - n n^T) if
     /// `full`; walls), plus `shift` on the diagonal, into `H` (pattern rebuilt when the list
@@ -71,7 +79,8 @@ namespace pscreep::aggregate_dem
 
     /// Contact stiffness sum of each owned sphere (N/m).
     void sphere_stiffness(std::vector<double> &k) const;
-    /// Sum over the counted contacts of k d^2: the stiffness of the affine (box) mode (collective).
+    /// Sum over the counted contacts of k d^2 (d the stretch along the moved axes): the
+    /// stiffness of the affine (box) mode (collective).
     double affine_stiffness() const;
 
     DistributedPack &pack() { return pack_; }
@@ -89,6 +98,9 @@ namespace pscreep::aggregate_dem
     std::vector<std::uint64_t> keys_;  // the local candidates in global indices
     unsigned long pattern_version_ = 0, hessian_pattern_ = ~0ul;
     double stiffness_scale_ = 1.;
+    BoxAxes axes_ = all_axes();
+    /// Wall w is an upper wall on a moved axis.
+    bool moves_wall(unsigned int w) const { return w % 2 == 1 && axes_[w / 2] != 0.; }
     void classify_candidates();
     // Per owned sphere, its candidates in the order of the partner's global index (walls after
     // the spheres, by wall), as CSR: all of them (the gradient, the stiffness), and those it

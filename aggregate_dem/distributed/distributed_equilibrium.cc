@@ -20,10 +20,9 @@ namespace pscreep::aggregate_dem
       }
       unsigned int n() const { return pack_.n_owned(); }
       std::vector<Eigen::Vector3d> &positions() { return pack_.local().position; }
-      BoxAxes axes_ = all_axes();  // a cube (DistributedPack)
-      const BoxAxes &box_axes() const { return axes_; }
-      double box_coordinate() const { return pack_.local().box[0]; }
-      void scale_box(double f) { pack_.local().box *= f; }
+      const BoxAxes &box_axes() const { return energy_.box_axes(); }
+      double box_coordinate() const { return pack_.local().box_coordinate(box_axes()); }
+      void scale_box(double f) { pack_.local().set_box_coordinate(box_axes(), box_coordinate() * f); }
       double volume() const { return pack_.local().volume(); }
       void evaluate(Eigen::VectorXd &g)
       {
@@ -128,11 +127,9 @@ namespace pscreep::aggregate_dem
   EquilibriumReport DistributedEquilibrium::solve_from_reference(SpherePack &pack, const ContactMemoryMap &memory,
                                                                  const Eigen::Vector3d &strain)
   {
-    if (strain != Eigen::Vector3d::Ones())
-      throw InputError("the distributed solver moves the cubic box only: run a loading path other than "
-                       "isostatic without mpirun");
     if (!reference_) throw std::logic_error("DistributedEquilibrium::solve_from_reference without a reference");
     pack = reference_->pack;
+    if (strain != Eigen::Vector3d::Ones()) pack.strain_affinely(strain);
     const EquilibriumReport report =
       solve(pack, memory, true, reference_->p_c, std::max(1u, settings_.newton_budget_after_relaxation));
     ++(report.relaxation_iterations == 0 ? counters_.stages_by_newton : counters_.stages_relaxed);
@@ -169,6 +166,7 @@ namespace pscreep::aggregate_dem
     reset_shift();
     DistributedPack slab(comm_, pack, memory, settings_.skin * pack.mean_radius());
     DistributedEnergy energy(slab, law_, settings_.skin);
+    energy.set_box_axes(axes_);
     start_progress(pack);
     if (!settings_.relaxation) newton(energy, stress, p_c, report, 0);
     else if (newton_first == 0 || !newton_or_undo(energy, stress, p_c, report, newton_first))
@@ -180,7 +178,7 @@ namespace pscreep::aggregate_dem
     counters_.relaxation_iterations += report.relaxation_iterations;
     counters_.preconditioners += report.factorizations;
     finish(slab, energy, pack, report);
-    if (stress) report.pressure_error = std::abs(report.pressure - p_c) / p_c;
+    if (stress) report.pressure_error = std::abs(report.box_stress - p_c) / p_c;
     return report;
   }
 
@@ -190,7 +188,9 @@ namespace pscreep::aggregate_dem
     energy.update();
     energy.evaluate(false);
     report.pressure = energy.pressure();
-    report.box_side = slab.local().box[0];
+    report.box_stress = energy.box_stress();
+    report.axis_stress = energy.axis_stress();
+    report.box_side = slab.local().box_coordinate(axes_);
     report.box = slab.local().box;
     slab.gather(pack);
     counters_.communication += slab.communication();
@@ -228,12 +228,7 @@ namespace pscreep::aggregate_dem
       }
   }
 
-  void DistributedEquilibrium::set_box_axes(const BoxAxes &axes)
-  {
-    if (axes != all_axes())
-      throw InputError("the distributed solver moves the cubic box only: run a loading path other than "
-                       "isostatic without mpirun");
-  }
+  void DistributedEquilibrium::set_box_axes(const BoxAxes &axes) { axes_ = axes; }
 
   bool DistributedEquilibrium::newton_or_undo(DistributedEnergy &energy, bool stress, double p_c,
                                               EquilibriumReport &report, unsigned int budget)
@@ -391,13 +386,14 @@ namespace pscreep::aggregate_dem
     const unsigned int n = pack.n_owned();
     const SpherePack &local = pack.local();
     const double max_move = settings_.max_displacement * pack.min_radius();
-    const double dL = stress ? step[3 * n] : 0.;
+    const double dL = stress ? step[3 * n] : 0., L = local.box_coordinate(axes_);
+    const Eigen::Vector3d affine = axes_ * (dL / L);  // the box's affine strain per axis
     double largest = 0.;
     for (unsigned int i = 0; i < n; ++i)
-      largest = std::max(largest, (step.segment<3>(3 * i) - local.position[i] * (dL / local.box[0])).norm());
+      largest = std::max(largest, (step.segment<3>(3 * i) - local.position[i].cwiseProduct(affine)).norm());
     largest = pack.max(largest);
     double scale = largest > max_move ? max_move / largest : 1.;
-    const double box_cap = max_move * std::max(1., local.box[0] / (2. * pack.mean_radius()));
+    const double box_cap = max_move * std::max(1., L / (2. * pack.mean_radius()));
     if (std::abs(dL) > box_cap) scale = std::min(scale, box_cap / std::abs(dL));
     step *= scale;
     return scale;
@@ -410,21 +406,21 @@ namespace pscreep::aggregate_dem
     const unsigned int n = pack.n_owned();
     SpherePack &local = pack.local();
     const std::vector<Eigen::Vector3d> start(local.position.begin(), local.position.begin() + n);
-    const double start_box = local.box[0];  // a cube (DistributedPack)
+    const double start_box = local.box_coordinate(axes_);
     // Near the solution the decrease drops below round-off: the Newton step is then taken.
     const double roundoff = 1e-13 * std::abs(energy_value) + 1e-300;
     double alpha = 1.;
     for (int ls = 0; ls < 40; ++ls, alpha *= 0.5)
       {
         for (unsigned int i = 0; i < n; ++i) local.position[i] = start[i] + alpha * step.segment<3>(3 * i);
-        if (stress) local.box.setConstant(start_box + alpha * step[3 * n]);
+        if (stress) local.set_box_coordinate(axes_, start_box + alpha * step[3 * n]);
         energy.update();
         energy.evaluate(true);
         const double trial = energy.energy(stress, p_c);
         if (trial <= energy_value + 1e-4 * alpha * slope || std::abs(alpha * slope) < roundoff) return true;
       }
     for (unsigned int i = 0; i < n; ++i) local.position[i] = start[i];
-    local.box.setConstant(start_box);
+    local.set_box_coordinate(axes_, start_box);
     energy.update();
     return false;
   }

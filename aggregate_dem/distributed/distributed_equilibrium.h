@@ -35,7 +35,6 @@ namespace pscreep::aggregate_dem
     DistributedEquilibrium(MPI_Comm comm, const ContactLaw &law, const EquilibriumParameters &settings);
 
     EquilibriumReport solve_strain_controlled(SpherePack &pack, const ContactMemoryMap &memory);
-    /// The cube only: InputError for other axes (loading paths run on one process).
     void set_box_axes(const BoxAxes &axes) override;
     EquilibriumReport solve_stress_controlled(SpherePack &pack, const ContactMemoryMap &memory,
                                               double confining_pressure) override;
@@ -43,7 +42,6 @@ namespace pscreep::aggregate_dem
                                               unsigned int max_iterations) override;
     void set_reference_state(const SpherePack &pack, const ContactMemoryMap &memory,
                              double confining_pressure) override;
-    /// `strain` must be ones (the cube only).
     EquilibriumReport solve_from_reference(SpherePack &pack, const ContactMemoryMap &memory,
                                            const Eigen::Vector3d &strain) override;
     using CreepEquilibrium::solve_from_reference;
@@ -70,6 +68,7 @@ namespace pscreep::aggregate_dem
     MPI_Comm comm_;
     ContactLaw law_;
     EquilibriumParameters settings_;
+    BoxAxes axes_ = all_axes();
     Counters counters_;
     AmgConjugateGradient krylov_;
     GatheredNewtonSystem gathered_;

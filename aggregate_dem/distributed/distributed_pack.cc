@@ -43,9 +43,6 @@ namespace pscreep::aggregate_dem
     for (unsigned int g = 0; g < n_global_; ++g) global_of_input[original_[g]] = g;
     auto mine = [&](unsigned int input) { return global_of_input[input] - first_ < n_owned_; };
 
-    if (!pack.cube())
-      throw InputError("the distributed solver takes a cubic box or cell only (a loading path other than "
-                       "isostatic runs without mpirun)");
     local_.box = pack.box;
     local_.boundary = pack.boundary;
     for (unsigned int k = 0; k < n_owned_; ++k)
@@ -83,7 +80,7 @@ namespace pscreep::aggregate_dem
     const auto extents = dealii::Utilities::MPI::all_gather(comm_, std::make_pair(lo, hi));
     // A pair can enter the neighbour list if its centres are closer than r_i + r_j + skin.
     // In a periodic cell also through the x faces: the slabs at both ends are neighbours.
-    const double reach = 2. * r_max_ + skin_, L = local_.box[0];
+    const double reach = 2. * r_max_ + skin_, L = local_.box[0];  // the slabs' axis x
     auto near = [&](double x, unsigned int q) {
       return x >= extents[q].first - reach && x <= extents[q].second + reach;
     };

@@ -68,11 +68,17 @@ namespace
     EXPECT_LT(relative(sa.coordination_without_rattlers, sb.coordination_without_rattlers), tolerance);
     EXPECT_LT(relative(sa.N_all.mean, sb.N_all.mean), tolerance);
     EXPECT_LT(relative(sa.pressure, sb.pressure), tolerance);
-    // Rattlers carry no load: any position of theirs is an equilibrium.
+    // Rattlers carry no load: any position of theirs is an equilibrium. A periodic cell has no
+    // fixed origin: a rigid translation of it is the same equilibrium, so it is taken out.
     const std::vector<bool> rattler = find_rattlers(a.size(), find_contacts(a, memory, law));
+    Eigen::Vector3d shift = Eigen::Vector3d::Zero();
+    unsigned int loaded = 0;
+    for (std::size_t i = 0; i < a.size() && a.periodic(); ++i)
+      if (!rattler[i]) shift += a.position[i] - b.position[i], ++loaded;
+    if (loaded > 0) shift /= loaded;
     double largest = 0.;
     for (std::size_t i = 0; i < a.size(); ++i)
-      if (!rattler[i]) largest = std::max(largest, (a.position[i] - b.position[i]).norm());
+      if (!rattler[i]) largest = std::max(largest, (a.position[i] - b.position[i] - shift).norm());
     EXPECT_LT(largest, 1e-7 * a.mean_radius());
   }
 
@@ -227,6 +233,38 @@ TEST(DistributedEquilibrium, APeriodicCellOnTwoRanksIsTheOneRankEquilibrium)
   QuasiStaticEquilibrium(p.law, tight_settings()).solve_stress_controlled(serial, p.memory, 40e6);
   DistributedEquilibrium(MPI_COMM_WORLD, p.law, tight_settings()).solve_stress_controlled(two, p.memory, 40e6);
   expect_same_statistics(two, serial, p.memory, p.law, 1e-7);
+}
+
+TEST(DistributedEquilibrium, TheLoadingPathsOnTwoRanksAreTheSerialEquilibria)
+{
+  // The box unknown of some axes only: the axial length (oedometric) and the lateral ones
+  // (the triaxial path's solves), in a box and in a cell, against the serial solver.
+  for (const auto *p : {&prepared(), &prepared_cell()})
+    for (const BoxAxes &axes : {BoxAxes(0., 0., 1.), BoxAxes(1., 1., 0.)})
+      {
+        SpherePack serial = p->pack, two = p->pack;
+        // A small axial squeeze, which the packs take without rearranging.
+        serial.strain_affinely(Eigen::Vector3d(1., 1., 0.9995));
+        two.strain_affinely(Eigen::Vector3d(1., 1., 0.9995));
+        QuasiStaticEquilibrium eq(p->law, tight_settings());
+        eq.set_box_axes(axes);
+        eq.solve_stress_controlled(serial, p->memory, 40e6);
+        DistributedEquilibrium deq(MPI_COMM_WORLD, p->law, tight_settings());
+        deq.set_box_axes(axes);
+        const EquilibriumReport r = deq.solve_stress_controlled(two, p->memory, 40e6);
+        EXPECT_LT(r.pressure_error, 1e-6);
+        EXPECT_NEAR(r.axis_stress.cwiseProduct(axes).sum() / axes.sum(), 40e6, 1e-6 * 40e6);
+        for (int a = 0; a < 3; ++a)
+          {
+            if (axes[a] == 0.)
+              {
+                EXPECT_EQ(two.box[a], serial.box[a]) << a;  // held
+              }
+            EXPECT_LT(relative(two.box[a], serial.box[a]), 1e-7) << a;
+          }
+        SCOPED_TRACE(std::string(boundary_name(p->pack.boundary)) + (axes[2] == 0. ? ", lateral axes" : ", axial"));
+        expect_same_statistics(two, serial, p->memory, p->law, 1e-7);
+      }
 }
 
 TEST(DistributedEquilibrium, TheMultigridSolverFindsTheSameEquilibrium)

@@ -1,7 +1,7 @@
 // `mpirun -np P pscreep aggregate` gives the same outputs for P = 2 and 3 (docs/distributed.md,
 // "Bitwise the same solve on any number of ranks"): a preparation from a loose cloud (jamming
 // and load cycles: it rearranges), its dry compaction, a creep of the prepared pack, and a creep
-// killed on 2 ranks and resumed on 3. Every file is compared (HDF5 datasets bitwise), summary.json
+// killed on 2 ranks and resumed on 3; the triaxial and oedometric paths. Every file is compared (HDF5 datasets bitwise), summary.json
 // without its timings and the solver's per-rank communication counts.
 #include "../cli_helpers.h"
 #include "../same_outputs.h"
@@ -81,6 +81,10 @@ TEST(RankIndependence, PreparationCompactionAndCreepOnTwoAndThreeRanks)
     pscreep_test::run_pscreep("aggregate --resume ranks_creep_killed", mpirun(3), "ranks_creep_resumed");
   ASSERT_EQ(resumed.status, 0) << resumed.err;
   pscreep_test::expect_same_outputs("ranks_creep2", "ranks_creep_killed", per_run);
+  // The triaxial path: lateral solves around the secant iteration on L_z.
+  expect_same_creep("ranks_prepare2_250", "ranks_triaxial_creep",
+                    " --set 'Loading/Path=triaxial' --set 'Loading/Axial stress ratio=1.02'");
+  EXPECT_NE(pscreep_test::slurp("ranks_triaxial_creep3/summary.json").find("\"triaxial\""), std::string::npos);
 }
 
 TEST(RankIndependence, TwoThousandSpheresOnTwoAndThreeRanks)
@@ -98,4 +102,8 @@ TEST(RankIndependence, APeriodicCellOnTwoAndThreeRanks)
   expect_same_preparation(250, "0, 80e6", " --set 'Pack/Boundary=periodic'", "periodic_");
   expect_same_creep("ranks_prepare2_periodic_250", "ranks_periodic_creep");
   EXPECT_NE(pscreep_test::slurp("ranks_periodic_creep3/summary.json").find("\"periodic\""), std::string::npos);
+  // The oedometric path in the cell: the box row of the axial length alone.
+  expect_same_creep("ranks_prepare2_periodic_250", "ranks_periodic_oedometric_creep",
+                    " --set 'Loading/Path=oedometric'");
+  EXPECT_NE(pscreep_test::slurp("ranks_periodic_oedometric_creep3/summary.json").find("\"K0\""), std::string::npos);
 }
