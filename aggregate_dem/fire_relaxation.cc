@@ -32,14 +32,8 @@ namespace pscreep::aggregate_dem
       double affine_stiffness()
       {
         const auto &e = energy_.evaluations();
-        // Of the affine strain of the moved axes: the normal stretch d (n . a n) of each contact,
-        // with a = the axes (n . a n = 1 for the cube, left out for its bits).
-        const bool cube = box_axes() == all_axes();
-        fire::form_terms(e.size(), contact_grain, terms_, [&](std::size_t k) {
-          const double stretch =
-            cube ? e[k].distance : e[k].distance * e[k].normal.cwiseProduct(box_axes()).dot(e[k].normal);
-          return e[k].stiffness * stretch * stretch;
-        });
+        fire::form_terms(e.size(), contact_grain, terms_,
+                         [&](std::size_t k) { return PackEnergy::affine_stiffness(e[k], box_axes()); });
         return ordered_sum(0., terms_);
       }
       double first_contact_stiffness() const

@@ -255,6 +255,13 @@ namespace pscreep::aggregate_dem
     return K;
   }
 
+  double PackEnergy::affine_stiffness(const Evaluation &e, const BoxAxes &axes)
+  {
+    // The cube's d without the factor n . n (1 to round-off), so that its bits stay.
+    const double stretch = axes == all_axes() ? e.distance : e.distance * e.normal.cwiseProduct(axes).dot(e.normal);
+    return e.stiffness * stretch * stretch;
+  }
+
   void PackEnergy::build_pattern(const SpherePack &pack, bool stress)
   {
     const unsigned int n = pack.size(), n_dofs = PackEnergy::n_dofs(pack, stress), L_dof = 3 * n;

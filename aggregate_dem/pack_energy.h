@@ -89,6 +89,9 @@ namespace pscreep::aggregate_dem
     void incident_candidates(unsigned int i, std::vector<unsigned int> &out) const;
     /// The 3x3 stiffness of a pair contact, k n n^T - (N/d)(I - n n^T) (the second term only if `full`).
     static Eigen::Matrix3d pair_block(const Evaluation &e, double stiffness, bool full);
+    /// k d'^2 of a contact, its share of the stiffness of the affine strain of the moved axes
+    /// a (FIRE's box mass): d' = d (n . a n), the normal stretch (d itself for the cube).
+    static double affine_stiffness(const Evaluation &e, const BoxAxes &axes);
     /// Lower triangle of the Hessian: pair blocks k_n n n^T - (N/d)(I - n n^T) (without the
     /// second, destabilising term unless `full`), wall terms, p_c terms, and a regularising
     /// shift of 1e-9 of the largest stiffness on every unknown (rattlers stay regular).

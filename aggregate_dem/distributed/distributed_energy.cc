@@ -400,11 +400,6 @@ namespace pscreep::aggregate_dem
   double DistributedEnergy::affine_stiffness() const
   {
     const auto &e = energy_->evaluations();
-    // As the serial FIRE's: the stretch d (n . a n) of the moved axes a (1 for the cube, left out for its bits).
-    const bool cube = axes_ == all_axes();
-    return counted_sum([&](unsigned int k) {
-      const double stretch = cube ? e[k].distance : e[k].distance * e[k].normal.cwiseProduct(axes_).dot(e[k].normal);
-      return e[k].stiffness * stretch * stretch;
-    });
+    return counted_sum([&](unsigned int k) { return PackEnergy::affine_stiffness(e[k], axes_); });
   }
 }  // namespace pscreep::aggregate_dem
