@@ -201,12 +201,14 @@ namespace pscreep::aggregate_dem
   {
     memory_.set_dissolved(pack_, delta_u);
     SpherePack p;
-    const EquilibriumReport rep = on_path(p, settings_.confining_pressure, [&](SpherePack &q, double f) {
-      // On the strain-rate path L_z(t) is prescribed: the reference (at the accepted time)
-      // is strained to it; on the triaxial path f is the iterate.
-      const double held = loading_.path == LoadingPath::strain_rate ? axial_length_at(t) / pack_.box[2] : f;
-      return equilibrium_->solve_from_reference(q, memory_, Eigen::Vector3d(1., 1., held));
-    });
+    const double s = settings_.confining_pressure;
+    const EquilibriumReport rep =
+      equilibrium_on_path(loading_, p, s, equilibrium_->force_tolerance(), [&](SpherePack &q, double f) {
+        // On the strain-rate path L_z(t) is prescribed: the reference (at the accepted time)
+        // is strained to it; on the triaxial path f is the iterate.
+        const double held = loading_.path == LoadingPath::strain_rate ? axial_length_at(t) / pack_.box[2] : f;
+        return equilibrium_->solve_from_reference(q, memory_, Eigen::Vector3d(1., 1., held));
+      });
     step_iterations_ += rep.iterations;
     equilibrium_iterations_ += rep.iterations;
     return p;
@@ -243,13 +245,8 @@ namespace pscreep::aggregate_dem
     const unsigned int m = settings_.loading_increments;
     for (unsigned int k = 1; k <= m; ++k)
       {
-        const double s = settings_.confining_pressure * k / m;
-        const SpherePack start = pack_;
-        const EquilibriumReport rep = on_path(pack_, s, [&](SpherePack &q, double f) {
-          q = start;
-          if (f != 1.) q.strain_affinely(Eigen::Vector3d(1., 1., f));
-          return equilibrium_->solve_stress_controlled(q, memory_, s);
-        });
+        const EquilibriumReport rep =
+          stress_controlled_on_path(loading_, *equilibrium_, pack_, memory_, settings_.confining_pressure * k / m);
         equilibrium_iterations_ += rep.iterations;
       }
     // Contacts formed by the loading get their memory now: they are part of the initial state.

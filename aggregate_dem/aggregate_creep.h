@@ -140,11 +140,6 @@ namespace pscreep::aggregate_dem
     bool resumed_ = false;  // restored from a checkpoint: the initial state is the earlier run's
 
     void rates(double t, const std::vector<double> &delta_u, std::vector<double> &dydt);
-    /// The equilibrium of `pack` on the loading path at stress s, each solve by `solve`.
-    EquilibriumReport on_path(SpherePack &pack, double s, const HeldAxialSolve &solve) const
-    {
-      return equilibrium_on_path(loading_, pack, s, equilibrium_->force_tolerance(), solve);
-    }
     /// d(Delta u)/dt of every remembered contact at the equilibrium `p` (eq. 7).
     void contact_rates(const SpherePack &p, std::vector<double> &dydt) const;
     /// Equilibrium at Delta u from the accepted state; returns its pack.

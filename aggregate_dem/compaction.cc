@@ -67,14 +67,6 @@ namespace pscreep::aggregate_dem
     settings.validate();
     loading.validate();
     solver.set_box_axes(loading.loading_axes());
-    auto solve = [&](double p) {
-      const SpherePack start = pack;
-      return equilibrium_on_path(loading, pack, p, solver.force_tolerance(), [&](SpherePack &q, double f) {
-        q = start;
-        if (f != 1.) q.strain_affinely(Eigen::Vector3d(1., 1., f));
-        return solver.solve_stress_controlled(q, memory, p);
-      });
-    };
     std::vector<CompactionRecord> records;
     if (settings.initial_strain > 0.)
       {
@@ -87,7 +79,7 @@ namespace pscreep::aggregate_dem
       {
         CompactionRecord r;
         r.target_pressure = p;
-        if (p > 0.) r.equilibrium = solve(p);
+        if (p > 0.) r.equilibrium = stress_controlled_on_path(loading, solver, pack, memory, p);
         else
           {
             r.equilibrium.box_side = pack.box[0];

@@ -117,6 +117,16 @@ namespace pscreep::aggregate_dem
     return upper ? pack.box[axis] - x : x;
   }
 
+  Eigen::Vector3d wall_stress(const SpherePack &pack, const std::array<double, n_walls> &f)
+  {
+    const Eigen::Vector3d &L = pack.box;
+    const Eigen::Vector3d area =
+      pack.cube() ? Eigen::Vector3d::Constant(L[0] * L[0]) : Eigen::Vector3d(L[1] * L[2], L[2] * L[0], L[0] * L[1]);
+    Eigen::Vector3d p;
+    for (int a = 0; a < 3; ++a) p[a] = (f[2 * a] + f[2 * a + 1]) / (2. * area[a]);
+    return p;
+  }
+
   ContactForce evaluate_contact(const SpherePack &pack, const ContactMemoryMap &memory, const ContactLaw &law,
                                 unsigned int i, unsigned int j)
   {

@@ -16,6 +16,7 @@
 #include "../common/digby.h"
 #include "../common/flat_geometry.h"
 
+#include <array>
 #include <cstdint>
 #include <map>
 #include <vector>
@@ -163,6 +164,9 @@ namespace pscreep::aggregate_dem
                                 unsigned int i, unsigned int j);
   /// Distance from centre i to wall w (0..5) and the unit normal towards the wall.
   double wall_distance(const SpherePack &pack, unsigned int i, unsigned int w, Eigen::Vector3d *normal);
+  /// p_x, p_y, p_z (Pa) from the total force on each wall: (lower + upper face) / (2 face area),
+  /// the faces L_y L_z, L_z L_x, L_x L_y (a cube's L^2).
+  Eigen::Vector3d wall_stress(const SpherePack &pack, const std::array<double, n_walls> &wall_force);
 
   /// Every force-carrying contact (approach > 0), grain-grain through the cell list (nearest
   /// images in a periodic cell) and grain-wall directly, sorted by (i, j).

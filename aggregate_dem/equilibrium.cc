@@ -384,7 +384,7 @@ namespace pscreep::aggregate_dem
     report.box_side = pack.box_coordinate(energy_.box_axes());
     report.box = pack.box;
     report.axis_stress = energy_.axis_stress(pack);
-    report.box_stress = energy_.box_stress(pack);
+    report.box_stress = mean_stress_of_axes(energy_.box_axes(), report.pressure, report.axis_stress);
     if (stress) report.pressure_error = std::abs(report.box_stress - p_c) / p_c;
   }
 

@@ -88,6 +88,17 @@ namespace pscreep::aggregate_dem
     }
   }  // namespace
 
+  EquilibriumReport stress_controlled_on_path(const LoadingParameters &path, EquilibriumSolver &solver,
+                                              SpherePack &pack, const ContactMemoryMap &memory, double s)
+  {
+    const SpherePack start = pack;
+    return equilibrium_on_path(path, pack, s, solver.force_tolerance(), [&](SpherePack &q, double f) {
+      q = start;
+      if (f != 1.) q.strain_affinely(Eigen::Vector3d(1., 1., f));
+      return solver.solve_stress_controlled(q, memory, s);
+    });
+  }
+
   EquilibriumReport equilibrium_on_path(const LoadingParameters &path, SpherePack &pack, double s,
                                         double force_tolerance, const HeldAxialSolve &solve)
   {

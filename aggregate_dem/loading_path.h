@@ -58,4 +58,8 @@ namespace pscreep::aggregate_dem
   /// does not converge in 40 solves.
   EquilibriumReport equilibrium_on_path(const LoadingParameters &path, SpherePack &pack, double s,
                                         double force_tolerance, const HeldAxialSolve &solve);
+  /// The same with stress-controlled solves of `solver` (its box axes set for the path), each
+  /// from `pack` as it is on entry.
+  EquilibriumReport stress_controlled_on_path(const LoadingParameters &path, EquilibriumSolver &solver,
+                                              SpherePack &pack, const ContactMemoryMap &memory, double s);
 }  // namespace pscreep::aggregate_dem

@@ -420,21 +420,10 @@ namespace pscreep::aggregate_dem
 
   Eigen::Vector3d PackEnergy::axis_stress(const SpherePack &pack) const
   {
+    if (!pack.periodic()) return wall_stress(pack, wall_forces());
     Eigen::Vector3d sigma = Eigen::Vector3d::Zero();
-    if (!pack.periodic())
-      {
-        const std::array<double, n_walls> f = wall_forces();
-        for (int a = 0; a < 3; ++a) sigma[a] = (f[2 * a] + f[2 * a + 1]) * pack.box[a] / (2. * pack.volume());
-        return sigma;
-      }
     for (const Evaluation &e : evaluations_) sigma += e.force * e.distance * e.normal.cwiseProduct(e.normal);
     return sigma / pack.volume();
-  }
-
-  double PackEnergy::box_stress(const SpherePack &pack) const
-  {
-    if (axes_ == all_axes()) return pressure(pack);
-    return axis_stress(pack).cwiseProduct(axes_).sum() / axes_.sum();
   }
 
   void PackEnergy::sphere_stiffness(std::vector<double> &k) const

@@ -112,9 +112,6 @@ namespace pscreep::aggregate_dem
     /// The normal stresses sigma_xx, sigma_yy, sigma_zz (Pa): the wall forces on each pair of
     /// faces over their area, or the virial's diagonal.
     Eigen::Vector3d axis_stress(const SpherePack &pack) const;
-    /// The stress that balances sigma in stress control: the mean of axis_stress over the
-    /// moved axes (pressure() for the cube).
-    double box_stress(const SpherePack &pack) const;
     /// Sum of the contact stiffnesses of each sphere (N/m), from the last evaluation, into `k`.
     void sphere_stiffness(std::vector<double> &k) const;
 

@@ -77,7 +77,7 @@ namespace pscreep::aggregate_dem
     s.solid_volume = solid_volume(pack, memory);
     s.porosity = 1. - s.solid_volume / pack.volume();
     std::vector<double> a_gg, a_gw, N_gg, N_gw, N_all;
-    double wall_force[n_walls] = {0., 0., 0., 0., 0., 0.};
+    std::array<double, n_walls> wall_force{};
     for (const ContactForce &c : contacts)
       {
         const bool wall = c.j >= n;
@@ -104,13 +104,10 @@ namespace pscreep::aggregate_dem
       }
     else
       {
-        // The face areas L_y L_z, L_z L_x, L_x L_y (a cube's as L^2, its bits).
-        const Eigen::Vector3d &L = pack.box;
-        const Eigen::Vector3d area =
-          pack.cube() ? Eigen::Vector3d::Constant(L[0] * L[0]) : Eigen::Vector3d(L[1] * L[2], L[2] * L[0], L[0] * L[1]);
-        s.p_x = (wall_force[0] + wall_force[1]) / (2. * area[0]);
-        s.p_y = (wall_force[2] + wall_force[3]) / (2. * area[1]);
-        s.p_z = (wall_force[4] + wall_force[5]) / (2. * area[2]);
+        const Eigen::Vector3d p = wall_stress(pack, wall_force);
+        s.p_x = p[0];
+        s.p_y = p[1];
+        s.p_z = p[2];
       }
     s.pressure = (s.p_x + s.p_y + s.p_z) / 3.;
 

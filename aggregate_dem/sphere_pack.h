@@ -29,6 +29,12 @@ namespace pscreep::aggregate_dem
   /// (1, 1, 1), the axial length (0, 0, 1), the lateral ones (1, 1, 0).
   using BoxAxes = Eigen::Vector3d;
   inline BoxAxes all_axes() { return BoxAxes::Ones(); }
+  /// The mean normal stress of the moved axes, which balances the load of a stress-controlled
+  /// solve: the pack's mean stress `pressure` for the cube, else the mean of `axis_stress`.
+  inline double mean_stress_of_axes(const BoxAxes &axes, double pressure, const Eigen::Vector3d &axis_stress)
+  {
+    return axes == all_axes() ? pressure : axis_stress.cwiseProduct(axes).sum() / axes.sum();
+  }
 
   struct SpherePack
   {

@@ -193,25 +193,14 @@ namespace pscreep::aggregate_dem
   Eigen::Vector3d DistributedEnergy::axis_stress() const
   {
     const SpherePack &p = pack_.local();
+    if (!p.periodic()) return wall_stress(p, wall_forces());
     Eigen::Vector3d sigma;
-    if (!p.periodic())
-      {
-        const std::array<double, n_walls> f = wall_forces();
-        for (int a = 0; a < 3; ++a) sigma[a] = (f[2 * a] + f[2 * a + 1]) * p.box[a] / (2. * p.volume());
-        return sigma;
-      }
     const auto &e = energy_->evaluations();
     for (int a = 0; a < 3; ++a)
       sigma[a] =
         counted_sum([&](unsigned int k) { return e[k].force * e[k].distance * e[k].normal[a] * e[k].normal[a]; }) /
         p.volume();
     return sigma;
-  }
-
-  double DistributedEnergy::box_stress() const
-  {
-    if (axes_ == all_axes()) return pressure();
-    return axis_stress().cwiseProduct(axes_).sum() / axes_.sum();
   }
 
   void DistributedEnergy::build_pattern(dealii::TrilinosWrappers::SparseMatrix &H) const

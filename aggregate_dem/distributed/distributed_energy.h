@@ -53,8 +53,6 @@ namespace pscreep::aggregate_dem
     double pressure() const;
     /// sigma_xx, sigma_yy, sigma_zz (collective): the wall forces per face area, or the virial.
     Eigen::Vector3d axis_stress() const;
-    /// The mean of axis_stress over the moved axes (pressure() for the cube; collective).
-    double box_stress() const;
 
     /// The Hessian rows of the owned spheres (pairs: k n n^T, minus (N/d)(I - n n^T) if
     /// `full`; walls), plus `shift` on the diagonal, into `H` (pattern rebuilt when the list

@@ -188,8 +188,8 @@ namespace pscreep::aggregate_dem
     energy.update();
     energy.evaluate(false);
     report.pressure = energy.pressure();
-    report.box_stress = energy.box_stress();
     report.axis_stress = energy.axis_stress();
+    report.box_stress = mean_stress_of_axes(axes_, report.pressure, report.axis_stress);
     report.box_side = slab.local().box_coordinate(axes_);
     report.box = slab.local().box;
     slab.gather(pack);

@@ -221,13 +221,7 @@ TEST_P(LatticePathTest, TriaxialPathWithEqualStressesIsTheIsostaticCube)
   LoadingParameters path;
   path.path = LoadingPath::triaxial;
   eq_tri.set_box_axes(path.stress_axes());
-  const SpherePack start = tri.pack;
-  const EquilibriumReport rep =
-    equilibrium_on_path(path, tri.pack, p, eq_tri.force_tolerance(), [&](SpherePack &q, double f) {
-      q = start;
-      q.strain_affinely(Eigen::Vector3d(1., 1., f));
-      return eq_tri.solve_stress_controlled(q, tri.memory, p);
-    });
+  const EquilibriumReport rep = stress_controlled_on_path(path, eq_tri, tri.pack, tri.memory, p);
   for (int a = 0; a < 3; ++a)
     {
       EXPECT_NEAR(tri.pack.box[a], iso.pack.box[0], 1e-11) << a;

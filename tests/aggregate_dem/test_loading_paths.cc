@@ -124,13 +124,7 @@ TEST(LoadingPaths, TheTriaxialPathMeetsBothStresses)
         QuasiStaticEquilibrium eq(l.law, Loaded::tight());
         const LoadingParameters tri = path(LoadingPath::triaxial, R);
         eq.set_box_axes(tri.stress_axes());
-        const SpherePack start = pack;
-        const EquilibriumReport r =
-          equilibrium_on_path(tri, pack, p_c, eq.force_tolerance(), [&](SpherePack &q, double f) {
-            q = start;
-            q.strain_affinely(Eigen::Vector3d(1., 1., f));
-            return eq.solve_stress_controlled(q, l.memory, p_c);
-          });
+        const EquilibriumReport r = stress_controlled_on_path(tri, eq, pack, l.memory, p_c);
         const double area = pack.box[0] * pack.box[1];
         EXPECT_LE(std::abs(r.axis_stress[2] - R * p_c) * area, 1e-9) << boundary_name(b) << " R " << R;
         EXPECT_NEAR(0.5 * (r.axis_stress[0] + r.axis_stress[1]), p_c, 1e-7 * p_c);
@@ -154,14 +148,9 @@ TEST(LoadingPaths, TheTriaxialPathSaysWhenItCannotReachTheAxialStress)
   QuasiStaticEquilibrium eq(l.law, EquilibriumParameters());
   const LoadingParameters tri = path(LoadingPath::triaxial, 2.);
   eq.set_box_axes(tri.stress_axes());
-  const SpherePack start = pack;
   try
     {
-      equilibrium_on_path(tri, pack, p_c, eq.force_tolerance(), [&](SpherePack &q, double f) {
-        q = start;
-        q.strain_affinely(Eigen::Vector3d(1., 1., f));
-        return eq.solve_stress_controlled(q, l.memory, p_c);
-      });
+      stress_controlled_on_path(tri, eq, pack, l.memory, p_c);
       ADD_FAILURE() << "a frictionless pack under free lateral stress carried sigma_1 = 2 sigma_3";
     }
   catch (const ConvergenceError &e)
